@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.22)
+project(kinonav VERSION 0.1.0 LANGUAGES CXX C)
+
+# Release with debug info unless the caller chooses otherwise.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)   # layer libraries also go into plugin modules
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(KINONAV_BUILD_TESTS "Build the test suite" ON)
+option(KINONAV_BUILD_BENCHMARKS "Build Google Benchmark micro-benchmarks" ON)
+option(KINONAV_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(KinonavDependencies)   # defines ompl::ompl and finds FCL, Ceres, yaml-cpp, Cairo, Boost
+include(KinonavLayers)         # kinonav_add_layer(), kinonav_add_layer_tests()
+include(GNUInstallDirs)
+
+# Real public maps live beside the project (../shared/maps); tests skip clearly when absent.
+get_filename_component(KINONAV_SHARED_MAPS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/maps" ABSOLUTE)
+
+# Layers, bottom to top. A layer links only layers listed before it.
+kinonav_add_layer(common       PUBLIC_DEPS Eigen3::Eigen yaml-cpp)
+kinonav_add_layer(robot        PUBLIC_DEPS kinonav::common)
+kinonav_add_layer(trajectory   PUBLIC_DEPS kinonav::common)
+kinonav_add_layer(map          PUBLIC_DEPS kinonav::common kinonav::robot PRIVATE_DEPS PNG::PNG)
+kinonav_add_layer(render       PUBLIC_DEPS kinonav::map kinonav::trajectory PRIVATE_DEPS PkgConfig::Cairo)
+kinonav_add_layer(collision    PUBLIC_DEPS kinonav::map kinonav::robot ompl::ompl fcl)
+kinonav_add_layer(planning     PUBLIC_DEPS kinonav::collision kinonav::trajectory ompl::ompl
+                               PRIVATE_DEPS Boost::filesystem ${CMAKE_DL_LIBS})
+kinonav_add_layer(optimization PUBLIC_DEPS kinonav::collision kinonav::trajectory ompl::ompl Ceres::ceres)
+kinonav_add_layer(bridge       PUBLIC_DEPS kinonav::robot kinonav::trajectory Threads::Threads)
+kinonav_add_layer(navigation   PUBLIC_DEPS kinonav::planning kinonav::optimization kinonav::bridge kinonav::render)
+
+# The umbrella target downstream code links: kinonav::kinonav.
+add_library(kinonav INTERFACE)
+add_library(kinonav::kinonav ALIAS kinonav)
+target_link_libraries(kinonav INTERFACE ${KINONAV_LAYER_TARGETS})
+
+add_subdirectory(src/cli)
+add_subdirectory(ompl_plugins)
+
+if(KINONAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(KINONAV_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+include(KinonavInstall)

@@ -1,0 +1,19 @@
+#pragma once
+/// \file
+/// Small angle helpers shared by every layer.
+
+#include <cmath>
+
+namespace kinonav {
+
+/// Wraps \p a into (-pi, pi].
+inline double normalizeAngle(double a) {
+  a = std::fmod(a + M_PI, 2.0 * M_PI);
+  if (a <= 0.0) a += 2.0 * M_PI;
+  return a - M_PI;
+}
+
+/// Signed shortest rotation from \p from to \p to, in (-pi, pi].
+inline double angleDifference(double to, double from) { return normalizeAngle(to - from); }
+
+}  // namespace kinonav

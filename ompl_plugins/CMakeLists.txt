@@ -1,0 +1,7 @@
+# Planner plugin modules (Boost.DLL): one module per ompl_plugins/<name>/ folder.
+file(GLOB plugin_dirs LIST_DIRECTORIES true "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(dir ${plugin_dirs})
+  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,21 @@
+# The kinonav program: main + one source file per subcommand (each registers itself).
+file(GLOB kinonav_cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/kinonav/*.cpp")
+add_executable(kinonav_cli ${kinonav_cli_sources})
+set_target_properties(kinonav_cli PROPERTIES OUTPUT_NAME kinonav RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
+target_link_libraries(kinonav_cli PRIVATE kinonav::kinonav nlohmann_json::nlohmann_json)
+target_compile_options(kinonav_cli PRIVATE ${KINONAV_WARNING_FLAGS})
+target_compile_definitions(kinonav_cli PRIVATE
+  KINONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  KINONAV_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/kinonav"
+  KINONAV_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/kinonav/plugins")
+install(TARGETS kinonav_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# kinonav-simrobot: the robot-side peer of the driver bridge.
+file(GLOB simrobot_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/simrobot/*.cpp")
+if(simrobot_sources)
+  add_executable(kinonav_simrobot ${simrobot_sources})
+  set_target_properties(kinonav_simrobot PROPERTIES OUTPUT_NAME kinonav-simrobot RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
+  target_link_libraries(kinonav_simrobot PRIVATE kinonav::kinonav)
+  target_compile_options(kinonav_simrobot PRIVATE ${KINONAV_WARNING_FLAGS})
+  install(TARGETS kinonav_simrobot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

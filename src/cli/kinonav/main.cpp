@@ -1,0 +1,57 @@
+// kinonav: one program, subcommands registered by their own source files (see CommandLine.h).
+
+#include "CommandLine.h"
+
+#include "kinonav/common/InputError.h"
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+void printOverview() {
+  std::cout << "usage: kinonav <command> [options]\n\n"
+               "Kinodynamic navigation planning for omnidirectional legged robots.\n\ncommands:\n";
+  for (const auto& [name, c] : kinonav::cli::CommandTable::instance().commands()) {
+    std::string left = "  " + name;
+    left.resize(14, ' ');
+    std::cout << left << c.summary << "\n";
+  }
+  std::cout << "\nRun 'kinonav <command> --help' for a command's options.\n"
+               "Exit codes: 0 ok, 1 internal error, 2 bad input or usage, 3 no solution.\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace kinonav::cli;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    printOverview();
+    return args.empty() ? kExitBadInput : kExitOk;
+  }
+  const auto& commands = CommandTable::instance().commands();
+  const auto it = commands.find(args[0]);
+  if (it == commands.end()) {
+    std::cerr << "kinonav: unknown command '" << args[0] << "' (run 'kinonav --help' for the list)\n";
+    return kExitBadInput;
+  }
+  args.erase(args.begin());
+  try {
+    return it->second.run(args);
+  } catch (const UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const kinonav::InputError& e) {
+    std::cerr << "kinonav " << it->first << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const kinonav::NoSolutionError& e) {
+    std::cerr << "kinonav " << it->first << ": no solution: " << e.what() << "\n";
+    return kExitNoSolution;
+  } catch (const std::exception& e) {
+    std::cerr << "kinonav " << it->first << ": internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}
