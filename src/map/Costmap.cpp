@@ -1,0 +1,80 @@
+#include "kinonav/map/Costmap.h"
+
+#include "kinonav/common/InputError.h"
+
+#include <cmath>
+
+namespace kinonav {
+
+namespace {
+void validate(const CostmapParams& p) {
+  const char* source = "costmap parameters";
+  if (!std::isfinite(p.inflation_radius) || p.inflation_radius < 0.0)
+    throw InputError(source, "inflation_radius", "must be a finite number >= 0, got " + std::to_string(p.inflation_radius));
+  if (!std::isfinite(p.cost_scaling_factor) || p.cost_scaling_factor < 0.0)
+    throw InputError(source, "cost_scaling_factor",
+                     "must be a finite number >= 0, got " + std::to_string(p.cost_scaling_factor));
+  if (!std::isfinite(p.c_max) || !(p.c_max > 0.0))
+    throw InputError(source, "c_max", "must be a finite number > 0, got " + std::to_string(p.c_max));
+  if (!std::isfinite(p.inscribed_radius))
+    throw InputError(source, "inscribed_radius", "must be finite, got " + std::to_string(p.inscribed_radius));
+}
+}  // namespace
+
+Costmap::Costmap(const OccupancyGrid& grid, const RobotModel& robot, CostmapParams params)
+    : grid_(grid),
+      field_(grid, DistanceFieldOptions{params.unknown_is_obstacle, true}),
+      params_(params) {
+  validate(params_);
+  l1_ = params_.inscribed_radius >= 0.0 ? params_.inscribed_radius : robot.inscribedRadius();
+  const double l2 = params_.inflation_radius;
+  // Distances are stored as float: compare with a tolerance far below a cell.
+  const double eps = 1e-6 * grid_.resolution();
+  cells_.resize(static_cast<std::size_t>(grid_.width()) * grid_.height());
+  for (int cy = 0; cy < grid_.height(); ++cy)
+    for (int cx = 0; cx < grid_.width(); ++cx) {
+      std::uint8_t c;
+      const CellState s = grid_.at(cx, cy);
+      const double d = field_.cellDistance(cx, cy);
+      if (s == CellState::Occupied) {
+        c = costs::kLethal;
+      } else if (s == CellState::Unknown) {
+        c = params_.unknown_is_obstacle ? costs::kLethal : costs::kUnknown;
+      } else if (d <= l1_ + eps) {
+        c = costs::kInscribed;
+      } else if (d <= l2 + eps) {
+        // Nav2's inflation: (253 - 1) * exp(-lambda_c (l - l1)), truncated.
+        c = static_cast<std::uint8_t>((costs::kInscribed - 1) * std::exp(-params_.cost_scaling_factor * (d - l1_)));
+      } else {
+        c = costs::kFree;
+      }
+      cells_[static_cast<std::size_t>(cy) * grid_.width() + cx] = c;
+    }
+}
+
+std::uint8_t Costmap::cellCost(int cx, int cy) const {
+  if (!grid_.inside(cx, cy)) return costs::kLethal;
+  return cells_[static_cast<std::size_t>(cy) * grid_.width() + cx];
+}
+
+std::uint8_t Costmap::cost(double x, double y) const {
+  int cx = 0, cy = 0;
+  if (!grid_.worldToCell(x, y, cx, cy)) return costs::kLethal;
+  return cellCost(cx, cy);
+}
+
+double Costmap::distance(double x, double y) const { return field_.interpolate(x, y); }
+
+double Costmap::softCostAtDistance(double l) const {
+  // eq. 15-16: F = C_max for l < l1; C_max exp(-lambda_c (l - l1)) for l1 <= l < l2; 0 for l >= l2.
+  if (l >= params_.inflation_radius) return 0.0;
+  if (l < l1_) return params_.c_max;
+  return params_.c_max * std::exp(-params_.cost_scaling_factor * (l - l1_));
+}
+
+double Costmap::softCost(double x, double y) const {
+  if (!grid_.containsPoint(x, y)) return params_.c_max;
+  return softCostAtDistance(distance(x, y));
+}
+
+}  // namespace kinonav

@@ -1,0 +1,126 @@
+#include "kinonav/map/DistanceField.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace kinonav {
+
+namespace {
+
+constexpr double kInf = 1e20;
+
+// Felzenszwalb-Huttenlocher 1-D squared distance transform of f (length n) into d, O(n).
+// v (n) and z (n + 1) are scratch buffers.
+void squaredDistance1D(const double* f, int n, double* d, int* v, double* z) {
+  int k = 0;
+  v[0] = 0;
+  z[0] = -kInf;
+  z[1] = kInf;
+  for (int q = 1; q < n; ++q) {
+    if (f[q] >= kInf) continue;  // no parabola from a cell without a finite value
+    if (f[v[k]] >= kInf) {       // first finite cell replaces the placeholder
+      v[k] = q;
+      z[k] = -kInf;
+      z[k + 1] = kInf;
+      continue;
+    }
+    double s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * q - 2.0 * v[k]);
+    while (s <= z[k]) {
+      --k;
+      s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * q - 2.0 * v[k]);
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kInf;
+  }
+  if (f[v[0]] >= kInf) {  // the whole line has no finite value
+    std::fill(d, d + n, kInf);
+    return;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    const double dq = double(q) - v[k];
+    d[q] = dq * dq + f[v[k]];
+  }
+}
+
+}  // namespace
+
+DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options)
+    : width_(grid.width()),
+      height_(grid.height()),
+      resolution_(grid.resolution()),
+      originX_(grid.originX()),
+      originY_(grid.originY()) {
+  // Work on a grid padded by one cell so the out-of-map ring can act as an obstacle.
+  const int pad = options.border_is_obstacle ? 1 : 0;
+  const int W = width_ + 2 * pad, H = height_ + 2 * pad;
+  std::vector<double> f(static_cast<std::size_t>(W) * H, kInf);
+  for (int y = 0; y < H; ++y)
+    for (int x = 0; x < W; ++x) {
+      const int gx = x - pad, gy = y - pad;
+      bool obstacle;
+      if (!grid.inside(gx, gy)) {
+        obstacle = true;  // only reached when padding: the border ring
+      } else {
+        const CellState s = grid.at(gx, gy);
+        obstacle = s == CellState::Occupied || (s == CellState::Unknown && options.unknown_is_obstacle);
+      }
+      if (obstacle) f[static_cast<std::size_t>(y) * W + x] = 0.0;
+    }
+
+  const int n = std::max(W, H);
+  std::vector<double> line(n), out(n), z(n + 1);
+  std::vector<int> v(n);
+  // Columns, then rows (separable transform).
+  for (int x = 0; x < W; ++x) {
+    for (int y = 0; y < H; ++y) line[y] = f[static_cast<std::size_t>(y) * W + x];
+    squaredDistance1D(line.data(), H, out.data(), v.data(), z.data());
+    for (int y = 0; y < H; ++y) f[static_cast<std::size_t>(y) * W + x] = out[y];
+  }
+  for (int y = 0; y < H; ++y) {
+    double* row = &f[static_cast<std::size_t>(y) * W];
+    squaredDistance1D(row, W, out.data(), v.data(), z.data());
+    std::copy(out.begin(), out.begin() + W, row);
+  }
+
+  dist_.resize(static_cast<std::size_t>(width_) * height_);
+  const float far = std::numeric_limits<float>::max();
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) {
+      const double sq = f[static_cast<std::size_t>(y + pad) * W + (x + pad)];
+      dist_[static_cast<std::size_t>(y) * width_ + x] = sq >= kInf ? far : static_cast<float>(std::sqrt(sq) * resolution_);
+    }
+}
+
+double DistanceField::distance(double x, double y) const {
+  const double fx = std::floor((x - originX_) / resolution_);
+  const double fy = std::floor((y - originY_) / resolution_);
+  if (!(fx >= 0 && fy >= 0 && fx < width_ && fy < height_)) return 0.0;
+  return cellDistance(static_cast<int>(fx), static_cast<int>(fy));
+}
+
+double DistanceField::interpolate(double x, double y, Eigen::Vector2d* gradient) const {
+  if (gradient) gradient->setZero();
+  const double gx = (x - originX_) / resolution_, gy = (y - originY_) / resolution_;
+  if (!(gx >= 0 && gy >= 0 && gx < width_ && gy < height_)) return 0.0;
+  // Between the centres of the four surrounding cells, clamped at the grid's edge.
+  const double u = std::clamp(gx - 0.5, 0.0, width_ - 1.0), w = std::clamp(gy - 0.5, 0.0, height_ - 1.0);
+  const int x0 = std::min(static_cast<int>(u), width_ - 1), y0 = std::min(static_cast<int>(w), height_ - 1);
+  const int x1 = std::min(x0 + 1, width_ - 1), y1 = std::min(y0 + 1, height_ - 1);
+  const double tx = u - x0, ty = w - y0;
+  const double d00 = cellDistance(x0, y0), d10 = cellDistance(x1, y0);
+  const double d01 = cellDistance(x0, y1), d11 = cellDistance(x1, y1);
+  const double d0 = d00 + tx * (d10 - d00), d1 = d01 + tx * (d11 - d01);
+  if (gradient) {
+    const double ddx = ((d10 - d00) * (1 - ty) + (d11 - d01) * ty) / resolution_;
+    const double ddy = (d1 - d0) / resolution_;
+    *gradient = Eigen::Vector2d(x1 > x0 ? ddx : 0.0, y1 > y0 ? ddy : 0.0);
+  }
+  return d0 + ty * (d1 - d0);
+}
+
+}  // namespace kinonav

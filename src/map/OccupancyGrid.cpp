@@ -1,0 +1,39 @@
+#include "kinonav/map/OccupancyGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace kinonav {
+
+OccupancyGrid::OccupancyGrid(int width, int height, double resolution, double originX, double originY, CellState fill)
+    : width_(width), height_(height), resolution_(resolution), originX_(originX), originY_(originY) {
+  if (width <= 0 || height <= 0) throw std::invalid_argument("OccupancyGrid: width and height must be > 0");
+  if (!(resolution > 0.0) || !std::isfinite(resolution))
+    throw std::invalid_argument("OccupancyGrid: resolution must be a finite number > 0");
+  cells_.assign(static_cast<std::size_t>(width) * height, fill);
+}
+
+bool OccupancyGrid::worldToCell(double x, double y, int& cx, int& cy) const {
+  const double fx = std::floor((x - originX_) / resolution_);
+  const double fy = std::floor((y - originY_) / resolution_);
+  // Clamp before converting so far-away points cannot overflow int.
+  cx = static_cast<int>(std::clamp(fx, -1.0, static_cast<double>(width_)));
+  cy = static_cast<int>(std::clamp(fy, -1.0, static_cast<double>(height_)));
+  return std::isfinite(fx) && std::isfinite(fy) && inside(cx, cy);
+}
+
+Eigen::Vector2d OccupancyGrid::cellCenter(int cx, int cy) const {
+  return {originX_ + (cx + 0.5) * resolution_, originY_ + (cy + 0.5) * resolution_};
+}
+
+bool OccupancyGrid::containsPoint(double x, double y) const {
+  int cx = 0, cy = 0;
+  return worldToCell(x, y, cx, cy);
+}
+
+std::size_t OccupancyGrid::count(CellState s) const {
+  return static_cast<std::size_t>(std::count(cells_.begin(), cells_.end(), s));
+}
+
+}  // namespace kinonav
