@@ -1,0 +1,71 @@
+#pragma once
+/// \file
+/// The robot's belief of the world, built from the known map and lidar scans, and the Costmap
+/// rebuilt from it for the planners.
+///
+/// Two layers, as Nav2's static + obstacle layers:
+/// - persistent: starts as the known map (its Unknown cells stay Unknown until observed); beams
+///   clear the cells they cross (free space) and mark the cell of a static return occupied, so
+///   unexpected obstacles appear and removed ones disappear;
+/// - moving: the cells of the latest scan's returns from moving obstacles, replaced by every scan
+///   (so they clear as soon as they are no longer seen) and never written into the persistent layer.
+/// Within one scan all clearing happens before all marking (marks win), as in Nav2.
+
+#include "kinonav/map/Costmap.h"
+#include "kinonav/navigation/LidarSensor.h"
+#include "kinonav/robot/RobotModel.h"
+
+#include <functional>
+#include <utility>
+#include <vector>
+
+namespace kinonav {
+
+struct CostmapUpdaterParams {
+  CostmapParams costmap;  ///< inflation (l2, lambda_c) and how Unknown cells count (unknown_is_obstacle)
+  /// Clearing stops this far before a return [m] so range noise does not erase the obstacle;
+  /// negative = half a cell.
+  double clear_margin = -1.0;
+  /// The marked cell is the one this far beyond the return point [m] (a return lies on the
+  /// obstacle cell's boundary); negative = half a cell.
+  double mark_depth = -1.0;
+};
+
+class CostmapUpdater {
+public:
+  /// Throws InputError on bad parameters (via Costmap).
+  CostmapUpdater(OccupancyGrid known, RobotModel robot, CostmapUpdaterParams params = {});
+
+  /// Folds one scan into the belief (marks the costmap stale).
+  void integrate(const LaserScan& scan);
+
+  /// The persistent layer.
+  const OccupancyGrid& persistent() const { return persistent_; }
+  /// Cells (cx, cy) currently marked by moving obstacles.
+  const std::vector<std::pair<int, int>>& movingCells() const { return moving_; }
+  /// Persistent layer with the moving cells marked occupied: what the costmap is built from.
+  OccupancyGrid belief() const;
+  /// The costmap of the current belief; rebuilt when a scan changed the belief since the last call.
+  const Costmap& costmap();
+  /// Wall time of the last costmap rebuild [s] and the number of rebuilds so far.
+  double lastRebuildSeconds() const { return lastRebuildSeconds_; }
+  std::size_t rebuilds() const { return rebuilds_; }
+  const CostmapUpdaterParams& params() const { return params_; }
+
+  /// Calls \p visit(cx, cy) for every cell (inside or outside the grid) whose square the segment
+  /// [a, b] passes through, in order from a (Amanatides-Woo traversal).
+  static void forEachCellOnSegment(const OccupancyGrid& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                   const std::function<void(int, int)>& visit);
+
+private:
+  OccupancyGrid persistent_;
+  RobotModel robot_;
+  CostmapUpdaterParams params_;
+  std::vector<std::pair<int, int>> moving_;
+  Costmap costmap_;
+  bool stale_ = true;
+  double lastRebuildSeconds_ = 0.0;
+  std::size_t rebuilds_ = 0;
+};
+
+}  // namespace kinonav

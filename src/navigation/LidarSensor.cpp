@@ -1,0 +1,98 @@
+#include "kinonav/navigation/LidarSensor.h"
+
+#include "kinonav/common/InputError.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace kinonav {
+
+Eigen::Vector2d LaserScan::beamDirection(std::size_t i) const {
+  const double a = beamAngle(i);
+  return {std::cos(a), std::sin(a)};
+}
+
+LidarSensor::LidarSensor(LidarParams params, std::uint64_t seed) : params_(params), rng_(seed) {
+  const char* source = "lidar parameters";
+  if (!std::isfinite(params_.range_max) || !(params_.range_max > 0.0))
+    throw InputError(source, "range_max", "must be > 0, got " + std::to_string(params_.range_max));
+  if (!std::isfinite(params_.fov) || !(params_.fov > 0.0) || params_.fov > 2.0 * M_PI + 1e-9)
+    throw InputError(source, "fov", "must be in (0, 2 pi], got " + std::to_string(params_.fov));
+  const bool fullCircle = params_.fov >= 2.0 * M_PI - 1e-9;
+  if (params_.beams < (fullCircle ? 1 : 2))
+    throw InputError(source, "beams", "must be >= " + std::string(fullCircle ? "1" : "2") + ", got " +
+                                          std::to_string(params_.beams));
+  if (!std::isfinite(params_.noise_std) || params_.noise_std < 0.0)
+    throw InputError(source, "noise_std", "must be >= 0, got " + std::to_string(params_.noise_std));
+}
+
+double LidarSensor::castGrid(const OccupancyGrid& grid, const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
+                             double maxRange) {
+  const double res = grid.resolution();
+  const double gx = (origin.x() - grid.originX()) / res;  // origin in cell units
+  const double gy = (origin.y() - grid.originY()) / res;
+  int cx = static_cast<int>(std::floor(gx));
+  int cy = static_cast<int>(std::floor(gy));
+  if (grid.at(cx, cy) == CellState::Occupied) return 0.0;
+  const double inf = std::numeric_limits<double>::infinity();
+  const int stepX = dir.x() > 0.0 ? 1 : (dir.x() < 0.0 ? -1 : 0);
+  const int stepY = dir.y() > 0.0 ? 1 : (dir.y() < 0.0 ? -1 : 0);
+  // Ray parameter (metres) at the next vertical / horizontal cell boundary, and per cell.
+  double tMaxX = stepX > 0 ? (cx + 1 - gx) * res / dir.x() : (stepX < 0 ? (gx - cx) * res / -dir.x() : inf);
+  double tMaxY = stepY > 0 ? (cy + 1 - gy) * res / dir.y() : (stepY < 0 ? (gy - cy) * res / -dir.y() : inf);
+  const double tDeltaX = stepX != 0 ? res / std::fabs(dir.x()) : inf;
+  const double tDeltaY = stepY != 0 ? res / std::fabs(dir.y()) : inf;
+  while (true) {
+    double t;
+    if (tMaxX < tMaxY) {
+      t = tMaxX;
+      cx += stepX;
+      tMaxX += tDeltaX;
+    } else {
+      t = tMaxY;
+      cy += stepY;
+      tMaxY += tDeltaY;
+    }
+    if (t > maxRange) return inf;
+    if (grid.at(cx, cy) == CellState::Occupied) return t;
+  }
+}
+
+LaserScan LidarSensor::scan(const SimWorld& world, double x, double y, double yaw, double t) {
+  LaserScan s;
+  s.stamp = t;
+  s.origin = {x, y};
+  s.yaw = yaw;
+  s.range_max = params_.range_max;
+  const bool fullCircle = params_.fov >= 2.0 * M_PI - 1e-9;
+  s.angle_increment = fullCircle ? 2.0 * M_PI / params_.beams : params_.fov / (params_.beams - 1);
+  s.angle_min = fullCircle ? -M_PI : -0.5 * params_.fov;
+  s.ranges.resize(params_.beams);
+  s.source.resize(params_.beams);
+  std::vector<Shape> moving;
+  for (const auto& m : world.movingObstacles()) moving.push_back(m.shapeAt(t));
+  std::normal_distribution<double> noise(0.0, params_.noise_std);
+  for (std::size_t i = 0; i < s.ranges.size(); ++i) {
+    const Eigen::Vector2d dir = s.beamDirection(i);
+    double best = castGrid(world.trueGrid(), s.origin, dir, params_.range_max);
+    int source = std::isfinite(best) ? LaserScan::kStatic : LaserScan::kNoReturn;
+    for (std::size_t k = 0; k < moving.size(); ++k) {
+      double tk = 0.0;
+      if (moving[k].raycast(s.origin, dir, tk) && tk <= params_.range_max && tk < best) {
+        best = tk;
+        source = static_cast<int>(k);
+      }
+    }
+    if (source == LaserScan::kNoReturn) {
+      s.ranges[i] = params_.range_max;
+    } else {
+      const double r = params_.noise_std > 0.0 ? best + noise(rng_) : best;
+      s.ranges[i] = std::clamp(r, 0.0, params_.range_max);
+    }
+    s.source[i] = source;
+  }
+  return s;
+}
+
+}  // namespace kinonav

@@ -1,0 +1,187 @@
+#include "kinonav/navigation/CostmapUpdater.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+using namespace kinonav;
+
+namespace {
+RobotModel smallRobot() {
+  RobotModel r;
+  r.name = "small";
+  r.max_vel_x = r.acc_lim_x = r.max_vel_theta = r.acc_lim_theta = 1.0;
+  r.footprint_radius = 0.1;
+  return r;
+}
+
+/// Random obstacles (boxes) in a 6 m x 5 m grid; some cells Unknown.
+OccupancyGrid randomGrid(std::mt19937& rng) {
+  OccupancyGrid g(120, 100, 0.05, 1.0, -2.0);
+  std::uniform_int_distribution<int> ux(0, 119), uy(0, 99), us(1, 6);
+  for (int k = 0; k < 25; ++k) {
+    const int x0 = ux(rng), y0 = uy(rng), w = us(rng), h = us(rng);
+    const CellState s = k % 5 == 0 ? CellState::Unknown : CellState::Occupied;
+    for (int y = y0; y < std::min(100, y0 + h); ++y)
+      for (int x = x0; x < std::min(120, x0 + w); ++x) g.set(x, y, s);
+  }
+  return g;
+}
+
+/// Brute force: every cell whose square the segment crosses with positive length.
+std::set<std::pair<int, int>> cellsOnSegment(const OccupancyGrid& g, const Eigen::Vector2d& a,
+                                             const Eigen::Vector2d& b) {
+  std::set<std::pair<int, int>> out;
+  const double len = (b - a).norm();
+  for (int cy = 0; cy < g.height(); ++cy)
+    for (int cx = 0; cx < g.width(); ++cx) {
+      const Eigen::Vector2d lo(g.originX() + cx * g.resolution(), g.originY() + cy * g.resolution());
+      double t0, t1;
+      if (geometry::clipSegmentToBox(a, b, lo, lo + Eigen::Vector2d::Constant(g.resolution()), t0, t1) &&
+          (t1 - t0) * len > 1e-9)
+        out.insert({cx, cy});
+    }
+  int cx, cy;
+  if (g.worldToCell(a.x(), a.y(), cx, cy)) out.insert({cx, cy});  // the start cell always counts
+  return out;
+}
+}  // namespace
+
+TEST(CostmapUpdater, SegmentTraversalMatchesBruteForce) {
+  std::mt19937 rng(1);
+  OccupancyGrid g(40, 30, 0.1, -1.0, 0.5);
+  std::uniform_real_distribution<double> ux(-0.9, 2.9), uy(0.6, 3.4);
+  for (int trial = 0; trial < 300; ++trial) {
+    const Eigen::Vector2d a(ux(rng), uy(rng)), b(ux(rng), uy(rng));
+    std::set<std::pair<int, int>> visited;
+    CostmapUpdater::forEachCellOnSegment(g, a, b, [&](int x, int y) { visited.insert({x, y}); });
+    EXPECT_EQ(visited, cellsOnSegment(g, a, b)) << "trial " << trial;
+  }
+}
+
+TEST(CostmapUpdater, ScansMatchBruteForceBelief) {
+  std::mt19937 rng(9);
+  for (int trial = 0; trial < 6; ++trial) {
+    const OccupancyGrid known = randomGrid(rng);
+    // The truth differs from the known map: one box added, one region removed.
+    SimWorld world(known, UnknownTruth::Free);
+    world.addObstacle(Shape::box({3.0, 0.0}, 0.6, 0.4, 0.3));
+    world.removeRegion(Shape::box({5.0, 1.5}, 1.0, 1.0));
+    world.addMovingObstacle(MovingObstacle::constantVelocity("m", Shape::disc({0, 0}, 0.25), {2.0, 1.5}, {0.3, 0}));
+    LidarParams lp;
+    lp.beams = 180;
+    lp.range_max = 4.0;
+    LidarSensor lidar(lp);
+    CostmapUpdater updater(known, smallRobot());
+    OccupancyGrid expected = known;
+    std::uniform_real_distribution<double> ux(1.2, 6.8), uy(-1.8, 2.8);
+    for (int scanIndex = 0; scanIndex < 4; ++scanIndex) {
+      Eigen::Vector2d o;
+      int cx, cy;
+      do {
+        o = {ux(rng), uy(rng)};
+        world.trueGrid().worldToCell(o.x(), o.y(), cx, cy);
+      } while (world.trueGrid().at(cx, cy) != CellState::Free);
+      const LaserScan scan = lidar.scan(world, o.x(), o.y(), 0.1 * scanIndex, scanIndex * 0.5);
+      updater.integrate(scan);
+      // Brute force of the same rule: clear crossed cells up to half a cell before each return
+      // (the whole beam when nothing returned), then mark the cell half a cell past a static return.
+      const double half = 0.5 * known.resolution();
+      for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+        const double reach = scan.source[i] == LaserScan::kNoReturn ? scan.ranges[i] : scan.ranges[i] - half;
+        if (reach <= 0.0) continue;
+        for (const auto& [x, y] : cellsOnSegment(known, o, o + reach * scan.beamDirection(i)))
+          expected.set(x, y, CellState::Free);
+      }
+      std::set<std::pair<int, int>> movingExpected;
+      for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+        if (scan.source[i] == LaserScan::kNoReturn) continue;
+        const Eigen::Vector2d p = o + (scan.ranges[i] + half) * scan.beamDirection(i);
+        if (!known.worldToCell(p.x(), p.y(), cx, cy)) continue;
+        if (scan.source[i] == LaserScan::kStatic) expected.set(cx, cy, CellState::Occupied);
+        else movingExpected.insert({cx, cy});
+      }
+      ASSERT_EQ(updater.persistent().cells(), expected.cells()) << "trial " << trial << " scan " << scanIndex;
+      const auto& mc = updater.movingCells();
+      const std::set<std::pair<int, int>> movingGot(mc.begin(), mc.end());
+      EXPECT_EQ(movingGot, movingExpected);
+      // Every cell the updater marked occupied is occupied in the truth, or a moving obstacle cell.
+      const OccupancyGrid belief = updater.belief();
+      for (const auto& [x, y] : movingExpected) EXPECT_EQ(belief.at(x, y), CellState::Occupied);
+    }
+  }
+}
+
+namespace {
+/// True when \p grid has an occupied cell within one cell of \p p.
+bool occupiedNear(const OccupancyGrid& grid, const Eigen::Vector2d& p) {
+  int cx, cy;
+  grid.worldToCell(p.x(), p.y(), cx, cy);
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (grid.inside(cx + dx, cy + dy) && grid.at(cx + dx, cy + dy) == CellState::Occupied) return true;
+  return false;
+}
+
+/// The point of a disc (centre c, radius r) facing the sensor at o.
+Eigen::Vector2d facingPoint(const Eigen::Vector2d& o, const Eigen::Vector2d& c, double r) {
+  return o + ((c - o).norm() - r) * (c - o).normalized();
+}
+}  // namespace
+
+TEST(CostmapUpdater, RevealsUnexpectedObstacleAndForgetsMovingOne) {
+  OccupancyGrid known(100, 100, 0.05);
+  SimWorld world(known);
+  world.addObstacle(Shape::box({3.5, 2.5}, 0.3, 1.0));  // unknown to the robot: x in [3.35, 3.65]
+  world.addMovingObstacle(
+      MovingObstacle::bouncing("walker", Shape::disc({0, 0}, 0.2), {{1.5, 4.0}, {1.5, 1.0}}, 1.0));
+  LidarSensor lidar;
+  CostmapUpdater updater(known, smallRobot());
+  EXPECT_LT(updater.costmap().cost(3.375, 2.5), costs::kInscribed);
+  const Eigen::Vector2d o(1.0, 2.5);
+  // t = 0: the walker is at (1.5, 4.0).
+  updater.integrate(lidar.scan(world, o.x(), o.y(), 0.0, 0.0));
+  const Costmap& c0 = updater.costmap();
+  EXPECT_EQ(c0.cost(3.375, 2.5), costs::kLethal);  // the face the lidar sees
+  const Eigen::Vector2d oldFace = facingPoint(o, {1.5, 4.0}, 0.2);
+  EXPECT_TRUE(occupiedNear(updater.belief(), oldFace));
+  EXPECT_FALSE(occupiedNear(updater.persistent(), oldFace));  // never in the persistent layer
+  const std::size_t rebuilds = updater.rebuilds();
+  updater.costmap();
+  EXPECT_EQ(updater.rebuilds(), rebuilds);  // no scan, no rebuild
+  // t = 2 s: the walker is at (1.5, 2.0); its old cells are no longer marked.
+  updater.integrate(lidar.scan(world, o.x(), o.y(), 0.0, 2.0));
+  const Costmap& c1 = updater.costmap();
+  EXPECT_FALSE(occupiedNear(updater.belief(), oldFace));
+  EXPECT_LT(c1.cost(oldFace.x(), oldFace.y()), costs::kInscribed);
+  EXPECT_TRUE(occupiedNear(updater.belief(), facingPoint(o, {1.5, 2.0}, 0.2)));
+  EXPECT_EQ(c1.cost(3.375, 2.5), costs::kLethal);  // the static obstacle persists
+}
+
+TEST(CostmapUpdater, ClearsRemovedRegionsAndRevealsUnknownCells) {
+  OccupancyGrid known(100, 60, 0.05);
+  for (int y = 20; y < 40; ++y)
+    for (int x = 60; x < 70; ++x) known.set(x, y, CellState::Occupied);  // a pillar that was removed
+  for (int y = 0; y < 60; ++y)
+    for (int x = 80; x < 100; ++x) known.set(x, y, CellState::Unknown);  // unexplored strip, truly free
+  SimWorld world(known, UnknownTruth::Free);
+  world.removeRegion(Shape::box({3.25, 1.5}, 0.5, 1.0));
+  LidarParams lp;
+  lp.range_max = 3.3;
+  LidarSensor lidar(lp);
+  CostmapUpdater updater(known, smallRobot());
+  EXPECT_EQ(updater.costmap().cost(4.2, 1.5), costs::kLethal);  // unknown is lethal by default
+  updater.integrate(lidar.scan(world, 1.0, 1.5, 0.0, 0.0));
+  EXPECT_EQ(updater.persistent().at(65, 30), CellState::Free);  // the removed pillar is cleared
+  int cx, cy;
+  known.worldToCell(4.2, 1.5, cx, cy);
+  EXPECT_EQ(updater.persistent().at(cx, cy), CellState::Free);     // revealed within range
+  EXPECT_EQ(updater.persistent().at(99, 59), CellState::Unknown);  // out of range: still unknown
+  EXPECT_LT(updater.costmap().cost(3.9, 1.5), costs::kInscribed);  // 0.4 m from the unknown edge
+  // Unknown counts as free-but-unknown when asked.
+  CostmapUpdaterParams p;
+  p.costmap.unknown_is_obstacle = false;
+  CostmapUpdater optimistic(known, smallRobot(), p);
+  EXPECT_EQ(optimistic.costmap().cost(4.2, 1.5), costs::kUnknown);
+}
