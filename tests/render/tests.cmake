@@ -1,0 +1,4 @@
+# The render tests read the PNGs they write back with Cairo to check pixel colours.
+if(TARGET test_render)
+  target_link_libraries(test_render PRIVATE PkgConfig::Cairo)
+endif()
