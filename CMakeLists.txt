@@ -14,6 +14,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(KINONAV_BUILD_TESTS "Build the test suite" ON)
 option(KINONAV_BUILD_BENCHMARKS "Build Google Benchmark micro-benchmarks" ON)
 option(KINONAV_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
+set(KINONAV_SANITIZE "" CACHE STRING "Sanitizers for the whole build, e.g. 'address;undefined' (preset asan)")
+
+if(KINONAV_SANITIZE)
+  list(JOIN KINONAV_SANITIZE "," _kinonav_sanitizers)
+  add_compile_options(-fsanitize=${_kinonav_sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${_kinonav_sanitizers})
+endif()
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -6,7 +6,7 @@ BUILD_TYPE ?= RelWithDebInfo
 JOBS ?= $(shell nproc)
 CTEST_ARGS ?=
 
-.PHONY: all deps configure build test demo bench clean
+.PHONY: all deps configure build test test-asan demo bench clean
 
 all: build
 
@@ -22,6 +22,12 @@ build: configure
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --timeout 600 -LE long $(CTEST_ARGS)
 
+# The whole suite (fast subset: no long/fuzz/install/bench labels) under ASan + UBSan (CMakePresets.json "asan").
+test-asan: deps
+	@cmake --preset asan >/dev/null
+	@cmake --build --preset asan -j $(JOBS)
+	@ctest --preset asan -j $(JOBS) --timeout 900
+
 demo: build
 	@bash scripts/demo.sh $(BUILD_DIR)
 
@@ -30,4 +36,4 @@ bench: build
 	@./$(BUILD_DIR)/bench_micro
 
 clean:
-	@rm -rf $(BUILD_DIR)
+	@rm -rf $(BUILD_DIR) build-asan
