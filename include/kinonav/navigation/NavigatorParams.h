@@ -1,0 +1,63 @@
+#pragma once
+/// \file
+/// Settings of the closed-loop navigator: goals, global planner, local planner (TEB over a
+/// horizon of the global trajectory), controller and replanning policy.
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace kinonav {
+
+/// The robot's initial state; the velocity is in the body frame (x forward, y left).
+struct StartState {
+  double x = 0.0, y = 0.0, yaw = 0.0;
+  double vx = 0.0, vy = 0.0, wz = 0.0;
+};
+
+/// A goal pose the robot must reach (at rest) and hold for \p dwell seconds before the next one.
+struct ViaPoint {
+  double x = 0.0, y = 0.0, yaw = 0.0;
+  double dwell = 0.0;  ///< [s]
+};
+
+/// The global planner: any PlannerRegistry name. Kinodynamic planners plan over the double
+/// integrator from the current position AND velocity; geometric ones (grid_astar, rrtstar, ...)
+/// plan positions and are timed by TimeParameterization (starting from rest).
+struct GlobalPlannerSettings {
+  std::string name = "kinodynamic_astar";
+  double time_limit = 1.0;                    ///< wall-clock budget of one plan [s]
+  std::map<std::string, std::string> params;  ///< planner parameters, as OMPL ParamSet strings
+};
+
+/// Settings handed to TebOptimizer, by its own parameter names (values as strings; the names
+/// and values are validated against the optimizer when the scenario is read).
+using TebSettings = std::map<std::string, std::string>;
+
+/// Turns the band into body-frame velocity commands (see Navigator::command()).
+struct ControllerSettings {
+  double lookahead = 0.15;   ///< feed-forward the band velocity this far ahead [s] (covers the base's lag)
+  double k_position = 1.0;   ///< position error gain [1/s]
+  double k_yaw = 1.5;        ///< yaw error gain [1/s]
+};
+
+struct LocalPlannerSettings {
+  double horizon_distance = 10.0;  ///< length of global trajectory the band covers [m]
+  double horizon_time = 0.0;       ///< and at most this long [s]; 0 = no time cap
+  double time_budget = 0.05;       ///< wall-clock budget of one TEB optimisation [s]
+  TebSettings teb;
+  ControllerSettings controller;
+};
+
+struct NavigatorParams {
+  double local_rate = 10.0;            ///< TEB, controller update, scan and costmap rate [Hz]
+  double command_rate = 50.0;          ///< rate at which commands are evaluated and streamed [Hz]
+  double replan_period = 0.0;          ///< replan at least this often [s]; 0 = only on events
+  double deviation_tolerance = 0.5;    ///< replan when the robot is farther than this from the plan [m]
+  double blocked_check_distance = 0.0; ///< check this much of the remaining plan for blockage [m]; 0 = all
+  double goal_tolerance_xy = 0.15;     ///< [m]
+  double goal_tolerance_yaw = 0.15;    ///< [rad]
+  double goal_tolerance_speed = 0.05;  ///< the robot counts as at rest below this speed [m/s]
+};
+
+}  // namespace kinonav

@@ -1,0 +1,322 @@
+#include "kinonav/navigation/Scenario.h"
+
+#include "kinonav/common/InputError.h"
+#include "kinonav/common/YamlFields.h"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+namespace kinonav {
+
+namespace {
+
+std::string describe(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+std::string resolvePath(const std::string& scenarioPath, const std::string& relative) {
+  namespace fs = std::filesystem;
+  const fs::path p(relative);
+  if (p.is_absolute()) return p.lexically_normal().string();
+  return (fs::path(scenarioPath).parent_path() / p).lexically_normal().string();
+}
+
+/// A required existing file named by \p key.
+std::string requireFile(const YamlFields& f, const std::string& key) {
+  const std::string value = f.requireString(key);
+  const std::string path = resolvePath(f.source(), value);
+  if (!std::filesystem::is_regular_file(path)) f.fail(key, "no such file '" + value + "' (looked for " + path + ")");
+  return path;
+}
+
+Eigen::Vector2d requirePoint(const YamlFields& f, const std::string& key) {
+  const auto v = f.requireDoubleList(key, 2, 2);
+  return {v[0], v[1]};
+}
+
+/// A sequence field: each element handed to \p each with its index.
+template <class Fn>
+void forEachElement(const YamlFields& f, const std::string& key, Fn each) {
+  const YAML::Node n = f.node()[key];
+  if (!n.IsSequence()) f.fail(key, "expected a list, got " + describe(n));
+  for (std::size_t i = 0; i < n.size(); ++i) each(n[i], f.fieldName(key) + "[" + std::to_string(i) + "]");
+}
+
+/// A list of [x, y] points at field \p key (at least \p minCount).
+std::vector<Eigen::Vector2d> requirePointList(const YamlFields& f, const std::string& key, std::size_t minCount) {
+  std::vector<Eigen::Vector2d> points;
+  const YAML::Node n = f.node()[key];
+  if (!n.IsDefined() || n.IsNull()) f.fail(key, "missing");
+  if (!n.IsSequence()) f.fail(key, "expected a list of [x, y] points, got " + describe(n));
+  if (n.size() < minCount)
+    f.fail(key, "expected at least " + std::to_string(minCount) + " points, got " + std::to_string(n.size()));
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const YAML::Node p = n[i];
+    double x = 0.0, y = 0.0;
+    if (!p.IsSequence() || p.size() != 2 || !p[0].IsScalar() || !p[1].IsScalar() ||
+        !parseFiniteDouble(p[0].Scalar(), x) || !parseFiniteDouble(p[1].Scalar(), y))
+      f.fail(key, "point " + std::to_string(i) + ": expected [x, y] with finite numbers, got " + describe(p));
+    points.emplace_back(x, y);
+  }
+  return points;
+}
+
+/// Wraps a geometry constructor's InputError (which names no file) with the field.
+template <class Fn>
+Shape makeShape(const YamlFields& f, const std::string& key, Fn build) {
+  try {
+    return build();
+  } catch (const InputError& e) {
+    f.fail(key, e.what());
+  }
+}
+
+/// {box: {...}} | {disc: {...}} | {polygon: [...]} placed in the world.
+Shape parsePlacedShape(const YAML::Node& node, const std::string& source, const std::string& field) {
+  const YamlFields f(node, source, field + ".");
+  f.rejectUnknownKeys({"box", "disc", "polygon"});
+  const int kinds = f.has("box") + f.has("disc") + f.has("polygon");
+  if (kinds != 1) throw InputError(source, field, "expected exactly one of 'box', 'disc' or 'polygon'");
+  if (f.has("box")) {
+    const YamlFields b = f.child("box");
+    b.rejectUnknownKeys({"center", "size", "yaw"});
+    const Eigen::Vector2d c = requirePoint(b, "center");
+    const auto size = b.requireDoubleList("size", 2, 2);
+    if (!(size[0] > 0.0) || !(size[1] > 0.0))
+      b.fail("size", "must be two lengths > 0, got [" + std::to_string(size[0]) + ", " + std::to_string(size[1]) + "]");
+    const double yaw = b.optionalDouble("yaw", 0.0);
+    return makeShape(b, "size", [&] { return Shape::box(c, size[0], size[1], yaw); });
+  }
+  if (f.has("disc")) {
+    const YamlFields d = f.child("disc");
+    d.rejectUnknownKeys({"center", "radius"});
+    const Eigen::Vector2d c = requirePoint(d, "center");
+    const double r = d.requirePositive("radius");
+    return Shape::disc(c, r);
+  }
+  const auto pts = requirePointList(f, "polygon", 3);
+  return makeShape(f, "polygon", [&] { return Shape::polygon(pts); });
+}
+
+/// The body of a moving obstacle, around its reference point: {disc: {radius}} or {box: {size, yaw}}.
+Shape parseBody(const YamlFields& f, const std::string& field) {
+  const int kinds = f.has("box") + f.has("disc");
+  if (kinds != 1) throw InputError(f.source(), field, "expected exactly one of 'disc' or 'box'");
+  if (f.has("disc")) {
+    const YamlFields d = f.child("disc");
+    d.rejectUnknownKeys({"radius"});
+    return Shape::disc({0.0, 0.0}, d.requirePositive("radius"));
+  }
+  const YamlFields b = f.child("box");
+  b.rejectUnknownKeys({"size", "yaw"});
+  const auto size = b.requireDoubleList("size", 2, 2);
+  if (!(size[0] > 0.0) || !(size[1] > 0.0))
+    b.fail("size", "must be two lengths > 0, got [" + std::to_string(size[0]) + ", " + std::to_string(size[1]) + "]");
+  return Shape::box({0.0, 0.0}, size[0], size[1], b.optionalDouble("yaw", 0.0));
+}
+
+MovingObstacle parseMovingObstacle(const YAML::Node& node, const std::string& source, const std::string& field,
+                                   std::size_t index) {
+  const YamlFields f(node, source, field + ".");
+  f.rejectUnknownKeys({"name", "disc", "box", "start", "velocity", "waypoints", "speed"});
+  const std::string name = f.optionalString("name", "obstacle" + std::to_string(index));
+  const Shape body = parseBody(f, field);
+  const bool straight = f.has("start") || f.has("velocity");
+  const bool bouncing = f.has("waypoints") || f.has("speed");
+  if (straight == bouncing)
+    throw InputError(source, field, "expected either 'start' + 'velocity' or 'waypoints' + 'speed'");
+  if (straight) return MovingObstacle::constantVelocity(name, body, requirePoint(f, "start"), requirePoint(f, "velocity"));
+  const auto waypoints = requirePointList(f, "waypoints", 2);
+  const double speed = f.requirePositive("speed");
+  try {
+    return MovingObstacle::bouncing(name, body, waypoints, speed);
+  } catch (const InputError& e) {
+    f.fail("waypoints", e.what());
+  }
+}
+
+ViaPoint parseViaPoint(const YAML::Node& node, const std::string& source, const std::string& field, bool allowDwell) {
+  const YamlFields f(node, source, field + ".");
+  if (allowDwell) f.rejectUnknownKeys({"x", "y", "yaw", "dwell"});
+  else f.rejectUnknownKeys({"x", "y", "yaw"});
+  ViaPoint v;
+  v.x = f.requireDouble("x");
+  v.y = f.requireDouble("y");
+  v.yaw = f.requireDouble("yaw");
+  v.dwell = allowDwell ? (f.has("dwell") ? f.requireNonNegative("dwell") : 0.0) : 0.0;
+  return v;
+}
+
+double optionalPositive(const YamlFields& f, const std::string& key, double fallback) {
+  return f.has(key) ? f.requirePositive(key) : fallback;
+}
+double optionalNonNegative(const YamlFields& f, const std::string& key, double fallback) {
+  return f.has(key) ? f.requireNonNegative(key) : fallback;
+}
+
+std::string scalarString(const YamlFields& f, const std::string& key) {
+  const YAML::Node n = f.node()[key];
+  if (!n.IsScalar()) f.fail(key, "expected a scalar value, got " + describe(n));
+  return n.Scalar();
+}
+
+}  // namespace
+
+Scenario Scenario::fromYaml(const std::string& path) {
+  const YamlFields top(loadYamlFile(path), path);
+  top.rejectUnknownKeys({"map", "robot", "start", "goal", "via_points", "world", "moving_obstacles", "planner",
+                         "local_planner", "lidar", "costmap", "robot_sim", "navigation", "time_limit", "seed"});
+  Scenario s;
+  s.source = path;
+  s.map_path = requireFile(top, "map");
+  s.robot_path = requireFile(top, "robot");
+
+  {
+    const YamlFields st = top.child("start");
+    st.rejectUnknownKeys({"x", "y", "yaw", "vx", "vy", "wz"});
+    s.start.x = st.requireDouble("x");
+    s.start.y = st.requireDouble("y");
+    s.start.yaw = st.optionalDouble("yaw", 0.0);
+    s.start.vx = st.optionalDouble("vx", 0.0);
+    s.start.vy = st.optionalDouble("vy", 0.0);
+    s.start.wz = st.optionalDouble("wz", 0.0);
+  }
+
+  if (top.has("goal") == top.has("via_points"))
+    throw InputError(path, "goal", "give exactly one of 'goal' or 'via_points'");
+  if (top.has("goal")) {
+    s.goals.push_back(parseViaPoint(top.node()["goal"], path, "goal", false));
+  } else {
+    forEachElement(top, "via_points", [&](const YAML::Node& n, const std::string& field) {
+      s.goals.push_back(parseViaPoint(n, path, field, true));
+    });
+    if (s.goals.empty()) top.fail("via_points", "expected at least one via point, got an empty list");
+  }
+
+  if (top.has("world")) {
+    const YamlFields w = top.child("world");
+    w.rejectUnknownKeys({"unknown_cells", "add", "remove"});
+    const std::string unknown = w.optionalString("unknown_cells", "occupied");
+    if (unknown == "occupied") s.unknown_cells = UnknownTruth::Occupied;
+    else if (unknown == "free") s.unknown_cells = UnknownTruth::Free;
+    else w.fail("unknown_cells", "expected 'occupied' or 'free', got '" + unknown + "'");
+    if (w.has("remove"))
+      forEachElement(w, "remove", [&](const YAML::Node& n, const std::string& field) {
+        s.edits.push_back({false, parsePlacedShape(n, path, field)});
+      });
+    if (w.has("add"))
+      forEachElement(w, "add", [&](const YAML::Node& n, const std::string& field) {
+        s.edits.push_back({true, parsePlacedShape(n, path, field)});
+      });
+  }
+
+  if (top.has("moving_obstacles"))
+    forEachElement(top, "moving_obstacles", [&](const YAML::Node& n, const std::string& field) {
+      s.moving_obstacles.push_back(parseMovingObstacle(n, path, field, s.moving_obstacles.size()));
+    });
+
+  if (top.has("planner")) {
+    const YamlFields p = top.child("planner");
+    p.rejectUnknownKeys({"name", "time_limit", "params"});
+    s.planner.name = p.optionalString("name", s.planner.name);
+    s.planner.time_limit = optionalPositive(p, "time_limit", s.planner.time_limit);
+    if (p.has("params")) {
+      const YamlFields params = p.child("params");
+      for (const auto& kv : params.node()) {
+        const std::string key = kv.first.as<std::string>();
+        s.planner.params[key] = scalarString(params, key);
+      }
+    }
+  }
+
+  if (top.has("local_planner")) {
+    const YamlFields l = top.child("local_planner");
+    l.rejectUnknownKeys({"horizon_distance", "horizon_time", "time_budget", "controller"});
+    s.local.horizon_distance = optionalPositive(l, "horizon_distance", s.local.horizon_distance);
+    s.local.horizon_time = optionalNonNegative(l, "horizon_time", s.local.horizon_time);
+    s.local.time_budget = optionalPositive(l, "time_budget", s.local.time_budget);
+    if (l.has("controller")) {
+      const YamlFields c = l.child("controller");
+      c.rejectUnknownKeys({"lookahead", "k_position", "k_yaw"});
+      s.local.controller.lookahead = optionalNonNegative(c, "lookahead", s.local.controller.lookahead);
+      s.local.controller.k_position = optionalNonNegative(c, "k_position", s.local.controller.k_position);
+      s.local.controller.k_yaw = optionalNonNegative(c, "k_yaw", s.local.controller.k_yaw);
+    }
+  }
+
+  if (top.has("lidar")) {
+    const YamlFields l = top.child("lidar");
+    l.rejectUnknownKeys({"range_max", "fov_deg", "beams", "noise_std"});
+    s.lidar.range_max = optionalPositive(l, "range_max", s.lidar.range_max);
+    if (l.has("fov_deg")) {
+      const double deg = l.requirePositive("fov_deg");
+      if (deg > 360.0) l.fail("fov_deg", "must be in (0, 360], got " + l.node()["fov_deg"].Scalar());
+      s.lidar.fov = deg * M_PI / 180.0;
+    }
+    s.lidar.beams = l.optionalInt("beams", s.lidar.beams);
+    const bool full = s.lidar.fov >= 2.0 * M_PI - 1e-9;
+    if (s.lidar.beams < (full ? 1 : 2))
+      l.fail("beams", std::string("must be >= ") + (full ? "1" : "2") + ", got " + std::to_string(s.lidar.beams));
+    s.lidar.noise_std = optionalNonNegative(l, "noise_std", s.lidar.noise_std);
+  }
+
+  if (top.has("costmap")) {
+    const YamlFields c = top.child("costmap");
+    c.rejectUnknownKeys({"inflation_radius", "cost_scaling_factor", "c_max", "inscribed_radius", "unknown_is_obstacle"});
+    s.costmap.inflation_radius = optionalNonNegative(c, "inflation_radius", s.costmap.inflation_radius);
+    s.costmap.cost_scaling_factor = optionalNonNegative(c, "cost_scaling_factor", s.costmap.cost_scaling_factor);
+    s.costmap.c_max = optionalPositive(c, "c_max", s.costmap.c_max);
+    s.costmap.inscribed_radius = c.optionalDouble("inscribed_radius", s.costmap.inscribed_radius);
+    s.costmap.unknown_is_obstacle = c.optionalBool("unknown_is_obstacle", s.costmap.unknown_is_obstacle);
+  }
+
+  if (top.has("robot_sim")) {
+    const YamlFields r = top.child("robot_sim");
+    r.rejectUnknownKeys({"time_constant", "linear_noise", "angular_noise"});
+    s.robot_sim.time_constant = optionalNonNegative(r, "time_constant", s.robot_sim.time_constant);
+    s.robot_sim.linear_noise = optionalNonNegative(r, "linear_noise", s.robot_sim.linear_noise);
+    s.robot_sim.angular_noise = optionalNonNegative(r, "angular_noise", s.robot_sim.angular_noise);
+  }
+
+  if (top.has("navigation")) {
+    const YamlFields n = top.child("navigation");
+    n.rejectUnknownKeys({"local_rate", "command_rate", "replan_period", "deviation_tolerance", "blocked_check_distance",
+                         "goal_tolerance_xy", "goal_tolerance_yaw", "goal_tolerance_speed"});
+    NavigatorParams& p = s.navigation;
+    p.local_rate = optionalPositive(n, "local_rate", p.local_rate);
+    p.command_rate = optionalPositive(n, "command_rate", p.command_rate);
+    if (p.command_rate < p.local_rate)
+      n.fail("command_rate", "must be >= local_rate (" + std::to_string(p.local_rate) + "), got " +
+                                 std::to_string(p.command_rate));
+    p.replan_period = optionalNonNegative(n, "replan_period", p.replan_period);
+    p.deviation_tolerance = optionalPositive(n, "deviation_tolerance", p.deviation_tolerance);
+    p.blocked_check_distance = optionalNonNegative(n, "blocked_check_distance", p.blocked_check_distance);
+    p.goal_tolerance_xy = optionalPositive(n, "goal_tolerance_xy", p.goal_tolerance_xy);
+    p.goal_tolerance_yaw = optionalPositive(n, "goal_tolerance_yaw", p.goal_tolerance_yaw);
+    p.goal_tolerance_speed = optionalPositive(n, "goal_tolerance_speed", p.goal_tolerance_speed);
+  }
+
+  s.time_limit = top.has("time_limit") ? top.requirePositive("time_limit") : s.time_limit;
+  if (top.has("seed")) {
+    const int seed = top.requireInt("seed");
+    if (seed < 0) top.fail("seed", "must be >= 0, got " + std::to_string(seed));
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+  return s;
+}
+
+SimWorld Scenario::buildWorld(const OccupancyGrid& known) const {
+  SimWorld world(known, unknown_cells);
+  for (const auto& e : edits)
+    if (!e.add) world.removeRegion(e.shape);
+  for (const auto& e : edits)
+    if (e.add) world.addObstacle(e.shape);
+  for (const auto& m : moving_obstacles) world.addMovingObstacle(m);
+  return world;
+}
+
+}  // namespace kinonav
