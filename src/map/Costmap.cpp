@@ -19,6 +19,16 @@ void validate(const CostmapParams& p) {
   if (!std::isfinite(p.inscribed_radius))
     throw InputError(source, "inscribed_radius", "must be finite, got " + std::to_string(p.inscribed_radius));
 }
+// The field stores sqrt(k)·resolution as float, k the squared distance in cells (an integer).
+// Near obstacles (k < 2^20, far beyond any inflation radius) the float's 24 bits pin k down, so
+// rounding recovers it and the costs below use the exact double distance sqrt(k)·resolution,
+// as Nav2's inflation layer does; costs do not flip at truncation boundaries through float error.
+double exactCellDistance(double stored, double resolution) {
+  const double cells = stored / resolution;
+  if (!(cells < 1024.0)) return stored;
+  return std::sqrt(std::round(cells * cells)) * resolution;
+}
+
 }  // namespace
 
 Costmap::Costmap(const OccupancyGrid& grid, const RobotModel& robot, CostmapParams params)
@@ -28,14 +38,15 @@ Costmap::Costmap(const OccupancyGrid& grid, const RobotModel& robot, CostmapPara
   validate(params_);
   l1_ = params_.inscribed_radius >= 0.0 ? params_.inscribed_radius : robot.inscribedRadius();
   const double l2 = params_.inflation_radius;
-  // Distances are stored as float: compare with a tolerance far below a cell.
+  // A tolerance far below a cell, so an l1 computed with rounding (0.09999...) still covers
+  // the cells exactly l1 away.
   const double eps = 1e-6 * grid_.resolution();
   cells_.resize(static_cast<std::size_t>(grid_.width()) * grid_.height());
   for (int cy = 0; cy < grid_.height(); ++cy)
     for (int cx = 0; cx < grid_.width(); ++cx) {
       std::uint8_t c;
       const CellState s = grid_.at(cx, cy);
-      const double d = field_.cellDistance(cx, cy);
+      const double d = exactCellDistance(field_.cellDistance(cx, cy), grid_.resolution());
       if (s == CellState::Occupied) {
         c = costs::kLethal;
       } else if (s == CellState::Unknown) {

@@ -116,9 +116,12 @@ double DistanceField::interpolate(double x, double y, Eigen::Vector2d* gradient)
   const double d01 = cellDistance(x0, y1), d11 = cellDistance(x1, y1);
   const double d0 = d00 + tx * (d10 - d00), d1 = d01 + tx * (d11 - d01);
   if (gradient) {
+    // Where the coordinate is clamped (outer half cell) the value does not change along it.
+    const bool flatX = x1 == x0 || gx - 0.5 < 0.0 || gx - 0.5 > width_ - 1.0;
+    const bool flatY = y1 == y0 || gy - 0.5 < 0.0 || gy - 0.5 > height_ - 1.0;
     const double ddx = ((d10 - d00) * (1 - ty) + (d11 - d01) * ty) / resolution_;
     const double ddy = (d1 - d0) / resolution_;
-    *gradient = Eigen::Vector2d(x1 > x0 ? ddx : 0.0, y1 > y0 ? ddy : 0.0);
+    *gradient = Eigen::Vector2d(flatX ? 0.0 : ddx, flatY ? 0.0 : ddy);
   }
   return d0 + ty * (d1 - d0);
 }
