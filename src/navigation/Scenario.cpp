@@ -139,11 +139,12 @@ MovingObstacle parseMovingObstacle(const YAML::Node& node, const std::string& so
   }
 }
 
-ViaPoint parseViaPoint(const YAML::Node& node, const std::string& source, const std::string& field, bool allowDwell) {
+NavigationGoal parseGoal(const YAML::Node& node, const std::string& source, const std::string& field,
+                         bool allowDwell) {
   const YamlFields f(node, source, field + ".");
   if (allowDwell) f.rejectUnknownKeys({"x", "y", "yaw", "dwell"});
   else f.rejectUnknownKeys({"x", "y", "yaw"});
-  ViaPoint v;
+  NavigationGoal v;
   v.x = f.requireDouble("x");
   v.y = f.requireDouble("y");
   v.yaw = f.requireDouble("yaw");
@@ -189,10 +190,10 @@ Scenario Scenario::fromYaml(const std::string& path) {
   if (top.has("goal") == top.has("via_points"))
     throw InputError(path, "goal", "give exactly one of 'goal' or 'via_points'");
   if (top.has("goal")) {
-    s.goals.push_back(parseViaPoint(top.node()["goal"], path, "goal", false));
+    s.goals.push_back(parseGoal(top.node()["goal"], path, "goal", false));
   } else {
     forEachElement(top, "via_points", [&](const YAML::Node& n, const std::string& field) {
-      s.goals.push_back(parseViaPoint(n, path, field, true));
+      s.goals.push_back(parseGoal(n, path, field, true));
     });
     if (s.goals.empty()) top.fail("via_points", "expected at least one via point, got an empty list");
   }

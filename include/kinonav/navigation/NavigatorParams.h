@@ -16,7 +16,7 @@ struct StartState {
 };
 
 /// A goal pose the robot must reach (at rest) and hold for \p dwell seconds before the next one.
-struct ViaPoint {
+struct NavigationGoal {
   double x = 0.0, y = 0.0, yaw = 0.0;
   double dwell = 0.0;  ///< [s]
 };

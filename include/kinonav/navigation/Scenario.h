@@ -63,7 +63,7 @@ struct Scenario {
   std::vector<WorldEdit> edits;               ///< applied in order: removals first, then additions
   std::vector<MovingObstacle> moving_obstacles;
   StartState start;
-  std::vector<ViaPoint> goals;                ///< one goal, or the via points in order
+  std::vector<NavigationGoal> goals;          ///< one goal, or the via points in order
   GlobalPlannerSettings planner;
   LocalPlannerSettings local;                 ///< TEB, horizon, controller
   NavigatorParams navigation;
