@@ -72,10 +72,10 @@ OccupancyGrid CostmapUpdater::belief() const {
   return b;
 }
 
-const Costmap& CostmapUpdater::costmap() {
+std::shared_ptr<const Costmap> CostmapUpdater::costmap() {
   if (stale_) {
     const auto t0 = std::chrono::steady_clock::now();
-    costmap_ = Costmap(belief(), robot_, params_.costmap);
+    costmap_ = std::make_shared<const Costmap>(belief(), robot_, params_.costmap);
     lastRebuildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++rebuilds_;
     stale_ = false;

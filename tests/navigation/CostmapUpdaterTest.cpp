@@ -138,12 +138,12 @@ TEST(CostmapUpdater, RevealsUnexpectedObstacleAndForgetsMovingOne) {
       MovingObstacle::bouncing("walker", Shape::disc({0, 0}, 0.2), {{1.5, 4.0}, {1.5, 1.0}}, 1.0));
   LidarSensor lidar;
   CostmapUpdater updater(known, smallRobot());
-  EXPECT_LT(updater.costmap().cost(3.375, 2.5), costs::kInscribed);
+  EXPECT_LT(updater.costmap()->cost(3.375, 2.5), costs::kInscribed);
   const Eigen::Vector2d o(1.0, 2.5);
   // t = 0: the walker is at (1.5, 4.0).
   updater.integrate(lidar.scan(world, o.x(), o.y(), 0.0, 0.0));
-  const Costmap& c0 = updater.costmap();
-  EXPECT_EQ(c0.cost(3.375, 2.5), costs::kLethal);  // the face the lidar sees
+  const auto c0 = updater.costmap();
+  EXPECT_EQ(c0->cost(3.375, 2.5), costs::kLethal);  // the face the lidar sees
   const Eigen::Vector2d oldFace = facingPoint(o, {1.5, 4.0}, 0.2);
   EXPECT_TRUE(occupiedNear(updater.belief(), oldFace));
   EXPECT_FALSE(occupiedNear(updater.persistent(), oldFace));  // never in the persistent layer
@@ -152,11 +152,11 @@ TEST(CostmapUpdater, RevealsUnexpectedObstacleAndForgetsMovingOne) {
   EXPECT_EQ(updater.rebuilds(), rebuilds);  // no scan, no rebuild
   // t = 2 s: the walker is at (1.5, 2.0); its old cells are no longer marked.
   updater.integrate(lidar.scan(world, o.x(), o.y(), 0.0, 2.0));
-  const Costmap& c1 = updater.costmap();
+  const auto c1 = updater.costmap();
   EXPECT_FALSE(occupiedNear(updater.belief(), oldFace));
-  EXPECT_LT(c1.cost(oldFace.x(), oldFace.y()), costs::kInscribed);
+  EXPECT_LT(c1->cost(oldFace.x(), oldFace.y()), costs::kInscribed);
   EXPECT_TRUE(occupiedNear(updater.belief(), facingPoint(o, {1.5, 2.0}, 0.2)));
-  EXPECT_EQ(c1.cost(3.375, 2.5), costs::kLethal);  // the static obstacle persists
+  EXPECT_EQ(c1->cost(3.375, 2.5), costs::kLethal);  // the static obstacle persists
 }
 
 TEST(CostmapUpdater, ClearsRemovedRegionsAndRevealsUnknownCells) {
@@ -171,17 +171,17 @@ TEST(CostmapUpdater, ClearsRemovedRegionsAndRevealsUnknownCells) {
   lp.range_max = 3.3;
   LidarSensor lidar(lp);
   CostmapUpdater updater(known, smallRobot());
-  EXPECT_EQ(updater.costmap().cost(4.2, 1.5), costs::kLethal);  // unknown is lethal by default
+  EXPECT_EQ(updater.costmap()->cost(4.2, 1.5), costs::kLethal);  // unknown is lethal by default
   updater.integrate(lidar.scan(world, 1.0, 1.5, 0.0, 0.0));
   EXPECT_EQ(updater.persistent().at(65, 30), CellState::Free);  // the removed pillar is cleared
   int cx, cy;
   known.worldToCell(4.2, 1.5, cx, cy);
   EXPECT_EQ(updater.persistent().at(cx, cy), CellState::Free);     // revealed within range
   EXPECT_EQ(updater.persistent().at(99, 59), CellState::Unknown);  // out of range: still unknown
-  EXPECT_LT(updater.costmap().cost(3.9, 1.5), costs::kInscribed);  // 0.4 m from the unknown edge
+  EXPECT_LT(updater.costmap()->cost(3.9, 1.5), costs::kInscribed);  // 0.4 m from the unknown edge
   // Unknown counts as free-but-unknown when asked.
   CostmapUpdaterParams p;
   p.costmap.unknown_is_obstacle = false;
   CostmapUpdater optimistic(known, smallRobot(), p);
-  EXPECT_EQ(optimistic.costmap().cost(4.2, 1.5), costs::kUnknown);
+  EXPECT_EQ(optimistic.costmap()->cost(4.2, 1.5), costs::kUnknown);
 }

@@ -16,6 +16,7 @@
 #include "kinonav/robot/RobotModel.h"
 
 #include <functional>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -46,7 +47,8 @@ public:
   /// Persistent layer with the moving cells marked occupied: what the costmap is built from.
   OccupancyGrid belief() const;
   /// The costmap of the current belief; rebuilt when a scan changed the belief since the last call.
-  const Costmap& costmap();
+  /// Each rebuild is a new object, so a planner may keep the one it planned on.
+  std::shared_ptr<const Costmap> costmap();
   /// Wall time of the last costmap rebuild [s] and the number of rebuilds so far.
   double lastRebuildSeconds() const { return lastRebuildSeconds_; }
   std::size_t rebuilds() const { return rebuilds_; }
@@ -62,7 +64,7 @@ private:
   RobotModel robot_;
   CostmapUpdaterParams params_;
   std::vector<std::pair<int, int>> moving_;
-  Costmap costmap_;
+  std::shared_ptr<const Costmap> costmap_;
   bool stale_ = true;
   double lastRebuildSeconds_ = 0.0;
   std::size_t rebuilds_ = 0;

@@ -1,0 +1,135 @@
+#pragma once
+/// \file
+/// The closed-loop navigator of paper Fig. 1: a global planner plans from the current state
+/// (including its velocity) to the current goal; at every local cycle a local planner re-optimises
+/// a band over a horizon of the global trajectory from the estimated state, and a tracker turns
+/// the band into body-frame velocity commands.
+///
+/// Replanning policy (checked every local cycle, first reason wins): no plan yet or a new goal;
+/// the replan period elapsed; the robot deviates from the plan by more than the tolerance; the
+/// remaining plan is blocked in the current costmap (footprint at each sample vs the costmap's
+/// obstacles, exact). Otherwise the previous plan is reused.
+///
+/// Safety: every planner call is wrapped; a failure or exception is recorded as an event and the
+/// robot is commanded zero velocity until a later cycle succeeds (a failed periodic or deviation
+/// replan keeps the previous plan while it is not blocked). The navigator never throws from cycle()
+/// or command().
+///
+/// Goals: a sequence of poses reached at rest (position, yaw and speed within tolerances), each
+/// held for its dwell time before the next one becomes active.
+
+#include "kinonav/collision/FootprintChecker.h"
+#include "kinonav/map/Costmap.h"
+#include "kinonav/navigation/BandTracker.h"
+#include "kinonav/navigation/GlobalPlanner.h"
+#include "kinonav/navigation/LocalPlanner.h"
+#include "kinonav/navigation/NavigatorParams.h"
+#include "kinonav/robot/RobotModel.h"
+#include "kinonav/trajectory/Trajectory.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kinonav {
+
+/// Something that happened during navigation, for reports.
+struct NavigatorEvent {
+  enum class Kind { Replan, GlobalFailure, LocalFailure, Blocked, Stopped, GoalReached, Arrived };
+  double t = 0.0;
+  Kind kind = Kind::Replan;
+  std::string detail;  ///< replan reason, error message, goal index
+};
+const char* toString(NavigatorEvent::Kind kind);
+
+/// Compute spent in one local cycle.
+struct CycleRecord {
+  double t = 0.0;
+  bool replanned = false;   ///< a global plan was attempted in this cycle
+  double global_s = 0.0;    ///< wall time of the global plan attempt [s] (0 when none)
+  double local_s = 0.0;     ///< wall time of the local optimisation [s]
+  double check_s = 0.0;     ///< wall time of the plan checks (blockage, deviation) [s]
+  bool commanding = false;  ///< the cycle ended with a band to follow (false: zero command)
+};
+
+enum class NavigatorStatus { Navigating, Dwelling, Stopped, Arrived };
+const char* toString(NavigatorStatus status);
+
+class Navigator {
+public:
+  /// \p goals: at least one. Throws InputError for an empty goal list or bad rates.
+  Navigator(RobotModel robot, NavigatorParams params, LocalPlannerSettings local, GlobalPlannerSettings global,
+            std::unique_ptr<GlobalPlanner> globalPlanner, std::unique_ptr<LocalPlanner> localPlanner,
+            std::vector<NavigationGoal> goals);
+  ~Navigator();
+
+  /// One local cycle at time state.t on \p costmap (the latest belief). Never throws.
+  void cycle(const TrajectorySample& state, std::shared_ptr<const Costmap> costmap);
+  /// Body-frame velocity command for the estimated \p state (zero unless navigating with a band).
+  /// Cheap: call it at the command rate between cycles. Never throws.
+  BodyVelocity command(const TrajectorySample& state) const;
+
+  NavigatorStatus status() const { return status_; }
+  bool arrived() const { return status_ == NavigatorStatus::Arrived; }
+  std::size_t goalIndex() const { return goalIndex_; }
+  const std::vector<NavigationGoal>& goals() const { return goals_; }
+  /// Times at which each goal was reached (NaN until reached).
+  const std::vector<double>& goalTimes() const { return goalTimes_; }
+
+  const Trajectory& globalPlan() const { return plan_; }  ///< absolute times
+  const Trajectory& band() const { return tracker_.band(); }
+  /// Every global plan adopted, in order (absolute times), for pictures.
+  const std::vector<Trajectory>& planHistory() const { return planHistory_; }
+  const std::vector<NavigatorEvent>& events() const { return events_; }
+  const std::vector<CycleRecord>& cycles() const { return cycles_; }
+  std::size_t replans() const { return replans_; }         ///< global plans adopted (the first one included)
+  std::size_t failures() const { return failures_; }       ///< failed or throwing planner calls
+  const std::string& lastError() const { return lastError_; }
+  const RobotModel& robot() const { return robot_; }
+  std::string globalPlannerName() const;
+  std::string localPlannerName() const;
+
+  /// The reason to replan now, or "" to keep the plan (exposed for tests).
+  std::string replanReason(const TrajectorySample& state, const FootprintChecker& checker);
+
+private:
+  bool goalReached(const TrajectorySample& state, const NavigationGoal& goal) const;
+  /// Index of the plan sample nearest to the robot, searched forward from the last progress.
+  void updateProgress(const TrajectorySample& state);
+  bool planBlocked(const FootprintChecker& checker) const;
+  bool replan(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap, const std::string& reason,
+              CycleRecord& record);
+  bool optimizeLocal(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
+                     CycleRecord& record);
+  /// Zero command from now on until a cycle succeeds; records a Stopped event with \p message.
+  void stop(double t, const std::string& message);
+  void event(double t, NavigatorEvent::Kind kind, const std::string& detail);
+  void cycleImpl(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap, CycleRecord& record);
+
+  RobotModel robot_;
+  NavigatorParams params_;
+  LocalPlannerSettings local_;
+  GlobalPlannerSettings global_;
+  std::unique_ptr<GlobalPlanner> globalPlanner_;
+  std::unique_ptr<LocalPlanner> localPlanner_;
+  BandTracker tracker_;
+  std::vector<NavigationGoal> goals_;
+  std::vector<double> goalTimes_;
+
+  NavigatorStatus status_ = NavigatorStatus::Navigating;
+  std::size_t goalIndex_ = 0;
+  double dwellUntil_ = 0.0;
+  bool needPlan_ = true;  ///< no valid plan for the current goal
+  Trajectory plan_;
+  double planTime_ = 0.0;
+  std::size_t progress_ = 0;
+  double deviation_ = 0.0;
+  std::vector<Trajectory> planHistory_;
+  std::vector<NavigatorEvent> events_;
+  std::vector<CycleRecord> cycles_;
+  std::size_t replans_ = 0;
+  std::size_t failures_ = 0;
+  std::string lastError_;
+};
+
+}  // namespace kinonav

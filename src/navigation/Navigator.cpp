@@ -1,0 +1,284 @@
+#include "kinonav/navigation/Navigator.h"
+
+#include "kinonav/common/Angles.h"
+#include "kinonav/common/InputError.h"
+
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <limits>
+
+namespace kinonav {
+
+namespace {
+double seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+/// How far ahead of the last progress point the nearest-sample search looks [m]. Bounded so that
+/// a path passing near itself later does not make the progress jump.
+constexpr double kProgressWindow = 3.0;
+}  // namespace
+
+const char* toString(NavigatorEvent::Kind kind) {
+  switch (kind) {
+    case NavigatorEvent::Kind::Replan: return "replan";
+    case NavigatorEvent::Kind::GlobalFailure: return "global_failure";
+    case NavigatorEvent::Kind::LocalFailure: return "local_failure";
+    case NavigatorEvent::Kind::Blocked: return "blocked";
+    case NavigatorEvent::Kind::Stopped: return "stopped";
+    case NavigatorEvent::Kind::GoalReached: return "goal_reached";
+    case NavigatorEvent::Kind::Arrived: return "arrived";
+  }
+  return "?";
+}
+
+const char* toString(NavigatorStatus status) {
+  switch (status) {
+    case NavigatorStatus::Navigating: return "navigating";
+    case NavigatorStatus::Dwelling: return "dwelling";
+    case NavigatorStatus::Stopped: return "stopped";
+    case NavigatorStatus::Arrived: return "arrived";
+  }
+  return "?";
+}
+
+Navigator::Navigator(RobotModel robot, NavigatorParams params, LocalPlannerSettings local,
+                     GlobalPlannerSettings global, std::unique_ptr<GlobalPlanner> globalPlanner,
+                     std::unique_ptr<LocalPlanner> localPlanner, std::vector<NavigationGoal> goals)
+    : robot_(std::move(robot)),
+      params_(params),
+      local_(std::move(local)),
+      global_(std::move(global)),
+      globalPlanner_(std::move(globalPlanner)),
+      localPlanner_(std::move(localPlanner)),
+      tracker_(robot_, local_.controller),
+      goals_(std::move(goals)) {
+  if (goals_.empty()) throw InputError("navigator", "goals", "needs at least one goal");
+  if (!globalPlanner_ || !localPlanner_) throw InputError("navigator", "planners", "both planners are required");
+  goalTimes_.assign(goals_.size(), std::numeric_limits<double>::quiet_NaN());
+}
+
+Navigator::~Navigator() = default;
+
+std::string Navigator::globalPlannerName() const { return globalPlanner_->name(); }
+std::string Navigator::localPlannerName() const { return localPlanner_->name(); }
+
+void Navigator::event(double t, NavigatorEvent::Kind kind, const std::string& detail) {
+  events_.push_back({t, kind, detail});
+}
+
+void Navigator::stop(double t, const std::string& message) {
+  tracker_.clear();
+  status_ = NavigatorStatus::Stopped;
+  lastError_ = message;
+  event(t, NavigatorEvent::Kind::Stopped, message);
+}
+
+bool Navigator::goalReached(const TrajectorySample& s, const NavigationGoal& g) const {
+  return std::hypot(s.x - g.x, s.y - g.y) <= params_.goal_tolerance_xy &&
+         std::fabs(angleDifference(s.yaw, g.yaw)) <= params_.goal_tolerance_yaw &&
+         std::hypot(s.vx, s.vy) <= params_.goal_tolerance_speed;
+}
+
+void Navigator::updateProgress(const TrajectorySample& state) {
+  const auto& samples = plan_.samples();
+  if (samples.empty()) return;
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t bestIndex = progress_;
+  double ahead = 0.0;
+  for (std::size_t i = progress_; i < samples.size(); ++i) {
+    if (i > progress_) ahead += std::hypot(samples[i].x - samples[i - 1].x, samples[i].y - samples[i - 1].y);
+    if (ahead > kProgressWindow) break;
+    const double d = std::hypot(samples[i].x - state.x, samples[i].y - state.y);
+    if (d < best) {
+      best = d;
+      bestIndex = i;
+    }
+  }
+  progress_ = bestIndex;
+  deviation_ = best;
+}
+
+bool Navigator::planBlocked(const FootprintChecker& checker) const {
+  const auto& samples = plan_.samples();
+  double along = 0.0;
+  for (std::size_t i = progress_; i < samples.size(); ++i) {
+    if (i > progress_) along += std::hypot(samples[i].x - samples[i - 1].x, samples[i].y - samples[i - 1].y);
+    if (params_.blocked_check_distance > 0.0 && along > params_.blocked_check_distance) break;
+    if (checker.inCollision(samples[i].x, samples[i].y, samples[i].yaw)) return true;
+  }
+  return false;
+}
+
+std::string Navigator::replanReason(const TrajectorySample& state, const FootprintChecker& checker) {
+  if (needPlan_ || plan_.empty()) return replans_ == 0 ? "initial" : "new goal";
+  updateProgress(state);
+  if (planBlocked(checker)) return "blocked";
+  if (deviation_ > params_.deviation_tolerance) return "deviation";
+  if (params_.replan_period > 0.0 && state.t - planTime_ >= params_.replan_period) return "period";
+  return "";
+}
+
+bool Navigator::replan(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
+                       const std::string& reason, CycleRecord& record) {
+  record.replanned = true;
+  const auto t0 = std::chrono::steady_clock::now();
+  GlobalPlanResult result;
+  std::string error;
+  try {
+    GlobalPlanRequest request;
+    request.costmap = costmap;
+    request.start = state;
+    request.goal = goals_[goalIndex_];
+    request.time_limit = global_.time_limit;
+    result = globalPlanner_->plan(request);
+    if (!result.solved) error = "global planner failed (" + reason + "): " + result.message;
+    else if (result.trajectory.empty()) error = "global planner returned an empty trajectory (" + reason + ")";
+  } catch (const std::exception& e) {
+    error = "global planner threw (" + reason + "): " + e.what();
+  } catch (...) {
+    error = "global planner threw a non-standard exception (" + reason + ")";
+  }
+  record.global_s = seconds(t0);
+  if (!error.empty()) {
+    ++failures_;
+    lastError_ = error;
+    event(state.t, NavigatorEvent::Kind::GlobalFailure, error);
+    return false;
+  }
+  // Adopt the plan in absolute time.
+  Trajectory plan = std::move(result.trajectory);
+  const double shift = state.t - plan.front().t;
+  for (auto& s : plan.samples()) s.t += shift;
+  plan_ = std::move(plan);
+  planTime_ = state.t;
+  progress_ = 0;
+  deviation_ = 0.0;
+  needPlan_ = false;
+  ++replans_;
+  planHistory_.push_back(plan_);
+  localPlanner_->reset();
+  event(state.t, NavigatorEvent::Kind::Replan, reason);
+  return true;
+}
+
+bool Navigator::optimizeLocal(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
+                              CycleRecord& record) {
+  // The horizon: plan samples from the progress point on, up to horizon_distance / horizon_time.
+  const auto& samples = plan_.samples();
+  LocalPlanRequest request;
+  request.costmap = costmap;
+  request.start = state;
+  request.goal = goals_[goalIndex_];
+  request.time_budget = local_.time_budget;
+  const double t0 = samples[progress_].t;
+  double along = 0.0;
+  std::size_t last = progress_;
+  for (std::size_t i = progress_ + 1; i < samples.size(); ++i) {
+    along += std::hypot(samples[i].x - samples[i - 1].x, samples[i].y - samples[i - 1].y);
+    if (along > local_.horizon_distance) break;
+    if (local_.horizon_time > 0.0 && samples[i].t - t0 > local_.horizon_time) break;
+    last = i;
+  }
+  request.ends_at_goal = last + 1 == samples.size();
+  for (std::size_t i = progress_; i <= last; ++i) {
+    TrajectorySample s = samples[i];
+    s.t = state.t + (samples[i].t - t0);
+    request.reference.append(s);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::string error;
+  LocalPlanResult result;
+  try {
+    result = localPlanner_->optimize(request);
+    if (!result.ok) error = "local planner failed: " + result.message;
+    else if (result.band.empty()) error = "local planner returned an empty band";
+  } catch (const std::exception& e) {
+    error = std::string("local planner threw: ") + e.what();
+  } catch (...) {
+    error = "local planner threw a non-standard exception";
+  }
+  record.local_s = seconds(start);
+  if (!error.empty()) {
+    ++failures_;
+    event(state.t, NavigatorEvent::Kind::LocalFailure, error);
+    stop(state.t, error);
+    return false;
+  }
+  tracker_.setBand(std::move(result.band));
+  return true;
+}
+
+void Navigator::cycleImpl(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
+                          CycleRecord& record) {
+  if (status_ == NavigatorStatus::Arrived) return;
+  if (status_ == NavigatorStatus::Dwelling) {
+    if (state.t < dwellUntil_) return;
+    ++goalIndex_;
+    needPlan_ = true;
+    status_ = NavigatorStatus::Navigating;
+  }
+  if (goalReached(state, goals_[goalIndex_])) {
+    goalTimes_[goalIndex_] = state.t;
+    event(state.t, NavigatorEvent::Kind::GoalReached, std::to_string(goalIndex_));
+    tracker_.clear();
+    if (goalIndex_ + 1 == goals_.size()) {
+      status_ = NavigatorStatus::Arrived;
+      event(state.t, NavigatorEvent::Kind::Arrived, "");
+      return;
+    }
+    status_ = NavigatorStatus::Dwelling;
+    dwellUntil_ = state.t + goals_[goalIndex_].dwell;
+    if (goals_[goalIndex_].dwell > 0.0) return;
+    ++goalIndex_;
+    needPlan_ = true;
+    status_ = NavigatorStatus::Navigating;
+  }
+  if (!costmap) {
+    stop(state.t, "no costmap");
+    return;
+  }
+  const auto checkStart = std::chrono::steady_clock::now();
+  const FootprintChecker checker(*costmap, robot_);
+  const std::string reason = replanReason(state, checker);
+  record.check_s = seconds(checkStart);
+  if (reason == "blocked") event(state.t, NavigatorEvent::Kind::Blocked, "remaining plan collides in the costmap");
+  if (!reason.empty() && !replan(state, costmap, reason, record)) {
+    // Keep following the previous plan only when it is still usable.
+    if (needPlan_ || reason == "blocked") {
+      stop(state.t, lastError_);
+      return;
+    }
+  }
+  if (!reason.empty()) updateProgress(state);
+  if (!optimizeLocal(state, costmap, record)) return;
+  status_ = NavigatorStatus::Navigating;
+  record.commanding = true;
+}
+
+void Navigator::cycle(const TrajectorySample& state, std::shared_ptr<const Costmap> costmap) {
+  CycleRecord record;
+  record.t = state.t;
+  try {
+    cycleImpl(state, costmap, record);
+  } catch (const std::exception& e) {
+    ++failures_;
+    stop(state.t, std::string("navigator cycle failed: ") + e.what());
+  } catch (...) {
+    ++failures_;
+    stop(state.t, "navigator cycle failed with a non-standard exception");
+  }
+  cycles_.push_back(record);
+}
+
+BodyVelocity Navigator::command(const TrajectorySample& state) const {
+  if (status_ != NavigatorStatus::Navigating || !tracker_.hasBand()) return {};
+  try {
+    return tracker_.command(state);
+  } catch (...) {
+    return {};
+  }
+}
+
+}  // namespace kinonav
