@@ -269,8 +269,10 @@ void MapCanvas::drawOccupancy(const OccupancyGrid& grid) {
 
 void MapCanvas::drawCostmap(const Costmap& costmap, bool legend) {
   const OccupancyGrid& grid = costmap.grid();
-  auto img = makeCellImage(grid.width(), grid.height(),
-                           [&costmap](int cx, int cy) { return costColor(costmap.cellCost(cx, cy)); });
+  // Unknown cells stay grey even when the costmap makes them lethal: the picture tells them apart.
+  auto img = makeCellImage(grid.width(), grid.height(), [&costmap, &grid](int cx, int cy) {
+    return grid.at(cx, cy) == CellState::Unknown ? costColor(costs::kUnknown) : costColor(costmap.cellCost(cx, cy));
+  });
   impl_->ops.push_back([img, ox = grid.originX(), oy = grid.originY(), res = grid.resolution(),
                         rows = grid.height()](cairo_t* cr, const Impl& c) { c.drawCellImage(cr, img, ox, oy, res, rows); });
   if (legend) {
@@ -279,7 +281,9 @@ void MapCanvas::drawCostmap(const Costmap& costmap, bool legend) {
     impl_->addLegend("inflated (252)", costColor(costs::kMaxInflated), false);
     impl_->addLegend("inflated (64)", costColor(64), false);
     impl_->addLegend("inflated (1)", costColor(1), false);
-    if (!costmap.params().unknown_is_obstacle) impl_->addLegend("unknown (255)", costColor(costs::kUnknown), false);
+    if (grid.count(CellState::Unknown) > 0)
+      impl_->addLegend(costmap.params().unknown_is_obstacle ? "unknown (lethal)" : "unknown (255)",
+                       costColor(costs::kUnknown), false);
   }
 }
 

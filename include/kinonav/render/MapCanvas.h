@@ -61,7 +61,8 @@ public:
   /// Cells: free white, occupied black, unknown light grey.
   void drawOccupancy(const OccupancyGrid& grid);
   /// Nav2 values (see costColor()): lethal black, inscribed dark violet, inflation a yellow-to-red
-  /// ramp, free white, unknown grey. Adds legend entries unless \p legend is false.
+  /// ramp, free white, unknown grey (also when the costmap makes unknown lethal). Adds legend
+  /// entries unless \p legend is false.
   void drawCostmap(const Costmap& costmap, bool legend = true);
   /// An open polyline through world points; a non-empty \p legendLabel adds a legend entry.
   void drawPolyline(const std::vector<Eigen::Vector2d>& points, const LineStyle& style,
