@@ -1,0 +1,112 @@
+#include "kinonav/planning/KinodynamicObjective.h"
+
+#include "kinonav/planning/Obvp.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace kinonav {
+
+namespace {
+
+unsigned int halfDimension(const ompl::base::SpaceInformationPtr& si) {
+  const auto* space = dynamic_cast<const ompl::base::RealVectorStateSpace*>(si->getStateSpace().get());
+  if (space == nullptr || space->getDimension() == 0 || space->getDimension() % 2 != 0)
+    throw std::invalid_argument("KinodynamicObjective: the state space must be a RealVectorStateSpace of dimension 2n");
+  return space->getDimension() / 2;
+}
+
+const double* values(const ompl::base::State* s) {
+  return s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
+}
+
+double planarSpeed(const double* v) { return std::hypot(v[0], v[1]); }
+
+}  // namespace
+
+KinodynamicObjective::KinodynamicObjective(const ompl::base::SpaceInformationPtr& si, double rho, double rhoC,
+                                           std::shared_ptr<const Costmap> costmap)
+    : ompl::base::OptimizationObjective(si), n_(halfDimension(si)), rho_(rho), rhoC_(rhoC),
+      costmap_(std::move(costmap)) {
+  if (!std::isfinite(rho) || !(rho > 0.0))
+    throw std::invalid_argument("KinodynamicObjective: rho must be finite and > 0, got " + std::to_string(rho));
+  if (!std::isfinite(rhoC) || rhoC < 0.0)
+    throw std::invalid_argument("KinodynamicObjective: rho_c must be finite and >= 0, got " + std::to_string(rhoC));
+  if (costmap_ && n_ < 2) throw std::invalid_argument("KinodynamicObjective: a costmap needs n >= 2 (x, y)");
+  description_ = "Kinodynamic (effort + rho T + rho_c soft collision cost)";
+}
+
+double KinodynamicObjective::effortTimeCost(const double* u, double tau) const {
+  double u2 = 0.0;
+  for (unsigned int i = 0; i < n_; ++i) u2 += u[i] * u[i];
+  return (u2 + rho_) * tau;  // eq. 8
+}
+
+double KinodynamicObjective::softCostRate(const double* p, const double* v) const {
+  if (!costmap_) return 0.0;
+  return costmap_->softCost(p[0], p[1]) * planarSpeed(v);
+}
+
+double KinodynamicObjective::softCost(const double* p0, const double* v0, const double* u, double tau) const {
+  if (!costmap_ || !(tau > 0.0)) return 0.0;
+  const double v1[2] = {v0[0] + u[0] * tau, v0[1] + u[1] * tau};
+  const double vmax = std::max(planarSpeed(v0), planarSpeed(v1));
+  // eq. 17: I_c = v_max tau / R samples (rounded up; both ends included).
+  const int Ic = std::max(2, static_cast<int>(std::ceil(vmax * tau / costmap_->resolution())) + 1);
+  const double dt = tau / (Ic - 1);
+  double sum = 0.0;
+  for (int i = 0; i < Ic; ++i) {
+    const double t = i * dt;
+    const double px = p0[0] + v0[0] * t + 0.5 * u[0] * t * t;
+    const double py = p0[1] + v0[1] * t + 0.5 * u[1] * t * t;
+    const double vx = v0[0] + u[0] * t, vy = v0[1] + u[1] * t;
+    const double w = (i == 0 || i == Ic - 1) ? 0.5 : 1.0;
+    sum += w * costmap_->softCost(px, py) * std::hypot(vx, vy);  // eq. 18: F(p_i) |v_i| dt
+  }
+  return sum * dt;
+}
+
+double KinodynamicObjective::primitiveCost(const double* p0, const double* v0, const double* u, double tau) const {
+  double c = effortTimeCost(u, tau);
+  if (hasSoftCost()) c += rhoC_ * softCost(p0, v0, u, tau);  // eq. 19
+  return c;
+}
+
+ompl::base::Cost KinodynamicObjective::stateCost(const ompl::base::State* /*s*/) const { return identityCost(); }
+
+ompl::base::Cost KinodynamicObjective::motionCostHeuristic(const ompl::base::State* s1,
+                                                           const ompl::base::State* s2) const {
+  const double* a = values(s1);
+  const double* b = values(s2);
+  return ompl::base::Cost(obvp(a, a + n_, b, b + n_, n_, rho_).cost);
+}
+
+ompl::base::Cost KinodynamicObjective::motionCost(const ompl::base::State* s1, const ompl::base::State* s2) const {
+  const double* a = values(s1);
+  const double* b = values(s2);
+  const ObvpResult r = obvp(a, a + n_, b, b + n_, n_, rho_);
+  double cost = r.cost;
+  if (hasSoftCost() && r.T > 0.0) {
+    const Eigen::Map<const Eigen::VectorXd> p0(a, n_), v0(a + n_, n_), p1(b, n_), v1(b + n_, n_);
+    const ObvpCubic cubic = obvpTrajectory(p0, v0, p1, v1, r.T);
+    // Speed bound on the cubic for the sample count (spacing <= R as eq. 17).
+    const double vmax = v0.norm() + cubic.a0.norm() * r.T + 0.5 * cubic.jerk.norm() * r.T * r.T;
+    const int I = std::max(2, static_cast<int>(std::ceil(vmax * r.T / costmap_->resolution())) + 1);
+    const double dt = r.T / (I - 1);
+    double sum = 0.0;
+    for (int i = 0; i < I; ++i) {
+      const double t = i * dt;
+      const Eigen::VectorXd p = cubic.position(t), v = cubic.velocity(t);
+      const double w = (i == 0 || i == I - 1) ? 0.5 : 1.0;
+      sum += w * costmap_->softCost(p[0], p[1]) * std::hypot(v[0], v[1]);
+    }
+    cost += rhoC_ * sum * dt;
+  }
+  return ompl::base::Cost(cost);
+}
+
+}  // namespace kinonav
