@@ -1,0 +1,308 @@
+// The navigator and the loop with stand-in planners (a straight line and a band that copies its
+// reference), so that the replanning, safety and goal logic is tested without the real planners.
+
+#include "kinonav/navigation/Navigator.h"
+#include "kinonav/navigation/SimulatedRobotBackend.h"
+#include "kinonav/navigation/Simulation.h"
+
+#include "kinonav/common/Angles.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+using namespace kinonav;
+
+namespace {
+
+RobotModel testRobot() {
+  RobotModel r;
+  r.name = "test";
+  r.max_vel_x = 0.75;
+  r.max_vel_x_backwards = 0.1;
+  r.max_vel_y = 0.2;
+  r.max_vel_theta = 0.7;
+  r.max_vel_trans = 0.75;
+  r.acc_lim_x = 1.0;
+  r.acc_lim_y = 0.17;
+  r.acc_lim_theta = 0.52;
+  r.footprint = {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}};
+  return r;
+}
+
+/// Straight line to the goal, rest to rest, trapezoidal speed (0.5 m/s, 0.5 m/s^2), facing along it.
+class StraightLinePlanner : public GlobalPlanner {
+public:
+  int calls = 0;
+  std::string name() const override { return "straight_line"; }
+  GlobalPlanResult plan(const GlobalPlanRequest& r) override {
+    ++calls;
+    GlobalPlanResult out;
+    const double dx = r.goal.x - r.start.x, dy = r.goal.y - r.start.y;
+    const double length = std::hypot(dx, dy);
+    const double v = 0.5, a = 0.5;
+    const double ta = std::min(v / a, std::sqrt(length / a));
+    const double vPeak = a * ta;
+    const double cruise = std::max(0.0, (length - a * ta * ta) / vPeak);
+    const double total = 2 * ta + cruise;
+    const double yaw = length > 1e-9 ? std::atan2(dy, dx) : r.goal.yaw;
+    for (double t = 0.0;; t += 0.05) {
+      const double tc = std::min(t, total);
+      double s, sv;
+      if (tc < ta) {
+        s = 0.5 * a * tc * tc;
+        sv = a * tc;
+      } else if (tc < ta + cruise) {
+        s = 0.5 * a * ta * ta + vPeak * (tc - ta);
+        sv = vPeak;
+      } else {
+        const double td = tc - ta - cruise;
+        s = 0.5 * a * ta * ta + vPeak * cruise + vPeak * td - 0.5 * a * td * td;
+        sv = vPeak - a * td;
+      }
+      TrajectorySample p;
+      p.t = tc;
+      const double u = length > 1e-9 ? s / length : 1.0;
+      p.x = r.start.x + u * dx;
+      p.y = r.start.y + u * dy;
+      p.yaw = tc >= total ? r.goal.yaw : yaw;
+      p.vx = length > 1e-9 ? sv * dx / length : 0.0;
+      p.vy = length > 1e-9 ? sv * dy / length : 0.0;
+      out.trajectory.append(p);
+      if (tc >= total) break;
+    }
+    out.solved = true;
+    return out;
+  }
+};
+
+/// Fails by throwing after \p succeed successful plans.
+class ThrowingPlanner : public StraightLinePlanner {
+public:
+  explicit ThrowingPlanner(int succeed) : succeed_(succeed) {}
+  GlobalPlanResult plan(const GlobalPlanRequest& r) override {
+    if (calls >= succeed_) {
+      ++calls;
+      throw std::runtime_error("planner exploded on purpose");
+    }
+    return StraightLinePlanner::plan(r);
+  }
+
+private:
+  int succeed_;
+};
+
+/// The band is the reference, re-timed from the cycle and rotated to the goal heading at the end.
+class CopyBand : public LocalPlanner {
+public:
+  std::string name() const override { return "copy"; }
+  LocalPlanResult optimize(const LocalPlanRequest& r) override {
+    LocalPlanResult out;
+    out.band = r.reference;
+    if (r.ends_at_goal) {
+      TrajectorySample end = out.band.back();
+      end.yaw = r.goal.yaw;
+      end.t += 1.0 + std::fabs(angleDifference(r.goal.yaw, out.band.back().yaw)) / 0.5;
+      end.vx = end.vy = 0.0;
+      out.band.append(end);
+    }
+    out.ok = true;
+    return out;
+  }
+};
+
+struct Loop {
+  RobotModel robot = testRobot();
+  SimWorld world;
+  LidarSensor lidar;
+  std::unique_ptr<CostmapUpdater> updater;
+  std::unique_ptr<Navigator> navigator;
+  std::unique_ptr<SimulatedRobotBackend> backend;
+  SimulationSettings settings;
+
+  Loop(OccupancyGrid known, SimWorld truth, std::unique_ptr<GlobalPlanner> global, std::vector<NavigationGoal> goals,
+       PlanarPose start, NavigatorParams params = {})
+      : world(std::move(truth)) {
+    updater = std::make_unique<CostmapUpdater>(known, robot);
+    LocalPlannerSettings local;
+    navigator = std::make_unique<Navigator>(robot, params, local, GlobalPlannerSettings{}, std::move(global),
+                                            std::make_unique<CopyBand>(), std::move(goals));
+    backend = std::make_unique<SimulatedRobotBackend>(robot, SimulatedQuadrupedParams{}, start, BodyVelocity{});
+    settings.time_limit = 60.0;
+    settings.local_rate = params.local_rate;
+    settings.command_rate = params.command_rate;
+  }
+  SimulationReport run() {
+    Simulation sim(world, robot, lidar, *updater, *navigator, *backend, settings);
+    return sim.run();
+  }
+};
+
+}  // namespace
+
+TEST(SeriesSummary, NearestRankPercentile) {
+  std::vector<double> v;
+  for (int i = 1; i <= 100; ++i) v.push_back(i);
+  const SeriesSummary s = SeriesSummary::of(v);
+  EXPECT_EQ(s.count, 100u);
+  EXPECT_DOUBLE_EQ(s.mean, 50.5);
+  EXPECT_DOUBLE_EQ(s.p95, 95.0);
+  EXPECT_DOUBLE_EQ(s.max, 100.0);
+  EXPECT_DOUBLE_EQ(SeriesSummary::of({3.0}).p95, 3.0);
+  EXPECT_EQ(SeriesSummary::of({}).count, 0u);
+}
+
+TEST(BandTracker, ZeroWithoutBandAndFollowsAStraightBand) {
+  const RobotModel robot = testRobot();
+  BandTracker tracker(robot, ControllerSettings{});
+  TrajectorySample state;
+  const BodyVelocity none = tracker.command(state);
+  EXPECT_EQ(none.vx, 0.0);
+  EXPECT_EQ(none.wz, 0.0);
+  // Band along +y at 0.4 m/s while the robot faces +y: the command is forward motion.
+  Trajectory band;
+  for (int k = 0; k <= 50; ++k) {
+    TrajectorySample s;
+    s.t = 0.1 * k;
+    s.y = 0.04 * k;
+    s.yaw = M_PI / 2;
+    s.vy = 0.4;
+    band.append(s);
+  }
+  tracker.setBand(band);
+  state.yaw = M_PI / 2;
+  const BodyVelocity c = tracker.command(state);
+  EXPECT_NEAR(c.vx, 0.4, 1e-9);
+  EXPECT_NEAR(c.vy, 0.0, 1e-9);
+  EXPECT_NEAR(c.wz, 0.0, 1e-9);
+  // Behind the band by 0.1 m: the position gain adds k * 0.1 forward; sideways error -> lateral.
+  state.y = -0.1;
+  state.x = 0.05;
+  const BodyVelocity d = tracker.command(state);
+  EXPECT_NEAR(d.vx, 0.4 + 0.1, 1e-9);
+  EXPECT_NEAR(d.vy, 0.05, 1e-9);  // body y points to world -x
+  // Closed loop with the simulated base (lag 0.15 s, limits): the error stays small.
+  SimulatedQuadruped sim(robot, SimulatedQuadrupedParams{}, PlanarPose{0.0, 0.0, M_PI / 2});
+  double worst = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    TrajectorySample est = toSample(sim.odometry());
+    est.t = sim.time();
+    const BodyVelocity u = tracker.command(est);
+    sim.setCommand(u.vx, u.vy, u.wz);
+    sim.step(0.02);
+    const TrajectorySample want = band.sampleAt(sim.time());
+    if (sim.time() > 2.0 && sim.time() < 4.5)
+      worst = std::max(worst, std::hypot(sim.pose().x - want.x, sim.pose().y - want.y));
+  }
+  // The band starts at 0.4 m/s, the robot at rest: the start-up error decays as exp(-k_position t).
+  EXPECT_LT(worst, 0.03);
+  // Past the end of the band the robot is regulated to its last pose and stops there.
+  EXPECT_NEAR(sim.pose().y, 2.0, 0.05);
+  EXPECT_NEAR(std::hypot(sim.vx(), sim.vy()), 0.0, 0.02);
+}
+
+TEST(Navigator, ReachesGoalOnOpenMapWithoutCollision) {
+  OccupancyGrid known(200, 120, 0.05);
+  Loop loop(known, SimWorld(known), std::make_unique<StraightLinePlanner>(), {{8.0, 4.0, 0.5, 0.0}},
+            PlanarPose{1.0, 1.0, 0.0});
+  const SimulationReport r = loop.run();
+  EXPECT_TRUE(r.success) << r.error;
+  EXPECT_EQ(r.collisions, 0u);
+  EXPECT_FALSE(r.timeout);
+  const auto& end = r.executed.back();
+  EXPECT_NEAR(end.x, 8.0, 0.15);
+  EXPECT_NEAR(end.y, 4.0, 0.15);
+  EXPECT_NEAR(angleDifference(end.yaw, 0.5), 0.0, 0.15);
+  EXPECT_GT(r.length_m, std::hypot(7.0, 3.0) - 0.3);
+  EXPECT_LT(r.length_m, std::hypot(7.0, 3.0) + 1.0);
+  EXPECT_GT(r.effort, 0.0);
+  EXPECT_EQ(r.replans, 0u);
+  EXPECT_GT(r.total_time_s, std::hypot(7.0, 3.0) / 0.75);
+  EXPECT_GT(r.local_s.count, 50u);
+  EXPECT_EQ(r.global_s.count, 1u);
+}
+
+TEST(Navigator, ThrowingPeriodicReplanKeepsTheValidPlanAndIsReported) {
+  OccupancyGrid known(200, 120, 0.05);
+  NavigatorParams params;
+  params.replan_period = 2.0;  // the second plan (at t = 2 s) throws
+  Loop loop(known, SimWorld(known), std::make_unique<ThrowingPlanner>(1), {{9.0, 1.0, 0.0, 0.0}},
+            PlanarPose{1.0, 1.0, 0.0}, params);
+  loop.settings.time_limit = 8.0;
+  loop.settings.frame_period = 0.0;
+  const SimulationReport r = loop.run();
+  EXPECT_FALSE(r.success);
+  EXPECT_TRUE(r.timeout);
+  EXPECT_NE(r.error.find("planner exploded on purpose"), std::string::npos) << r.error;
+  EXPECT_GE(r.planner_failures, 1u);
+  // The old plan is not blocked, so the robot keeps following it (8 m at 0.5 m/s: still on its way).
+  EXPECT_GT(r.executed.back().x, 3.0);
+  EXPECT_EQ(loop.navigator->status(), NavigatorStatus::Navigating);
+}
+
+TEST(Navigator, PlannerExceptionWithoutUsablePlanStopsTheRobot) {
+  OccupancyGrid known(200, 120, 0.05);
+  // Moving at 0.5 m/s when the run starts; the very first plan throws: the command is zero and
+  // the robot comes to rest, never crashing.
+  Loop loop(known, SimWorld(known), std::make_unique<ThrowingPlanner>(0), {{9.0, 1.0, 0.0, 0.0}},
+            PlanarPose{1.0, 3.0, 0.0});
+  loop.backend = std::make_unique<SimulatedRobotBackend>(loop.robot, SimulatedQuadrupedParams{},
+                                                         PlanarPose{1.0, 3.0, 0.0}, BodyVelocity{0.5, 0.0, 0.0});
+  loop.settings.time_limit = 3.0;
+  const SimulationReport r = loop.run();
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(loop.navigator->status(), NavigatorStatus::Stopped);
+  EXPECT_NE(r.error.find("planner exploded on purpose"), std::string::npos) << r.error;
+  EXPECT_EQ(r.zero_command_cycles, r.local_s.count);
+  bool sawStopped = false;
+  for (const auto& e : loop.navigator->events()) sawStopped |= e.kind == NavigatorEvent::Kind::Stopped;
+  EXPECT_TRUE(sawStopped);
+  const TrajectorySample& end = r.executed.back();
+  EXPECT_NEAR(std::hypot(end.vx, end.vy), 0.0, 1e-6);
+  // Braking from 0.5 m/s at 1 m/s^2 (with the lag) takes well under a metre.
+  EXPECT_LT(end.x, 1.0 + 0.5);
+  const BodyVelocity c = loop.navigator->command(end);
+  EXPECT_EQ(c.vx, 0.0);
+  EXPECT_EQ(c.vy, 0.0);
+  EXPECT_EQ(c.wz, 0.0);
+}
+
+TEST(Navigator, ReplansWhenAnUnknownObstacleBlocksThePath) {
+  OccupancyGrid known(240, 120, 0.05);
+  SimWorld truth(known);
+  truth.addObstacle(Shape::box({6.0, 1.5}, 0.6, 1.6));  // right on the straight line y = 1.5
+  auto planner = std::make_unique<StraightLinePlanner>();
+  StraightLinePlanner* raw = planner.get();
+  Loop loop(known, std::move(truth), std::move(planner), {{11.0, 1.5, 0.0, 0.0}}, PlanarPose{1.0, 1.5, 0.0});
+  loop.settings.time_limit = 20.0;
+  const SimulationReport r = loop.run();
+  // The straight-line planner cannot go around: once the lidar reveals the box the plan is blocked,
+  // the replan (the same line) is blocked too, and the navigator must stop the robot short of it.
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.collisions, 0u);
+  EXPECT_GE(raw->calls, 2);
+  bool blocked = false;
+  for (const auto& e : loop.navigator->events()) blocked |= e.kind == NavigatorEvent::Kind::Blocked;
+  EXPECT_TRUE(blocked);
+  EXPECT_LT(r.executed.back().x, 6.0 - 0.3 - 0.3);
+}
+
+TEST(Navigator, ViaPointsAreReachedInOrderAndHeld) {
+  OccupancyGrid known(200, 160, 0.05);
+  Loop loop(known, SimWorld(known), std::make_unique<StraightLinePlanner>(),
+            {{3.0, 2.0, M_PI / 2, 2.0}, {6.0, 2.0, 0.0, 0.0}, {6.0, 5.0, M_PI, 0.0}}, PlanarPose{1.0, 2.0, 0.0});
+  const SimulationReport r = loop.run();
+  ASSERT_TRUE(r.success) << r.error;
+  ASSERT_EQ(r.goal_times.size(), 3u);
+  EXPECT_LT(r.goal_times[0], r.goal_times[1]);
+  EXPECT_LT(r.goal_times[1], r.goal_times[2]);
+  // Held at the first via point for its dwell: the robot stays put for 2 s after reaching it.
+  for (const auto& s : r.executed.samples())
+    if (s.t > r.goal_times[0] + 0.05 && s.t < r.goal_times[0] + 1.95) {
+      EXPECT_NEAR(s.x, 3.0, 0.16);
+      EXPECT_NEAR(s.y, 2.0, 0.16);
+    }
+  EXPECT_GE(r.goal_times[1] - r.goal_times[0], 2.0);
+  EXPECT_EQ(r.global_s.count, 3u);  // one plan per goal
+}
