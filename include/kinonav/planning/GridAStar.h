@@ -1,0 +1,141 @@
+#pragma once
+/// \file
+/// Traditional 8-connected grid A* as an OMPL geometric planner (the baseline the paper compares with).
+
+#include "kinonav/map/Costmap.h"
+
+#include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kinonav {
+
+/// 8-connected grid A* on an SE(2) or R² (RealVectorStateSpace of dimension 2) geometric
+/// SpaceInformation, producing an `ompl::geometric::PathGeometric` through cell centres.
+///
+/// - **Grid.** With a Costmap (setCostmap()) the grid is the costmap's: a cell is traversable when
+///   its cost is below 253 (inscribed; 255 "unknown" counts as traversable because the costmap only
+///   produces it when unknown space is allowed). Without a costmap the grid covers the state space's
+///   x/y bounds with square cells of side `resolution`, and a cell is traversable when the state at
+///   its centre satisfies the bounds and the SpaceInformation's validity checker (any checker works;
+///   results are cached per cell until clear()). For SE(2) the checked states carry the start's yaw:
+///   the path keeps the start heading (an omnidirectional robot can) and only the last state has the
+///   goal's yaw.
+/// - **Moves.** 8 neighbours, diagonal steps cost √2·resolution, orthogonal ones resolution; a
+///   diagonal move needs both orthogonal neighbours traversable (no corner cutting), so the segment
+///   between two cell centres stays inside traversable cells. Optionally (`check_motions`) every move
+///   is also checked with the SpaceInformation's motion validator.
+/// - **Cost.** step length × (1 + cost_weight · c / 252) with c the Nav2 cost of the cell entered
+///   (capped at 252); c = 0 without a costmap. Octile distance heuristic (admissible for any
+///   cost_weight ≥ 0, because the factor is ≥ 1).
+/// - **Start and goal** are snapped to the cells containing them; their cells count as traversable
+///   (the states themselves are valid). The path is start, the cell centres, goal (a centre is left
+///   out when it equals the start/goal state or, for the start/goal cell, when it is not traversable).
+///   Goals given as GoalState/GoalStates use the octile heuristic towards their cells; any other goal
+///   is searched Dijkstra-style until a cell centre satisfies it.
+/// - **Search.** Binary heap with lazy deletion (an improved node is pushed again and stale entries
+///   are skipped when popped), dense arrays for g, parents and the closed set (stamped per search, so
+///   repeated solves do not clear 4M-cell arrays). Ties on f prefer the larger g. The termination
+///   condition is polled every 256 expansions; on timeout or when the goal is unreachable the path to
+///   the closed cell nearest the goal is reported as an approximate solution.
+///
+/// Parameters (ParamSet): `cost_weight` (≥ 0, default 0), `resolution` (metres per cell when no costmap
+/// is set; 0 = the state space's longest valid segment length), `check_motions` (bool, default 0).
+/// Planner data: the solution path's states and edges, property `expansions INTEGER`.
+class GridAStar : public ompl::base::Planner {
+public:
+  explicit GridAStar(const ompl::base::SpaceInformationPtr& si);
+  ~GridAStar() override;
+
+  /// True when \p si's state space is SE(2) or a 2-D RealVectorStateSpace and \p si is not a control
+  /// SpaceInformation; otherwise false with the reason in \p why (if given).
+  static bool supports(const ompl::base::SpaceInformationPtr& si, std::string* why = nullptr);
+
+  /// Plans on this costmap's cells (the fast path: no validity checker calls for cells). nullptr =
+  /// use the validity checker over the state space's bounds.
+  void setCostmap(std::shared_ptr<const Costmap> costmap);
+  const std::shared_ptr<const Costmap>& getCostmap() const { return costmap_; }
+
+  /// Weight w of the cell cost: step cost × (1 + w·cost/252). Throws std::invalid_argument when w < 0.
+  void setCostWeight(double w);
+  double getCostWeight() const { return costWeight_; }
+  /// Cell side [m] used without a costmap; 0 = longest valid segment length. Throws when < 0.
+  void setResolution(double r);
+  double getResolution() const { return resolution_; }
+  /// Also check every move with the motion validator (slower; default off).
+  void setCheckMotions(bool check) { checkMotions_ = check; }
+  bool getCheckMotions() const { return checkMotions_; }
+
+  /// Nodes expanded (popped and closed) by the last solve().
+  std::uint64_t expansions() const { return expansions_; }
+  /// Grid size used by the last solve()/setup().
+  int gridWidth() const { return width_; }
+  int gridHeight() const { return height_; }
+  double cellSize() const { return cellSize_; }
+
+  void setup() override;
+  void clear() override;
+  using ompl::base::Planner::solve;  // keep solve(double seconds) visible
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+private:
+  /// Open-list entry; stale entries (g larger than the cell's best) are skipped when popped.
+  struct Node {
+    double f;
+    double g;
+    std::int32_t cell;
+  };
+  enum CellFlag : std::uint8_t { kUnknown = 0, kFree = 1, kBlocked = 2 };
+
+  void configureGrid();
+  void allocateArrays();
+  bool cellOf(const ompl::base::State* s, int& cx, int& cy) const;
+  void setCellCentre(ompl::base::State* s, int cx, int cy) const;
+  /// The cell's own traversability (cached in flags_).
+  bool cellTraversable(std::int32_t cell);
+  /// cellTraversable() or a start/goal cell.
+  bool traversable(std::int32_t cell);
+  double cellCostFactor(std::int32_t cell) const;
+  double heuristic(int cx, int cy) const;
+  ompl::base::State* centreState(int cx, int cy);
+
+  std::shared_ptr<const Costmap> costmap_;
+  double costWeight_ = 0.0;
+  double resolution_ = 0.0;
+  bool checkMotions_ = false;
+
+  // Grid geometry (set by configureGrid()).
+  bool isSE2_ = false;
+  int width_ = 0;
+  int height_ = 0;
+  double cellSize_ = 0.0;
+  double originX_ = 0.0;
+  double originY_ = 0.0;
+  double checkYaw_ = 0.0;
+
+  // Dense per-cell arrays; g_/parent_ are valid where visited_ == searchId_.
+  std::vector<double> g_;
+  std::vector<std::int32_t> parent_;
+  std::vector<std::uint32_t> visited_;
+  std::vector<std::uint32_t> closed_;
+  std::vector<std::uint8_t> flags_;  // CellFlag cache for the validity checker path
+  std::uint32_t searchId_ = 0;
+  std::vector<Node> open_;
+  std::vector<std::pair<int, int>> goalCells_;  // enumerable goals' cells (heuristic targets)
+  std::vector<std::int32_t> endpointCells_;      // start and goal cells: traversable by fiat
+  std::vector<ompl::base::State*> starts_;       // copies: pis_ hands each start out only once
+  std::vector<ompl::base::State*> goals_;
+
+  ompl::base::State* scratch_ = nullptr;
+  ompl::base::State* scratch2_ = nullptr;
+  std::uint64_t expansions_ = 0;
+  std::shared_ptr<ompl::geometric::PathGeometric> lastPath_;  // owns the planner data's states
+  bool lastExact_ = false;
+};
+
+}  // namespace kinonav

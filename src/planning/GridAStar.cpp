@@ -1,0 +1,429 @@
+#include "kinonav/planning/GridAStar.h"
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace kinonav {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+constexpr double kSqrt2 = 1.4142135623730951;
+/// Grids larger than this are refused (the dense arrays would need gigabytes).
+constexpr long long kMaxCells = 64LL * 1000 * 1000;
+/// ptc is polled every kPollMask + 1 expansions.
+constexpr std::uint64_t kPollMask = 255;
+
+/// Min-heap order on f; on equal f the larger g first (deeper nodes, fewer expansions).
+struct NodeWorse {
+  template <class N>
+  bool operator()(const N& a, const N& b) const {
+    return a.f > b.f || (a.f == b.f && a.g < b.g);
+  }
+};
+
+const ob::RealVectorBounds& planarBounds(const ob::StateSpacePtr& space) {
+  if (auto* se2 = dynamic_cast<ob::SE2StateSpace*>(space.get())) return se2->getBounds();
+  return space->as<ob::RealVectorStateSpace>()->getBounds();
+}
+}  // namespace
+
+GridAStar::GridAStar(const ob::SpaceInformationPtr& si) : ob::Planner(si, "GridAStar") {
+  specs_.approximateSolutions = true;
+  specs_.optimizingPaths = false;  // optimal on its grid for its own cost, not for the problem's objective
+  specs_.directed = false;
+  specs_.recognizedGoal = ob::GOAL_ANY;
+  declareParam<double>("cost_weight", this, &GridAStar::setCostWeight, &GridAStar::getCostWeight, "0.:1.:100.");
+  declareParam<double>("resolution", this, &GridAStar::setResolution, &GridAStar::getResolution, "0.:0.01:1.");
+  declareParam<bool>("check_motions", this, &GridAStar::setCheckMotions, &GridAStar::getCheckMotions, "0,1");
+}
+
+GridAStar::~GridAStar() {
+  clear();
+  if (scratch_) si_->freeState(scratch_);
+  if (scratch2_) si_->freeState(scratch2_);
+}
+
+bool GridAStar::supports(const ob::SpaceInformationPtr& si, std::string* why) {
+  const auto fail = [&](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  if (!si) return fail("no SpaceInformation");
+  const ob::StateSpacePtr& space = si->getStateSpace();
+  if (dynamic_cast<ob::SE2StateSpace*>(space.get())) return true;
+  if (auto* rv = dynamic_cast<ob::RealVectorStateSpace*>(space.get())) {
+    if (rv->getDimension() == 2) return true;
+    return fail("GridAStar needs an SE(2) or 2-D RealVectorStateSpace; got a RealVectorStateSpace of dimension " +
+                std::to_string(rv->getDimension()));
+  }
+  return fail("GridAStar needs an SE(2) or 2-D RealVectorStateSpace; got state space '" + space->getName() + "'");
+}
+
+void GridAStar::setCostmap(std::shared_ptr<const Costmap> costmap) {
+  costmap_ = std::move(costmap);
+  std::fill(flags_.begin(), flags_.end(), kUnknown);
+}
+
+void GridAStar::setCostWeight(double w) {
+  if (!std::isfinite(w) || w < 0.0)
+    throw std::invalid_argument("cost_weight must be a finite number >= 0, got " + std::to_string(w));
+  costWeight_ = w;
+}
+
+void GridAStar::setResolution(double r) {
+  if (!std::isfinite(r) || r < 0.0)
+    throw std::invalid_argument("resolution must be a finite number >= 0, got " + std::to_string(r));
+  resolution_ = r;
+}
+
+void GridAStar::setup() {
+  ob::Planner::setup();
+  std::string why;
+  if (!supports(si_, &why)) throw ompl::Exception(getName(), why);
+  configureGrid();
+}
+
+void GridAStar::configureGrid() {
+  std::string why;
+  if (!supports(si_, &why)) throw ompl::Exception(getName(), why);
+  isSE2_ = dynamic_cast<ob::SE2StateSpace*>(si_->getStateSpace().get()) != nullptr;
+  int width = 0, height = 0;
+  double cell = 0.0, ox = 0.0, oy = 0.0;
+  if (costmap_) {
+    const OccupancyGrid& grid = costmap_->grid();
+    width = grid.width();
+    height = grid.height();
+    cell = grid.resolution();
+    ox = grid.originX();
+    oy = grid.originY();
+  } else {
+    const ob::RealVectorBounds& b = planarBounds(si_->getStateSpace());
+    cell = resolution_ > 0.0 ? resolution_ : si_->getStateSpace()->getLongestValidSegmentLength();
+    if (!(cell > 0.0) || !std::isfinite(cell)) throw ompl::Exception(getName(), "grid resolution must be > 0");
+    const double ex = b.high[0] - b.low[0], ey = b.high[1] - b.low[1];
+    const double cellsX = std::ceil(ex / cell - 1e-9), cellsY = std::ceil(ey / cell - 1e-9);
+    if (!(cellsX * cellsY <= static_cast<double>(kMaxCells)))
+      throw ompl::Exception(getName(), "grid of " + std::to_string(cellsX) + " x " + std::to_string(cellsY) +
+                                           " cells is too large; set a coarser 'resolution'");
+    width = std::max(1, static_cast<int>(cellsX));
+    height = std::max(1, static_cast<int>(cellsY));
+    ox = b.low[0];
+    oy = b.low[1];
+  }
+  if (static_cast<long long>(width) * height > kMaxCells)
+    throw ompl::Exception(getName(), "costmap of " + std::to_string(width) + " x " + std::to_string(height) +
+                                         " cells is too large");
+  const bool changed = width != width_ || height != height_ || cell != cellSize_ || ox != originX_ || oy != originY_;
+  width_ = width;
+  height_ = height;
+  cellSize_ = cell;
+  originX_ = ox;
+  originY_ = oy;
+  if (changed) std::fill(flags_.begin(), flags_.end(), kUnknown);
+  if (!scratch_) scratch_ = si_->allocState();
+  if (!scratch2_) scratch2_ = si_->allocState();
+}
+
+void GridAStar::allocateArrays() {
+  const std::size_t n = static_cast<std::size_t>(width_) * height_;
+  if (g_.size() != n) {
+    g_.assign(n, 0.0);
+    parent_.assign(n, -1);
+    visited_.assign(n, 0);
+    closed_.assign(n, 0);
+    flags_.assign(n, kUnknown);
+    searchId_ = 0;
+  }
+  if (++searchId_ == 0) {  // stamp wrapped around: reset once every 2^32 searches
+    std::fill(visited_.begin(), visited_.end(), 0);
+    std::fill(closed_.begin(), closed_.end(), 0);
+    searchId_ = 1;
+  }
+}
+
+void GridAStar::clear() {
+  ob::Planner::clear();
+  for (ob::State* s : starts_) si_->freeState(s);
+  for (ob::State* s : goals_) si_->freeState(s);
+  starts_.clear();
+  goals_.clear();
+  std::fill(flags_.begin(), flags_.end(), kUnknown);
+  lastPath_.reset();
+  expansions_ = 0;
+}
+
+bool GridAStar::cellOf(const ob::State* s, int& cx, int& cy) const {
+  double x, y;
+  if (isSE2_) {
+    const auto* se = s->as<ob::SE2StateSpace::StateType>();
+    x = se->getX();
+    y = se->getY();
+  } else {
+    const auto* rv = s->as<ob::RealVectorStateSpace::StateType>();
+    x = rv->values[0];
+    y = rv->values[1];
+  }
+  const double fx = std::floor((x - originX_) / cellSize_), fy = std::floor((y - originY_) / cellSize_);
+  if (!(fx >= 0.0 && fy >= 0.0 && fx < width_ && fy < height_)) return false;
+  cx = static_cast<int>(fx);
+  cy = static_cast<int>(fy);
+  return true;
+}
+
+void GridAStar::setCellCentre(ob::State* s, int cx, int cy) const {
+  const double x = originX_ + (cx + 0.5) * cellSize_, y = originY_ + (cy + 0.5) * cellSize_;
+  if (isSE2_) {
+    auto* se = s->as<ob::SE2StateSpace::StateType>();
+    se->setXY(x, y);
+    se->setYaw(checkYaw_);
+  } else {
+    auto* rv = s->as<ob::RealVectorStateSpace::StateType>();
+    rv->values[0] = x;
+    rv->values[1] = y;
+  }
+}
+
+ob::State* GridAStar::centreState(int cx, int cy) {
+  setCellCentre(scratch_, cx, cy);
+  return scratch_;
+}
+
+bool GridAStar::cellTraversable(std::int32_t cell) {
+  std::uint8_t& flag = flags_[static_cast<std::size_t>(cell)];
+  if (flag == kUnknown) {
+    const int cx = cell % width_, cy = cell / width_;
+    bool free;
+    if (costmap_) {
+      const std::uint8_t c = costmap_->cellCost(cx, cy);
+      free = c < costs::kInscribed || c == costs::kUnknown;
+    } else {
+      const ob::State* s = centreState(cx, cy);
+      free = si_->satisfiesBounds(s) && si_->isValid(s);
+    }
+    flag = free ? kFree : kBlocked;
+  }
+  return flag == kFree;
+}
+
+bool GridAStar::traversable(std::int32_t cell) {
+  if (cellTraversable(cell)) return true;
+  return std::find(endpointCells_.begin(), endpointCells_.end(), cell) != endpointCells_.end();
+}
+
+double GridAStar::cellCostFactor(std::int32_t cell) const {
+  if (costWeight_ == 0.0 || !costmap_) return 1.0;
+  const std::uint8_t c = costmap_->cellCost(cell % width_, cell / width_);
+  const double capped = std::min<double>(c, costs::kMaxInflated);
+  return 1.0 + costWeight_ * capped / costs::kMaxInflated;
+}
+
+double GridAStar::heuristic(int cx, int cy) const {
+  // Octile distance to the nearest goal cell; 0 for goals that are not enumerable (Dijkstra).
+  double best = goalCells_.empty() ? 0.0 : std::numeric_limits<double>::infinity();
+  for (const auto& [gx, gy] : goalCells_) {
+    const int dx = std::abs(gx - cx), dy = std::abs(gy - cy);
+    const int lo = std::min(dx, dy), hi = std::max(dx, dy);
+    best = std::min(best, hi + (kSqrt2 - 1.0) * lo);
+  }
+  return best * cellSize_;
+}
+
+ob::PlannerStatus GridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  configureGrid();
+  allocateArrays();
+  expansions_ = 0;
+  lastPath_.reset();
+
+  while (const ob::State* s = pis_.nextStart()) starts_.push_back(si_->cloneState(s));
+  if (starts_.empty()) {
+    OMPL_ERROR("%s: there are no valid initial states", getName().c_str());
+    return ob::PlannerStatus::INVALID_START;
+  }
+  checkYaw_ = isSE2_ ? starts_.front()->as<ob::SE2StateSpace::StateType>()->getYaw() : 0.0;
+
+  ob::Goal* goal = pdef_->getGoal().get();
+  const bool enumerableGoal = goal->getType() == ob::GOAL_STATE || goal->getType() == ob::GOAL_STATES;
+  if (enumerableGoal) {
+    while (pis_.haveMoreGoalStates())
+      if (const ob::State* s = pis_.nextGoal()) goals_.push_back(si_->cloneState(s));
+    if (goals_.empty()) {
+      OMPL_ERROR("%s: there are no valid goal states", getName().c_str());
+      return ob::PlannerStatus::INVALID_GOAL;
+    }
+  }
+
+  // Snap starts and goals to their cells; their cells count as traversable.
+  endpointCells_.clear();
+  std::vector<std::pair<std::int32_t, const ob::State*>> startCells, goalCellStates;
+  for (const ob::State* s : starts_) {
+    int cx, cy;
+    if (cellOf(s, cx, cy)) startCells.emplace_back(cy * width_ + cx, s);
+  }
+  if (startCells.empty()) {
+    OMPL_ERROR("%s: every start lies outside the %d x %d grid", getName().c_str(), width_, height_);
+    return ob::PlannerStatus::INVALID_START;
+  }
+  goalCells_.clear();
+  for (const ob::State* s : goals_) {
+    int cx, cy;
+    if (!cellOf(s, cx, cy)) continue;
+    goalCells_.emplace_back(cx, cy);
+    goalCellStates.emplace_back(cy * width_ + cx, s);
+  }
+  if (enumerableGoal && goalCells_.empty()) {
+    OMPL_ERROR("%s: every goal lies outside the %d x %d grid", getName().c_str(), width_, height_);
+    return ob::PlannerStatus::INVALID_GOAL;
+  }
+  for (const auto& sc : startCells) endpointCells_.push_back(sc.first);
+  for (const auto& gc : goalCellStates) endpointCells_.push_back(gc.first);
+
+  const auto isGoalCell = [&](std::int32_t cell, double& distance) {
+    if (enumerableGoal) {
+      for (const auto& gc : goalCellStates)
+        if (gc.first == cell) return true;
+      distance = heuristic(cell % width_, cell / width_);
+      return false;
+    }
+    distance = std::numeric_limits<double>::infinity();
+    return goal->isSatisfied(centreState(cell % width_, cell / width_), &distance);
+  };
+
+  open_.clear();
+  const std::uint32_t sid = searchId_;
+  for (const auto& sc : startCells) {
+    const std::int32_t c = sc.first;
+    if (visited_[c] == sid) continue;
+    visited_[c] = sid;
+    g_[c] = 0.0;
+    parent_[c] = -1;
+    open_.push_back({heuristic(c % width_, c / width_), 0.0, c});
+    std::push_heap(open_.begin(), open_.end(), NodeWorse{});
+  }
+
+  static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  const double stepLength[2] = {cellSize_, kSqrt2 * cellSize_};
+
+  std::int32_t found = -1, nearest = startCells.front().first;
+  double nearestDistance = std::numeric_limits<double>::infinity();
+  bool timedOut = false;
+  while (!open_.empty()) {
+    if ((expansions_ & kPollMask) == 0 && ptc) {
+      timedOut = true;
+      break;
+    }
+    std::pop_heap(open_.begin(), open_.end(), NodeWorse{});
+    const Node node = open_.back();
+    open_.pop_back();
+    const std::int32_t c = node.cell;
+    if (closed_[c] == sid || node.g > g_[c]) continue;  // stale entry (lazy deletion)
+    closed_[c] = sid;
+    ++expansions_;
+
+    double distance = 0.0;
+    if (isGoalCell(c, distance)) {
+      found = c;
+      break;
+    }
+    if (distance < nearestDistance) {
+      nearestDistance = distance;
+      nearest = c;
+    }
+
+    const int cx = c % width_, cy = c / width_;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = cx + kDx[k], ny = cy + kDy[k];
+      if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
+      const std::int32_t n = ny * width_ + nx;
+      if (closed_[n] == sid || !traversable(n)) continue;
+      const bool diagonal = k >= 4;
+      // No corner cutting: a diagonal step needs both orthogonal neighbours.
+      if (diagonal && (!traversable(cy * width_ + nx) || !traversable(ny * width_ + cx))) continue;
+      const double ng = node.g + stepLength[diagonal] * cellCostFactor(n);
+      if (visited_[n] == sid && ng >= g_[n]) continue;
+      if (checkMotions_) {
+        setCellCentre(scratch_, cx, cy);
+        setCellCentre(scratch2_, nx, ny);
+        if (!si_->checkMotion(scratch_, scratch2_)) continue;
+      }
+      visited_[n] = sid;
+      g_[n] = ng;
+      parent_[n] = c;
+      open_.push_back({ng + heuristic(nx, ny), ng, n});
+      std::push_heap(open_.begin(), open_.end(), NodeWorse{});
+    }
+  }
+
+  const bool exact = found >= 0;
+  const std::int32_t last = exact ? found : nearest;
+  std::vector<std::int32_t> cells;
+  for (std::int32_t c = last; c >= 0; c = parent_[c]) cells.push_back(c);
+  std::reverse(cells.begin(), cells.end());
+
+  const ob::State* startState = startCells.front().second;
+  for (const auto& sc : startCells)
+    if (sc.first == cells.front()) startState = sc.second;
+  const ob::State* goalState = nullptr;
+  if (exact && enumerableGoal)
+    for (const auto& gc : goalCellStates)
+      if (gc.first == last) goalState = gc.second;
+
+  auto path = std::make_shared<og::PathGeometric>(si_);
+  path->append(startState);
+  const double same = 1e-9 * cellSize_;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    const std::int32_t c = cells[i];
+    setCellCentre(scratch_, c % width_, c / width_);
+    const bool endpointCell = (i == 0 || i + 1 == cells.size());
+    // Keep the segments inside traversable cells: an end cell's centre is skipped when it is not
+    // itself traversable (the start/goal state is valid, its cell centre need not be).
+    if (endpointCell && !cellTraversable(c)) continue;
+    if (si_->distance(path->getState(path->getStateCount() - 1), scratch_) <= same) continue;
+    if (goalState && i + 1 == cells.size() && si_->distance(goalState, scratch_) <= same) continue;
+    path->append(scratch_);
+  }
+  if (goalState && si_->distance(path->getState(path->getStateCount() - 1), goalState) > same)
+    path->append(goalState);
+
+  double approxDistance = 0.0;
+  if (!exact) {
+    goal->isSatisfied(path->getState(path->getStateCount() - 1), &approxDistance);
+    OMPL_INFORM("%s: %s after %llu expansions; reporting the path to the cell nearest the goal", getName().c_str(),
+                timedOut ? "time is up" : "the goal is unreachable on the grid",
+                static_cast<unsigned long long>(expansions_));
+  } else {
+    OMPL_INFORM("%s: found a path of %zu cells after %llu expansions", getName().c_str(), cells.size(),
+                static_cast<unsigned long long>(expansions_));
+  }
+  lastPath_ = path;
+  lastExact_ = exact;
+  pdef_->addSolutionPath(path, !exact, approxDistance, getName());
+  return exact ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::APPROXIMATE_SOLUTION;
+}
+
+void GridAStar::getPlannerData(ob::PlannerData& data) const {
+  ob::Planner::getPlannerData(data);
+  data.properties["expansions INTEGER"] = std::to_string(expansions_);
+  if (!lastPath_ || lastPath_->getStateCount() == 0) return;
+  const auto& states = lastPath_->getStates();
+  data.addStartVertex(ob::PlannerDataVertex(states.front()));
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    if (i + 1 == states.size() && lastExact_)
+      data.addGoalVertex(ob::PlannerDataVertex(states[i]));
+    data.addEdge(ob::PlannerDataVertex(states[i - 1]), ob::PlannerDataVertex(states[i]));
+  }
+}
+
+}  // namespace kinonav

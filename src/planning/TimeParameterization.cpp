@@ -1,0 +1,283 @@
+#include "kinonav/planning/TimeParameterization.h"
+
+#include "kinonav/common/InputError.h"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace kinonav {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+/// Turns below this are straight; within this of pi they are reversals.
+constexpr double kAngleEps = 1e-9;
+constexpr double kLengthEps = 1e-12;
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+Eigen::Vector2d leftNormal(const Eigen::Vector2d& d) { return {-d.y(), d.x()}; }
+
+void requirePositive(double v, const std::string& source, const char* field) {
+  if (!std::isfinite(v) || !(v > 0.0))
+    throw InputError(source, field, "must be a finite number > 0, got " + std::to_string(v));
+}
+}  // namespace
+
+SpeedLimits SpeedLimits::fromRobot(const RobotModel& robot, bool headingFollowsPath) {
+  SpeedLimits l;
+  l.max_speed = robot.max_vel_trans > 0.0 ? std::min(robot.max_vel_x, robot.max_vel_trans) : robot.max_vel_x;
+  l.max_acceleration = robot.acc_lim_x;
+  l.max_lateral_acceleration = robot.acc_lim_y > 0.0 ? robot.acc_lim_y : robot.acc_lim_x;
+  l.max_yaw_rate = headingFollowsPath ? robot.max_vel_theta : 0.0;
+  return l;
+}
+
+void SpeedLimits::validate(const std::string& source) const {
+  requirePositive(max_speed, source, "max_speed");
+  requirePositive(max_acceleration, source, "max_acceleration");
+  requirePositive(max_lateral_acceleration, source, "max_lateral_acceleration");
+  if (!std::isfinite(max_yaw_rate) || max_yaw_rate < 0.0)
+    throw InputError(source, "max_yaw_rate", "must be a finite number >= 0 (0 = no limit), got " +
+                                                 std::to_string(max_yaw_rate));
+}
+
+TimeParameterization::TimeParameterization(std::vector<Eigen::Vector2d> polyline, const SpeedLimits& limits,
+                                           const TimeParameterizationOptions& options)
+    : limits_(limits), options_(options) {
+  const std::string source = "time parameterization";
+  limits_.validate(source);
+  if (!std::isfinite(options_.max_corner_deviation) || options_.max_corner_deviation < 0.0)
+    throw InputError(source, "max_corner_deviation",
+                     "must be a finite number >= 0, got " + std::to_string(options_.max_corner_deviation));
+  requirePositive(options_.sample_period, source, "sample_period");
+  if (polyline.empty()) throw InputError(source, "path", "has no points");
+  std::vector<Eigen::Vector2d> points;
+  for (std::size_t i = 0; i < polyline.size(); ++i) {
+    const Eigen::Vector2d& p = polyline[i];
+    if (!p.allFinite()) throw InputError(source, "path", "point " + std::to_string(i) + " is not finite");
+    if (points.empty() || (p - points.back()).norm() > kLengthEps) points.push_back(p);
+  }
+  single_ = points.front();
+  if (points.size() >= 2) {
+    buildPieces(points);
+    buildProfile();
+  }
+}
+
+void TimeParameterization::buildPieces(const std::vector<Eigen::Vector2d>& p) {
+  const std::size_t n = p.size();
+  std::vector<double> segLength(n - 1);
+  std::vector<Eigen::Vector2d> segDir(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const Eigen::Vector2d d = p[i + 1] - p[i];
+    segLength[i] = d.norm();
+    segDir[i] = d / segLength[i];
+  }
+  // Blend at each interior vertex: tangent distance, radius and signed turn; or a full stop.
+  std::vector<double> tangent(n, 0.0), radius(n, 0.0), turn(n, 0.0);
+  std::vector<bool> stop(n, false);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Eigen::Vector2d& din = segDir[i - 1];
+    const Eigen::Vector2d& dout = segDir[i];
+    const double theta = std::atan2(cross(din, dout), din.dot(dout));
+    const double absTheta = std::abs(theta);
+    if (absTheta < kAngleEps) continue;  // straight on
+    if (kPi - absTheta < kAngleEps) {    // reversal: stop, turn on the spot
+      stop[i] = true;
+      continue;
+    }
+    const double half = 0.5 * absTheta;
+    // Deviation of the arc's midpoint from the corner: r (1/cos(theta/2) - 1) <= max_corner_deviation.
+    const double rDeviation = options_.max_corner_deviation / (1.0 / std::cos(half) - 1.0);
+    // Tangent distance r tan(theta/2) <= half of each adjacent segment.
+    const double rSegments = 0.5 * std::min(segLength[i - 1], segLength[i]) / std::tan(half);
+    const double r = std::min(rDeviation, rSegments);
+    if (!(r > kLengthEps)) {
+      stop[i] = true;
+      continue;
+    }
+    radius[i] = r;
+    tangent[i] = r * std::tan(half);
+    turn[i] = theta;
+  }
+
+  double pendingCap = 0.0;  // the path starts at rest
+  const auto addPiece = [&](Piece piece) {
+    pieces_.push_back(piece);
+    boundaryCaps_.push_back(pendingCap);
+    pendingCap = kInf;
+  };
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double lineLength = segLength[i] - tangent[i] - tangent[i + 1];
+    if (lineLength > kLengthEps) {
+      Piece line;
+      line.start = p[i] + tangent[i] * segDir[i];
+      line.direction = segDir[i];
+      line.length = lineLength;
+      line.speedCap = limits_.max_speed;
+      addPiece(line);
+    }
+    const std::size_t v = i + 1;
+    if (v + 1 >= n) break;
+    if (stop[v]) {
+      pendingCap = 0.0;
+    } else if (radius[v] > 0.0) {
+      Piece arc;
+      arc.arc = true;
+      arc.radius = radius[v];
+      arc.turn = turn[v];
+      const double side = turn[v] > 0.0 ? 1.0 : -1.0;
+      const Eigen::Vector2d tangentIn = p[v] - tangent[v] * segDir[i];
+      arc.centre = tangentIn + side * radius[v] * leftNormal(segDir[i]);
+      const Eigen::Vector2d rel = tangentIn - arc.centre;
+      arc.startAngle = std::atan2(rel.y(), rel.x());
+      arc.length = radius[v] * std::abs(turn[v]);
+      // Centripetal v^2/r <= a_lat and yaw rate v/r <= omega_max.
+      double cap = std::min(limits_.max_speed, std::sqrt(limits_.max_lateral_acceleration * radius[v]));
+      if (limits_.max_yaw_rate > 0.0) cap = std::min(cap, limits_.max_yaw_rate * radius[v]);
+      arc.speedCap = cap;
+      addPiece(arc);
+    }
+  }
+}
+
+void TimeParameterization::buildProfile() {
+  const std::size_t m = pieces_.size();
+  if (m == 0) return;
+  const double a = limits_.max_acceleration;
+  // Boundary speeds: node k is the start of piece k; node m is the end (at rest).
+  std::vector<double> u(m + 1, 0.0);
+  for (std::size_t k = 1; k < m; ++k)
+    u[k] = std::min({pieces_[k - 1].speedCap, pieces_[k].speedCap, boundaryCaps_[k]});
+  u[0] = 0.0;
+  u[m] = 0.0;
+  for (std::size_t k = 0; k < m; ++k) u[k + 1] = std::min(u[k + 1], std::sqrt(u[k] * u[k] + 2.0 * a * pieces_[k].length));
+  for (std::size_t k = m; k-- > 0;) u[k] = std::min(u[k], std::sqrt(u[k + 1] * u[k + 1] + 2.0 * a * pieces_[k].length));
+
+  double t = 0.0;
+  length_ = 0.0;
+  for (std::size_t k = 0; k < m; ++k) {
+    Piece& pc = pieces_[k];
+    pc.v0 = u[k];
+    pc.v1 = u[k + 1];
+    const double L = pc.length;
+    // Highest speed reachable when accelerating from v0 and decelerating to v1 within L.
+    const double peak = std::sqrt(0.5 * (pc.v0 * pc.v0 + pc.v1 * pc.v1) + a * L);
+    pc.vPeak = std::max({std::min(pc.speedCap, peak), pc.v0, pc.v1});
+    pc.tAccel = (pc.vPeak - pc.v0) / a;
+    pc.tDecel = (pc.vPeak - pc.v1) / a;
+    pc.sAccel = (pc.vPeak * pc.vPeak - pc.v0 * pc.v0) / (2.0 * a);
+    const double sDecel = (pc.vPeak * pc.vPeak - pc.v1 * pc.v1) / (2.0 * a);
+    pc.sCruise = std::max(0.0, L - pc.sAccel - sDecel);
+    pc.tCruise = pc.vPeak > 0.0 ? pc.sCruise / pc.vPeak : 0.0;
+    pc.t0 = t;
+    t += pc.duration();
+    length_ += L;
+  }
+  duration_ = t;
+}
+
+TrajectorySample TimeParameterization::sample(double t) const {
+  TrajectorySample out;
+  if (pieces_.empty()) {
+    out.x = single_.x();
+    out.y = single_.y();
+    return out;
+  }
+  t = std::clamp(t, 0.0, duration_);
+  // The last piece starting at or before t.
+  auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t, [](double v, const Piece& p) { return v < p.t0; });
+  const Piece& pc = *std::prev(it);
+  const double a = limits_.max_acceleration;
+  const double tau = std::clamp(t - pc.t0, 0.0, pc.duration());
+  double s, v, at;
+  if (tau < pc.tAccel) {
+    s = pc.v0 * tau + 0.5 * a * tau * tau;
+    v = pc.v0 + a * tau;
+    at = a;
+  } else if (tau < pc.tAccel + pc.tCruise) {
+    s = pc.sAccel + pc.vPeak * (tau - pc.tAccel);
+    v = pc.vPeak;
+    at = 0.0;
+  } else {
+    const double td = std::min(tau - pc.tAccel - pc.tCruise, pc.tDecel);
+    s = pc.sAccel + pc.sCruise + pc.vPeak * td - 0.5 * a * td * td;
+    v = pc.vPeak - a * td;
+    at = pc.tDecel > 0.0 ? -a : 0.0;
+  }
+  s = std::clamp(s, 0.0, pc.length);
+  v = std::max(0.0, v);
+
+  Eigen::Vector2d pos, tangent;
+  double curvature = 0.0;  // signed, + = left
+  if (pc.arc) {
+    const double side = pc.turn > 0.0 ? 1.0 : -1.0;
+    const double phi = pc.startAngle + side * s / pc.radius;
+    pos = pc.centre + pc.radius * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+    tangent = side * Eigen::Vector2d(-std::sin(phi), std::cos(phi));
+    curvature = side / pc.radius;
+  } else {
+    pos = pc.start + s * pc.direction;
+    tangent = pc.direction;
+  }
+  const Eigen::Vector2d vel = v * tangent;
+  const Eigen::Vector2d acc = at * tangent + v * v * curvature * leftNormal(tangent);
+  out.t = t;
+  out.x = pos.x();
+  out.y = pos.y();
+  out.yaw = std::atan2(tangent.y(), tangent.x());
+  out.vx = vel.x();
+  out.vy = vel.y();
+  out.wz = v * curvature;
+  out.ax = acc.x();
+  out.ay = acc.y();
+  return out;
+}
+
+Trajectory TimeParameterization::trajectory() const {
+  Trajectory traj;
+  const double dt = options_.sample_period;
+  const auto count = static_cast<std::size_t>(std::floor(duration_ / dt));
+  for (std::size_t k = 0; k <= count; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    if (k > 0 && t > duration_ - 1e-9) break;  // the end sample follows
+    traj.append(sample(t));
+  }
+  if (duration_ > 0.0) traj.append(sample(duration_));
+  return traj;
+}
+
+std::vector<Eigen::Vector2d> planarPoints(const ompl::geometric::PathGeometric& path) {
+  namespace ob = ompl::base;
+  const ob::StateSpacePtr& space = path.getSpaceInformation()->getStateSpace();
+  const bool se2 = dynamic_cast<ob::SE2StateSpace*>(space.get()) != nullptr;
+  const auto* rv = dynamic_cast<ob::RealVectorStateSpace*>(space.get());
+  if (!se2 && !(rv && rv->getDimension() >= 2))
+    throw std::invalid_argument("planarPoints: needs an SE(2) or RealVectorStateSpace path, got state space '" +
+                                space->getName() + "'");
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(path.getStateCount());
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    const ob::State* s = path.getState(i);
+    if (se2) {
+      const auto* st = s->as<ob::SE2StateSpace::StateType>();
+      points.emplace_back(st->getX(), st->getY());
+    } else {
+      const auto* st = s->as<ob::RealVectorStateSpace::StateType>();
+      points.emplace_back(st->values[0], st->values[1]);
+    }
+  }
+  return points;
+}
+
+Trajectory timeParameterize(const ompl::geometric::PathGeometric& path, const SpeedLimits& limits,
+                            const TimeParameterizationOptions& options) {
+  return TimeParameterization(planarPoints(path), limits, options).trajectory();
+}
+
+}  // namespace kinonav
