@@ -19,6 +19,7 @@
 #include "kinonav/common/YamlFields.h"
 #include "kinonav/map/MapIO.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -186,7 +187,7 @@ OccupancyGrid loadRosMap(const std::string& yamlPath) {
   return grid;
 }
 
-void saveRosMap(const OccupancyGrid& grid, const std::string& yamlPath) {
+void saveRosMap(const OccupancyGrid& grid, const std::string& yamlPath, const std::string& comment) {
   namespace fs = std::filesystem;
   if (!hasYamlExtension(yamlPath)) throw InputError(yamlPath, "", "map file name must end in .yaml or .yml");
   if (grid.width() <= 0 || grid.height() <= 0) throw InputError(yamlPath, "", "cannot save an empty grid");
@@ -204,6 +205,15 @@ void saveRosMap(const OccupancyGrid& grid, const std::string& yamlPath) {
     }
   }
   std::ostringstream yaml;
+  std::string pgmComment = "kinonav occupancy grid";
+  if (!comment.empty()) {
+    std::istringstream lines(comment);
+    for (std::string line; std::getline(lines, line);) {
+      std::replace(line.begin(), line.end(), '\r', ' ');  // a CR would end the PGM comment early
+      yaml << "# " << line << "\n";
+      pgmComment += "\n# " + line;
+    }
+  }
   yaml << "image: " << yamlQuoted(imagePath.filename().string()) << "\n"
        << "mode: trinary\n"
        << "resolution: " << formatExact(grid.resolution()) << "\n"
@@ -214,7 +224,7 @@ void saveRosMap(const OccupancyGrid& grid, const std::string& yamlPath) {
   try {
     // Image first: a YAML never names a picture that is not there.
     writeFileAtomically(imagePath.string(),
-                        detail::encodePgm(grid.width(), grid.height(), gray, "kinonav occupancy grid"));
+                        detail::encodePgm(grid.width(), grid.height(), gray, pgmComment));
     writeFileAtomically(yamlPath, yaml.str());
   } catch (const InputError&) {
     throw;

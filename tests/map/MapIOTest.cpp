@@ -338,7 +338,7 @@ TEST(RosMap, SaveThenLoadRoundTrip) {
     for (int cy = 0; cy < H; ++cy)
       for (int cx = 0; cx < W; ++cx) g.set(cx, cy, static_cast<CellState>(rng() % 3));
     const std::string yaml = dir.file("rt" + std::to_string(trial) + ".yaml");
-    saveRosMap(g, yaml);
+    saveRosMap(g, yaml, trial % 2 ? "made by a test\nsecond line: with colon" : "");
     const OccupancyGrid back = loadMap(yaml);
     ASSERT_EQ(back.width(), W);
     ASSERT_EQ(back.height(), H);
