@@ -75,3 +75,35 @@ TEST(SimWorld, MovingObstaclesCollideAtTheirCurrentPosition) {
   EXPECT_NEAR(world.clearance(fp, 1.9, 5.0), 0.3, 1e-12);
   EXPECT_EQ(world.clearance(fp, 2.3, 5.0), 0.0);
 }
+
+#include "kinonav/collision/FootprintChecker.h"
+#include "kinonav/map/MapIO.h"
+
+#include "TestSupport.h"
+
+TEST(SimWorld, RefereeAgreesWithTheCollisionLayer) {
+  // Two independent exact checks (this referee's polygon-square test and the collision layer's FCL
+  // boxes) on the bundled polygon world, with an obstacle added.
+  SimWorld world(loadMap(test::sourcePath("maps/polygon_world_30m.yaml")));
+  world.addObstacle(Shape::box({10.0, 4.0}, 1.0, 1.0, 0.3));
+  RobotModel robot;
+  robot.name = "r";
+  robot.max_vel_x = robot.acc_lim_x = robot.max_vel_theta = robot.acc_lim_theta = 1.0;
+  robot.footprint = {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}};
+  const Costmap truthCostmap(world.trueGrid(), robot);
+  const FootprintChecker checker(truthCostmap, robot, {std::nullopt, false});
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(0.0, 30.0), ua(-M_PI, M_PI);
+  int collisions = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const double x = u(rng), y = u(rng), yaw = ua(rng);
+    const bool mine = world.footprintCollides(robot.footprintAt(x, y, yaw), 0.0);
+    EXPECT_EQ(mine, checker.inCollision(x, y, yaw)) << x << ", " << y << ", " << yaw;
+    collisions += mine;
+    if (!mine && trial % 10 == 0) {
+      EXPECT_NEAR(world.clearance(robot.footprintAt(x, y, yaw), 0.0, 2.0), std::min(2.0, checker.signedDistance(x, y, yaw)),
+                  1e-6);
+    }
+  }
+  EXPECT_GT(collisions, 300);
+}
