@@ -100,21 +100,21 @@ void Navigator::updateProgress(const TrajectorySample& state) {
   deviation_ = best;
 }
 
-bool Navigator::planBlocked(const FootprintChecker& checker) const {
+bool Navigator::planBlocked(const Costmap& costmap) const {
   const auto& samples = plan_.samples();
   double along = 0.0;
   for (std::size_t i = progress_; i < samples.size(); ++i) {
     if (i > progress_) along += std::hypot(samples[i].x - samples[i - 1].x, samples[i].y - samples[i - 1].y);
     if (params_.blocked_check_distance > 0.0 && along > params_.blocked_check_distance) break;
-    if (checker.inCollision(samples[i].x, samples[i].y, samples[i].yaw)) return true;
+    if (costmap.cost(samples[i].x, samples[i].y) >= params_.blocked_cost) return true;
   }
   return false;
 }
 
-std::string Navigator::replanReason(const TrajectorySample& state, const FootprintChecker& checker) {
+std::string Navigator::replanReason(const TrajectorySample& state, const Costmap& costmap) {
   if (needPlan_ || plan_.empty()) return replans_ == 0 ? "initial" : "new goal";
   updateProgress(state);
-  if (planBlocked(checker)) return "blocked";
+  if (planBlocked(costmap)) return "blocked";
   if (deviation_ > params_.deviation_tolerance) return "deviation";
   if (params_.replan_period > 0.0 && state.t - planTime_ >= params_.replan_period) return "period";
   return "";
@@ -240,8 +240,7 @@ void Navigator::cycleImpl(const TrajectorySample& state, const std::shared_ptr<c
     return;
   }
   const auto checkStart = std::chrono::steady_clock::now();
-  const FootprintChecker checker(*costmap, robot_);
-  const std::string reason = replanReason(state, checker);
+  const std::string reason = replanReason(state, *costmap);
   record.check_s = seconds(checkStart);
   if (reason == "blocked") event(state.t, NavigatorEvent::Kind::Blocked, "remaining plan collides in the costmap");
   if (!reason.empty() && !replan(state, costmap, reason, record)) {

@@ -286,16 +286,21 @@ Scenario Scenario::fromYaml(const std::string& path) {
   if (top.has("navigation")) {
     const YamlFields n = top.child("navigation");
     n.rejectUnknownKeys({"local_rate", "command_rate", "replan_period", "deviation_tolerance", "blocked_check_distance",
+                         "blocked_cost",
                          "goal_tolerance_xy", "goal_tolerance_yaw", "goal_tolerance_speed"});
     NavigatorParams& p = s.navigation;
     p.local_rate = optionalPositive(n, "local_rate", p.local_rate);
     p.command_rate = optionalPositive(n, "command_rate", p.command_rate);
-    if (p.command_rate < p.local_rate)
-      n.fail("command_rate", "must be >= local_rate (" + std::to_string(p.local_rate) + "), got " +
+    const double ratio = p.command_rate / p.local_rate;
+    if (ratio < 1.0 - 1e-9 || std::fabs(ratio - std::round(ratio)) > 1e-9)
+      n.fail("command_rate", "must be a whole multiple of local_rate (" + std::to_string(p.local_rate) + "), got " +
                                  std::to_string(p.command_rate));
     p.replan_period = optionalNonNegative(n, "replan_period", p.replan_period);
     p.deviation_tolerance = optionalPositive(n, "deviation_tolerance", p.deviation_tolerance);
     p.blocked_check_distance = optionalNonNegative(n, "blocked_check_distance", p.blocked_check_distance);
+    p.blocked_cost = n.optionalInt("blocked_cost", p.blocked_cost);
+    if (p.blocked_cost < 1 || p.blocked_cost > 255)
+      n.fail("blocked_cost", "must be a Nav2 cost in [1, 255], got " + std::to_string(p.blocked_cost));
     p.goal_tolerance_xy = optionalPositive(n, "goal_tolerance_xy", p.goal_tolerance_xy);
     p.goal_tolerance_yaw = optionalPositive(n, "goal_tolerance_yaw", p.goal_tolerance_yaw);
     p.goal_tolerance_speed = optionalPositive(n, "goal_tolerance_speed", p.goal_tolerance_speed);

@@ -6,9 +6,11 @@
 /// the band into body-frame velocity commands.
 ///
 /// Replanning policy (checked every local cycle, first reason wins): no plan yet or a new goal;
-/// the replan period elapsed; the robot deviates from the plan by more than the tolerance; the
-/// remaining plan is blocked in the current costmap (footprint at each sample vs the costmap's
-/// obstacles, exact). Otherwise the previous plan is reused.
+/// the remaining plan is blocked in the current costmap; the robot deviates from the plan by more
+/// than the tolerance; the replan period elapsed. Otherwise the previous plan is reused. "Blocked"
+/// uses the front end's own hard constraint (paper sec. III-C, DoubleIntegratorValidityChecker): a
+/// plan sample whose centre lies on a cell of cost >= blocked_cost (default 253, inscribed), so a
+/// plan the planner just found is never blocked on the costmap it was planned on.
 ///
 /// Safety: every planner call is wrapped; a failure or exception is recorded as an event and the
 /// robot is commanded zero velocity until a later cycle succeeds (a failed periodic or deviation
@@ -18,7 +20,6 @@
 /// Goals: a sequence of poses reached at rest (position, yaw and speed within tolerances), each
 /// held for its dwell time before the next one becomes active.
 
-#include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/map/Costmap.h"
 #include "kinonav/navigation/BandTracker.h"
 #include "kinonav/navigation/GlobalPlanner.h"
@@ -90,13 +91,13 @@ public:
   std::string localPlannerName() const;
 
   /// The reason to replan now, or "" to keep the plan (exposed for tests).
-  std::string replanReason(const TrajectorySample& state, const FootprintChecker& checker);
+  std::string replanReason(const TrajectorySample& state, const Costmap& costmap);
 
 private:
   bool goalReached(const TrajectorySample& state, const NavigationGoal& goal) const;
   /// Index of the plan sample nearest to the robot, searched forward from the last progress.
   void updateProgress(const TrajectorySample& state);
-  bool planBlocked(const FootprintChecker& checker) const;
+  bool planBlocked(const Costmap& costmap) const;
   bool replan(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap, const std::string& reason,
               CycleRecord& record);
   bool optimizeLocal(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,

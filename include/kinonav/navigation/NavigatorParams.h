@@ -3,6 +3,7 @@
 /// Settings of the closed-loop navigator: goals, global planner, local planner (TEB over a
 /// horizon of the global trajectory), controller and replanning policy.
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -55,6 +56,9 @@ struct NavigatorParams {
   double replan_period = 0.0;          ///< replan at least this often [s]; 0 = only on events
   double deviation_tolerance = 0.5;    ///< replan when the robot is farther than this from the plan [m]
   double blocked_check_distance = 0.0; ///< check this much of the remaining plan for blockage [m]; 0 = all
+  /// A plan sample on a costmap cell of at least this Nav2 cost blocks the plan (the front end's
+  /// hard constraint: 253 = the centre within the inscribed radius of an obstacle).
+  int blocked_cost = 253;
   double goal_tolerance_xy = 0.15;     ///< [m]
   double goal_tolerance_yaw = 0.15;    ///< [rad]
   double goal_tolerance_speed = 0.05;  ///< the robot counts as at rest below this speed [m/s]

@@ -1,0 +1,9 @@
+# Paper Table II, group 3: the same start and goal for Kinodynamic A* + TEB and for traditional
+# A* (grid_astar + TimeParameterization) + TEB (--planner grid_astar); the map is fully known.
+map: ../maps/polygon_world_30m.yaml
+robot: ../robots/jueying_mini.yaml
+start: {x: 2.0, y: 27.0, yaw: 0.0}
+goal: {x: 15.0, y: 17.0, yaw: 0.0}
+planner: {name: kinodynamic_astar, time_limit: 2.0}
+time_limit: 120
+seed: 3

@@ -1,0 +1,80 @@
+#include "kinonav/navigation/BridgeRobotBackend.h"
+
+#include "kinonav/common/Angles.h"
+#include "kinonav/common/InputError.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+namespace kinonav {
+
+bridge::Ipv4Endpoint BridgeRobotBackend::parseEndpoint(const std::string& text, const std::string& option) {
+  bridge::Ipv4Endpoint e;
+  std::string why;
+  if (!bridge::Ipv4Endpoint::tryParse(text, e, &why)) throw InputError(option, "", why + ", got '" + text + "'");
+  if (e.port == 0) throw InputError(option, "", "port 0 is not a destination, got '" + text + "'");
+  return e;
+}
+
+BridgeRobotBackend::BridgeRobotBackend(const RobotModel& robot, const bridge::Ipv4Endpoint& robotEndpoint,
+                                       PlanarPose mapStart, BridgeRobotBackendParams params)
+    : robotEndpoint_(robotEndpoint), mapStart_(mapStart) {
+  bridge::DeepRoboticsDriverConfig config;
+  config.robot = robotEndpoint;
+  config.local = params.local;
+  driver_ = std::make_unique<bridge::DeepRoboticsDriver>(config);
+  bridge::CommandStreamerParams sp;
+  sp.rate_hz = params.stream_rate_hz;
+  streamer_ = std::make_unique<bridge::CommandStreamer>(*driver_, robot, sp);
+  streamer_->start();
+  // Wait for the first odometry: it fixes map <- odom.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(params.connect_timeout);
+  Odometry first;
+  while (!streamer_->latestOdometry(first)) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      streamer_->stop();
+      throw std::runtime_error("bridge: no odometry from " + robotEndpoint.toString() + " on " + params.local.toString() +
+                               " within " + std::to_string(params.connect_timeout) + " s (is kinonav-simrobot running?)");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  odomX0_ = first.x;
+  odomY0_ = first.y;
+  odomYaw0_ = first.yaw;
+  start_ = std::chrono::steady_clock::now();
+}
+
+BridgeRobotBackend::~BridgeRobotBackend() {
+  if (streamer_) streamer_->stop();
+}
+
+double BridgeRobotBackend::now() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void BridgeRobotBackend::setCommand(const BodyVelocity& command) { streamer_->setSetpoint(command); }
+
+void BridgeRobotBackend::advanceTo(double t) {
+  const auto due = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(t));
+  std::this_thread::sleep_until(due);
+}
+
+Odometry BridgeRobotBackend::odometry() const {
+  Odometry o;
+  streamer_->latestOdometry(o);
+  // map <- odom: rotate by (start yaw - first odometry yaw) about the first odometry position.
+  const double dYaw = mapStart_.yaw - odomYaw0_;
+  const double c = std::cos(dYaw), s = std::sin(dYaw);
+  const double dx = o.x - odomX0_, dy = o.y - odomY0_;
+  Odometry m = o;
+  m.x = mapStart_.x + c * dx - s * dy;
+  m.y = mapStart_.y + s * dx + c * dy;
+  m.yaw = normalizeAngle(o.yaw + dYaw);
+  m.vx_world = c * o.vx_world - s * o.vy_world;
+  m.vy_world = s * o.vx_world + c * o.vy_world;
+  m.stamp = now();
+  return m;
+}
+
+}  // namespace kinonav
