@@ -1,0 +1,58 @@
+// The per-cycle sensing work of the navigation loop on the bundled 30 m polygon world
+// (600 x 600 cells, 0.05 m): a 360-beam lidar sweep, folding it into the belief, and the full
+// costmap rebuild (distance field + Nav2 costs) the planners read at every local cycle (10 Hz).
+//   ./build/bench_micro --benchmark_filter=Navigation
+#include "kinonav/map/MapIO.h"
+#include "kinonav/navigation/CostmapUpdater.h"
+#include "kinonav/navigation/LidarSensor.h"
+#include "kinonav/robot/RobotModel.h"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+struct Fixture {
+  kinonav::OccupancyGrid known;
+  kinonav::SimWorld world;
+  kinonav::RobotModel robot;
+};
+
+const Fixture& fixture() {
+  static const Fixture f = [] {
+    Fixture x;
+    x.known = kinonav::loadMap(std::string(KINONAV_SOURCE_DIR) + "/maps/polygon_world_30m.yaml");
+    x.world = kinonav::SimWorld(x.known);
+    x.world.addObstacle(kinonav::Shape::box({12.0, 12.5}, 1.2, 1.2, 0.4));
+    x.robot = kinonav::RobotModel::fromYaml(std::string(KINONAV_SOURCE_DIR) + "/robots/jueying_mini.yaml");
+    return x;
+  }();
+  return f;
+}
+
+void BM_NavigationLidarScan(benchmark::State& state) {
+  const Fixture& f = fixture();
+  kinonav::LidarParams p;
+  p.beams = static_cast<int>(state.range(0));
+  kinonav::LidarSensor lidar(p, 1);
+  double x = 2.0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(lidar.scan(f.world, x, 2.0, 0.7, 0.0));
+    x = x > 10.0 ? 2.0 : x + 0.05;
+  }
+}
+BENCHMARK(BM_NavigationLidarScan)->Arg(360)->Arg(720)->Unit(benchmark::kMicrosecond);
+
+void BM_NavigationIntegrateAndRebuild(benchmark::State& state) {
+  const Fixture& f = fixture();
+  kinonav::LidarSensor lidar;
+  kinonav::CostmapUpdater updater(f.known, f.robot);
+  const kinonav::LaserScan scan = lidar.scan(f.world, 10.0, 11.0, 0.0, 0.0);
+  for (auto _ : state) {
+    updater.integrate(scan);
+    benchmark::DoNotOptimize(updater.costmap());
+  }
+  state.counters["rebuild_ms"] = 1e3 * updater.lastRebuildSeconds();
+}
+BENCHMARK(BM_NavigationIntegrateAndRebuild)->Unit(benchmark::kMillisecond);
+
+}  // namespace
