@@ -1,0 +1,50 @@
+#pragma once
+/// \file
+/// Any PlannerRegistry planner as the navigator's global planner.
+///
+/// - Control planners (kinodynamic_astar, sst, rrt, ...): the front end's problem from
+///   makeControlSetup() on the current costmap (double integrator, centre below the inscribed cost,
+///   KinodynamicObjective), started at the robot's position AND world-frame velocity, goal at rest.
+///   Kinodynamic A* also gets the robot's current acceleration, so the new plan joins the executed
+///   motion smoothly. The path becomes a Trajectory with toTrajectory().
+/// - Geometric planners (grid_astar, rrtstar, ...): SE(2) with the footprint validity checker
+///   (grid_astar plans on the costmap's cells below the inscribed cost), from the robot's pose; the
+///   path is timed by TimeParameterization, which starts and ends at rest: a position-only front end
+///   ignores the robot's velocity (the paper's Fig. 4 point).
+///
+/// Parameters: `rho` and `rho_c` set the control problem's objective (eq. 5, 13) and, like every
+/// other key, are also handed to the planner's ParamSet when it declares them; unknown keys are an
+/// InputError naming the planner. `goal_tolerance` [m] (default 0.1) and `goal_velocity_tolerance`
+/// [m/s] (default 0.1) shape the goal region; `sample_period` [s] (default 0.05) the output.
+
+#include "kinonav/navigation/GlobalPlanner.h"
+#include "kinonav/robot/RobotModel.h"
+
+#include <map>
+#include <string>
+
+namespace kinonav {
+
+class RegistryGlobalPlanner : public GlobalPlanner {
+public:
+  /// Checks the name against the registry and the parameters against a planner instance (on an
+  /// empty map), so bad settings fail before the run: InputError naming \p source.
+  RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSettings settings, const std::string& source = "planner");
+
+  std::string name() const override { return settings_.name; }
+  GlobalPlanResult plan(const GlobalPlanRequest& request) override;
+  bool isKinodynamic() const { return control_; }
+
+private:
+  GlobalPlanResult planControl(const GlobalPlanRequest& request);
+  GlobalPlanResult planGeometric(const GlobalPlanRequest& request);
+
+  RobotModel robot_;
+  GlobalPlannerSettings settings_;
+  bool control_ = false;
+  std::map<std::string, std::string> plannerParams_;  ///< the keys the planner itself declares
+  double rho_ = 1.0, rhoC_ = 1.0;
+  double goalTolerance_ = 0.1, goalVelocityTolerance_ = 0.1, samplePeriod_ = 0.05;
+};
+
+}  // namespace kinonav
