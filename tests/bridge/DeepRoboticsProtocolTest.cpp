@@ -1,10 +1,15 @@
 #include "kinonav/bridge/DeepRoboticsProtocol.h"
 #include "kinonav/bridge/LittleEndian.h"
 
+#include "TestSupport.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <limits>
 #include <random>
 #include <vector>
@@ -240,4 +245,58 @@ TEST(DeepRoboticsProtocol, RejectCounterCountsPerReason) {
   EXPECT_EQ(c.count(PacketError::kUnknownCode), 0u);
   EXPECT_EQ(c.total(), 3u);
   EXPECT_STREQ(describe(PacketError::kNonFinite), "NaN or infinite value");
+}
+
+TEST(DeepRoboticsProtocol, SeedCorpusMatchesTheDocumentedLayout) {
+  // tests/fuzz/make_corpus.py writes these with Python's struct module from the layout in
+  // docs/driver-protocol.md: an independent encoder to check ours against.
+  auto read = [](const std::string& name) {
+    std::ifstream in(test::sourcePath("tests/fuzz/corpus/packets/" + name), std::ios::binary);
+    EXPECT_TRUE(in.good()) << name;
+    return std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  const auto valid = read("state_valid");
+  const StateParse s = parseState(valid.data(), valid.size());
+  ASSERT_EQ(s.error, PacketError::kNone);
+  EXPECT_EQ(s.odometry.stamp, 12.5);
+  EXPECT_EQ(s.odometry.yaw, 1.2);
+  EXPECT_EQ(s.odometry.yaw_rate, 0.3);
+  EXPECT_EQ(s.odometry.ax, 0.1);
+  EXPECT_EQ(s.odometry.x, 1.0);
+  EXPECT_EQ(s.odometry.y, 2.0);
+  EXPECT_EQ(s.odometry.vx_world, 0.4);
+  EXPECT_EQ(s.odometry.vx_body, 0.35);
+  EXPECT_EQ(s.odometry.vy_body, -0.2);
+  std::uint8_t again[kStatePacketSize];
+  encodeState(s.odometry, again);
+  EXPECT_EQ(std::memcmp(again, valid.data(), kStatePacketSize), 0);
+  const std::pair<const char*, PacketError> states[] = {
+      {"state_nan_x", PacketError::kNonFinite},           {"state_inf_vx_body", PacketError::kNonFinite},
+      {"state_truncated", PacketError::kWrongSize},       {"state_wrong_payload_size", PacketError::kWrongPayloadSize},
+      {"state_wrong_type", PacketError::kWrongType},      {"state_header_only", PacketError::kWrongSize},
+      {"cmd_vx", PacketError::kUnknownCode},              {"empty", PacketError::kWrongSize}};
+  for (const auto& [name, error] : states) {
+    const auto b = read(name);
+    EXPECT_EQ(parseState(b.data(), b.size()).error, error) << name;
+  }
+  const std::pair<const char*, std::int32_t> commands[] = {
+      {"cmd_heartbeat", kHeartbeat},   {"cmd_autonomous", kAutonomousMode}, {"cmd_manual", kManualMode},
+      {"cmd_stand_toggle", kStandToggle}, {"cmd_soft_estop", kSoftEmergencyStop}, {"cmd_vx", kVelocityX},
+      {"cmd_vy", kVelocityY},          {"cmd_yaw_rate", kYawRate}};
+  for (const auto& [name, code] : commands) {
+    const auto b = read(name);
+    const CommandParse c = parseCommand(b.data(), b.size());
+    ASSERT_EQ(c.error, PacketError::kNone) << name;
+    EXPECT_EQ(c.command.code, code) << name;
+  }
+  const auto vy = read("cmd_vy");
+  EXPECT_EQ(parseCommand(vy.data(), vy.size()).command.payload, -0.25);
+  for (const auto& [name, error] : std::vector<std::pair<const char*, PacketError>>{
+           {"cmd_vx_nan", PacketError::kNonFinite},
+           {"cmd_vx_wrong_size_field", PacketError::kWrongPayloadSize},
+           {"cmd_unknown_code", PacketError::kUnknownCode},
+           {"state_valid", PacketError::kWrongSize}}) {
+    const auto b = read(name);
+    EXPECT_EQ(parseCommand(b.data(), b.size()).error, error) << name;
+  }
 }

@@ -1,0 +1,74 @@
+# libFuzzer target for the DeepRobotics packet parsers (src/bridge/DeepRoboticsProtocol.cpp).
+#
+# libFuzzer exists only in clang, and the rest of the project is usually built with gcc. So the
+# fuzz binary is not a normal target of the main compiler: a custom command compiles the
+# parser's own sources (they need nothing but the C++ standard library) with clang++ and
+# -fsanitize=fuzzer,address,undefined, whatever CMAKE_CXX_COMPILER is. That keeps the
+# sanitizer flags out of every other target and needs no ExternalProject. Without a clang++
+# whose libFuzzer runtime links (Debian: clang + libclang-rt-14-dev), the target and its test
+# are skipped with a message.
+
+set(_fuzz_name fuzz_packet_parser)
+set(_fuzz_sources
+  "${PROJECT_SOURCE_DIR}/tests/fuzz/PacketParserFuzz.cpp"
+  "${PROJECT_SOURCE_DIR}/src/bridge/DeepRoboticsProtocol.cpp")
+set(_fuzz_headers
+  "${PROJECT_SOURCE_DIR}/include/kinonav/bridge/DeepRoboticsProtocol.h"
+  "${PROJECT_SOURCE_DIR}/include/kinonav/bridge/LittleEndian.h"
+  "${PROJECT_SOURCE_DIR}/include/kinonav/robot/Odometry.h")
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(KINONAV_FUZZ_CXX "${CMAKE_CXX_COMPILER}" CACHE FILEPATH "clang++ used for libFuzzer targets")
+else()
+  find_program(KINONAV_FUZZ_CXX NAMES clang++ clang++-16 clang++-15 clang++-14 DOC "clang++ used for libFuzzer targets")
+endif()
+
+if(KINONAV_FUZZ_CXX AND NOT DEFINED KINONAV_FUZZ_WORKS)
+  # Does this clang link a libFuzzer binary with ASan and UBSan? (clang without the runtime
+  # package compiles but fails to link.)
+  set(_probe_dir "${PROJECT_BINARY_DIR}/fuzz-probe")
+  file(MAKE_DIRECTORY "${_probe_dir}")
+  file(WRITE "${_probe_dir}/probe.cpp"
+    "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")
+  execute_process(
+    COMMAND "${KINONAV_FUZZ_CXX}" -fsanitize=fuzzer,address,undefined "${_probe_dir}/probe.cpp" -o "${_probe_dir}/probe"
+    RESULT_VARIABLE _probe_result OUTPUT_QUIET ERROR_QUIET)
+  if(_probe_result EQUAL 0)
+    set(KINONAV_FUZZ_WORKS ON CACHE INTERNAL "clang++ links -fsanitize=fuzzer")
+  else()
+    set(KINONAV_FUZZ_WORKS OFF CACHE INTERNAL "clang++ links -fsanitize=fuzzer")
+  endif()
+endif()
+
+if(NOT KINONAV_FUZZ_CXX OR NOT KINONAV_FUZZ_WORKS)
+  message(STATUS "fuzz: no clang++ with a working libFuzzer runtime (Debian: clang, libclang-rt-14-dev): "
+                 "${_fuzz_name} and its 'fuzz' test are skipped")
+  return()
+endif()
+message(STATUS "fuzz: ${_fuzz_name} built with ${KINONAV_FUZZ_CXX}")
+
+set(_fuzz_bin "${PROJECT_BINARY_DIR}/${_fuzz_name}")
+add_custom_command(
+  OUTPUT "${_fuzz_bin}"
+  COMMAND "${KINONAV_FUZZ_CXX}" -std=c++17 -g -O1 -fno-omit-frame-pointer
+          -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+          -I "${PROJECT_SOURCE_DIR}/include" ${_fuzz_sources} -o "${_fuzz_bin}"
+  DEPENDS ${_fuzz_sources} ${_fuzz_headers}
+  COMMENT "Building ${_fuzz_name} with clang++ (libFuzzer + ASan + UBSan)"
+  VERBATIM)
+add_custom_target(${_fuzz_name} ALL DEPENDS "${_fuzz_bin}")
+
+# New inputs go to a corpus directory in the build tree (the first directory libFuzzer is given);
+# the committed seeds are read only. Crash reproducers land in fuzz/artifacts/.
+set(_fuzz_work "${PROJECT_BINARY_DIR}/fuzz")
+add_test(NAME ${_fuzz_name}_dirs
+         COMMAND "${CMAKE_COMMAND}" -E make_directory "${_fuzz_work}/corpus-packets" "${_fuzz_work}/artifacts")
+set_tests_properties(${_fuzz_name}_dirs PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_packet_dirs)
+add_test(NAME ${_fuzz_name}
+         COMMAND "${_fuzz_bin}" -max_total_time=20 -print_final_stats=1
+                 "-dict=${PROJECT_SOURCE_DIR}/tests/fuzz/packets.dict"
+                 "-artifact_prefix=${_fuzz_work}/artifacts/"
+                 "${_fuzz_work}/corpus-packets" "${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/packets")
+set_tests_properties(${_fuzz_name} PROPERTIES
+  LABELS fuzz TIMEOUT 120 FIXTURES_REQUIRED fuzz_packet_dirs
+  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
