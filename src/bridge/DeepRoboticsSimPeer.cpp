@@ -21,6 +21,8 @@ void SimPeerParams::validate() const {
   if (!std::isfinite(state_rate_hz) || !(state_rate_hz > 0.0) || state_rate_hz > 1000.0)
     throw std::invalid_argument("simulated robot: state_rate_hz must be in (0, 1000], got " +
                                 std::to_string(state_rate_hz));
+  for (int s : {native_signs.vx, native_signs.vy, native_signs.wz})
+    if (s != 1 && s != -1) throw std::invalid_argument("simulated robot: native_signs must be 1 or -1");
 }
 
 DeepRoboticsSimPeer::DeepRoboticsSimPeer(const RobotModel& robot, SimPeerParams params)
@@ -71,7 +73,8 @@ void DeepRoboticsSimPeer::handle(const std::uint8_t* data, std::size_t size, dou
         break;
       }
       const int axis = c.code == kVelocityX ? 0 : (c.code == kVelocityY ? 1 : 2);
-      requested_[axis] = c.payload;
+      const int sign[3] = {params_.native_signs.vx, params_.native_signs.vy, params_.native_signs.wz};
+      requested_[axis] = sign[axis] * c.payload;  // the log keeps the value as received
       last_velocity_ns_ = t_ns;
       applyCommand();
       break;

@@ -155,6 +155,27 @@ TEST(CommandStreamer, SendsTheTrajectorysBodyFrameVelocitiesAfterClampingAndSign
   EXPECT_EQ(s.setpoint_watchdog_trips, 0u);
 }
 
+TEST(CommandStreamer, MatchingSignTablesMoveTheRobotAsPlanned) {
+  RobotModel robot = lite3();
+  robot.driver_signs = {-1, -1, 1};
+  SimPeerParams native;
+  native.native_signs = robot.driver_signs;  // a robot whose native x and y point backwards and right
+  Loopback loop(robot, native);
+  CommandStreamer streamer(*loop.driver, robot);
+  streamer.start();
+  holdSetpoint(streamer, {0.3, 0.2, -0.4}, 1.2);  // > 5 time constants of the body's lag
+  const Odometry o = loop.peer->odometry();
+  streamer.stop();
+  loop.shutdown();
+  EXPECT_NEAR(o.vx_body, 0.3, 0.01);
+  EXPECT_NEAR(o.vy_body, 0.2, 0.01);
+  EXPECT_NEAR(o.yaw_rate, -0.4, 0.01);
+  const auto received = test::velocityTriples(loop.peer->events());
+  ASSERT_FALSE(received.empty());
+  EXPECT_EQ(received[received.size() / 2].vx, -0.3);  // on the wire: the robot's own convention
+  EXPECT_EQ(received[received.size() / 2].vy, -0.2);
+}
+
 TEST(CommandStreamer, StaleSetpointBecomesZeroWithinTheTimeoutPlusOnePeriod) {
   Loopback loop(lite3());
   CommandStreamerParams p;  // 50 Hz, 200 ms

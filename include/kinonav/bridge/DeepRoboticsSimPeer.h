@@ -25,6 +25,10 @@ struct SimPeerParams {
   bool start_standing = true;     ///< lying down, the robot ignores velocity commands
   SimulatedQuadrupedParams sim;   ///< body dynamics
   PlanarPose start;               ///< initial pose
+  /// The emulated robot's own axis conventions: a received velocity v moves the body (REP-103)
+  /// by native_signs * v. kinonav-simrobot uses its robot file's driver.sign, so a bridge with
+  /// the same file moves it as planned and a bridge with a wrong sign table visibly does not.
+  AxisSigns native_signs;
   void validate() const;          ///< throws std::invalid_argument naming the parameter
 };
 

@@ -14,6 +14,7 @@ CommandLine::CommandLine(std::string command, std::string usage, std::string des
       usage_(std::move(usage)),
       description_(std::move(description)),
       positionalName_(std::move(positionalName)),
+      program_("kinonav " + command_),
       options_(std::move(options)) {
   options_.push_back({"help", "", "show this help"});
 }
@@ -25,8 +26,7 @@ const OptionSpec* CommandLine::find(const std::string& name) const {
 }
 
 void CommandLine::fail(const std::string& message) const {
-  throw UsageError("kinonav " + command_ + ": " + message + "\nusage: " + usage_ + "\n(see 'kinonav " + command_ +
-                   " --help')");
+  throw UsageError(program_ + ": " + message + "\nusage: " + usage_ + "\n(see '" + program_ + " --help')");
 }
 
 bool CommandLine::parse(const std::vector<std::string>& args) {

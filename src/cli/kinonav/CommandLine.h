@@ -44,10 +44,12 @@ public:
 
   std::string helpText() const;
   [[noreturn]] void fail(const std::string& message) const;
+  /// Name used in messages, "kinonav <command>" unless set (kinonav-simrobot sets its own).
+  void setProgramName(std::string name) { program_ = std::move(name); }
 
 private:
   const OptionSpec* find(const std::string& name) const;
-  std::string command_, usage_, description_, positionalName_;
+  std::string command_, usage_, description_, positionalName_, program_;
   std::vector<OptionSpec> options_;
   std::map<std::string, std::vector<std::string>> values_;
   std::vector<std::string> positional_;

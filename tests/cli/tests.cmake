@@ -1,0 +1,5 @@
+# The drive tests run kinonav-simrobot next to kinonav.
+if(TARGET test_cli AND TARGET kinonav_simrobot)
+  add_dependencies(test_cli kinonav_simrobot)
+  target_compile_definitions(test_cli PRIVATE KINONAV_SIMROBOT="$<TARGET_FILE:kinonav_simrobot>")
+endif()
