@@ -1,0 +1,271 @@
+#pragma once
+/// \file
+/// Kinodynamic A* (paper §III) as an OMPL control planner: search over constant-acceleration motion
+/// primitives of a double integrator with the OBVP heuristic (eq. 9-12), hard collision checks and
+/// the soft collision cost of eq. 13-19, closing with an analytic OBVP "shot" to the goal.
+
+#include "kinonav/planning/CellIndex.h"
+
+#include <ompl/base/Planner.h>
+#include <ompl/control/SpaceInformation.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace kinonav {
+
+class KinodynamicObjective;
+
+/// Why the last solve() stopped.
+enum class SearchTermination {
+  NotRun,
+  Solved,                ///< reached the goal (a goal node was expanded or a shot was taken)
+  OpenListExhausted,     ///< every reachable cell expanded: the goal is unreachable at this resolution
+  ExpansionLimit,        ///< max_expansions reached
+  TerminationCondition,  ///< the planner termination condition fired (time limit)
+  InvalidStart,          ///< no start state is valid (collision or outside the position bounds)
+  InvalidGoal            ///< every goal state is in collision or outside the position bounds
+};
+const char* toString(SearchTermination t);
+
+/// Counters of the last solve().
+struct SearchStatistics {
+  std::size_t expansions = 0;       ///< nodes taken from the open list and expanded
+  std::size_t generated = 0;        ///< nodes created (primitives that passed every check)
+  std::size_t decreaseKeys = 0;     ///< open cells whose node was replaced by a cheaper one
+  std::size_t shotsTried = 0;       ///< analytic expansions attempted
+  std::size_t shotsValid = 0;       ///< ... that passed every check
+  std::size_t validityChecks = 0;   ///< calls to the state validity checker
+  double bestGoalDistance = 0.0;    ///< goal distance of the returned path's end
+  double solutionCost = 0.0;        ///< g of the returned path's end
+};
+
+/// Kinodynamic A* for an ompl::control::SpaceInformation whose state space is a
+/// RealVectorStateSpace of dimension 2n (n positions, then n velocities) and whose control space
+/// is a RealVectorControlSpace of dimension n (accelerations), for any n >= 1.
+///
+/// Motion primitives: (2 mu + 1)^n constant accelerations spread over the control bounds (mu steps
+/// on each side of 0), each held for tau (eq. 6). At the first expansion from a moving start with a
+/// start acceleration set (setStartAcceleration), the current acceleration is kept for several
+/// durations (tau/4 ... 2 tau) and only lattice accelerations within max_start_acceleration_jump of
+/// it are tried, so a replanned trajectory joins the executed one without an acceleration jump; if
+/// none of those survives, all primitives are tried.
+///
+/// Feasibility of a primitive: velocity inside the state space's velocity bounds per axis and
+/// inside max_speed in norm (when set) over the whole duration (velocity is affine in t, so both
+/// are checked exactly at the ends; a start above a limit may only move back towards it); position
+/// inside the state space's position bounds and si->isValid() at samples no more than
+/// collision_resolution apart along the motion (the condition after eq. 14).
+///
+/// Propagation: in closed form when the SpaceInformation's propagator is a
+/// kinonav::DoubleIntegratorPropagator, else through the user's propagator (si's StatePropagator
+/// called in steps of at most collision_resolution / v_cap, where v_cap is max_speed or the norm of
+/// the velocity bounds; the velocity rules are then checked at those steps).
+///
+/// Cost g: with a KinodynamicObjective, its primitiveCost() (eq. 8 + rho_c * eq. 18-19) and its
+/// rho, rho_c (the planner's rho / rho_c parameters are then ignored); otherwise effort + time,
+/// (|u|^2 + rho) tau per primitive.
+///
+/// Heuristic h = lambda_heuristic * J*, where J* is the OBVP cost (eq. 9-11) to the goal state
+/// minimised over durations T >= T_min, T_min = max(max_i |dp_i| / v_max_i, |dp| / max_speed).
+/// J*(T) is the least effort + rho T of ANY trajectory of duration T to the goal (no obstacles, no
+/// limits), and every feasible trajectory takes at least T_min under the velocity limits, so
+/// h <= the cost of every feasible completion: with lambda_heuristic = 1 it is admissible for the
+/// collision-free problem, and also with rho_c > 0 because the soft term only adds (F >= 0). It is
+/// also consistent (a primitive followed by any completion is itself a completion), so with
+/// lambda = 1 nodes leave the open list in non-decreasing f. With a goal tolerance the search stops
+/// within the tolerance of the goal, where h (aimed at the goal state itself) may exceed the
+/// remaining cost by at most the cost of that last stretch.
+///
+/// Search: one node per cell of (position cells of size `resolution`, velocity cells of size
+/// velocity_resolution unless that is 0); a cell is closed once expanded; a cheaper arrival in an open cell replaces
+/// its node and is pushed again (the stale heap entry is skipped when popped). The goal test uses
+/// the problem's goal (GoalRegion distance <= goal_tolerance when that parameter is > 0, else the
+/// goal's own isSatisfied). Within shot_distance of a goal state the OBVP cubic to it is tried; it
+/// is executed as constant-acceleration pieces (each cubic segment of at most tau/2 becomes two
+/// pieces holding a(t_k + h/6) and a(t_k + 5h/6), which end exactly on the cubic's state at the
+/// segment's end) and those pieces are checked like primitives, and the shot's end is queued with
+/// f = g; a failed shot does not end the search. When the termination condition fires, the
+/// expansions run out or the open list empties, the path to the node closest to the goal is
+/// returned as an approximate solution (its end velocity is that node's own).
+class KinodynamicAStar : public ompl::base::Planner {
+public:
+  explicit KinodynamicAStar(const ompl::control::SpaceInformationPtr& si);
+  ~KinodynamicAStar() override;
+
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void clear() override;
+  void setup() override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  /// Duration of a motion primitive [s] (> 0).
+  void setTau(double tau);
+  double getTau() const { return tau_; }
+  /// Acceleration steps per side of 0 on each axis: (2 mu + 1)^n primitives (>= 1).
+  void setMu(unsigned int mu);
+  unsigned int getMu() const { return mu_; }
+  /// Time weight rho (> 0) when the objective is not a KinodynamicObjective.
+  void setRho(double rho);
+  double getRho() const { return rho_; }
+  /// Soft collision weight rho_c (>= 0); only a KinodynamicObjective (which holds the costmap)
+  /// applies a soft cost, with its own rho_c. Kept as a parameter for symmetry with the objective.
+  void setRhoC(double rhoC);
+  double getRhoC() const { return rhoC_; }
+  /// Heuristic weight lambda (>= 0; 1 = admissible, larger = greedier and faster).
+  void setLambdaHeuristic(double lambda);
+  double getLambdaHeuristic() const { return lambda_; }
+  /// Position cell size of the closed set [position units] (> 0).
+  void setResolution(double resolution);
+  double getResolution() const { return resolution_; }
+  /// Velocity cell size of the closed set: > 0 explicit, 0 = cells by position only (hybrid-A*
+  /// style, fastest, but starved when 0.5 u_max tau^2 is below `resolution`), < 0 (default) = one
+  /// lattice step of velocity change, min_i (u_max_i / mu) tau.
+  void setVelocityResolution(double resolution);
+  double getVelocityResolution() const { return velocityResolution_; }
+  /// Expansion budget (>= 1).
+  void setMaxExpansions(unsigned int n);
+  unsigned int getMaxExpansions() const { return maxExpansions_; }
+  /// Try the analytic shot from nodes within this position distance of a goal state (0 = never).
+  void setShotDistance(double d);
+  double getShotDistance() const { return shotDistance_; }
+  /// Accept states whose GoalRegion distance is <= this (0 = the goal's own threshold / test).
+  void setGoalTolerance(double tolerance);
+  double getGoalTolerance() const { return goalTolerance_; }
+  /// Largest distance between validity checks along a motion, in position units (0 = the
+  /// SpaceInformation's state validity checking resolution times the state space's maximum extent,
+  /// OMPL's own notion of the longest unchecked segment; note that the extent includes the velocity
+  /// axes). Set it to the costmap resolution for the paper's condition after eq. 14.
+  void setCollisionResolution(double resolution);
+  double getCollisionResolution() const { return collisionResolution_; }
+  /// Bound on |v| over the position axes (0 = only the per-axis bounds of the state space).
+  void setMaxSpeed(double speed);
+  double getMaxSpeed() const { return maxSpeed_; }
+  /// Largest per-axis change of acceleration at t = 0 from the start acceleration (negative = one
+  /// lattice step, the smallest value that always leaves lattice neighbours).
+  void setMaxStartAccelerationJump(double jump);
+  double getMaxStartAccelerationJump() const { return maxStartJump_; }
+
+  /// Acceleration the robot has at the start (n values) for smooth replanning; see the class comment.
+  void setStartAcceleration(const std::vector<double>& acceleration);
+  void clearStartAcceleration() { startAcceleration_.clear(); }
+  const std::vector<double>& getStartAcceleration() const { return startAcceleration_; }
+
+  SearchTermination lastTermination() const { return termination_; }
+  const SearchStatistics& lastStatistics() const { return stats_; }
+  /// Rho and rho_c the last solve used (the objective's when it is a KinodynamicObjective).
+  double effectiveRho() const { return effRho_; }
+  /// Called with (state values [p; v], g, f) each time a node is expanded (diagnostics and tests).
+  void setExpansionCallback(std::function<void(const double*, double, double)> callback) {
+    expansionCallback_ = std::move(callback);
+  }
+
+protected:
+  enum class NodeKind : std::uint8_t { Root, Primitive, ShotPiece, ShotEnd };
+
+  /// A search node; its state [p; v] and the control that led to it live in values_ at
+  /// index * stride_ (2n state values, then n control values).
+  struct Node {
+    double g = 0.0;
+    double h = 0.0;              ///< lambda-weighted heuristic
+    double duration = 0.0;       ///< duration of the control from the parent
+    std::uint64_t cell = 0;
+    std::uint32_t parent = CellIndex::kNone;
+    NodeKind kind = NodeKind::Root;
+    bool closed = false;
+  };
+  struct OpenEntry {
+    double f;
+    double h;
+    std::uint32_t node;
+  };
+  struct GoalTarget {
+    std::vector<double> state;  ///< [p; v]
+    bool freeVelocity = false;
+  };
+
+  double* stateOf(std::uint32_t i) { return values_.data() + static_cast<std::size_t>(i) * stride_; }
+  const double* stateOf(std::uint32_t i) const { return values_.data() + static_cast<std::size_t>(i) * stride_; }
+  double* controlOf(std::uint32_t i) { return stateOf(i) + 2 * n_; }
+  const double* controlOf(std::uint32_t i) const { return stateOf(i) + 2 * n_; }
+
+  void freeMemory();
+  void prepareProblem();
+  std::uint32_t addNode(const double* state, const double* control, double duration, std::uint32_t parent,
+                        double g, NodeKind kind);
+  void pushOpen(std::uint32_t node);
+  bool popOpen(std::uint32_t& node);
+
+  bool positionInBounds(const double* x) const;
+  bool velocityAllowed(const double* vStart, const double* v) const;
+  bool cellKey(const double* x, std::uint64_t& key) const;
+  double heuristic(const double* x) const;
+  double goalDistance(const double* x, bool& satisfied) const;
+
+  /// Checks a constant control from \p from over \p duration: fills \p end and the motion's cost.
+  bool checkMotion(const double* from, const double* u, double duration, double* end, double& cost);
+  void expand(std::uint32_t node);
+  void tryPrimitive(std::uint32_t parent, const double* u, double duration);
+  void tryShot(std::uint32_t node);
+  void noteGenerated(std::uint32_t node);
+  void buildSolution(std::uint32_t node, bool approximate, double distance);
+  void writeState(const double* x, ompl::base::State* s) const;
+
+  const ompl::control::SpaceInformation* siC_;
+
+  // Parameters.
+  double tau_ = 0.5;
+  unsigned int mu_ = 2;
+  double rho_ = 1.0;
+  double rhoC_ = 0.0;
+  double lambda_ = 1.0;
+  double resolution_ = 0.1;
+  double velocityResolution_ = -1.0;
+  unsigned int maxExpansions_ = 100000;
+  double shotDistance_ = 3.0;
+  double goalTolerance_ = 0.0;
+  double collisionResolution_ = 0.0;
+  double maxSpeed_ = 0.0;
+  double maxStartJump_ = -1.0;
+  std::vector<double> startAcceleration_;
+
+  // Problem, fixed by setup() / solve().
+  unsigned int n_ = 0;
+  std::size_t stride_ = 0;
+  bool closedForm_ = false;
+  const KinodynamicObjective* objective_ = nullptr;
+  double effRho_ = 1.0;
+  double effCollisionResolution_ = 0.0;
+  double effVelocityResolution_ = 0.0;
+  std::vector<double> posLow_, posHigh_, velLow_, velHigh_, uLow_, uHigh_, latticeStep_, speedCap_;
+  double speedCapNorm_ = 0.0;
+  std::vector<double> primitives_;  ///< (2 mu + 1)^n controls, n values each
+  std::vector<std::uint64_t> radix_;
+  std::vector<GoalTarget> targets_;
+
+  // Search.
+  std::vector<Node> nodes_;
+  std::vector<double> values_;
+  std::vector<OpenEntry> open_;
+  CellIndex cells_;
+  std::uint32_t closest_ = CellIndex::kNone;
+  double closestDistance_ = 0.0;
+  std::uint32_t bestShotEnd_ = CellIndex::kNone;
+  std::uint32_t solution_ = CellIndex::kNone;
+  SearchTermination termination_ = SearchTermination::NotRun;
+  SearchStatistics stats_;
+  std::function<void(const double*, double, double)> expansionCallback_;
+
+  // Scratch.
+  ompl::base::State* scratch_ = nullptr;
+  ompl::base::State* scratch2_ = nullptr;
+  ompl::control::Control* scratchControl_ = nullptr;
+  std::vector<double> samples_;
+
+  // States and controls handed out through getPlannerData (owned here, freed by clear()).
+  mutable std::vector<ompl::base::State*> exportedStates_;
+  mutable std::vector<ompl::control::Control*> exportedControls_;
+};
+
+}  // namespace kinonav

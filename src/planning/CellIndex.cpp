@@ -1,0 +1,56 @@
+#include "kinonav/planning/CellIndex.h"
+
+namespace kinonav {
+
+namespace {
+/// splitmix64 finaliser: spreads neighbouring cells over the table.
+inline std::uint64_t mix(std::uint64_t x) {
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ull;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebull;
+  x ^= x >> 31;
+  return x;
+}
+}  // namespace
+
+std::size_t CellIndex::slotOf(std::uint64_t key) const {
+  const std::size_t mask = slots_.size() - 1;
+  std::size_t i = static_cast<std::size_t>(mix(key)) & mask;
+  while (slots_[i].node != kNone && slots_[i].key != key) i = (i + 1) & mask;
+  return i;
+}
+
+std::uint32_t CellIndex::find(std::uint64_t key) const {
+  if (slots_.empty()) return kNone;
+  return slots_[slotOf(key)].node;
+}
+
+void CellIndex::set(std::uint64_t key, std::uint32_t node) {
+  if ((size_ + 1) * 2 > slots_.size()) grow();
+  const std::size_t i = slotOf(key);
+  if (slots_[i].node == kNone) {
+    ++size_;
+    used_.push_back(i);
+  }
+  slots_[i].key = key;
+  slots_[i].node = node;
+}
+
+void CellIndex::clear() {
+  for (std::size_t i : used_) slots_[i] = Slot{};
+  used_.clear();
+  size_ = 0;
+}
+
+void CellIndex::grow() {
+  std::vector<Slot> old;
+  old.swap(slots_);
+  slots_.assign(old.empty() ? 1024 : old.size() * 2, Slot{});
+  used_.clear();
+  size_ = 0;
+  for (const Slot& s : old)
+    if (s.node != kNone) set(s.key, s.node);
+}
+
+}  // namespace kinonav

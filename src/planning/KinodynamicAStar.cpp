@@ -1,0 +1,754 @@
+#include "kinonav/planning/KinodynamicAStar.h"
+
+#include "kinonav/planning/DoubleIntegratorGoal.h"
+#include "kinonav/planning/DoubleIntegratorPropagator.h"
+#include "kinonav/planning/KinodynamicObjective.h"
+#include "kinonav/planning/Obvp.h"
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/PlannerData.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace kinonav {
+
+namespace {
+
+constexpr double kEps = 1e-9;
+constexpr std::uint32_t kNone = CellIndex::kNone;
+constexpr unsigned int kMaxDim = 16;
+/// Durations of the keep-the-start-acceleration primitives, in units of tau.
+constexpr double kKeepDurations[] = {0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0};
+/// Goal states sampled from a GoalSampleableRegion for the heuristic and shots.
+constexpr unsigned int kMaxTargets = 8;
+
+double* valuesOf(ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
+const double* valuesOf(const ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
+double* valuesOf(oc::Control* c) { return c->as<oc::RealVectorControlSpace::ControlType>()->values; }
+
+double norm(const double* v, unsigned int n) {
+  double s = 0.0;
+  for (unsigned int i = 0; i < n; ++i) s += v[i] * v[i];
+  return std::sqrt(s);
+}
+
+void requirePositive(double value, const char* name) {
+  if (!std::isfinite(value) || !(value > 0.0))
+    throw std::invalid_argument(std::string("KinodynamicAStar: ") + name + " must be finite and > 0, got " +
+                                std::to_string(value));
+}
+void requireNonNegative(double value, const char* name) {
+  if (!std::isfinite(value) || value < 0.0)
+    throw std::invalid_argument(std::string("KinodynamicAStar: ") + name + " must be finite and >= 0, got " +
+                                std::to_string(value));
+}
+
+}  // namespace
+
+const char* toString(SearchTermination t) {
+  switch (t) {
+    case SearchTermination::NotRun: return "not run";
+    case SearchTermination::Solved: return "solved";
+    case SearchTermination::OpenListExhausted: return "goal unreachable (search exhausted)";
+    case SearchTermination::ExpansionLimit: return "expansion limit";
+    case SearchTermination::TerminationCondition: return "time limit";
+    case SearchTermination::InvalidStart: return "start in collision";
+    case SearchTermination::InvalidGoal: return "goal in collision";
+  }
+  return "?";
+}
+
+KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
+    : ob::Planner(si, "KinodynamicAStar"), siC_(si.get()) {
+  specs_.approximateSolutions = true;
+  specs_.directed = true;
+  specs_.optimizingPaths = true;
+  specs_.multithreaded = false;
+
+  declareParam<double>("tau", this, &KinodynamicAStar::setTau, &KinodynamicAStar::getTau, "0.05:0.05:2.0");
+  declareParam<unsigned int>("mu", this, &KinodynamicAStar::setMu, &KinodynamicAStar::getMu, "1:1:6");
+  declareParam<double>("rho", this, &KinodynamicAStar::setRho, &KinodynamicAStar::getRho, "0.01:0.01:100.0");
+  declareParam<double>("rho_c", this, &KinodynamicAStar::setRhoC, &KinodynamicAStar::getRhoC, "0.0:0.1:100.0");
+  declareParam<double>("lambda_heuristic", this, &KinodynamicAStar::setLambdaHeuristic,
+                       &KinodynamicAStar::getLambdaHeuristic, "0.0:0.1:10.0");
+  declareParam<double>("resolution", this, &KinodynamicAStar::setResolution, &KinodynamicAStar::getResolution,
+                       "0.01:0.01:2.0");
+  declareParam<double>("velocity_resolution", this, &KinodynamicAStar::setVelocityResolution,
+                       &KinodynamicAStar::getVelocityResolution, "-1.0:0.05:2.0");
+  declareParam<unsigned int>("max_expansions", this, &KinodynamicAStar::setMaxExpansions,
+                             &KinodynamicAStar::getMaxExpansions, "1:1000:10000000");
+  declareParam<double>("shot_distance", this, &KinodynamicAStar::setShotDistance,
+                       &KinodynamicAStar::getShotDistance, "0.0:0.5:50.0");
+  declareParam<double>("goal_tolerance", this, &KinodynamicAStar::setGoalTolerance,
+                       &KinodynamicAStar::getGoalTolerance, "0.0:0.05:5.0");
+  declareParam<double>("collision_resolution", this, &KinodynamicAStar::setCollisionResolution,
+                       &KinodynamicAStar::getCollisionResolution, "0.0:0.01:1.0");
+  declareParam<double>("max_speed", this, &KinodynamicAStar::setMaxSpeed, &KinodynamicAStar::getMaxSpeed,
+                       "0.0:0.05:10.0");
+  declareParam<double>("max_start_acceleration_jump", this, &KinodynamicAStar::setMaxStartAccelerationJump,
+                       &KinodynamicAStar::getMaxStartAccelerationJump, "-1.0:0.05:10.0");
+
+  addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(stats_.expansions); });
+  addPlannerProgressProperty("generated nodes INTEGER", [this] { return std::to_string(stats_.generated); });
+}
+
+KinodynamicAStar::~KinodynamicAStar() {
+  freeMemory();
+  if (scratch_ != nullptr) si_->freeState(scratch_);
+  if (scratch2_ != nullptr) si_->freeState(scratch2_);
+  if (scratchControl_ != nullptr) siC_->freeControl(scratchControl_);
+}
+
+void KinodynamicAStar::setTau(double tau) { requirePositive(tau, "tau"); tau_ = tau; }
+void KinodynamicAStar::setMu(unsigned int mu) {
+  if (mu < 1) throw std::invalid_argument("KinodynamicAStar: mu must be >= 1");
+  mu_ = mu;
+}
+void KinodynamicAStar::setRho(double rho) { requirePositive(rho, "rho"); rho_ = rho; }
+void KinodynamicAStar::setRhoC(double rhoC) { requireNonNegative(rhoC, "rho_c"); rhoC_ = rhoC; }
+void KinodynamicAStar::setLambdaHeuristic(double lambda) { requireNonNegative(lambda, "lambda_heuristic"); lambda_ = lambda; }
+void KinodynamicAStar::setResolution(double r) { requirePositive(r, "resolution"); resolution_ = r; }
+void KinodynamicAStar::setVelocityResolution(double r) {
+  if (!std::isfinite(r)) throw std::invalid_argument("KinodynamicAStar: velocity_resolution must be finite");
+  velocityResolution_ = r;
+}
+void KinodynamicAStar::setMaxExpansions(unsigned int n) {
+  if (n < 1) throw std::invalid_argument("KinodynamicAStar: max_expansions must be >= 1");
+  maxExpansions_ = n;
+}
+void KinodynamicAStar::setShotDistance(double d) { requireNonNegative(d, "shot_distance"); shotDistance_ = d; }
+void KinodynamicAStar::setGoalTolerance(double t) { requireNonNegative(t, "goal_tolerance"); goalTolerance_ = t; }
+void KinodynamicAStar::setCollisionResolution(double r) {
+  requireNonNegative(r, "collision_resolution");
+  collisionResolution_ = r;
+}
+void KinodynamicAStar::setMaxSpeed(double s) { requireNonNegative(s, "max_speed"); maxSpeed_ = s; }
+void KinodynamicAStar::setMaxStartAccelerationJump(double j) {
+  if (!std::isfinite(j)) throw std::invalid_argument("KinodynamicAStar: max_start_acceleration_jump must be finite");
+  maxStartJump_ = j;
+}
+void KinodynamicAStar::setStartAcceleration(const std::vector<double>& a) {
+  for (double x : a)
+    if (!std::isfinite(x)) throw std::invalid_argument("KinodynamicAStar: start acceleration must be finite");
+  startAcceleration_ = a;
+}
+
+void KinodynamicAStar::setup() {
+  ob::Planner::setup();
+  n_ = doubleIntegratorDimension(*siC_);  // throws ompl::Exception on other spaces
+  if (n_ > kMaxDim) throw ompl::Exception("KinodynamicAStar: at most 16 position dimensions");
+  if (scratch_ == nullptr) scratch_ = si_->allocState();
+  if (scratch2_ == nullptr) scratch2_ = si_->allocState();
+  if (scratchControl_ == nullptr) scratchControl_ = siC_->allocControl();
+}
+
+void KinodynamicAStar::freeMemory() {
+  for (ob::State* s : exportedStates_) si_->freeState(s);
+  for (oc::Control* c : exportedControls_) siC_->freeControl(c);
+  exportedStates_.clear();
+  exportedControls_.clear();
+  nodes_.clear();
+  values_.clear();
+  open_.clear();
+  cells_.clear();
+}
+
+void KinodynamicAStar::clear() {
+  ob::Planner::clear();
+  freeMemory();
+  termination_ = SearchTermination::NotRun;
+  stats_ = SearchStatistics{};
+  closest_ = bestShotEnd_ = solution_ = kNone;
+}
+
+void KinodynamicAStar::prepareProblem() {
+  n_ = doubleIntegratorDimension(*siC_);
+  stride_ = 3 * n_;
+  const auto* space = si_->getStateSpace()->as<ob::RealVectorStateSpace>();
+  const ob::RealVectorBounds& b = space->getBounds();
+  posLow_.assign(b.low.begin(), b.low.begin() + n_);
+  posHigh_.assign(b.high.begin(), b.high.begin() + n_);
+  velLow_.assign(b.low.begin() + n_, b.low.end());
+  velHigh_.assign(b.high.begin() + n_, b.high.end());
+  const ob::RealVectorBounds& cb = siC_->getControlSpace()->as<oc::RealVectorControlSpace>()->getBounds();
+  uLow_ = cb.low;
+  uHigh_ = cb.high;
+
+  closedForm_ = dynamic_cast<const DoubleIntegratorPropagator*>(siC_->getStatePropagator().get()) != nullptr;
+  objective_ = nullptr;
+  if (pdef_ && pdef_->hasOptimizationObjective())
+    objective_ = dynamic_cast<const KinodynamicObjective*>(pdef_->getOptimizationObjective().get());
+  effRho_ = objective_ != nullptr ? objective_->rho() : rho_;
+  effCollisionResolution_ = collisionResolution_ > 0.0
+                                ? collisionResolution_
+                                : si_->getStateValidityCheckingResolution() * space->getMaximumExtent();
+  if (!(effCollisionResolution_ > 0.0)) throw ompl::Exception("KinodynamicAStar: collision resolution must be > 0");
+
+  // Speed caps for T_min of the heuristic and for the generic propagation step.
+  speedCap_.assign(n_, 0.0);
+  for (unsigned int i = 0; i < n_; ++i) speedCap_[i] = std::max(std::fabs(velLow_[i]), std::fabs(velHigh_[i]));
+  speedCapNorm_ = norm(speedCap_.data(), n_);
+  if (maxSpeed_ > 0.0) speedCapNorm_ = std::min(speedCapNorm_, maxSpeed_);
+
+  // Acceleration lattice (eq. 6): mu steps on each side of 0 per axis.
+  std::vector<std::vector<double>> axis(n_);
+  latticeStep_.assign(n_, 0.0);
+  for (unsigned int i = 0; i < n_; ++i) {
+    const double lo = uLow_[i], hi = uHigh_[i];
+    if (lo <= 0.0 && hi >= 0.0) {
+      for (unsigned int k = mu_; k >= 1; --k) axis[i].push_back(lo * k / mu_);
+      axis[i].push_back(0.0);
+      for (unsigned int k = 1; k <= mu_; ++k) axis[i].push_back(hi * k / mu_);
+      latticeStep_[i] = std::max(-lo, hi) / mu_;
+    } else {
+      for (unsigned int k = 0; k <= 2 * mu_; ++k) axis[i].push_back(lo + (hi - lo) * k / (2.0 * mu_));
+      latticeStep_[i] = (hi - lo) / (2.0 * mu_);
+    }
+    // Collapse duplicates (a zero-width axis).
+    axis[i].erase(std::unique(axis[i].begin(), axis[i].end()), axis[i].end());
+  }
+  primitives_.clear();
+  std::vector<std::size_t> digit(n_, 0);
+  while (true) {
+    for (unsigned int i = 0; i < n_; ++i) primitives_.push_back(axis[i][digit[i]]);
+    unsigned int i = 0;
+    while (i < n_ && ++digit[i] == axis[i].size()) digit[i++] = 0;
+    if (i == n_) break;
+  }
+
+  // Velocity cells: by default one lattice step of velocity change (u_max / mu * tau), so that a
+  // node at rest and one that has just accelerated do not compete for the same cell. Cells by
+  // position alone make a primitive from rest that stays inside its (closed) start cell useless,
+  // which starves the search when 0.5 u_max tau^2 is below the cell size.
+  effVelocityResolution_ = velocityResolution_;
+  if (effVelocityResolution_ < 0.0) {
+    effVelocityResolution_ = std::numeric_limits<double>::infinity();
+    for (unsigned int i = 0; i < n_; ++i)
+      if (latticeStep_[i] > 0.0) effVelocityResolution_ = std::min(effVelocityResolution_, latticeStep_[i] * tau_);
+    if (!std::isfinite(effVelocityResolution_)) effVelocityResolution_ = 0.0;
+  }
+
+  // Cell keys: mixed radix over position (and velocity) cells.
+  radix_.clear();
+  long double total = 1.0L;
+  for (unsigned int i = 0; i < n_; ++i) {
+    const auto cells = static_cast<std::uint64_t>(std::floor((posHigh_[i] - posLow_[i]) / resolution_)) + 1;
+    radix_.push_back(cells);
+    total *= cells;
+  }
+  if (effVelocityResolution_ > 0.0)
+    for (unsigned int i = 0; i < n_; ++i) {
+      const auto cells = static_cast<std::uint64_t>(std::floor((velHigh_[i] - velLow_[i]) / effVelocityResolution_)) + 1;
+      radix_.push_back(cells);
+      total *= cells;
+    }
+  if (total > 9.0e18L)
+    throw ompl::Exception("KinodynamicAStar: resolution too fine for the state bounds (more than 2^63 cells)");
+
+  // Goal states for the heuristic and the shots.
+  targets_.clear();
+  if (const auto* sampleable = dynamic_cast<const ob::GoalSampleableRegion*>(pdef_->getGoal().get())) {
+    const auto* diGoal = dynamic_cast<const DoubleIntegratorGoal*>(sampleable);
+    const unsigned int count = std::min(sampleable->maxSampleCount(), kMaxTargets);
+    for (unsigned int k = 0; k < count; ++k) {
+      sampleable->sampleGoal(scratch_);
+      GoalTarget t;
+      t.state.assign(valuesOf(scratch_), valuesOf(scratch_) + 2 * n_);
+      t.freeVelocity = diGoal != nullptr && diGoal->velocityFree();
+      targets_.push_back(std::move(t));
+    }
+  }
+}
+
+bool KinodynamicAStar::positionInBounds(const double* x) const {
+  for (unsigned int i = 0; i < n_; ++i)
+    if (!(x[i] >= posLow_[i] && x[i] <= posHigh_[i])) return false;
+  return true;
+}
+
+bool KinodynamicAStar::velocityAllowed(const double* vStart, const double* v) const {
+  // Inside every limit, or (for a start above a limit) strictly back towards it.
+  for (unsigned int i = 0; i < n_; ++i) {
+    const double over = std::max({0.0, v[i] - velHigh_[i], velLow_[i] - v[i]});
+    if (over > kEps) {
+      const double overStart = std::max({0.0, vStart[i] - velHigh_[i], velLow_[i] - vStart[i]});
+      if (!(over < overStart)) return false;
+    }
+  }
+  if (maxSpeed_ > 0.0) {
+    const double s = norm(v, n_);
+    if (s > maxSpeed_ + kEps && !(s < norm(vStart, n_))) return false;
+  }
+  return true;
+}
+
+bool KinodynamicAStar::cellKey(const double* x, std::uint64_t& key) const {
+  key = 0;
+  std::uint64_t mult = 1;
+  for (unsigned int i = 0; i < n_; ++i) {
+    const double c = std::floor((x[i] - posLow_[i]) / resolution_);
+    if (!(c >= 0.0) || c >= static_cast<double>(radix_[i])) return false;
+    key += static_cast<std::uint64_t>(c) * mult;
+    mult *= radix_[i];
+  }
+  if (effVelocityResolution_ > 0.0)
+    for (unsigned int i = 0; i < n_; ++i) {
+      const std::uint64_t cells = radix_[n_ + i];
+      double c = std::floor((x[n_ + i] - velLow_[i]) / effVelocityResolution_);
+      c = std::clamp(c, 0.0, static_cast<double>(cells - 1));  // a start above the limits
+      key += static_cast<std::uint64_t>(c) * mult;
+      mult *= cells;
+    }
+  return true;
+}
+
+double KinodynamicAStar::heuristic(const double* x) const {
+  if (targets_.empty() || lambda_ == 0.0) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  for (const GoalTarget& t : targets_) {
+    const double* g = t.state.data();
+    // T_min: no feasible trajectory is faster than the velocity limits allow.
+    double tMin = 0.0, dp2 = 0.0;
+    for (unsigned int i = 0; i < n_; ++i) {
+      const double d = g[i] - x[i];
+      dp2 += d * d;
+      if (speedCap_[i] > 0.0) tMin = std::max(tMin, std::fabs(d) / speedCap_[i]);
+    }
+    if (maxSpeed_ > 0.0) tMin = std::max(tMin, std::sqrt(dp2) / maxSpeed_);
+    const ObvpResult r = t.freeVelocity ? obvpFreeVelocity(x, x + n_, g, n_, effRho_, tMin)
+                                        : obvp(x, x + n_, g, g + n_, n_, effRho_, tMin);
+    best = std::min(best, r.cost);
+  }
+  return lambda_ * best;
+}
+
+double KinodynamicAStar::goalDistance(const double* x, bool& satisfied) const {
+  writeState(x, scratch2_);
+  const ob::Goal* goal = pdef_->getGoal().get();
+  if (const auto* region = dynamic_cast<const ob::GoalRegion*>(goal)) {
+    const double d = region->distanceGoal(scratch2_);
+    satisfied = d <= (goalTolerance_ > 0.0 ? goalTolerance_ : region->getThreshold());
+    return d;
+  }
+  satisfied = goal->isSatisfied(scratch2_);
+  if (satisfied) return 0.0;
+  double best = std::numeric_limits<double>::infinity();
+  for (const GoalTarget& t : targets_) {
+    double d2 = 0.0;
+    for (unsigned int i = 0; i < n_; ++i) d2 += (x[i] - t.state[i]) * (x[i] - t.state[i]);
+    best = std::min(best, std::sqrt(d2));
+  }
+  return best;
+}
+
+void KinodynamicAStar::writeState(const double* x, ob::State* s) const {
+  std::copy(x, x + 2 * n_, valuesOf(s));
+}
+
+std::uint32_t KinodynamicAStar::addNode(const double* state, const double* control, double duration,
+                                        std::uint32_t parent, double g, NodeKind kind) {
+  const auto index = static_cast<std::uint32_t>(nodes_.size());
+  if (index == kNone) throw ompl::Exception("KinodynamicAStar: node pool exhausted");
+  Node node;
+  node.g = g;
+  node.duration = duration;
+  node.parent = parent;
+  node.kind = kind;
+  nodes_.push_back(node);
+  values_.insert(values_.end(), state, state + 2 * n_);
+  if (control != nullptr)
+    values_.insert(values_.end(), control, control + n_);
+  else
+    values_.insert(values_.end(), n_, 0.0);
+  return index;
+}
+
+void KinodynamicAStar::pushOpen(std::uint32_t node) {
+  const Node& nd = nodes_[node];
+  open_.push_back({nd.g + nd.h, nd.h, node});
+  // Min-heap on f; on equal f prefer the smaller h (deeper node).
+  std::push_heap(open_.begin(), open_.end(), [](const OpenEntry& a, const OpenEntry& b) {
+    return a.f > b.f || (a.f == b.f && a.h > b.h);
+  });
+}
+
+bool KinodynamicAStar::popOpen(std::uint32_t& node) {
+  while (!open_.empty()) {
+    std::pop_heap(open_.begin(), open_.end(), [](const OpenEntry& a, const OpenEntry& b) {
+      return a.f > b.f || (a.f == b.f && a.h > b.h);
+    });
+    const OpenEntry e = open_.back();
+    open_.pop_back();
+    const Node& nd = nodes_[e.node];
+    if (nd.closed) continue;
+    // Lazy deletion: a node whose cell now belongs to a cheaper node is stale.
+    if (nd.kind != NodeKind::ShotEnd && cells_.find(nd.cell) != e.node) continue;
+    node = e.node;
+    return true;
+  }
+  return false;
+}
+
+bool KinodynamicAStar::checkMotion(const double* from, const double* u, double duration, double* end,
+                                   double& cost) {
+  // Cost first (cheap); collision last.
+  double u2 = 0.0;
+  for (unsigned int i = 0; i < n_; ++i) u2 += u[i] * u[i];
+  cost = (u2 + effRho_) * duration;  // eq. 8
+  const bool soft = objective_ != nullptr && objective_->hasSoftCost();
+
+  if (closedForm_) {
+    DoubleIntegratorPropagator::integrate(from, u, duration, n_, end);
+    // Velocity is affine in t and every limit is convex: the ends decide.
+    if (!velocityAllowed(from + n_, end + n_)) return false;
+    if (!positionInBounds(end)) return false;
+    if (soft) cost = objective_->primitiveCost(from, from + n_, u, duration);
+    const double vmax = std::max(norm(from + n_, n_), norm(end + n_, n_));
+    const int I = std::max(1, static_cast<int>(std::ceil(vmax * duration / effCollisionResolution_)));
+    double* x = valuesOf(scratch_);
+    for (int i = 1; i <= I; ++i) {
+      DoubleIntegratorPropagator::integrate(from, u, duration * i / I, n_, x);
+      if (!positionInBounds(x)) return false;
+      ++stats_.validityChecks;
+      if (!si_->isValid(scratch_)) return false;
+    }
+    return true;
+  }
+
+  // The user's propagator, in steps no longer than collision_resolution at the speed cap.
+  const int I = std::max(1, static_cast<int>(std::ceil(speedCapNorm_ * duration / effCollisionResolution_)));
+  const double dt = duration / I;
+  std::copy(u, u + n_, valuesOf(scratchControl_));
+  writeState(from, scratch2_);
+  const auto& propagator = siC_->getStatePropagator();
+  double softSum = soft ? 0.5 * objective_->softCostRate(from, from + n_) : 0.0;
+  for (int i = 1; i <= I; ++i) {
+    propagator->propagate(scratch2_, scratchControl_, dt, scratch_);
+    const double* x = valuesOf(scratch_);
+    if (!positionInBounds(x) || !velocityAllowed(from + n_, x + n_)) return false;
+    ++stats_.validityChecks;
+    if (!si_->isValid(scratch_)) return false;
+    if (soft) softSum += (i == I ? 0.5 : 1.0) * objective_->softCostRate(x, x + n_);
+    std::swap(scratch_, scratch2_);
+  }
+  std::copy(valuesOf(scratch2_), valuesOf(scratch2_) + 2 * n_, end);
+  if (soft) cost += objective_->rhoC() * softSum * dt;
+  return true;
+}
+
+void KinodynamicAStar::tryPrimitive(std::uint32_t parent, const double* u, double duration) {
+  double from[2 * kMaxDim];
+  std::copy(stateOf(parent), stateOf(parent) + 2 * n_, from);  // values_ may grow below
+  double end[2 * kMaxDim];
+  const double g0 = nodes_[parent].g;
+
+  std::uint32_t existing = kNone;
+  std::uint64_t key = 0;
+  if (closedForm_) {
+    // Cheap rejections before any validity check: closed or cheaper cell.
+    DoubleIntegratorPropagator::integrate(from, u, duration, n_, end);
+    if (!cellKey(end, key)) return;
+    existing = cells_.find(key);
+    if (existing != kNone) {
+      if (nodes_[existing].closed) return;
+      double u2 = 0.0;
+      for (unsigned int i = 0; i < n_; ++i) u2 += u[i] * u[i];
+      if (g0 + (u2 + effRho_) * duration >= nodes_[existing].g) return;  // soft cost only adds
+    }
+  }
+  double cost = 0.0;
+  if (!checkMotion(from, u, duration, end, cost)) return;
+  if (!closedForm_) {
+    if (!cellKey(end, key)) return;
+    existing = cells_.find(key);
+    if (existing != kNone && nodes_[existing].closed) return;
+  }
+  const double g = g0 + cost;
+  if (existing != kNone && g >= nodes_[existing].g) return;
+
+  const std::uint32_t child = addNode(end, u, duration, parent, g, NodeKind::Primitive);
+  nodes_[child].cell = key;
+  nodes_[child].h = heuristic(end);
+  cells_.set(key, child);
+  if (existing != kNone) ++stats_.decreaseKeys;  // the old entry stays in the heap, stale
+  pushOpen(child);
+  noteGenerated(child);
+}
+
+void KinodynamicAStar::noteGenerated(std::uint32_t node) {
+  ++stats_.generated;
+  bool satisfied = false;
+  const double d = goalDistance(stateOf(node), satisfied);
+  if (closest_ == kNone || d < closestDistance_) {
+    closest_ = node;
+    closestDistance_ = d;
+  }
+}
+
+void KinodynamicAStar::expand(std::uint32_t node) {
+  const double* x = stateOf(node);
+  const bool movingStart = nodes_[node].kind == NodeKind::Root && norm(x + n_, n_) > kEps;
+  if (movingStart && startAcceleration_.size() == n_) {
+    const std::size_t before = nodes_.size();
+    const std::vector<double> a0 = startAcceleration_;
+    bool a0Feasible = true;
+    for (unsigned int i = 0; i < n_; ++i)
+      a0Feasible = a0Feasible && a0[i] >= uLow_[i] - kEps && a0[i] <= uHigh_[i] + kEps;
+    if (a0Feasible)
+      for (double k : kKeepDurations) tryPrimitive(node, a0.data(), k * tau_);
+    for (std::size_t p = 0; p < primitives_.size(); p += n_) {
+      bool near = true;
+      for (unsigned int i = 0; i < n_; ++i) {
+        const double jump = maxStartJump_ >= 0.0 ? maxStartJump_ : latticeStep_[i];
+        near = near && std::fabs(primitives_[p + i] - a0[i]) <= jump + kEps;
+      }
+      if (near) tryPrimitive(node, &primitives_[p], tau_);
+    }
+    if (nodes_.size() > before) return;
+    OMPL_INFORM("%s: no primitive near the start acceleration is feasible; trying all", getName().c_str());
+  }
+  for (std::size_t p = 0; p < primitives_.size(); p += n_) tryPrimitive(node, &primitives_[p], tau_);
+}
+
+void KinodynamicAStar::tryShot(std::uint32_t node) {
+  double from[2 * kMaxDim];
+  std::copy(stateOf(node), stateOf(node) + 2 * n_, from);
+  for (const GoalTarget& t : targets_) {
+    const double* g = t.state.data();
+    double d2 = 0.0;
+    for (unsigned int i = 0; i < n_; ++i) d2 += (g[i] - from[i]) * (g[i] - from[i]);
+    if (std::sqrt(d2) > shotDistance_) continue;
+    ++stats_.shotsTried;
+    const ObvpResult r = t.freeVelocity ? obvpFreeVelocity(from, from + n_, g, n_, effRho_)
+                                        : obvp(from, from + n_, g, g + n_, n_, effRho_);
+    if (!(r.T > kEps)) continue;  // already there: the goal test of the node decides
+    const Eigen::Map<const Eigen::VectorXd> p0(from, n_), v0(from + n_, n_), p1(g, n_), v1(g + n_, n_);
+    const ObvpCubic cubic = t.freeVelocity ? obvpFreeVelocityTrajectory(p0, v0, p1, r.T)
+                                           : obvpTrajectory(p0, v0, p1, v1, r.T);
+    // Acceleration is affine in t: inside the (convex) control box at both ends means inside throughout,
+    // and every piece's constant acceleration is a value of a(t).
+    const Eigen::VectorXd aStart = cubic.acceleration(0.0), aEnd = cubic.acceleration(r.T);
+    bool ok = true;
+    for (unsigned int i = 0; i < n_ && ok; ++i)
+      ok = aStart[i] >= uLow_[i] - kEps && aStart[i] <= uHigh_[i] + kEps && aEnd[i] >= uLow_[i] - kEps &&
+           aEnd[i] <= uHigh_[i] + kEps;
+    if (!ok) continue;
+
+    // Two constant-acceleration pieces per segment [t_k, t_k + h], holding a(t_k + h/6) then
+    // a(t_k + 5h/6) for h/2 each, end exactly on the cubic's position and velocity at t_k + h.
+    const int K = std::max(1, static_cast<int>(std::ceil(r.T / (0.5 * tau_))));
+    const double h = r.T / K;
+    std::vector<double> pieces;  // per piece: end state (2n), control (n), cost
+    pieces.reserve(static_cast<std::size_t>(2 * K) * (stride_ + 1));
+    double cur[2 * kMaxDim], end[2 * kMaxDim], u[kMaxDim];
+    std::copy(from, from + 2 * n_, cur);
+    for (int k = 0; k < K && ok; ++k)
+      for (double frac : {1.0 / 6.0, 5.0 / 6.0}) {
+        const Eigen::VectorXd a = cubic.acceleration(k * h + frac * h);
+        for (unsigned int i = 0; i < n_; ++i) u[i] = std::clamp(a[i], uLow_[i], uHigh_[i]);
+        double cost = 0.0;
+        if (!checkMotion(cur, u, 0.5 * h, end, cost)) {
+          ok = false;
+          break;
+        }
+        pieces.insert(pieces.end(), end, end + 2 * n_);
+        pieces.insert(pieces.end(), u, u + n_);
+        pieces.push_back(cost);
+        std::copy(end, end + 2 * n_, cur);
+      }
+    if (!ok) continue;
+    bool satisfied = false;
+    const double dist = goalDistance(cur, satisfied);
+    if (!satisfied) continue;  // e.g. a user's propagator that is not an exact double integrator
+    ++stats_.shotsValid;
+    std::uint32_t parent = node;
+    double gAcc = nodes_[node].g;
+    const std::size_t count = pieces.size() / (stride_ + 1);
+    for (std::size_t k = 0; k < count; ++k) {
+      const double* rec = &pieces[k * (stride_ + 1)];
+      gAcc += rec[stride_];
+      parent = addNode(rec, rec + 2 * n_, 0.5 * h, parent, gAcc,
+                       k + 1 == count ? NodeKind::ShotEnd : NodeKind::ShotPiece);
+    }
+    nodes_[parent].h = 0.0;
+    pushOpen(parent);
+    if (closest_ == kNone || dist < closestDistance_) {
+      closest_ = parent;
+      closestDistance_ = dist;
+    }
+    if (bestShotEnd_ == kNone || gAcc < nodes_[bestShotEnd_].g) bestShotEnd_ = parent;
+  }
+}
+
+ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  if (scratch_ == nullptr) setup();
+  prepareProblem();
+  nodes_.clear();
+  values_.clear();
+  open_.clear();
+  cells_.clear();
+  closest_ = bestShotEnd_ = solution_ = kNone;
+  closestDistance_ = std::numeric_limits<double>::infinity();
+  stats_ = SearchStatistics{};
+  termination_ = SearchTermination::NotRun;
+
+  // Goal states given explicitly must be valid places; sampled ones that are not are dropped.
+  const ob::Goal* goal = pdef_->getGoal().get();
+  const bool explicitGoal = goal->hasType(ob::GOAL_STATE) || goal->hasType(ob::GOAL_STATES) ||
+                            dynamic_cast<const DoubleIntegratorGoal*>(goal) != nullptr;
+  const bool hadTargets = !targets_.empty();
+  {
+    std::vector<GoalTarget> valid;
+    for (const GoalTarget& t : targets_) {
+      writeState(t.state.data(), scratch_);
+      ++stats_.validityChecks;
+      if (positionInBounds(t.state.data()) && si_->isValid(scratch_)) valid.push_back(t);
+    }
+    targets_ = std::move(valid);
+  }
+
+  // Starts: read directly (PlannerInputStates would also drop a start whose velocity is slightly
+  // above the limits, which the velocity rules handle); a start must be valid and inside the
+  // position bounds.
+  for (unsigned int i = 0; i < pdef_->getStartStateCount(); ++i) {
+    const ob::State* s = pdef_->getStartState(i);
+    const double* x = valuesOf(s);
+    ++stats_.validityChecks;
+    if (!positionInBounds(x) || !si_->isValid(s)) {
+      OMPL_WARN("%s: start state %u is invalid (collision or outside the position bounds)", getName().c_str(), i);
+      continue;
+    }
+    std::uint64_t key = 0;
+    cellKey(x, key);
+    if (cells_.find(key) != kNone) continue;  // two starts in one cell: keep the first
+    const std::uint32_t root = addNode(x, nullptr, 0.0, kNone, 0.0, NodeKind::Root);
+    nodes_[root].cell = key;
+    nodes_[root].h = heuristic(x);
+    cells_.set(key, root);
+    pushOpen(root);
+    noteGenerated(root);
+  }
+  if (nodes_.empty()) {
+    termination_ = SearchTermination::InvalidStart;
+    OMPL_ERROR("%s: no valid start state", getName().c_str());
+    return ob::PlannerStatus::INVALID_START;
+  }
+  if (hadTargets && targets_.empty() && explicitGoal) {
+    termination_ = SearchTermination::InvalidGoal;
+    OMPL_ERROR("%s: the goal state is invalid (collision or outside the position bounds)", getName().c_str());
+    return ob::PlannerStatus::INVALID_GOAL;
+  }
+
+  std::uint32_t solution = kNone;
+  termination_ = SearchTermination::OpenListExhausted;
+  std::uint32_t node = kNone;
+  while (true) {
+    if (ptc()) {
+      termination_ = SearchTermination::TerminationCondition;
+      break;
+    }
+    if (stats_.expansions >= maxExpansions_) {
+      termination_ = SearchTermination::ExpansionLimit;
+      break;
+    }
+    if (!popOpen(node)) break;
+    Node& nd = nodes_[node];
+    nd.closed = true;
+    ++stats_.expansions;
+    if (expansionCallback_) expansionCallback_(stateOf(node), nd.g, nd.g + nd.h);
+    bool satisfied = nd.kind == NodeKind::ShotEnd;
+    if (!satisfied) goalDistance(stateOf(node), satisfied);
+    if (satisfied) {
+      solution = node;
+      termination_ = SearchTermination::Solved;
+      break;
+    }
+    if (shotDistance_ > 0.0 && !targets_.empty()) tryShot(node);
+    expand(node);
+  }
+  // A valid shot found before the budget ran out is an exact solution.
+  if (solution == kNone && bestShotEnd_ != kNone) {
+    solution = bestShotEnd_;
+    OMPL_INFORM("%s: %s; returning the best shot found", getName().c_str(), toString(termination_));
+  }
+
+  solution_ = solution;
+  if (solution != kNone) {
+    bool satisfied = false;
+    stats_.bestGoalDistance = goalDistance(stateOf(solution), satisfied);
+    stats_.solutionCost = nodes_[solution].g;
+    buildSolution(solution, false, 0.0);
+    OMPL_INFORM("%s: solved after %zu expansions (%zu nodes), cost %g", getName().c_str(), stats_.expansions,
+                stats_.generated, stats_.solutionCost);
+    return {true, false};
+  }
+  stats_.bestGoalDistance = closestDistance_;
+  stats_.solutionCost = nodes_[closest_].g;
+  buildSolution(closest_, true, closestDistance_);
+  OMPL_INFORM("%s: %s after %zu expansions; approximate solution %g from the goal", getName().c_str(),
+              toString(termination_), stats_.expansions, closestDistance_);
+  return {true, true};
+}
+
+void KinodynamicAStar::buildSolution(std::uint32_t node, bool approximate, double distance) {
+  std::vector<std::uint32_t> chain;
+  for (std::uint32_t i = node; i != kNone; i = nodes_[i].parent) chain.push_back(i);
+  std::reverse(chain.begin(), chain.end());
+  auto path = std::make_shared<oc::PathControl>(si_);
+  writeState(stateOf(chain.front()), scratch_);
+  path->append(scratch_);
+  for (std::size_t k = 1; k < chain.size(); ++k) {
+    writeState(stateOf(chain[k]), scratch_);
+    std::copy(controlOf(chain[k]), controlOf(chain[k]) + n_, valuesOf(scratchControl_));
+    path->append(scratch_, scratchControl_, nodes_[chain[k]].duration);
+  }
+  ob::PlannerSolution psol(path);
+  psol.setPlannerName(getName());
+  if (approximate) psol.setApproximate(distance);
+  if (objective_ != nullptr) {
+    const ob::Cost c(nodes_[node].g);
+    psol.setOptimized(pdef_->getOptimizationObjective(), c, pdef_->getOptimizationObjective()->isSatisfied(c));
+  }
+  pdef_->addSolutionPath(psol);
+}
+
+void KinodynamicAStar::getPlannerData(ob::PlannerData& data) const {
+  ob::Planner::getPlannerData(data);
+  while (exportedStates_.size() < nodes_.size()) {
+    exportedStates_.push_back(si_->allocState());
+    exportedControls_.push_back(siC_->allocControl());
+  }
+  for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
+    writeState(stateOf(i), exportedStates_[i]);
+    std::copy(controlOf(i), controlOf(i) + n_, valuesOf(exportedControls_[i]));
+  }
+  for (std::uint32_t i = 0; i < nodes_.size(); ++i) {
+    const Node& nd = nodes_[i];
+    if (nd.kind == NodeKind::Root) {
+      data.addStartVertex(ob::PlannerDataVertex(exportedStates_[i]));
+      continue;
+    }
+    data.addEdge(ob::PlannerDataVertex(exportedStates_[nd.parent]), ob::PlannerDataVertex(exportedStates_[i]),
+                 oc::PlannerDataEdgeControl(exportedControls_[i], nd.duration));
+    if (nd.kind == NodeKind::ShotEnd || i == solution_) data.markGoalState(exportedStates_[i]);
+  }
+  data.properties["expansions INTEGER"] = std::to_string(stats_.expansions);
+  data.properties["generated nodes INTEGER"] = std::to_string(stats_.generated);
+  data.properties["decrease keys INTEGER"] = std::to_string(stats_.decreaseKeys);
+  data.properties["shots tried INTEGER"] = std::to_string(stats_.shotsTried);
+  data.properties["validity checks INTEGER"] = std::to_string(stats_.validityChecks);
+  data.properties["termination ENUM"] = toString(termination_);
+}
+
+}  // namespace kinonav

@@ -1,0 +1,31 @@
+#include "kinonav/planning/CellIndex.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <unordered_map>
+
+namespace {
+
+TEST(CellIndex, BehavesLikeAMapThroughGrowthAndClear) {
+  kinonav::CellIndex index;
+  std::unordered_map<std::uint64_t, std::uint32_t> reference;
+  std::mt19937_64 rng(1);
+  for (int round = 0; round < 3; ++round) {
+    for (int i = 0; i < 50000; ++i) {
+      const std::uint64_t key = rng() % 30000;  // many repeats: replacements
+      const auto node = static_cast<std::uint32_t>(rng() % 1000000);
+      index.set(key, node);
+      reference[key] = node;
+    }
+    EXPECT_EQ(index.size(), reference.size());
+    for (const auto& [key, node] : reference) ASSERT_EQ(index.find(key), node);
+    for (std::uint64_t key = 30000; key < 31000; ++key) ASSERT_EQ(index.find(key), kinonav::CellIndex::kNone);
+    index.clear();
+    reference.clear();
+    EXPECT_EQ(index.size(), 0u);
+    EXPECT_EQ(index.find(5), kinonav::CellIndex::kNone);
+  }
+}
+
+}  // namespace
