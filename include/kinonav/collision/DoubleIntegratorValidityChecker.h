@@ -1,0 +1,51 @@
+#pragma once
+/// \file
+/// OMPL state validity for the double integrator of the front end (paper §III): states of a
+/// RealVectorStateSpace of dimension 4, (x, y, vx, vy). The robot is reduced to its centre on the
+/// inflated costmap, as the paper's hard collision constraint does.
+
+#include "kinonav/map/Costmap.h"
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+
+#include <cstdint>
+#include <memory>
+
+namespace kinonav {
+
+struct DoubleIntegratorValidityOptions {
+  /// A position is valid when its cell cost is below this. The default 253 (INSCRIBED) rejects
+  /// centres within the inscribed radius, where the footprint collides at every heading;
+  /// 254 (LETHAL) rejects only obstacle cells (and everything outside the map).
+  std::uint8_t cost_threshold = costs::kInscribed;
+  /// Bound on the total speed sqrt(vx^2 + vy^2) [m/s]; 0 = only the per-axis bounds of the space.
+  double max_speed = 0.0;
+};
+
+/// Valid = inside the state space bounds (position box and per-axis velocity box), below the
+/// cost threshold, and within the total speed bound. clearance() is the costmap's distance to the
+/// nearest obstacle at the position (bilinear in the distance field) — approximate, as OMPL's
+/// specs say. Thread-safe for concurrent calls (read-only).
+class DoubleIntegratorValidityChecker : public ompl::base::StateValidityChecker {
+public:
+  /// Throws std::invalid_argument unless the space is a 4-D RealVectorStateSpace, \p costmap is
+  /// set, the threshold is in [1, 255] and max_speed is finite and >= 0.
+  DoubleIntegratorValidityChecker(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const Costmap> costmap,
+                                  DoubleIntegratorValidityOptions options = {});
+
+  bool isValid(const ompl::base::State* state) const override;
+  bool isValid(const ompl::base::State* state, double& dist) const override;
+  double clearance(const ompl::base::State* state) const override;
+
+  const Costmap& costmap() const { return *costmap_; }
+  const DoubleIntegratorValidityOptions& options() const { return options_; }
+  /// The same test on plain numbers (no bounds check): cost and speed only.
+  bool positionAndSpeedValid(double x, double y, double vx, double vy) const;
+
+private:
+  std::shared_ptr<const Costmap> costmap_;
+  DoubleIntegratorValidityOptions options_;
+};
+
+}  // namespace kinonav

@@ -1,0 +1,225 @@
+// OMPL validity checkers: the 4-D double-integrator checker against its definition on random
+// states, the SE(2) checker against the footprint checker, bad spaces rejected, threads.
+
+#include "kinonav/collision/DoubleIntegratorValidityChecker.h"
+#include "kinonav/collision/SE2ValidityChecker.h"
+
+#include "CollisionReference.h"
+
+#include <gtest/gtest.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+
+#include <cmath>
+#include <random>
+#include <thread>
+
+namespace kinonav {
+namespace {
+
+namespace ob = ompl::base;
+
+RobotModel boxRobot() {
+  RobotModel r;
+  r.name = "box";
+  r.source = "test robot";
+  r.max_vel_x = 1.0;
+  r.max_vel_x_backwards = 0.2;
+  r.max_vel_y = 0.3;
+  r.max_vel_theta = 1.0;
+  r.acc_lim_x = 1.0;
+  r.acc_lim_y = 0.5;
+  r.acc_lim_theta = 1.0;
+  r.footprint = {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}};
+  return r;
+}
+
+// 6 m x 5 m at 0.05 m with a few blocks.
+OccupancyGrid makeGrid() {
+  OccupancyGrid g(120, 100, 0.05, -1.0, -1.0);
+  auto block = [&](int x0, int y0, int x1, int y1) {
+    for (int cy = y0; cy < y1; ++cy)
+      for (int cx = x0; cx < x1; ++cx) g.set(cx, cy, CellState::Occupied);
+  };
+  block(30, 30, 40, 70);
+  block(70, 10, 90, 25);
+  block(80, 60, 85, 95);
+  return g;
+}
+
+ob::SpaceInformationPtr doubleIntegratorSpace(const OccupancyGrid& g, double vmaxX, double vmaxY) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(4);
+  ob::RealVectorBounds b(4);
+  b.setLow(0, g.originX());
+  b.setHigh(0, g.originX() + g.widthMeters());
+  b.setLow(1, g.originY());
+  b.setHigh(1, g.originY() + g.heightMeters());
+  b.setLow(2, -0.2);
+  b.setHigh(2, vmaxX);
+  b.setLow(3, -vmaxY);
+  b.setHigh(3, vmaxY);
+  space->setBounds(b);
+  return std::make_shared<ob::SpaceInformation>(space);
+}
+
+TEST(DoubleIntegratorValidityCheckerTest, MatchesItsDefinitionOnRandomStates) {
+  const OccupancyGrid g = makeGrid();
+  auto costmap = std::make_shared<const Costmap>(g, boxRobot());
+  auto si = doubleIntegratorSpace(g, 0.75, 0.3);
+  const DoubleIntegratorValidityChecker inscribed(si, costmap);
+  const DoubleIntegratorValidityChecker lethal(si, costmap, {costs::kLethal, 0.0});
+  const DoubleIntegratorValidityChecker speed(si, costmap, {costs::kInscribed, 0.5});
+  EXPECT_EQ(inscribed.getSpecs().clearanceComputationType, ob::StateValidityCheckerSpecs::APPROXIMATE);
+
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> ux(-1.3, 5.3), uy(-1.3, 4.3), uvx(-0.4, 0.9), uvy(-0.5, 0.5);
+  ob::ScopedState<ob::RealVectorStateSpace> s(si);
+  int valid = 0, inscribedOnly = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double x = ux(rng), y = uy(rng), vx = uvx(rng), vy = uvy(rng);
+    s[0] = x, s[1] = y, s[2] = vx, s[3] = vy;
+    const bool inBounds = x >= -1.0 && x <= 5.0 && y >= -1.0 && y <= 4.0 && vx >= -0.2 && vx <= 0.75 && vy >= -0.3 &&
+                          vy <= 0.3;
+    const std::uint8_t cost = costmap->cost(x, y);
+    ASSERT_EQ(inscribed.isValid(s.get()), inBounds && cost < 253) << x << " " << y << " cost " << int(cost);
+    ASSERT_EQ(lethal.isValid(s.get()), inBounds && cost < 254);
+    ASSERT_EQ(speed.isValid(s.get()), inBounds && cost < 253 && std::hypot(vx, vy) <= 0.5);
+    double dist = -1.0;
+    ASSERT_EQ(inscribed.isValid(s.get(), dist), inscribed.isValid(s.get()));
+    ASSERT_DOUBLE_EQ(dist, costmap->distance(x, y));
+    ASSERT_DOUBLE_EQ(inscribed.clearance(s.get()), costmap->distance(x, y));
+    valid += inscribed.isValid(s.get());
+    inscribedOnly += cost == costs::kInscribed && inBounds;
+  }
+  EXPECT_GT(valid, 2000);          // both answers occur
+  EXPECT_LT(valid, 18000);
+  EXPECT_GT(inscribedOnly, 100);   // the threshold matters on this map
+}
+
+TEST(DoubleIntegratorValidityCheckerTest, InscribedCentresCollideAtEveryHeading) {
+  // Why 253 is the default: a centre on an inscribed cell collides whatever the yaw.
+  const OccupancyGrid g = makeGrid();
+  const RobotModel robot = boxRobot();
+  const Costmap costmap(g, robot);
+  const FootprintChecker footprint(costmap, robot);
+  int checked = 0;
+  for (int cy = 0; cy < g.height(); ++cy)
+    for (int cx = 0; cx < g.width(); ++cx) {
+      if (costmap.cellCost(cx, cy) != costs::kInscribed) continue;
+      const Eigen::Vector2d c = g.cellCenter(cx, cy);
+      for (double yaw = -M_PI; yaw < M_PI; yaw += M_PI / 8) ASSERT_TRUE(footprint.inCollision(c.x(), c.y(), yaw));
+      ++checked;
+    }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(DoubleIntegratorValidityCheckerTest, RejectsWrongSpacesAndOptions) {
+  const OccupancyGrid g = makeGrid();
+  auto costmap = std::make_shared<const Costmap>(g, boxRobot());
+  auto se2 = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::SE2StateSpace>());
+  auto rv3 = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::RealVectorStateSpace>(3));
+  auto si = doubleIntegratorSpace(g, 0.75, 0.3);
+  EXPECT_THROW(DoubleIntegratorValidityChecker(se2, costmap), std::invalid_argument);
+  EXPECT_THROW(DoubleIntegratorValidityChecker(rv3, costmap), std::invalid_argument);
+  EXPECT_THROW(DoubleIntegratorValidityChecker(si, nullptr), std::invalid_argument);
+  EXPECT_THROW(DoubleIntegratorValidityChecker(si, costmap, {0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(DoubleIntegratorValidityChecker(si, costmap, {253, -1.0}), std::invalid_argument);
+  EXPECT_THROW(DoubleIntegratorValidityChecker(si, costmap, {253, std::nan("")}), std::invalid_argument);
+}
+
+TEST(SE2ValidityCheckerTest, AgreesWithTheFootprintCheckerAndBounds) {
+  const OccupancyGrid g = makeGrid();
+  const RobotModel robot = boxRobot();
+  const Costmap costmap(g, robot);
+  auto footprint = std::make_shared<const FootprintChecker>(costmap, robot);
+  auto space = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds b(2);
+  b.setLow(0, -0.5);  // tighter than the map in x
+  b.setHigh(0, 4.5);
+  b.setLow(1, -1.0);
+  b.setHigh(1, 4.0);
+  space->setBounds(b);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  const SE2ValidityChecker checker(si, footprint);
+  EXPECT_EQ(checker.getSpecs().clearanceComputationType, ob::StateValidityCheckerSpecs::EXACT);
+
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> ux(-1.2, 5.2), uy(-1.2, 4.2), ua(-M_PI, M_PI);
+  ob::ScopedState<ob::SE2StateSpace> s(si);
+  int valid = 0;
+  for (int k = 0; k < 5000; ++k) {
+    const double x = ux(rng), y = uy(rng), yaw = ua(rng);
+    s->setXY(x, y);
+    s->setYaw(yaw);
+    const bool inBounds = x >= -0.5 && x <= 4.5 && y >= -1.0 && y <= 4.0;
+    const bool free = !reference::inCollision(g, reference::placed(robot, x, y, yaw), true);
+    ASSERT_EQ(checker.isValid(s.get()), inBounds && free) << x << " " << y << " " << yaw;
+    ASSERT_EQ(checker.clearance(s.get()), footprint->signedDistance(x, y, yaw));
+    double dist = -1.0;
+    ASSERT_EQ(checker.isValid(s.get(), dist), inBounds && free);
+    ASSERT_EQ(dist, footprint->signedDistance(x, y, yaw));
+    valid += inBounds && free;
+  }
+  EXPECT_GT(valid, 1000);
+  EXPECT_LT(valid, 4500);
+  auto rv = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::RealVectorStateSpace>(3));
+  EXPECT_THROW(SE2ValidityChecker(rv, footprint), std::invalid_argument);
+  EXPECT_THROW(SE2ValidityChecker(si, nullptr), std::invalid_argument);
+}
+
+TEST(ValidityCheckersTest, ConcurrentCallsMatchSerialOnes) {
+  const OccupancyGrid g = makeGrid();
+  const RobotModel robot = boxRobot();
+  auto costmap = std::make_shared<const Costmap>(g, robot);
+  auto footprint = std::make_shared<const FootprintChecker>(*costmap, robot);
+  auto se2Space = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds b(2);
+  b.setLow(0, -1.0);
+  b.setHigh(0, 5.0);
+  b.setLow(1, -1.0);
+  b.setHigh(1, 4.0);
+  se2Space->setBounds(b);
+  auto se2 = std::make_shared<ob::SpaceInformation>(se2Space);
+  auto di = doubleIntegratorSpace(g, 0.75, 0.3);
+  const SE2ValidityChecker se2Checker(se2, footprint);
+  const DoubleIntegratorValidityChecker diChecker(di, costmap);
+
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> ux(-1.0, 5.0), uy(-1.0, 4.0), ua(-M_PI, M_PI), uv(-0.3, 0.3);
+  const int n = 3000;
+  std::vector<ob::State*> se2States, diStates;
+  for (int k = 0; k < n; ++k) {
+    ob::State* s = se2->allocState();
+    s->as<ob::SE2StateSpace::StateType>()->setXY(ux(rng), uy(rng));
+    s->as<ob::SE2StateSpace::StateType>()->setYaw(ua(rng));
+    se2States.push_back(s);
+    ob::State* d = di->allocState();
+    double* v = d->as<ob::RealVectorStateSpace::StateType>()->values;
+    v[0] = ux(rng), v[1] = uy(rng), v[2] = uv(rng), v[3] = uv(rng);
+    diStates.push_back(d);
+  }
+  std::vector<char> serialSe2(n), serialDi(n), parSe2(n), parDi(n);
+  for (int k = 0; k < n; ++k) {
+    serialSe2[k] = se2Checker.isValid(se2States[k]);
+    serialDi[k] = diChecker.isValid(diStates[k]);
+  }
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (int k = t; k < n; k += 4) {
+        parSe2[k] = se2Checker.isValid(se2States[k]);
+        parDi[k] = diChecker.isValid(diStates[k]);
+      }
+    });
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(parSe2, serialSe2);
+  EXPECT_EQ(parDi, serialDi);
+  for (int k = 0; k < n; ++k) {
+    se2->freeState(se2States[k]);
+    di->freeState(diStates[k]);
+  }
+}
+
+}  // namespace
+}  // namespace kinonav
