@@ -51,7 +51,8 @@ struct CommandStreamerStats {
 /// thread sends zeros, then the manual-mode switch, and ends. The loop does not allocate.
 class CommandStreamer {
 public:
-  /// \p driver must outlive the streamer. Throws std::invalid_argument for bad parameters.
+  /// \p driver must outlive the streamer; the streamer installs the driver's odometry callback
+  /// (one streamer per driver at a time). Throws std::invalid_argument for bad parameters.
   CommandStreamer(Driver& driver, const RobotModel& robot, CommandStreamerParams params = {});
   ~CommandStreamer();  ///< stop()
   CommandStreamer(const CommandStreamer&) = delete;

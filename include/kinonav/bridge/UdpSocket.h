@@ -29,7 +29,8 @@ public:
   Ipv4Endpoint localEndpoint() const { return local_; }
 
   /// Accepts only datagrams whose source address equals \p source.address and, when
-  /// source.port != 0, whose source port equals source.port.
+  /// source.port != 0, whose source port equals source.port. Configure before other threads
+  /// receive (the filter itself is not synchronised).
   void restrictSource(const Ipv4Endpoint& source);
   void acceptAnySource();
 
