@@ -295,9 +295,7 @@ TEST(CommandStreamer, MissingOdometryZeroesTheCommandUnlessOpenLoop) {
 }
 
 TEST(CommandStreamer, NoOdometryYetMeansZero) {
-  SimPeerParams quiet;
-  Loopback loop(lite3(), quiet);
-  loop.peer->setStateSending(false);
+  Loopback loop(lite3(), {}, /*state_on=*/false);
   CommandStreamer streamer(*loop.driver, lite3());
   streamer.start();
   holdSetpoint(streamer, {0.3, 0.0, 0.0}, 0.3);

@@ -17,7 +17,8 @@
 namespace kinonav::test {
 
 struct Loopback {
-  explicit Loopback(const RobotModel& robot, bridge::SimPeerParams params = {}) {
+  /// \p state_on false: the peer sends no state packets from the start.
+  explicit Loopback(const RobotModel& robot, bridge::SimPeerParams params = {}, bool state_on = true) {
     params.listen = bridge::Ipv4Endpoint::loopback(0);
     peer = std::make_unique<bridge::DeepRoboticsSimPeer>(robot, params);
     bridge::DeepRoboticsDriverConfig config;
@@ -25,6 +26,7 @@ struct Loopback {
     config.local = bridge::Ipv4Endpoint::loopback(0);
     driver = std::make_unique<bridge::DeepRoboticsDriver>(config);
     peer->setStateDestination(driver->localEndpoint());
+    peer->setStateSending(state_on);
     thread = std::thread([this] { peer->run(stop); });
   }
   ~Loopback() { shutdown(); }
