@@ -19,7 +19,7 @@ bridge::Ipv4Endpoint BridgeRobotBackend::parseEndpoint(const std::string& text, 
 
 BridgeRobotBackend::BridgeRobotBackend(const RobotModel& robot, const bridge::Ipv4Endpoint& robotEndpoint,
                                        PlanarPose mapStart, BridgeRobotBackendParams params)
-    : robotEndpoint_(robotEndpoint), mapStart_(mapStart) {
+    : robotEndpoint_(robotEndpoint), mapStart_(mapStart), params_(params) {
   bridge::DeepRoboticsDriverConfig config;
   config.robot = robotEndpoint;
   config.local = params.local;
@@ -28,15 +28,17 @@ BridgeRobotBackend::BridgeRobotBackend(const RobotModel& robot, const bridge::Ip
   sp.rate_hz = params.stream_rate_hz;
   streamer_ = std::make_unique<bridge::CommandStreamer>(*driver_, robot, sp);
   streamer_->start();
-  // Wait for the first odometry: it fixes map <- odom.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(params.connect_timeout);
+  start_ = std::chrono::steady_clock::now();
+}
+
+void BridgeRobotBackend::waitForOdometry() {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(params_.connect_timeout);
   Odometry first;
   while (!streamer_->latestOdometry(first)) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      streamer_->stop();
-      throw std::runtime_error("bridge: no odometry from " + robotEndpoint.toString() + " on " + params.local.toString() +
-                               " within " + std::to_string(params.connect_timeout) + " s (is kinonav-simrobot running?)");
-    }
+    if (std::chrono::steady_clock::now() > deadline)
+      throw std::runtime_error("bridge: no odometry from " + robotEndpoint_.toString() + " on " +
+                               localEndpoint().toString() + " within " + std::to_string(params_.connect_timeout) +
+                               " s (is kinonav-simrobot running and sending its state there?)");
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   odomX0_ = first.x;

@@ -23,7 +23,8 @@
 namespace kinonav {
 
 struct BridgeRobotBackendParams {
-  /// Where the robot's state packets arrive (the perception host's port).
+  /// Where the robot's state packets arrive (the perception host's port; port 0 = any free one,
+  /// see localEndpoint()).
   bridge::Ipv4Endpoint local{0x7f000001u, 43897};
   double stream_rate_hz = 50.0;
   /// How long the constructor waits for the first odometry report [s].
@@ -32,10 +33,14 @@ struct BridgeRobotBackendParams {
 
 class BridgeRobotBackend : public RobotBackend {
 public:
-  /// Connects to the motion host at \p robotEndpoint, starts streaming and waits for odometry.
-  /// Throws std::runtime_error naming the address when nothing answers.
+  /// Binds the state port and starts streaming (zeros until a setpoint) to the motion host at
+  /// \p robotEndpoint. Throws std::runtime_error naming the address when the port is taken.
   BridgeRobotBackend(const RobotModel& robot, const bridge::Ipv4Endpoint& robotEndpoint, PlanarPose mapStart,
                      BridgeRobotBackendParams params = {});
+  /// Waits for the first odometry report (it fixes map <- odom and starts the loop clock).
+  /// Throws std::runtime_error naming both addresses when none arrives within connect_timeout.
+  void waitForOdometry();
+  bridge::Ipv4Endpoint localEndpoint() const { return driver_->localEndpoint(); }
   ~BridgeRobotBackend() override;  ///< stops the streamer (final zeros, manual mode)
 
   /// "HOST:PORT" or an InputError naming \p option and the text.
@@ -54,6 +59,7 @@ private:
   std::unique_ptr<bridge::CommandStreamer> streamer_;
   std::chrono::steady_clock::time_point start_;
   PlanarPose mapStart_;
+  BridgeRobotBackendParams params_;
   double odomX0_ = 0.0, odomY0_ = 0.0, odomYaw0_ = 0.0;  // odometry pose at the first report
 };
 
