@@ -45,6 +45,9 @@ kinonav_add_layer(render       PUBLIC_DEPS kinonav::map kinonav::trajectory PRIV
 kinonav_add_layer(collision    PUBLIC_DEPS kinonav::map kinonav::robot ompl::ompl fcl)
 kinonav_add_layer(planning     PUBLIC_DEPS kinonav::collision kinonav::trajectory ompl::ompl
                                PRIVATE_DEPS Boost::filesystem ${CMAKE_DL_LIBS})
+# PlannerRegistry searches the install plugin directory for bare plugin names.
+target_compile_definitions(kinonav_planning PRIVATE
+  KINONAV_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/kinonav/plugins")
 kinonav_add_layer(optimization PUBLIC_DEPS kinonav::collision kinonav::trajectory ompl::ompl Ceres::ceres)
 kinonav_add_layer(bridge       PUBLIC_DEPS kinonav::robot kinonav::trajectory Threads::Threads)
 kinonav_add_layer(navigation   PUBLIC_DEPS kinonav::planning kinonav::optimization kinonav::bridge kinonav::render)
