@@ -1,7 +1,9 @@
 #include "kinonav/planning/PlannerRegistry.h"
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/planning/DoubleIntegratorPropagator.h"
 #include "kinonav/planning/GridAStar.h"
+#include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PluginApi.h"
 
 #include <ompl/base/spaces/RealVectorStateProjections.h>
@@ -93,6 +95,16 @@ std::string needsProjection(const ob::SpaceInformationPtr& si) {
   return "";
 }
 
+/// KinodynamicAStar: RealVectorStateSpace of dimension 2n and RealVectorControlSpace of dimension n.
+std::string doubleIntegratorRequirement(const ob::SpaceInformationPtr& si) {
+  try {
+    doubleIntegratorDimension(dynamic_cast<const oc::SpaceInformation&>(*si));
+  } catch (const std::exception& e) {
+    return std::string("needs a double-integrator problem: ") + e.what();
+  }
+  return "";
+}
+
 std::string quoteList(const std::vector<std::string>& items) {
   std::string out;
   for (const auto& s : items) out += (out.empty() ? "'" : ", '") + s + "'";
@@ -176,6 +188,11 @@ void PlannerRegistry::addBuiltins() {
         std::string why;
         return GridAStar::supports(si, &why) ? std::string() : why;
       });
+
+  add("kinodynamic_astar", K::Control,
+      "kinonav: Kinodynamic A* over a double integrator (paper section III): constant-acceleration "
+      "primitives, OBVP heuristic (eq. 9-11), soft collision cost (eq. 13-19)",
+      controlAllocatorFor<KinodynamicAStar>(), doubleIntegratorRequirement);
 
   // OMPL control planners (the unprefixed names).
   add("sst", K::Control, "OMPL control::SST: stable sparse RRT, asymptotically near-optimal",

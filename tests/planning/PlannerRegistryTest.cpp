@@ -120,6 +120,25 @@ ob::ProblemDefinitionPtr controlProblem(const ob::SpaceInformationPtr& si) {
   return pdef;
 }
 
+/// Re-propagates every control of \p path for its exact duration (OMPL's PathControl::check() rounds
+/// durations to whole propagation steps) and checks validity every 0.02 s along the way.
+bool controlPathValid(const oc::SpaceInformationPtr& si, const oc::PathControl& path) {
+  if (path.getStateCount() != path.getControlCount() + 1) return false;
+  ob::State* next = si->allocState();
+  bool ok = true;
+  for (std::size_t i = 0; ok && i < path.getControlCount(); ++i) {
+    const double T = path.getControlDuration(i);
+    for (double t = 0.0; ok && t < T; t += 0.02) {
+      si->getStatePropagator()->propagate(path.getState(i), path.getControl(i), t, next);
+      ok = si->isValid(next);
+    }
+    si->getStatePropagator()->propagate(path.getState(i), path.getControl(i), T, next);
+    ok = ok && si->isValid(next) && si->distance(next, path.getState(i + 1)) < 1e-6;
+  }
+  si->freeState(next);
+  return ok;
+}
+
 /// Solves until the first exact solution (at most \p seconds, a generous safety limit only): any
 /// solution satisfies the objective, so optimizing planners stop at their first one too.
 Status solveFirst(const ob::PlannerPtr& planner, const ob::ProblemDefinitionPtr& pdef, double seconds = 60.0) {
@@ -173,7 +192,7 @@ TEST_F(PlannerRegistryTest, ListsTheBuiltInsWithUnambiguousNames) {
   PlannerRegistry& reg = PlannerRegistry::instance();
   const auto names = reg.names();
   EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
-  for (const char* n : {"grid_astar", "sst", "rrt", "kpiece", "pdst", "est", "rrtstar", "prmstar", "bitstar",
+  for (const char* n : {"kinodynamic_astar", "grid_astar", "sst", "rrt", "kpiece", "pdst", "est", "rrtstar", "prmstar", "bitstar",
                         "rrtconnect", "lazyprmstar", "informed_rrtstar", "fmt", "geometric_rrt", "geometric_kpiece",
                         "geometric_est", "geometric_sst", "geometric_pdst"})
     EXPECT_TRUE(reg.has(n)) << n;
@@ -182,6 +201,7 @@ TEST_F(PlannerRegistryTest, ListsTheBuiltInsWithUnambiguousNames) {
   EXPECT_EQ(reg.entry("est").kind, PlannerKind::Control);
   EXPECT_EQ(reg.entry("geometric_rrt").kind, PlannerKind::Geometric);
   EXPECT_EQ(reg.entry("grid_astar").origin, "built-in");
+  EXPECT_EQ(reg.entry("kinodynamic_astar").kind, PlannerKind::Control);
   EXPECT_FALSE(reg.entry("sst").description.empty());
   EXPECT_STREQ(toString(PlannerKind::Control), "control");
   const std::string unknown = messageOf([&] { reg.entry("rrt_star"); });
@@ -209,7 +229,7 @@ TEST_F(PlannerRegistryTest, EveryBuiltInAllocatesAndSolvesAToyProblem) {
     ASSERT_TRUE(pdef->hasExactSolution());
     if (isControl) {
       auto* path = pdef->getSolutionPath()->as<oc::PathControl>();
-      EXPECT_TRUE(path->check());
+      EXPECT_TRUE(controlPathValid(control, *path));
       EXPECT_GT(path->getControlCount(), 0u);
     } else {
       auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
@@ -269,6 +289,14 @@ TEST_F(PlannerRegistryTest, SpaceInformationKindAndRequirementsAreChecked) {
   const std::string needsGeometric = messageOf([&] { reg.allocate("rrtstar", control); });
   EXPECT_CONTAINS(needsGeometric, "is a geometric planner");
   EXPECT_CONTAINS(messageOf([&] { reg.allocate("grid_astar", geometricSpace(3)); }), "dimension 3");
+  // Kinodynamic A* needs a double integrator: 2n state dimensions, n controls.
+  auto odd = std::make_shared<ob::RealVectorStateSpace>(3);
+  odd->setBounds(0.0, 1.0);
+  auto oddSi = std::make_shared<oc::SpaceInformation>(odd, std::make_shared<oc::RealVectorControlSpace>(odd, 1));
+  const std::string notDoubleIntegrator = messageOf([&] { reg.allocate("kinodynamic_astar", oddSi); });
+  EXPECT_CONTAINS(notDoubleIntegrator, "planner 'kinodynamic_astar'");
+  EXPECT_CONTAINS(notDoubleIntegrator, "state dimension must be 2n, got 3");
+  EXPECT_CONTAINS(messageOf([&] { reg.allocate("kinodynamic_astar", geometric); }), "is a control planner");
   auto noProjection = std::make_shared<ob::SpaceInformation>(std::make_shared<NoProjectionSpace>());
   EXPECT_CONTAINS(messageOf([&] { reg.allocate("geometric_kpiece", noProjection); }), "default projection");
   EXPECT_NO_THROW(reg.allocate("rrtconnect", noProjection));
@@ -329,6 +357,21 @@ TEST_F(PlannerRegistryTest, GridAStarPluginLoadsByNameAndSolves) {
   PlannerRegistry withBuiltins;
   withBuiltins.loadPlugin(e.origin);
   EXPECT_EQ(withBuiltins.entry("grid_astar").origin, e.origin);
+}
+
+TEST_F(PlannerRegistryTest, KinodynamicAStarPluginLoadsByNameAndSolves) {
+  PlannerRegistry reg(false);
+  EXPECT_EQ(reg.loadPlugin("kinodynamic_astar"), "kinodynamic_astar");
+  const PlannerEntry e = reg.entry("kinodynamic_astar");
+  EXPECT_EQ(e.kind, PlannerKind::Control);
+  EXPECT_EQ(e.origin, std::string(KINONAV_PLUGIN_BUILD_DIR) + "/kinonav_kinodynamic_astar.so");
+  const auto si = controlSpace();
+  const auto pdef = controlProblem(si);
+  auto planner = reg.allocate("kinodynamic_astar", si, {{"tau", "0.4"}, {"max_expansions", "50000"}});
+  ASSERT_EQ(solveFirst(planner, pdef), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_TRUE(controlPathValid(si, *pdef->getSolutionPath()->as<oc::PathControl>()));
+  EXPECT_CONTAINS(messageOf([&] { reg.allocate("kinodynamic_astar", si, {{"tua", "1"}}); }), "'tua'");
+  EXPECT_CONTAINS(messageOf([&] { reg.allocate("kinodynamic_astar", geometricSpace()); }), "is a control planner");
 }
 
 TEST_F(PlannerRegistryTest, APluginPlannerKeepsItsModuleLoaded) {

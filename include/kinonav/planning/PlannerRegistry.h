@@ -38,7 +38,7 @@ struct PlannerEntry {
 
 /// Registry of planners by name, in the style of MoveIt's planner-id → allocator map.
 ///
-/// Built in (`instance()`): kinonav's `grid_astar` (and `kinodynamic_astar`); OMPL's control planners
+/// Built in (`instance()`): kinonav's `kinodynamic_astar` (control) and `grid_astar` (geometric); OMPL's control planners
 /// `sst`, `rrt`, `kpiece`, `pdst`, `est`; OMPL's geometric planners `rrtstar`, `prmstar`, `bitstar`,
 /// `rrtconnect`, `lazyprmstar`, `informed_rrtstar`, `fmt`, `prm`, `lazyprm`, `bfmt`, `abitstar`,
 /// `aitstar`, `sorrtstar`, `rrtsharp`, `rrtxstatic`, `lbtrrt`, `trrt`, `bitrrt`, `lazyrrt`, `biest`,

@@ -1,0 +1,1 @@
+kinonav_add_planner_plugin(kinodynamic_astar SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/KinodynamicAStarPlugin.cpp)
