@@ -8,7 +8,7 @@ find_package(PNG REQUIRED)
 find_package(Boost 1.71 REQUIRED COMPONENTS filesystem system program_options)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo fontconfig)  # fontconfig: FcFini at exit (render)
 
 # OMPL 1.5's CMake config sets variables only, and its pkg-config file is broken on Debian:
 # wrap the variables in an imported target.

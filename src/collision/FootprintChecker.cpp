@@ -95,8 +95,10 @@ struct FootprintChecker::Impl {
     return obstacleCell[static_cast<std::size_t>(cy) * width + cx] != 0;
   }
 
-  // Does the footprint leave the map rectangle? (Exact: the map is convex.)
+  // Does the footprint leave the map rectangle? (Exact: the map is convex.) A non-finite pose
+  // is nowhere on the map.
   bool leavesMap(double x, double y, double yaw) const {
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(yaw)) return true;
     if (!bodyVertices.empty()) {
       const double c = std::cos(yaw), s = std::sin(yaw);
       for (const auto& v : bodyVertices) {

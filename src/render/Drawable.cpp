@@ -7,11 +7,14 @@
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
+#include <fontconfig/fontconfig.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <mutex>
 #include <memory>
 #include <stdexcept>
 
@@ -21,6 +24,15 @@ namespace render_detail {
 
 namespace {
 void selectFont(cairo_t* cr, double size, bool bold) {
+  // Cairo and fontconfig keep font caches for the life of the process; release them at exit (as
+  // Cairo's own test suite does) so leak checkers (make test-asan) see only our allocations.
+  static std::once_flag releaseAtExit;
+  std::call_once(releaseAtExit, [] {
+    std::atexit([] {
+      cairo_debug_reset_static_data();
+      FcFini();
+    });
+  });
   cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
 }

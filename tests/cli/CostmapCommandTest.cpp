@@ -67,6 +67,15 @@ TEST(CostmapCommandTest, QueryMatchesTheLibrary) {
   EXPECT_GT(cells["lethal"].get<std::size_t>(), 0u);
 }
 
+TEST(CostmapCommandTest, BareRunUsesTheBundledMapAndRobot) {
+  const Result r = runCli("costmap --json");
+  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NE(j["map"].get<std::string>().find("maps/polygon_world_30m.yaml"), std::string::npos);
+  EXPECT_NE(j["robot"].get<std::string>().find("robots/jueying_mini.yaml"), std::string::npos);
+  EXPECT_DOUBLE_EQ(j["l2"].get<double>(), 0.8);
+}
+
 TEST(CostmapCommandTest, OutsideQueryIsLethalAndTextSummaryNamesIt) {
   KINONAV_REQUIRE_SHARED_MAPS();
   const Result r = runCli("costmap --map " + sandbox() + " --robot " + robotFile() + " --query 50,50");

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <thread>
@@ -231,6 +232,13 @@ TEST(FootprintCheckerTest, KnownGeometry) {
   EXPECT_TRUE(c.inCollision(-5.0, 2.0, 0.0));
   EXPECT_EQ(c.signedDistance(-5.0, 2.0, 0.0), 0.0);
   EXPECT_TRUE(c.inCollision(std::nan(""), 2.0, 0.0));
+  EXPECT_TRUE(c.inCollision(2.0, 2.0, std::nan("")));
+  EXPECT_EQ(c.signedDistance(2.0, 2.0, std::numeric_limits<double>::infinity()), 0.0);
+  RobotModel circle = baseRobot("circle");
+  circle.footprint_radius = 0.2;
+  const FootprintChecker round(cm, circle);
+  EXPECT_TRUE(round.inCollision(2.0, 2.0, std::nan("")));  // yaw does not matter, but NaN is no pose
+  EXPECT_FALSE(round.inCollision(2.0, 2.0, 1.0));
 }
 
 TEST(FootprintCheckerTest, NonConvexFootprintIsNotItsHull) {

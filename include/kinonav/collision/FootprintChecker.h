@@ -74,7 +74,8 @@ public:
   FootprintChecker(const FootprintChecker&) = delete;
   FootprintChecker& operator=(const FootprintChecker&) = delete;
 
-  /// True when the footprint at (x, y, yaw) touches an obstacle cell or leaves the map.
+  /// True when the footprint at (x, y, yaw) touches an obstacle cell or leaves the map (also
+  /// for a non-finite x, y or yaw).
   bool inCollision(double x, double y, double yaw) const;
   /// Distance [m] from the footprint at (x, y, yaw) to the nearest obstacle cell or the map
   /// border; 0 when in collision (no penetration depth is computed).
