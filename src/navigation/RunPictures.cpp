@@ -1,6 +1,7 @@
 #include "kinonav/navigation/RunPictures.h"
 
 #include "kinonav/common/AtomicFile.h"
+#include "kinonav/navigation/AnimatedGif.h"
 
 #include <cmath>
 #include <cstdio>
@@ -163,17 +164,24 @@ MapCanvas framePicture(const RunPictureInput& in, std::size_t index, int maxSide
   // The hidden truth, outlined: obstacles not in the map, and the moving obstacles now.
   for (const auto& s : world.addedShapes()) drawShape(canvas, s, {kAddedLine, 1.0, {3, 2}}, std::nullopt);
   for (const auto& s : f.moving) drawShape(canvas, s, {kMovingLine, 1.0, {}}, kMovingFill);
-  if (in.plans && f.plan > 0) canvas.drawPolyline(pointsOf((*in.plans)[f.plan - 1]), {kPlan, 1.5, {}}, "global plan");
+  if (in.plans && f.plan > 0) canvas.drawPolyline(pointsOf((*in.plans)[f.plan - 1]), {kPlan, 1.5, {}});
   // Executed so far.
   Trajectory sofar;
   for (const auto& s : in.report->executed.samples()) {
     if (s.t > f.t + 1e-9) break;
     sofar.append(s);
   }
-  canvas.drawPolyline(pointsOf(sofar), {kExecuted, 2.0, {}}, "executed");
-  canvas.drawPolyline(pointsOf(f.band), {kBand, 2.5, {}}, "band (TEB)");
+  canvas.drawPolyline(pointsOf(sofar), {kExecuted, 2.0, {}});
+  canvas.drawPolyline(pointsOf(f.band), {kBand, 2.5, {}});
   canvas.drawFootprint(*in.robot, f.robot.x, f.robot.y, f.robot.yaw, {kExecuted, 1.5, {}}, kExecuted.withAlpha(0.35));
   drawGoals(canvas, in);
+  // The same legend in every frame, so that all frames have one size (an animation needs it).
+  canvas.addLegend("global plan", kPlan.withAlpha(1.0));
+  canvas.addLegend("band (TEB)", kBand);
+  canvas.addLegend("executed", kExecuted);
+  canvas.addLegend("belief: occupied", colors::kBlack);
+  if (!world.movingObstacles().empty()) canvas.addLegend("moving obstacle", kMovingFill.withAlpha(1.0));
+  if (!world.addedShapes().empty()) canvas.addLegend("obstacle not in the map", kAddedLine);
   return canvas;
 }
 
@@ -271,7 +279,24 @@ std::string animatedSvg(const RunPictureInput& in, const MapCanvas& background, 
   return os.str();
 }
 
+namespace {
+/// \p image cropped or padded (white) to width x height.
+RgbImage fitTo(const RgbImage& image, int width, int height) {
+  if (image.width == width && image.height == height) return image;
+  RgbImage out;
+  out.width = width;
+  out.height = height;
+  out.rgb.assign(static_cast<std::size_t>(width) * height * 3, 255);
+  for (int y = 0; y < std::min(height, image.height); ++y)
+    for (int x = 0; x < std::min(width, image.width); ++x)
+      for (int c = 0; c < 3; ++c)
+        out.rgb[(static_cast<std::size_t>(y) * width + x) * 3 + c] = image.rgb[(static_cast<std::size_t>(y) * image.width + x) * 3 + c];
+  return out;
+}
+}  // namespace
+
 std::size_t writeRunPictures(const RunPictureInput& in, const std::string& dir) {
+  int firstWidth = 0, firstHeight = 0;
   ensureDirectory(dir);
   const MapCanvas run = runPicture(in);
   run.save(dir + "/run.png");
@@ -284,11 +309,20 @@ std::size_t writeRunPictures(const RunPictureInput& in, const std::string& dir) 
     if (name.rfind("frame_", 0) == 0 && entry.path().extension() == ".png") std::filesystem::remove(entry.path());
   }
   const std::size_t n = in.report->frames.size();
+  AnimatedGif gif;
+  const double delay = n > 1 ? in.report->frames[1].t - in.report->frames[0].t : 1.0;
   for (std::size_t i = 0; i < n; ++i) {
     char name[32];
     std::snprintf(name, sizeof name, "/frame_%04zu.png", i);
-    framePicture(in, i).save(framesDir + name);
+    const MapCanvas frame = framePicture(in, i);
+    frame.save(framesDir + name);
+    RgbImage image = renderRgb(frame);
+    if (gif.frames() > 0) image = fitTo(image, firstWidth, firstHeight);
+    firstWidth = image.width;
+    firstHeight = image.height;
+    gif.addFrame(image, delay);
   }
+  if (gif.frames() > 0) gif.save(dir + "/run.gif");
   // The animation's background: the known map with the true world's differences and the goals.
   MapCanvasOptions options;
   options.title = in.title;

@@ -148,4 +148,36 @@ void Drawable::save(const std::string& path) const {
 
 void savePicture(const Drawable& drawable, const std::string& path) { drawable.save(path); }
 
+RgbImage renderRgb(const Drawable& drawable) {
+  RgbImage image;
+  image.width = std::max(1, drawable.width());
+  image.height = std::max(1, drawable.height());
+  std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
+      cairo_image_surface_create(CAIRO_FORMAT_RGB24, image.width, image.height));
+  check(cairo_surface_status(surface.get()), "in-memory picture");
+  {
+    std::unique_ptr<cairo_t, ContextDeleter> cr(cairo_create(surface.get()));
+    cairo_set_source_rgb(cr.get(), 1.0, 1.0, 1.0);  // white paper
+    cairo_paint(cr.get());
+    render_detail::Context context{cr.get()};
+    drawable.draw(context);
+    check(cairo_status(cr.get()), "in-memory picture");
+  }
+  cairo_surface_flush(surface.get());
+  const unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  image.rgb.resize(static_cast<std::size_t>(image.width) * image.height * 3);
+  for (int y = 0; y < image.height; ++y) {
+    const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint32_t p = row[x];  // xRGB in native endianness
+      std::uint8_t* out = &image.rgb[(static_cast<std::size_t>(y) * image.width + x) * 3];
+      out[0] = static_cast<std::uint8_t>((p >> 16) & 0xff);
+      out[1] = static_cast<std::uint8_t>((p >> 8) & 0xff);
+      out[2] = static_cast<std::uint8_t>(p & 0xff);
+    }
+  }
+  return image;
+}
+
 }  // namespace kinonav

@@ -62,7 +62,8 @@ TEST(RunPictures, WritesRunFramesAndAnimation) {
   in.title = "test <run> & co";
   test::TempDir dir("pictures");
   EXPECT_EQ(writeRunPictures(in, dir.path()), 5u);
-  for (const char* f : {"run.png", "run.svg", "run_animation.svg", "frames/frame_0000.png", "frames/frame_0004.png"})
+  for (const char* f : {"run.png", "run.svg", "run.gif", "run_animation.svg", "frames/frame_0000.png",
+                        "frames/frame_0004.png"})
     EXPECT_GT(std::filesystem::file_size(dir.file(f)), 100u) << f;
   EXPECT_FALSE(std::filesystem::exists(dir.file("frames/frame_0005.png")));
   std::ifstream in2(dir.file("run_animation.svg"));
@@ -75,4 +76,23 @@ TEST(RunPictures, WritesRunFramesAndAnimation) {
   EXPECT_EQ(groups, 5u);
   EXPECT_NE(svg.find("data:image/png;base64,iVBORw0KGgo"), std::string::npos);  // PNG signature
   EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
+}
+
+TEST(RunPictures, RenderedPixelsMatchTheCanvas) {
+  OccupancyGrid grid(40, 20, 0.1);
+  for (int y = 0; y < 20; ++y) grid.set(5, y, CellState::Occupied);
+  MapCanvas canvas(grid, 10.0);
+  canvas.drawOccupancy(grid);
+  const RgbImage image = renderRgb(canvas);
+  EXPECT_EQ(image.width, canvas.width());
+  EXPECT_EQ(image.height, canvas.height());
+  ASSERT_EQ(image.rgb.size(), static_cast<std::size_t>(image.width) * image.height * 3);
+  auto pixel = [&](const Eigen::Vector2d& p, int c) {
+    return image.rgb[(static_cast<std::size_t>(p.y()) * image.width + static_cast<std::size_t>(p.x())) * 3 + c];
+  };
+  const Eigen::Vector2d wall = canvas.toPixel(0.55, 1.0), free = canvas.toPixel(2.55, 1.0);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_EQ(pixel(wall, c), 0);
+    EXPECT_EQ(pixel(free, c), 255);
+  }
 }

@@ -35,8 +35,8 @@ MapCanvas framePicture(const RunPictureInput& input, std::size_t index, int maxS
 /// world-to-picture mapping.
 std::string animatedSvg(const RunPictureInput& input, const MapCanvas& background, const std::string& backgroundPng);
 
-/// Writes DIR/run.png, DIR/run.svg, DIR/frames/frame_NNNN.png (every frame) and
-/// DIR/run_animation.svg; returns the number of frames written.
+/// Writes DIR/run.png, DIR/run.svg, DIR/frames/frame_NNNN.png (every frame), DIR/run.gif (the
+/// frames at real speed) and DIR/run_animation.svg; returns the number of frames written.
 std::size_t writeRunPictures(const RunPictureInput& input, const std::string& dir);
 
 /// Standard base64 of \p bytes (RFC 4648, with padding).

@@ -3,7 +3,9 @@
 /// Something that can be drawn into a rectangle of a picture (a map canvas, a plot panel, a
 /// figure of both) and saved as PNG, SVG or PDF. Cairo stays inside src/render.
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace kinonav {
 
@@ -34,5 +36,15 @@ public:
 
 /// Same as drawable.save(path).
 void savePicture(const Drawable& drawable, const std::string& path);
+
+/// Pixels of a picture rendered in memory: 8-bit RGB, rows from the top, no padding.
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;  ///< width * height * 3 bytes
+};
+
+/// Renders \p drawable on white paper into memory, as save() renders a PNG (for encoders of other
+/// formats, such as animations).
+RgbImage renderRgb(const Drawable& drawable);
 
 }  // namespace kinonav
