@@ -154,7 +154,11 @@ double YamlFields::requireNonNegative(const std::string& key) const {
 void YamlFields::rejectUnknownKeys(const std::set<std::string>& allowed) const {
   std::string unknown;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    // A key may be any YAML node ("{[a, b]: 1}"); only scalar keys can name a field.
+    if (!kv.first.IsScalar())
+      throw InputError(source_, prefix_.empty() ? std::string() : prefix_.substr(0, prefix_.size() - 1),
+                       "a key that is not a plain name (line " + std::to_string(kv.first.Mark().line + 1) + ")");
+    const std::string key = kv.first.Scalar();
     if (!allowed.count(key)) unknown += (unknown.empty() ? "" : ", ") + fieldName(key);
   }
   if (!unknown.empty()) throw InputError(source_, "", "unknown field(s): " + unknown);

@@ -228,7 +228,10 @@ Scenario Scenario::fromYaml(const std::string& path) {
     if (p.has("params")) {
       const YamlFields params = p.child("params");
       for (const auto& kv : params.node()) {
-        const std::string key = kv.first.as<std::string>();
+        if (!kv.first.IsScalar())
+          throw InputError(path, "planner.params", "a parameter name that is not a plain name (line " +
+                                                       std::to_string(kv.first.Mark().line + 1) + ")");
+        const std::string key = kv.first.Scalar();
         s.planner.params[key] = scalarString(params, key);
       }
     }

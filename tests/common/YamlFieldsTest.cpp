@@ -74,3 +74,12 @@ TEST(AtomicFile, WritesWholeOrNothing) {
     EXPECT_EQ(e.path().filename(), "out.txt");
   EXPECT_THROW(writeFileAtomically(dir.file("no/such/dir/x.txt"), "x"), std::runtime_error);
 }
+
+// Found by fuzz_robot_yaml: a complex key ("{[a]: 1}") made rejectUnknownKeys throw
+// YAML::TypedBadConversion instead of an InputError.
+TEST(YamlFields, NonScalarKeyIsAnInputError) {
+  EXPECT_EQ(messageOf([] { fields("{[a, b]: 1, name: x}").rejectUnknownKeys({"name"}); }),
+            "f.yaml: a key that is not a plain name (line 1)");
+  EXPECT_EQ(messageOf([] { YamlFields(YAML::Load("outer:\n  ? {k: v}\n  : 1\n"), "f.yaml").child("outer").rejectUnknownKeys({}); }),
+            "f.yaml: field 'outer': a key that is not a plain name (line 2)");
+}

@@ -72,3 +72,72 @@ add_test(NAME ${_fuzz_name}
 set_tests_properties(${_fuzz_name} PROPERTIES
   LABELS fuzz TIMEOUT 120 FIXTURES_REQUIRED fuzz_packet_dirs
   ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+
+# ---- File-parser fuzz targets -------------------------------------------------------------
+# Same mechanism as above: each target compiles the parser's own sources with clang++ and the
+# fuzzer + ASan + UBSan runtime, linked against the system yaml-cpp / libpng. Property checked by
+# every harness (tests/fuzz/FuzzSupport.h): the parser returns a valid object (invariants checked)
+# or throws kinonav::InputError; any other exception aborts. One CTest entry per target, label
+# 'fuzz', bounded by -max_total_time; a crash, a leak or a broken property fails the test.
+find_path(KINONAV_FUZZ_EIGEN_DIR Eigen/Core PATH_SUFFIXES eigen3 DOC "Eigen headers for the fuzz targets")
+set(KINONAV_FUZZ_SECONDS 12 CACHE STRING "Seconds each file-parser fuzz test runs")
+
+set(_src "${PROJECT_SOURCE_DIR}/src")
+set(_common_sources "${_src}/common/InputError.cpp" "${_src}/common/YamlFields.cpp" "${_src}/common/AtomicFile.cpp")
+set(_raster_sources "${_src}/map/PgmImage.cpp" "${_src}/map/PngImage.cpp" "${_src}/map/RasterImage.cpp")
+set(_map_sources ${_raster_sources} "${_src}/map/RosMapLoader.cpp" "${_src}/map/MovingAiLoader.cpp"
+                 "${_src}/map/OccupancyGrid.cpp" "${_src}/map/MapIO.cpp")
+file(GLOB _navigation_scenario_sources CONFIGURE_DEPENDS
+     "${_src}/navigation/Scenario.cpp" "${_src}/navigation/Shape.cpp" "${_src}/navigation/MovingObstacle.cpp"
+     "${_src}/navigation/SimWorld.cpp" "${_src}/map/Costmap.cpp" "${_src}/map/DistanceField.cpp"
+     "${_src}/robot/RobotModel.cpp" "${_src}/robot/VelocityLimits.cpp")
+file(GLOB_RECURSE _fuzz_all_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/kinonav/*.h"
+     "${_src}/map/*.h" "${PROJECT_SOURCE_DIR}/tests/fuzz/*.h")
+
+# kinonav_add_parser_fuzzer(<name> <corpus dir name> <harness.cpp> SOURCES ... LIBS ...)
+function(kinonav_add_parser_fuzzer name corpus harness)
+  cmake_parse_arguments(PARSE_ARGV 3 F "" "" "SOURCES;LIBS")
+  set(bin "${PROJECT_BINARY_DIR}/${name}")
+  set(sources "${PROJECT_SOURCE_DIR}/tests/fuzz/${harness}" ${F_SOURCES})
+  add_custom_command(
+    OUTPUT "${bin}"
+    COMMAND "${KINONAV_FUZZ_CXX}" -std=c++17 -g -O1 -fno-omit-frame-pointer
+            -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -I "${PROJECT_SOURCE_DIR}/include" -isystem "${KINONAV_FUZZ_EIGEN_DIR}"
+            ${sources} ${F_LIBS} -o "${bin}"
+    DEPENDS ${sources} ${_fuzz_all_headers}
+    COMMENT "Building ${name} with clang++ (libFuzzer + ASan + UBSan)"
+    VERBATIM)
+  add_custom_target(${name} ALL DEPENDS "${bin}")
+  set(work "${PROJECT_BINARY_DIR}/fuzz")
+  add_test(NAME ${name}_dirs COMMAND "${CMAKE_COMMAND}" -E make_directory "${work}/corpus-${corpus}" "${work}/artifacts")
+  set_tests_properties(${name}_dirs PROPERTIES LABELS fuzz FIXTURES_SETUP ${name}_dirs)
+  set(dict "${PROJECT_SOURCE_DIR}/tests/fuzz/${corpus}.dict")
+  set(dict_arg "")
+  if(EXISTS "${dict}")
+    set(dict_arg "-dict=${dict}")
+  endif()
+  add_test(NAME ${name}
+           COMMAND "${bin}" -max_total_time=${KINONAV_FUZZ_SECONDS} -rss_limit_mb=1536 -timeout=10
+                   -max_len=65536 -print_final_stats=1 ${dict_arg}
+                   "-artifact_prefix=${work}/artifacts/${name}-"
+                   "${work}/corpus-${corpus}" "${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${corpus}")
+  set_tests_properties(${name} PROPERTIES
+    LABELS fuzz TIMEOUT 120 FIXTURES_REQUIRED ${name}_dirs
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endfunction()
+
+if(NOT KINONAV_FUZZ_EIGEN_DIR)
+  message(STATUS "fuzz: Eigen headers not found: the file-parser fuzz targets are skipped")
+  return()
+endif()
+kinonav_add_parser_fuzzer(fuzz_pgm_reader pgm PgmReaderFuzz.cpp SOURCES ${_common_sources} ${_raster_sources} LIBS -lyaml-cpp -lpng)
+kinonav_add_parser_fuzzer(fuzz_png_reader png PngReaderFuzz.cpp SOURCES ${_common_sources} ${_raster_sources} LIBS -lyaml-cpp -lpng)
+kinonav_add_parser_fuzzer(fuzz_ros_map ros_map RosMapFuzz.cpp SOURCES ${_common_sources} ${_map_sources} LIBS -lyaml-cpp -lpng)
+kinonav_add_parser_fuzzer(fuzz_movingai_map movingai MovingAiFuzz.cpp SOURCES ${_common_sources} ${_map_sources} LIBS -lyaml-cpp -lpng)
+kinonav_add_parser_fuzzer(fuzz_robot_yaml robot RobotYamlFuzz.cpp
+  SOURCES ${_common_sources} "${_src}/robot/RobotModel.cpp" "${_src}/robot/VelocityLimits.cpp" LIBS -lyaml-cpp)
+kinonav_add_parser_fuzzer(fuzz_trajectory_csv trajectory TrajectoryCsvFuzz.cpp
+  SOURCES ${_common_sources} "${_src}/trajectory/Trajectory.cpp" LIBS -lyaml-cpp)
+kinonav_add_parser_fuzzer(fuzz_scenario scenario ScenarioFuzz.cpp
+  SOURCES ${_common_sources} ${_map_sources} ${_navigation_scenario_sources} LIBS -lyaml-cpp -lpng)

@@ -204,3 +204,16 @@ TEST(Scenario, MissingFilesAreNamed) {
   const std::string broken = dir.write("b.yaml", "map: [unclosed\n");
   EXPECT_THROW(Scenario::fromYaml(broken), InputError);
 }
+
+// Found by fuzz_scenario: a non-scalar planner parameter name threw YAML::TypedBadConversion.
+TEST(Scenario, NonScalarPlannerParameterNameIsAnInputError) {
+  const ScenarioFiles files;
+  const std::string path = files.write(std::string(kMinimal) + "planner: {params: {[a, b]: 1}}\n");
+  try {
+    Scenario::fromYaml(path);
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "planner.params");
+    EXPECT_NE(std::string(e.what()).find("not a plain name"), std::string::npos) << e.what();
+  }
+}
