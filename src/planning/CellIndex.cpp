@@ -1,5 +1,7 @@
 #include "kinonav/planning/CellIndex.h"
 
+#include <new>
+
 namespace kinonav {
 
 namespace {
@@ -14,6 +16,22 @@ inline std::uint64_t mix(std::uint64_t x) {
 }
 }  // namespace
 
+void CellIndex::reset(std::uint64_t keySpace) {
+  clear();
+  if (keySpace <= kMaxDirectCells) {
+    if (!direct_ || directSize_ < keySpace) {
+      direct_.reset();
+      auto* p = static_cast<std::uint32_t*>(std::calloc(keySpace, sizeof(std::uint32_t)));
+      if (p == nullptr) throw std::bad_alloc();
+      direct_.reset(p);
+      directSize_ = keySpace;
+    }
+  } else {
+    direct_.reset();
+    directSize_ = 0;
+  }
+}
+
 std::size_t CellIndex::slotOf(std::uint64_t key) const {
   const std::size_t mask = slots_.size() - 1;
   std::size_t i = static_cast<std::size_t>(mix(key)) & mask;
@@ -21,12 +39,21 @@ std::size_t CellIndex::slotOf(std::uint64_t key) const {
   return i;
 }
 
-std::uint32_t CellIndex::find(std::uint64_t key) const {
+std::uint32_t CellIndex::findHashed(std::uint64_t key) const {
   if (slots_.empty()) return kNone;
   return slots_[slotOf(key)].node;
 }
 
 void CellIndex::set(std::uint64_t key, std::uint32_t node) {
+  if (direct_) {
+    std::uint32_t& slot = direct_.get()[key];
+    if (slot == 0) {
+      ++size_;
+      usedKeys_.push_back(key);
+    }
+    slot = node + 1;
+    return;
+  }
   if ((size_ + 1) * 2 > slots_.size()) grow();
   const std::size_t i = slotOf(key);
   if (slots_[i].node == kNone) {
@@ -38,6 +65,9 @@ void CellIndex::set(std::uint64_t key, std::uint32_t node) {
 }
 
 void CellIndex::clear() {
+  if (direct_)
+    for (std::uint64_t k : usedKeys_) direct_.get()[k] = 0;
+  usedKeys_.clear();
   for (std::size_t i : used_) slots_[i] = Slot{};
   used_.clear();
   size_ = 0;

@@ -25,15 +25,6 @@ unsigned int doubleIntegratorDimension(const ompl::control::SpaceInformation& si
 DoubleIntegratorPropagator::DoubleIntegratorPropagator(const ompl::control::SpaceInformationPtr& si)
     : ompl::control::StatePropagator(si), n_(doubleIntegratorDimension(*si)) {}
 
-void DoubleIntegratorPropagator::integrate(const double* x, const double* u, double t, unsigned int n, double* out) {
-  const double half_t2 = 0.5 * t * t;
-  for (unsigned int i = 0; i < n; ++i) {
-    const double p = x[i], v = x[n + i];
-    out[i] = p + v * t + u[i] * half_t2;  // eq. 6
-    out[n + i] = v + u[i] * t;
-  }
-}
-
 void DoubleIntegratorPropagator::propagate(const ompl::base::State* state, const ompl::control::Control* control,
                                            double duration, ompl::base::State* result) const {
   const double* x = state->as<ompl::base::RealVectorStateSpace::StateType>()->values;

@@ -238,22 +238,22 @@ void KinodynamicAStar::prepareProblem() {
     if (!std::isfinite(effVelocityResolution_)) effVelocityResolution_ = 0.0;
   }
 
-  // Cell keys: mixed radix over position (and velocity) cells.
-  radix_.clear();
+  // Cell keys: mixed radix, velocity cells as the lowest digits, then x, y, ... so that the
+  // cells a node's primitives reach are close together in the key space.
+  radix_.assign(2 * n_, 1);
   long double total = 1.0L;
   for (unsigned int i = 0; i < n_; ++i) {
-    const auto cells = static_cast<std::uint64_t>(std::floor((posHigh_[i] - posLow_[i]) / resolution_)) + 1;
-    radix_.push_back(cells);
-    total *= cells;
-  }
-  if (effVelocityResolution_ > 0.0)
-    for (unsigned int i = 0; i < n_; ++i) {
-      const auto cells = static_cast<std::uint64_t>(std::floor((velHigh_[i] - velLow_[i]) / effVelocityResolution_)) + 1;
-      radix_.push_back(cells);
-      total *= cells;
+    radix_[i] = static_cast<std::uint64_t>(std::floor((posHigh_[i] - posLow_[i]) / resolution_)) + 1;
+    total *= radix_[i];
+    if (effVelocityResolution_ > 0.0) {
+      radix_[n_ + i] =
+          static_cast<std::uint64_t>(std::floor((velHigh_[i] - velLow_[i]) / effVelocityResolution_)) + 1;
+      total *= radix_[n_ + i];
     }
+  }
   if (total > 9.0e18L)
     throw ompl::Exception("KinodynamicAStar: resolution too fine for the state bounds (more than 2^63 cells)");
+  keySpace_ = static_cast<std::uint64_t>(total);
 
   // Goal states for the heuristic and the shots.
   targets_.clear();
@@ -293,22 +293,27 @@ bool KinodynamicAStar::velocityAllowed(const double* vStart, const double* v) co
 }
 
 bool KinodynamicAStar::cellKey(const double* x, std::uint64_t& key) const {
+  // Truncation is floor for the non-negative offsets (libm's floor is a call on plain x86-64).
   key = 0;
   std::uint64_t mult = 1;
+  if (effVelocityResolution_ > 0.0) {
+    const double inv = 1.0 / effVelocityResolution_;
+    for (unsigned int i = 0; i < n_; ++i) {
+      const std::uint64_t cells = radix_[n_ + i];
+      const double c = (x[n_ + i] - velLow_[i]) * inv;
+      // Clamped: a start above the limits shares the outermost cell.
+      const std::uint64_t k = c <= 0.0 ? 0 : std::min(static_cast<std::uint64_t>(c), cells - 1);
+      key += k * mult;
+      mult *= cells;
+    }
+  }
+  const double inv = 1.0 / resolution_;
   for (unsigned int i = 0; i < n_; ++i) {
-    const double c = std::floor((x[i] - posLow_[i]) / resolution_);
+    const double c = (x[i] - posLow_[i]) * inv;
     if (!(c >= 0.0) || c >= static_cast<double>(radix_[i])) return false;
     key += static_cast<std::uint64_t>(c) * mult;
     mult *= radix_[i];
   }
-  if (effVelocityResolution_ > 0.0)
-    for (unsigned int i = 0; i < n_; ++i) {
-      const std::uint64_t cells = radix_[n_ + i];
-      double c = std::floor((x[n_ + i] - velLow_[i]) / effVelocityResolution_);
-      c = std::clamp(c, 0.0, static_cast<double>(cells - 1));  // a start above the limits
-      key += static_cast<std::uint64_t>(c) * mult;
-      mult *= cells;
-    }
   return true;
 }
 
@@ -597,7 +602,10 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   nodes_.clear();
   values_.clear();
   open_.clear();
-  cells_.clear();
+  cells_.reset(keySpace_);
+  nodes_.reserve(4096);
+  values_.reserve(4096 * stride_);
+  open_.reserve(4096);
   closest_ = bestShotEnd_ = solution_ = kNone;
   closestDistance_ = std::numeric_limits<double>::infinity();
   stats_ = SearchStatistics{};

@@ -24,7 +24,7 @@ const double* values(const ompl::base::State* s) {
   return s->as<ompl::base::RealVectorStateSpace::StateType>()->values;
 }
 
-double planarSpeed(const double* v) { return std::hypot(v[0], v[1]); }
+double planarSpeed(const double* v) { return std::sqrt(v[0] * v[0] + v[1] * v[1]); }
 
 }  // namespace
 
@@ -55,6 +55,12 @@ double KinodynamicObjective::softCost(const double* p0, const double* v0, const 
   if (!costmap_ || !(tau > 0.0)) return 0.0;
   const double v1[2] = {v0[0] + u[0] * tau, v0[1] + u[1] * tau};
   const double vmax = std::max(planarSpeed(v0), planarSpeed(v1));
+  // Exact early out: F = 0 beyond l2, and the interpolated distance changes by at most sqrt(2)
+  // per metre (bilinear between exact cell distances), so a motion no longer than vmax tau that
+  // starts more than l2 + sqrt(2) vmax tau from every obstacle has no soft cost.
+  if (costmap_->grid().containsPoint(p0[0], p0[1]) &&
+      costmap_->distance(p0[0], p0[1]) > costmap_->l2() + std::sqrt(2.0) * vmax * tau + 1e-3 * costmap_->resolution())
+    return 0.0;
   // eq. 17: I_c = v_max tau / R samples (rounded up; both ends included).
   const int Ic = std::max(2, static_cast<int>(std::ceil(vmax * tau / costmap_->resolution())) + 1);
   const double dt = tau / (Ic - 1);
@@ -65,7 +71,7 @@ double KinodynamicObjective::softCost(const double* p0, const double* v0, const 
     const double py = p0[1] + v0[1] * t + 0.5 * u[1] * t * t;
     const double vx = v0[0] + u[0] * t, vy = v0[1] + u[1] * t;
     const double w = (i == 0 || i == Ic - 1) ? 0.5 : 1.0;
-    sum += w * costmap_->softCost(px, py) * std::hypot(vx, vy);  // eq. 18: F(p_i) |v_i| dt
+    sum += w * costmap_->softCost(px, py) * std::sqrt(vx * vx + vy * vy);  // eq. 18: F(p_i) |v_i| dt
   }
   return sum * dt;
 }
@@ -102,7 +108,7 @@ ompl::base::Cost KinodynamicObjective::motionCost(const ompl::base::State* s1, c
       const double t = i * dt;
       const Eigen::VectorXd p = cubic.position(t), v = cubic.velocity(t);
       const double w = (i == 0 || i == I - 1) ? 0.5 : 1.0;
-      sum += w * costmap_->softCost(p[0], p[1]) * std::hypot(v[0], v[1]);
+      sum += w * costmap_->softCost(p[0], p[1]) * std::sqrt(v[0] * v[0] + v[1] * v[1]);
     }
     cost += rhoC_ * sum * dt;
   }

@@ -7,8 +7,12 @@
 
 namespace {
 
-TEST(CellIndex, BehavesLikeAMapThroughGrowthAndClear) {
+class CellIndexModes : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(CellIndexModes, BehavesLikeAMapThroughGrowthAndClear) {
   kinonav::CellIndex index;
+  index.reset(GetParam());
+  EXPECT_EQ(index.isDirect(), GetParam() <= kinonav::CellIndex::kMaxDirectCells);
   std::unordered_map<std::uint64_t, std::uint32_t> reference;
   std::mt19937_64 rng(1);
   for (int round = 0; round < 3; ++round) {
@@ -27,5 +31,9 @@ TEST(CellIndex, BehavesLikeAMapThroughGrowthAndClear) {
     EXPECT_EQ(index.find(5), kinonav::CellIndex::kNone);
   }
 }
+
+// A small key space uses the flat array, a huge one the hash table.
+INSTANTIATE_TEST_SUITE_P(DirectAndHashed, CellIndexModes,
+                         ::testing::Values(std::uint64_t{31000}, std::uint64_t{1} << 40));
 
 }  // namespace

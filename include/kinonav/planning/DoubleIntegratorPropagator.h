@@ -22,7 +22,14 @@ public:
   unsigned int dimension() const { return n_; }
 
   /// The closed form on raw arrays: \p x holds [p; v] (2n values), \p u n values; \p out may alias \p x.
-  static void integrate(const double* x, const double* u, double t, unsigned int n, double* out);
+  static void integrate(const double* x, const double* u, double t, unsigned int n, double* out) {
+    const double half_t2 = 0.5 * t * t;
+    for (unsigned int i = 0; i < n; ++i) {
+      const double p = x[i], v = x[n + i];
+      out[i] = p + v * t + u[i] * half_t2;  // eq. 6
+      out[n + i] = v + u[i] * t;
+    }
+  }
 
 private:
   unsigned int n_ = 0;

@@ -241,7 +241,8 @@ protected:
   std::vector<double> posLow_, posHigh_, velLow_, velHigh_, uLow_, uHigh_, latticeStep_, speedCap_;
   double speedCapNorm_ = 0.0;
   std::vector<double> primitives_;  ///< (2 mu + 1)^n controls, n values each
-  std::vector<std::uint64_t> radix_;
+  std::vector<std::uint64_t> radix_;  ///< cells per axis: positions, then velocities (1 when not hashed)
+  std::uint64_t keySpace_ = 0;
   std::vector<GoalTarget> targets_;
 
   // Search.
