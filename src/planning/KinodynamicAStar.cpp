@@ -1,5 +1,6 @@
 #include "kinonav/planning/KinodynamicAStar.h"
 
+#include "kinonav/collision/DoubleIntegratorValidityChecker.h"
 #include "kinonav/planning/DoubleIntegratorGoal.h"
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
 #include "kinonav/planning/KinodynamicObjective.h"
@@ -33,7 +34,6 @@ constexpr double kKeepDurations[] = {0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0}
 constexpr unsigned int kMaxTargets = 8;
 
 double* valuesOf(ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
-const double* valuesOf(const ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
 double* valuesOf(oc::Control* c) { return c->as<oc::RealVectorControlSpace::ControlType>()->values; }
 
 double norm(const double* v, unsigned int n) {
@@ -106,6 +106,7 @@ KinodynamicAStar::~KinodynamicAStar() {
   freeMemory();
   if (scratch_ != nullptr) si_->freeState(scratch_);
   if (scratch2_ != nullptr) si_->freeState(scratch2_);
+  if (scratchCheck_ != nullptr) si_->freeState(scratchCheck_);
   if (scratchControl_ != nullptr) siC_->freeControl(scratchControl_);
 }
 
@@ -149,6 +150,7 @@ void KinodynamicAStar::setup() {
   if (n_ > kMaxDim) throw ompl::Exception("KinodynamicAStar: at most 16 position dimensions");
   if (scratch_ == nullptr) scratch_ = si_->allocState();
   if (scratch2_ == nullptr) scratch2_ = si_->allocState();
+  if (scratchCheck_ == nullptr) scratchCheck_ = si_->allocState();
   if (scratchControl_ == nullptr) scratchControl_ = siC_->allocControl();
 }
 
@@ -189,6 +191,12 @@ void KinodynamicAStar::prepareProblem() {
   if (pdef_ && pdef_->hasOptimizationObjective())
     objective_ = dynamic_cast<const KinodynamicObjective*>(pdef_->getOptimizationObjective().get());
   effRho_ = objective_ != nullptr ? objective_->rho() : rho_;
+  // The total speed bound: ours, else the one kinonav's validity checker enforces.
+  effMaxSpeed_ = maxSpeed_;
+  if (effMaxSpeed_ == 0.0)
+    if (const auto* checker =
+            dynamic_cast<const DoubleIntegratorValidityChecker*>(si_->getStateValidityChecker().get()))
+      effMaxSpeed_ = checker->options().max_speed;
   effCollisionResolution_ = collisionResolution_ > 0.0
                                 ? collisionResolution_
                                 : si_->getStateValidityCheckingResolution() * space->getMaximumExtent();
@@ -198,7 +206,7 @@ void KinodynamicAStar::prepareProblem() {
   speedCap_.assign(n_, 0.0);
   for (unsigned int i = 0; i < n_; ++i) speedCap_[i] = std::max(std::fabs(velLow_[i]), std::fabs(velHigh_[i]));
   speedCapNorm_ = norm(speedCap_.data(), n_);
-  if (maxSpeed_ > 0.0) speedCapNorm_ = std::min(speedCapNorm_, maxSpeed_);
+  if (effMaxSpeed_ > 0.0) speedCapNorm_ = std::min(speedCapNorm_, effMaxSpeed_);
 
   // Acceleration lattice (eq. 6): mu steps on each side of 0 per axis.
   std::vector<std::vector<double>> axis(n_);
@@ -285,11 +293,29 @@ bool KinodynamicAStar::velocityAllowed(const double* vStart, const double* v) co
       if (!(over < overStart)) return false;
     }
   }
-  if (maxSpeed_ > 0.0) {
+  if (effMaxSpeed_ > 0.0) {
     const double s = norm(v, n_);
-    if (s > maxSpeed_ + kEps && !(s < norm(vStart, n_))) return false;
+    if (s > effMaxSpeed_ + kEps && !(s < norm(vStart, n_))) return false;
   }
   return true;
+}
+
+bool KinodynamicAStar::isValidState(const double* x) {
+  ++stats_.validityChecks;
+  double* y = valuesOf(scratchCheck_);
+  std::copy(x, x + 2 * n_, y);
+  // The planner owns the velocity limits (a start above them may slow down over a few primitives);
+  // the checker is asked about such states with the velocity brought inside the limits.
+  double v2 = 0.0;
+  for (unsigned int i = 0; i < n_; ++i) {
+    y[n_ + i] = std::clamp(y[n_ + i], velLow_[i], velHigh_[i]);
+    v2 += y[n_ + i] * y[n_ + i];
+  }
+  if (effMaxSpeed_ > 0.0 && v2 > effMaxSpeed_ * effMaxSpeed_) {
+    const double scale = effMaxSpeed_ / std::sqrt(v2);
+    for (unsigned int i = 0; i < n_; ++i) y[n_ + i] *= scale;
+  }
+  return si_->isValid(scratchCheck_);
 }
 
 bool KinodynamicAStar::cellKey(const double* x, std::uint64_t& key) const {
@@ -329,7 +355,7 @@ double KinodynamicAStar::heuristic(const double* x) const {
       dp2 += d * d;
       if (speedCap_[i] > 0.0) tMin = std::max(tMin, std::fabs(d) / speedCap_[i]);
     }
-    if (maxSpeed_ > 0.0) tMin = std::max(tMin, std::sqrt(dp2) / maxSpeed_);
+    if (effMaxSpeed_ > 0.0) tMin = std::max(tMin, std::sqrt(dp2) / effMaxSpeed_);
     const ObvpResult r = t.freeVelocity ? obvpFreeVelocity(x, x + n_, g, n_, effRho_, tMin)
                                         : obvp(x, x + n_, g, g + n_, n_, effRho_, tMin);
     best = std::min(best, r.cost);
@@ -420,12 +446,10 @@ bool KinodynamicAStar::checkMotion(const double* from, const double* u, double d
     if (soft) cost = objective_->primitiveCost(from, from + n_, u, duration);
     const double vmax = std::max(norm(from + n_, n_), norm(end + n_, n_));
     const int I = std::max(1, static_cast<int>(std::ceil(vmax * duration / effCollisionResolution_)));
-    double* x = valuesOf(scratch_);
+    double x[2 * kMaxDim];
     for (int i = 1; i <= I; ++i) {
       DoubleIntegratorPropagator::integrate(from, u, duration * i / I, n_, x);
-      if (!positionInBounds(x)) return false;
-      ++stats_.validityChecks;
-      if (!si_->isValid(scratch_)) return false;
+      if (!positionInBounds(x) || !isValidState(x)) return false;
     }
     return true;
   }
@@ -440,9 +464,7 @@ bool KinodynamicAStar::checkMotion(const double* from, const double* u, double d
   for (int i = 1; i <= I; ++i) {
     propagator->propagate(scratch2_, scratchControl_, dt, scratch_);
     const double* x = valuesOf(scratch_);
-    if (!positionInBounds(x) || !velocityAllowed(from + n_, x + n_)) return false;
-    ++stats_.validityChecks;
-    if (!si_->isValid(scratch_)) return false;
+    if (!positionInBounds(x) || !velocityAllowed(from + n_, x + n_) || !isValidState(x)) return false;
     if (soft) softSum += (i == I ? 0.5 : 1.0) * objective_->softCostRate(x, x + n_);
     std::swap(scratch_, scratch2_);
   }
@@ -618,11 +640,8 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   const bool hadTargets = !targets_.empty();
   {
     std::vector<GoalTarget> valid;
-    for (const GoalTarget& t : targets_) {
-      writeState(t.state.data(), scratch_);
-      ++stats_.validityChecks;
-      if (positionInBounds(t.state.data()) && si_->isValid(scratch_)) valid.push_back(t);
-    }
+    for (const GoalTarget& t : targets_)
+      if (positionInBounds(t.state.data()) && isValidState(t.state.data())) valid.push_back(t);
     targets_ = std::move(valid);
   }
 
@@ -630,10 +649,8 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   // above the limits, which the velocity rules handle); a start must be valid and inside the
   // position bounds.
   for (unsigned int i = 0; i < pdef_->getStartStateCount(); ++i) {
-    const ob::State* s = pdef_->getStartState(i);
-    const double* x = valuesOf(s);
-    ++stats_.validityChecks;
-    if (!positionInBounds(x) || !si_->isValid(s)) {
+    const double* x = valuesOf(pdef_->getStartState(i));
+    if (!positionInBounds(x) || !isValidState(x)) {
       OMPL_WARN("%s: start state %u is invalid (collision or outside the position bounds)", getName().c_str(), i);
       continue;
     }

@@ -57,7 +57,10 @@ struct SearchStatistics {
 /// inside max_speed in norm (when set) over the whole duration (velocity is affine in t, so both
 /// are checked exactly at the ends; a start above a limit may only move back towards it); position
 /// inside the state space's position bounds and si->isValid() at samples no more than
-/// collision_resolution apart along the motion (the condition after eq. 14).
+/// collision_resolution apart along the motion (the condition after eq. 14). The planner owns the
+/// velocity limits: the validity checker sees each sample with its velocity clamped into them, so
+/// a checker that also tests the bounds (as kinonav's does) does not reject a start that is
+/// slightly too fast, or the primitives that slow it down.
 ///
 /// Propagation: in closed form when the SpaceInformation's propagator is a
 /// kinonav::DoubleIntegratorPropagator, else through the user's propagator (si's StatePropagator
@@ -139,7 +142,9 @@ public:
   /// axes). Set it to the costmap resolution for the paper's condition after eq. 14.
   void setCollisionResolution(double resolution);
   double getCollisionResolution() const { return collisionResolution_; }
-  /// Bound on |v| over the position axes (0 = only the per-axis bounds of the state space).
+  /// Bound on |v| over the position axes (0 = the max_speed of kinonav's
+  /// DoubleIntegratorValidityChecker when that is the validity checker, else none beyond the
+  /// per-axis bounds of the state space).
   void setMaxSpeed(double speed);
   double getMaxSpeed() const { return maxSpeed_; }
   /// Largest per-axis change of acceleration at t = 0 from the start acceleration (negative = one
@@ -199,6 +204,8 @@ protected:
 
   bool positionInBounds(const double* x) const;
   bool velocityAllowed(const double* vStart, const double* v) const;
+  /// si->isValid() of [p; v], with v brought inside the velocity limits first (see the class comment).
+  bool isValidState(const double* x);
   bool cellKey(const double* x, std::uint64_t& key) const;
   double heuristic(const double* x) const;
   double goalDistance(const double* x, bool& satisfied) const;
@@ -238,6 +245,7 @@ protected:
   double effRho_ = 1.0;
   double effCollisionResolution_ = 0.0;
   double effVelocityResolution_ = 0.0;
+  double effMaxSpeed_ = 0.0;
   std::vector<double> posLow_, posHigh_, velLow_, velHigh_, uLow_, uHigh_, latticeStep_, speedCap_;
   double speedCapNorm_ = 0.0;
   std::vector<double> primitives_;  ///< (2 mu + 1)^n controls, n values each
@@ -261,6 +269,7 @@ protected:
   // Scratch.
   ompl::base::State* scratch_ = nullptr;
   ompl::base::State* scratch2_ = nullptr;
+  ompl::base::State* scratchCheck_ = nullptr;
   ompl::control::Control* scratchControl_ = nullptr;
   std::vector<double> samples_;
 
