@@ -97,6 +97,10 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
                        "0.0:0.05:10.0");
   declareParam<double>("max_start_acceleration_jump", this, &KinodynamicAStar::setMaxStartAccelerationJump,
                        &KinodynamicAStar::getMaxStartAccelerationJump, "-1.0:0.05:10.0");
+  declareParam<bool>("obstacle_heuristic", this, &KinodynamicAStar::setObstacleHeuristic,
+                     &KinodynamicAStar::getObstacleHeuristic, "0,1");
+  declareParam<double>("obstacle_heuristic_resolution", this, &KinodynamicAStar::setObstacleHeuristicResolution,
+                       &KinodynamicAStar::getObstacleHeuristicResolution, "0.05:0.05:2.0");
 
   addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(stats_.expansions); });
   addPlannerProgressProperty("generated nodes INTEGER", [this] { return std::to_string(stats_.generated); });
@@ -137,6 +141,10 @@ void KinodynamicAStar::setMaxSpeed(double s) { requireNonNegative(s, "max_speed"
 void KinodynamicAStar::setMaxStartAccelerationJump(double j) {
   if (!std::isfinite(j)) throw std::invalid_argument("KinodynamicAStar: max_start_acceleration_jump must be finite");
   maxStartJump_ = j;
+}
+void KinodynamicAStar::setObstacleHeuristicResolution(double r) {
+  requirePositive(r, "obstacle_heuristic_resolution");
+  obstacleHeuristicResolution_ = r;
 }
 void KinodynamicAStar::setStartAcceleration(const std::vector<double>& a) {
   for (double x : a)
@@ -343,13 +351,21 @@ bool KinodynamicAStar::cellKey(const double* x, std::uint64_t& key) const {
   return true;
 }
 
-double KinodynamicAStar::heuristic(const double* x) const {
-  if (targets_.empty() || lambda_ == 0.0) return 0.0;
+double KinodynamicAStar::heuristic(const double* x) {
+  if (targets_.empty()) return 0.0;
+  // Obstacle-aware minimum travel time (one target only; see the class comment).
+  double tGeo = 0.0;
+  if (geodesic_) {
+    const double d = geodesic_->distance(x[0], x[1]);
+    if (d == GeodesicDistance::kUnreachable) return std::numeric_limits<double>::infinity();
+    tGeo = std::max(0.0, d / 1.0824 - std::sqrt(2.0) * geodesic_->cellSize()) / geodesicSpeed_;
+  }
+  if (lambda_ == 0.0) return 0.0;
   double best = std::numeric_limits<double>::infinity();
   for (const GoalTarget& t : targets_) {
     const double* g = t.state.data();
     // T_min: no feasible trajectory is faster than the velocity limits allow.
-    double tMin = 0.0, dp2 = 0.0;
+    double tMin = tGeo, dp2 = 0.0;
     for (unsigned int i = 0; i < n_; ++i) {
       const double d = g[i] - x[i];
       dp2 += d * d;
@@ -503,9 +519,11 @@ void KinodynamicAStar::tryPrimitive(std::uint32_t parent, const double* u, doubl
   const double g = g0 + cost;
   if (existing != kNone && g >= nodes_[existing].g) return;
 
+  const double h = heuristic(end);
+  if (h == std::numeric_limits<double>::infinity()) return;  // no way to the goal from there
   const std::uint32_t child = addNode(end, u, duration, parent, g, NodeKind::Primitive);
   nodes_[child].cell = key;
-  nodes_[child].h = heuristic(end);
+  nodes_[child].h = h;
   cells_.set(key, child);
   if (existing != kNone) ++stats_.decreaseKeys;  // the old entry stays in the heap, stale
   pushOpen(child);
@@ -644,6 +662,20 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
       if (positionInBounds(t.state.data()) && isValidState(t.state.data())) valid.push_back(t);
     targets_ = std::move(valid);
   }
+
+  // Obstacle-aware heuristic: a lazily searched coarse grid from the goal towards the first start.
+  geodesic_.reset();
+  if (obstacleHeuristic_ && n_ == 2 && targets_.size() == 1 && pdef_->getStartStateCount() > 0)
+    if (const auto* checker =
+            dynamic_cast<const DoubleIntegratorValidityChecker*>(si_->getStateValidityChecker().get())) {
+      geodesicSpeed_ = effMaxSpeed_ > 0.0 ? effMaxSpeed_ : speedCapNorm_;
+      if (geodesicSpeed_ > 0.0) {
+        geodesic_ = std::make_unique<GeodesicDistance>(checker->costmap(), checker->options().cost_threshold,
+                                                       obstacleHeuristicResolution_);
+        const double* s0 = valuesOf(pdef_->getStartState(0));
+        if (!geodesic_->setGoal(targets_[0].state[0], targets_[0].state[1], s0[0], s0[1])) geodesic_.reset();
+      }
+    }
 
   // Starts: read directly (PlannerInputStates would also drop a start whose velocity is slightly
   // above the limits, which the velocity rules handle); a start must be valid and inside the

@@ -5,12 +5,14 @@
 /// the soft collision cost of eq. 13-19, closing with an analytic OBVP "shot" to the goal.
 
 #include "kinonav/planning/CellIndex.h"
+#include "kinonav/planning/GeodesicDistance.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/control/SpaceInformation.h>
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -82,6 +84,15 @@ struct SearchStatistics {
 /// within the tolerance of the goal, where h (aimed at the goal state itself) may exceed the
 /// remaining cost by at most the cost of that last stretch.
 ///
+/// Obstacle-aware minimum duration (obstacle_heuristic, on by default; 2-D problems whose checker
+/// is kinonav's DoubleIntegratorValidityChecker): a lazily computed 8-connected grid distance d to
+/// the goal over coarse cells that contain any free costmap cell (GeodesicDistance) raises T_min to
+/// (d / 1.0824 - sqrt(2) s) / v_max (s the coarse cell size; 1.0824 bounds how much longer an
+/// 8-connected path is than a straight one), and nodes with no grid path to the goal are dropped.
+/// Rooms and dead ends then stop attracting the search. That bound is admissible only up to the
+/// grid's discretisation (a continuous path that hugs cell corners can be shorter than the grid
+/// allows), so the strict statement above holds with obstacle_heuristic = false.
+///
 /// Search: one node per cell of (position cells of size `resolution`, velocity cells of size
 /// velocity_resolution unless that is 0); a cell is closed once expanded; a cheaper arrival in an open cell replaces
 /// its node and is pushed again (the stale heap entry is skipped when popped). The goal test uses
@@ -116,7 +127,9 @@ public:
   /// applies a soft cost, with its own rho_c. Kept as a parameter for symmetry with the objective.
   void setRhoC(double rhoC);
   double getRhoC() const { return rhoC_; }
-  /// Heuristic weight lambda (>= 0; 1 = admissible, larger = greedier and faster).
+  /// Heuristic weight lambda (>= 0; 1 = admissible, larger = greedier and faster). Default 2: on
+  /// the real indoor maps of benchmarks/results/kinodynamic_astar.md it plans ~30 m in about 13 ms
+  /// (CPU, median) where lambda 1.5 needs ~100 ms and misses some within 1 s.
   void setLambdaHeuristic(double lambda);
   double getLambdaHeuristic() const { return lambda_; }
   /// Position cell size of the closed set [position units] (> 0).
@@ -151,6 +164,13 @@ public:
   /// lattice step, the smallest value that always leaves lattice neighbours).
   void setMaxStartAccelerationJump(double jump);
   double getMaxStartAccelerationJump() const { return maxStartJump_; }
+  /// Obstacle-aware minimum duration in the heuristic (see the class comment); used for n = 2 when
+  /// the validity checker is kinonav's DoubleIntegratorValidityChecker (which knows the costmap).
+  void setObstacleHeuristic(bool on) { obstacleHeuristic_ = on; }
+  bool getObstacleHeuristic() const { return obstacleHeuristic_; }
+  /// Coarse cell size of the obstacle-aware heuristic's grid [m] (> 0).
+  void setObstacleHeuristicResolution(double resolution);
+  double getObstacleHeuristicResolution() const { return obstacleHeuristicResolution_; }
 
   /// Acceleration the robot has at the start (n values) for smooth replanning; see the class comment.
   void setStartAcceleration(const std::vector<double>& acceleration);
@@ -207,7 +227,7 @@ protected:
   /// si->isValid() of [p; v], with v brought inside the velocity limits first (see the class comment).
   bool isValidState(const double* x);
   bool cellKey(const double* x, std::uint64_t& key) const;
-  double heuristic(const double* x) const;
+  double heuristic(const double* x);
   double goalDistance(const double* x, bool& satisfied) const;
 
   /// Checks a constant control from \p from over \p duration: fills \p end and the motion's cost.
@@ -226,7 +246,7 @@ protected:
   unsigned int mu_ = 2;
   double rho_ = 1.0;
   double rhoC_ = 0.0;
-  double lambda_ = 1.0;
+  double lambda_ = 2.0;
   double resolution_ = 0.1;
   double velocityResolution_ = -1.0;
   unsigned int maxExpansions_ = 100000;
@@ -235,6 +255,8 @@ protected:
   double collisionResolution_ = 0.0;
   double maxSpeed_ = 0.0;
   double maxStartJump_ = -1.0;
+  bool obstacleHeuristic_ = true;
+  double obstacleHeuristicResolution_ = 0.25;
   std::vector<double> startAcceleration_;
 
   // Problem, fixed by setup() / solve().
@@ -252,6 +274,8 @@ protected:
   std::vector<std::uint64_t> radix_;  ///< cells per axis: positions, then velocities (1 when not hashed)
   std::uint64_t keySpace_ = 0;
   std::vector<GoalTarget> targets_;
+  std::unique_ptr<GeodesicDistance> geodesic_;  ///< obstacle-aware heuristic of this solve, if any
+  double geodesicSpeed_ = 0.0;                  ///< speed bound converting its length to time
 
   // Search.
   std::vector<Node> nodes_;

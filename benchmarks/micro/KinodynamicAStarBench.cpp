@@ -1,0 +1,232 @@
+// Kinodynamic A*: the hot pieces (OBVP heuristic, one expansion's primitives) and planning time on
+// real maps over seeded random start/goal pairs (median, 95th percentile, success rate).
+//   ./build/bench_micro --benchmark_filter=Obvp
+//   ./build/bench_micro --benchmark_filter=KinodynamicAStarExpansion
+//   ./build/bench_micro --benchmark_filter=KinodynamicAStarMaps
+// The map runs use makeControlSetup (jueying_mini, default costmap) exactly as `kinonav plan` does.
+#include "kinonav/map/Costmap.h"
+#include "kinonav/map/MapIO.h"
+#include "kinonav/planning/ControlSetup.h"
+#include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/Obvp.h"
+
+#include <benchmark/benchmark.h>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/util/Console.h>
+
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <queue>
+#include <random>
+#include <vector>
+
+namespace {
+
+/// CPU time of this thread [ms]: on a shared machine wall time also counts other processes.
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+// ---- OBVP (the heuristic of every generated node) ----
+
+void BM_Obvp(benchmark::State& state) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> pos(0.0, 30.0), vel(-0.75, 0.75);
+  std::vector<double> cases(4000 * 8);
+  for (double& x : cases) x = 0.0;
+  for (std::size_t k = 0; k < cases.size(); k += 8) {
+    cases[k] = pos(rng), cases[k + 1] = pos(rng), cases[k + 2] = vel(rng), cases[k + 3] = vel(rng);
+    cases[k + 4] = pos(rng), cases[k + 5] = pos(rng);
+  }
+  const bool withMinDuration = state.range(0) != 0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const double* c = &cases[k];
+    const double dx = c[4] - c[0], dy = c[5] - c[1];
+    const double tMin = withMinDuration ? std::sqrt(dx * dx + dy * dy) / 0.75 : 0.0;
+    benchmark::DoNotOptimize(kinonav::obvp(c, c + 2, c + 4, c + 6, 2, 1.0, tMin));
+    k = (k + 8) % cases.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_Obvp)->Arg(0)->Arg(1)->ArgName("min_duration");
+
+// ---- Map fixtures ----
+
+struct MapFixture {
+  std::string name;
+  std::shared_ptr<kinonav::Costmap> costmap;
+  kinonav::RobotModel robot;
+  std::vector<std::array<double, 4>> pairs;  // sx, sy, gx, gy
+};
+
+/// Cells reachable from (cx, cy) by 4-connected moves through cells the validity checker accepts.
+std::vector<int> floodFill(const kinonav::Costmap& c, int cx, int cy) {
+  const int w = c.grid().width(), h = c.grid().height();
+  std::vector<int> label(static_cast<std::size_t>(w) * h, 0);
+  std::queue<std::pair<int, int>> q;
+  q.push({cx, cy});
+  label[static_cast<std::size_t>(cy) * w + cx] = 1;
+  while (!q.empty()) {
+    const auto [x, y] = q.front();
+    q.pop();
+    const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+    for (int k = 0; k < 4; ++k) {
+      const int nx = x + dx[k], ny = y + dy[k];
+      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+      auto& l = label[static_cast<std::size_t>(ny) * w + nx];
+      if (l || c.cellCost(nx, ny) >= kinonav::costs::kInscribed) continue;
+      l = 1;
+      q.push({nx, ny});
+    }
+  }
+  return label;
+}
+
+/// >= 50 seeded pairs about 30 m apart (straight line; [lo, hi]) that a grid flood fill connects.
+std::vector<std::array<double, 4>> makePairs(const kinonav::Costmap& c, double lo, double hi, unsigned seed, int count) {
+  const auto& g = c.grid();
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> X(0, g.width() - 1), Y(0, g.height() - 1);
+  std::vector<std::array<double, 4>> out;
+  for (int attempt = 0; attempt < 200000 && static_cast<int>(out.size()) < count; ++attempt) {
+    const int sx = X(rng), sy = Y(rng);
+    if (c.cellCost(sx, sy) >= kinonav::costs::kInscribed) continue;
+    const auto reach = floodFill(c, sx, sy);
+    for (int tries = 0; tries < 2000; ++tries) {
+      const int gx = X(rng), gy = Y(rng);
+      const double d = std::hypot(gx - sx, gy - sy) * g.resolution();
+      if (d < lo || d > hi || !reach[static_cast<std::size_t>(gy) * g.width() + gx]) continue;
+      const auto s = g.cellCenter(sx, sy), e = g.cellCenter(gx, gy);
+      out.push_back({s.x(), s.y(), e.x(), e.y()});
+      break;
+    }
+  }
+  return out;
+}
+
+const MapFixture* mapFixture(int index) {
+  static std::vector<std::unique_ptr<MapFixture>> fixtures(3);
+  struct Spec {
+    const char* name;
+    double lo, hi;
+  };
+  // depot is 30 m x 15 m: its pairs are 20-30 m apart.
+  static const Spec specs[3] = {{"willow-full-0.05", 25.0, 35.0}, {"warehouse", 25.0, 35.0}, {"depot", 20.0, 30.0}};
+  auto& f = fixtures[index];
+  if (!f) {
+    const std::string path = std::string(KINONAV_SHARED_MAPS_DIR) + "/ros/" + specs[index].name + ".yaml";
+    if (!std::filesystem::exists(path)) return nullptr;
+    f = std::make_unique<MapFixture>();
+    f->name = specs[index].name;
+    f->robot = kinonav::RobotModel::fromYaml(std::string(KINONAV_SOURCE_DIR) + "/robots/jueying_mini.yaml");
+    f->costmap = std::make_shared<kinonav::Costmap>(kinonav::loadMap(path), f->robot, kinonav::CostmapParams{});
+    f->pairs = makePairs(*f->costmap, specs[index].lo, specs[index].hi, 2024u + index, 50);
+  }
+  return f.get();
+}
+
+// ---- Planning time on real maps: each benchmark iteration plans all pairs. ----
+
+void BM_KinodynamicAStarMaps(benchmark::State& state) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const MapFixture* f = mapFixture(static_cast<int>(state.range(0)));
+  if (f == nullptr) {
+    state.SkipWithError("../shared/maps not found");
+    return;
+  }
+  const double lambda = state.range(1) / 10.0;
+  const double timeLimit = 1.0;
+  const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, {});
+  auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
+  planner->setLambdaHeuristic(lambda);
+  setup.configure(*planner);
+  setup.simple->setPlanner(planner);
+  std::vector<double> times, cpuTimes, expansions, durations;
+  int solved = 0;
+  for (auto _ : state) {
+    times.clear();
+    cpuTimes.clear();
+    expansions.clear();
+    durations.clear();
+    solved = 0;
+    for (const auto& p : f->pairs) {
+      setup.setStartAndGoal(p[0], p[1], 0.0, 0.0, p[2], p[3]);
+      setup.simple->getProblemDefinition()->clearSolutionPaths();
+      planner->clear();
+      const auto t0 = std::chrono::steady_clock::now();
+      const double c0 = threadCpuMs();
+      const auto status = setup.simple->solve(timeLimit);
+      cpuTimes.push_back(threadCpuMs() - c0);
+      times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3);
+      expansions.push_back(static_cast<double>(planner->lastStatistics().expansions));
+      if (status == ompl::base::PlannerStatus::EXACT_SOLUTION) {
+        ++solved;
+        durations.push_back(setup.simple->getSolutionPath().length());
+      }
+    }
+  }
+  auto quantile = [](std::vector<double> v, double q) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const double pos = q * (v.size() - 1);
+    const std::size_t i = static_cast<std::size_t>(pos);
+    return i + 1 < v.size() ? v[i] + (pos - i) * (v[i + 1] - v[i]) : v[i];
+  };
+  state.counters["pairs"] = static_cast<double>(f->pairs.size());
+  state.counters["success_%"] = 100.0 * solved / std::max<std::size_t>(1, f->pairs.size());
+  state.counters["median_ms"] = quantile(times, 0.5);
+  state.counters["p95_ms"] = quantile(times, 0.95);
+  state.counters["max_ms"] = quantile(times, 1.0);
+  state.counters["cpu_median_ms"] = quantile(cpuTimes, 0.5);
+  state.counters["cpu_p95_ms"] = quantile(cpuTimes, 0.95);
+  state.counters["median_expansions"] = quantile(expansions, 0.5);
+  state.counters["median_duration_s"] = quantile(durations, 0.5);
+  state.SetLabel(f->name + " lambda " + std::to_string(lambda).substr(0, 3));
+}
+BENCHMARK(BM_KinodynamicAStarMaps)
+    ->ArgsProduct({{0, 1, 2}, {15, 20, 30}})
+    ->ArgNames({"map", "lambda_x10"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+// ---- One expansion's primitives (closed form, soft cost, validity) on willow, mid-corridor. ----
+
+void BM_KinodynamicAStarExpansion(benchmark::State& state) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const MapFixture* f = mapFixture(0);
+  if (f == nullptr || f->pairs.empty()) {
+    state.SkipWithError("../shared/maps not found");
+    return;
+  }
+  const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, {});
+  auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
+  setup.configure(*planner);
+  planner->setMaxExpansions(static_cast<unsigned int>(state.range(0)));
+  planner->setShotDistance(0.0);
+  setup.simple->setPlanner(planner);
+  const auto& p = f->pairs.front();
+  setup.setStartAndGoal(p[0], p[1], 0.0, 0.0, p[2], p[3]);
+  std::size_t expansions = 0, generated = 0;
+  for (auto _ : state) {
+    planner->clear();
+    setup.simple->getProblemDefinition()->clearSolutionPaths();
+    setup.simple->solve(10.0);
+    expansions += planner->lastStatistics().expansions;
+    generated += planner->lastStatistics().generated;
+  }
+  state.counters["expansions/s"] = benchmark::Counter(static_cast<double>(expansions), benchmark::Counter::kIsRate);
+  state.counters["nodes/s"] = benchmark::Counter(static_cast<double>(generated), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_KinodynamicAStarExpansion)->Arg(2000)->ArgName("expansions")->Unit(benchmark::kMillisecond);
+
+}  // namespace

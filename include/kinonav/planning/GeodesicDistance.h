@@ -1,0 +1,67 @@
+#pragma once
+/// \file
+/// Shortest 8-connected grid distance to a goal through free space, computed lazily: a reverse
+/// resumable A* (Silver 2005) from the goal towards a hint position, resumed whenever a cell that
+/// is not yet closed is asked for. Kinodynamic A* uses it as the obstacle-aware part of its
+/// heuristic (the "holonomic with obstacles" heuristic of Hybrid A*), on coarse cells.
+
+#include "kinonav/map/Costmap.h"
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace kinonav {
+
+class GeodesicDistance {
+public:
+  static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
+
+  /// Coarse cells of about \p cellSize metres (a whole number of costmap cells). A coarse cell is
+  /// free when ANY costmap cell in it has a cost below \p costThreshold (optimistic: a passage the
+  /// robot centre can use is never closed; its freeness is looked up when first needed).
+  GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize);
+
+  /// Restarts from a goal at (gx, gy); the search heads for (hintX, hintY) first (the start).
+  /// Returns false when the goal's coarse cell is not free (then every distance is kUnreachable).
+  bool setGoal(double gx, double gy, double hintX, double hintY);
+
+  /// Grid path length [m] from the centre of the coarse cell holding (x, y) to the goal's; exact for
+  /// the 8-connected grid (steps of one cell or a cell diagonal). kUnreachable when (x, y) is outside
+  /// the map, in a non-free coarse cell, or not connected to the goal.
+  double distance(double x, double y);
+
+  double cellSize() const { return cell_; }
+  /// Coarse cells expanded since setGoal() (work done).
+  std::size_t expansions() const { return expansions_; }
+
+private:
+  enum : std::uint8_t { kUnknown = 0, kFree = 1, kBlocked = 2 };
+  struct Entry;
+  static bool worse(const Entry& a, const Entry& b);
+  bool freeCell(int index);
+  void expandUntilClosed(int target);
+  double heuristicTo(int index) const;
+
+  const Costmap* costmap_;
+  std::uint8_t threshold_;
+  int factor_ = 1;       ///< costmap cells per coarse cell side
+  double cell_ = 0.0;    ///< coarse cell size [m]
+  int width_ = 0, height_ = 0;
+  std::vector<std::uint8_t> occupancy_;  ///< per coarse cell: unknown / free / blocked (lazily filled)
+  // Search state (reset by setGoal in time proportional to what was touched).
+  std::vector<double> g_;
+  std::vector<std::uint8_t> closed_;
+  std::vector<std::uint32_t> touched_;
+  struct Entry {
+    double f;
+    double g;
+    int cell;
+  };
+  std::vector<Entry> open_;
+  int goal_ = -1;
+  int hintX_ = 0, hintY_ = 0;
+  std::size_t expansions_ = 0;
+};
+
+}  // namespace kinonav

@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// What one planning query produced, measured the same way for every planner: the pipeline the
+/// CLI (`kinonav plan`), the benchmark harness and the navigation loop share.
+
+#include "kinonav/planning/ControlSetup.h"
+#include "kinonav/trajectory/Trajectory.h"
+
+#include <ompl/base/PlannerStatus.h>
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace kinonav {
+
+class FootprintChecker;
+
+struct PlanReportOptions {
+  double sample_dt = 0.05;   ///< trajectory sampling step [s]
+  /// Yaw of the first sample; later yaw follows the direction of travel. Unset: the direction in
+  /// which the path sets off (its first velocity, or from rest its first acceleration).
+  std::optional<double> start_yaw;
+  /// When set, min_clearance_m is the footprint's clearance along the trajectory (footprint facing
+  /// the direction of travel); else the centre's distance to the nearest obstacle.
+  const FootprintChecker* footprint = nullptr;
+  std::size_t max_tree_edges = 200000;  ///< edges of the search tree kept for pictures
+};
+
+struct PlanReport {
+  std::string status;          ///< "exact", "approximate" or "none"
+  std::string planner;         ///< the planner's name
+  std::string reason;          ///< why the plan is not exact ("time limit", "goal unreachable", ...); empty if exact
+  double planning_time_s = 0.0;
+  double duration_s = 0.0;     ///< trajectory duration
+  double effort = 0.0;         ///< J = integral |a|^2 dt (eq. 4), exact for the path's constant controls
+  double cost = 0.0;           ///< the objective's cost of the path (KinodynamicObjective: eq. 8 + rho_c eq. 19)
+  double length_m = 0.0;       ///< path length (from 1 cm samples)
+  double min_clearance_m = 0.0;
+  double goal_distance = 0.0;  ///< the goal's distance of the path's end (0 for exact)
+  std::size_t expansions = 0;  ///< nodes expanded (planners that report "expansions INTEGER"), else 0
+  std::size_t samples = 0;     ///< states in the planner's graph (PlannerData vertices)
+  Trajectory trajectory;       ///< sampled every sample_dt, end included
+  std::vector<std::vector<Eigen::Vector2d>> tree;  ///< search-tree edges as polylines (x, y)
+
+  bool solved() const { return status == "exact" || status == "approximate"; }
+};
+
+/// Runs setup.simple->solve(timeLimit) with its planner and builds the report.
+PlanReport solveAndReport(const ControlSetup& setup, double timeLimit, const PlanReportOptions& options = {});
+
+/// The report after a solve that returned \p status in \p planningTime seconds.
+PlanReport makePlanReport(const ControlSetup& setup, ompl::base::PlannerStatus status, double planningTime,
+                          const PlanReportOptions& options = {});
+
+}  // namespace kinonav

@@ -1,0 +1,205 @@
+// kinonav plan: one planning query on a map for a robot (paper §III front end by default), with a
+// trajectory CSV, a JSON summary and a picture of the costmap, the search tree and the trajectory.
+
+#include "CommandLine.h"
+
+#include "kinonav/collision/FootprintChecker.h"
+#include "kinonav/common/AtomicFile.h"
+#include "kinonav/common/InputError.h"
+#include "kinonav/map/Costmap.h"
+#include "kinonav/map/MapIO.h"
+#include "kinonav/planning/ControlSetup.h"
+#include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/PlanReport.h"
+#include "kinonav/render/MapCanvas.h"
+#include "kinonav/robot/RobotModel.h"
+
+#include <ompl/util/Console.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kinonav::cli {
+namespace {
+
+constexpr const char* kDefaultMap = "maps/polygon_world_30m.yaml";
+constexpr const char* kDefaultRobot = "robots/jueying_mini.yaml";
+constexpr const char* kDefaultPlanner = "kinodynamic_astar";
+// Defaults on the bundled map: the two corners its generator keeps free.
+constexpr double kDefaultStart[2] = {2.2, 2.2};
+constexpr double kDefaultGoal[2] = {27.8, 27.8};
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+/// The planner by name, with "key=value" parameters applied through its ParamSet.
+/// (The PlannerRegistry replaces this when it is on main.)
+ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ControlSetup& setup,
+                                       const std::map<std::string, std::string>& params) {
+  if (name != kDefaultPlanner)
+    throw InputError("command line", "--planner", "unknown planner '" + name + "' (known: kinodynamic_astar)");
+  auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
+  setup.configure(*planner);
+  for (const auto& [key, value] : params) {
+    if (!planner->params().hasParam(key))
+      throw InputError("command line", "--param", "planner '" + name + "' has no parameter '" + key + "'");
+    bool ok = false;
+    try {
+      ok = planner->params().setParam(key, value);
+    } catch (const std::exception& e) {
+      throw InputError("command line", "--param", key + "=" + value + ": " + e.what());
+    }
+    if (!ok) throw InputError("command line", "--param", key + "=" + value + ": not a valid value");
+  }
+  return planner;
+}
+
+nlohmann::json toJson(const PlanReport& r, const std::string& plannerName) {
+  nlohmann::json j;
+  j["status"] = r.status;
+  j["planner"] = plannerName;
+  j["planning_time_s"] = r.planning_time_s;
+  j["duration_s"] = r.duration_s;
+  j["effort"] = r.effort;
+  j["cost"] = r.cost;
+  j["length_m"] = r.length_m;
+  j["min_clearance_m"] = r.min_clearance_m;
+  j["expansions"] = r.expansions;
+  j["samples"] = r.samples;
+  j["goal_distance"] = r.goal_distance;
+  if (!r.reason.empty()) j["reason"] = r.reason;
+  return j;
+}
+
+void drawPlan(const std::string& base, const Costmap& costmap, const RobotModel& robot, const PlanReport& r,
+              const std::vector<double>& start, const std::vector<double>& goal, const std::string& title,
+              double maxSpeed) {
+  MapCanvas canvas(costmap.grid(), MapCanvas::fitScale(costmap.grid(), 1000));
+  canvas.setTitle(title);
+  canvas.drawCostmap(costmap);
+  canvas.drawTree(r.tree);
+  if (!r.trajectory.empty()) {
+    canvas.drawFootprints(robot, r.trajectory, std::max<int>(1, static_cast<int>(r.trajectory.size() / 12)));
+    canvas.drawTrajectory(r.trajectory, true, maxSpeed);
+  }
+  const double nan = std::nan("");
+  canvas.drawMarker(start[0], start[1], start.size() >= 3 ? start[2] : nan, MarkerKind::Start, "start");
+  canvas.drawMarker(goal[0], goal[1], goal.size() >= 3 ? goal[2] : nan, MarkerKind::Goal, "goal");
+  canvas.save(base + ".png");
+  canvas.save(base + ".svg");
+}
+
+int run(const std::vector<std::string>& args) {
+  CommandLine cl(
+      "plan",
+      "kinonav plan [--map YAML] [--robot YAML] --start X,Y[,YAW[,VX,VY]] --goal X,Y[,YAW] [--planner NAME]\n"
+      "             [--time-limit S] [--out DIR] [--json]",
+      "Plans a trajectory from start to goal (at rest) with Kinodynamic A* (paper §III): constant-\n"
+      "acceleration primitives over x, y with the OBVP heuristic, hard collision constraint on the\n"
+      "costmap and soft collision cost. Prints a summary; with --out writes DIR/trajectory.csv (every\n"
+      "0.05 s: t,x,y,yaw,vx,vy,wz,ax,ay), DIR/plan.json and DIR/plan.png + .svg. Called bare it plans\n"
+      "across the bundled map. Yaw follows the direction of travel; the goal yaw is drawn only (the\n"
+      "front end plans position). Exit 0 when the goal is reached; exit 3 (with the reason) when there\n"
+      "is no solution, and also for an approximate one, whose outputs are still written.",
+      {{"map", "FILE", std::string("map file: ROS map_server YAML or MovingAI .map (default ") + kDefaultMap + ")"},
+       {"robot", "FILE", std::string("robot file (default ") + kDefaultRobot + ")"},
+       {"start", "X,Y[,YAW[,VX,VY]]", "start pose [m, rad] and world-frame velocity [m/s] (default 2.2,2.2)"},
+       {"goal", "X,Y[,YAW]", "goal position [m] (reached at rest) (default 27.8,27.8)"},
+       {"planner", "NAME", std::string("planner (default ") + kDefaultPlanner + ")"},
+       {"param", "KEY=VALUE", "planner parameter, e.g. lambda_heuristic=1.5 (repeatable)", true},
+       {"time-limit", "S", "planning time limit [s] (default 5)"},
+       {"goal-tolerance", "M", "goal position tolerance [m] (default 0.1)"},
+       {"rho", "R", "time weight rho of eq. 5 (default 1)"},
+       {"rho-c", "R", "soft collision weight rho_c of eq. 13 (default 1)"},
+       {"optimize", "NAME", "back end after the front end: none (default)"},
+       {"out", "DIR", "write trajectory.csv, plan.json, plan.png and plan.svg into DIR"},
+       {"json", "", "print the plan summary as JSON"},
+       {"verbose", "", "show OMPL's log"}});
+  if (!cl.parse(args)) return kExitOk;
+
+  const std::string mapPath = cl.has("map") ? cl.value("map") : dataPath(kDefaultMap);
+  const std::string robotPath = cl.has("robot") ? cl.value("robot") : dataPath(kDefaultRobot);
+  const bool bare = !cl.has("start") && !cl.has("goal");
+  if (!bare && (!cl.has("start") || !cl.has("goal"))) cl.fail("give both --start and --goal (or neither for the demo)");
+  const std::vector<double> start = cl.has("start") ? cl.numberList("start", cl.value("start"), 2, 5, "X,Y[,YAW[,VX,VY]]")
+                                                    : std::vector<double>{kDefaultStart[0], kDefaultStart[1]};
+  if (start.size() == 4) cl.fail("option '--start': give X,Y, X,Y,YAW or X,Y,YAW,VX,VY, got '" + cl.value("start") + "'");
+  const std::vector<double> goal = cl.has("goal") ? cl.numberList("goal", cl.value("goal"), 2, 3, "X,Y[,YAW]")
+                                                  : std::vector<double>{kDefaultGoal[0], kDefaultGoal[1]};
+  const std::string plannerName = cl.valueOr("planner", kDefaultPlanner);
+  std::map<std::string, std::string> plannerParams;
+  for (const std::string& kv : cl.values("param")) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) cl.fail("option '--param': expected KEY=VALUE, got '" + kv + "'");
+    plannerParams[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  const double timeLimit = cl.positiveNumber("time-limit", 5.0);
+  const double goalTolerance = cl.positiveNumber("goal-tolerance", 0.1);
+  ControlSetupParams setupParams;
+  setupParams.rho = cl.positiveNumber("rho", setupParams.rho);
+  setupParams.rho_c = cl.number("rho-c", setupParams.rho_c);
+  if (setupParams.rho_c < 0.0) cl.fail("option '--rho-c': must be >= 0, got '" + cl.value("rho-c") + "'");
+  const std::string optimizer = cl.valueOr("optimize", "none");
+  if (optimizer != "none") cl.fail("option '--optimize': unknown back end '" + optimizer + "' (available: none)");
+  const std::string outDir = cl.valueOr("out", "");
+  if (!cl.has("verbose")) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+
+  const OccupancyGrid grid = loadMap(mapPath);
+  const RobotModel robot = RobotModel::fromYaml(robotPath);
+  const auto costmap = std::make_shared<Costmap>(grid, robot, CostmapParams{});
+  const ControlSetup setup = makeControlSetup(costmap, robot, setupParams);
+  const double svx = start.size() == 5 ? start[3] : 0.0, svy = start.size() == 5 ? start[4] : 0.0;
+  setup.setStartAndGoal(start[0], start[1], svx, svy, goal[0], goal[1], goalTolerance, 0.1, "command line");
+  setup.simple->setPlanner(allocatePlanner(plannerName, setup, plannerParams));
+
+  const FootprintChecker footprint(*costmap, robot);
+  PlanReportOptions reportOptions;
+  if (start.size() >= 3) reportOptions.start_yaw = start[2];
+  reportOptions.footprint = &footprint;
+  PlanReport report = solveAndReport(setup, timeLimit, reportOptions);
+  if (!report.solved()) throw NoSolutionError(report.reason.empty() ? "no path found" : report.reason);
+
+  // Back-end seam: a refining optimizer (--optimize teb, paper §IV) replaces report.trajectory here,
+  // before anything is written, and its metrics are recomputed from the refined trajectory.
+
+  if (!outDir.empty()) {
+    ensureDirectory(outDir);
+    report.trajectory.writeCsv(outDir + "/trajectory.csv");
+    writeFileAtomically(outDir + "/plan.json", toJson(report, plannerName).dump(2) + "\n");
+    drawPlan(outDir + "/plan", *costmap, robot, report, start, goal,
+             plannerName + " on " + std::filesystem::path(mapPath).filename().string() + " (" + report.status + ")",
+             setup.max_speed);
+  }
+  if (cl.has("json")) {
+    std::cout << toJson(report, plannerName).dump(2) << "\n";
+  } else {
+    std::cout << "plan     " << plannerName << " on " << mapPath << " for " << robot.name << ": " << report.status
+              << (report.reason.empty() ? "" : " (" + report.reason + ")") << " in "
+              << fixed(report.planning_time_s * 1e3, 1) << " ms, " << report.expansions << " expansions, "
+              << report.samples << " states\n"
+              << "path     " << fixed(report.duration_s, 2) << " s, " << fixed(report.length_m, 2) << " m, effort "
+              << fixed(report.effort, 3) << ", cost " << fixed(report.cost, 3) << ", min clearance "
+              << fixed(report.min_clearance_m, 3) << " m\n";
+    if (!outDir.empty())
+      std::cout << "wrote    " << outDir << "/trajectory.csv, plan.json, plan.png, plan.svg\n";
+  }
+  if (report.status != "exact")
+    throw NoSolutionError(report.reason + "; approximate path ends " + fixed(report.goal_distance, 2) +
+                          " from the goal" + (outDir.empty() ? "" : " (outputs written)"));
+  return kExitOk;
+}
+
+const CommandRegistrar registrar("plan", "plan a kinodynamic trajectory on a map (Kinodynamic A*), with pictures", run);
+
+}  // namespace
+}  // namespace kinonav::cli

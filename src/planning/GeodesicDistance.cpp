@@ -1,0 +1,119 @@
+#include "kinonav/planning/GeodesicDistance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace kinonav {
+
+namespace {
+constexpr double kSqrt2 = 1.4142135623730951;
+}  // namespace
+
+bool GeodesicDistance::worse(const Entry& a, const Entry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); }
+
+GeodesicDistance::GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize)
+    : costmap_(&costmap), threshold_(costThreshold) {
+  const double r = costmap.resolution();
+  if (!(cellSize > 0.0) || !std::isfinite(cellSize)) throw std::invalid_argument("GeodesicDistance: cell size must be > 0");
+  factor_ = std::max(1, static_cast<int>(std::lround(cellSize / r)));
+  cell_ = factor_ * r;
+  width_ = (costmap.grid().width() + factor_ - 1) / factor_;
+  height_ = (costmap.grid().height() + factor_ - 1) / factor_;
+  const std::size_t cells = static_cast<std::size_t>(width_) * height_;
+  occupancy_.assign(cells, kUnknown);
+  g_.assign(cells, kUnreachable);
+  closed_.assign(cells, 0);
+}
+
+bool GeodesicDistance::freeCell(int index) {
+  std::uint8_t& o = occupancy_[static_cast<std::size_t>(index)];
+  if (o == kUnknown) {
+    const int cx = index % width_, cy = index / width_;
+    o = kBlocked;
+    for (int y = cy * factor_; y < (cy + 1) * factor_ && o == kBlocked; ++y)
+      for (int x = cx * factor_; x < (cx + 1) * factor_; ++x)
+        if (costmap_->cellCost(x, y) < threshold_) {  // outside the grid is lethal
+          o = kFree;
+          break;
+        }
+  }
+  return o == kFree;
+}
+
+double GeodesicDistance::heuristicTo(int index) const {
+  // Octile distance to the hint cell: consistent on the 8-connected grid.
+  const double dx = std::abs(index % width_ - hintX_), dy = std::abs(index / width_ - hintY_);
+  return cell_ * (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
+}
+
+bool GeodesicDistance::setGoal(double gx, double gy, double hintX, double hintY) {
+  for (std::uint32_t i : touched_) {
+    g_[i] = kUnreachable;
+    closed_[i] = 0;
+  }
+  touched_.clear();
+  open_.clear();
+  expansions_ = 0;
+  goal_ = -1;
+  const auto& grid = costmap_->grid();
+  int cx = 0, cy = 0;
+  if (!grid.worldToCell(gx, gy, cx, cy)) return false;
+  const int goal = (cy / factor_) * width_ + cx / factor_;
+  int hx = 0, hy = 0;
+  grid.worldToCell(hintX, hintY, hx, hy);
+  hintX_ = std::clamp(hx / factor_, 0, width_ - 1);
+  hintY_ = std::clamp(hy / factor_, 0, height_ - 1);
+  if (!freeCell(goal)) return false;
+  goal_ = goal;
+  g_[static_cast<std::size_t>(goal)] = 0.0;
+  touched_.push_back(static_cast<std::uint32_t>(goal));
+  open_.push_back({heuristicTo(goal), 0.0, goal});
+  return true;
+}
+
+void GeodesicDistance::expandUntilClosed(int target) {
+  static const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static const int dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  while (!open_.empty() && !closed_[static_cast<std::size_t>(target)]) {
+    std::pop_heap(open_.begin(), open_.end(), worse);
+    const Entry e = open_.back();
+    open_.pop_back();
+    const auto ci = static_cast<std::size_t>(e.cell);
+    if (closed_[ci] || e.g > g_[ci]) continue;  // stale entry
+    closed_[ci] = 1;
+    ++expansions_;
+    const int x = e.cell % width_, y = e.cell / width_;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + dx[k], ny = y + dy[k];
+      if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
+      const int n = ny * width_ + nx;
+      const auto ni = static_cast<std::size_t>(n);
+      if (closed_[ni] || !freeCell(n)) continue;
+      // A diagonal step needs one of the two side cells free (the robot passes the corner).
+      if (k >= 4 && !freeCell(y * width_ + nx) && !freeCell(ny * width_ + x)) continue;
+      const double g = e.g + (k < 4 ? cell_ : kSqrt2 * cell_);
+      if (g < g_[ni]) {
+        if (g_[ni] == kUnreachable) touched_.push_back(static_cast<std::uint32_t>(n));
+        g_[ni] = g;
+        open_.push_back({g + heuristicTo(n), g, n});
+        std::push_heap(open_.begin(), open_.end(), worse);
+      }
+    }
+  }
+}
+
+double GeodesicDistance::distance(double x, double y) {
+  if (goal_ < 0) return kUnreachable;
+  int cx = 0, cy = 0;
+  if (!costmap_->grid().worldToCell(x, y, cx, cy)) return kUnreachable;
+  const int cell = (cy / factor_) * width_ + cx / factor_;
+  const auto ci = static_cast<std::size_t>(cell);
+  if (!closed_[ci]) {
+    if (!freeCell(cell)) return kUnreachable;
+    expandUntilClosed(cell);
+  }
+  return closed_[ci] ? g_[ci] : kUnreachable;
+}
+
+}  // namespace kinonav

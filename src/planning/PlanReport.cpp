@@ -1,0 +1,143 @@
+#include "kinonav/planning/PlanReport.h"
+
+#include "kinonav/collision/FootprintChecker.h"
+#include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/TrajectoryConversion.h"
+
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/PlannerData.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace kinonav {
+
+namespace {
+
+const double* stateValues(const ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
+const double* controlValues(const oc::Control* c) { return c->as<oc::RealVectorControlSpace::ControlType>()->values; }
+
+std::string reasonFor(ob::PlannerStatus status, const ob::Planner* planner) {
+  if (const auto* kastar = dynamic_cast<const KinodynamicAStar*>(planner)) {
+    const SearchTermination t = kastar->lastTermination();
+    if (t != SearchTermination::Solved && t != SearchTermination::NotRun) return toString(t);
+  }
+  switch (ob::PlannerStatus::StatusType(status)) {
+    case ob::PlannerStatus::INVALID_START: return "start in collision";
+    case ob::PlannerStatus::INVALID_GOAL: return "goal in collision";
+    case ob::PlannerStatus::APPROXIMATE_SOLUTION:
+    case ob::PlannerStatus::TIMEOUT: return "time limit";
+    case ob::PlannerStatus::EXACT_SOLUTION: return "";
+    default: return status.asString();
+  }
+}
+
+}  // namespace
+
+PlanReport makePlanReport(const ControlSetup& setup, ob::PlannerStatus status, double planningTime,
+                          const PlanReportOptions& options) {
+  oc::SimpleSetup& ss = *setup.simple;
+  PlanReport r;
+  r.planner = ss.getPlanner() ? ss.getPlanner()->getName() : "";
+  r.planning_time_s = planningTime;
+  const bool haveSolution = ss.haveSolutionPath() &&
+                            (status == ob::PlannerStatus::EXACT_SOLUTION ||
+                             status == ob::PlannerStatus::APPROXIMATE_SOLUTION);
+  r.status = !haveSolution ? "none" : (status == ob::PlannerStatus::EXACT_SOLUTION ? "exact" : "approximate");
+  r.reason = reasonFor(status, ss.getPlanner().get());
+  if (haveSolution && r.status == "exact") r.reason.clear();
+
+  // The search tree (and its size) from the planner's data.
+  if (ss.getPlanner()) {
+    oc::PlannerData data(ss.getSpaceInformation());
+    ss.getPlanner()->getPlannerData(data);
+    r.samples = data.numVertices();
+    const auto it = data.properties.find("expansions INTEGER");
+    if (it != data.properties.end()) r.expansions = std::stoull(it->second);
+    std::vector<unsigned int> out;
+    for (unsigned int i = 0; i < data.numVertices() && r.tree.size() < options.max_tree_edges; ++i) {
+      out.clear();
+      data.getEdges(i, out);
+      const double* from = stateValues(data.getVertex(i).getState());
+      for (unsigned int j : out) {
+        const double* to = stateValues(data.getVertex(j).getState());
+        const auto* edge = dynamic_cast<const oc::PlannerDataEdgeControl*>(&data.getEdge(i, j));
+        std::vector<Eigen::Vector2d> curve;
+        if (edge != nullptr && edge->getControl() != nullptr) {
+          // Constant acceleration from the edge's start: a parabola, drawn with a few points.
+          const double* u = controlValues(edge->getControl());
+          const double d = edge->getDuration();
+          const int k = std::max(2, static_cast<int>(std::ceil(d / 0.1)) + 1);
+          for (int s = 0; s < k; ++s) {
+            const double t = d * s / (k - 1);
+            curve.emplace_back(from[0] + from[2] * t + 0.5 * u[0] * t * t, from[1] + from[3] * t + 0.5 * u[1] * t * t);
+          }
+        } else {
+          curve = {Eigen::Vector2d(from[0], from[1]), Eigen::Vector2d(to[0], to[1])};
+        }
+        r.tree.push_back(std::move(curve));
+      }
+    }
+  }
+  if (!haveSolution) return r;
+
+  const auto& path = ss.getSolutionPath();
+  double startYaw = 0.0;
+  if (options.start_yaw) {
+    startYaw = *options.start_yaw;
+  } else {
+    const double* x = stateValues(path.getState(0));
+    if (std::hypot(x[2], x[3]) > 1e-9) {
+      startYaw = std::atan2(x[3], x[2]);
+    } else {
+      for (std::size_t k = 0; k < path.getControlCount(); ++k) {
+        const double* u = controlValues(path.getControl(k));
+        if (std::hypot(u[0], u[1]) > 1e-9) {
+          startYaw = std::atan2(u[1], u[0]);
+          break;
+        }
+      }
+    }
+  }
+  r.trajectory = toTrajectory(path, options.sample_dt, startYaw);
+  r.duration_s = path.length();
+  r.effort = controlEffort(path);
+  if (const auto* region = dynamic_cast<const ob::GoalRegion*>(ss.getGoal().get()))
+    r.goal_distance = region->distanceGoal(path.getState(path.getStateCount() - 1));
+  // Cost under the problem's objective, primitive by primitive (exact for the path's pieces).
+  r.cost = 0.0;
+  for (std::size_t k = 0; k < path.getControlCount(); ++k) {
+    const double* x = stateValues(path.getState(k));
+    const double* u = controlValues(path.getControl(k));
+    r.cost += setup.objective->primitiveCost(x, x + 2, u, path.getControlDuration(k));
+  }
+  // Length and clearance from ~1 cm samples.
+  const double fineDt = setup.max_speed > 0.0 ? 0.01 / setup.max_speed : 0.01;
+  const Trajectory fine = toTrajectory(path, std::min(fineDt, options.sample_dt), startYaw);
+  r.length_m = fine.length();
+  double clearance = std::numeric_limits<double>::infinity();
+  for (const TrajectorySample& s : fine.samples()) {
+    const double c = options.footprint != nullptr ? options.footprint->clearance(s.x, s.y, s.yaw, 10.0)
+                                                  : setup.costmap->distance(s.x, s.y);
+    clearance = std::min(clearance, c);
+  }
+  r.min_clearance_m = clearance;
+  return r;
+}
+
+PlanReport solveAndReport(const ControlSetup& setup, double timeLimit, const PlanReportOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ob::PlannerStatus status = setup.simple->solve(timeLimit);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return makePlanReport(setup, status, elapsed, options);
+}
+
+}  // namespace kinonav

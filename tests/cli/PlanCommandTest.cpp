@@ -1,0 +1,195 @@
+// kinonav plan, run as a program: outputs are complete and consistent, the trajectory respects
+// the robot's limits and the map, no-solution cases exit 3 with their reason, bad input exits 2.
+
+#include "kinonav/map/Costmap.h"
+#include "kinonav/map/MapIO.h"
+#include "kinonav/robot/RobotModel.h"
+#include "kinonav/trajectory/Trajectory.h"
+
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace kinonav {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int exitCode = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+CliRun runCli(const std::string& args) {
+  static int counter = 0;
+  const std::string errFile = std::string(KINONAV_BINARY_DIR) + "/test-tmp/plan-stderr-" + std::to_string(::getpid()) +
+                              "-" + std::to_string(counter++);
+  fs::create_directories(fs::path(errFile).parent_path());
+  CliRun r;
+  const std::string cmd = std::string(KINONAV_CLI) + " " + args + " 2>" + errFile;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(errFile);
+  r.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
+  fs::remove(errFile);
+  return r;
+}
+
+/// A 12 m x 8 m room map with a wall and a closed box, saved as ROS YAML + PGM.
+std::string roomMap(const test::TempDir& dir) {
+  OccupancyGrid g(240, 160, 0.05);
+  auto fill = [&](int x0, int y0, int x1, int y1) {
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) g.set(x, y, CellState::Occupied);
+  };
+  fill(100, 0, 108, 110);   // wall at x = 5 m with a gap above y = 5.5 m
+  fill(170, 40, 230, 46);   // box around (10, 3.5): x 8.5..11.5, y 2..5
+  fill(170, 100, 230, 106);
+  fill(170, 40, 176, 106);
+  fill(224, 40, 230, 106);
+  const std::string path = dir.file("room.yaml");
+  saveRosMap(g, path);
+  return path;
+}
+
+std::string robotFile() { return test::sourcePath("robots/jueying_mini.yaml"); }
+
+TEST(PlanCommandTest, BareRunPlansTheDemoAndWritesEveryOutput) {
+  test::TempDir dir("cli-plan");
+  const CliRun r = runCli("plan --out " + dir.path());
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("exact"), std::string::npos) << r.out;
+  for (const char* f : {"trajectory.csv", "plan.json", "plan.png", "plan.svg"})
+    EXPECT_TRUE(fs::exists(dir.file(f)) && fs::file_size(dir.file(f)) > 0) << f;
+  std::ifstream in(dir.file("plan.json"));
+  const auto j = nlohmann::json::parse(in);
+  for (const char* key : {"status", "planner", "planning_time_s", "duration_s", "effort", "cost", "length_m",
+                          "min_clearance_m", "expansions", "samples"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["status"], "exact");
+  EXPECT_EQ(j["planner"], "kinodynamic_astar");
+  EXPECT_GT(j["expansions"].get<int>(), 0);
+  EXPECT_GT(j["samples"].get<int>(), j["expansions"].get<int>());
+
+  // The CSV: every 0.05 s from start to goal, within the robot's limits, on free cells, and its
+  // integrals agree with the JSON.
+  const Trajectory traj = Trajectory::readCsv(dir.file("trajectory.csv"));
+  ASSERT_GT(traj.size(), 100u);
+  EXPECT_NEAR(traj.front().x, 2.2, 1e-9);
+  EXPECT_NEAR(traj.front().y, 2.2, 1e-9);
+  EXPECT_NEAR(traj.back().x, 27.8, 0.1);
+  EXPECT_NEAR(traj.back().y, 27.8, 0.1);
+  EXPECT_NEAR(std::hypot(traj.back().vx, traj.back().vy), 0.0, 0.1);
+  EXPECT_NEAR(traj.duration(), j["duration_s"].get<double>(), 1e-6);
+  const RobotModel robot = RobotModel::fromYaml(robotFile());
+  const Costmap costmap(loadMap(test::sourcePath("maps/polygon_world_30m.yaml")), robot);
+  for (std::size_t i = 0; i < traj.size(); ++i) {
+    const auto& s = traj.samples()[i];
+    if (i + 2 < traj.size()) EXPECT_NEAR(traj.samples()[i + 1].t - s.t, 0.05, 1e-6);  // the last step is shorter
+    if (i + 2 == traj.size()) EXPECT_LE(traj.samples()[i + 1].t - s.t, 0.05 + 1e-6);
+    EXPECT_LE(std::hypot(s.vx, s.vy), robot.max_vel_x + 1e-6) << "t " << s.t;
+    EXPECT_LE(std::fabs(s.ax), robot.acc_lim_x + 1e-6);
+    EXPECT_LE(std::fabs(s.ay), robot.acc_lim_x + 1e-6);
+    EXPECT_LT(costmap.cost(s.x, s.y), costs::kInscribed) << "t " << s.t;
+  }
+  EXPECT_NEAR(traj.length(), j["length_m"].get<double>(), 0.02 * j["length_m"].get<double>());
+  // Yaw starts along the first motion, so the yaw rate has no start-up spike.
+  EXPECT_LE(std::fabs(traj.samples()[1].wz), 2.0);
+}
+
+TEST(PlanCommandTest, JsonGoesToStdout) {
+  test::TempDir dir("cli-plan-json");
+  const std::string map = roomMap(dir);
+  const CliRun r = runCli("plan --map " + map + " --robot " + robotFile() + " --start 1,1 --goal 3,6.5 --json");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "exact");
+  EXPECT_GT(j["duration_s"].get<double>(), 0.0);
+  EXPECT_FALSE(j.contains("reason"));
+}
+
+TEST(PlanCommandTest, MovingStartWithYaw) {
+  test::TempDir dir("cli-plan-moving");
+  const std::string map = roomMap(dir);
+  const CliRun r = runCli("plan --map " + map + " --robot " + robotFile() +
+                          " --start 1,1,0.5,0.3,0.2 --goal 3,6.5,1.57 --out " + dir.path() + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  const Trajectory traj = Trajectory::readCsv(dir.file("trajectory.csv"));
+  EXPECT_NEAR(traj.front().vx, 0.3, 1e-9);
+  EXPECT_NEAR(traj.front().vy, 0.2, 1e-9);
+  // The front end plans position only: yaw is the direction of travel wherever the robot moves.
+  EXPECT_NEAR(traj.front().yaw, std::atan2(0.2, 0.3), 1e-9);
+}
+
+TEST(PlanCommandTest, NoSolutionExitsThreeWithTheReason) {
+  test::TempDir dir("cli-plan-none");
+  const std::string map = roomMap(dir);
+  const std::string base = "plan --map " + map + " --robot " + robotFile();
+  CliRun r = runCli(base + " --start 5.2,2 --goal 3,6.5 --out " + dir.file("a"));
+  EXPECT_EQ(r.exitCode, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("start in collision"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir.file("a/plan.json")));
+  r = runCli(base + " --start 1,1 --goal 5.2,2");
+  EXPECT_EQ(r.exitCode, 3);
+  EXPECT_NE(r.err.find("goal in collision"), std::string::npos) << r.err;
+  // Inside the closed box: the search runs dry; the approximate path is still written.
+  r = runCli(base + " --start 1,1 --goal 10,3.5 --time-limit 30 --out " + dir.file("b"));
+  EXPECT_EQ(r.exitCode, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("goal unreachable"), std::string::npos) << r.err;
+  ASSERT_TRUE(fs::exists(dir.file("b/plan.json")));
+  std::ifstream in(dir.file("b/plan.json"));
+  EXPECT_EQ(nlohmann::json::parse(in)["status"], "approximate");
+}
+
+TEST(PlanCommandTest, TimeLimitIsReported) {
+  KINONAV_REQUIRE_SHARED_MAPS();
+  // An admissible, slow configuration across a large office with a 5 ms budget.
+  const CliRun r = runCli("plan --map " + test::sharedMapsDir() + "/ros/willow-full-0.05.yaml --robot " + robotFile() +
+                          " --start 12,20 --goal 48,12 --time-limit 0.005 --param lambda_heuristic=1"
+                          " --param obstacle_heuristic=0 --json");
+  EXPECT_EQ(r.exitCode, 3) << r.out << r.err;
+  EXPECT_NE(r.err.find("time limit"), std::string::npos) << r.err;
+}
+
+TEST(PlanCommandTest, BadInputExitsTwoNamingIt) {
+  test::TempDir dir("cli-plan-bad");
+  const std::string map = roomMap(dir);
+  const std::string base = "plan --map " + map + " --robot " + robotFile();
+  struct Case {
+    std::string args, expect;
+  };
+  for (const Case& c : {Case{" --start 1,1 --goal 30,3", "goal"}, Case{" --start 1 --goal 3,3", "--start"},
+                        Case{" --start 1,1,0,0 --goal 3,3", "--start"}, Case{" --start 1,1", "--goal"},
+                        Case{" --start 1,1 --goal 3,3 --planner nope", "nope"},
+                        Case{" --start 1,1 --goal 3,3 --param bogus=1", "bogus"},
+                        Case{" --start 1,1 --goal 3,3 --param tau=-1", "tau"},
+                        Case{" --start 1,1 --goal 3,3 --time-limit 0", "--time-limit"},
+                        Case{" --start 1,1 --goal 3,3 --optimize teb", "--optimize"}}) {
+    const CliRun r = runCli(base + c.args);
+    EXPECT_EQ(r.exitCode, 2) << c.args << "\n" << r.out << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << ": " << r.err;
+  }
+  const CliRun missing = runCli("plan --map " + dir.file("none.yaml") + " --start 1,1 --goal 3,3");
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_NE(missing.err.find("none.yaml"), std::string::npos) << missing.err;
+}
+
+}  // namespace
+}  // namespace kinonav
