@@ -11,6 +11,7 @@
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlanReport.h"
+#include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/render/MapCanvas.h"
 #include "kinonav/robot/RobotModel.h"
 
@@ -42,25 +43,13 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
-/// The planner by name, with "key=value" parameters applied through its ParamSet.
-/// (The PlannerRegistry replaces this when it is on main.)
+/// The planner by name from the registry; Kinodynamic A* first takes what the setup knows (speed
+/// bound, collision resolution), then the user's "key=value" parameters (which may override it).
 ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ControlSetup& setup,
                                        const std::map<std::string, std::string>& params) {
-  if (name != kDefaultPlanner)
-    throw InputError("command line", "--planner", "unknown planner '" + name + "' (known: kinodynamic_astar)");
-  auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
-  setup.configure(*planner);
-  for (const auto& [key, value] : params) {
-    if (!planner->params().hasParam(key))
-      throw InputError("command line", "--param", "planner '" + name + "' has no parameter '" + key + "'");
-    bool ok = false;
-    try {
-      ok = planner->params().setParam(key, value);
-    } catch (const std::exception& e) {
-      throw InputError("command line", "--param", key + "=" + value + ": " + e.what());
-    }
-    if (!ok) throw InputError("command line", "--param", key + "=" + value + ": not a valid value");
-  }
+  ompl::base::PlannerPtr planner = PlannerRegistry::instance().allocate(name, setup.simple->getSpaceInformation());
+  if (auto* kastar = dynamic_cast<KinodynamicAStar*>(planner.get())) setup.configure(*kastar);
+  PlannerRegistry::applyParameters(*planner, params, name);
   return planner;
 }
 
@@ -115,7 +104,8 @@ int run(const std::vector<std::string>& args) {
        {"robot", "FILE", std::string("robot file (default ") + kDefaultRobot + ")"},
        {"start", "X,Y[,YAW[,VX,VY]]", "start pose [m, rad] and world-frame velocity [m/s] (default 2.2,2.2)"},
        {"goal", "X,Y[,YAW]", "goal position [m] (reached at rest) (default 27.8,27.8)"},
-       {"planner", "NAME", std::string("planner (default ") + kDefaultPlanner + ")"},
+       {"planner", "NAME",
+        std::string("control planner from the registry: kinodynamic_astar (default), sst, rrt, est, ...")},
        {"param", "KEY=VALUE", "planner parameter, e.g. lambda_heuristic=1.5 (repeatable)", true},
        {"time-limit", "S", "planning time limit [s] (default 5)"},
        {"goal-tolerance", "M", "goal position tolerance [m] (default 0.1)"},
