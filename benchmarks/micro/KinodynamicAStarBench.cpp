@@ -3,7 +3,8 @@
 //   ./build/bench_micro --benchmark_filter=Obvp
 //   ./build/bench_micro --benchmark_filter=KinodynamicAStarExpansion
 //   ./build/bench_micro --benchmark_filter=KinodynamicAStarMaps
-// The map runs use makeControlSetup (jueying_mini, default costmap) exactly as `kinonav plan` does.
+// The map runs use makeControlSetup (jueying_mini, default costmap) exactly as `kinonav plan` does;
+// KA_PARAMS="key=value,..." sets further planner parameters (e.g. KA_PARAMS=tau=0.6,shot_distance=5).
 #include "kinonav/map/Costmap.h"
 #include "kinonav/map/MapIO.h"
 #include "kinonav/planning/ControlSetup.h"
@@ -19,6 +20,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -150,6 +152,20 @@ void BM_KinodynamicAStarMaps(benchmark::State& state) {
   auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
   planner->setLambdaHeuristic(lambda);
   setup.configure(*planner);
+  // Extra planner parameters for experiments: KA_PARAMS="key=value,key=value".
+  if (const char* extra = std::getenv("KA_PARAMS")) {
+    std::string list = extra;
+    for (std::size_t pos = 0; pos < list.size();) {
+      const std::size_t end = std::min(list.find(',', pos), list.size());
+      const std::string kv = list.substr(pos, end - pos);
+      const std::size_t eq = kv.find('=');
+      if (eq == std::string::npos || !planner->params().setParam(kv.substr(0, eq), kv.substr(eq + 1))) {
+        state.SkipWithError(("bad KA_PARAMS entry '" + kv + "'").c_str());
+        return;
+      }
+      pos = end + 1;
+    }
+  }
   setup.simple->setPlanner(planner);
   std::vector<double> times, cpuTimes, expansions, durations;
   int solved = 0;
