@@ -1,0 +1,38 @@
+#pragma once
+/// \file
+/// kinonav's public surface for OMPL applications, in one include:
+///
+/// - maps: kinonav::loadMap(), OccupancyGrid, DistanceField, Costmap (Nav2 values, soft cost F of eq. 15-16);
+/// - robots and trajectories: RobotModel (teb_local_planner parameter names), Trajectory;
+/// - collision: FootprintChecker and the OMPL validity checkers for SE(2) and double-integrator states;
+/// - planning: KinodynamicAStar and GridAStar (OMPL planners), the double-integrator propagator, goal
+///   and objective, obvp() (eq. 9-11), time parameterization of geometric paths, conversion of
+///   control paths to trajectories, and PlannerRegistry (planners by name, Boost.DLL plugins).
+///
+/// Link `kinonav::kinonav` (CMake: `find_package(kinonav REQUIRED)`). Plugin authors also include
+/// kinonav/planning/PluginApi.h; the driver bridge, navigation and rendering layers have their own
+/// headers under kinonav/bridge, kinonav/navigation and kinonav/render.
+
+#include "kinonav/common/InputError.h"
+
+#include "kinonav/robot/RobotModel.h"
+#include "kinonav/trajectory/Trajectory.h"
+
+#include "kinonav/map/Costmap.h"
+#include "kinonav/map/DistanceField.h"
+#include "kinonav/map/MapIO.h"
+#include "kinonav/map/OccupancyGrid.h"
+
+#include "kinonav/collision/DoubleIntegratorValidityChecker.h"
+#include "kinonav/collision/FootprintChecker.h"
+#include "kinonav/collision/SE2ValidityChecker.h"
+
+#include "kinonav/planning/DoubleIntegratorGoal.h"
+#include "kinonav/planning/DoubleIntegratorPropagator.h"
+#include "kinonav/planning/GridAStar.h"
+#include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/KinodynamicObjective.h"
+#include "kinonav/planning/Obvp.h"
+#include "kinonav/planning/PlannerRegistry.h"
+#include "kinonav/planning/TimeParameterization.h"
+#include "kinonav/planning/TrajectoryConversion.h"
