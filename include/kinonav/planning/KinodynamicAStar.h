@@ -5,12 +5,14 @@
 /// the soft collision cost of eq. 13-19, closing with an analytic OBVP "shot" to the goal.
 
 #include "kinonav/planning/CellIndex.h"
+#include "kinonav/planning/GeodesicDistance.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/control/SpaceInformation.h>
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -57,7 +59,10 @@ struct SearchStatistics {
 /// inside max_speed in norm (when set) over the whole duration (velocity is affine in t, so both
 /// are checked exactly at the ends; a start above a limit may only move back towards it); position
 /// inside the state space's position bounds and si->isValid() at samples no more than
-/// collision_resolution apart along the motion (the condition after eq. 14).
+/// collision_resolution apart along the motion (the condition after eq. 14). The planner owns the
+/// velocity limits: the validity checker sees each sample with its velocity clamped into them, so
+/// a checker that also tests the bounds (as kinonav's does) does not reject a start that is
+/// slightly too fast, or the primitives that slow it down.
 ///
 /// Propagation: in closed form when the SpaceInformation's propagator is a
 /// kinonav::DoubleIntegratorPropagator, else through the user's propagator (si's StatePropagator
@@ -78,6 +83,15 @@ struct SearchStatistics {
 /// lambda = 1 nodes leave the open list in non-decreasing f. With a goal tolerance the search stops
 /// within the tolerance of the goal, where h (aimed at the goal state itself) may exceed the
 /// remaining cost by at most the cost of that last stretch.
+///
+/// Obstacle-aware minimum duration (obstacle_heuristic, on by default; 2-D problems whose checker
+/// is kinonav's DoubleIntegratorValidityChecker): a lazily computed 8-connected grid distance d to
+/// the goal over coarse cells that contain any free costmap cell (GeodesicDistance) raises T_min to
+/// (d / 1.0824 - sqrt(2) s) / v_max (s the coarse cell size; 1.0824 bounds how much longer an
+/// 8-connected path is than a straight one), and nodes with no grid path to the goal are dropped.
+/// Rooms and dead ends then stop attracting the search. That bound is admissible only up to the
+/// grid's discretisation (a continuous path that hugs cell corners can be shorter than the grid
+/// allows), so the strict statement above holds with obstacle_heuristic = false.
 ///
 /// Search: one node per cell of (position cells of size `resolution`, velocity cells of size
 /// velocity_resolution unless that is 0); a cell is closed once expanded; a cheaper arrival in an open cell replaces
@@ -113,7 +127,9 @@ public:
   /// applies a soft cost, with its own rho_c. Kept as a parameter for symmetry with the objective.
   void setRhoC(double rhoC);
   double getRhoC() const { return rhoC_; }
-  /// Heuristic weight lambda (>= 0; 1 = admissible, larger = greedier and faster).
+  /// Heuristic weight lambda (>= 0; 1 = admissible, larger = greedier and faster). Default 2: on
+  /// the real indoor maps of benchmarks/results/kinodynamic_astar.md it plans ~30 m in about 13 ms
+  /// (CPU, median) where lambda 1.5 needs ~100 ms and misses some within 1 s.
   void setLambdaHeuristic(double lambda);
   double getLambdaHeuristic() const { return lambda_; }
   /// Position cell size of the closed set [position units] (> 0).
@@ -139,13 +155,22 @@ public:
   /// axes). Set it to the costmap resolution for the paper's condition after eq. 14.
   void setCollisionResolution(double resolution);
   double getCollisionResolution() const { return collisionResolution_; }
-  /// Bound on |v| over the position axes (0 = only the per-axis bounds of the state space).
+  /// Bound on |v| over the position axes (0 = the max_speed of kinonav's
+  /// DoubleIntegratorValidityChecker when that is the validity checker, else none beyond the
+  /// per-axis bounds of the state space).
   void setMaxSpeed(double speed);
   double getMaxSpeed() const { return maxSpeed_; }
   /// Largest per-axis change of acceleration at t = 0 from the start acceleration (negative = one
   /// lattice step, the smallest value that always leaves lattice neighbours).
   void setMaxStartAccelerationJump(double jump);
   double getMaxStartAccelerationJump() const { return maxStartJump_; }
+  /// Obstacle-aware minimum duration in the heuristic (see the class comment); used for n = 2 when
+  /// the validity checker is kinonav's DoubleIntegratorValidityChecker (which knows the costmap).
+  void setObstacleHeuristic(bool on) { obstacleHeuristic_ = on; }
+  bool getObstacleHeuristic() const { return obstacleHeuristic_; }
+  /// Coarse cell size of the obstacle-aware heuristic's grid [m] (> 0).
+  void setObstacleHeuristicResolution(double resolution);
+  double getObstacleHeuristicResolution() const { return obstacleHeuristicResolution_; }
 
   /// Acceleration the robot has at the start (n values) for smooth replanning; see the class comment.
   void setStartAcceleration(const std::vector<double>& acceleration);
@@ -199,8 +224,10 @@ protected:
 
   bool positionInBounds(const double* x) const;
   bool velocityAllowed(const double* vStart, const double* v) const;
+  /// si->isValid() of [p; v], with v brought inside the velocity limits first (see the class comment).
+  bool isValidState(const double* x);
   bool cellKey(const double* x, std::uint64_t& key) const;
-  double heuristic(const double* x) const;
+  double heuristic(const double* x);
   double goalDistance(const double* x, bool& satisfied) const;
 
   /// Checks a constant control from \p from over \p duration: fills \p end and the motion's cost.
@@ -219,7 +246,7 @@ protected:
   unsigned int mu_ = 2;
   double rho_ = 1.0;
   double rhoC_ = 0.0;
-  double lambda_ = 1.0;
+  double lambda_ = 2.0;
   double resolution_ = 0.1;
   double velocityResolution_ = -1.0;
   unsigned int maxExpansions_ = 100000;
@@ -228,6 +255,8 @@ protected:
   double collisionResolution_ = 0.0;
   double maxSpeed_ = 0.0;
   double maxStartJump_ = -1.0;
+  bool obstacleHeuristic_ = true;
+  double obstacleHeuristicResolution_ = 0.25;
   std::vector<double> startAcceleration_;
 
   // Problem, fixed by setup() / solve().
@@ -238,11 +267,15 @@ protected:
   double effRho_ = 1.0;
   double effCollisionResolution_ = 0.0;
   double effVelocityResolution_ = 0.0;
+  double effMaxSpeed_ = 0.0;
   std::vector<double> posLow_, posHigh_, velLow_, velHigh_, uLow_, uHigh_, latticeStep_, speedCap_;
   double speedCapNorm_ = 0.0;
   std::vector<double> primitives_;  ///< (2 mu + 1)^n controls, n values each
-  std::vector<std::uint64_t> radix_;
+  std::vector<std::uint64_t> radix_;  ///< cells per axis: positions, then velocities (1 when not hashed)
+  std::uint64_t keySpace_ = 0;
   std::vector<GoalTarget> targets_;
+  std::unique_ptr<GeodesicDistance> geodesic_;  ///< obstacle-aware heuristic of this solve, if any
+  double geodesicSpeed_ = 0.0;                  ///< speed bound converting its length to time
 
   // Search.
   std::vector<Node> nodes_;
@@ -260,6 +293,7 @@ protected:
   // Scratch.
   ompl::base::State* scratch_ = nullptr;
   ompl::base::State* scratch2_ = nullptr;
+  ompl::base::State* scratchCheck_ = nullptr;
   ompl::control::Control* scratchControl_ = nullptr;
   std::vector<double> samples_;
 
