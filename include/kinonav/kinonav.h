@@ -6,8 +6,9 @@
 /// - robots and trajectories: RobotModel (teb_local_planner parameter names), Trajectory;
 /// - collision: FootprintChecker and the OMPL validity checkers for SE(2) and double-integrator states;
 /// - planning: KinodynamicAStar and GridAStar (OMPL planners), the double-integrator propagator, goal
-///   and objective, obvp() (eq. 9-11), time parameterization of geometric paths, conversion of
-///   control paths to trajectories, and PlannerRegistry (planners by name, Boost.DLL plugins).
+///   and objective, obvp() (eq. 9-11), the front end's problem (makeControlSetup) and its report
+///   (PlanReport), time parameterization of geometric paths, conversion of control paths to
+///   trajectories, and PlannerRegistry (planners by name, Boost.DLL plugins).
 ///
 /// Link `kinonav::kinonav` (CMake: `find_package(kinonav REQUIRED)`). Plugin authors also include
 /// kinonav/planning/PluginApi.h; the driver bridge, navigation and rendering layers have their own
@@ -27,12 +28,14 @@
 #include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/collision/SE2ValidityChecker.h"
 
+#include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/DoubleIntegratorGoal.h"
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
 #include "kinonav/planning/GridAStar.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/KinodynamicObjective.h"
 #include "kinonav/planning/Obvp.h"
+#include "kinonav/planning/PlanReport.h"
 #include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryConversion.h"
