@@ -1,0 +1,64 @@
+#pragma once
+/// \file
+/// Builds the initial band from a timed (or untimed) path: pins via points and dwells, chooses the
+/// headings, and times the poses.
+///
+/// Headings, per leg between the start, via points and goal (omnidirectional model, heading_init
+/// auto): the fastest of
+///   - the input's own headings,
+///   - holding the heading (blending to the leg's required final heading): side-stepping,
+///   - facing the direction of travel, turning in place at the leg's ends where needed,
+///   - facing backwards (when the robot may walk backwards),
+/// each timed with the limits (fastestIntervals); a candidate whose footprint (exact polygon) hits
+/// an obstacle is penalised, so a wide robot turns to pass a gap it cannot pass sideways. The diff-drive model
+/// chooses between facing forward and backward only.
+
+#include "kinonav/optimization/BandTiming.h"
+#include "kinonav/optimization/ObstacleGrid.h"
+#include "kinonav/optimization/TebConfig.h"
+#include "kinonav/optimization/TebTask.h"
+#include "kinonav/optimization/TimedElasticBand.h"
+#include "kinonav/robot/RobotModel.h"
+#include "kinonav/trajectory/Trajectory.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace kinonav {
+
+/// The optimizer's starting point.
+struct BandSeed {
+  TimedElasticBand band;
+  std::vector<Eigen::Vector2d> reference;  ///< the initial path, for the attraction term
+  BodyVelocity start_velocity;             ///< body frame of the first pose
+  BodyVelocity goal_velocity;              ///< body frame of the last pose
+  double start_time = 0.0;
+  /// Heading strategy chosen per leg ("input", "hold", "face", "back").
+  std::vector<std::string> leg_headings;
+};
+
+class BandInitializer {
+public:
+  /// \p model must be Omni or Diff; \p grid may be null (no obstacles); \p limits already shrunk
+  /// by the penalty margin.
+  BandInitializer(TebModel model, const TebConfig& config, const RobotModel& robot, const BandLimits& limits,
+                  const ObstacleGrid* grid);
+
+  /// \p timed: the input's times are a timing to start from (else only its geometry counts).
+  /// Bad input (non-finite values, times not increasing, empty) is an InputError naming \p source.
+  BandSeed initialize(const Trajectory& input, const TebTask& task, bool timed, const std::string& source) const;
+
+private:
+  struct Candidate;
+  double collisionPenalty(const std::vector<TimedElasticBand::Pose>& poses) const;
+
+  TebModel model_;
+  TebConfig config_;
+  RobotModel robot_;
+  BandLimits limits_;
+  const ObstacleGrid* grid_;
+};
+
+}  // namespace kinonav

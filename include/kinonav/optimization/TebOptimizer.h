@@ -1,0 +1,119 @@
+#pragma once
+/// \file
+/// The Timed Elastic Band post-optimizer with an omnidirectional quadruped model (paper sec. IV):
+/// refines a timed path from a front end (kinonav::Trajectory, ompl::control::PathControl or
+/// ompl::geometric::PathGeometric) into a kinonav::Trajectory with yaw, on Ceres.
+///
+/// B* = argmin_B sum_k gamma_k R_k(B) (eq. 24) over the band B = (poses, dT) (eq. 20) with
+/// terms: robot-frame velocity and acceleration limits (eq. 21-23), minimum time, attraction to the
+/// initial path, via points (pinned poses, dwells), obstacle clearance of the whole footprint,
+/// yaw change (energy), forward/lateral preference, and for the diff-drive comparison model the
+/// original non-holonomic constraint. Each round: autoResize, build the problem, a few
+/// Levenberg-Marquardt iterations; a hard stop on the time budget.
+
+#include "kinonav/map/Costmap.h"
+#include "kinonav/optimization/BandInitializer.h"
+#include "kinonav/optimization/BandProfile.h"
+#include "kinonav/optimization/BandTiming.h"
+#include "kinonav/optimization/FootprintCircles.h"
+#include "kinonav/optimization/ObstacleGrid.h"
+#include "kinonav/optimization/TebConfig.h"
+#include "kinonav/optimization/TebReport.h"
+#include "kinonav/optimization/TebTask.h"
+#include "kinonav/optimization/TimedElasticBand.h"
+#include "kinonav/robot/RobotModel.h"
+#include "kinonav/trajectory/Trajectory.h"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace ceres {
+class Problem;
+}
+namespace ompl {
+namespace control {
+class PathControl;
+}
+namespace geometric {
+class PathGeometric;
+}
+}  // namespace ompl
+
+namespace kinonav {
+
+class TebOptimizer {
+public:
+  /// Validates \p config (InputError); the model Auto resolves from the robot.
+  explicit TebOptimizer(RobotModel robot, TebConfig config = {});
+
+  const RobotModel& robot() const { return robot_; }
+  const TebConfig& config() const { return config_; }
+  TebModel model() const { return model_; }
+  /// The circles that stand for the footprint in the obstacle term (body frame).
+  const std::vector<FootprintCircle>& footprintCircles() const { return circles_; }
+
+  /// Obstacles for the clearance term and the final check, kept until replaced. Without any the
+  /// band ignores obstacles (and the report says the footprint was not checked).
+  void setCostmap(const Costmap& costmap);
+  void setObstacleGrid(std::shared_ptr<const ObstacleGrid> grid);
+  void clearObstacles() { grid_.reset(); }
+  const ObstacleGrid* obstacleGrid() const { return grid_.get(); }
+
+  /// One shot: initialises the band from \p initial (its timing is the starting timing; its first
+  /// sample's velocity the measured start velocity, its last sample's the goal velocity) and
+  /// optimises it. Returns one sample per band pose (see resampled() for a dense one).
+  Trajectory optimize(const Trajectory& initial, const TebTask& task = {});
+  /// Any OMPL control plan (see samplesFromPath).
+  Trajectory optimize(const ompl::control::PathControl& path, const TebTask& task = {});
+  /// Any OMPL geometric plan (see samplesFromPath); SE(2) paths keep their goal heading.
+  Trajectory optimize(const ompl::geometric::PathGeometric& path, const TebTask& task = {});
+
+  /// Warm start for local planning at a fixed rate: the robot is at \p robotState (world-frame
+  /// velocity) following \p globalPlan. When the previous band's goal and via points are still the
+  /// same (within force_reinit_new_goal_*), prunes the poses already passed, moves the start to the
+  /// robot and re-optimises the kept band; otherwise initialises anew from the plan.
+  Trajectory replan(const Trajectory& globalPlan, const TrajectorySample& robotState, const TebTask& task = {});
+  /// Whether the last replan() kept the previous band.
+  bool lastReplanWasWarm() const { return lastWarm_; }
+
+  const TebReport& report() const { return report_; }
+  const TimedElasticBand& band() const { return band_; }
+  /// The last result as a continuous motion.
+  BandProfile profile() const { return BandProfile(band_, startVelocity_, goalVelocity_, startTime_); }
+  /// The last result sampled every \p dt seconds.
+  Trajectory resampled(double dt) const { return profile().resampled(dt); }
+
+  /// R(B) = sum of squared residuals of \p band (eq. 24) with the obstacle weight of round
+  /// \p round, against the last run's reference path and boundary velocities.
+  double objective(const TimedElasticBand& band, int round) const;
+
+private:
+  struct Weights {
+    double obstacle = 0.0;
+  };
+  /// Adds every term of eq. 24 for \p band to \p problem. The one place the problem is assembled.
+  void buildProblem(ceres::Problem& problem, TimedElasticBand& band, const Weights& weights) const;
+  Trajectory run(BandSeed seed, double inputDuration, double initTime);
+  BandInitializer initializer() const;
+  Weights weightsOfRound(int round) const;
+
+  RobotModel robot_;
+  TebConfig config_;
+  TebModel model_;
+  BandLimits limits_;      // the robot's limits shrunk by the penalty margin (initial timing)
+  BandLimits hardLimits_;  // the robot's limits as they are (final stretch); 0 lateral for diff
+  std::vector<FootprintCircle> circles_;
+  std::shared_ptr<const ObstacleGrid> grid_;
+
+  TimedElasticBand band_;
+  std::vector<Eigen::Vector2d> reference_;
+  BodyVelocity startVelocity_, goalVelocity_;
+  double startTime_ = 0.0;
+  TebTask task_;
+  bool lastWarm_ = false;
+  TebReport report_;
+};
+
+}  // namespace kinonav

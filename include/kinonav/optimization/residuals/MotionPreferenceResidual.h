@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// Forward / lateral weighting (paper sec. V.C.2): the squared residuals sum to
+/// gamma_x * vx^2 * dT + gamma_y * vy^2 * dT, an energy-like integral of the body velocity. With
+/// gamma_y > gamma_x the band prefers walking forward to side-stepping where both are possible,
+/// while the time term still lets it side-step when that is faster. The weights stay below
+/// 1 / v_max^2 times the time weight in the defaults, so the term never makes slowing down pay.
+
+#include "kinonav/optimization/residuals/Penalties.h"
+
+#include <cmath>
+
+namespace kinonav::residuals {
+
+/// Parameter blocks: pose a (3), pose b (3), dt (1).
+struct MotionPreferenceResidual {
+  static constexpr int kResiduals = 2;
+  MotionPreferenceResidual(double weightForward, double weightLateral)
+      : weightForward_(weightForward), weightLateral_(weightLateral) {}
+
+  template <typename T>
+  bool operator()(const T* a, const T* b, const T* dt, T* residual) const {
+    using std::sqrt;
+    const SegmentVelocity<T> v = segmentVelocity(a, b, dt[0]);
+    const T root = sqrt(dt[0]);
+    residual[0] = std::sqrt(weightForward_) * root * v.vx;
+    residual[1] = std::sqrt(weightLateral_) * root * v.vy;
+    return true;
+  }
+
+private:
+  double weightForward_, weightLateral_;
+};
+
+}  // namespace kinonav::residuals

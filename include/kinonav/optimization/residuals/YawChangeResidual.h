@@ -1,0 +1,27 @@
+#pragma once
+/// \file
+/// The paper's energy term (sec. IV): penalises the change of yaw. The squared residual is
+/// dtheta^2 / dT = omega^2 dT, so the term sums to the integral of omega^2 over time: it does not
+/// depend on how finely the band is discretised (sum dtheta_i^2 alone would shrink with every split).
+
+#include <cmath>
+
+namespace kinonav::residuals {
+
+/// Parameter blocks: pose a (3), pose b (3), dt (1). Headings are unwrapped, so b - a is the rotation.
+struct YawChangeResidual {
+  static constexpr int kResiduals = 1;
+  explicit YawChangeResidual(double weight) : weight_(weight) {}
+
+  template <typename T>
+  bool operator()(const T* a, const T* b, const T* dt, T* residual) const {
+    using std::sqrt;
+    residual[0] = sqrt(weight_ / dt[0]) * (b[2] - a[2]);
+    return true;
+  }
+
+private:
+  double weight_;
+};
+
+}  // namespace kinonav::residuals

@@ -1,0 +1,177 @@
+#include "kinonav/optimization/BandCheck.h"
+
+#include "kinonav/optimization/FootprintCircles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace kinonav {
+
+namespace {
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+double pointSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
+  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+
+double segmentSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+  if (segmentsCross(a, b, c, d)) return 0.0;
+  return std::min({pointSegment(a, c, d), pointSegment(b, c, d), pointSegment(c, a, b), pointSegment(d, a, b)});
+}
+
+bool insideSquare(const Eigen::Vector2d& p, const Eigen::Vector2d& centre, double half) {
+  return std::fabs(p.x() - centre.x()) <= half && std::fabs(p.y() - centre.y()) <= half;
+}
+
+}  // namespace
+
+double polygonSquareDistance(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& centre, double half) {
+  const Eigen::Vector2d sq[4] = {centre + Eigen::Vector2d(-half, -half), centre + Eigen::Vector2d(half, -half),
+                                 centre + Eigen::Vector2d(half, half), centre + Eigen::Vector2d(-half, half)};
+  for (const auto& v : polygon)
+    if (insideSquare(v, centre, half)) return 0.0;
+  if (polygon.size() < 3) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 4; ++k) best = std::min(best, pointSegment(polygon[0], sq[k], sq[(k + 1) % 4]));
+    return best;
+  }
+  bool cornerInside = false;
+  pointPolygonDistance(centre, polygon, &cornerInside);
+  if (cornerInside) return 0.0;
+  for (const auto& c : sq) {
+    pointPolygonDistance(c, polygon, &cornerInside);
+    if (cornerInside) return 0.0;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < 4; ++k) best = std::min(best, segmentSegment(polygon[i], polygon[(i + 1) % n], sq[k], sq[(k + 1) % 4]));
+  return best;
+}
+
+std::vector<LimitCheck> checkLimits(const BandProfile& profile, const RobotModel& robot, TebModel model) {
+  LimitCheck vxF{"max_vel_x", robot.max_vel_x, 0.0}, vxB{"max_vel_x_backwards", robot.max_vel_x_backwards, 0.0};
+  LimitCheck vy{"max_vel_y", robot.max_vel_y, 0.0}, w{"max_vel_theta", robot.max_vel_theta, 0.0};
+  LimitCheck trans{"max_vel_trans", robot.max_vel_trans > 0.0 ? robot.max_vel_trans : robot.maxSpeed(), 0.0};
+  LimitCheck ax{"acc_lim_x", robot.acc_lim_x, 0.0}, ay{"acc_lim_y", robot.acc_lim_y, 0.0};
+  LimitCheck alpha{"acc_lim_theta", robot.acc_lim_theta, 0.0};
+  const auto& knots = profile.knots();
+  for (const auto& k : knots) {
+    vxF.peak = std::max(vxF.peak, k.v.vx);
+    vxB.peak = std::max(vxB.peak, -k.v.vx);
+    vy.peak = std::max(vy.peak, std::fabs(k.v.vy));
+    w.peak = std::max(w.peak, std::fabs(k.v.wz));
+    trans.peak = std::max(trans.peak, std::hypot(k.v.vx, k.v.vy));
+  }
+  for (std::size_t i = 0; i + 1 < knots.size(); ++i) {
+    const double span = knots[i + 1].t - knots[i].t;
+    if (!(span > 0.0)) {
+      // Coincident knots with different velocities: an instantaneous jump (e.g. moving into a dwell
+      // at the very start). Report it as unbounded rather than skip it.
+      const bool jump = knots[i + 1].v.vx != knots[i].v.vx || knots[i + 1].v.vy != knots[i].v.vy ||
+                        knots[i + 1].v.wz != knots[i].v.wz;
+      if (jump) ax.peak = ay.peak = alpha.peak = std::numeric_limits<double>::infinity();
+      continue;
+    }
+    ax.peak = std::max(ax.peak, std::fabs(knots[i + 1].v.vx - knots[i].v.vx) / span);
+    ay.peak = std::max(ay.peak, std::fabs(knots[i + 1].v.vy - knots[i].v.vy) / span);
+    alpha.peak = std::max(alpha.peak, std::fabs(knots[i + 1].v.wz - knots[i].v.wz) / span);
+  }
+  std::vector<LimitCheck> out{vxF, vxB, vy, w, trans, ax, ay, alpha};
+  if (model == TebModel::Diff) out.push_back({"diff_lateral", 0.0, vy.peak});
+  return out;
+}
+
+double footprintClearance(const RobotModel& robot, const ObstacleGrid& grid, double x, double y, double yaw, double cap) {
+  const double res = grid.resolution();
+  // Nothing closer than `cap` can exist when even the conservative bound says so.
+  if (grid.field().distance(x, y) - std::sqrt(2.0) * res - robot.circumscribedRadius() >= cap) return cap;
+  std::vector<Eigen::Vector2d> polygon = robot.footprintAt(x, y, yaw);
+  if (polygon.empty()) polygon.emplace_back(x, y);
+  Eigen::Vector2d lo = polygon[0], hi = polygon[0];
+  for (const auto& v : polygon) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  const double search = std::max(cap, 0.0) + res;
+  const OccupancyGrid& occ = grid.grid();
+  int cx0, cy0, cx1, cy1;
+  occ.worldToCell(lo.x() - search, lo.y() - search, cx0, cy0);
+  occ.worldToCell(hi.x() + search, hi.y() + search, cx1, cy1);
+  double nearest = cap;
+  for (int cy = cy0; cy <= cy1; ++cy)
+    for (int cx = cx0; cx <= cx1; ++cx) {
+      if (!grid.isObstacle(cx, cy)) continue;
+      const Eigen::Vector2d c(occ.originX() + (cx + 0.5) * res, occ.originY() + (cy + 0.5) * res);
+      // Cheap reject against the polygon's bounding box.
+      const double gap = std::max({lo.x() - (c.x() + 0.5 * res), (c.x() - 0.5 * res) - hi.x(), lo.y() - (c.y() + 0.5 * res),
+                                   (c.y() - 0.5 * res) - hi.y(), 0.0});
+      if (gap >= nearest) continue;
+      nearest = std::min(nearest, polygonSquareDistance(polygon, c, 0.5 * res));
+      if (nearest <= 0.0) return 0.0;
+    }
+  return nearest;
+}
+
+ClearanceCheck checkClearance(const TimedElasticBand& band, const RobotModel& robot, const ObstacleGrid& grid, double cap) {
+  ClearanceCheck result;
+  result.checked = true;
+  result.cap = cap;
+  result.min_clearance = cap;
+  if (band.empty()) return result;
+  const double res = grid.resolution();
+  const double step = 0.25 * res;
+  const double reach = robot.circumscribedRadius();
+  const std::vector<double> times = band.times();
+
+  // Dense poses: every `step` of translation or of the footprint's outermost point's sweep.
+  struct Sample {
+    double x, y, yaw, t, bound;
+  };
+  std::vector<Sample> samples;
+  auto add = [&](double x, double y, double yaw, double t) {
+    // Lower bound of the clearance: the origin's cell centre is within res/sqrt2 of the origin, the
+    // nearest obstacle square within res/sqrt2 of its centre, the footprint within `reach`.
+    const double bound = grid.field().distance(x, y) - std::sqrt(2.0) * res - reach;
+    samples.push_back({x, y, yaw, t, bound});
+  };
+  add(band.pose(0)[0], band.pose(0)[1], band.pose(0)[2], times[0]);
+  for (std::size_t i = 0; i < band.segmentCount(); ++i) {
+    const auto& a = band.pose(i);
+    const auto& b = band.pose(i + 1);
+    const double sweep = std::max(std::hypot(b[0] - a[0], b[1] - a[1]), std::fabs(b[2] - a[2]) * reach);
+    const int n = std::max(1, static_cast<int>(std::ceil(sweep / step)));
+    for (int k = 1; k <= n; ++k) {
+      const double u = double(k) / n;
+      add(a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]), a[2] + u * (b[2] - a[2]), times[i] + u * band.dt(i));
+    }
+  }
+  result.samples = static_cast<int>(samples.size());
+
+  // Exact distances, most threatened samples first, until no remaining sample can do better.
+  std::vector<std::size_t> order(samples.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return samples[p].bound < samples[q].bound; });
+  for (std::size_t idx : order) {
+    const Sample& s = samples[idx];
+    if (s.bound > 0.0 && s.bound >= result.min_clearance) break;
+    const double nearest = footprintClearance(robot, grid, s.x, s.y, s.yaw, std::max(result.min_clearance, 0.0));
+    if (nearest <= 0.0) ++result.colliding_samples;
+    if (nearest < result.min_clearance) {
+      result.min_clearance = std::max(nearest, 0.0);
+      result.at_time = s.t;
+    }
+  }
+  return result;
+}
+
+}  // namespace kinonav

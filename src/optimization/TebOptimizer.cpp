@@ -1,0 +1,418 @@
+#include "kinonav/optimization/TebOptimizer.h"
+
+#include "kinonav/common/Angles.h"
+#include "kinonav/common/InputError.h"
+#include "kinonav/optimization/BandCheck.h"
+#include "kinonav/optimization/OmplPathConversion.h"
+#include "kinonav/optimization/residuals/AccelerationResidual.h"
+#include "kinonav/optimization/residuals/DiffDriveKinematicsResidual.h"
+#include "kinonav/optimization/residuals/MotionPreferenceResidual.h"
+#include "kinonav/optimization/residuals/ObstacleResidual.h"
+#include "kinonav/optimization/residuals/PathAttractionResidual.h"
+#include "kinonav/optimization/residuals/Penalties.h"
+#include "kinonav/optimization/residuals/TimeResidual.h"
+#include "kinonav/optimization/residuals/VelocityResidual.h"
+#include "kinonav/optimization/residuals/YawChangeResidual.h"
+
+#include <ceres/ceres.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace kinonav {
+
+namespace {
+
+class Stopwatch {
+public:
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - began_).count(); }
+
+private:
+  std::chrono::steady_clock::time_point began_ = std::chrono::steady_clock::now();
+};
+
+BodyVelocity worldToBody(const TrajectorySample& s) {
+  const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+  return {c * s.vx + sn * s.vy, -sn * s.vx + c * s.vy, s.wz};
+}
+
+// Nearest point to p on the polyline, searching segments from `from` on; updates `from`.
+Eigen::Vector2d nearestOnPath(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p, std::size_t& from) {
+  if (path.size() == 1) return path[0];
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d point = path[from];
+  std::size_t bestSeg = from;
+  for (std::size_t j = from; j + 1 < path.size(); ++j) {
+    const Eigen::Vector2d ab = path[j + 1] - path[j];
+    const double len2 = ab.squaredNorm();
+    const double u = len2 > 0.0 ? std::clamp((p - path[j]).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const Eigen::Vector2d q = path[j] + u * ab;
+    const double d = (q - p).squaredNorm();
+    if (d < best) best = d, point = q, bestSeg = j;
+  }
+  from = bestSeg;
+  return point;
+}
+
+ceres::LinearSolverType solverType(TebLinearSolver s) {
+  switch (s) {
+    case TebLinearSolver::DenseSchur: return ceres::DENSE_SCHUR;
+    case TebLinearSolver::DenseQr: return ceres::DENSE_QR;
+    case TebLinearSolver::SparseNormalCholesky: break;
+  }
+  return ceres::SPARSE_NORMAL_CHOLESKY;
+}
+
+bool sameViaPoints(const std::vector<ViaPoint>& a, const std::vector<ViaPoint>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].yaw != b[i].yaw || a[i].dwell != b[i].dwell) return false;
+  return true;
+}
+
+}  // namespace
+
+TebOptimizer::TebOptimizer(RobotModel robot, TebConfig config) : robot_(std::move(robot)), config_(config) {
+  config_.validate();
+  robot_.validate();
+  model_ = config_.model;
+  if (model_ == TebModel::Auto) model_ = robot_.isOmnidirectional() ? TebModel::Omni : TebModel::Diff;
+  if (model_ == TebModel::Omni && !robot_.isOmnidirectional())
+    throw InputError(robot_.source.empty() ? "robot" : robot_.source, "max_vel_y",
+                     "the omni TEB model needs max_vel_y > 0, got " + std::to_string(robot_.max_vel_y));
+  const double eps = config_.penalty_epsilon;
+  using residuals::shrunkBound;
+  limits_.max_vel_x = shrunkBound(robot_.max_vel_x, eps);
+  limits_.max_vel_x_backwards = shrunkBound(robot_.max_vel_x_backwards, eps);
+  limits_.max_vel_y = model_ == TebModel::Diff ? 0.0 : shrunkBound(robot_.max_vel_y, eps);
+  limits_.max_vel_theta = shrunkBound(robot_.max_vel_theta, eps);
+  limits_.max_vel_trans = robot_.max_vel_trans > 0.0 ? shrunkBound(robot_.max_vel_trans, eps) : 0.0;
+  limits_.acc_lim_x = shrunkBound(robot_.acc_lim_x, eps);
+  limits_.acc_lim_y = model_ == TebModel::Diff ? 0.0 : shrunkBound(robot_.acc_lim_y, eps);
+  limits_.acc_lim_theta = shrunkBound(robot_.acc_lim_theta, eps);
+  circles_ = coverFootprint(robot_, config_.footprint_circles);
+  hardLimits_ = {robot_.max_vel_x, robot_.max_vel_x_backwards, model_ == TebModel::Diff ? 0.0 : robot_.max_vel_y,
+                 robot_.max_vel_theta, robot_.max_vel_trans, robot_.acc_lim_x,
+                 model_ == TebModel::Diff ? 0.0 : robot_.acc_lim_y, robot_.acc_lim_theta};
+}
+
+void TebOptimizer::setCostmap(const Costmap& costmap) {
+  double reach = 0.0;
+  for (const auto& c : circles_) reach = std::max(reach, c.radius);
+  // Clearances beyond what any term looks at are not needed.
+  const double cap = config_.inflation_dist + config_.obstacle_search_dist + reach + 1.0;
+  grid_ = std::make_shared<ObstacleGrid>(costmap, cap);
+}
+
+void TebOptimizer::setObstacleGrid(std::shared_ptr<const ObstacleGrid> grid) { grid_ = std::move(grid); }
+
+BandInitializer TebOptimizer::initializer() const {
+  return BandInitializer(model_, config_, robot_, limits_, grid_.get());
+}
+
+TebOptimizer::Weights TebOptimizer::weightsOfRound(int round) const {
+  return {config_.weight_obstacle * std::pow(config_.weight_adapt_factor, round)};
+}
+
+void TebOptimizer::buildProblem(ceres::Problem& problem, TimedElasticBand& band, const Weights& weights) const {
+  using namespace residuals;
+  using ceres::AutoDiffCostFunction;
+  const TebConfig& c = config_;
+  const double eps = c.penalty_epsilon;
+  const bool diff = model_ == TebModel::Diff;
+  const std::size_t poses = band.poseCount(), segments = band.segmentCount();
+
+  // Parameter blocks (eq. 20): poses s_i = (x, y, theta) and intervals dT_i > 0 (dwells held).
+  for (std::size_t i = 0; i < poses; ++i) {
+    problem.AddParameterBlock(band.pose(i).data(), 3);
+    if (band.fix(i) == PoseFix::Pose) problem.SetParameterBlockConstant(band.pose(i).data());
+    if (band.fix(i) == PoseFix::Position) problem.SetManifold(band.pose(i).data(), new ceres::SubsetManifold(3, {0, 1}));
+  }
+  for (std::size_t i = 0; i < segments; ++i) {
+    problem.AddParameterBlock(&band.dt(i), 1);
+    if (band.isDwell(i)) problem.SetParameterBlockConstant(&band.dt(i));  // held exactly as long as asked
+    else problem.SetParameterLowerBound(&band.dt(i), 0, c.dt_min);
+  }
+
+  // Velocity (eq. 21-23): vx in [-max_vel_x_backwards, max_vel_x], |vy| <= max_vel_y,
+  // |omega| <= max_vel_theta, |v| <= max_vel_trans. The diff model bounds vy by its kinematics instead.
+  VelocityBounds vb;
+  vb.max_vel_x = robot_.max_vel_x;
+  vb.max_vel_x_backwards = robot_.max_vel_x_backwards;
+  vb.max_vel_y = diff ? 0.0 : robot_.max_vel_y;
+  vb.max_vel_theta = robot_.max_vel_theta;
+  vb.max_vel_trans = robot_.max_vel_trans;
+  vb.epsilon = eps;
+  vb.sqrt_weight_x = std::sqrt(c.weight_max_vel_x);
+  vb.sqrt_weight_y = diff ? 0.0 : std::sqrt(c.weight_max_vel_y);
+  vb.sqrt_weight_theta = std::sqrt(c.weight_max_vel_theta);
+  vb.sqrt_weight_trans = std::sqrt(c.weight_max_vel_trans);
+  // Acceleration (eq. 23), including the measured start velocity and the goal velocity.
+  AccelerationBounds ab;
+  ab.acc_lim_x = robot_.acc_lim_x;
+  ab.acc_lim_y = diff ? 0.0 : robot_.acc_lim_y;
+  ab.acc_lim_theta = robot_.acc_lim_theta;
+  ab.epsilon = eps;
+  ab.sqrt_weight_x = std::sqrt(c.weight_acc_lim_x);
+  ab.sqrt_weight_y = diff ? 0.0 : std::sqrt(c.weight_acc_lim_y);
+  ab.sqrt_weight_theta = std::sqrt(c.weight_acc_lim_theta);
+  const BoundaryVelocity start{startVelocity_.vx, startVelocity_.vy, startVelocity_.wz};
+  const BoundaryVelocity goal{goalVelocity_.vx, goalVelocity_.vy, goalVelocity_.wz};
+  const BoundaryVelocity rest{};
+
+  for (std::size_t i = 0; i < segments; ++i) {
+    double* a = band.pose(i).data();
+    double* b = band.pose(i + 1).data();
+    double* dt = &band.dt(i);
+    // Minimum time: gamma_t * sum dT.
+    problem.AddResidualBlock(new AutoDiffCostFunction<TimeResidual, 1, 1>(new TimeResidual(c.weight_optimaltime)),
+                             nullptr, dt);
+    if (band.isDwell(i)) continue;  // both poses held: no motion to bound
+    problem.AddResidualBlock(new AutoDiffCostFunction<VelocityResidual, 4, 3, 3, 1>(new VelocityResidual(vb)), nullptr,
+                             a, b, dt);
+    // Acceleration: between consecutive segments; from the start / a dwell's stop; into the goal / a dwell.
+    const bool firstOfRun = i == 0 || band.isDwell(i - 1);
+    const bool lastOfRun = i + 1 == segments || band.isDwell(i + 1);
+    if (firstOfRun)
+      problem.AddResidualBlock(new AutoDiffCostFunction<AccelerationStartResidual, 3, 3, 3, 1>(
+                                   new AccelerationStartResidual(ab, i == 0 ? start : rest)),
+                               nullptr, a, b, dt);
+    if (lastOfRun)
+      problem.AddResidualBlock(new AutoDiffCostFunction<AccelerationGoalResidual, 3, 3, 3, 1>(
+                                   new AccelerationGoalResidual(ab, i + 1 == segments ? goal : rest)),
+                               nullptr, a, b, dt);
+    else
+      problem.AddResidualBlock(
+          new AutoDiffCostFunction<AccelerationResidual, 3, 3, 3, 3, 1, 1>(new AccelerationResidual(ab)), nullptr, a, b,
+          band.pose(i + 2).data(), dt, &band.dt(i + 1));
+    // Forward/lateral weighting (sec. V.C.2): gamma_x vx^2 dT + gamma_y vy^2 dT.
+    if (c.weight_forward_motion > 0.0 || (!diff && c.weight_lateral_motion > 0.0))
+      problem.AddResidualBlock(new AutoDiffCostFunction<MotionPreferenceResidual, 2, 3, 3, 1>(new MotionPreferenceResidual(
+                                   c.weight_forward_motion, diff ? 0.0 : c.weight_lateral_motion)),
+                               nullptr, a, b, dt);
+    // Energy: yaw change (sec. IV), as the integral of omega^2.
+    if (c.weight_yaw_change > 0.0)
+      problem.AddResidualBlock(new AutoDiffCostFunction<YawChangeResidual, 1, 3, 3, 1>(
+                                   new YawChangeResidual(c.weight_yaw_change)),
+                               nullptr, a, b, dt);
+    // Diff-drive comparison model only: the original TEB non-holonomic constraint and forward drive.
+    if (diff)
+      problem.AddResidualBlock(new AutoDiffCostFunction<DiffDriveKinematicsResidual, 2, 3, 3>(new DiffDriveKinematicsResidual(
+                                   std::sqrt(c.weight_kinematics_nh), std::sqrt(c.weight_kinematics_forward_drive))),
+                               nullptr, a, b);
+  }
+
+  // Per pose: attraction to the initial path, and obstacle clearance of each footprint circle near
+  // an obstacle (poses far from everything get no obstacle residual).
+  ObstacleTerm ot;
+  ot.min_obstacle_dist = c.min_obstacle_dist;
+  ot.inflation_dist = c.inflation_dist;
+  ot.epsilon = eps;
+  ot.sqrt_weight_obstacle = std::sqrt(weights.obstacle);
+  ot.sqrt_weight_inflation = std::sqrt(c.weight_inflation);
+  const double attention = c.inflation_dist + c.obstacle_search_dist;
+  std::size_t pathFrom = 0;
+  for (std::size_t i = 0; i < poses; ++i) {
+    double* p = band.pose(i).data();
+    if (band.fix(i) == PoseFix::Pose) continue;
+    if (band.fix(i) == PoseFix::Free && c.weight_global_path > 0.0 && !reference_.empty()) {
+      const Eigen::Vector2d q = nearestOnPath(reference_, Eigen::Vector2d(p[0], p[1]), pathFrom);
+      problem.AddResidualBlock(new AutoDiffCostFunction<PathAttractionResidual, 2, 3>(
+                                   new PathAttractionResidual(q.x(), q.y(), std::sqrt(c.weight_global_path))),
+                               nullptr, p);
+    }
+    if (!grid_) continue;
+    const double cs = std::cos(p[2]), sn = std::sin(p[2]);
+    for (const FootprintCircle& circle : circles_) {
+      const double x = p[0] + cs * circle.centre.x() - sn * circle.centre.y();
+      const double y = p[1] + sn * circle.centre.x() + cs * circle.centre.y();
+      if (grid_->clearance(x, y, nullptr) - circle.radius > attention) continue;
+      problem.AddResidualBlock(new AutoDiffCostFunction<ObstacleResidual, 2, 3>(new ObstacleResidual(
+                                   grid_.get(), circle.centre.x(), circle.centre.y(), circle.radius, ot)),
+                               nullptr, p);
+    }
+  }
+}
+
+double TebOptimizer::objective(const TimedElasticBand& band, int round) const {
+  TimedElasticBand copy = band;
+  ceres::Problem problem;
+  buildProblem(problem, copy, weightsOfRound(round));
+  double cost = 0.0;
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
+  return 2.0 * cost;  // Ceres reports 1/2 sum r^2
+}
+
+Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTime) {
+  using Clock = std::chrono::steady_clock;
+  const auto began = Clock::now() - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(initTime));
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - began).count(); };
+  const double budget = config_.time_budget;
+
+  band_ = std::move(seed.band);
+  reference_ = std::move(seed.reference);
+  startVelocity_ = seed.start_velocity;
+  goalVelocity_ = seed.goal_velocity;
+  startTime_ = seed.start_time;
+  report_ = TebReport{};
+  report_.model = model_;
+  report_.leg_headings = std::move(seed.leg_headings);
+  report_.input_duration = inputDuration;
+  report_.init_time = initTime;
+  auto rateOf = [](const BodyVelocity& v) {
+    return std::sqrt(v.vx * v.vx + v.vy * v.vy + std::pow(TimedElasticBand::kRotationScale * v.wz, 2));
+  };
+  const double startRate = rateOf(startVelocity_), goalRate = rateOf(goalVelocity_);
+  auto resize = [&] {
+    band_.autoResize(config_.dt_ref, config_.dt_hysteresis, config_.min_samples, config_.max_samples, startRate, goalRate);
+  };
+  // The start to compare the result with: the seed at the optimizer's own discretisation.
+  resize();
+  TimedElasticBand feasibleStart = band_;
+  for (int round = 0; round < config_.no_outer_iterations; ++round) {
+    if (budget > 0.0 && elapsed() >= budget) {
+      report_.time_budget_hit = true;
+      break;
+    }
+    resize();
+    ceres::Problem problem;
+    buildProblem(problem, band_, weightsOfRound(round));
+    ceres::Solver::Options options;
+    options.minimizer_type = ceres::TRUST_REGION;
+    options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    options.linear_solver_type = solverType(config_.linear_solver);
+    options.max_num_iterations = config_.no_inner_iterations;
+    options.num_threads = 1;
+    options.logging_type = ceres::SILENT;
+    options.minimizer_progress_to_stdout = false;
+    // Each round starts a fresh problem: Ceres' default radius (1e4) spends the few iterations of a
+    // round rejecting Gauss-Newton steps that overshoot into the hinges.
+    options.initial_trust_region_radius = 10.0;
+    if (budget > 0.0) options.max_solver_time_in_seconds = std::max(budget - elapsed(), 1e-4);
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &problem, &summary);
+    report_.solver_iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+    ++report_.outer_iterations;
+    if (budget > 0.0 && elapsed() >= budget && round + 1 < config_.no_outer_iterations) report_.time_budget_hit = true;
+  }
+
+  // Penalties are soft: stretch the intervals wherever a limit is still exceeded (geometry kept).
+  const int startStretched = slowDownToLimits(feasibleStart, hardLimits_, startVelocity_, goalVelocity_);
+  report_.stretched_intervals = slowDownToLimits(band_, hardLimits_, startVelocity_, goalVelocity_);
+  // Never hand back something worse than the (stretched) start by the final round's own measure.
+  const int lastRound = std::max(report_.outer_iterations - 1, 0);
+  report_.final_cost = objective(band_, lastRound);
+  report_.initial_cost = objective(feasibleStart, lastRound);
+  report_.initial_duration = feasibleStart.duration();
+  if (report_.final_cost > report_.initial_cost) {
+    band_ = std::move(feasibleStart);
+    report_.final_cost = report_.initial_cost;
+    report_.stretched_intervals = startStretched;
+    report_.fell_back_to_initial = true;
+  }
+
+  // Final check against the robot and the map.
+  const double checkStart = elapsed();
+  const BandProfile result = profile();
+  report_.limits = checkLimits(result, robot_, model_);
+  if (grid_) report_.clearance = checkClearance(band_, robot_, *grid_);
+  report_.poses = static_cast<int>(band_.poseCount());
+  report_.duration = band_.duration();
+  report_.solve_time = elapsed();
+  report_.check_time = report_.solve_time - checkStart;
+  return result.atPoses();
+}
+
+Trajectory TebOptimizer::optimize(const Trajectory& initial, const TebTask& task) {
+  Trajectory input = initial;
+  if (task.start_yaw && !input.empty()) input.samples().front().yaw = *task.start_yaw;
+  const Stopwatch clock;
+  BandSeed seed = initializer().initialize(input, task, true, "initial trajectory");
+  task_ = task;
+  return run(std::move(seed), initial.duration(), clock.seconds());
+}
+
+Trajectory TebOptimizer::optimize(const ompl::control::PathControl& path, const TebTask& task) {
+  const Stopwatch clock;
+  const OmplPathSamples samples = samplesFromPath(path, task.start_yaw);
+  TebTask t = task;
+  if (samples.has_heading && !t.goal_yaw) t.goal_yaw_from_input = true;
+  BandSeed seed = initializer().initialize(samples.trajectory, t, samples.timed, "OMPL control path");
+  task_ = t;
+  return run(std::move(seed), samples.timed ? samples.trajectory.duration() : 0.0, clock.seconds());
+}
+
+Trajectory TebOptimizer::optimize(const ompl::geometric::PathGeometric& path, const TebTask& task) {
+  const Stopwatch clock;
+  const OmplPathSamples samples = samplesFromPath(path, task.start_yaw);
+  TebTask t = task;
+  if (samples.has_heading && !t.goal_yaw) t.goal_yaw_from_input = true;
+  BandSeed seed = initializer().initialize(samples.trajectory, t, samples.timed, "OMPL geometric path");
+  task_ = t;
+  return run(std::move(seed), samples.timed ? samples.trajectory.duration() : 0.0, clock.seconds());
+}
+
+Trajectory TebOptimizer::replan(const Trajectory& globalPlan, const TrajectorySample& robotState, const TebTask& task) {
+  if (globalPlan.empty()) throw InputError("global plan", "", "the plan has no samples");
+  const TrajectorySample& goal = globalPlan.back();
+  lastWarm_ = false;
+  if (!band_.empty() && band_.poseCount() >= 2 && sameViaPoints(task.via_points, task_.via_points) &&
+      task.goal_yaw == task_.goal_yaw) {
+    const auto& oldGoal = band_.pose(band_.poseCount() - 1);
+    const double moved = std::hypot(goal.x - oldGoal[0], goal.y - oldGoal[1]);
+    const double turned = task.goal_yaw ? std::fabs(angleDifference(*task.goal_yaw, oldGoal[2])) : 0.0;
+    lastWarm_ = moved <= config_.force_reinit_new_goal_dist && turned <= config_.force_reinit_new_goal_angular;
+  }
+  if (!lastWarm_) {
+    // Cold: the plan from its point nearest to the robot, starting at the robot.
+    std::size_t k = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < globalPlan.size(); ++i) {
+      const double d = std::hypot(globalPlan.samples()[i].x - robotState.x, globalPlan.samples()[i].y - robotState.y);
+      if (d < best) best = d, k = i;
+    }
+    Trajectory fromRobot;
+    TrajectorySample first = robotState;
+    first.t = globalPlan.samples()[k].t;
+    fromRobot.append(first);
+    for (std::size_t i = k + 1; i < globalPlan.size(); ++i) fromRobot.append(globalPlan.samples()[i]);
+    if (fromRobot.size() == 1) {
+      TrajectorySample end = goal;
+      end.t = first.t + config_.dt_ref;
+      fromRobot.append(end);
+    }
+    return optimize(fromRobot, task);
+  }
+
+  // Warm: drop the poses the robot has passed, start at the robot, follow the new goal.
+  std::size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < band_.poseCount(); ++i) {
+    const double d = std::hypot(band_.pose(i)[0] - robotState.x, band_.pose(i)[1] - robotState.y);
+    if (d < best) best = d, nearest = i;
+  }
+  BandSeed seed;
+  seed.band = band_;
+  seed.band.pruneBefore(nearest);
+  auto& first = seed.band.pose(0);
+  first = {robotState.x, robotState.y, first[2] + angleDifference(robotState.yaw, first[2])};
+  seed.band.setFix(0, PoseFix::Pose);
+  const std::size_t last = seed.band.poseCount() - 1;
+  auto& end = seed.band.pose(last);
+  end[0] = goal.x;
+  end[1] = goal.y;
+  if (task.goal_yaw) end[2] += angleDifference(*task.goal_yaw, end[2]);
+  seed.start_velocity = worldToBody(robotState);
+  TrajectorySample goalSample = goal;
+  goalSample.yaw = end[2];
+  seed.goal_velocity = worldToBody(goalSample);
+  seed.start_time = robotState.t;
+  for (const auto& s : globalPlan.samples()) seed.reference.emplace_back(s.x, s.y);
+  seed.leg_headings = report_.leg_headings;
+  task_ = task;
+  return run(std::move(seed), 0.0, 0.0);
+}
+
+}  // namespace kinonav
