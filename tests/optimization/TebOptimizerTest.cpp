@@ -1,10 +1,12 @@
 #include "TebTestSupport.h"
 
+#include "kinonav/common/InputError.h"
 #include "kinonav/map/Costmap.h"
 #include "kinonav/optimization/TebOptimizer.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 
 namespace kinonav::test {
@@ -18,24 +20,240 @@ std::vector<Eigen::Vector3d> straightPoses(double x0, double y0, double x1, doub
   return poses;
 }
 
-TEST(TebOptimizer, StraightLineForward) {
-  const RobotModel robot = jueyingMini();
-  TebOptimizer teb(robot);
-  const Trajectory input = timeFeasibly(straightPoses(0, 0, 5, 0, 0), robot);
-  const Trajectory out = teb.optimize(input);
-  std::cout << teb.report().summary();
-  std::cout << "input duration " << input.duration() << "\n";
-  EXPECT_LT(teb.report().worstRelativeExcess(), 0.02);
+// Lateral and forward travel of a trajectory (integrals of |vx|, |vy| in the body frame).
+struct Travel {
+  double forward = 0.0, lateral = 0.0, maxYawChange = 0.0;
+};
+Travel travelOf(const Trajectory& dense) {
+  Travel t;
+  const double yaw0 = dense.front().yaw;
+  for (std::size_t i = 0; i + 1 < dense.size(); ++i) {
+    const BodyVelocity v = toBodyFrame(dense.samples()[i]);
+    const double dt = dense.samples()[i + 1].t - dense.samples()[i].t;
+    t.forward += std::fabs(v.vx) * dt;
+    t.lateral += std::fabs(v.vy) * dt;
+    t.maxYawChange = std::max(t.maxYawChange, std::fabs(angleDifference(dense.samples()[i].yaw, yaw0)));
+  }
+  return t;
 }
 
-TEST(TebOptimizer, SideStepOmni) {
+Trajectory sideStepInput(const RobotModel& robot, double distance, bool tangentYaw) {
+  Trajectory input = timeFeasibly(straightPoses(0, 0, 0, distance, 0), robot);
+  // A front end plans positions only: its yaw is the start heading, then the direction of travel.
+  if (tangentYaw)
+    for (std::size_t i = 1; i < input.size(); ++i) input.samples()[i].yaw = M_PI / 2;
+  return input;
+}
+
+TebTask sameHeadingAtGoal() {
+  TebTask task;
+  task.goal_yaw = 0.0;
+  return task;
+}
+
+// Goal 1 m to the left with the same heading: the omni model strafes; strafing (~6.5 s at 0.2 m/s)
+// beats turning 90 deg, walking and turning back (~9 s).
+TEST(TebOptimizer, SideStepStrafesInOmni) {
+  const RobotModel robot = jueyingMini();
+  for (const bool tangent : {false, true}) {
+    TebOptimizer teb(robot);
+    teb.optimize(sideStepInput(robot, 1.0, tangent), sameHeadingAtGoal());
+    const Travel t = travelOf(teb.resampled(0.02));
+    SCOPED_TRACE(teb.report().summary());
+    std::cout << "[ side-step omni" << (tangent ? ", tangent input yaw" : "") << " ] " << teb.report().duration
+              << " s, lateral " << t.lateral << " m, forward " << t.forward << " m, max yaw change " << t.maxYawChange
+              << " rad\n";
+    EXPECT_EQ(teb.model(), TebModel::Omni);
+    EXPECT_LT(t.maxYawChange, 0.1);
+    EXPECT_GT(t.lateral, 0.95);
+    EXPECT_LT(t.forward, 0.05);
+    EXPECT_NEAR(teb.band().pose(teb.band().poseCount() - 1)[1], 1.0, 1e-9);
+    EXPECT_LT(teb.report().duration, 7.5);
+    EXPECT_LE(teb.report().worstRelativeExcess(), 1e-6);
+  }
+}
+
+// The same move with the diff-drive model (and with a robot that cannot strafe): it must turn.
+TEST(TebOptimizer, SideStepTurnsInDiff) {
+  TebConfig diffConfig;
+  diffConfig.model = TebModel::Diff;
+  for (const bool diffRobot : {false, true}) {
+    const RobotModel robot = diffRobot ? jueyingMiniDiff() : jueyingMini();
+    TebOptimizer teb(robot, diffConfig);
+    teb.optimize(sideStepInput(jueyingMini(), 1.0, true), sameHeadingAtGoal());
+    const Trajectory dense = teb.resampled(0.02);
+    const Travel t = travelOf(dense);
+    SCOPED_TRACE(teb.report().summary());
+    std::cout << "[ side-step diff" << (diffRobot ? " robot" : " model") << " ] " << teb.report().duration << " s, lateral "
+              << t.lateral << " m, forward " << t.forward << " m, max yaw change " << t.maxYawChange << " rad\n";
+    EXPECT_EQ(teb.model(), TebModel::Diff);
+    EXPECT_GT(t.maxYawChange, 1.2);
+    EXPECT_GT(t.forward, 0.9);
+    EXPECT_LT(t.lateral, 0.05);
+    EXPECT_NEAR(angleDifference(dense.back().yaw, 0.0), 0.0, 1e-9);
+    EXPECT_LE(worstExcess(peaksAtPoses(teb.profile().atPoses()), robot, nullptr, true), 0.02);
+  }
+}
+
+// A long lateral move: walking forward is faster than strafing, so the omni model turns too.
+TEST(TebOptimizer, LongLateralMoveFacesTheMotionInOmni) {
   const RobotModel robot = jueyingMini();
   TebOptimizer teb(robot);
-  const Trajectory input = timeFeasibly(straightPoses(0, 0, 0, 1, 0), robot);
-  const Trajectory out = teb.optimize(input, TebTask{{}, std::nullopt, 0.0, false});
-  std::cout << teb.report().summary();
-  std::cout << "input duration " << input.duration() << "\n";
-  for (const auto& s : out.samples()) std::cout << s.t << " " << s.x << " " << s.y << " " << s.yaw << "\n";
+  teb.optimize(sideStepInput(robot, 6.0, false), sameHeadingAtGoal());
+  const Travel t = travelOf(teb.resampled(0.02));
+  SCOPED_TRACE(teb.report().summary());
+  EXPECT_GT(t.maxYawChange, 1.2);
+  EXPECT_LT(teb.report().duration, 20.0);  // strafing alone takes more than 30 s
+}
+
+// A via point with heading and dwell: the band holds exactly that pose for at least the dwell time.
+TEST(TebOptimizer, DwellHoldsThePose) {
+  const RobotModel robot = jueyingMini();
+  for (const bool withHeading : {true, false}) {
+    TebOptimizer teb(robot);
+    TebTask task;
+    ViaPoint via;
+    via.x = 2.0, via.y = 0.0, via.dwell = 2.0;
+    if (withHeading) via.yaw = M_PI / 2;
+    task.via_points = {via};
+    const Trajectory out = teb.optimize(timeFeasibly(straightPoses(0, 0, 4, 0, 0), robot), task);
+    SCOPED_TRACE(teb.report().summary());
+    // The longest stretch of time spent exactly at the via position with one heading.
+    double held = 0.0, heading = 0.0;
+    const auto& s = out.samples();
+    for (std::size_t i = 0; i + 1 < s.size(); ++i)
+      if (std::hypot(s[i].x - 2.0, s[i].y) < 1e-9 && std::hypot(s[i + 1].x - 2.0, s[i + 1].y) < 1e-9 &&
+          std::fabs(angleDifference(s[i + 1].yaw, s[i].yaw)) < 1e-9 && s[i + 1].t - s[i].t > held)
+        held = s[i + 1].t - s[i].t, heading = s[i].yaw;
+    EXPECT_GE(held, 2.0 - 1e-9);
+    if (withHeading) {
+      EXPECT_NEAR(angleDifference(heading, M_PI / 2), 0.0, 1e-9);
+    }
+    // Standing still throughout: zero velocity in the dense profile inside the dwell.
+    const double t0 = std::find_if(s.begin(), s.end(), [](const TrajectorySample& q) { return std::hypot(q.x - 2.0, q.y) < 1e-9; })->t;
+    for (double t = t0 + 0.01; t < t0 + held - 0.01; t += 0.05) {
+      const TrajectorySample q = teb.profile().at(t);
+      EXPECT_LT(std::hypot(q.vx, q.vy) + std::fabs(q.wz), 1e-9) << "t=" << t;
+    }
+    EXPECT_LE(teb.report().worstRelativeExcess(), 1e-6);
+  }
+}
+
+// A via point off the path, with a heading: the band passes through it exactly, facing that way.
+TEST(TebOptimizer, ViaPointWithHeadingIsPassedExactly) {
+  const RobotModel robot = jueyingMini();
+  TebOptimizer teb(robot);
+  TebTask task;
+  ViaPoint via;
+  via.x = 2.0, via.y = 0.4, via.yaw = 0.5;
+  task.via_points = {via};
+  teb.optimize(timeFeasibly(straightPoses(0, 0, 4, 0, 0), robot), task);
+  bool passed = false;
+  for (std::size_t i = 0; i < teb.band().poseCount(); ++i) {
+    const auto& p = teb.band().pose(i);
+    if (std::hypot(p[0] - 2.0, p[1] - 0.4) < 1e-12) {
+      passed = true;
+      EXPECT_NEAR(angleDifference(p[2], 0.5), 0.0, 1e-12);
+      EXPECT_EQ(teb.band().viaIndex(i), 0);
+    }
+  }
+  EXPECT_TRUE(passed);
+  EXPECT_LE(teb.report().worstRelativeExcess(), 1e-6);
+}
+
+// A 0.55 m gap in a wall for a 0.6 m x 0.4 m robot: sideways (0.6 m across) it cannot pass, so the
+// band must turn to face the gap even though the input strafes through it.
+TEST(TebOptimizer, RotatesToPassANarrowGap) {
+  const RobotModel robot = jueyingMini();
+  OccupancyGrid grid = freeGrid(8.0, 6.0);
+  fillBox(grid, 3.9, 0.0, 4.1, 3.0 - 0.275);
+  fillBox(grid, 3.9, 3.0 + 0.275, 4.1, 6.0);
+  const Costmap costmap(grid, robot);
+  TebConfig config;
+  config.min_obstacle_dist = 0.05;
+  TebOptimizer teb(robot, config);
+  teb.setCostmap(costmap);
+  const Trajectory input = timeFeasibly(straightPoses(2.0, 3.0, 6.0, 3.0, M_PI / 2), robot);
+  ASSERT_GT(collidingSamples(input.resampled(0.02), robot, grid), 0) << "the sideways input must not fit";
+  TebTask task;
+  task.goal_yaw = M_PI / 2;
+  const Trajectory out = teb.optimize(input, task);
+  SCOPED_TRACE(teb.report().summary());
+  const Trajectory dense = out.resampled(0.01);
+  EXPECT_EQ(collidingSamples(dense, robot, grid), 0);
+  EXPECT_TRUE(teb.report().clearance.collisionFree());
+  for (const auto& q : dense.samples()) {
+    if (std::fabs(q.x - 4.0) < 0.05) EXPECT_LT(std::fabs(std::sin(q.yaw)), 0.5) << "t=" << q.t << " yaw=" << q.yaw;
+  }
+  EXPECT_NEAR(angleDifference(dense.back().yaw, M_PI / 2), 0.0, 1e-9);
+  EXPECT_LE(teb.report().worstRelativeExcess(), 1e-6);
+}
+
+// Warm start: after a first plan, re-planning from a state along it keeps and prunes the band.
+TEST(TebOptimizer, WarmStartPrunesThePassedPart) {
+  const RobotModel robot = jueyingMini();
+  TebOptimizer teb(robot);
+  const Trajectory plan = timeFeasibly(straightPoses(0, 0, 6, 0, 0), robot);
+  const Trajectory first = teb.optimize(plan);
+  const std::size_t poses = teb.band().poseCount();
+  const TrajectorySample state = first.sampleAt(first.startTime() + 2.0);
+  const Trajectory second = teb.replan(plan, state);
+  SCOPED_TRACE(teb.report().summary());
+  EXPECT_TRUE(teb.lastReplanWasWarm());
+  EXPECT_LT(teb.band().poseCount(), poses);
+  EXPECT_NEAR(second.front().x, state.x, 1e-9);
+  EXPECT_NEAR(second.front().y, state.y, 1e-9);
+  EXPECT_NEAR(second.front().t, state.t, 1e-9);
+  EXPECT_NEAR(second.back().x, 6.0, 1e-9);
+  EXPECT_NEAR(second.duration(), first.duration() - 2.0, 0.1 * first.duration());
+  EXPECT_LE(teb.report().worstRelativeExcess(), 1e-6);
+  // A goal far from the previous one starts afresh.
+  const Trajectory other = timeFeasibly(straightPoses(state.x, state.y, 0.0, 4.0, 0), robot);
+  teb.replan(other, state);
+  EXPECT_FALSE(teb.lastReplanWasWarm());
+  EXPECT_NEAR(teb.band().pose(teb.band().poseCount() - 1)[1], 4.0, 1e-9);
+}
+
+// The time budget is a hard stop: the result is still stretched within the limits.
+TEST(TebOptimizer, TimeBudgetStopsTheRoundsButNotTheChecks) {
+  const RobotModel robot = jueyingMini();
+  TebConfig config;
+  config.time_budget = 1e-9;
+  TebOptimizer teb(robot, config);
+  teb.optimize(timeFeasibly(straightPoses(0, 0, 6, 0, 0), robot));
+  EXPECT_TRUE(teb.report().time_budget_hit);
+  EXPECT_EQ(teb.report().outer_iterations, 0);
+  EXPECT_LE(teb.report().worstRelativeExcess(), 1e-6);
+}
+
+TEST(TebOptimizer, BadInputIsAnInputError) {
+  const RobotModel robot = jueyingMini();
+  TebOptimizer teb(robot);
+  EXPECT_THROW(teb.optimize(Trajectory{}), InputError);
+  Trajectory backwards = timeFeasibly(straightPoses(0, 0, 1, 0, 0), robot);
+  backwards.samples()[3].t = backwards.samples()[2].t;
+  try {
+    teb.optimize(backwards);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("sample 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'t'"), std::string::npos) << e.what();
+  }
+  Trajectory nan = timeFeasibly(straightPoses(0, 0, 1, 0, 0), robot);
+  nan.samples()[2].x = std::nan("");
+  EXPECT_THROW(teb.optimize(nan), InputError);
+  TebTask task;
+  ViaPoint via;
+  via.dwell = -1.0;
+  task.via_points = {via};
+  EXPECT_THROW(teb.optimize(timeFeasibly(straightPoses(0, 0, 1, 0, 0), robot), task), InputError);
+  // The omni model on a robot that cannot strafe.
+  TebConfig omni;
+  omni.model = TebModel::Omni;
+  EXPECT_THROW(TebOptimizer(jueyingMiniDiff(), omni), InputError);
+  TebConfig bad;
+  bad.dt_ref = -1.0;
+  EXPECT_THROW(TebOptimizer(robot, bad), InputError);
 }
 
 }  // namespace
