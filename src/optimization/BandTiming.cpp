@@ -175,13 +175,28 @@ std::vector<double> fastestIntervals(const std::vector<TimedElasticBand::Pose>& 
         x[j + 1] = std::clamp(x[j], K[j + 1].first, K[j + 1].second);
       }
     }
+    // Segment times. Constant sddot within a segment would make a slow segment entered from rest
+    // take twice as long as it must (accelerating over the whole segment); where the speed cap
+    // binds, accelerate at the segment's sddot bound, cruise at the cap, brake into the next speed.
     for (std::size_t j = 0; j < m; ++j) {
       const double v0 = std::sqrt(x[j]), v1 = std::sqrt(x[j + 1]);
       double t;
-      if (ds[j] <= kNegligible) t = dtMin;
-      else if (v0 + v1 > 1e-9) t = 2.0 * ds[j] / (v0 + v1);
-      else t = 2.0 * std::sqrt(ds[j] / std::max(std::min({acc[0] > 0 ? acc[0] : 1e9, acc[1] > 0 ? acc[1] : 1e9,
-                                                             acc[2] > 0 ? acc[2] : 1e9}), 1e-6));  // rest to rest
+      if (ds[j] <= kNegligible) {
+        t = dtMin;
+      } else {
+        double ua = std::numeric_limits<double>::infinity();  // sddot bound (straight-line part)
+        for (int k = 0; k < 3; ++k)
+          if (acc[k] > 0.0 && std::fabs(c[j][k]) > 1e-12) ua = std::min(ua, acc[k] / std::fabs(c[j][k]));
+        const double cap = std::sqrt(std::min(xMax[j], xMax[j + 1]));
+        const double dA = (cap * cap - v0 * v0) / (2.0 * ua), dD = (cap * cap - v1 * v1) / (2.0 * ua);
+        if (std::isfinite(ua) && std::isfinite(cap) && dA >= 0.0 && dD >= 0.0 && dA + dD <= ds[j]) {
+          t = (cap - v0) / ua + (cap - v1) / ua + (ds[j] - dA - dD) / cap;
+        } else if (v0 + v1 > 1e-9) {
+          t = 2.0 * ds[j] / (v0 + v1);
+        } else {
+          t = 2.0 * std::sqrt(ds[j] / (std::isfinite(ua) ? ua : 1e6));  // rest to rest
+        }
+      }
       dt[first + j] = std::max(t, dtMin);
     }
     first = last;

@@ -92,7 +92,10 @@ bool TimedElasticBand::autoResize(double dtRef, double hysteresis, int minSample
         const double mean = rate(i);
         const double entry = i == 0 ? startRate : (dwell_[i - 1] > 0.0 ? 0.0 : rate(i - 1));
         const double exit = i + 1 == dts_.size() ? goalRate : (dwell_[i + 1] > 0.0 ? 0.0 : rate(i + 1));
-        const double first = halfProgressTime(0.5 * (entry + mean), 0.5 * (mean + exit), dts_[i]);
+        // Neither half may fall below the merge threshold (the two would undo each other).
+        const double lower = std::min(dtRef - hysteresis, 0.5 * dts_[i]);
+        const double first =
+            std::clamp(halfProgressTime(0.5 * (entry + mean), 0.5 * (mean + exit), dts_[i]), lower, dts_[i] - lower);
         const Pose& a = poses_[i];
         const Pose& b = poses_[i + 1];
         const Pose mid{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])};

@@ -1,5 +1,7 @@
 #include "TebTestSupport.h"
 
+#include "kinonav/optimization/BandCheck.h"
+#include "kinonav/optimization/BandProfile.h"
 #include "kinonav/optimization/BandTiming.h"
 
 #include <gtest/gtest.h>
@@ -11,23 +13,113 @@ namespace kinonav::test {
 namespace {
 
 BandLimits miniLimits() {
-  BandLimits l;
-  l.max_vel_x = 0.75, l.max_vel_x_backwards = 0.1, l.max_vel_y = 0.2, l.max_vel_theta = 0.7, l.max_vel_trans = 0.75;
-  l.acc_lim_x = 1.0, l.acc_lim_y = 0.17, l.acc_lim_theta = 0.52;
-  return l;
+  const RobotModel r = jueyingMini();
+  return {r.max_vel_x, r.max_vel_x_backwards, r.max_vel_y, r.max_vel_theta, r.max_vel_trans, r.acc_lim_x, r.acc_lim_y,
+          r.acc_lim_theta};
 }
 
-TEST(BandTiming, Debug) {
-  std::vector<TimedElasticBand::Pose> hold, face;
-  for (int i = 0; i <= 20; ++i) hold.push_back({0.0, 0.05 * i, 0.0});
-  face.push_back({0, 0, 0});
-  for (int i = 0; i <= 20; ++i) face.push_back({0.0, 0.05 * i, M_PI / 2});
-  face.push_back({0, 1, 0});
-  const auto dh = fastestIntervals(hold, miniLimits(), BodyVelocity{}, BodyVelocity{}, 0.01);
-  const auto df = fastestIntervals(face, miniLimits(), BodyVelocity{}, BodyVelocity{}, 0.01);
-  std::cout << "hold " << std::accumulate(dh.begin(), dh.end(), 0.0) << " face " << std::accumulate(df.begin(), df.end(), 0.0) << "\n";
-  for (double d : df) std::cout << d << " ";
-  std::cout << "\n";
+std::vector<TimedElasticBand::Pose> line(double dx, double dy, double dtheta, int pieces) {
+  std::vector<TimedElasticBand::Pose> poses;
+  for (int i = 0; i <= pieces; ++i) poses.push_back({dx * i / pieces, dy * i / pieces, dtheta * i / pieces});
+  return poses;
+}
+
+double total(const std::vector<double>& dt) { return std::accumulate(dt.begin(), dt.end(), 0.0); }
+
+// Rest to rest along one axis with speed v and acceleration a: L / v + v / a (or 2 sqrt(L / a)).
+double trapezoid(double L, double v, double a) { return L >= v * v / a ? L / v + v / a : 2.0 * std::sqrt(L / a); }
+
+TEST(BandTiming, MatchesTheAnalyticTimeOptimalProfiles) {
+  const BandLimits l = miniLimits();
+  const BodyVelocity rest{};
+  struct Case {
+    const char* name;
+    std::vector<TimedElasticBand::Pose> poses;
+    double expected;
+  };
+  const std::vector<Case> cases = {
+      {"forward 3 m", line(3.0, 0, 0, 60), trapezoid(3.0, 0.75, 1.0)},
+      {"lateral 1 m", line(0, 1.0, 0, 20), trapezoid(1.0, 0.2, 0.17)},
+      {"backward 0.3 m", line(-0.3, 0, 0, 6), trapezoid(0.3, 0.1, 1.0)},
+      {"turn 90 deg", line(0, 0, M_PI / 2, 32), trapezoid(M_PI / 2, 0.7, 0.52)},
+      {"short forward 0.2 m", line(0.2, 0, 0, 8), trapezoid(0.2, 0.75, 1.0)},
+  };
+  for (const auto& c : cases) {
+    const double t = total(fastestIntervals(c.poses, l, rest, rest, 1e-3));
+    std::cout << "[ TOPP ] " << c.name << ": " << t << " s (analytic " << c.expected << " s)\n";
+    EXPECT_NEAR(t, c.expected, 0.02 * c.expected) << c.name;
+  }
+  // The diagonal: the total-speed bound (0.75) rather than the per-axis box (sqrt(0.75^2 + 0.2^2)).
+  const double diag = total(fastestIntervals(line(2.0, 0.5, 0, 60), l, rest, rest, 1e-3));
+  EXPECT_GT(diag, std::hypot(2.0, 0.5) / 0.75);
+}
+
+TEST(BandTiming, ADwellStopsTheRobotOnBothSides) {
+  std::vector<TimedElasticBand::Pose> poses = line(1.0, 0, 0, 20);
+  const std::size_t at = poses.size();
+  poses.push_back(poses.back());  // the dwell's second pose
+  for (int i = 1; i <= 20; ++i) poses.push_back({1.0 + 0.05 * i, 0, 0});
+  std::vector<double> fixed(poses.size() - 1, 0.0);
+  fixed[at - 1] = 2.0;
+  const auto dt = fastestIntervals(poses, miniLimits(), BodyVelocity{}, BodyVelocity{}, 1e-3, fixed);
+  EXPECT_DOUBLE_EQ(dt[at - 1], 2.0);
+  EXPECT_NEAR(total(dt), 2.0 * trapezoid(1.0, 0.75, 1.0) + 2.0, 0.04 * total(dt));
+}
+
+// A band timed at a fine resolution keeps the limits in the optimizer's own (knot) measure up to
+// the difference between the two discretisations: TOPP bounds each segment's acceleration with the
+// path's turn at its first pose, the knot measure averages two neighbouring segments; where the
+// binding limit switches between neighbours (the yaw rate crossing zero) they differ most. The
+// optimizer's final stretch enforces the knot measure exactly.
+TEST(BandTiming, FineTimingMeetsTheLimitsOfRandomPaths) {
+  const RobotModel robot = jueyingMini();
+  std::mt19937 rng(31);
+  double worst = 0.0;
+  for (int k = 0; k < 30; ++k) {
+    const auto path = randomSmoothPath(rng, 0, 0, 3.0, k % 3);
+    std::vector<TimedElasticBand::Pose> poses;
+    for (const auto& p : path) poses.push_back({p.x(), p.y(), p.z()});
+    const auto dt = fastestIntervals(poses, miniLimits(), BodyVelocity{}, BodyVelocity{}, 1e-3);
+    TimedElasticBand band;
+    band.start(poses[0]);
+    for (std::size_t i = 1; i < poses.size(); ++i) band.append(poses[i], dt[i - 1]);
+    TebReport r;
+    r.limits = checkLimits(BandProfile(band, {}, {}), robot, TebModel::Omni);
+    worst = std::max(worst, r.worstRelativeExcess());
+  }
+  std::cout << "[ TOPP ] random 3 m paths at 5 cm: worst excess in the knot measure " << 100 * worst << "%\n";
+  EXPECT_LT(worst, 0.35);
+}
+
+TEST(BandTiming, SlowDownToLimitsOnlyStretchesAndThenMeetsEveryLimit) {
+  const RobotModel robot = jueyingMini();
+  std::mt19937 rng(32);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 50; ++k) {
+    TimedElasticBand band;
+    band.start({0, 0, 0});
+    double x = 0, y = 0, th = 0;
+    for (int i = 1; i < 30; ++i) {
+      if (i == 15 && k % 2 == 0) {
+        band.append({x, y, th}, 1.5, PoseFix::Pose, 0, 1.5);  // a dwell
+        continue;
+      }
+      x += 0.3 * u(rng) - 0.05, y += 0.2 * u(rng) - 0.1, th += 0.4 * u(rng) - 0.2;
+      band.append({x, y, th}, 0.05 + 0.3 * u(rng));  // often far too fast
+    }
+    const BodyVelocity start{0.3 * u(rng), 0.0, 0.1}, goal{};
+    const TimedElasticBand before = band;
+    slowDownToLimits(band, miniLimits(), start, goal);
+    for (std::size_t i = 0; i < band.segmentCount(); ++i) {
+      EXPECT_GE(band.dt(i), before.dt(i));
+      if (band.isDwell(i)) {
+        EXPECT_EQ(band.dt(i), before.dt(i));
+      }
+    }
+    TebReport r;
+    r.limits = checkLimits(BandProfile(band, start, goal), robot, TebModel::Omni);
+    EXPECT_LE(r.worstRelativeExcess(), 1e-6) << r.summary();
+  }
 }
 
 }  // namespace
