@@ -7,7 +7,9 @@
 /// - collision: FootprintChecker and the OMPL validity checkers for SE(2) and double-integrator states;
 /// - planning: KinodynamicAStar and GridAStar (OMPL planners), the double-integrator propagator, goal
 ///   and objective, obvp() (eq. 9-11), time parameterization of geometric paths, conversion of
-///   control paths to trajectories, and PlannerRegistry (planners by name, Boost.DLL plugins).
+///   control paths to trajectories, and PlannerRegistry (planners by name, Boost.DLL plugins);
+/// - optimization: TebOptimizer (paper §IV: Timed Elastic Band post-optimizer with the
+///   omnidirectional model) for any OMPL plan or kinonav::Trajectory, its config, task and report.
 ///
 /// Link `kinonav::kinonav` (CMake: `find_package(kinonav REQUIRED)`). Plugin authors also include
 /// kinonav/planning/PluginApi.h; the driver bridge, navigation and rendering layers have their own
@@ -36,3 +38,9 @@
 #include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryConversion.h"
+
+#include "kinonav/optimization/OmplPathConversion.h"
+#include "kinonav/optimization/TebConfig.h"
+#include "kinonav/optimization/TebOptimizer.h"
+#include "kinonav/optimization/TebReport.h"
+#include "kinonav/optimization/TebTask.h"

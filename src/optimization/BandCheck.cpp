@@ -1,6 +1,5 @@
 #include "kinonav/optimization/BandCheck.h"
 
-#include "kinonav/optimization/FootprintCircles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,58 +7,6 @@
 #include <numeric>
 
 namespace kinonav {
-
-namespace {
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-double pointSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
-bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
-  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
-  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
-}
-
-double segmentSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
-  if (segmentsCross(a, b, c, d)) return 0.0;
-  return std::min({pointSegment(a, c, d), pointSegment(b, c, d), pointSegment(c, a, b), pointSegment(d, a, b)});
-}
-
-bool insideSquare(const Eigen::Vector2d& p, const Eigen::Vector2d& centre, double half) {
-  return std::fabs(p.x() - centre.x()) <= half && std::fabs(p.y() - centre.y()) <= half;
-}
-
-}  // namespace
-
-double polygonSquareDistance(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& centre, double half) {
-  const Eigen::Vector2d sq[4] = {centre + Eigen::Vector2d(-half, -half), centre + Eigen::Vector2d(half, -half),
-                                 centre + Eigen::Vector2d(half, half), centre + Eigen::Vector2d(-half, half)};
-  for (const auto& v : polygon)
-    if (insideSquare(v, centre, half)) return 0.0;
-  if (polygon.size() < 3) {
-    double best = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < 4; ++k) best = std::min(best, pointSegment(polygon[0], sq[k], sq[(k + 1) % 4]));
-    return best;
-  }
-  bool cornerInside = false;
-  pointPolygonDistance(centre, polygon, &cornerInside);
-  if (cornerInside) return 0.0;
-  for (const auto& c : sq) {
-    pointPolygonDistance(c, polygon, &cornerInside);
-    if (cornerInside) return 0.0;
-  }
-  double best = std::numeric_limits<double>::infinity();
-  const std::size_t n = polygon.size();
-  for (std::size_t i = 0; i < n; ++i)
-    for (int k = 0; k < 4; ++k) best = std::min(best, segmentSegment(polygon[i], polygon[(i + 1) % n], sq[k], sq[(k + 1) % 4]));
-  return best;
-}
 
 std::vector<LimitCheck> checkLimits(const BandProfile& profile, const RobotModel& robot, TebModel model) {
   LimitCheck vxF{"max_vel_x", robot.max_vel_x, 0.0}, vxB{"max_vel_x_backwards", robot.max_vel_x_backwards, 0.0};
@@ -94,35 +41,8 @@ std::vector<LimitCheck> checkLimits(const BandProfile& profile, const RobotModel
   return out;
 }
 
-double footprintClearance(const RobotModel& robot, const ObstacleGrid& grid, double x, double y, double yaw, double cap) {
-  const double res = grid.resolution();
-  // Nothing closer than `cap` can exist when even the conservative bound says so.
-  if (grid.field().distance(x, y) - std::sqrt(2.0) * res - robot.circumscribedRadius() >= cap) return cap;
-  std::vector<Eigen::Vector2d> polygon = robot.footprintAt(x, y, yaw);
-  if (polygon.empty()) polygon.emplace_back(x, y);
-  Eigen::Vector2d lo = polygon[0], hi = polygon[0];
-  for (const auto& v : polygon) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
-  const double search = std::max(cap, 0.0) + res;
-  const OccupancyGrid& occ = grid.grid();
-  int cx0, cy0, cx1, cy1;
-  occ.worldToCell(lo.x() - search, lo.y() - search, cx0, cy0);
-  occ.worldToCell(hi.x() + search, hi.y() + search, cx1, cy1);
-  double nearest = cap;
-  for (int cy = cy0; cy <= cy1; ++cy)
-    for (int cx = cx0; cx <= cx1; ++cx) {
-      if (!grid.isObstacle(cx, cy)) continue;
-      const Eigen::Vector2d c(occ.originX() + (cx + 0.5) * res, occ.originY() + (cy + 0.5) * res);
-      // Cheap reject against the polygon's bounding box.
-      const double gap = std::max({lo.x() - (c.x() + 0.5 * res), (c.x() - 0.5 * res) - hi.x(), lo.y() - (c.y() + 0.5 * res),
-                                   (c.y() - 0.5 * res) - hi.y(), 0.0});
-      if (gap >= nearest) continue;
-      nearest = std::min(nearest, polygonSquareDistance(polygon, c, 0.5 * res));
-      if (nearest <= 0.0) return 0.0;
-    }
-  return nearest;
-}
-
-ClearanceCheck checkClearance(const TimedElasticBand& band, const RobotModel& robot, const ObstacleGrid& grid, double cap) {
+ClearanceCheck checkClearance(const TimedElasticBand& band, const FootprintChecker& checker, const ObstacleGrid& grid,
+                              double cap) {
   ClearanceCheck result;
   result.checked = true;
   result.cap = cap;
@@ -130,7 +50,7 @@ ClearanceCheck checkClearance(const TimedElasticBand& band, const RobotModel& ro
   if (band.empty()) return result;
   const double res = grid.resolution();
   const double step = 0.25 * res;
-  const double reach = robot.circumscribedRadius();
+  const double reach = checker.circumscribedRadius();
   const std::vector<double> times = band.times();
 
   // Dense poses: every `step` of translation or of the footprint's outermost point's sweep.
@@ -164,7 +84,7 @@ ClearanceCheck checkClearance(const TimedElasticBand& band, const RobotModel& ro
   for (std::size_t idx : order) {
     const Sample& s = samples[idx];
     if (s.bound > 0.0 && s.bound >= result.min_clearance) break;
-    const double nearest = footprintClearance(robot, grid, s.x, s.y, s.yaw, std::max(result.min_clearance, 0.0));
+    const double nearest = checker.clearance(s.x, s.y, s.yaw, std::max(result.min_clearance, 0.0));
     if (nearest <= 0.0) ++result.colliding_samples;
     if (nearest < result.min_clearance) {
       result.min_clearance = std::max(nearest, 0.0);

@@ -2,7 +2,6 @@
 
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
-#include "kinonav/optimization/BandCheck.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,15 +55,15 @@ struct BandInitializer::Candidate {
   double estimate = 0.0;
 };
 
-BandInitializer::BandInitializer(TebModel model, const TebConfig& config, const RobotModel& robot,
-                                 const BandLimits& limits, const ObstacleGrid* grid)
-    : model_(model), config_(config), robot_(robot), limits_(limits), grid_(grid) {}
+BandInitializer::BandInitializer(TebModel model, const TebConfig& config, const BandLimits& limits,
+                                 const FootprintChecker* checker)
+    : model_(model), config_(config), limits_(limits), checker_(checker) {}
 
 double BandInitializer::collisionPenalty(const std::vector<Pose>& poses) const {
-  if (!grid_) return 0.0;
+  if (!checker_) return 0.0;
   double penalty = 0.0;
   for (const Pose& q : poses) {
-    const double clearance = footprintClearance(robot_, *grid_, q[0], q[1], q[2], config_.min_obstacle_dist);
+    const double clearance = checker_->clearance(q[0], q[1], q[2], config_.min_obstacle_dist);
     if (clearance <= 0.0) penalty += kCollisionPenalty;
     penalty += kClearancePenalty * (config_.min_obstacle_dist - clearance);
   }

@@ -52,6 +52,7 @@ TrajectorySample BandProfile::at(double t) const {
   std::size_t i = after == times_.begin() ? 0 : static_cast<std::size_t>(after - times_.begin()) - 1;
   if (band_->segmentCount() > 0) i = std::min(i, band_->segmentCount() - 1);
   const auto& p0 = band_->pose(i);
+  double yawRate = 0.0;  // of the pose interpolation (the knots' wz is its smoothed version)
   if (band_->segmentCount() == 0) {
     s.x = p0[0], s.y = p0[1], s.yaw = normalizeAngle(p0[2]);
   } else {
@@ -60,6 +61,7 @@ TrajectorySample BandProfile::at(double t) const {
     s.x = p0[0] + w * (p1[0] - p0[0]);
     s.y = p0[1] + w * (p1[1] - p0[1]);
     s.yaw = p0[2] + w * (p1[2] - p0[2]);
+    yawRate = band_->dt(i) > 0.0 ? (p1[2] - p0[2]) / band_->dt(i) : 0.0;
   }
   BodyVelocity slope;
   const BodyVelocity v = bodyVelocity(s.t, &slope);
@@ -67,8 +69,8 @@ TrajectorySample BandProfile::at(double t) const {
   s.vx = c * v.vx - sn * v.vy;
   s.vy = sn * v.vx + c * v.vy;
   s.wz = v.wz;
-  // d/dt (R v_body) = R (dv_body/dt + omega x v_body).
-  const double bx = slope.vx - v.wz * v.vy, by = slope.vy + v.wz * v.vx;
+  // d/dt (R v_body) = R (dv_body/dt + omega x v_body), omega the rate R turns at.
+  const double bx = slope.vx - yawRate * v.vy, by = slope.vy + yawRate * v.vx;
   s.ax = c * bx - sn * by;
   s.ay = sn * bx + c * by;
   s.yaw = normalizeAngle(s.yaw);

@@ -104,12 +104,16 @@ void TebOptimizer::setCostmap(const Costmap& costmap) {
   // Clearances beyond what any term looks at are not needed.
   const double cap = config_.inflation_dist + config_.obstacle_search_dist + reach + 1.0;
   grid_ = std::make_shared<ObstacleGrid>(costmap, cap);
+  checker_ = std::make_shared<FootprintChecker>(costmap, robot_);
 }
 
-void TebOptimizer::setObstacleGrid(std::shared_ptr<const ObstacleGrid> grid) { grid_ = std::move(grid); }
+void TebOptimizer::clearObstacles() {
+  grid_.reset();
+  checker_.reset();
+}
 
 BandInitializer TebOptimizer::initializer() const {
-  return BandInitializer(model_, config_, robot_, limits_, grid_.get());
+  return BandInitializer(model_, config_, limits_, checker_.get());
 }
 
 TebOptimizer::Weights TebOptimizer::weightsOfRound(int round) const {
@@ -317,7 +321,7 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
   const double checkStart = elapsed();
   const BandProfile result = profile();
   report_.limits = checkLimits(result, robot_, model_);
-  if (grid_) report_.clearance = checkClearance(band_, robot_, *grid_);
+  if (checker_) report_.clearance = checkClearance(band_, *checker_, *grid_);
   report_.poses = static_cast<int>(band_.poseCount());
   report_.duration = band_.duration();
   report_.solve_time = elapsed();

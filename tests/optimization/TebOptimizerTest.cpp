@@ -183,7 +183,9 @@ TEST(TebOptimizer, RotatesToPassANarrowGap) {
   EXPECT_EQ(collidingSamples(dense, robot, grid), 0);
   EXPECT_TRUE(teb.report().clearance.collisionFree());
   for (const auto& q : dense.samples()) {
-    if (std::fabs(q.x - 4.0) < 0.05) EXPECT_LT(std::fabs(std::sin(q.yaw)), 0.5) << "t=" << q.t << " yaw=" << q.yaw;
+    if (std::fabs(q.x - 4.0) < 0.05) {
+      EXPECT_LT(std::fabs(std::sin(q.yaw)), 0.5) << "t=" << q.t << " yaw=" << q.yaw;
+    }
   }
   EXPECT_NEAR(angleDifference(dense.back().yaw, M_PI / 2), 0.0, 1e-9);
   EXPECT_LE(teb.report().worstRelativeExcess(), 1e-6);

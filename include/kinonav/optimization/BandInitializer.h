@@ -13,12 +13,11 @@
 /// an obstacle is penalised, so a wide robot turns to pass a gap it cannot pass sideways. The diff-drive model
 /// chooses between facing forward and backward only.
 
+#include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/optimization/BandTiming.h"
-#include "kinonav/optimization/ObstacleGrid.h"
 #include "kinonav/optimization/TebConfig.h"
 #include "kinonav/optimization/TebTask.h"
 #include "kinonav/optimization/TimedElasticBand.h"
-#include "kinonav/robot/RobotModel.h"
 #include "kinonav/trajectory/Trajectory.h"
 
 #include <Eigen/Core>
@@ -41,10 +40,9 @@ struct BandSeed {
 
 class BandInitializer {
 public:
-  /// \p model must be Omni or Diff; \p grid may be null (no obstacles); \p limits already shrunk
-  /// by the penalty margin.
-  BandInitializer(TebModel model, const TebConfig& config, const RobotModel& robot, const BandLimits& limits,
-                  const ObstacleGrid* grid);
+  /// \p model must be Omni or Diff; \p checker may be null (no obstacles); \p limits already
+  /// shrunk by the penalty margin.
+  BandInitializer(TebModel model, const TebConfig& config, const BandLimits& limits, const FootprintChecker* checker);
 
   /// \p timed: the input's times are a timing to start from (else only its geometry counts).
   /// Bad input (non-finite values, times not increasing, empty) is an InputError naming \p source.
@@ -56,9 +54,8 @@ private:
 
   TebModel model_;
   TebConfig config_;
-  RobotModel robot_;
   BandLimits limits_;
-  const ObstacleGrid* grid_;
+  const FootprintChecker* checker_;
 };
 
 }  // namespace kinonav

@@ -11,6 +11,7 @@
 /// original non-holonomic constraint. Each round: autoResize, build the problem, a few
 /// Levenberg-Marquardt iterations; a hard stop on the time budget.
 
+#include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/map/Costmap.h"
 #include "kinonav/optimization/BandInitializer.h"
 #include "kinonav/optimization/BandProfile.h"
@@ -54,12 +55,13 @@ public:
   /// The circles that stand for the footprint in the obstacle term (body frame).
   const std::vector<FootprintCircle>& footprintCircles() const { return circles_; }
 
-  /// Obstacles for the clearance term and the final check, kept until replaced. Without any the
-  /// band ignores obstacles (and the report says the footprint was not checked).
+  /// Obstacles, kept until replaced: the smooth clearance grid of the obstacle term and the exact
+  /// FootprintChecker of the heading choice and the final check. Without a costmap the band
+  /// ignores obstacles (and the report says the footprint was not checked).
   void setCostmap(const Costmap& costmap);
-  void setObstacleGrid(std::shared_ptr<const ObstacleGrid> grid);
-  void clearObstacles() { grid_.reset(); }
+  void clearObstacles();
   const ObstacleGrid* obstacleGrid() const { return grid_.get(); }
+  const FootprintChecker* footprintChecker() const { return checker_.get(); }
 
   /// One shot: initialises the band from \p initial (its timing is the starting timing; its first
   /// sample's velocity the measured start velocity, its last sample's the goal velocity) and
@@ -106,6 +108,7 @@ private:
   BandLimits hardLimits_;  // the robot's limits as they are (final stretch); 0 lateral for diff
   std::vector<FootprintCircle> circles_;
   std::shared_ptr<const ObstacleGrid> grid_;
+  std::shared_ptr<const FootprintChecker> checker_;
 
   TimedElasticBand band_;
   std::vector<Eigen::Vector2d> reference_;
