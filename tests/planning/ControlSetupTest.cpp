@@ -47,7 +47,7 @@ TEST(ControlSetup, BuildsThePapersFrontEndProblem) {
   EXPECT_DOUBLE_EQ(checker->options().max_speed, 0.75);
   EXPECT_NEAR(si->getStateValidityCheckingResolution() * si->getStateSpace()->getMaximumExtent(), 0.05, 1e-12);
   EXPECT_EQ(setup.simple->getProblemDefinition()->getOptimizationObjective(), setup.objective);
-  EXPECT_DOUBLE_EQ(setup.objective->rhoC(), 1.0);
+  EXPECT_DOUBLE_EQ(setup.objective->rhoC(), 5.0);  // the documented default
 }
 
 TEST(ControlSetup, KinodynamicAStarPlansOnItWithoutExtraConfiguration) {

@@ -19,7 +19,9 @@ class KinodynamicAStar;
 
 struct ControlSetupParams {
   double rho = 1.0;    ///< time weight of eq. 5 (> 0)
-  double rho_c = 1.0;  ///< soft collision weight of eq. 13 (>= 0; 0 = no soft cost)
+  /// Soft collision weight of eq. 13 (>= 0; 0 = no soft cost). 5 with C_max = 1 keeps the footprint
+  /// off the obstacles on the bundled maps at little extra time (rho_c = 1 lets corners touch).
+  double rho_c = 5.0;
   /// Hard constraint: the robot centre's cell cost must be below this (253 = inscribed: the
   /// footprint's inscribed disc is clear).
   std::uint8_t cost_threshold = costs::kInscribed;

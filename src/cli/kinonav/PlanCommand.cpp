@@ -110,7 +110,7 @@ int run(const std::vector<std::string>& args) {
        {"time-limit", "S", "planning time limit [s] (default 5)"},
        {"goal-tolerance", "M", "goal position tolerance [m] (default 0.1)"},
        {"rho", "R", "time weight rho of eq. 5 (default 1)"},
-       {"rho-c", "R", "soft collision weight rho_c of eq. 13 (default 1)"},
+       {"rho-c", "R", "soft collision weight rho_c of eq. 13 (default 5)"},
        {"optimize", "NAME", "back end after the front end: none (default)"},
        {"out", "DIR", "write trajectory.csv, plan.json, plan.png and plan.svg into DIR"},
        {"json", "", "print the plan summary as JSON"},
