@@ -7,6 +7,7 @@ find_package(Ceres REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Boost 1.71 REQUIRED COMPONENTS filesystem system program_options)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo)
 

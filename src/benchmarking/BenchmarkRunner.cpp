@@ -1,0 +1,365 @@
+#include "kinonav/benchmarking/BenchmarkRunner.h"
+
+#include "kinonav/benchmarking/RunMetrics.h"
+#include "kinonav/common/AtomicFile.h"
+#include "kinonav/common/InputError.h"
+#include "kinonav/planning/ControlSetup.h"
+#include "kinonav/planning/GeometricSetup.h"
+#include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/TimeParameterization.h"
+#include "kinonav/planning/TrajectoryMetrics.h"
+
+#include <ompl/base/spaces/RealVectorStateProjections.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+namespace og = ompl::geometric;
+namespace ot = ompl::tools;
+
+namespace kinonav {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string number(double v) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);
+  return buffer;
+}
+
+ControlSetup buildControlSetup(const BenchmarkExperiment& e, const BenchmarkProblem& p) {
+  const BenchmarkProblemSettings& s = e.config().problem;
+  const auto costmap = e.costmap(p.map_index);
+  ControlSetupParams params;
+  params.rho = s.rho;
+  params.rho_c = s.rho_c;
+  params.cost_threshold = s.cost_threshold;
+  // Default step: the robot moves at most one cell between OMPL's validity checks.
+  params.propagation_step = s.propagation_step > 0.0 ? s.propagation_step : costmap->resolution() / e.robot().max_vel_x;
+  params.min_control_steps = s.min_control_steps;
+  params.max_control_steps = s.max_control_steps;
+  ControlSetup setup = makeControlSetup(costmap, e.robot(), params);
+  // KPIECE and PDST discretise a projection: the position (x, y), not OMPL's random one of 4-D.
+  const ob::StateSpacePtr& space = setup.simple->getStateSpace();
+  space->registerDefaultProjection(
+      std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(space.get(), std::vector<unsigned int>{0, 1}));
+  setup.setStartAndGoal(p.start.x, p.start.y, 0.0, 0.0, p.goal.x, p.goal.y, s.goal_tolerance, s.goal_velocity_tolerance,
+                        e.config().source + ": " + p.field);
+  return setup;
+}
+
+GeometricSetup buildGeometricSetup(const BenchmarkExperiment& e, const BenchmarkProblem& p) {
+  const BenchmarkProblemSettings& s = e.config().problem;
+  GeometricSetupParams params;
+  params.space = s.geometric_space == GeometricSpaceKind::SE2 ? GeometricSpace::SE2 : GeometricSpace::Plane;
+  params.cost_threshold = s.cost_threshold;
+  if (params.space == GeometricSpace::SE2) params.footprint = e.footprint(p.map_index);
+  GeometricSetup setup = makeGeometricSetup(e.costmap(p.map_index), e.robot(), params);
+  setup.setStartAndGoal(p.start.x, p.start.y, p.start.yaw, p.goal.x, p.goal.y, p.goal.yaw, s.goal_tolerance,
+                        e.config().source + ": " + p.field);
+  return setup;
+}
+
+/// Allocates, configures for the problem, applies the file's parameters and names the planner.
+ob::PlannerPtr makePlanner(const BenchmarkExperiment& e, const BenchmarkPlanner& bp, const ob::SpaceInformationPtr& si,
+                           const std::function<void(ob::Planner&)>& configure) {
+  ob::PlannerPtr planner;
+  try {
+    planner = PlannerRegistry::instance().allocate(bp.planner, si);
+    configure(*planner);  // before the parameters, so that the file can override what it sets
+    PlannerRegistry::applyParameters(*planner, bp.params, bp.planner);
+  } catch (const InputError& err) {
+    throw InputError(e.config().source, bp.field, err.what());
+  }
+  planner->setName(bp.name);
+  return planner;
+}
+
+SpeedLimits timeParameterizationLimits(const BenchmarkExperiment& e) {
+  const BenchmarkProblemSettings& s = e.config().problem;
+  const RobotModel& r = e.robot();
+  SpeedLimits l;
+  l.max_speed = s.tp_max_speed > 0.0 ? s.tp_max_speed : r.max_vel_x;
+  // Tangential and lateral at acc_lim_x / sqrt(2) each: |a| <= acc_lim_x, so every world axis stays
+  // within the double integrator's per-axis bound whatever the path's direction.
+  l.max_acceleration = s.tp_max_acceleration > 0.0 ? s.tp_max_acceleration : r.acc_lim_x / std::sqrt(2.0);
+  l.max_lateral_acceleration =
+      s.tp_max_lateral_acceleration > 0.0 ? s.tp_max_lateral_acceleration : r.acc_lim_x / std::sqrt(2.0);
+  l.max_yaw_rate = s.tp_max_yaw_rate;
+  l.validate(e.config().source + ": problem.time_parameterization");
+  return l;
+}
+
+TrajectoryMetricsOptions metricsOptions(const BenchmarkExperiment& e, const BenchmarkProblem& p) {
+  const BenchmarkProblemSettings& s = e.config().problem;
+  TrajectoryMetricsOptions o;
+  o.rho = s.rho;
+  o.rho_c = s.rho_c;
+  o.max_speed = e.robot().max_vel_x;  // makeControlSetup's bounds
+  o.max_acceleration = e.robot().acc_lim_x;
+  o.cost_threshold = s.cost_threshold;
+  if (s.collision_check == CollisionCheckKind::Footprint) o.footprint = e.footprint(p.map_index).get();
+  return o;
+}
+
+/// Counts runs and estimates the time to go from the runs seen so far.
+class ProgressTracker {
+public:
+  ProgressTracker(const BenchmarkExperiment& e, const std::vector<const BenchmarkProblem*>& problems,
+                  std::function<void(const BenchmarkProgress&)> callback)
+      : callback_(std::move(callback)), start_(Clock::now()) {
+    const BenchmarkConfig& c = e.config();
+    for (const BenchmarkPlanner& p : c.planners) {
+      Estimate& est = estimates_[p.name];
+      est.limit = c.timeLimitOf(p);
+      est.remaining = static_cast<std::size_t>(c.runsOf(p)) * problems.size();
+      runsOf_[p.name] = c.runsOf(p);
+      total_ += est.remaining;
+    }
+    state_.problem_count = problems.size();
+    state_.runs_total = total_;
+  }
+
+  void startProblem(std::size_t position, std::size_t index) {
+    state_.problem_position = position;
+    state_.problem_index = index;
+    state_.planner.clear();
+  }
+  void runStarts(const std::string& label) {
+    if (label != state_.planner) {
+      state_.planner = label;
+      state_.run = 0;
+      state_.runs = runsOf_[label];
+    }
+    ++state_.run;
+    runStart_ = Clock::now();
+    state_.run_finished = false;
+    emit();
+  }
+  void runEnds() {
+    Estimate& est = estimates_[state_.planner];
+    est.seconds += secondsSince(runStart_);
+    ++est.done;
+    if (est.remaining > 0) --est.remaining;
+    ++state_.runs_done;
+    state_.run_finished = true;
+    emit();
+  }
+
+private:
+  struct Estimate {
+    double limit = 0.0, seconds = 0.0;
+    std::size_t done = 0, remaining = 0;
+  };
+  void emit() {
+    if (!callback_) return;
+    state_.elapsed = secondsSince(start_);
+    double eta = 0.0;
+    for (const auto& [name, est] : estimates_) {
+      // Mean observed wall time per run (metrics included); the time limit until a run is seen.
+      const double perRun = est.done > 0 ? est.seconds / static_cast<double>(est.done) : est.limit;
+      eta += perRun * static_cast<double>(est.remaining);
+    }
+    state_.eta = eta;
+    callback_(state_);
+  }
+
+  std::function<void(const BenchmarkProgress&)> callback_;
+  Clock::time_point start_, runStart_;
+  std::map<std::string, Estimate> estimates_;
+  std::map<std::string, int> runsOf_;
+  std::size_t total_ = 0;
+  BenchmarkProgress state_;
+};
+
+void addProblemParameters(ot::Benchmark& b, const BenchmarkExperiment& e, const BenchmarkProblem& p,
+                          const PlannerGroup& g) {
+  b.addExperimentParameter("benchmark", "TEXT", e.config().name);
+  b.addExperimentParameter("problem", "INTEGER", std::to_string(p.index));
+  b.addExperimentParameter("map", "TEXT", p.map);
+  b.addExperimentParameter("start_x", "REAL", number(p.start.x));
+  b.addExperimentParameter("start_y", "REAL", number(p.start.y));
+  b.addExperimentParameter("start_yaw", "REAL", number(p.start.yaw));
+  b.addExperimentParameter("goal_x", "REAL", number(p.goal.x));
+  b.addExperimentParameter("goal_y", "REAL", number(p.goal.y));
+  b.addExperimentParameter("goal_yaw", "REAL", number(p.goal.yaw));
+  b.addExperimentParameter("straight_distance", "REAL", number(p.straightDistance()));
+  b.addExperimentParameter("planner_group", "INTEGER", std::to_string(g.index));
+  b.addExperimentParameter("planner_kind", "TEXT", toString(g.kind));
+}
+
+ot::Benchmark::Request makeRequest(const BenchmarkExperiment& e, const PlannerGroup& g) {
+  ot::Benchmark::Request req;
+  req.maxTime = g.time_limit;
+  req.maxMem = e.config().memory_limit;
+  req.runCount = static_cast<unsigned int>(g.runs);
+  req.timeBetweenUpdates = 0.1;
+  req.displayProgress = false;    // ours goes to stderr
+  req.saveConsoleOutput = false;  // OMPL's messages are silenced during the runs
+  req.simplify = e.config().problem.simplify;
+  return req;
+}
+
+/// Metrics of the solution of the run that just ended, or null.
+std::unique_ptr<TrajectoryMetrics> measureOrWarn(const std::function<Trajectory()>& timed, const Costmap& costmap,
+                                                 const TrajectoryMetricsOptions& options, const std::string& where) {
+  try {
+    return std::make_unique<TrajectoryMetrics>(measureTrajectory(timed(), costmap, options));
+  } catch (const std::exception& err) {
+    std::cerr << "kinonav bench: warning: " << where << ": cannot measure the solution: " << err.what() << "\n";
+    return nullptr;
+  }
+}
+
+}  // namespace
+
+std::vector<PlannerGroup> plannerGroups(const BenchmarkConfig& config) {
+  std::vector<PlannerGroup> groups;
+  for (std::size_t i = 0; i < config.planners.size(); ++i) {
+    const BenchmarkPlanner& p = config.planners[i];
+    const PlannerKind kind = PlannerRegistry::instance().entry(p.planner).kind;
+    const double limit = config.timeLimitOf(p);
+    const int runs = config.runsOf(p);
+    PlannerGroup* group = nullptr;
+    for (PlannerGroup& g : groups)
+      if (g.kind == kind && g.time_limit == limit && g.runs == runs) group = &g;
+    if (group == nullptr) {
+      groups.emplace_back();
+      group = &groups.back();
+      group->index = groups.size() - 1;
+      group->kind = kind;
+      group->time_limit = limit;
+      group->runs = runs;
+    }
+    group->planners.push_back(i);
+  }
+  return groups;
+}
+
+std::string benchmarkLogName(const std::string& experimentName, std::size_t problem, std::size_t group) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "-p%04zu-g%zu.log", problem, group);
+  return experimentName + buffer;
+}
+
+void validatePlanners(const BenchmarkExperiment& e) {
+  if (e.problems().empty()) return;
+  const BenchmarkProblem& p = e.problems().front();
+  std::unique_ptr<ControlSetup> control;
+  std::unique_ptr<GeometricSetup> geometric;
+  for (const BenchmarkPlanner& bp : e.config().planners) {
+    const PlannerEntry entry = PlannerRegistry::instance().entry(bp.planner);
+    if (entry.kind == PlannerKind::Control) {
+      if (!control) control = std::make_unique<ControlSetup>(buildControlSetup(e, p));
+      makePlanner(e, bp, control->simple->getSpaceInformation(), [&](ob::Planner& planner) {
+        if (auto* kastar = dynamic_cast<KinodynamicAStar*>(&planner)) control->configure(*kastar);
+      });
+    } else {
+      if (!geometric) geometric = std::make_unique<GeometricSetup>(buildGeometricSetup(e, p));
+      makePlanner(e, bp, geometric->simple->getSpaceInformation(),
+                  [&](ob::Planner& planner) { geometric->configure(planner); });
+    }
+  }
+  timeParameterizationLimits(e);
+}
+
+BenchmarkRunResult runBenchmark(const BenchmarkExperiment& e, const BenchmarkRunOptions& options) {
+  const BenchmarkConfig& c = e.config();
+  const auto t0 = Clock::now();
+  if (c.seed) ompl::RNG::setSeed(*c.seed);
+  validatePlanners(e);
+  ensureDirectory(options.log_dir);
+
+  std::vector<const BenchmarkProblem*> problems;
+  for (const BenchmarkProblem& p : e.problems())
+    if (options.shard.contains(p.index)) problems.push_back(&p);
+  const std::vector<PlannerGroup> groups = plannerGroups(c);
+  const SpeedLimits limits = timeParameterizationLimits(e);
+  TimeParameterizationOptions tpOptions;
+  tpOptions.max_corner_deviation = c.problem.tp_max_corner_deviation;
+  tpOptions.sample_period = c.problem.metrics_dt;
+
+  ProgressTracker progress(e, problems, options.progress);
+  BenchmarkRunResult result;
+  for (std::size_t k = 0; k < problems.size(); ++k) {
+    const BenchmarkProblem& problem = *problems[k];
+    progress.startProblem(k + 1, problem.index);
+    const Costmap& costmap = *e.costmap(problem.map_index);
+    const TrajectoryMetricsOptions mOptions = metricsOptions(e, problem);
+
+    for (const PlannerGroup& g : groups) {
+      const std::string name = benchmarkLogName(c.name, problem.index, g.index);
+      const std::string where = c.source + ": " + problem.field;
+      std::ostringstream log;
+      if (g.kind == PlannerKind::Control) {
+        const ControlSetup setup = buildControlSetup(e, problem);
+        oc::SimpleSetup& ss = *setup.simple;
+        ot::Benchmark b(ss, name.substr(0, name.size() - 4));
+        std::vector<ob::PlannerPtr> planners;
+        for (std::size_t i : g.planners)
+          planners.push_back(makePlanner(e, c.planners[i], ss.getSpaceInformation(), [&](ob::Planner& planner) {
+            if (auto* kastar = dynamic_cast<KinodynamicAStar*>(&planner)) setup.configure(*kastar);
+          }));
+        for (const auto& planner : planners) b.addPlanner(planner);
+        ss.setPlanner(planners.front());  // else SimpleSetup::setup() allocates a default planner
+        addProblemParameters(b, e, problem, g);
+        b.setPreRunEvent([&](const ob::PlannerPtr& planner) { progress.runStarts(planner->getName()); });
+        b.setPostRunEvent([&](const ob::PlannerPtr&, ot::Benchmark::RunProperties& run) {
+          std::unique_ptr<TrajectoryMetrics> m;
+          if (ss.haveExactSolutionPath())
+            m = measureOrWarn([&] { return controlPathTrajectory(ss.getSolutionPath(), c.problem.metrics_dt, problem.start.yaw); },
+                              costmap, mOptions, where);
+          recordRunMetrics(run, m.get());
+          progress.runEnds();
+        });
+        b.benchmark(makeRequest(e, g));
+        b.saveResultsToStream(log);
+      } else {
+        const GeometricSetup setup = buildGeometricSetup(e, problem);
+        og::SimpleSetup& ss = *setup.simple;
+        ot::Benchmark b(ss, name.substr(0, name.size() - 4));
+        std::vector<ob::PlannerPtr> planners;
+        for (std::size_t i : g.planners)
+          planners.push_back(makePlanner(e, c.planners[i], ss.getSpaceInformation(),
+                                         [&](ob::Planner& planner) { setup.configure(planner); }));
+        for (const auto& planner : planners) b.addPlanner(planner);
+        ss.setPlanner(planners.front());
+        addProblemParameters(b, e, problem, g);
+        b.setPreRunEvent([&](const ob::PlannerPtr& planner) { progress.runStarts(planner->getName()); });
+        b.setPostRunEvent([&](const ob::PlannerPtr&, ot::Benchmark::RunProperties& run) {
+          std::unique_ptr<TrajectoryMetrics> m;
+          if (ss.haveExactSolutionPath())
+            m = measureOrWarn([&] { return geometricPathTrajectory(ss.getSolutionPath(), limits, tpOptions); }, costmap,
+                              mOptions, where);
+          recordRunMetrics(run, m.get());
+          progress.runEnds();
+        });
+        b.benchmark(makeRequest(e, g));
+        b.saveResultsToStream(log);
+      }
+      const std::string path = (std::filesystem::path(options.log_dir) / name).string();
+      writeFileAtomically(path, log.str());
+      result.logs.push_back(path);
+      for (std::size_t i : g.planners) result.runs += static_cast<std::size_t>(c.runsOf(c.planners[i]));
+    }
+    ++result.problems;
+  }
+  result.seconds = secondsSince(t0);
+  return result;
+}
+
+}  // namespace kinonav
