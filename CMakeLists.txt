@@ -50,7 +50,7 @@ target_compile_definitions(kinonav_planning PRIVATE
   KINONAV_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/kinonav/plugins")
 kinonav_add_layer(optimization PUBLIC_DEPS kinonav::collision kinonav::trajectory ompl::ompl Ceres::ceres)
 # Benchmark harness: experiments, OMPL benchmark logs, Planner Arena databases, summaries.
-kinonav_add_layer(benchmarking PUBLIC_DEPS kinonav::planning PRIVATE_DEPS SQLite3::SQLite3 nlohmann_json::nlohmann_json)
+kinonav_add_layer(benchmarking PUBLIC_DEPS kinonav::planning PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
 kinonav_add_layer(bridge       PUBLIC_DEPS kinonav::robot kinonav::trajectory Threads::Threads)
 kinonav_add_layer(navigation   PUBLIC_DEPS kinonav::planning kinonav::optimization kinonav::bridge kinonav::render)
 

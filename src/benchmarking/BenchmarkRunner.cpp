@@ -11,6 +11,7 @@
 
 #include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include <chrono>
@@ -20,6 +21,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace ob = ompl::base;
@@ -115,6 +117,20 @@ TrajectoryMetricsOptions metricsOptions(const BenchmarkExperiment& e, const Benc
   if (s.collision_check == CollisionCheckKind::Footprint) o.footprint = e.footprint(p.map_index).get();
   return o;
 }
+
+/// OMPL's informational messages off while a benchmark runs (its warnings and errors stay).
+class QuietOmpl {
+public:
+  QuietOmpl() : level_(ompl::msg::getLogLevel()) {
+    if (level_ < ompl::msg::LOG_WARN) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  }
+  ~QuietOmpl() { ompl::msg::setLogLevel(level_); }
+  QuietOmpl(const QuietOmpl&) = delete;
+  QuietOmpl& operator=(const QuietOmpl&) = delete;
+
+private:
+  ompl::msg::LogLevel level_;
+};
 
 /// Counts runs and estimates the time to go from the runs seen so far.
 class ProgressTracker {
@@ -280,7 +296,13 @@ void validatePlanners(const BenchmarkExperiment& e) {
 BenchmarkRunResult runBenchmark(const BenchmarkExperiment& e, const BenchmarkRunOptions& options) {
   const BenchmarkConfig& c = e.config();
   const auto t0 = Clock::now();
-  if (c.seed) ompl::RNG::setSeed(*c.seed);
+  const QuietOmpl quiet;
+  // OMPL takes a seed only before its first random number: set it once per process.
+  static std::optional<std::uint32_t> seeded;
+  if (c.seed && seeded != c.seed) {
+    ompl::RNG::setSeed(*c.seed);
+    seeded = c.seed;
+  }
   validatePlanners(e);
   ensureDirectory(options.log_dir);
 

@@ -131,7 +131,9 @@ void buildPlannerArenaDatabase(const std::vector<std::string>& logs, const std::
 }
 
 std::vector<std::string> plotBenchmarkDatabase(const std::string& dbPath, const std::string& prefix) {
-  const ExternalCommandResult r = runExternalCommand({"python3", "-c", kPlotScript, dbPath, prefix});
+  // Debian's python3-matplotlib lives with the system interpreter (a PATH python3 may be another one).
+  const std::string python = programAvailable("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const ExternalCommandResult r = runExternalCommand({python, "-c", kPlotScript, dbPath, prefix});
   if (r.exit_code != 0) throw std::runtime_error("plotting " + dbPath + " failed:\n" + tail(r.output));
   std::vector<std::string> files;
   std::size_t begin = 0;

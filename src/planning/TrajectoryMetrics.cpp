@@ -78,15 +78,20 @@ TrajectoryMetrics measureTrajectory(const Trajectory& trajectory, const Costmap&
     m.min_clearance = std::min(m.min_clearance, clearance);
     if (collides) ++m.collisions;
   };
+  // The last sample before the path since the previous check would exceed the spacing is checked.
   check(s.front());
+  std::size_t last = 0;
   double travelled = 0.0;
   for (std::size_t k = 1; k < s.size(); ++k) {
-    travelled += std::hypot(s[k].x - s[k - 1].x, s[k].y - s[k - 1].y);
-    if (travelled >= spacing || k + 1 == s.size()) {
-      check(s[k]);
+    const double step = std::hypot(s[k].x - s[k - 1].x, s[k].y - s[k - 1].y);
+    if (travelled + step > spacing && last != k - 1) {
+      check(s[k - 1]);
+      last = k - 1;
       travelled = 0.0;
     }
+    travelled += step;
   }
+  if (last != s.size() - 1) check(s.back());
   m.collision_free = m.collisions == 0;
   return m;
 }

@@ -36,8 +36,8 @@ struct TrajectoryMetricsOptions {
   const FootprintChecker* footprint = nullptr;
   /// Footprint clearance is computed up to this distance [m] (FootprintChecker::clearance).
   double max_clearance = 5.0;
-  /// Largest path distance [m] between two collision / clearance checks; 0 = a quarter of the
-  /// costmap resolution.
+  /// Largest path distance [m] between two collision / clearance checks (unless two consecutive
+  /// samples are farther apart); 0 = a quarter of the costmap resolution.
   double check_spacing = 0.0;
 };
 
