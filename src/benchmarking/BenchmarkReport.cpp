@@ -5,6 +5,7 @@
 #include "kinonav/benchmarking/BenchmarkSummary.h"
 #include "kinonav/benchmarking/PlannerArenaDatabase.h"
 #include "kinonav/common/AtomicFile.h"
+#include "kinonav/common/InputError.h"
 
 #include <filesystem>
 #include <stdexcept>
@@ -31,7 +32,7 @@ BenchmarkReportResult writeBenchmarkReport(const BenchmarkExperiment& experiment
     if (!complete) result.missing_problems.push_back(static_cast<long>(p.index));
   }
   if (result.logs.empty())
-    throw std::runtime_error("no benchmark logs of '" + config.name + "' in " + logDir + " (run the benchmark first)");
+    throw InputError(logDir, "", "no benchmark logs of '" + config.name + "' (run the benchmark first)");
 
   ensureDirectory(outDir);
   result.database = (fs::path(outDir) / (config.name + ".db")).string();

@@ -87,9 +87,10 @@ BenchmarkResults readBenchmarkDatabase(const std::string& dbPath) {
 
   BenchmarkResults out;
   {
+    const std::string version = expCols.count("ompl_version") ? "'OMPL ' || ompl_version" : "version";
     Statement s(d,
                 "SELECT id, problem, map, start_x, start_y, start_yaw, goal_x, goal_y, goal_yaw, straight_distance, "
-                "hostname, cpuinfo, date, version FROM experiments ORDER BY id");
+                "hostname, cpuinfo, date, " + version + " FROM experiments ORDER BY id");
     while (s.step(d)) {
       BenchmarkProblemRecord p;
       p.index = s.integer(1);

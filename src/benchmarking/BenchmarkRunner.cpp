@@ -10,6 +10,7 @@
 #include "kinonav/planning/TrajectoryMetrics.h"
 
 #include <ompl/base/spaces/RealVectorStateProjections.h>
+#include <ompl/config.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -216,6 +217,10 @@ void addProblemParameters(ot::Benchmark& b, const BenchmarkExperiment& e, const 
   b.addExperimentParameter("straight_distance", "REAL", number(p.straightDistance()));
   b.addExperimentParameter("planner_group", "INTEGER", std::to_string(g.index));
   b.addExperimentParameter("planner_kind", "TEXT", toString(g.kind));
+  // Debian's OMPL 1.5 leaves OMPL_VERSION empty in the log header.
+  b.addExperimentParameter("ompl_version", "TEXT",
+                           std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+                               std::to_string(OMPL_PATCH_VERSION));
 }
 
 ot::Benchmark::Request makeRequest(const BenchmarkExperiment& e, const PlannerGroup& g) {

@@ -250,7 +250,7 @@ std::string benchmarkSummaryMarkdown(const BenchmarkResults& results, const Benc
     md << "\n## Time to a comparable cost (reference `" << config.report.reference << "`)\n\n";
     md << "For each problem and planner family (one registry planner at several time limits): the first time limit "
           "at which the family's median kinodynamic cost is within "
-       << fmt(100.0 * tol) << " % of the reference's, with at least half of the runs valid; speed-up = that "
+       << seconds(100.0 * tol) << " % of the reference's, with at least half of the runs valid; speed-up = that "
           "configuration's median planning time / the reference's.\n\n";
     md << "| # | reference cost | reference time (s) | family | reached by | time limit (s) | cost ratio | "
           "median time (s) | time / reference time |\n|---:|---:|---:|---|---|---:|---:|---:|---:|\n";
@@ -262,11 +262,37 @@ std::string benchmarkSummaryMarkdown(const BenchmarkResults& results, const Benc
         md << c.reached_by << " | " << seconds(c.time_limit) << " | " << fmt(c.cost_ratio) << " | "
            << fmt(c.median_time) << " | " << fmt(c.speedup) << " |\n";
       else
-        md << "not within " << fmt(100.0 * tol) << " % up to " << seconds(c.largest_time_limit) << " s (best: "
-           << (c.best.empty() ? std::string("no solution") : c.best) << ") | – | " << fmt(c.cost_ratio)
+        md << "none up to " << seconds(c.largest_time_limit) << " s | – | "
+           << (c.best.empty() ? std::string("no solution") : fmt(c.cost_ratio) + " (best: " + c.best + ")")
            << " | – | – |\n";
     }
     if (comparisons.empty()) md << "| – | the reference solved no problem | | | | | | | |\n";
+    // Per family over the problems.
+    std::vector<std::string> families;
+    for (const ComparableCost& c : comparisons)
+      if (std::find(families.begin(), families.end(), c.family) == families.end()) families.push_back(c.family);
+    if (!families.empty()) {
+      md << "\n| family | problems | reached | median time / reference time where reached | "
+            "median cost ratio where not reached | largest time limit (s) |\n|---|---:|---:|---:|---:|---:|\n";
+      for (const std::string& f : families) {
+        std::size_t problems = 0, reached = 0;
+        std::vector<double> speedups, ratios;
+        double largest = 0.0;
+        for (const ComparableCost& c : comparisons) {
+          if (c.family != f) continue;
+          ++problems;
+          largest = std::max(largest, c.largest_time_limit);
+          if (!c.reached_by.empty()) {
+            ++reached;
+            speedups.push_back(c.speedup);
+          } else {
+            ratios.push_back(c.cost_ratio);
+          }
+        }
+        md << "| " << f << " | " << problems << " | " << reached << " | " << fmt(median(speedups)) << " | "
+           << fmt(median(ratios)) << " | " << seconds(largest) << " |\n";
+      }
+    }
   }
   return md.str();
 }

@@ -5,6 +5,7 @@
 #include "kinonav/benchmarking/BenchmarkResults.h"
 #include "kinonav/benchmarking/RunMetrics.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/map/MapIO.h"
 
 #include <gtest/gtest.h>
 
@@ -170,6 +171,42 @@ TEST(BenchmarkRunner, ExplicitQueriesAreChecked) {
       EXPECT_NE(std::string(err.what()).find(part), std::string::npos) << err.what();
       EXPECT_NE(std::string(err.what()).find("outside"), std::string::npos) << err.what();
     }
+  }
+}
+
+}  // namespace
+}  // namespace kinonav
+
+namespace kinonav {
+namespace {
+
+TEST(BenchmarkExperiment, QueriesInCollisionOrUnreachableAreInputErrors) {
+  TempDir dir("experiment");
+  OccupancyGrid g(120, 60, 0.05);  // 6 m x 3 m, a full wall at x = 3 m
+  for (int y = 0; y < 60; ++y)
+    for (int x = 58; x < 62; ++x) g.set(x, y, CellState::Occupied);
+  saveRosMap(g, dir.file("wall.yaml"));
+  const std::string head = "name: w\nrobot: " + test::sourcePath("robots/jueying_mini.yaml") +
+                           "\nmaps:\n  - file: wall.yaml\nplanners:\n  - planner: grid_astar\n";
+  const auto expectError = [&](const std::string& queries, const std::vector<std::string>& parts) {
+    try {
+      BenchmarkExperiment(BenchmarkConfig::fromYaml(dir.write("w.yaml", head + queries)));
+      FAIL() << queries;
+    } catch (const InputError& e) {
+      for (const auto& p : parts) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+    }
+  };
+  expectError("queries:\n  - {start: [3.0, 1.5], goal: [1, 1]}\n", {"queries[0].start", "in collision", "254"});
+  expectError("queries:\n  - {start: [1, 1], goal: [1, 1.5]}\n  - {start: [1, 1], goal: [5, 1]}\n",
+              {"queries[1].goal", "cannot be reached"});
+  expectError("queries:\n  - random: {count: 1, min_distance: 5}\n", {"queries[0].random", "found only 0 of 1"});
+  // Random pairs stay on one side of the wall.
+  const BenchmarkExperiment e(
+      BenchmarkConfig::fromYaml(dir.write("w.yaml", head + "queries:\n  - random: {count: 10, seed: 3}\n")));
+  ASSERT_EQ(e.problems().size(), 10u);
+  for (const BenchmarkProblem& p : e.problems()) {
+    EXPECT_EQ(p.start.x < 3.0, p.goal.x < 3.0);
+    EXPECT_EQ(p.field, "queries[0].random #" + std::to_string(p.pair));
   }
 }
 

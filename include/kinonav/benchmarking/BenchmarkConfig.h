@@ -104,8 +104,8 @@ struct BenchmarkConfig {
 
   /// Reads and validates \p path. Relative file names inside it (robot, maps) are looked up beside
   /// the YAML file first, then in the current directory. Every problem is an InputError naming the
-  /// file, the field and the value (unknown planners and parameters included: they are checked
-  /// against the PlannerRegistry).
+  /// file, the field and the value. Planner names are checked against the PlannerRegistry here,
+  /// their parameters when the benchmark is prepared (validatePlanners() in BenchmarkRunner.h).
   static BenchmarkConfig fromYaml(const std::string& path);
 
   const BenchmarkMap& map(const std::string& name) const;

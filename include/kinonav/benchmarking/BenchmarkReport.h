@@ -29,8 +29,8 @@ std::string benchmarkLogDirectory(const std::string& outDir);
 
 /// Merges the logs the experiment expects (every problem x planner group, see benchmarkLogName)
 /// that exist in benchmarkLogDirectory(outDir) into one database and writes plots and summaries;
-/// problems with missing logs are listed (in the result and in summary.md). Throws
-/// std::runtime_error when no log exists or the converter fails.
+/// problems with missing logs are listed (in the result and in summary.md). Throws InputError when
+/// no log exists, std::runtime_error when the converter fails.
 BenchmarkReportResult writeBenchmarkReport(const BenchmarkExperiment& experiment, const std::string& outDir,
                                            const BenchmarkReportOptions& options = {});
 
