@@ -49,7 +49,7 @@ ClearanceCheck checkClearance(const TimedElasticBand& band, const FootprintCheck
   result.min_clearance = cap;
   if (band.empty()) return result;
   const double res = grid.resolution();
-  const double step = 0.25 * res;
+  const double step = 0.5 * res;
   const double reach = checker.circumscribedRadius();
   const std::vector<double> times = band.times();
 
@@ -84,7 +84,11 @@ ClearanceCheck checkClearance(const TimedElasticBand& band, const FootprintCheck
   for (std::size_t idx : order) {
     const Sample& s = samples[idx];
     if (s.bound > 0.0 && s.bound >= result.min_clearance) break;
-    const double nearest = checker.clearance(s.x, s.y, s.yaw, std::max(result.min_clearance, 0.0));
+    if (result.min_clearance <= 0.0) {  // only counting overlaps now: the cheaper query
+      if (checker.inCollision(s.x, s.y, s.yaw)) ++result.colliding_samples;
+      continue;
+    }
+    const double nearest = checker.clearance(s.x, s.y, s.yaw, result.min_clearance);
     if (nearest <= 0.0) ++result.colliding_samples;
     if (nearest < result.min_clearance) {
       result.min_clearance = std::max(nearest, 0.0);

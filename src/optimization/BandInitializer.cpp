@@ -28,7 +28,6 @@ struct Anchor {
 constexpr double kSamePosition = 1e-9;
 constexpr double kSameAngle = 1e-6;
 constexpr double kCollisionPenalty = 100.0;  // [s] per pose in collision: any free candidate wins
-constexpr double kClearancePenalty = 10.0;   // [s per m] below min_obstacle_dist
 
 // Candidates are timed and seeded at a fine resolution: one long segment beside short ones lets the
 // discrete acceleration of eq. 23 (velocities at mid-times) jump, and would make a turn look cheap.
@@ -62,11 +61,8 @@ BandInitializer::BandInitializer(TebModel model, const TebConfig& config, const 
 double BandInitializer::collisionPenalty(const std::vector<Pose>& poses) const {
   if (!checker_) return 0.0;
   double penalty = 0.0;
-  for (const Pose& q : poses) {
-    const double clearance = checker_->clearance(q[0], q[1], q[2], config_.min_obstacle_dist);
-    if (clearance <= 0.0) penalty += kCollisionPenalty;
-    penalty += kClearancePenalty * (config_.min_obstacle_dist - clearance);
-  }
+  for (const Pose& q : poses)
+    if (checker_->inCollision(q[0], q[1], q[2])) penalty += kCollisionPenalty;
   return penalty;
 }
 
@@ -273,9 +269,20 @@ BandSeed BandInitializer::initialize(const Trajectory& input, const TebTask& tas
       c.poses = std::move(fine);
       c.inputInterval = std::move(fineInterval);
       const std::vector<double> dt = fastestIntervals(c.poses, limits_, fromV, toV, config_.dt_min);
-      c.estimate = collisionPenalty(c.poses);
       for (double d : dt) c.estimate += d;
-      if (!best || c.estimate < best->estimate - 1e-9) best = &c;
+    }
+    // The fastest candidate whose footprint stays clear (collision checks are the expensive part:
+    // only as many as it takes, fastest first; all colliding: the least colliding).
+    std::vector<Candidate*> order;
+    for (Candidate& c : candidates) order.push_back(&c);
+    std::stable_sort(order.begin(), order.end(), [](const Candidate* a, const Candidate* b) { return a->estimate < b->estimate - 1e-9; });
+    for (Candidate* c : order) {
+      const double penalty = collisionPenalty(c->poses);
+      if (!best || c->estimate + penalty < best->estimate - 1e-9) {
+        c->estimate += penalty;
+        best = c;
+      }
+      if (penalty == 0.0) break;  // nothing slower can beat it
     }
     seed.leg_headings.push_back(best->name);
 

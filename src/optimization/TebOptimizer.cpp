@@ -9,6 +9,8 @@
 #include "kinonav/optimization/residuals/MotionPreferenceResidual.h"
 #include "kinonav/optimization/residuals/ObstacleResidual.h"
 #include "kinonav/optimization/residuals/PathAttractionResidual.h"
+#include "kinonav/optimization/residuals/PoseTermsResidual.h"
+#include "kinonav/optimization/residuals/SegmentTermsResidual.h"
 #include "kinonav/optimization/residuals/Penalties.h"
 #include "kinonav/optimization/residuals/TimeResidual.h"
 #include "kinonav/optimization/residuals/VelocityResidual.h"
@@ -20,6 +22,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace kinonav {
 
@@ -166,17 +169,26 @@ void TebOptimizer::buildProblem(ceres::Problem& problem, TimedElasticBand& band,
   const BoundaryVelocity goal{goalVelocity_.vx, goalVelocity_.vy, goalVelocity_.wz};
   const BoundaryVelocity rest{};
 
+  const TimeResidual time(c.weight_optimaltime);
+  const VelocityResidual velocity(vb);
+  const MotionPreferenceResidual motion(c.weight_forward_motion, diff ? 0.0 : c.weight_lateral_motion);
+  const YawChangeResidual yaw(c.weight_yaw_change);
+
   for (std::size_t i = 0; i < segments; ++i) {
     double* a = band.pose(i).data();
     double* b = band.pose(i + 1).data();
     double* dt = &band.dt(i);
-    // Minimum time: gamma_t * sum dT.
-    problem.AddResidualBlock(new AutoDiffCostFunction<TimeResidual, 1, 1>(new TimeResidual(c.weight_optimaltime)),
-                             nullptr, dt);
-    if (band.isDwell(i)) continue;  // both poses held: no motion to bound
-    problem.AddResidualBlock(new AutoDiffCostFunction<VelocityResidual, 4, 3, 3, 1>(new VelocityResidual(vb)), nullptr,
-                             a, b, dt);
-    // Acceleration: between consecutive segments; from the start / a dwell's stop; into the goal / a dwell.
+    if (band.isDwell(i)) {  // both poses held: only its time counts (a constant)
+      problem.AddResidualBlock(new AutoDiffCostFunction<TimeResidual, 1, 1>(new TimeResidual(time)), nullptr, dt);
+      continue;
+    }
+    // Minimum time (gamma_t dT), velocity limits (eq. 21-23), forward/lateral weighting
+    // (gamma_x vx^2 dT + gamma_y vy^2 dT, sec. V.C.2) and the yaw-change energy (omega^2 dT, sec. IV).
+    problem.AddResidualBlock(new AutoDiffCostFunction<SegmentTermsResidual, SegmentTermsResidual::kResiduals, 3, 3, 1>(
+                                 new SegmentTermsResidual(time, velocity, motion, yaw)),
+                             nullptr, a, b, dt);
+    // Acceleration (eq. 23): between consecutive segments; from the start / a dwell's stop; into the
+    // goal / a dwell.
     const bool firstOfRun = i == 0 || band.isDwell(i - 1);
     const bool lastOfRun = i + 1 == segments || band.isDwell(i + 1);
     if (firstOfRun)
@@ -191,16 +203,6 @@ void TebOptimizer::buildProblem(ceres::Problem& problem, TimedElasticBand& band,
       problem.AddResidualBlock(
           new AutoDiffCostFunction<AccelerationResidual, 3, 3, 3, 3, 1, 1>(new AccelerationResidual(ab)), nullptr, a, b,
           band.pose(i + 2).data(), dt, &band.dt(i + 1));
-    // Forward/lateral weighting (sec. V.C.2): gamma_x vx^2 dT + gamma_y vy^2 dT.
-    if (c.weight_forward_motion > 0.0 || (!diff && c.weight_lateral_motion > 0.0))
-      problem.AddResidualBlock(new AutoDiffCostFunction<MotionPreferenceResidual, 2, 3, 3, 1>(new MotionPreferenceResidual(
-                                   c.weight_forward_motion, diff ? 0.0 : c.weight_lateral_motion)),
-                               nullptr, a, b, dt);
-    // Energy: yaw change (sec. IV), as the integral of omega^2.
-    if (c.weight_yaw_change > 0.0)
-      problem.AddResidualBlock(new AutoDiffCostFunction<YawChangeResidual, 1, 3, 3, 1>(
-                                   new YawChangeResidual(c.weight_yaw_change)),
-                               nullptr, a, b, dt);
     // Diff-drive comparison model only: the original TEB non-holonomic constraint and forward drive.
     if (diff)
       problem.AddResidualBlock(new AutoDiffCostFunction<DiffDriveKinematicsResidual, 2, 3, 3>(new DiffDriveKinematicsResidual(
@@ -221,22 +223,28 @@ void TebOptimizer::buildProblem(ceres::Problem& problem, TimedElasticBand& band,
   for (std::size_t i = 0; i < poses; ++i) {
     double* p = band.pose(i).data();
     if (band.fix(i) == PoseFix::Pose) continue;
+    std::optional<PathAttractionResidual> attraction;
     if (band.fix(i) == PoseFix::Free && c.weight_global_path > 0.0 && !reference_.empty()) {
       const Eigen::Vector2d q = nearestOnPath(reference_, Eigen::Vector2d(p[0], p[1]), pathFrom);
-      problem.AddResidualBlock(new AutoDiffCostFunction<PathAttractionResidual, 2, 3>(
-                                   new PathAttractionResidual(q.x(), q.y(), std::sqrt(c.weight_global_path))),
-                               nullptr, p);
+      attraction.emplace(q.x(), q.y(), std::sqrt(c.weight_global_path));
     }
-    if (!grid_) continue;
-    const double cs = std::cos(p[2]), sn = std::sin(p[2]);
-    for (const FootprintCircle& circle : circles_) {
-      const double x = p[0] + cs * circle.centre.x() - sn * circle.centre.y();
-      const double y = p[1] + sn * circle.centre.x() + cs * circle.centre.y();
-      if (grid_->clearance(x, y, nullptr) - circle.radius > attention) continue;
-      problem.AddResidualBlock(new AutoDiffCostFunction<ObstacleResidual, 2, 3>(new ObstacleResidual(
-                                   grid_.get(), circle.centre.x(), circle.centre.y(), circle.radius, ot)),
-                               nullptr, p);
+    std::vector<ObstacleResidual> near;
+    if (grid_) {
+      const double cs = std::cos(p[2]), sn = std::sin(p[2]);
+      for (const FootprintCircle& circle : circles_) {
+        const double x = p[0] + cs * circle.centre.x() - sn * circle.centre.y();
+        const double y = p[1] + sn * circle.centre.x() + cs * circle.centre.y();
+        if (grid_->clearance(x, y, nullptr) - circle.radius <= attention)
+          near.emplace_back(grid_.get(), circle.centre.x(), circle.centre.y(), circle.radius, ot);
+      }
     }
+    auto* terms = new PoseTermsResidual(std::move(attraction), std::move(near));
+    const int count = terms->residualCount();
+    if (count == 0) {
+      delete terms;
+      continue;
+    }
+    problem.AddResidualBlock(new AutoDiffCostFunction<PoseTermsResidual, ceres::DYNAMIC, 3>(terms, count), nullptr, p);
   }
 }
 

@@ -19,7 +19,7 @@ namespace kinonav {
 std::vector<LimitCheck> checkLimits(const BandProfile& profile, const RobotModel& robot, TebModel model);
 
 /// Exact footprint clearance (collision layer's FootprintChecker: polygon vs occupied cells and the
-/// map border) at poses sampled along the band every res/4 of footprint motion (translation or
+/// map border) at poses sampled along the band every res/2 of footprint motion (translation or
 /// corner sweep), resolved up to \p cap. \p grid's distance field orders the samples and skips
 /// those that provably cannot be the closest.
 ClearanceCheck checkClearance(const TimedElasticBand& band, const FootprintChecker& checker, const ObstacleGrid& grid,

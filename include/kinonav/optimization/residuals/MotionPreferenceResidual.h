@@ -20,12 +20,17 @@ struct MotionPreferenceResidual {
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* residual) const {
+    residuals(segmentVelocity(a, b, dt[0]), dt[0], residual);
+    return true;
+  }
+
+  /// The residuals from an already computed segment velocity (shared by SegmentTermsResidual).
+  template <typename T>
+  void residuals(const SegmentVelocity<T>& v, const T& dt, T* residual) const {
     using std::sqrt;
-    const SegmentVelocity<T> v = segmentVelocity(a, b, dt[0]);
-    const T root = sqrt(dt[0]);
+    const T root = sqrt(dt);
     residual[0] = std::sqrt(weightForward_) * root * v.vx;
     residual[1] = std::sqrt(weightLateral_) * root * v.vy;
-    return true;
   }
 
 private:

@@ -29,14 +29,18 @@ struct ObstacleResidual {
   bool operator()(const T* pose, T* residual) const {
     using std::cos;
     using std::sin;
-    const T c = cos(pose[2]);
-    const T s = sin(pose[2]);
+    residuals(pose, cos(pose[2]), sin(pose[2]), residual);
+    return true;
+  }
+
+  /// With the pose's heading cosine and sine already computed (shared by PoseTermsResidual).
+  template <typename T>
+  void residuals(const T* pose, const T& c, const T& s, T* residual) const {
     const T x = pose[0] + c * cx_ - s * cy_;
     const T y = pose[1] + s * cx_ + c * cy_;
     const T clearance = grid_->clearance(x, y) - T(radius_);
     residual[0] = term_.sqrt_weight_obstacle * penaltyBelow(clearance, term_.min_obstacle_dist, term_.epsilon);
     residual[1] = term_.sqrt_weight_inflation * penaltyBelow(clearance, term_.inflation_dist, term_.epsilon);
-    return true;
   }
 
 private:

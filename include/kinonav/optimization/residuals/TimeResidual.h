@@ -15,9 +15,14 @@ struct TimeResidual {
 
   template <typename T>
   bool operator()(const T* dt, T* residual) const {
-    using std::sqrt;
-    residual[0] = sqrt(weight_ * dt[0]);
+    residuals(dt[0], residual);
     return true;
+  }
+
+  template <typename T>
+  void residuals(const T& dt, T* residual) const {
+    using std::sqrt;
+    residual[0] = sqrt(weight_ * dt);
   }
 
 private:

@@ -29,7 +29,13 @@ struct VelocityResidual {
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* residual) const {
-    const SegmentVelocity<T> v = segmentVelocity(a, b, dt[0]);
+    residuals(segmentVelocity(a, b, dt[0]), residual);
+    return true;
+  }
+
+  /// The residuals from an already computed segment velocity (shared by SegmentTermsResidual).
+  template <typename T>
+  void residuals(const SegmentVelocity<T>& v, T* residual) const {
     residual[0] = b_.sqrt_weight_x * penaltyInterval(v.vx, b_.max_vel_x_backwards, b_.max_vel_x, b_.epsilon);
     residual[1] = b_.sqrt_weight_y * penaltySymmetric(v.vy, b_.max_vel_y, b_.epsilon);
     residual[2] = b_.sqrt_weight_theta * penaltySymmetric(v.omega, b_.max_vel_theta, b_.epsilon);
@@ -43,7 +49,6 @@ struct VelocityResidual {
         residual[3] = b_.sqrt_weight_trans * (sqrt(speedSq) - T(bound));
       }
     }
-    return true;
   }
 
 private:

@@ -15,9 +15,15 @@ struct YawChangeResidual {
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* residual) const {
-    using std::sqrt;
-    residual[0] = sqrt(weight_ / dt[0]) * (b[2] - a[2]);
+    residuals(b[2] - a[2], dt[0], residual);
     return true;
+  }
+
+  /// From the rotation and the interval (shared by SegmentTermsResidual).
+  template <typename T>
+  void residuals(const T& dtheta, const T& dt, T* residual) const {
+    using std::sqrt;
+    residual[0] = sqrt(weight_ / dt) * dtheta;
   }
 
 private:

@@ -1,0 +1,214 @@
+// TEB post-optimizer (paper §IV): time per call on Kinodynamic A* plans, for a 10 m horizon (the
+// local planner's case) and for whole ~30 m paths (post-optimising a global plan).
+//   ./build/bench_micro --benchmark_filter=Teb
+// Plans: jueying_mini on the bundled 30 m polygon map (paper §V.B) and the shared warehouse map,
+// 12 seeded start/goal pairs 25-35 m apart per map, planned once by Kinodynamic A* exactly as
+// `kinonav plan` does. Each benchmark iteration optimises every plan once; per-call times are this
+// thread's CPU time (the machine is shared) and wall time. TEB_PARAMS="key=value,..." sets TEB
+// parameters for experiments (e.g. TEB_PARAMS=no_inner_iterations=10).
+#include "kinonav/map/Costmap.h"
+#include "kinonav/map/MapIO.h"
+#include "kinonav/optimization/TebOptimizer.h"
+#include "kinonav/planning/ControlSetup.h"
+#include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/PlanReport.h"
+
+#include <benchmark/benchmark.h>
+
+#include <ompl/util/Console.h>
+
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <queue>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(pos);
+  return i + 1 < v.size() ? v[i] + (pos - i) * (v[i + 1] - v[i]) : v[i];
+}
+
+struct TebFixture {
+  std::string name;
+  std::shared_ptr<kinonav::Costmap> costmap;
+  kinonav::RobotModel robot;
+  std::vector<kinonav::Trajectory> plans;     // whole paths
+  std::vector<kinonav::Trajectory> horizons;  // their first 10 m
+};
+
+// Cells 4-connected to (cx, cy) through cells below the inscribed cost.
+std::vector<char> reachable(const kinonav::Costmap& c, int cx, int cy) {
+  const int w = c.grid().width(), h = c.grid().height();
+  std::vector<char> seen(static_cast<std::size_t>(w) * h, 0);
+  std::queue<std::pair<int, int>> q;
+  q.push({cx, cy});
+  seen[static_cast<std::size_t>(cy) * w + cx] = 1;
+  while (!q.empty()) {
+    const auto [x, y] = q.front();
+    q.pop();
+    const int dx[4] = {1, -1, 0, 0}, dy[4] = {0, 0, 1, -1};
+    for (int k = 0; k < 4; ++k) {
+      const int nx = x + dx[k], ny = y + dy[k];
+      if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+      auto& s = seen[static_cast<std::size_t>(ny) * w + nx];
+      if (s || c.cellCost(nx, ny) >= kinonav::costs::kInscribed) continue;
+      s = 1;
+      q.push({nx, ny});
+    }
+  }
+  return seen;
+}
+
+// The part of a trajectory within the first `length` metres of path.
+kinonav::Trajectory firstMetres(const kinonav::Trajectory& t, double length) {
+  kinonav::Trajectory out;
+  double s = 0.0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (i > 0) s += std::hypot(t.samples()[i].x - t.samples()[i - 1].x, t.samples()[i].y - t.samples()[i - 1].y);
+    out.append(t.samples()[i]);
+    if (s >= length) break;
+  }
+  return out;
+}
+
+const TebFixture* fixture(int index) {
+  static std::vector<std::unique_ptr<TebFixture>> fixtures(2);
+  auto& f = fixtures[static_cast<std::size_t>(index)];
+  if (f) return f.get();
+  const std::string path = index == 0 ? std::string(KINONAV_SOURCE_DIR) + "/maps/polygon_world_30m.yaml"
+                                      : std::string(KINONAV_SHARED_MAPS_DIR) + "/ros/warehouse.yaml";
+  if (!std::filesystem::exists(path)) return nullptr;
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  f = std::make_unique<TebFixture>();
+  f->name = std::filesystem::path(path).stem().string();
+  f->robot = kinonav::RobotModel::fromYaml(std::string(KINONAV_SOURCE_DIR) + "/robots/jueying_mini.yaml");
+  f->costmap = std::make_shared<kinonav::Costmap>(kinonav::loadMap(path), f->robot, kinonav::CostmapParams{});
+  const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, {});
+  auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
+  setup.configure(*planner);
+  setup.simple->setPlanner(planner);
+  const auto& g = f->costmap->grid();
+  std::mt19937 rng(4242u + static_cast<unsigned>(index));
+  std::uniform_int_distribution<int> X(0, g.width() - 1), Y(0, g.height() - 1);
+  for (int attempt = 0; attempt < 4000 && f->plans.size() < 12; ++attempt) {
+    const int sx = X(rng), sy = Y(rng);
+    if (f->costmap->cellCost(sx, sy) >= kinonav::costs::kInscribed) continue;
+    const auto seen = reachable(*f->costmap, sx, sy);
+    for (int tries = 0; tries < 2000; ++tries) {
+      const int gx = X(rng), gy = Y(rng);
+      const double d = std::hypot(gx - sx, gy - sy) * g.resolution();
+      if (d < 25.0 || d > 35.0 || !seen[static_cast<std::size_t>(gy) * g.width() + gx]) continue;
+      const auto s = g.cellCenter(sx, sy), e = g.cellCenter(gx, gy);
+      setup.setStartAndGoal(s.x(), s.y(), 0.0, 0.0, e.x(), e.y());
+      setup.simple->getProblemDefinition()->clearSolutionPaths();
+      planner->clear();
+      const kinonav::PlanReport report = kinonav::solveAndReport(setup, 2.0);
+      if (report.status == "exact") {
+        f->plans.push_back(report.trajectory);
+        f->horizons.push_back(firstMetres(report.trajectory, 10.0));
+      }
+      break;
+    }
+  }
+  return f.get();
+}
+
+kinonav::TebConfig benchConfig(int solver) {
+  kinonav::TebConfig config;
+  config.time_budget = 0.0;  // measure the full work
+  config.linear_solver = solver == 0   ? kinonav::TebLinearSolver::SparseNormalCholesky
+                         : solver == 1 ? kinonav::TebLinearSolver::DenseSchur
+                                       : kinonav::TebLinearSolver::DenseQr;
+  if (const char* extra = std::getenv("TEB_PARAMS")) {
+    std::string list = extra;
+    for (std::size_t pos = 0; pos < list.size();) {
+      const std::size_t end = std::min(list.find(',', pos), list.size());
+      const std::string kv = list.substr(pos, end - pos);
+      const std::size_t eq = kv.find('=');
+      if (eq != std::string::npos) config.set(kv.substr(0, eq), kv.substr(eq + 1), "TEB_PARAMS");
+      pos = end + 1;
+    }
+  }
+  return config;
+}
+
+void runTeb(benchmark::State& state, bool horizon) {
+  const TebFixture* f = fixture(static_cast<int>(state.range(0)));
+  if (f == nullptr || f->plans.empty()) {
+    state.SkipWithError("map not found or nothing planned");
+    return;
+  }
+  kinonav::TebOptimizer teb(f->robot, benchConfig(static_cast<int>(state.range(1))));
+  teb.setCostmap(*f->costmap);
+  const auto& inputs = horizon ? f->horizons : f->plans;
+  std::vector<double> cpu, wall, ratio, poses, iterations;
+  double worstExcess = 0.0, length = 0.0;
+  int collisions = 0;
+  for (auto _ : state) {
+    for (const auto& input : inputs) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const double c0 = threadCpuMs();
+      const kinonav::Trajectory out = teb.optimize(input);
+      cpu.push_back(threadCpuMs() - c0);
+      wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3);
+      ratio.push_back(out.duration() / input.duration());
+      poses.push_back(teb.report().poses);
+      iterations.push_back(teb.report().solver_iterations);
+      worstExcess = std::max(worstExcess, teb.report().worstRelativeExcess());
+      collisions += teb.report().clearance.collisionFree() ? 0 : 1;
+      length += input.length();
+      if (std::getenv("TEB_BENCH_VERBOSE")) {
+        const kinonav::FootprintChecker& checker = *teb.footprintChecker();
+        double inClear = 1e9;
+        for (const auto& q : input.samples()) inClear = std::min(inClear, checker.clearance(q.x, q.y, q.yaw, 1.0));
+        std::fprintf(stderr, "input %.2f s %.1f m clearance %.3f; init %.1f ms check %.1f ms -> %s", input.duration(),
+                     input.length(), inClear, teb.report().init_time * 1e3, teb.report().check_time * 1e3,
+                     teb.report().summary().c_str());
+      }
+    }
+  }
+  state.counters["calls"] = static_cast<double>(cpu.size());
+  state.counters["mean_path_m"] = length / std::max<std::size_t>(1, cpu.size());
+  state.counters["cpu_median_ms"] = quantile(cpu, 0.5);
+  state.counters["cpu_p95_ms"] = quantile(cpu, 0.95);
+  state.counters["wall_median_ms"] = quantile(wall, 0.5);
+  state.counters["median_poses"] = quantile(poses, 0.5);
+  state.counters["median_iterations"] = quantile(iterations, 0.5);
+  state.counters["median_T_out/in"] = quantile(ratio, 0.5);
+  state.counters["worst_limit_excess_%"] = 100.0 * worstExcess;
+  state.counters["colliding_results"] = collisions;
+  state.SetLabel(f->name);
+}
+
+void BM_TebHorizon10m(benchmark::State& state) { runTeb(state, true); }
+void BM_TebWholePath(benchmark::State& state) { runTeb(state, false); }
+BENCHMARK(BM_TebHorizon10m)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"map", "solver"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TebWholePath)
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->ArgNames({"map", "solver"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
