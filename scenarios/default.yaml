@@ -9,7 +9,7 @@ world:
   add:
     - box: {center: [12.0, 12.5], size: [1.2, 1.2], yaw: 0.4}
 moving_obstacles:
-  - {name: walker, disc: {radius: 0.3}, waypoints: [[16.0, 22.5], [23.0, 17.0]], speed: 0.4}
+  - {name: walker, disc: {radius: 0.3}, waypoints: [[19.9, 24.1], [24.1, 19.9]], speed: 0.4}
 planner: {name: kinodynamic_astar, time_limit: 1.0}
 lidar: {range_max: 10.0, fov_deg: 360, beams: 360, noise_std: 0.01}
 navigation: {local_rate: 10, command_rate: 50, replan_period: 0, deviation_tolerance: 0.5}

@@ -7,7 +7,7 @@ start: {x: 2.0, y: 2.0, yaw: 0.0}
 goal: {x: 12.0, y: 6.0, yaw: 0.0}
 world:
   add:
-    - box: {center: [7.5, 3.2], size: [0.4, 4.5], yaw: 0.0}
+    - box: {center: [7.5, 2.85], size: [0.4, 5.3], yaw: 0.0}   # from the border wall up to y = 5.5
 planner: {name: kinodynamic_astar, time_limit: 1.0}
 lidar: {range_max: 10.0, fov_deg: 360, beams: 360, noise_std: 0.01}
 time_limit: 90

@@ -1,5 +1,6 @@
 #include "kinonav/navigation/CostmapUpdater.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -64,6 +65,34 @@ void CostmapUpdater::integrate(const LaserScan& scan) {
     else moving_.emplace_back(cx, cy);
   }
   stale_ = true;
+}
+
+void CostmapUpdater::clearFootprint(const std::vector<Eigen::Vector2d>& footprint) {
+  if (footprint.empty()) return;
+  Eigen::Vector2d lo = footprint.front(), hi = footprint.front();
+  for (const auto& v : footprint) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  OccupancyGrid& g = persistent_;
+  const double res = g.resolution();
+  int x0, y0, x1, y1;
+  g.worldToCell(lo.x(), lo.y(), x0, y0);
+  g.worldToCell(hi.x(), hi.y(), x1, y1);
+  auto overlaps = [&](int cx, int cy) {
+    const Eigen::Vector2d cLo(g.originX() + cx * res, g.originY() + cy * res);
+    return geometry::polygonBoxDistance(footprint, cLo, cLo + Eigen::Vector2d::Constant(res)) <= 0.0;
+  };
+  for (int cy = std::max(0, y0); cy <= std::min(g.height() - 1, y1); ++cy)
+    for (int cx = std::max(0, x0); cx <= std::min(g.width() - 1, x1); ++cx)
+      if (g.at(cx, cy) != CellState::Free && overlaps(cx, cy)) {
+        g.set(cx, cy, CellState::Free);
+        stale_ = true;
+      }
+  const std::size_t before = moving_.size();
+  moving_.erase(std::remove_if(moving_.begin(), moving_.end(), [&](const auto& c) { return overlaps(c.first, c.second); }),
+                moving_.end());
+  if (moving_.size() != before) stale_ = true;
 }
 
 OccupancyGrid CostmapUpdater::belief() const {

@@ -177,7 +177,7 @@ MapCanvas framePicture(const RunPictureInput& in, std::size_t index, int maxSide
   drawGoals(canvas, in);
   // The same legend in every frame, so that all frames have one size (an animation needs it).
   canvas.addLegend("global plan", kPlan.withAlpha(1.0));
-  canvas.addLegend("band (TEB)", kBand);
+  canvas.addLegend("local band", kBand);
   canvas.addLegend("executed", kExecuted);
   canvas.addLegend("belief: occupied", colors::kBlack);
   if (!world.movingObstacles().empty()) canvas.addLegend("moving obstacle", kMovingFill.withAlpha(1.0));

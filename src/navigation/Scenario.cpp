@@ -236,7 +236,10 @@ Scenario Scenario::fromYaml(const std::string& path) {
 
   if (top.has("local_planner")) {
     const YamlFields l = top.child("local_planner");
-    l.rejectUnknownKeys({"horizon_distance", "horizon_time", "time_budget", "controller"});
+    l.rejectUnknownKeys({"kind", "horizon_distance", "horizon_time", "time_budget", "controller"});
+    s.local.kind = l.optionalString("kind", s.local.kind);
+    if (s.local.kind != "teb" && s.local.kind != "none")
+      l.fail("kind", "expected 'teb' or 'none', got '" + s.local.kind + "'");
     s.local.horizon_distance = optionalPositive(l, "horizon_distance", s.local.horizon_distance);
     s.local.horizon_time = optionalNonNegative(l, "horizon_time", s.local.horizon_time);
     s.local.time_budget = optionalPositive(l, "time_budget", s.local.time_budget);

@@ -98,6 +98,7 @@ SimulationReport Simulation::run() {
       scanS.push_back(secondsSince(cycleStart));
       const auto mapStart = std::chrono::steady_clock::now();
       updater_.integrate(scan);
+      updater_.clearFootprint(robot_.footprintAt(odometry.x, odometry.y, odometry.yaw));
       const std::shared_ptr<const Costmap> costmap = updater_.costmap();
       costmapS.push_back(secondsSince(mapStart));
       navigator_.cycle(estimate, costmap);

@@ -185,3 +185,26 @@ TEST(CostmapUpdater, ClearsRemovedRegionsAndRevealsUnknownCells) {
   CostmapUpdater optimistic(known, smallRobot(), p);
   EXPECT_EQ(optimistic.costmap()->cost(4.2, 1.5), costs::kUnknown);
 }
+
+TEST(CostmapUpdater, FootprintClearingFreesExactlyTheCoveredCellsAndTheStart) {
+  std::mt19937 rng(12);
+  for (int trial = 0; trial < 30; ++trial) {
+    OccupancyGrid known = randomGrid(rng);
+    std::uniform_real_distribution<double> ux(1.5, 6.5), uy(-1.5, 2.5), ua(-M_PI, M_PI);
+    const Eigen::Vector2d c(ux(rng), uy(rng));
+    const auto fp = Shape::box(c, 0.6, 0.4, ua(rng)).vertices();
+    RobotModel robot = smallRobot();
+    robot.footprint = {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}};
+    robot.footprint_radius = 0.0;
+    CostmapUpdater updater(known, robot);
+    updater.clearFootprint(fp);
+    for (int cy = 0; cy < known.height(); ++cy)
+      for (int cx = 0; cx < known.width(); ++cx) {
+        const Eigen::Vector2d lo(known.originX() + cx * 0.05, known.originY() + cy * 0.05);
+        const bool covered = geometry::polygonBoxDistance(fp, lo, lo + Eigen::Vector2d::Constant(0.05)) <= 0.0;
+        EXPECT_EQ(updater.persistent().at(cx, cy), covered ? CellState::Free : known.at(cx, cy)) << cx << "," << cy;
+      }
+    // The inscribed disc lies inside the footprint: the centre is never on an inscribed cell now.
+    EXPECT_LT(updater.costmap()->cost(c.x(), c.y()), costs::kInscribed) << "trial " << trial;
+  }
+}

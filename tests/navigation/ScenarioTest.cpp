@@ -165,6 +165,8 @@ TEST(Scenario, ErrorsNameFileFieldAndValue) {
        "got -10"},
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nnavigation: {local_rate: 20, command_rate: 10}\n",
        "navigation.command_rate", "local_rate"},
+      {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nlocal_planner: {kind: magic}\n", "local_planner.kind",
+       "'magic'"},
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nlocal_planner: {controller: {gain: 1}}\n",
        "local_planner.controller.gain", "unknown"},
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nrobot_sim: {time_constant: .nan}\n",

@@ -9,7 +9,11 @@
 ///   unexpected obstacles appear and removed ones disappear;
 /// - moving: the cells of the latest scan's returns from moving obstacles, replaced by every scan
 ///   (so they clear as soon as they are no longer seen) and never written into the persistent layer.
-/// Within one scan all clearing happens before all marking (marks win), as in Nav2.
+/// Within one scan all clearing happens before all marking (marks win), as in Nav2. Footprint
+/// clearing (Nav2's footprint_clearing_enabled): the cells the robot's body covers are cleared in
+/// both layers, since nothing but the robot can be there unless it is in collision (which the
+/// referee counts); this keeps range noise and passing movers from putting the robot's own centre
+/// on an inscribed cell, where no planner could start.
 
 #include "kinonav/map/Costmap.h"
 #include "kinonav/navigation/LidarSensor.h"
@@ -39,6 +43,8 @@ public:
 
   /// Folds one scan into the belief (marks the costmap stale).
   void integrate(const LaserScan& scan);
+  /// Clears every cell whose square overlaps the world-frame \p footprint polygon, in both layers.
+  void clearFootprint(const std::vector<Eigen::Vector2d>& footprint);
 
   /// The persistent layer.
   const OccupancyGrid& persistent() const { return persistent_; }

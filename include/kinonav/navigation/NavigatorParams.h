@@ -43,6 +43,7 @@ struct ControllerSettings {
 };
 
 struct LocalPlannerSettings {
+  std::string kind = "teb";        ///< "teb" (TebLocalPlanner) or "none" (PlanFollower: the plan as is)
   double horizon_distance = 10.0;  ///< length of global trajectory the band covers [m]
   double horizon_time = 0.0;       ///< and at most this long [s]; 0 = no time cap
   double time_budget = 0.05;       ///< wall-clock budget of one TEB optimisation [s]

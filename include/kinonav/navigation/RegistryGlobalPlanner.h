@@ -7,8 +7,9 @@
 ///   KinodynamicObjective), started at the robot's position AND world-frame velocity, goal at rest.
 ///   Kinodynamic A* also gets the robot's current acceleration, so the new plan joins the executed
 ///   motion smoothly. The path becomes a Trajectory with toTrajectory().
-/// - Geometric planners (grid_astar, rrtstar, ...): SE(2) with the footprint validity checker
-///   (grid_astar plans on the costmap's cells below the inscribed cost), from the robot's pose; the
+/// - Geometric planners (grid_astar, rrtstar, ...): SE(2) held to the same hard constraint as the
+///   control problem (the centre's cell cost below 253, inscribed; grid_astar plans on those cells
+///   directly), from the robot's pose; the
 ///   path is timed by TimeParameterization, which starts and ends at rest: a position-only front end
 ///   ignores the robot's velocity (the paper's Fig. 4 point).
 ///

@@ -1,0 +1,198 @@
+#include "kinonav/navigation/RegistryGlobalPlanner.h"
+
+#include "kinonav/common/Angles.h"
+#include "kinonav/common/InputError.h"
+#include "kinonav/common/YamlFields.h"
+#include "kinonav/planning/ControlSetup.h"
+#include "kinonav/planning/GridAStar.h"
+#include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/PlannerRegistry.h"
+#include "kinonav/planning/TimeParameterization.h"
+#include "kinonav/planning/TrajectoryConversion.h"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <cmath>
+
+namespace kinonav {
+
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace {
+
+/// Keys the adapter reads itself (never handed to the planner).
+double takeNumber(std::map<std::string, std::string>& params, const std::string& key, double fallback, bool positive,
+                  const std::string& source, const std::string& planner) {
+  const auto it = params.find(key);
+  if (it == params.end()) return fallback;
+  double v = 0.0;
+  if (!parseFiniteDouble(it->second, v) || (positive ? !(v > 0.0) : v < 0.0))
+    throw InputError(source, "params." + key,
+                     "planner '" + planner + "': expected a number " + (positive ? "> 0" : ">= 0") + ", got '" +
+                         it->second + "'");
+  params.erase(it);
+  return v;
+}
+
+/// A small empty costmap for checking parameters before the run.
+std::shared_ptr<const Costmap> emptyCostmap(const RobotModel& robot) {
+  return std::make_shared<const Costmap>(OccupancyGrid(40, 40, 0.1), robot);
+}
+
+/// The front end's hard constraint for SE(2) states (paper sec. III-C, as the double integrator's
+/// checker): inside the bounds and the centre's cell cost below the threshold, so that a geometric
+/// front end is held to exactly the constraint Kinodynamic A* is held to.
+class CentreCostValidityChecker : public ob::StateValidityChecker {
+public:
+  CentreCostValidityChecker(const ob::SpaceInformationPtr& si, std::shared_ptr<const Costmap> costmap,
+                            std::uint8_t threshold)
+      : ob::StateValidityChecker(si), costmap_(std::move(costmap)), threshold_(threshold) {}
+  bool isValid(const ob::State* state) const override {
+    const auto* s = state->as<ob::SE2StateSpace::StateType>();
+    return si_->satisfiesBounds(state) && costmap_->cost(s->getX(), s->getY()) < threshold_;
+  }
+  double clearance(const ob::State* state) const override {
+    const auto* s = state->as<ob::SE2StateSpace::StateType>();
+    return costmap_->distance(s->getX(), s->getY());
+  }
+
+private:
+  std::shared_ptr<const Costmap> costmap_;
+  std::uint8_t threshold_;
+};
+
+ob::SpaceInformationPtr se2Space(const std::shared_ptr<const Costmap>& costmap) {
+  auto space = std::make_shared<ob::SE2StateSpace>();
+  ob::RealVectorBounds bounds(2);
+  const OccupancyGrid& g = costmap->grid();
+  bounds.setLow(0, g.originX());
+  bounds.setHigh(0, g.originX() + g.widthMeters());
+  bounds.setLow(1, g.originY());
+  bounds.setHigh(1, g.originY() + g.heightMeters());
+  space->setBounds(bounds);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<CentreCostValidityChecker>(si, costmap, costs::kInscribed));
+  // Motions are checked every half cell.
+  si->setStateValidityCheckingResolution(0.5 * costmap->resolution() / space->getMaximumExtent());
+  si->setup();
+  return si;
+}
+
+}  // namespace
+
+RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSettings settings, const std::string& source)
+    : robot_(std::move(robot)), settings_(std::move(settings)) {
+  PlannerRegistry& registry = PlannerRegistry::instance();
+  if (!registry.has(settings_.name)) {
+    std::string known;
+    for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(source, "planner.name", "unknown planner '" + settings_.name + "' (known: " + known + ")");
+  }
+  control_ = registry.entry(settings_.name).kind == PlannerKind::Control;
+  std::map<std::string, std::string> params = settings_.params;
+  goalTolerance_ = takeNumber(params, "goal_position_tolerance", goalTolerance_, true, source, settings_.name);
+  goalVelocityTolerance_ = takeNumber(params, "goal_velocity_tolerance", goalVelocityTolerance_, true, source, settings_.name);
+  samplePeriod_ = takeNumber(params, "sample_period", samplePeriod_, true, source, settings_.name);
+  // rho / rho_c shape the control problem's objective; keep them for the planner only if it declares them.
+  std::map<std::string, std::string> probe = params;
+  rho_ = takeNumber(probe, "rho", rho_, true, source, settings_.name);
+  rhoC_ = takeNumber(probe, "rho_c", rhoC_, false, source, settings_.name);
+  try {
+    ob::PlannerPtr planner;
+    if (control_) {
+      ControlSetupParams csp;
+      csp.rho = rho_;
+      csp.rho_c = rhoC_;
+      const ControlSetup setup = makeControlSetup(emptyCostmap(robot_), robot_, csp);
+      planner = registry.allocate(settings_.name, setup.simple->getSpaceInformation());
+    } else {
+      planner = registry.allocate(settings_.name, se2Space(emptyCostmap(robot_)));
+    }
+    for (const char* key : {"rho", "rho_c"})
+      if (params.count(key) && !planner->params().hasParam(key)) params.erase(key);
+    plannerParams_ = params;
+    // Let the registry reject unknown keys and bad values now, naming the planner.
+    if (control_) {
+      ControlSetupParams csp;
+      csp.rho = rho_;
+      csp.rho_c = rhoC_;
+      const ControlSetup setup = makeControlSetup(emptyCostmap(robot_), robot_, csp);
+      registry.allocate(settings_.name, setup.simple->getSpaceInformation(), plannerParams_);
+    } else {
+      registry.allocate(settings_.name, se2Space(emptyCostmap(robot_)), plannerParams_);
+    }
+  } catch (const InputError& e) {
+    throw InputError(source, "planner", e.what());
+  }
+}
+
+GlobalPlanResult RegistryGlobalPlanner::plan(const GlobalPlanRequest& request) {
+  if (!request.costmap) throw std::invalid_argument("RegistryGlobalPlanner: no costmap");
+  return control_ ? planControl(request) : planGeometric(request);
+}
+
+GlobalPlanResult RegistryGlobalPlanner::planControl(const GlobalPlanRequest& r) {
+  GlobalPlanResult out;
+  ControlSetupParams csp;
+  csp.rho = rho_;
+  csp.rho_c = rhoC_;
+  const ControlSetup setup = makeControlSetup(r.costmap, robot_, csp);
+  setup.setStartAndGoal(r.start.x, r.start.y, r.start.vx, r.start.vy, r.goal.x, r.goal.y, goalTolerance_,
+                        goalVelocityTolerance_, "navigation state");
+  // As `kinonav plan` does: the setup configures Kinodynamic A* first (speed bound, collision
+  // resolution), then the scenario's parameters may override it.
+  const ob::PlannerPtr planner = PlannerRegistry::instance().allocate(settings_.name, setup.simple->getSpaceInformation());
+  auto* kastar = dynamic_cast<KinodynamicAStar*>(planner.get());
+  if (kastar) setup.configure(*kastar);
+  PlannerRegistry::applyParameters(*planner, plannerParams_, settings_.name);
+  if (kastar) kastar->setStartAcceleration({r.start.ax, r.start.ay});  // join the executed motion without a jump
+  setup.simple->setPlanner(planner);
+  const ob::PlannerStatus status = setup.simple->solve(r.time_limit);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    out.message = std::string(status.asString());
+    if (kastar) out.message += " (" + std::string(toString(kastar->lastTermination())) + ")";
+    return out;
+  }
+  out.trajectory = toTrajectory(setup.simple->getSolutionPath(), samplePeriod_, r.start.yaw);
+  out.solved = !out.trajectory.empty();
+  return out;
+}
+
+GlobalPlanResult RegistryGlobalPlanner::planGeometric(const GlobalPlanRequest& r) {
+  GlobalPlanResult out;
+  const ob::SpaceInformationPtr si = se2Space(r.costmap);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<ob::SE2StateSpace> start(si), goal(si);
+  start->setXY(r.start.x, r.start.y);
+  start->setYaw(normalizeAngle(r.start.yaw));
+  goal->setXY(r.goal.x, r.goal.y);
+  goal->setYaw(normalizeAngle(r.goal.yaw));
+  pdef->addStartState(start);
+  auto goalState = std::make_shared<ob::GoalState>(si);
+  goalState->setState(goal);
+  goalState->setThreshold(goalTolerance_);
+  pdef->setGoal(goalState);
+  const ob::PlannerPtr planner = PlannerRegistry::instance().allocate(settings_.name, si, plannerParams_);
+  if (auto* grid = dynamic_cast<GridAStar*>(planner.get())) grid->setCostmap(r.costmap);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  const ob::PlannerStatus status = planner->solve(r.time_limit);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    out.message = std::string(status.asString());
+    return out;
+  }
+  const auto path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+  TimeParameterizationOptions options;
+  options.sample_period = samplePeriod_;
+  // The heading follows the path: what a position-only front end hands the back end.
+  out.trajectory = timeParameterize(*path, SpeedLimits::fromRobot(robot_, true), options);
+  out.solved = !out.trajectory.empty();
+  return out;
+}
+
+}  // namespace kinonav

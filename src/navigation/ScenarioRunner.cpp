@@ -1,0 +1,71 @@
+#include "kinonav/navigation/ScenarioRunner.h"
+
+#include "kinonav/common/InputError.h"
+#include "kinonav/map/MapIO.h"
+#include "kinonav/navigation/RegistryGlobalPlanner.h"
+#include "kinonav/navigation/SimulatedRobotBackend.h"
+#include "kinonav/navigation/PlanFollower.h"
+
+namespace kinonav {
+
+std::unique_ptr<GlobalPlanner> makeGlobalPlanner(const Scenario& scenario, const RobotModel& robot) {
+  return std::make_unique<RegistryGlobalPlanner>(robot, scenario.planner, scenario.source);
+}
+
+std::unique_ptr<LocalPlanner> makeLocalPlanner(const Scenario& scenario, const RobotModel& robot) {
+  if (scenario.local.kind == "none") return std::make_unique<PlanFollower>(robot);
+  throw InputError(scenario.source, "local_planner.kind", "TEB pending");
+}
+
+ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& options) {
+  ScenarioRun run;
+  run.scenario = scenario;
+  run.robot = RobotModel::fromYaml(scenario.robot_path);
+  const OccupancyGrid known = loadMap(scenario.map_path);
+  run.world = scenario.buildWorld(known);
+
+  LidarSensor lidar(scenario.lidar, scenario.seed);
+  CostmapUpdaterParams updaterParams;
+  updaterParams.costmap = scenario.costmap;
+  CostmapUpdater updater(known, run.robot, updaterParams);
+
+  std::unique_ptr<GlobalPlanner> global =
+      options.make_global ? options.make_global(scenario, run.robot) : makeGlobalPlanner(scenario, run.robot);
+  std::unique_ptr<LocalPlanner> local = makeLocalPlanner(scenario, run.robot);
+  Navigator navigator(run.robot, scenario.navigation, scenario.local, scenario.planner, std::move(global),
+                      std::move(local), scenario.goals);
+
+  std::unique_ptr<RobotBackend> backend;
+  if (options.make_backend) {
+    backend = options.make_backend(scenario, run.robot);
+  } else {
+    SimulatedQuadrupedParams sim;
+    sim.time_constant = scenario.robot_sim.time_constant;
+    sim.linear_noise = scenario.robot_sim.linear_noise;
+    sim.angular_noise = scenario.robot_sim.angular_noise;
+    sim.seed = scenario.seed;
+    const StartState& s = scenario.start;
+    backend = std::make_unique<SimulatedRobotBackend>(run.robot, sim, PlanarPose{s.x, s.y, s.yaw},
+                                                      BodyVelocity{s.vx, s.vy, s.wz}, options.realtime);
+  }
+  run.backend = backend->name();
+
+  SimulationSettings settings;
+  settings.time_limit = scenario.time_limit;
+  settings.local_rate = scenario.navigation.local_rate;
+  settings.command_rate = scenario.navigation.command_rate;
+  settings.frame_period = options.frame_period;
+  settings.settle_time = options.settle_time;
+  Simulation simulation(run.world, run.robot, lidar, updater, navigator, *backend, settings);
+  if (options.progress) simulation.setProgressCallback(options.progress, options.progress_period);
+  simulation.setStopFlag(options.stop);
+  run.report = simulation.run();
+  run.plans = navigator.planHistory();
+  run.events = navigator.events();
+  run.cycles = navigator.cycles();
+  run.global_planner = navigator.globalPlannerName();
+  run.local_planner = navigator.localPlannerName();
+  return run;
+}
+
+}  // namespace kinonav
