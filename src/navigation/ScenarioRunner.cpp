@@ -14,7 +14,9 @@ std::unique_ptr<GlobalPlanner> makeGlobalPlanner(const Scenario& scenario, const
 
 std::unique_ptr<LocalPlanner> makeLocalPlanner(const Scenario& scenario, const RobotModel& robot) {
   if (scenario.local.kind == "none") return std::make_unique<PlanFollower>(robot);
-  throw InputError(scenario.source, "local_planner.kind", "TEB pending");
+  // The TEB local planner exists (optimization layer) but is not connected to this loop yet.
+  throw InputError(scenario.source, "local_planner.kind",
+                   "'" + scenario.local.kind + "' is not available in the navigation loop yet; use 'none' (track the global plan)");
 }
 
 ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& options) {
