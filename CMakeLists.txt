@@ -50,7 +50,10 @@ target_compile_definitions(kinonav_planning PRIVATE
   KINONAV_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/kinonav/plugins")
 kinonav_add_layer(optimization PUBLIC_DEPS kinonav::collision kinonav::trajectory ompl::ompl Ceres::ceres)
 # Benchmark harness: experiments, OMPL benchmark logs, Planner Arena databases, summaries.
-kinonav_add_layer(benchmarking PUBLIC_DEPS kinonav::planning PRIVATE_DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
+kinonav_add_layer(benchmarking PUBLIC_DEPS kinonav::planning PRIVATE_DEPS SQLite::SQLite3)
+# nlohmann_json is header-only: its headers only, so that the exported static library needs no JSON target.
+target_include_directories(kinonav_benchmarking PRIVATE
+  $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
 kinonav_add_layer(bridge       PUBLIC_DEPS kinonav::robot kinonav::trajectory Threads::Threads)
 kinonav_add_layer(navigation   PUBLIC_DEPS kinonav::planning kinonav::optimization kinonav::bridge kinonav::render)
 

@@ -249,9 +249,9 @@ std::string benchmarkSummaryMarkdown(const BenchmarkResults& results, const Benc
     const double tol = config.report.comparable_cost_tolerance;
     md << "\n## Time to a comparable cost (reference `" << config.report.reference << "`)\n\n";
     md << "For each problem and planner family (one registry planner at several time limits): the first time limit "
-          "at which the family's median kinodynamic cost is within "
-       << seconds(100.0 * tol) << " % of the reference's, with at least half of the runs valid; speed-up = that "
-          "configuration's median planning time / the reference's.\n\n";
+          "at which the family's median kinodynamic cost is at most "
+       << seconds(100.0 * tol) << " % above the reference's (lower counts too), with at least half of the runs "
+          "valid; time / reference time = that configuration's median planning time / the reference's.\n\n";
     md << "| # | reference cost | reference time (s) | family | reached by | time limit (s) | cost ratio | "
           "median time (s) | time / reference time |\n|---:|---:|---:|---|---|---:|---:|---:|---:|\n";
     for (const ComparableCost& c : comparisons) {

@@ -35,8 +35,8 @@ struct PlannerStatistics {
 PlannerStatistics plannerStatistics(const BenchmarkResults& results, const std::string& planner, long problem = -1);
 
 /// For one problem and one planner family (the configurations of one registry planner, by time
-/// limit): the first configuration whose median cost is within the tolerance of the reference's,
-/// with at least half of its runs valid.
+/// limit): the first configuration whose median cost is at most the tolerance above the
+/// reference's (or below it), with at least half of its runs valid.
 struct ComparableCost {
   long problem = -1;
   std::string family;            ///< registry planner name
