@@ -3,11 +3,15 @@
 //   ./build/bench_micro --benchmark_filter=Teb
 // Plans: jueying_mini on the bundled 30 m polygon map (paper §V.B) and the shared warehouse map,
 // 12 seeded start/goal pairs 25-35 m apart per map, planned once by Kinodynamic A* exactly as
-// `kinonav plan` does. Each benchmark iteration optimises every plan once; per-call times are this
+// `kinonav plan` does (it checks the footprint's centre only, so its paths often graze obstacles
+// with the 0.6 m x 0.4 m footprint; plans that start in collision, or end where no heading fits, are
+// skipped). Each benchmark iteration optimises every plan once; per-call times are this
 // thread's CPU time (the machine is shared) and wall time. TEB_PARAMS="key=value,..." sets TEB
 // parameters for experiments (e.g. TEB_PARAMS=no_inner_iterations=10).
+#include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/map/Costmap.h"
 #include "kinonav/map/MapIO.h"
+#include "kinonav/optimization/BandCheck.h"
 #include "kinonav/optimization/TebOptimizer.h"
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/KinodynamicAStar.h"
@@ -21,6 +25,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -106,6 +111,7 @@ const TebFixture* fixture(int index) {
   setup.configure(*planner);
   setup.simple->setPlanner(planner);
   const auto& g = f->costmap->grid();
+  const kinonav::FootprintChecker checker(*f->costmap, f->robot);
   std::mt19937 rng(4242u + static_cast<unsigned>(index));
   std::uniform_int_distribution<int> X(0, g.width() - 1), Y(0, g.height() - 1);
   for (int attempt = 0; attempt < 4000 && f->plans.size() < 12; ++attempt) {
@@ -121,7 +127,13 @@ const TebFixture* fixture(int index) {
       setup.simple->getProblemDefinition()->clearSolutionPaths();
       planner->clear();
       const kinonav::PlanReport report = kinonav::solveAndReport(setup, 2.0);
-      if (report.status == "exact") {
+      // The front end checks the centre only: keep plans whose start footprint (a pose TEB cannot
+      // move) is clear, so a collision in the result is TEB's own.
+      const auto& s0 = report.trajectory.front();
+      const auto& s1 = report.trajectory.back();
+      bool goalFits = false;  // the goal heading is free: some heading must fit
+      for (int k = 0; k < 36 && !goalFits; ++k) goalFits = !checker.inCollision(s1.x, s1.y, k * M_PI / 18);
+      if (report.status == "exact" && goalFits && !checker.inCollision(s0.x, s0.y, s0.yaw)) {
         f->plans.push_back(report.trajectory);
         f->horizons.push_back(firstMetres(report.trajectory, 10.0));
       }
@@ -157,9 +169,11 @@ void runTeb(benchmark::State& state, bool horizon) {
     return;
   }
   kinonav::TebOptimizer teb(f->robot, benchConfig(static_cast<int>(state.range(1))));
-  teb.setCostmap(*f->costmap);
+  // TEB_NO_MAP=1: no obstacle term (to separate what clearance costs in time from the rest).
+  const bool withMap = std::getenv("TEB_NO_MAP") == nullptr;
+  if (withMap) teb.setCostmap(*f->costmap);
   const auto& inputs = horizon ? f->horizons : f->plans;
-  std::vector<double> cpu, wall, ratio, poses, iterations;
+  std::vector<double> cpu, wall, ratio, poses, iterations, inputExcess;
   double worstExcess = 0.0, length = 0.0;
   int collisions = 0;
   for (auto _ : state) {
@@ -175,12 +189,29 @@ void runTeb(benchmark::State& state, bool horizon) {
       worstExcess = std::max(worstExcess, teb.report().worstRelativeExcess());
       collisions += teb.report().clearance.collisionFree() ? 0 : 1;
       length += input.length();
-      if (std::getenv("TEB_BENCH_VERBOSE")) {
+      // The input against the same limits, in the same measure (its samples as a band).
+      kinonav::TimedElasticBand band;
+      band.start({input.front().x, input.front().y, input.front().yaw});
+      double yaw = input.front().yaw;
+      for (std::size_t i = 1; i < input.size(); ++i) {
+        const auto& q = input.samples()[i];
+        yaw += std::remainder(q.yaw - yaw, 2.0 * M_PI);
+        band.append({q.x, q.y, yaw}, q.t - input.samples()[i - 1].t);
+      }
+      kinonav::TebReport r;
+      r.limits = kinonav::checkLimits(kinonav::BandProfile(band, {}, {}), f->robot, kinonav::TebModel::Omni);
+      inputExcess.push_back(100.0 * r.worstRelativeExcess());
+      if (std::getenv("TEB_BENCH_VERBOSE")) std::fprintf(stderr, "input limits: %s", r.summary().c_str());
+      if (withMap && std::getenv("TEB_BENCH_VERBOSE")) {
         const kinonav::FootprintChecker& checker = *teb.footprintChecker();
         double inClear = 1e9;
         for (const auto& q : input.samples()) inClear = std::min(inClear, checker.clearance(q.x, q.y, q.yaw, 1.0));
-        std::fprintf(stderr, "input %.2f s %.1f m clearance %.3f; init %.1f ms check %.1f ms -> %s", input.duration(),
-                     input.length(), inClear, teb.report().init_time * 1e3, teb.report().check_time * 1e3,
+        int atPoses = 0;
+        for (std::size_t i = 0; i < teb.band().poseCount(); ++i)
+          atPoses += checker.inCollision(teb.band().pose(i)[0], teb.band().pose(i)[1], teb.band().pose(i)[2]) ? 1 : 0;
+        std::fprintf(stderr, "input %.2f s %.1f m clearance %.3f (start %.3f); colliding band poses %d; -> %s",
+                     input.duration(), input.length(), inClear,
+                     checker.clearance(input.front().x, input.front().y, input.front().yaw, 1.0), atPoses,
                      teb.report().summary().c_str());
       }
     }
@@ -194,6 +225,7 @@ void runTeb(benchmark::State& state, bool horizon) {
   state.counters["median_iterations"] = quantile(iterations, 0.5);
   state.counters["median_T_out/in"] = quantile(ratio, 0.5);
   state.counters["worst_limit_excess_%"] = 100.0 * worstExcess;
+  state.counters["input_median_limit_excess_%"] = quantile(inputExcess, 0.5);
   state.counters["colliding_results"] = collisions;
   state.SetLabel(f->name);
 }

@@ -33,6 +33,10 @@ constexpr double kCollisionPenalty = 100.0;  // [s] per pose in collision: any f
 // discrete acceleration of eq. 23 (velocities at mid-times) jump, and would make a turn look cheap.
 constexpr double kMaxStepTranslation = 0.05;  // [m]
 constexpr double kMaxStepRotation = 0.05;     // [rad]
+// [m] of path either side for the smoothed directions of travel: a front end's curvature jumps
+// (its primitives change acceleration every few tenths of a second) would make a body facing the
+// exact tangent stop at every jump (an instant change of yaw rate).
+constexpr double kTangentWindows[] = {0.5};
 
 double unwrapNear(double angle, double reference) { return reference + normalizeAngle(angle - reference); }
 
@@ -200,45 +204,55 @@ BandSeed BandInitializer::initialize(const Trajectory& input, const TebTask& tas
         }
         candidates.push_back(std::move(c));
       }
-      // Face the direction of travel (forward, or backward when allowed), turning in place at the ends.
+      // Face the direction of travel (forward, or backward when allowed), turning in place at the
+      // ends; for the omni model also along the direction over +-kTangentWindows of path ("smooth"),
+      // walking with a little side-slip where the exact tangent turns too abruptly. The diff-drive
+      // model must head exactly along its path.
       if (length > 1e-6) {
-        std::vector<double> tangent(m + 1, heading);
-        double previous = heading;
-        bool found = false;
-        for (std::size_t j = 0; j <= m; ++j) {
-          const std::size_t lo = j == 0 ? 0 : j - 1, hi = std::min(j + 1, m);
-          const Eigen::Vector2d dir = points[A.index + hi].p - points[A.index + lo].p;
-          if (dir.norm() > 1e-9) {
-            previous = unwrapNear(std::atan2(dir.y(), dir.x()), previous);
-            if (!found)  // headings before the first motion take its direction
-              for (std::size_t q = 0; q < j; ++q) tangent[q] = previous;
-            found = true;
+        std::vector<double> windows{0.0};
+        if (omni) windows.insert(windows.end(), std::begin(kTangentWindows), std::end(kTangentWindows));
+        for (const double window : windows) {
+          std::vector<double> tangent(m + 1, heading);
+          double previous = heading;
+          bool found = false;
+          std::size_t lo = 0, hi = 0;
+          for (std::size_t j = 0; j <= m; ++j) {
+            while (lo < j && arc[j] - arc[lo] > window) ++lo;
+            while (hi < m && arc[hi] - arc[j] < window) ++hi;
+            const Eigen::Vector2d dir = points[A.index + std::max(hi, std::min(j + 1, m))].p -
+                                        points[A.index + std::min(lo, j == 0 ? 0 : j - 1)].p;
+            if (dir.norm() > 1e-9) {
+              previous = unwrapNear(std::atan2(dir.y(), dir.x()), previous);
+              if (!found)  // headings before the first motion take its direction
+                for (std::size_t q = 0; q < j; ++q) tangent[q] = previous;
+              found = true;
+            }
+            tangent[j] = previous;
           }
-          tangent[j] = previous;
-        }
-        for (const bool backwards : {false, true}) {
-          if (backwards && !(limits_.max_vel_x_backwards > 0.0)) continue;
-          Candidate c{backwards ? "back" : "face", {}, {}, 0.0};
-          const double flip = backwards ? M_PI : 0.0;
-          c.poses.push_back(pose(0, heading));
-          double theta = unwrapNear(tangent[0] + flip, heading);
-          if (std::fabs(theta - heading) > 1e-3) {
-            c.poses.push_back(pose(0, theta));
-            c.inputInterval.push_back(0.0);
-          }
-          for (std::size_t j = 1; j <= m; ++j) {
-            theta = unwrapNear(tangent[j] + flip, theta);
-            c.poses.push_back(pose(j, theta));
-            c.inputInterval.push_back(interval(j));
-          }
-          if (endYaw) {
-            const double target = unwrapNear(*endYaw, theta);
-            if (std::fabs(target - theta) > 1e-3) {
-              c.poses.push_back(pose(m, target));
+          for (const bool backwards : {false, true}) {
+            if (backwards && (window > 0.0 || !(limits_.max_vel_x_backwards > 0.0))) continue;
+            Candidate c{backwards ? "back" : (window > 0.0 ? "face-smooth-" + std::to_string(static_cast<int>(window * 100)) + "cm" : "face"), {}, {}, 0.0};
+            const double flip = backwards ? M_PI : 0.0;
+            c.poses.push_back(pose(0, heading));
+            double theta = unwrapNear(tangent[0] + flip, heading);
+            if (std::fabs(theta - heading) > 1e-3) {
+              c.poses.push_back(pose(0, theta));
               c.inputInterval.push_back(0.0);
             }
+            for (std::size_t j = 1; j <= m; ++j) {
+              theta = unwrapNear(tangent[j] + flip, theta);
+              c.poses.push_back(pose(j, theta));
+              c.inputInterval.push_back(interval(j));
+            }
+            if (endYaw) {
+              const double target = unwrapNear(*endYaw, theta);
+              if (std::fabs(target - theta) > 1e-3) {
+                c.poses.push_back(pose(m, target));
+                c.inputInterval.push_back(0.0);
+              }
+            }
+            candidates.push_back(std::move(c));
           }
-          candidates.push_back(std::move(c));
         }
       }
     }
@@ -247,7 +261,8 @@ BandSeed BandInitializer::initialize(const Trajectory& input, const TebTask& tas
     std::optional<BodyVelocity> fromV, toV;
     if (leg == 0) fromV = seed.start_velocity;
     else if (task.via_points[static_cast<std::size_t>(A.via)].dwell > 0.0) fromV = BodyVelocity{};
-    if (B.via < 0) toV = timed ? worldToBody(last.vx, last.vy, last.wz, heading) : BodyVelocity{};
+    const bool toGoal = B.via < 0;
+    if (toGoal) toV = BodyVelocity{};  // the goal velocity, in each candidate's own final frame below
     else if (task.via_points[static_cast<std::size_t>(B.via)].dwell > 0.0) toV = BodyVelocity{};
     Candidate* best = nullptr;
     for (Candidate& c : candidates) {
@@ -268,8 +283,21 @@ BandSeed BandInitializer::initialize(const Trajectory& input, const TebTask& tas
       }
       c.poses = std::move(fine);
       c.inputInterval = std::move(fineInterval);
+      if (toGoal && timed) toV = worldToBody(last.vx, last.vy, last.wz, c.poses.back()[2]);
       const std::vector<double> dt = fastestIntervals(c.poses, limits_, fromV, toV, config_.dt_min);
       for (double d : dt) c.estimate += d;
+      if (timed && c.name == "input") {
+        // The input keeps its own timing (see 4. below): its time is that timing, stretched where it
+        // breaks a limit - TOPP on a front end's wiggly path can be far slower than a timing that
+        // already (nearly) meets the limits.
+        TimedElasticBand own;
+        own.start(c.poses.front());
+        for (std::size_t j = 1; j < c.poses.size(); ++j)
+          own.append(c.poses[j], std::max({c.inputInterval[j - 1], config_.dt_min,
+                                           velocityLimitedInterval(c.poses[j - 1], c.poses[j], limits_, config_.dt_min)}));
+        slowDownToLimits(own, limits_, fromV.value_or(BodyVelocity{}), toV.value_or(BodyVelocity{}));
+        c.estimate = std::min(c.estimate, own.duration());
+      }
     }
     // The fastest candidate whose footprint stays clear (collision checks are the expensive part:
     // only as many as it takes, fastest first; all colliding: the least colliding).

@@ -308,7 +308,7 @@ TEST(TebOptimizer, RandomFeasibleInputsRespectLimitsClearObstaclesAndDoNotSlowDo
   const RobotModel omni = jueyingMini();
   const RobotModel diffRobot = jueyingMiniDiff();
   std::mt19937 rng(20240611);
-  double worstPoses = 0.0, worstFields = 0.0, worstRatio = 0.0, minClearance = 1e9;
+  double worstPoses = 0.0, worstFields = 0.0, worstRatio = 0.0, worstRatioNear = 0.0, minClearance = 1e9;
   std::string worstName, worstFieldName;
   int cases = 0, fallbacks = 0;
   double totalOut = 0.0, totalMs = 0.0;
@@ -344,11 +344,18 @@ TEST(TebOptimizer, RandomFeasibleInputsRespectLimitsClearObstaclesAndDoNotSlowDo
     EXPECT_EQ(collidingSamples(densePoses(out, 0.02), robot, c.grid), 0);
     EXPECT_TRUE(rep.clearance.collisionFree());
     minClearance = std::min(minClearance, rep.clearance.min_clearance);
-    // 3. Duration: gamma_t * T_out <= R(B_0) (every other term is >= 0 and the result never costs more
-    //    than the initial band), and in practice no longer than the (feasible) input.
+    // 3. Duration. Precisely: gamma_t * T_out <= R(B_0), the objective of the initial band (the input
+    //    at the band's resolution, stretched to the limits): every term is >= 0 and the result never
+    //    costs more than that band. In free space, where no term but time and energy acts on a
+    //    feasible input, no longer than the input either (2 %); near obstacles the clearance term may
+    //    buy a wider berth with time, within the first bound.
     EXPECT_LE(teb.config().weight_optimaltime * out.duration(), rep.initial_cost + 1e-9);
-    EXPECT_LE(out.duration(), c.input.duration() * 1.02);
-    worstRatio = std::max(worstRatio, out.duration() / c.input.duration());
+    if (!near) {
+      EXPECT_LE(out.duration(), c.input.duration() * 1.02);
+      worstRatio = std::max(worstRatio, out.duration() / c.input.duration());
+    } else {
+      worstRatioNear = std::max(worstRatioNear, out.duration() / c.input.duration());
+    }
     totalOut += out.duration();
     totalMs += rep.solve_time * 1e3;
     fallbacks += rep.fell_back_to_initial ? 1 : 0;
@@ -360,7 +367,8 @@ TEST(TebOptimizer, RandomFeasibleInputsRespectLimitsClearObstaclesAndDoNotSlowDo
   }
   std::cout << "[ random TEB ] " << cases << " cases: worst limit excess at poses " << 100 * worstPoses << "% ("
             << worstName << "), on dense fields " << 100 * worstFields << "% (" << worstFieldName
-            << "); worst duration out/in " << worstRatio << "; min clearance " << minClearance << " m; " << fallbacks
+            << "); worst duration out/in " << worstRatio << " in free space, " << worstRatioNear
+            << " near obstacles; min clearance " << minClearance << " m; " << fallbacks
             << " kept the initial band; total duration " << totalOut << " s, total solve " << totalMs << " ms\n";
 }
 

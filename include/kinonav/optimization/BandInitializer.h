@@ -7,7 +7,9 @@
 /// auto): the fastest of
 ///   - the input's own headings,
 ///   - holding the heading (blending to the leg's required final heading): side-stepping,
-///   - facing the direction of travel, turning in place at the leg's ends where needed,
+///   - facing the direction of travel, turning in place at the leg's ends where needed (as the
+///     path's tangent, and smoothed over +-0.5 m of path: a front end's curvature jumps would
+///     otherwise force a stop for the yaw rate to change),
 ///   - facing backwards (when the robot may walk backwards),
 /// each timed with the limits (fastestIntervals); a candidate whose footprint (exact polygon) hits
 /// an obstacle is penalised, so a wide robot turns to pass a gap it cannot pass sideways. The diff-drive model
@@ -34,7 +36,7 @@ struct BandSeed {
   BodyVelocity start_velocity;             ///< body frame of the first pose
   BodyVelocity goal_velocity;              ///< body frame of the last pose
   double start_time = 0.0;
-  /// Heading strategy chosen per leg ("input", "hold", "face", "back").
+  /// Heading strategy chosen per leg ("input", "hold", "face", "face-smooth-50cm", "back").
   std::vector<std::string> leg_headings;
 };
 

@@ -59,14 +59,14 @@ struct TebConfig {
   double weight_acc_lim_y = 1000.0;
   double weight_acc_lim_theta = 1000.0;
   double weight_optimaltime = 1.0;       ///< minimum time: weight * sum dT
-  double weight_obstacle = 100.0;        ///< below min_obstacle_dist; grows by weight_adapt_factor per round
+  double weight_obstacle = 1000.0;       ///< below min_obstacle_dist; grows by weight_adapt_factor per round
   double weight_inflation = 1.0;         ///< below inflation_dist
-  double weight_adapt_factor = 2.0;      ///< obstacle weight growth per outer iteration
+  double weight_adapt_factor = 3.0;      ///< obstacle weight growth per outer iteration
   double weight_global_path = 0.2;       ///< attraction to the initial path
   double weight_yaw_change = 0.1;        ///< energy: integral of omega^2 dt (paper sec. IV)
   double weight_forward_motion = 0.05;   ///< gamma_x of the integral of vx^2 dt
   double weight_lateral_motion = 1.0;    ///< gamma_y of the integral of vy^2 dt (> gamma_x: prefer forward)
-  double weight_kinematics_nh = 1e5;     ///< diff model only: non-holonomic constraint (soft; 1e3 lets it slip ~5%)
+  double weight_kinematics_nh = 1e6;     ///< diff model only: non-holonomic constraint (soft: 1e3 lets it slip ~5 %)
   double weight_kinematics_forward_drive = 10.0;  ///< diff model only: forward-drive preference
 
   // Warm start: keep the previous band unless the goal moved more than this.
