@@ -180,7 +180,9 @@ void runTeb(benchmark::State& state, bool horizon) {
     for (const auto& input : inputs) {
       const auto t0 = std::chrono::steady_clock::now();
       const double c0 = threadCpuMs();
-      const kinonav::Trajectory out = teb.optimize(input);
+      kinonav::TebTask task;
+      task.free_goal_velocity = horizon;  // a horizon ends moving: no goal velocity imposed
+      const kinonav::Trajectory out = teb.optimize(input, task);
       cpu.push_back(threadCpuMs() - c0);
       wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3);
       ratio.push_back(out.duration() / input.duration());
@@ -201,7 +203,6 @@ void runTeb(benchmark::State& state, bool horizon) {
       kinonav::TebReport r;
       r.limits = kinonav::checkLimits(kinonav::BandProfile(band, {}, {}), f->robot, kinonav::TebModel::Omni);
       inputExcess.push_back(100.0 * r.worstRelativeExcess());
-      if (std::getenv("TEB_BENCH_VERBOSE")) std::fprintf(stderr, "input limits: %s", r.summary().c_str());
       if (withMap && std::getenv("TEB_BENCH_VERBOSE")) {
         const kinonav::FootprintChecker& checker = *teb.footprintChecker();
         double inClear = 1e9;

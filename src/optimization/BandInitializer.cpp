@@ -262,8 +262,9 @@ BandSeed BandInitializer::initialize(const Trajectory& input, const TebTask& tas
     if (leg == 0) fromV = seed.start_velocity;
     else if (task.via_points[static_cast<std::size_t>(A.via)].dwell > 0.0) fromV = BodyVelocity{};
     const bool toGoal = B.via < 0;
-    if (toGoal) toV = BodyVelocity{};  // the goal velocity, in each candidate's own final frame below
-    else if (task.via_points[static_cast<std::size_t>(B.via)].dwell > 0.0) toV = BodyVelocity{};
+    if (toGoal) {
+      if (!task.free_goal_velocity) toV = BodyVelocity{};  // in each candidate's own final frame below
+    } else if (task.via_points[static_cast<std::size_t>(B.via)].dwell > 0.0) toV = BodyVelocity{};
     Candidate* best = nullptr;
     for (Candidate& c : candidates) {
       // Subdivide: each piece at most kMaxStep* long, the input interval shared out.
@@ -283,7 +284,7 @@ BandSeed BandInitializer::initialize(const Trajectory& input, const TebTask& tas
       }
       c.poses = std::move(fine);
       c.inputInterval = std::move(fineInterval);
-      if (toGoal && timed) toV = worldToBody(last.vx, last.vy, last.wz, c.poses.back()[2]);
+      if (toGoal && timed && !task.free_goal_velocity) toV = worldToBody(last.vx, last.vy, last.wz, c.poses.back()[2]);
       const std::vector<double> dt = fastestIntervals(c.poses, limits_, fromV, toV, config_.dt_min);
       for (double d : dt) c.estimate += d;
       if (timed && c.name == "input") {
@@ -295,7 +296,7 @@ BandSeed BandInitializer::initialize(const Trajectory& input, const TebTask& tas
         for (std::size_t j = 1; j < c.poses.size(); ++j)
           own.append(c.poses[j], std::max({c.inputInterval[j - 1], config_.dt_min,
                                            velocityLimitedInterval(c.poses[j - 1], c.poses[j], limits_, config_.dt_min)}));
-        slowDownToLimits(own, limits_, fromV.value_or(BodyVelocity{}), toV.value_or(BodyVelocity{}));
+        slowDownToLimits(own, limits_, fromV.value_or(BodyVelocity{}), toV.value_or(BodyVelocity{}), !toV.has_value());
         c.estimate = std::min(c.estimate, own.duration());
       }
     }
@@ -336,12 +337,16 @@ BandSeed BandInitializer::initialize(const Trajectory& input, const TebTask& tas
   const std::optional<double> goalYaw =
       task.goal_yaw ? task.goal_yaw : (task.goal_yaw_from_input ? std::optional<double>(last.yaw) : std::nullopt);
   seed.goal_velocity = timed ? worldToBody(last.vx, last.vy, last.wz, poses.back()[2]) : BodyVelocity{};
+  seed.goal_velocity_world = timed ? BodyVelocity{last.vx, last.vy, last.wz} : BodyVelocity{};
+  seed.goal_velocity_free = task.free_goal_velocity;
 
   // 4. Timing: where the input's own headings were kept, the input's intervals (stretched where a
   //    velocity limit needs it); elsewhere (other headings, inserted turns, untimed paths) the
   //    fastest feasible intervals for the chosen poses.
   const std::vector<double> fastest =
-      fastestIntervals(poses, limits_, seed.start_velocity, seed.goal_velocity, config_.dt_min, dwellOf);
+      fastestIntervals(poses, limits_, seed.start_velocity,
+                       task.free_goal_velocity ? std::nullopt : std::optional<BodyVelocity>(seed.goal_velocity),
+                       config_.dt_min, dwellOf);
   TimedElasticBand& band = seed.band;
   band.start(poses[0], PoseFix::Pose);
   std::size_t pin = 0;

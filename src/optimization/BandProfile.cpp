@@ -8,7 +8,8 @@
 
 namespace kinonav {
 
-BandProfile::BandProfile(const TimedElasticBand& band, const BodyVelocity& start, const BodyVelocity& goal, double t0)
+BandProfile::BandProfile(const TimedElasticBand& band, const BodyVelocity& start, const BodyVelocity& goal, double t0,
+                         bool goalFree)
     : band_(&band), t0_(t0), times_(band.times()) {
   knots_.push_back({0.0, start});
   for (std::size_t i = 0; i < band.segmentCount(); ++i) {
@@ -20,7 +21,8 @@ BandProfile::BandProfile(const TimedElasticBand& band, const BodyVelocity& start
     const auto v = residuals::segmentVelocity(band.pose(i).data(), band.pose(i + 1).data(), band.dt(i));
     knots_.push_back({times_[i] + 0.5 * band.dt(i), BodyVelocity{v.vx, v.vy, v.omega}});
   }
-  knots_.push_back({times_.empty() ? 0.0 : times_.back(), goal});
+  const bool holdLast = goalFree && band.segmentCount() > 0 && !band.isDwell(band.segmentCount() - 1);
+  knots_.push_back({times_.empty() ? 0.0 : times_.back(), holdLast ? knots_.back().v : goal});
 }
 
 BodyVelocity BandProfile::bodyVelocity(double t, BodyVelocity* slope) const {

@@ -208,7 +208,8 @@ std::vector<double> fastestIntervals(const std::vector<TimedElasticBand::Pose>& 
 
 namespace kinonav {
 
-int slowDownToLimits(TimedElasticBand& band, const BandLimits& limits, const BodyVelocity& start, const BodyVelocity& goal) {
+int slowDownToLimits(TimedElasticBand& band, const BandLimits& limits, const BodyVelocity& start, const BodyVelocity& goal,
+                     bool goalFree) {
   const std::size_t n = band.segmentCount();
   std::vector<Vec3> d(n);
   std::vector<double> rate(n), original(n);
@@ -267,7 +268,7 @@ int slowDownToLimits(TimedElasticBand& band, const BandLimits& limits, const Bod
       const bool first = i == 0 || band.isDwell(i - 1), last = i + 1 == n || band.isDwell(i + 1);
       for (int side = 0; side < 2; ++side) {
         if (side == 0 && !first) continue;
-        if (side == 1 && !last) continue;
+        if (side == 1 && (!last || (goalFree && i + 1 == n))) continue;
         const Vec3& v = side == 0 ? (i == 0 ? startV : rest) : (i + 1 == n ? goalV : rest);
         if (boundaryOk(i, v, rate[i])) continue;
         // Small rates always pass (the half interval grows without bound): bisect for the largest.

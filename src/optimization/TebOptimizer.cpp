@@ -115,6 +115,14 @@ void TebOptimizer::clearObstacles() {
   checker_.reset();
 }
 
+BodyVelocity TebOptimizer::goalVelocityOf(const TimedElasticBand& band) const {
+  if (band.empty()) return {};
+  const double yaw = band.pose(band.poseCount() - 1)[2];
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return {c * goalVelocityWorld_.vx + s * goalVelocityWorld_.vy, -s * goalVelocityWorld_.vx + c * goalVelocityWorld_.vy,
+          goalVelocityWorld_.wz};
+}
+
 BandInitializer TebOptimizer::initializer() const {
   return BandInitializer(model_, config_, limits_, checker_.get());
 }
@@ -166,7 +174,8 @@ void TebOptimizer::buildProblem(ceres::Problem& problem, TimedElasticBand& band,
   ab.sqrt_weight_y = diff ? 0.0 : std::sqrt(c.weight_acc_lim_y);
   ab.sqrt_weight_theta = std::sqrt(c.weight_acc_lim_theta);
   const BoundaryVelocity start{startVelocity_.vx, startVelocity_.vy, startVelocity_.wz};
-  const BoundaryVelocity goal{goalVelocity_.vx, goalVelocity_.vy, goalVelocity_.wz};
+  const BodyVelocity goalBody = goalVelocityOf(band);
+  const BoundaryVelocity goal{goalBody.vx, goalBody.vy, goalBody.wz};
   const BoundaryVelocity rest{};
 
   const TimeResidual time(c.weight_optimaltime);
@@ -195,11 +204,12 @@ void TebOptimizer::buildProblem(ceres::Problem& problem, TimedElasticBand& band,
       problem.AddResidualBlock(new AutoDiffCostFunction<AccelerationStartResidual, 3, 3, 3, 1>(
                                    new AccelerationStartResidual(ab, i == 0 ? start : rest)),
                                nullptr, a, b, dt);
-    if (lastOfRun)
-      problem.AddResidualBlock(new AutoDiffCostFunction<AccelerationGoalResidual, 3, 3, 3, 1>(
-                                   new AccelerationGoalResidual(ab, i + 1 == segments ? goal : rest)),
-                               nullptr, a, b, dt);
-    else
+    if (lastOfRun) {
+      if (i + 1 < segments || !goalVelocityFree_)  // a horizon's end moves on freely
+        problem.AddResidualBlock(new AutoDiffCostFunction<AccelerationGoalResidual, 3, 3, 3, 1>(
+                                     new AccelerationGoalResidual(ab, i + 1 == segments ? goal : rest)),
+                                 nullptr, a, b, dt);
+    } else
       problem.AddResidualBlock(
           new AutoDiffCostFunction<AccelerationResidual, 3, 3, 3, 3, 1, 1>(new AccelerationResidual(ab)), nullptr, a, b,
           band.pose(i + 2).data(), dt, &band.dt(i + 1));
@@ -266,7 +276,8 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
   band_ = std::move(seed.band);
   reference_ = std::move(seed.reference);
   startVelocity_ = seed.start_velocity;
-  goalVelocity_ = seed.goal_velocity;
+  goalVelocityWorld_ = seed.goal_velocity_world;
+  goalVelocityFree_ = seed.goal_velocity_free;
   startTime_ = seed.start_time;
   report_ = TebReport{};
   report_.model = model_;
@@ -276,7 +287,7 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
   auto rateOf = [](const BodyVelocity& v) {
     return std::sqrt(v.vx * v.vx + v.vy * v.vy + std::pow(TimedElasticBand::kRotationScale * v.wz, 2));
   };
-  const double startRate = rateOf(startVelocity_), goalRate = rateOf(goalVelocity_);
+  const double startRate = rateOf(startVelocity_), goalRate = rateOf(goalVelocityWorld_);
   auto resize = [&] {
     band_.autoResize(config_.dt_ref, config_.dt_hysteresis, config_.min_samples, config_.max_samples, startRate, goalRate);
   };
@@ -315,8 +326,10 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
   }
 
   // Penalties are soft: stretch the intervals wherever a limit is still exceeded (geometry kept).
-  const int startStretched = slowDownToLimits(feasibleStart, hardLimits_, startVelocity_, goalVelocity_);
-  report_.stretched_intervals = slowDownToLimits(band_, hardLimits_, startVelocity_, goalVelocity_);
+  const int startStretched = slowDownToLimits(feasibleStart, hardLimits_, startVelocity_,
+                                              goalVelocityOf(feasibleStart), goalVelocityFree_);
+  report_.stretched_intervals =
+      slowDownToLimits(band_, hardLimits_, startVelocity_, goalVelocityOf(band_), goalVelocityFree_);
   // Never hand back something worse than the (stretched) start by the final round's own measure.
   const int lastRound = std::max(report_.outer_iterations - 1, 0);
   report_.final_cost = objective(band_, lastRound);
@@ -424,6 +437,8 @@ Trajectory TebOptimizer::replan(const Trajectory& globalPlan, const TrajectorySa
   TrajectorySample goalSample = goal;
   goalSample.yaw = end[2];
   seed.goal_velocity = worldToBody(goalSample);
+  seed.goal_velocity_world = {goal.vx, goal.vy, goal.wz};
+  seed.goal_velocity_free = task.free_goal_velocity;
   seed.start_time = robotState.t;
   for (const auto& s : globalPlan.samples()) seed.reference.emplace_back(s.x, s.y);
   seed.leg_headings = report_.leg_headings;

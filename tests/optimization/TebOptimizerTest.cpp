@@ -216,6 +216,35 @@ TEST(TebOptimizer, WarmStartPrunesThePassedPart) {
   EXPECT_NEAR(teb.band().pose(teb.band().poseCount() - 1)[1], 4.0, 1e-9);
 }
 
+// A horizon ends moving: with free_goal_velocity nothing is imposed there, otherwise the input's last
+// velocity is the goal velocity (here 0.5 m/s forward, within the limits either way).
+TEST(TebOptimizer, FreeGoalVelocityForAHorizon) {
+  const RobotModel robot = jueyingMini();
+  Trajectory horizon;
+  for (int i = 0; i <= 40; ++i) {
+    TrajectorySample s;
+    s.t = 0.1 * i, s.x = 0.05 * i, s.vx = 0.5;  // already moving at 0.5 m/s, at both ends
+    horizon.append(s);
+  }
+  for (const bool free : {true, false}) {
+    TebOptimizer teb(robot);
+    TebTask task;
+    task.free_goal_velocity = free;
+    teb.optimize(horizon, task);
+    SCOPED_TRACE(teb.report().summary());
+    EXPECT_LE(teb.report().worstRelativeExcess(), 1e-6);
+    const BandProfile profile = teb.profile();
+    const auto& knots = profile.knots();
+    const double endSpeed = knots.back().v.vx;
+    if (free) {
+      EXPECT_DOUBLE_EQ(endSpeed, knots[knots.size() - 2].v.vx);  // moves on at its last speed
+      EXPECT_GT(endSpeed, 0.5);                                   // and speeds up: nothing holds it back
+    } else {
+      EXPECT_NEAR(endSpeed, 0.5, 1e-9);
+    }
+  }
+}
+
 // The time budget is a hard stop: the result is still stretched within the limits.
 TEST(TebOptimizer, TimeBudgetStopsTheRoundsButNotTheChecks) {
   const RobotModel robot = jueyingMini();

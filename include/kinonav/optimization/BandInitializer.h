@@ -34,7 +34,11 @@ struct BandSeed {
   TimedElasticBand band;
   std::vector<Eigen::Vector2d> reference;  ///< the initial path, for the attraction term
   BodyVelocity start_velocity;             ///< body frame of the first pose
-  BodyVelocity goal_velocity;              ///< body frame of the last pose
+  BodyVelocity goal_velocity;              ///< body frame of the last pose (as initialised)
+  /// The goal velocity in the world frame (vx, vy) with its yaw rate: the body-frame value follows
+  /// the goal heading when that heading is free.
+  BodyVelocity goal_velocity_world;
+  bool goal_velocity_free = false;  ///< TebTask::free_goal_velocity
   double start_time = 0.0;
   /// Heading strategy chosen per leg ("input", "hold", "face", "face-smooth-50cm", "back").
   std::vector<std::string> leg_headings;

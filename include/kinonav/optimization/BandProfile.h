@@ -16,6 +16,7 @@
 
 namespace kinonav {
 
+/// Refers to the band it was made from: valid while that band lives unchanged.
 class BandProfile {
 public:
   struct Knot {
@@ -24,8 +25,10 @@ public:
   };
 
   /// \p start and \p goal are body-frame velocities at the band's first and last pose; \p t0 the
-  /// time of the first pose.
-  BandProfile(const TimedElasticBand& band, const BodyVelocity& start, const BodyVelocity& goal, double t0 = 0.0);
+  /// time of the first pose. \p goalFree: the band ends moving at its last segment's velocity (a
+  /// horizon's end, not a goal), \p goal is ignored.
+  BandProfile(const TimedElasticBand& band, const BodyVelocity& start, const BodyVelocity& goal, double t0 = 0.0,
+              bool goalFree = false);
 
   const std::vector<Knot>& knots() const { return knots_; }
   double startTime() const { return t0_; }

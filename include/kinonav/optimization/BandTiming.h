@@ -43,7 +43,9 @@ namespace kinonav {
 /// velocities \p start / \p goal at the ends, zero at dwells). Each violated limit slows its
 /// segment(s) down uniformly - both segments of an acceleration pair by the same factor, so no
 /// segment grows long beside a short one. Limits of 0 cannot be met by timing and are left alone.
-/// Returns the number of intervals changed.
-int slowDownToLimits(TimedElasticBand& band, const BandLimits& limits, const BodyVelocity& start, const BodyVelocity& goal);
+/// \p goalFree: no boundary velocity at the end (a horizon's end). Returns the number of intervals
+/// changed.
+int slowDownToLimits(TimedElasticBand& band, const BandLimits& limits, const BodyVelocity& start, const BodyVelocity& goal,
+                     bool goalFree = false);
 
 }  // namespace kinonav

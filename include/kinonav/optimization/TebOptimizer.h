@@ -82,8 +82,10 @@ public:
 
   const TebReport& report() const { return report_; }
   const TimedElasticBand& band() const { return band_; }
-  /// The last result as a continuous motion.
-  BandProfile profile() const { return BandProfile(band_, startVelocity_, goalVelocity_, startTime_); }
+  /// The last result as a continuous motion (refers to band(): valid until the next run).
+  BandProfile profile() const {
+    return BandProfile(band_, startVelocity_, goalVelocityOf(band_), startTime_, goalVelocityFree_);
+  }
   /// The last result sampled every \p dt seconds.
   Trajectory resampled(double dt) const { return profile().resampled(dt); }
 
@@ -112,7 +114,12 @@ private:
 
   TimedElasticBand band_;
   std::vector<Eigen::Vector2d> reference_;
-  BodyVelocity startVelocity_, goalVelocity_;
+  /// The goal velocity in the body frame of \p band's last pose (its heading may be free).
+  BodyVelocity goalVelocityOf(const TimedElasticBand& band) const;
+
+  BodyVelocity startVelocity_;      // body frame of the (fixed) start pose
+  BodyVelocity goalVelocityWorld_;  // world frame (vx, vy) and yaw rate
+  bool goalVelocityFree_ = false;
   double startTime_ = 0.0;
   TebTask task_;
   bool lastWarm_ = false;

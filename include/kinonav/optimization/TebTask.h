@@ -25,6 +25,9 @@ struct TebTask {
   /// Without goal_yaw, hold the input's last yaw at the goal (SE(2) paths carry a real goal heading;
   /// a front end's tangent yaw is not one).
   bool goal_yaw_from_input = false;
+  /// The band's end is a horizon, not a goal: no velocity is imposed there (teb_local_planner's
+  /// free_goal_vel). Otherwise the input's last velocity (usually rest) is the goal velocity.
+  bool free_goal_velocity = false;
 
   /// Parses "X,Y[,YAW[,DWELL]]" (the CLI's --via); errors name \p source and the text.
   static ViaPoint parseViaPoint(const std::string& text, const std::string& source = "--via");
