@@ -142,8 +142,12 @@ BandSeed BandInitializer::initialize(const Trajectory& input, const TebTask& tas
   BandSeed seed;
   seed.start_time = points.front().t;
   for (const PathPoint& p : points) seed.reference.push_back(p.p);
-  const TrajectorySample& first = samples.front();
-  const TrajectorySample& last = samples.back();
+  TrajectorySample first = samples.front();
+  TrajectorySample last = samples.back();
+  if (task.start_velocity) first.vx = task.start_velocity->vx, first.vy = task.start_velocity->vy, first.wz = task.start_velocity->wz;
+  if (task.goal_velocity) last.vx = task.goal_velocity->vx, last.vy = task.goal_velocity->vy, last.wz = task.goal_velocity->wz;
+  for (double v : {first.vx, first.vy, first.wz, last.vx, last.vy, last.wz})
+    if (!std::isfinite(v)) throw InputError(source, "start/goal velocity", "non-finite value");
   const double startYaw = normalizeAngle(points.front().yaw);
   seed.start_velocity = timed ? worldToBody(first.vx, first.vy, first.wz, startYaw) : BodyVelocity{};
 

@@ -168,6 +168,36 @@ TEST(PlanCommandTest, TimeLimitIsReported) {
   EXPECT_NE(r.err.find("time limit"), std::string::npos) << r.err;
 }
 
+// --optimize teb: the refined trajectory replaces the front end's in every output; it passes the
+// via point, keeps the limits and the footprint clear, and the JSON carries the TEB report.
+TEST(PlanCommandTest, TebRefinesThePlanThroughAViaPoint) {
+  test::TempDir dir("cli-plan-teb");
+  const std::string map = roomMap(dir);
+  const CliRun r = runCli("plan --map " + map + " --robot " + robotFile() +
+                          " --start 1,1,0 --goal 3,6.5 --optimize teb --via 2.5,4,1.57,1 --out " + dir.path() + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("teb"));
+  EXPECT_EQ(j["teb"]["model"], "omni");
+  EXPECT_TRUE(j["teb"]["collision_free"].get<bool>());
+  EXPECT_LE(j["teb"]["worst_limit_excess"].get<double>(), 1e-6) << j["teb"].dump(1);
+  for (const char* f : {"trajectory.csv", "plan.json", "plan.png", "plan.svg"})
+    EXPECT_TRUE(fs::exists(dir.file(f)) && fs::file_size(dir.file(f)) > 0) << f;
+  const Trajectory traj = Trajectory::readCsv(dir.file("trajectory.csv"));
+  EXPECT_NEAR(traj.front().x, 1.0, 1e-9);
+  EXPECT_NEAR(traj.back().x, 3.0, 1e-6);
+  EXPECT_NEAR(traj.back().y, 6.5, 1e-6);
+  EXPECT_NEAR(traj.duration(), j["duration_s"].get<double>(), 1e-6);
+  double closest = 1e9, held = 0.0;
+  for (const auto& s : traj.samples()) {
+    const double d = std::hypot(s.x - 2.5, s.y - 4.0);
+    closest = std::min(closest, d);
+    if (d < 1e-6) held += 0.05;
+  }
+  EXPECT_LT(closest, 1e-6);   // the dwell puts samples exactly on the via point
+  EXPECT_GE(held, 0.9);       // for its 1 s
+}
+
 TEST(PlanCommandTest, BadInputExitsTwoNamingIt) {
   test::TempDir dir("cli-plan-bad");
   const std::string map = roomMap(dir);
@@ -181,7 +211,12 @@ TEST(PlanCommandTest, BadInputExitsTwoNamingIt) {
                         Case{" --start 1,1 --goal 3,3 --param bogus=1", "bogus"},
                         Case{" --start 1,1 --goal 3,3 --param tau=-1", "tau"},
                         Case{" --start 1,1 --goal 3,3 --time-limit 0", "--time-limit"},
-                        Case{" --start 1,1 --goal 3,3 --optimize teb", "--optimize"}}) {
+                        Case{" --start 1,1 --goal 3,3 --via 2,2", "--via"},
+                        Case{" --start 1,1 --goal 3,3 --optimize teb --via 2", "--via"},
+                        Case{" --start 1,1 --goal 3,3 --optimize teb --via 2,2,0,-1", "DWELL"},
+                        Case{" --start 1,1 --goal 3,3 --optimize teb --model tank", "--model"},
+                        Case{" --start 1,1 --goal 3,3 --optimize teb --teb-param dt_ref=-1", "dt_ref"},
+                        Case{" --start 1,1 --goal 3,3 --optimize teb --teb-param nope=1", "nope"}}) {
     const CliRun r = runCli(base + c.args);
     EXPECT_EQ(r.exitCode, 2) << c.args << "\n" << r.out << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << ": " << r.err;

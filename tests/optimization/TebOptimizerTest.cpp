@@ -341,19 +341,14 @@ TEST(TebOptimizer, RandomFeasibleInputsRespectLimitsClearObstaclesAndDoNotSlowDo
   std::string worstName, worstFieldName;
   int cases = 0, fallbacks = 0;
   double totalOut = 0.0, totalMs = 0.0;
-  const int only = std::getenv("TEB_CASE") ? std::atoi(std::getenv("TEB_CASE")) : -1;
   for (int k = 0; k < 80; ++k) {
     const bool diff = k >= 60;
     const bool near = k % 2 == 1;
     const RobotModel& robot = diff ? diffRobot : omni;
     RandomCase c = makeRandomCase(rng, robot, near, diff);
-    if (only >= 0 && k != only) continue;
     const Costmap costmap(c.grid, robot);
     TebConfig cfg;
-    if (const char* e = std::getenv("TEB_OUTER")) cfg.no_outer_iterations = std::atoi(e);
-    if (const char* e = std::getenv("TEB_INNER")) cfg.no_inner_iterations = std::atoi(e);
-    cfg.time_budget = 0;
-    if (const char* e = std::getenv("TEB_NH")) cfg.weight_kinematics_nh = std::atof(e);
+    cfg.time_budget = 0;  // no deadline in a test (the same work on a loaded machine)
     TebOptimizer teb(robot, cfg);
     teb.setCostmap(costmap);
     const Trajectory out = teb.optimize(c.input);
@@ -388,7 +383,7 @@ TEST(TebOptimizer, RandomFeasibleInputsRespectLimitsClearObstaclesAndDoNotSlowDo
     totalOut += out.duration();
     totalMs += rep.solve_time * 1e3;
     fallbacks += rep.fell_back_to_initial ? 1 : 0;
-    if (std::getenv("TEB_VERBOSE"))
+    if (std::getenv("KINONAV_TEB_VERBOSE"))  // one line per case
       std::cout << "case " << k << (diff ? " diff" : " omni") << (near ? " near" : " free") << " excess " << excessPoses << " ("
                 << name << ") ratio " << out.duration() / c.input.duration() << " in " << c.input.duration() << " headings "
                 << (rep.leg_headings.empty() ? "" : rep.leg_headings[0]) << " stretched " << rep.stretched_intervals

@@ -2,6 +2,7 @@
 // trajectory CSV, a JSON summary and a picture of the costmap, the search tree and the trajectory.
 
 #include "CommandLine.h"
+#include "TebBackEnd.h"
 
 #include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/common/AtomicFile.h"
@@ -12,6 +13,7 @@
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlanReport.h"
 #include "kinonav/planning/PlannerRegistry.h"
+#include "kinonav/planning/TrajectoryMetrics.h"
 #include "kinonav/render/MapCanvas.h"
 #include "kinonav/robot/RobotModel.h"
 
@@ -22,6 +24,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -88,18 +91,66 @@ void drawPlan(const std::string& base, const Costmap& costmap, const RobotModel&
   canvas.save(base + ".svg");
 }
 
+/// The front end from the start through each via point (reached at rest) to the goal: one plan
+/// per leg, joined into one trajectory (times continued, the legs' search trees together).
+PlanReport planThroughViaPoints(const ControlSetup& setup, const std::vector<double>& start,
+                                const std::vector<double>& goal, const std::vector<ViaPoint>& via, double goalTolerance,
+                                double timeLimit, PlanReportOptions options) {
+  std::vector<std::array<double, 2>> targets;
+  for (const ViaPoint& v : via) targets.push_back({v.x, v.y});
+  targets.push_back({goal[0], goal[1]});
+  PlanReport joined;
+  double sx = start[0], sy = start[1];
+  double svx = start.size() == 5 ? start[3] : 0.0, svy = start.size() == 5 ? start[4] : 0.0;
+  for (std::size_t k = 0; k < targets.size(); ++k) {
+    const std::string leg = k < via.size() ? "via point " + std::to_string(k + 1) : "goal";
+    setup.setStartAndGoal(sx, sy, svx, svy, targets[k][0], targets[k][1], goalTolerance, 0.1, "option '--via'");
+    setup.simple->getProblemDefinition()->clearSolutionPaths();
+    setup.simple->getPlanner()->clear();
+    PlanReport part = solveAndReport(setup, timeLimit, options);
+    if (!part.solved() || part.status != "exact")
+      throw NoSolutionError("no path to " + leg + (part.reason.empty() ? "" : ": " + part.reason));
+    const double offset = joined.trajectory.empty() ? 0.0 : joined.trajectory.endTime() - part.trajectory.startTime();
+    for (std::size_t i = joined.trajectory.empty() ? 0 : 1; i < part.trajectory.size(); ++i) {
+      TrajectorySample s = part.trajectory.samples()[i];
+      s.t += offset;
+      joined.trajectory.append(s);
+    }
+    joined.tree.insert(joined.tree.end(), part.tree.begin(), part.tree.end());
+    joined.planning_time_s += part.planning_time_s;
+    joined.expansions += part.expansions;
+    joined.samples += part.samples;
+    joined.effort += part.effort;
+    joined.cost += part.cost;
+    joined.length_m += part.length_m;
+    joined.min_clearance_m = k == 0 ? part.min_clearance_m : std::min(joined.min_clearance_m, part.min_clearance_m);
+    joined.status = part.status;
+    joined.planner = part.planner;
+    // The next leg leaves from where this one ended, with its heading.
+    sx = part.trajectory.back().x, sy = part.trajectory.back().y, svx = 0.0, svy = 0.0;
+    options.start_yaw = part.trajectory.back().yaw;
+  }
+  joined.duration_s = joined.trajectory.duration();
+  return joined;
+}
+
 int run(const std::vector<std::string>& args) {
   CommandLine cl(
       "plan",
       "kinonav plan [--map YAML] [--robot YAML] --start X,Y[,YAW[,VX,VY]] --goal X,Y[,YAW] [--planner NAME]\n"
-      "             [--time-limit S] [--out DIR] [--json]",
+      "             [--time-limit S] [--optimize teb [--model omni|diff] [--via X,Y[,YAW[,DWELL]]]...]\n"
+      "             [--out DIR] [--json]",
       "Plans a trajectory from start to goal (at rest) with Kinodynamic A* (paper §III): constant-\n"
       "acceleration primitives over x, y with the OBVP heuristic, hard collision constraint on the\n"
       "costmap and soft collision cost. Prints a summary; with --out writes DIR/trajectory.csv (every\n"
       "0.05 s: t,x,y,yaw,vx,vy,wz,ax,ay), DIR/plan.json and DIR/plan.png + .svg. Called bare it plans\n"
       "across the bundled map. Yaw follows the direction of travel; the goal yaw is drawn only (the\n"
       "front end plans position). Exit 0 when the goal is reached; exit 3 (with the reason) when there\n"
-      "is no solution, and also for an approximate one, whose outputs are still written.",
+      "is no solution, and also for an approximate one, whose outputs are still written.\n"
+      "With --optimize teb the Timed Elastic Band post-optimizer (paper §IV) refines the plan: yaw,\n"
+      "robot-frame limits, footprint clearance, via points (the front end plans through them, the\n"
+      "band faces YAW and holds still DWELL seconds there); the outputs are the refined trajectory,\n"
+      "and the picture adds the footprint along it and its velocity profile against the limits.",
       {{"map", "FILE", std::string("map file: ROS map_server YAML or MovingAI .map (default ") + kDefaultMap + ")"},
        {"robot", "FILE", std::string("robot file (default ") + kDefaultRobot + ")"},
        {"start", "X,Y[,YAW[,VX,VY]]", "start pose [m, rad] and world-frame velocity [m/s] (default 2.2,2.2)"},
@@ -111,7 +162,10 @@ int run(const std::vector<std::string>& args) {
        {"goal-tolerance", "M", "goal position tolerance [m] (default 0.1)"},
        {"rho", "R", "time weight rho of eq. 5 (default 1)"},
        {"rho-c", "R", "soft collision weight rho_c of eq. 13 (default 5)"},
-       {"optimize", "NAME", "back end after the front end: none (default)"},
+       {"optimize", "NAME", "back end after the front end: none (default) or teb"},
+       {"model", "NAME", "with --optimize teb: auto (default: omni if the robot strafes), omni or diff"},
+       {"via", "X,Y[,YAW[,DWELL]]", "with --optimize teb: a via point, in order (repeatable)", true},
+       {"teb-param", "KEY=VALUE", "with --optimize teb: a TEB parameter, e.g. no_inner_iterations=10 (repeatable)", true},
        {"out", "DIR", "write trajectory.csv, plan.json, plan.png and plan.svg into DIR"},
        {"json", "", "print the plan summary as JSON"},
        {"verbose", "", "show OMPL's log"}});
@@ -140,7 +194,14 @@ int run(const std::vector<std::string>& args) {
   setupParams.rho_c = cl.number("rho-c", setupParams.rho_c);
   if (setupParams.rho_c < 0.0) cl.fail("option '--rho-c': must be >= 0, got '" + cl.value("rho-c") + "'");
   const std::string optimizer = cl.valueOr("optimize", "none");
-  if (optimizer != "none") cl.fail("option '--optimize': unknown back end '" + optimizer + "' (available: none)");
+  if (optimizer != "none" && optimizer != "teb")
+    cl.fail("option '--optimize': unknown back end '" + optimizer + "' (available: none, teb)");
+  const bool teb = optimizer == "teb";
+  if (!teb && (cl.has("model") || cl.has("via") || cl.has("teb-param")))
+    cl.fail("options '--model', '--via' and '--teb-param' need --optimize teb");
+  std::vector<ViaPoint> via;
+  for (const std::string& text : cl.values("via")) via.push_back(TebTask::parseViaPoint(text, "option '--via'"));
+  const TebConfig tebConfig = teb ? tebConfigFromOptions(cl.valueOr("model", "auto"), cl.values("teb-param")) : TebConfig{};
   const std::string outDir = cl.valueOr("out", "");
   if (!cl.has("verbose")) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
@@ -156,22 +217,60 @@ int run(const std::vector<std::string>& args) {
   PlanReportOptions reportOptions;
   if (start.size() >= 3) reportOptions.start_yaw = start[2];
   reportOptions.footprint = &footprint;
-  PlanReport report = solveAndReport(setup, timeLimit, reportOptions);
-  if (!report.solved()) throw NoSolutionError(report.reason.empty() ? "no path found" : report.reason);
+  PlanReport report;
+  if (via.empty()) {
+    report = solveAndReport(setup, timeLimit, reportOptions);
+    if (!report.solved()) throw NoSolutionError(report.reason.empty() ? "no path found" : report.reason);
+  } else {
+    report = planThroughViaPoints(setup, start, goal, via, goalTolerance, timeLimit, reportOptions);
+  }
 
-  // Back-end seam: a refining optimizer (--optimize teb, paper §IV) replaces report.trajectory here,
-  // before anything is written, and its metrics are recomputed from the refined trajectory.
+  // Back end: the TEB post-optimizer refines the trajectory before anything is written; the
+  // metrics are recomputed from the refined trajectory.
+  Trajectory frontEnd;
+  TebReport tebReport;
+  if (teb) {
+    TebOptimizer optimizer(robot, tebConfig);
+    optimizer.setCostmap(*costmap);
+    TebTask task;
+    task.via_points = via;
+    if (start.size() >= 3) task.start_yaw = start[2];
+    if (goal.size() >= 3) task.goal_yaw = goal[2];
+    // The robot's measured state: the given start velocity, not turning; the goal at rest.
+    task.start_velocity = PlanarVelocity{svx, svy, 0.0};
+    task.goal_velocity = PlanarVelocity{};
+    frontEnd = report.trajectory;
+    optimizer.optimize(frontEnd, task);
+    report.trajectory = optimizer.resampled(reportOptions.sample_dt);
+    tebReport = optimizer.report();
+    TrajectoryMetricsOptions metricsOptions;
+    metricsOptions.rho = setupParams.rho;
+    metricsOptions.rho_c = setupParams.rho_c;
+    metricsOptions.footprint = &footprint;
+    const TrajectoryMetrics m = measureTrajectory(report.trajectory, *costmap, metricsOptions);
+    report.duration_s = m.duration;
+    report.effort = m.effort;
+    report.cost = m.kinodynamic_cost;
+    report.length_m = m.length;
+    report.min_clearance_m = m.min_clearance;
+  }
 
   if (!outDir.empty()) {
     ensureDirectory(outDir);
     report.trajectory.writeCsv(outDir + "/trajectory.csv");
-    writeFileAtomically(outDir + "/plan.json", toJson(report, plannerName).dump(2) + "\n");
-    drawPlan(outDir + "/plan", *costmap, robot, report, start, goal,
-             plannerName + " on " + std::filesystem::path(mapPath).filename().string() + " (" + report.status + ")",
-             setup.max_speed);
+    nlohmann::json json = toJson(report, plannerName);
+    if (teb) json["teb"] = tebReportJson(tebReport);
+    writeFileAtomically(outDir + "/plan.json", json.dump(2) + "\n");
+    const std::string title =
+        plannerName + (teb ? " + TEB (" + std::string(toString(tebReport.model)) + ")" : std::string()) + " on " +
+        std::filesystem::path(mapPath).filename().string() + " (" + report.status + ")";
+    if (teb) drawTebPlan(outDir + "/plan", *costmap, robot, frontEnd, report.trajectory, start, goal, via, title, setup.max_speed);
+    else drawPlan(outDir + "/plan", *costmap, robot, report, start, goal, title, setup.max_speed);
   }
   if (cl.has("json")) {
-    std::cout << toJson(report, plannerName).dump(2) << "\n";
+    nlohmann::json json = toJson(report, plannerName);
+    if (teb) json["teb"] = tebReportJson(tebReport);
+    std::cout << json.dump(2) << "\n";
   } else {
     std::cout << "plan     " << plannerName << " on " << mapPath << " for " << robot.name << ": " << report.status
               << (report.reason.empty() ? "" : " (" + report.reason + ")") << " in "
@@ -180,6 +279,7 @@ int run(const std::vector<std::string>& args) {
               << "path     " << fixed(report.duration_s, 2) << " s, " << fixed(report.length_m, 2) << " m, effort "
               << fixed(report.effort, 3) << ", cost " << fixed(report.cost, 3) << ", min clearance "
               << fixed(report.min_clearance_m, 3) << " m\n";
+    if (teb) std::cout << "teb      " << tebReport.summary();
     if (!outDir.empty())
       std::cout << "wrote    " << outDir << "/trajectory.csv, plan.json, plan.png, plan.svg\n";
   }

@@ -22,7 +22,7 @@ struct TimeResidual {
   template <typename T>
   void residuals(const T& dt, T* residual) const {
     using std::sqrt;
-    residual[0] = sqrt(weight_ * dt);
+    residual[0] = std::sqrt(weight_) * sqrt(dt);
   }
 
 private:

@@ -23,7 +23,8 @@ struct YawChangeResidual {
   template <typename T>
   void residuals(const T& dtheta, const T& dt, T* residual) const {
     using std::sqrt;
-    residual[0] = sqrt(weight_ / dt) * dtheta;
+    // sqrt(weight) apart: a zero weight must not put sqrt(0) (infinite slope) into the Jet.
+    residual[0] = std::sqrt(weight_) * dtheta / sqrt(dt);
   }
 
 private:
