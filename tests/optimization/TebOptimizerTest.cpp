@@ -216,6 +216,35 @@ TEST(TebOptimizer, WarmStartPrunesThePassedPart) {
   EXPECT_NEAR(teb.band().pose(teb.band().poseCount() - 1)[1], 4.0, 1e-9);
 }
 
+// A horizon ends moving: with free_goal_velocity nothing is imposed there, otherwise the input's last
+// velocity is the goal velocity (here 0.5 m/s forward, within the limits either way).
+TEST(TebOptimizer, FreeGoalVelocityForAHorizon) {
+  const RobotModel robot = jueyingMini();
+  Trajectory horizon;
+  for (int i = 0; i <= 40; ++i) {
+    TrajectorySample s;
+    s.t = 0.1 * i, s.x = 0.05 * i, s.vx = 0.5;  // already moving at 0.5 m/s, at both ends
+    horizon.append(s);
+  }
+  for (const bool free : {true, false}) {
+    TebOptimizer teb(robot);
+    TebTask task;
+    task.free_goal_velocity = free;
+    teb.optimize(horizon, task);
+    SCOPED_TRACE(teb.report().summary());
+    EXPECT_LE(teb.report().worstRelativeExcess(), 1e-6);
+    const BandProfile profile = teb.profile();
+    const auto& knots = profile.knots();
+    const double endSpeed = knots.back().v.vx;
+    if (free) {
+      EXPECT_DOUBLE_EQ(endSpeed, knots[knots.size() - 2].v.vx);  // moves on at its last speed
+      EXPECT_GT(endSpeed, 0.5);                                   // and speeds up: nothing holds it back
+    } else {
+      EXPECT_NEAR(endSpeed, 0.5, 1e-9);
+    }
+  }
+}
+
 // The time budget is a hard stop: the result is still stretched within the limits.
 TEST(TebOptimizer, TimeBudgetStopsTheRoundsButNotTheChecks) {
   const RobotModel robot = jueyingMini();
@@ -308,23 +337,18 @@ TEST(TebOptimizer, RandomFeasibleInputsRespectLimitsClearObstaclesAndDoNotSlowDo
   const RobotModel omni = jueyingMini();
   const RobotModel diffRobot = jueyingMiniDiff();
   std::mt19937 rng(20240611);
-  double worstPoses = 0.0, worstFields = 0.0, worstRatio = 0.0, minClearance = 1e9;
+  double worstPoses = 0.0, worstFields = 0.0, worstRatio = 0.0, worstRatioNear = 0.0, minClearance = 1e9;
   std::string worstName, worstFieldName;
   int cases = 0, fallbacks = 0;
   double totalOut = 0.0, totalMs = 0.0;
-  const int only = std::getenv("TEB_CASE") ? std::atoi(std::getenv("TEB_CASE")) : -1;
   for (int k = 0; k < 80; ++k) {
     const bool diff = k >= 60;
     const bool near = k % 2 == 1;
     const RobotModel& robot = diff ? diffRobot : omni;
     RandomCase c = makeRandomCase(rng, robot, near, diff);
-    if (only >= 0 && k != only) continue;
     const Costmap costmap(c.grid, robot);
     TebConfig cfg;
-    if (const char* e = std::getenv("TEB_OUTER")) cfg.no_outer_iterations = std::atoi(e);
-    if (const char* e = std::getenv("TEB_INNER")) cfg.no_inner_iterations = std::atoi(e);
-    cfg.time_budget = 0;
-    if (const char* e = std::getenv("TEB_NH")) cfg.weight_kinematics_nh = std::atof(e);
+    cfg.time_budget = 0;  // no deadline in a test (the same work on a loaded machine)
     TebOptimizer teb(robot, cfg);
     teb.setCostmap(costmap);
     const Trajectory out = teb.optimize(c.input);
@@ -344,15 +368,22 @@ TEST(TebOptimizer, RandomFeasibleInputsRespectLimitsClearObstaclesAndDoNotSlowDo
     EXPECT_EQ(collidingSamples(densePoses(out, 0.02), robot, c.grid), 0);
     EXPECT_TRUE(rep.clearance.collisionFree());
     minClearance = std::min(minClearance, rep.clearance.min_clearance);
-    // 3. Duration: gamma_t * T_out <= R(B_0) (every other term is >= 0 and the result never costs more
-    //    than the initial band), and in practice no longer than the (feasible) input.
+    // 3. Duration. Precisely: gamma_t * T_out <= R(B_0), the objective of the initial band (the input
+    //    at the band's resolution, stretched to the limits): every term is >= 0 and the result never
+    //    costs more than that band. In free space, where no term but time and energy acts on a
+    //    feasible input, no longer than the input either (2 %); near obstacles the clearance term may
+    //    buy a wider berth with time, within the first bound.
     EXPECT_LE(teb.config().weight_optimaltime * out.duration(), rep.initial_cost + 1e-9);
-    EXPECT_LE(out.duration(), c.input.duration() * 1.02);
-    worstRatio = std::max(worstRatio, out.duration() / c.input.duration());
+    if (!near) {
+      EXPECT_LE(out.duration(), c.input.duration() * 1.02);
+      worstRatio = std::max(worstRatio, out.duration() / c.input.duration());
+    } else {
+      worstRatioNear = std::max(worstRatioNear, out.duration() / c.input.duration());
+    }
     totalOut += out.duration();
     totalMs += rep.solve_time * 1e3;
     fallbacks += rep.fell_back_to_initial ? 1 : 0;
-    if (std::getenv("TEB_VERBOSE"))
+    if (std::getenv("KINONAV_TEB_VERBOSE"))  // one line per case
       std::cout << "case " << k << (diff ? " diff" : " omni") << (near ? " near" : " free") << " excess " << excessPoses << " ("
                 << name << ") ratio " << out.duration() / c.input.duration() << " in " << c.input.duration() << " headings "
                 << (rep.leg_headings.empty() ? "" : rep.leg_headings[0]) << " stretched " << rep.stretched_intervals
@@ -360,7 +391,8 @@ TEST(TebOptimizer, RandomFeasibleInputsRespectLimitsClearObstaclesAndDoNotSlowDo
   }
   std::cout << "[ random TEB ] " << cases << " cases: worst limit excess at poses " << 100 * worstPoses << "% ("
             << worstName << "), on dense fields " << 100 * worstFields << "% (" << worstFieldName
-            << "); worst duration out/in " << worstRatio << "; min clearance " << minClearance << " m; " << fallbacks
+            << "); worst duration out/in " << worstRatio << " in free space, " << worstRatioNear
+            << " near obstacles; min clearance " << minClearance << " m; " << fallbacks
             << " kept the initial band; total duration " << totalOut << " s, total solve " << totalMs << " ms\n";
 }
 

@@ -7,7 +7,9 @@
 /// auto): the fastest of
 ///   - the input's own headings,
 ///   - holding the heading (blending to the leg's required final heading): side-stepping,
-///   - facing the direction of travel, turning in place at the leg's ends where needed,
+///   - facing the direction of travel, turning in place at the leg's ends where needed (as the
+///     path's tangent, and smoothed over +-0.5 m of path: a front end's curvature jumps would
+///     otherwise force a stop for the yaw rate to change),
 ///   - facing backwards (when the robot may walk backwards),
 /// each timed with the limits (fastestIntervals); a candidate whose footprint (exact polygon) hits
 /// an obstacle is penalised, so a wide robot turns to pass a gap it cannot pass sideways. The diff-drive model
@@ -32,9 +34,13 @@ struct BandSeed {
   TimedElasticBand band;
   std::vector<Eigen::Vector2d> reference;  ///< the initial path, for the attraction term
   BodyVelocity start_velocity;             ///< body frame of the first pose
-  BodyVelocity goal_velocity;              ///< body frame of the last pose
+  BodyVelocity goal_velocity;              ///< body frame of the last pose (as initialised)
+  /// The goal velocity in the world frame (vx, vy) with its yaw rate: the body-frame value follows
+  /// the goal heading when that heading is free.
+  BodyVelocity goal_velocity_world;
+  bool goal_velocity_free = false;  ///< TebTask::free_goal_velocity
   double start_time = 0.0;
-  /// Heading strategy chosen per leg ("input", "hold", "face", "back").
+  /// Heading strategy chosen per leg ("input", "hold", "face", "face-smooth-50cm", "back").
   std::vector<std::string> leg_headings;
 };
 
