@@ -7,7 +7,6 @@ start: {x: 2.0, y: 2.0, yaw: 0.0}
 goal: {x: 17.0, y: 18.0, yaw: 0.785}
 moving_obstacles:
   - {name: crossing, disc: {radius: 0.3}, waypoints: [[7.0, 5.0], [3.7, 6.2]], speed: 0.35}
-  - {name: pacer, box: {size: [0.5, 0.5]}, waypoints: [[13.0, 11.2], [10.5, 13.6]], speed: 0.3}
   - {name: drifter, disc: {radius: 0.25}, waypoints: [[15.1, 13.6], [13.6, 16.8]], speed: 0.25}
 planner: {name: kinodynamic_astar, time_limit: 1.0}
 lidar: {range_max: 8.0, fov_deg: 360, beams: 360, noise_std: 0.01}

@@ -48,6 +48,8 @@ void CostmapUpdater::forEachCellOnSegment(const OccupancyGrid& grid, const Eigen
 
 void CostmapUpdater::integrate(const LaserScan& scan) {
   OccupancyGrid& g = persistent_;
+  // A cell cleared by one beam may be marked again by another: compare the layer as a whole.
+  const std::vector<CellState> before = g.cells();
   const auto clear = [&g](int cx, int cy) {
     if (g.inside(cx, cy)) g.set(cx, cy, CellState::Free);
   };
@@ -55,16 +57,53 @@ void CostmapUpdater::integrate(const LaserScan& scan) {
     const double reach = scan.source[i] == LaserScan::kNoReturn ? scan.ranges[i] : scan.ranges[i] - params_.clear_margin;
     if (reach > 0.0) forEachCellOnSegment(g, scan.origin, scan.origin + reach * scan.beamDirection(i), clear);
   }
-  moving_.clear();
+  std::vector<std::pair<int, int>> moving;
+  std::map<int, std::vector<Eigen::Vector2d>> returns;  // per mover, its return points
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     if (scan.source[i] == LaserScan::kNoReturn) continue;
     const Eigen::Vector2d p = scan.origin + (scan.ranges[i] + params_.mark_depth) * scan.beamDirection(i);
     int cx = 0, cy = 0;
     if (!g.worldToCell(p.x(), p.y(), cx, cy)) continue;
-    if (scan.source[i] == LaserScan::kStatic) g.set(cx, cy, CellState::Occupied);
-    else moving_.emplace_back(cx, cy);
+    if (scan.source[i] == LaserScan::kStatic) {
+      g.set(cx, cy, CellState::Occupied);
+    } else {
+      moving.emplace_back(cx, cy);
+      returns[scan.source[i]].push_back(p);
+    }
   }
-  stale_ = true;
+  // Velocity per mover from its centroid in consecutive scans; its returns swept ahead.
+  std::map<int, Track> tracks;
+  for (const auto& [id, points] : returns) {
+    Track track;
+    for (const auto& p : points) track.centroid += p;
+    track.centroid /= static_cast<double>(points.size());
+    track.stamp = scan.stamp;
+    const auto previous = tracks_.find(id);
+    if (previous != tracks_.end() && scan.stamp > previous->second.stamp) {
+      const Eigen::Vector2d v = (track.centroid - previous->second.centroid) / (scan.stamp - previous->second.stamp);
+      // A light low-pass: the centroid of the visible side wanders as the viewpoint moves.
+      track.velocity = previous->second.hasVelocity ? 0.5 * (v + previous->second.velocity) : v;
+      track.hasVelocity = true;
+    }
+    tracks.emplace(id, track);
+    if (!track.hasVelocity || !(params_.prediction_time > 0.0)) continue;
+    const double sweep = track.velocity.norm() * params_.prediction_time;
+    const int steps = static_cast<int>(std::ceil(sweep / (0.5 * g.resolution())));
+    for (int k = 1; k <= steps; ++k) {
+      const Eigen::Vector2d shift = track.velocity * (params_.prediction_time * k / steps);
+      for (const auto& p : points) {
+        int cx = 0, cy = 0;
+        if (g.worldToCell(p.x() + shift.x(), p.y() + shift.y(), cx, cy)) moving.emplace_back(cx, cy);
+      }
+    }
+  }
+  tracks_ = std::move(tracks);
+  std::sort(moving.begin(), moving.end());
+  moving.erase(std::unique(moving.begin(), moving.end()), moving.end());
+  const bool changed = moving != moving_ || g.cells() != before;
+  moving_ = std::move(moving);
+  // The costmap is rebuilt only when the belief changed (a static, fully seen world costs nothing).
+  if (changed) stale_ = true;
 }
 
 void CostmapUpdater::clearFootprint(const std::vector<Eigen::Vector2d>& footprint) {
@@ -93,6 +132,13 @@ void CostmapUpdater::clearFootprint(const std::vector<Eigen::Vector2d>& footprin
   moving_.erase(std::remove_if(moving_.begin(), moving_.end(), [&](const auto& c) { return overlaps(c.first, c.second); }),
                 moving_.end());
   if (moving_.size() != before) stale_ = true;
+}
+
+bool CostmapUpdater::movingVelocity(int id, Eigen::Vector2d& velocity) const {
+  const auto it = tracks_.find(id);
+  if (it == tracks_.end() || !it->second.hasVelocity) return false;
+  velocity = it->second.velocity;
+  return true;
 }
 
 OccupancyGrid CostmapUpdater::belief() const {

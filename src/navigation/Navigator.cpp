@@ -27,6 +27,7 @@ const char* toString(NavigatorEvent::Kind kind) {
     case NavigatorEvent::Kind::LocalFailure: return "local_failure";
     case NavigatorEvent::Kind::Blocked: return "blocked";
     case NavigatorEvent::Kind::Stopped: return "stopped";
+    case NavigatorEvent::Kind::NoProgress: return "no_progress";
     case NavigatorEvent::Kind::GoalReached: return "goal_reached";
     case NavigatorEvent::Kind::Arrived: return "arrived";
   }
@@ -102,19 +103,37 @@ void Navigator::updateProgress(const TrajectorySample& state) {
 
 bool Navigator::planBlocked(const Costmap& costmap) const {
   const auto& samples = plan_.samples();
+  const int threshold = params_.blocked_cost > 0 ? params_.blocked_cost : planThreshold_;
   double along = 0.0;
   for (std::size_t i = progress_; i < samples.size(); ++i) {
     if (i > progress_) along += std::hypot(samples[i].x - samples[i - 1].x, samples[i].y - samples[i - 1].y);
     if (params_.blocked_check_distance > 0.0 && along > params_.blocked_check_distance) break;
-    if (costmap.cost(samples[i].x, samples[i].y) >= params_.blocked_cost) return true;
+    if (costmap.cost(samples[i].x, samples[i].y) >= threshold) return true;
   }
   return false;
 }
 
 std::string Navigator::replanReason(const TrajectorySample& state, const Costmap& costmap) {
   if (needPlan_ || plan_.empty()) return replans_ == 0 ? "initial" : "new goal";
+  // Progress checker: moved far enough since the last mark, or stalled for too long?
+  if (progressT_ < 0.0 || std::hypot(state.x - progressX_, state.y - progressY_) >= params_.progress_distance) {
+    progressX_ = state.x;
+    progressY_ = state.y;
+    progressT_ = state.t;
+  } else if (params_.progress_timeout > 0.0 && state.t - progressT_ >= params_.progress_timeout) {
+    progressT_ = state.t;
+    event(state.t, NavigatorEvent::Kind::NoProgress,
+          "moved less than " + std::to_string(params_.progress_distance) + " m in " +
+              std::to_string(params_.progress_timeout) + " s");
+    return "no progress";
+  }
   updateProgress(state);
   if (planBlocked(costmap)) return "blocked";
+  // A plan made with a relaxed constraint (the robot stood too close to something) is replaced by
+  // a strict one as soon as the robot is clear.
+  if (params_.blocked_cost == 0 && planThreshold_ > globalPlanner_->hardCostThreshold(costmap) &&
+      costmap.cost(state.x, state.y) < globalPlanner_->hardCostThreshold(costmap))
+    return "constraint restored";
   if (deviation_ > params_.deviation_tolerance) return "deviation";
   if (params_.replan_period > 0.0 && state.t - planTime_ >= params_.replan_period) return "period";
   return "";
@@ -152,8 +171,13 @@ bool Navigator::replan(const TrajectorySample& state, const std::shared_ptr<cons
   const double shift = state.t - plan.front().t;
   for (auto& s : plan.samples()) s.t += shift;
   plan_ = std::move(plan);
+  planThreshold_ = result.cost_threshold > 0 ? result.cost_threshold : globalPlanner_->hardCostThreshold(*costmap);
   planTime_ = state.t;
+  progressX_ = state.x;
+  progressY_ = state.y;
+  progressT_ = state.t;
   progress_ = 0;
+  localGoal_ = 0;
   deviation_ = 0.0;
   needPlan_ = false;
   ++replans_;
@@ -173,14 +197,21 @@ bool Navigator::optimizeLocal(const TrajectorySample& state, const std::shared_p
   request.goal = goals_[goalIndex_];
   request.time_budget = local_.time_budget;
   const double t0 = samples[progress_].t;
-  double along = 0.0;
+  // The band's end (the local goal) stays put until the robot has used up half of the horizon, then
+  // moves a full horizon ahead: a goal that slides every cycle would keep re-seeding the band's end.
+  const double keep = local_.horizon_step > 0.0 ? local_.horizon_distance - local_.horizon_step : 0.0;
+  double along = 0.0, toLocalGoal = -1.0;
   std::size_t last = progress_;
   for (std::size_t i = progress_ + 1; i < samples.size(); ++i) {
     along += std::hypot(samples[i].x - samples[i - 1].x, samples[i].y - samples[i - 1].y);
+    if (i == localGoal_) toLocalGoal = along;
     if (along > local_.horizon_distance) break;
     if (local_.horizon_time > 0.0 && samples[i].t - t0 > local_.horizon_time) break;
     last = i;
   }
+  if (localGoal_ > progress_ && localGoal_ < samples.size() && toLocalGoal >= keep && localGoal_ <= last)
+    last = localGoal_;  // keep the current local goal
+  localGoal_ = last;
   request.ends_at_goal = last + 1 == samples.size();
   for (std::size_t i = progress_; i <= last; ++i) {
     TrajectorySample s = samples[i];

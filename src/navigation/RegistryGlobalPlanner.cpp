@@ -16,6 +16,7 @@
 #include <ompl/control/PathControl.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace kinonav {
@@ -66,7 +67,7 @@ private:
   std::uint8_t threshold_;
 };
 
-ob::SpaceInformationPtr se2Space(const std::shared_ptr<const Costmap>& costmap) {
+ob::SpaceInformationPtr se2Space(const std::shared_ptr<const Costmap>& costmap, std::uint8_t threshold) {
   auto space = std::make_shared<ob::SE2StateSpace>();
   ob::RealVectorBounds bounds(2);
   const OccupancyGrid& g = costmap->grid();
@@ -76,7 +77,7 @@ ob::SpaceInformationPtr se2Space(const std::shared_ptr<const Costmap>& costmap) 
   bounds.setHigh(1, g.originY() + g.heightMeters());
   space->setBounds(bounds);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<CentreCostValidityChecker>(si, costmap, costs::kInscribed));
+  si->setStateValidityChecker(std::make_shared<CentreCostValidityChecker>(si, costmap, threshold));
   // Motions are checked every half cell.
   si->setStateValidityCheckingResolution(0.5 * costmap->resolution() / space->getMaximumExtent());
   si->setup();
@@ -111,7 +112,7 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
       const ControlSetup setup = makeControlSetup(emptyCostmap(robot_), robot_, csp);
       planner = registry.allocate(settings_.name, setup.simple->getSpaceInformation());
     } else {
-      planner = registry.allocate(settings_.name, se2Space(emptyCostmap(robot_)));
+      planner = registry.allocate(settings_.name, se2Space(emptyCostmap(robot_), costs::kInscribed));
     }
     for (const char* key : {"rho", "rho_c"})
       if (params.count(key) && !planner->params().hasParam(key)) params.erase(key);
@@ -124,23 +125,54 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
       const ControlSetup setup = makeControlSetup(emptyCostmap(robot_), robot_, csp);
       registry.allocate(settings_.name, setup.simple->getSpaceInformation(), plannerParams_);
     } else {
-      registry.allocate(settings_.name, se2Space(emptyCostmap(robot_)), plannerParams_);
+      registry.allocate(settings_.name, se2Space(emptyCostmap(robot_), costs::kInscribed), plannerParams_);
     }
   } catch (const InputError& e) {
     throw InputError(source, "planner", e.what());
   }
 }
 
-GlobalPlanResult RegistryGlobalPlanner::plan(const GlobalPlanRequest& request) {
-  if (!request.costmap) throw std::invalid_argument("RegistryGlobalPlanner: no costmap");
-  return control_ ? planControl(request) : planGeometric(request);
+std::uint8_t RegistryGlobalPlanner::hardCostThreshold(const Costmap& costmap) const {
+  if (settings_.hard_constraint == "inscribed") return costs::kInscribed;
+  // Distances in the costmap are between cell centres; an obstacle cell's square reaches half a
+  // diagonal beyond its centre.
+  const double d = robot_.circumscribedRadius() + costmap.resolution() * std::sqrt(0.5) + settings_.hard_margin;
+  if (d <= costmap.l1()) return costs::kInscribed;
+  if (d >= costmap.l2())
+    throw InputError("costmap", "inflation_radius",
+                     "must exceed the circumscribed radius plus half a cell diagonal plus the margin (" + std::to_string(d) +
+                         " m) for the 'circumscribed' hard constraint, got " + std::to_string(costmap.l2()));
+  // The costmap's own inflation formula (Nav2): (253 - 1) exp(-lambda_c (l - l1)), truncated.
+  const auto c = static_cast<std::uint8_t>((costs::kInscribed - 1) *
+                                           std::exp(-costmap.params().cost_scaling_factor * (d - costmap.l1())));
+  if (c < 1)
+    throw InputError("costmap", "cost_scaling_factor",
+                     "decays to 0 before the circumscribed radius; lower it or use the 'inscribed' hard constraint");
+  return c;
 }
 
-GlobalPlanResult RegistryGlobalPlanner::planControl(const GlobalPlanRequest& r) {
+GlobalPlanResult RegistryGlobalPlanner::plan(const GlobalPlanRequest& request) {
+  if (!request.costmap) throw std::invalid_argument("RegistryGlobalPlanner: no costmap");
+  // A robot standing where the strict constraint forbids (an obstacle came close, or it was
+  // pushed there) plans with the constraint relaxed just enough for its own cell ("never closer
+  // than now"), at most to the inscribed one, so that it can leave.
+  const std::uint8_t strict = hardCostThreshold(*request.costmap);
+  const std::uint8_t here = request.costmap->cost(request.start.x, request.start.y);
+  const std::uint8_t threshold =
+      here >= strict ? static_cast<std::uint8_t>(std::min<int>(here + 1, costs::kInscribed)) : strict;
+  GlobalPlanResult result = control_ ? planControl(request, threshold) : planGeometric(request, threshold);
+  result.cost_threshold = threshold;
+  if (threshold != strict)
+    result.message += " (start inside the strict constraint: relaxed to " + std::to_string(threshold) + ")";
+  return result;
+}
+
+GlobalPlanResult RegistryGlobalPlanner::planControl(const GlobalPlanRequest& r, std::uint8_t threshold) {
   GlobalPlanResult out;
   ControlSetupParams csp;
   csp.rho = rho_;
   csp.rho_c = rhoC_;
+  csp.cost_threshold = threshold;
   const ControlSetup setup = makeControlSetup(r.costmap, robot_, csp);
   setup.setStartAndGoal(r.start.x, r.start.y, r.start.vx, r.start.vy, r.goal.x, r.goal.y, goalTolerance_,
                         goalVelocityTolerance_, "navigation state");
@@ -163,9 +195,9 @@ GlobalPlanResult RegistryGlobalPlanner::planControl(const GlobalPlanRequest& r) 
   return out;
 }
 
-GlobalPlanResult RegistryGlobalPlanner::planGeometric(const GlobalPlanRequest& r) {
+GlobalPlanResult RegistryGlobalPlanner::planGeometric(const GlobalPlanRequest& r, std::uint8_t threshold) {
   GlobalPlanResult out;
-  const ob::SpaceInformationPtr si = se2Space(r.costmap);
+  const ob::SpaceInformationPtr si = se2Space(r.costmap, threshold);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<ob::SE2StateSpace> start(si), goal(si);
   start->setXY(r.start.x, r.start.y);
@@ -178,7 +210,10 @@ GlobalPlanResult RegistryGlobalPlanner::planGeometric(const GlobalPlanRequest& r
   goalState->setThreshold(goalTolerance_);
   pdef->setGoal(goalState);
   const ob::PlannerPtr planner = PlannerRegistry::instance().allocate(settings_.name, si, plannerParams_);
-  if (auto* grid = dynamic_cast<GridAStar*>(planner.get())) grid->setCostmap(r.costmap);
+  // Grid A* on the costmap's own cells (same size and origin), each checked once by the hard
+  // constraint above (its costmap fast path is fixed at the inscribed cost).
+  if (auto* grid = dynamic_cast<GridAStar*>(planner.get()))
+    if (!plannerParams_.count("resolution")) grid->setResolution(r.costmap->resolution());
   planner->setProblemDefinition(pdef);
   planner->setup();
   const ob::PlannerStatus status = planner->solve(r.time_limit);

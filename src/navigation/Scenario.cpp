@@ -2,6 +2,7 @@
 
 #include "kinonav/common/InputError.h"
 #include "kinonav/common/YamlFields.h"
+#include "kinonav/optimization/TebConfig.h"
 
 #include <cmath>
 #include <filesystem>
@@ -169,7 +170,7 @@ std::string scalarString(const YamlFields& f, const std::string& key) {
 
 Scenario Scenario::fromYaml(const std::string& path) {
   const YamlFields top(loadYamlFile(path), path);
-  top.rejectUnknownKeys({"map", "robot", "start", "goal", "via_points", "world", "moving_obstacles", "planner",
+  top.rejectUnknownKeys({"map", "robot", "start", "goal", "via_points", "world", "moving_obstacles", "planner", "teb",
                          "local_planner", "lidar", "costmap", "robot_sim", "navigation", "time_limit", "seed"});
   Scenario s;
   s.source = path;
@@ -222,8 +223,12 @@ Scenario Scenario::fromYaml(const std::string& path) {
 
   if (top.has("planner")) {
     const YamlFields p = top.child("planner");
-    p.rejectUnknownKeys({"name", "time_limit", "params"});
+    p.rejectUnknownKeys({"name", "time_limit", "hard_constraint", "hard_margin", "params"});
+    s.planner.hard_margin = optionalNonNegative(p, "hard_margin", s.planner.hard_margin);
     s.planner.name = p.optionalString("name", s.planner.name);
+    s.planner.hard_constraint = p.optionalString("hard_constraint", s.planner.hard_constraint);
+    if (s.planner.hard_constraint != "circumscribed" && s.planner.hard_constraint != "inscribed")
+      p.fail("hard_constraint", "expected 'circumscribed' or 'inscribed', got '" + s.planner.hard_constraint + "'");
     s.planner.time_limit = optionalPositive(p, "time_limit", s.planner.time_limit);
     if (p.has("params")) {
       const YamlFields params = p.child("params");
@@ -237,14 +242,46 @@ Scenario Scenario::fromYaml(const std::string& path) {
     }
   }
 
+  if (top.has("teb")) {
+    const YamlFields t = top.child("teb");
+    TebConfig config;
+    // TebConfig names the field by its own name: report it as 'teb.<name>' of this file.
+    auto asTebField = [&](const InputError& e) -> InputError {
+      const std::string what = e.what();
+      const std::string marker = "field '" + e.field() + "': ";
+      const auto at = what.find(marker);
+      const std::string problem = at == std::string::npos ? what : what.substr(at + marker.size());
+      return InputError(path, "teb." + e.field(), problem);
+    };
+    for (const auto& kv : t.node()) {
+      if (!kv.first.IsScalar()) throw InputError(path, "teb", "a parameter name that is not a plain name");
+      const std::string key = kv.first.Scalar();
+      s.local.teb[key] = scalarString(t, key);
+      try {
+        config.set(key, s.local.teb[key], path);
+      } catch (const InputError& e) {
+        throw asTebField(e);
+      }
+    }
+    try {
+      config.validate(path);
+    } catch (const InputError& e) {
+      throw asTebField(e);
+    }
+  }
+
   if (top.has("local_planner")) {
     const YamlFields l = top.child("local_planner");
-    l.rejectUnknownKeys({"kind", "horizon_distance", "horizon_time", "time_budget", "controller"});
+    l.rejectUnknownKeys({"kind", "horizon_distance", "horizon_time", "horizon_step", "time_budget", "controller"});
     s.local.kind = l.optionalString("kind", s.local.kind);
     if (s.local.kind != "teb" && s.local.kind != "none")
       l.fail("kind", "expected 'teb' or 'none', got '" + s.local.kind + "'");
     s.local.horizon_distance = optionalPositive(l, "horizon_distance", s.local.horizon_distance);
     s.local.horizon_time = optionalNonNegative(l, "horizon_time", s.local.horizon_time);
+    s.local.horizon_step = optionalNonNegative(l, "horizon_step", s.local.horizon_step);
+    if (s.local.horizon_step > s.local.horizon_distance)
+      l.fail("horizon_step", "must be at most horizon_distance (" + std::to_string(s.local.horizon_distance) +
+                                 "), got " + std::to_string(s.local.horizon_step));
     s.local.time_budget = optionalPositive(l, "time_budget", s.local.time_budget);
     if (l.has("controller")) {
       const YamlFields c = l.child("controller");
@@ -292,7 +329,7 @@ Scenario Scenario::fromYaml(const std::string& path) {
   if (top.has("navigation")) {
     const YamlFields n = top.child("navigation");
     n.rejectUnknownKeys({"local_rate", "command_rate", "replan_period", "deviation_tolerance", "blocked_check_distance",
-                         "blocked_cost",
+                         "blocked_cost", "progress_timeout", "progress_distance",
                          "goal_tolerance_xy", "goal_tolerance_yaw", "goal_tolerance_speed"});
     NavigatorParams& p = s.navigation;
     p.local_rate = optionalPositive(n, "local_rate", p.local_rate);
@@ -304,9 +341,12 @@ Scenario Scenario::fromYaml(const std::string& path) {
     p.replan_period = optionalNonNegative(n, "replan_period", p.replan_period);
     p.deviation_tolerance = optionalPositive(n, "deviation_tolerance", p.deviation_tolerance);
     p.blocked_check_distance = optionalNonNegative(n, "blocked_check_distance", p.blocked_check_distance);
+    p.progress_timeout = optionalNonNegative(n, "progress_timeout", p.progress_timeout);
+    p.progress_distance = optionalPositive(n, "progress_distance", p.progress_distance);
     p.blocked_cost = n.optionalInt("blocked_cost", p.blocked_cost);
-    if (p.blocked_cost < 1 || p.blocked_cost > 255)
-      n.fail("blocked_cost", "must be a Nav2 cost in [1, 255], got " + std::to_string(p.blocked_cost));
+    if (p.blocked_cost < 0 || p.blocked_cost > 255)
+      n.fail("blocked_cost", "must be 0 (the planner's own) or a Nav2 cost in [1, 255], got " +
+                                 std::to_string(p.blocked_cost));
     p.goal_tolerance_xy = optionalPositive(n, "goal_tolerance_xy", p.goal_tolerance_xy);
     p.goal_tolerance_yaw = optionalPositive(n, "goal_tolerance_yaw", p.goal_tolerance_yaw);
     p.goal_tolerance_speed = optionalPositive(n, "goal_tolerance_speed", p.goal_tolerance_speed);

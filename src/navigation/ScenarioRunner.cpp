@@ -5,8 +5,17 @@
 #include "kinonav/navigation/RegistryGlobalPlanner.h"
 #include "kinonav/navigation/SimulatedRobotBackend.h"
 #include "kinonav/navigation/PlanFollower.h"
+#include "kinonav/navigation/TebLocalPlanner.h"
 
 namespace kinonav {
+
+TebConfig tebConfigOf(const Scenario& scenario) {
+  TebConfig config;
+  for (const auto& [key, value] : scenario.local.teb) config.set(key, value, scenario.source + ": field 'teb." + key + "'");
+  config.time_budget = scenario.local.time_budget;
+  config.validate(scenario.source + ": teb");
+  return config;
+}
 
 std::unique_ptr<GlobalPlanner> makeGlobalPlanner(const Scenario& scenario, const RobotModel& robot) {
   return std::make_unique<RegistryGlobalPlanner>(robot, scenario.planner, scenario.source);
@@ -14,7 +23,7 @@ std::unique_ptr<GlobalPlanner> makeGlobalPlanner(const Scenario& scenario, const
 
 std::unique_ptr<LocalPlanner> makeLocalPlanner(const Scenario& scenario, const RobotModel& robot) {
   if (scenario.local.kind == "none") return std::make_unique<PlanFollower>(robot);
-  throw InputError(scenario.source, "local_planner.kind", "TEB pending");
+  return std::make_unique<TebLocalPlanner>(robot, tebConfigOf(scenario));
 }
 
 ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& options) {

@@ -117,7 +117,10 @@ SimulationReport Simulation::run() {
     // Referee: the footprint against the true world, at this instant.
     const auto footprint = robot_.footprintAt(odometry.x, odometry.y, odometry.yaw);
     const bool collides = world_.footprintCollides(footprint, t);
-    if (collides && !inCollision) ++report.collisions;
+    if (collides && !inCollision) {
+      ++report.collisions;
+      report.collision_starts.push_back(estimate);
+    }
     if (collides) report.collision_time_s += dt;
     inCollision = collides;
     minClearance = std::min(minClearance, collides ? 0.0 : world_.clearance(footprint, t, settings_.clearance_cap));

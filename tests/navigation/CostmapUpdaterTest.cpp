@@ -73,7 +73,9 @@ TEST(CostmapUpdater, ScansMatchBruteForceBelief) {
     lp.beams = 180;
     lp.range_max = 4.0;
     LidarSensor lidar(lp);
-    CostmapUpdater updater(known, smallRobot());
+    CostmapUpdaterParams params;
+    params.prediction_time = 0.0;  // the brute force below marks where movers are, not where they go
+    CostmapUpdater updater(known, smallRobot(), params);
     OccupancyGrid expected = known;
     std::uniform_real_distribution<double> ux(1.2, 6.8), uy(-1.8, 2.8);
     for (int scanIndex = 0; scanIndex < 4; ++scanIndex) {
@@ -150,6 +152,9 @@ TEST(CostmapUpdater, RevealsUnexpectedObstacleAndForgetsMovingOne) {
   const std::size_t rebuilds = updater.rebuilds();
   updater.costmap();
   EXPECT_EQ(updater.rebuilds(), rebuilds);  // no scan, no rebuild
+  updater.integrate(lidar.scan(world, o.x(), o.y(), 0.0, 0.0));
+  updater.costmap();
+  EXPECT_EQ(updater.rebuilds(), rebuilds);  // the same scan again changes nothing: no rebuild
   // t = 2 s: the walker is at (1.5, 2.0); its old cells are no longer marked.
   updater.integrate(lidar.scan(world, o.x(), o.y(), 0.0, 2.0));
   const auto c1 = updater.costmap();
@@ -207,4 +212,35 @@ TEST(CostmapUpdater, FootprintClearingFreesExactlyTheCoveredCellsAndTheStart) {
     // The inscribed disc lies inside the footprint: the centre is never on an inscribed cell now.
     EXPECT_LT(updater.costmap()->cost(c.x(), c.y()), costs::kInscribed) << "trial " << trial;
   }
+}
+
+TEST(CostmapUpdater, MovingObstaclesAreMarkedWhereTheyAreGoing) {
+  OccupancyGrid known(200, 100, 0.05);
+  SimWorld world(known);
+  world.addMovingObstacle(MovingObstacle::constantVelocity("m", Shape::disc({0, 0}, 0.25), {3.0, 2.5}, {0.5, 0.0}));
+  LidarSensor lidar;
+  CostmapUpdater updater(known, smallRobot());  // prediction_time 1 s
+  const Eigen::Vector2d o(3.0, 0.5);            // the disc passes 2 m above the sensor, moving +x
+  updater.integrate(lidar.scan(world, o.x(), o.y(), 0.0, 0.0));
+  Eigen::Vector2d v;
+  EXPECT_FALSE(updater.movingVelocity(0, v));  // one sighting: no velocity yet
+  updater.integrate(lidar.scan(world, o.x(), o.y(), 0.0, 0.2));
+  updater.integrate(lidar.scan(world, o.x(), o.y(), 0.0, 0.4));
+  ASSERT_TRUE(updater.movingVelocity(0, v));
+  EXPECT_NEAR(v.x(), 0.5, 0.1);
+  EXPECT_NEAR(v.y(), 0.0, 0.05);
+  // At t = 0.4 s the disc is at (3.2, 2.5): its visible face near (3.2, 2.25); 1 s of motion ahead
+  // is marked, nothing behind it.
+  const OccupancyGrid b = updater.belief();
+  auto occupiedAt = [&](double x, double y) {
+    int cx, cy;
+    b.worldToCell(x, y, cx, cy);
+    return b.at(cx, cy) == CellState::Occupied;
+  };
+  EXPECT_TRUE(occupiedAt(3.2 + 0.4, 2.25 + 0.03));
+  EXPECT_FALSE(occupiedAt(3.2 - 0.45, 2.25 + 0.03));
+  int ahead = 0;
+  for (const auto& [cx, cy] : updater.movingCells()) ahead += known.cellCenter(cx, cy).x() > 3.2 + 0.55;
+  EXPECT_GT(ahead, 0);
+  for (const auto& [cx, cy] : updater.movingCells()) EXPECT_LT(known.cellCenter(cx, cy).x(), 3.2 + 0.25 + 0.5 + 0.15);
 }

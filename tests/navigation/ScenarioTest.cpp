@@ -51,6 +51,7 @@ moving_obstacles:
   - {name: walker, disc: {radius: 0.3}, start: [3, 3], velocity: [0.2, 0]}
   - {box: {size: [0.6, 0.4], yaw: 0.1}, waypoints: [[1, 6], [9, 6]], speed: 0.5}
 planner: {name: grid_astar, time_limit: 2.5, params: {rho: 10, weight: 1.5}}
+teb: {dt_ref: 0.25, weight_obstacle: 50}
 local_planner:
   horizon_distance: 6
   horizon_time: 8
@@ -82,6 +83,7 @@ seed: 7
   EXPECT_EQ(s.planner.name, "grid_astar");
   EXPECT_EQ(s.planner.params.at("weight"), "1.5");
   EXPECT_DOUBLE_EQ(s.local.horizon_time, 8.0);
+  EXPECT_EQ(s.local.teb.at("dt_ref"), "0.25");
   EXPECT_DOUBLE_EQ(s.local.controller.k_yaw, 2.0);
   EXPECT_NEAR(s.lidar.fov, 1.5 * M_PI, 1e-12);
   EXPECT_EQ(s.lidar.beams, 271);
@@ -165,6 +167,9 @@ TEST(Scenario, ErrorsNameFileFieldAndValue) {
        "got -10"},
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nnavigation: {local_rate: 20, command_rate: 10}\n",
        "navigation.command_rate", "local_rate"},
+      {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nteb: {warp_factor: 9}\n", "teb.warp_factor", "unknown"},
+      {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nteb: {dt_ref: fast}\n", "teb.dt_ref", "fast"},
+      {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nteb: {dt_ref: -0.3}\n", "teb.dt_ref", "-0.3"},
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nlocal_planner: {kind: magic}\n", "local_planner.kind",
        "'magic'"},
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nlocal_planner: {controller: {gain: 1}}\n",

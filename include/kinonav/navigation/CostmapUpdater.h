@@ -9,6 +9,10 @@
 ///   unexpected obstacles appear and removed ones disappear;
 /// - moving: the cells of the latest scan's returns from moving obstacles, replaced by every scan
 ///   (so they clear as soon as they are no longer seen) and never written into the persistent layer.
+///   Each mover's velocity is estimated from the centroid of its returns in consecutive scans, and
+///   its returns are also marked where they will be over the next prediction_time seconds (swept
+///   along the velocity), so that the planners keep clear of where a mover is going, not only of
+///   where it is.
 /// Within one scan all clearing happens before all marking (marks win), as in Nav2. Footprint
 /// clearing (Nav2's footprint_clearing_enabled): the cells the robot's body covers are cleared in
 /// both layers, since nothing but the robot can be there unless it is in collision (which the
@@ -20,6 +24,7 @@
 #include "kinonav/robot/RobotModel.h"
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -34,6 +39,9 @@ struct CostmapUpdaterParams {
   /// The marked cell is the one this far beyond the return point [m] (a return lies on the
   /// obstacle cell's boundary); negative = half a cell.
   double mark_depth = -1.0;
+  /// Moving obstacles are marked along their estimated velocity this far ahead [s]; 0 = only where
+  /// they are now.
+  double prediction_time = 1.0;
 };
 
 class CostmapUpdater {
@@ -41,18 +49,21 @@ public:
   /// Throws InputError on bad parameters (via Costmap).
   CostmapUpdater(OccupancyGrid known, RobotModel robot, CostmapUpdaterParams params = {});
 
-  /// Folds one scan into the belief (marks the costmap stale).
+  /// Folds one scan into the belief (the costmap is stale when a cell changed).
   void integrate(const LaserScan& scan);
   /// Clears every cell whose square overlaps the world-frame \p footprint polygon, in both layers.
   void clearFootprint(const std::vector<Eigen::Vector2d>& footprint);
 
   /// The persistent layer.
   const OccupancyGrid& persistent() const { return persistent_; }
-  /// Cells (cx, cy) currently marked by moving obstacles.
+  /// Cells (cx, cy) currently marked by moving obstacles, predicted motion included (sorted, unique).
   const std::vector<std::pair<int, int>>& movingCells() const { return moving_; }
+  /// Estimated velocity of moving obstacle \p id (LaserScan::source) from the last two scans that
+  /// saw it; false while unknown.
+  bool movingVelocity(int id, Eigen::Vector2d& velocity) const;
   /// Persistent layer with the moving cells marked occupied: what the costmap is built from.
   OccupancyGrid belief() const;
-  /// The costmap of the current belief; rebuilt when a scan changed the belief since the last call.
+  /// The costmap of the current belief; rebuilt only when the belief changed since the last call.
   /// Each rebuild is a new object, so a planner may keep the one it planned on.
   std::shared_ptr<const Costmap> costmap();
   /// Wall time of the last costmap rebuild [s] and the number of rebuilds so far.
@@ -70,6 +81,14 @@ private:
   RobotModel robot_;
   CostmapUpdaterParams params_;
   std::vector<std::pair<int, int>> moving_;
+  /// Per mover seen in the last scan: centroid of its returns, the scan time, the velocity estimate.
+  struct Track {
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+    double stamp = 0.0;
+    Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+    bool hasVelocity = false;
+  };
+  std::map<int, Track> tracks_;
   std::shared_ptr<const Costmap> costmap_;
   bool stale_ = true;
   double lastRebuildSeconds_ = 0.0;

@@ -8,6 +8,7 @@
 #include "kinonav/navigation/NavigatorParams.h"
 #include "kinonav/trajectory/Trajectory.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -24,6 +25,10 @@ struct GlobalPlanResult {
   bool solved = false;       ///< a trajectory reaching the goal (within the planner's tolerance)
   Trajectory trajectory;     ///< times from 0 at the start state
   std::string message;       ///< why it failed, or notes (e.g. "approximate")
+  /// The hard constraint the plan was made with (a centre cost below this); 0 = the planner's
+  /// hardCostThreshold(). A planner may relax it when the robot itself stands where the strict one
+  /// forbids (so that it can leave); the navigator then replans once the robot is clear again.
+  int cost_threshold = 0;
 };
 
 class GlobalPlanner {
@@ -33,6 +38,13 @@ public:
   virtual std::string name() const = 0;
   /// Plans; may throw (the navigator catches everything and stops the robot).
   virtual GlobalPlanResult plan(const GlobalPlanRequest& request) = 0;
+  /// The hard constraint the planner holds its plans to on \p costmap: a centre position is valid
+  /// when its cell cost is below this. The navigator checks the remaining plan with the same value,
+  /// so a fresh plan is never "blocked" on the costmap it was made on.
+  virtual std::uint8_t hardCostThreshold(const Costmap& costmap) const {
+    (void)costmap;
+    return costs::kInscribed;
+  }
 };
 
 }  // namespace kinonav

@@ -8,14 +8,17 @@
 /// Replanning policy (checked every local cycle, first reason wins): no plan yet or a new goal;
 /// the remaining plan is blocked in the current costmap; the robot deviates from the plan by more
 /// than the tolerance; the replan period elapsed. Otherwise the previous plan is reused. "Blocked"
-/// uses the front end's own hard constraint (paper sec. III-C, DoubleIntegratorValidityChecker): a
-/// plan sample whose centre lies on a cell of cost >= blocked_cost (default 253, inscribed), so a
-/// plan the planner just found is never blocked on the costmap it was planned on.
+/// uses the front end's own hard constraint (paper sec. III-C; GlobalPlanner::hardCostThreshold):
+/// a plan sample whose centre lies on a cell of at least that cost, so a plan the planner just
+/// found is never blocked on the costmap it was planned on.
 ///
 /// Safety: every planner call is wrapped; a failure or exception is recorded as an event and the
 /// robot is commanded zero velocity until a later cycle succeeds (a failed periodic or deviation
 /// replan keeps the previous plan while it is not blocked). The navigator never throws from cycle()
 /// or command().
+///
+/// Progress: when the robot has not moved progress_distance within progress_timeout while
+/// navigating (a stalled band, a deadlock), the local planner is reset and the plan replanned.
 ///
 /// Goals: a sequence of poses reached at rest (position, yaw and speed within tolerances), each
 /// held for its dwell time before the next one becomes active.
@@ -36,7 +39,7 @@ namespace kinonav {
 
 /// Something that happened during navigation, for reports.
 struct NavigatorEvent {
-  enum class Kind { Replan, GlobalFailure, LocalFailure, Blocked, Stopped, GoalReached, Arrived };
+  enum class Kind { Replan, GlobalFailure, LocalFailure, Blocked, Stopped, NoProgress, GoalReached, Arrived };
   double t = 0.0;
   Kind kind = Kind::Replan;
   std::string detail;  ///< replan reason, error message, goal index
@@ -123,7 +126,10 @@ private:
   bool needPlan_ = true;  ///< no valid plan for the current goal
   Trajectory plan_;
   double planTime_ = 0.0;
+  int planThreshold_ = costs::kInscribed;  ///< the hard constraint the current plan was made with
   std::size_t progress_ = 0;
+  std::size_t localGoal_ = 0;
+  double progressX_ = 0.0, progressY_ = 0.0, progressT_ = -1.0;  ///< where and when progress was last seen  ///< plan sample the band ends at (kept while far enough ahead)
   double deviation_ = 0.0;
   std::vector<Trajectory> planHistory_;
   std::vector<NavigatorEvent> events_;

@@ -27,6 +27,13 @@ struct NavigationGoal {
 /// plan positions and are timed by TimeParameterization (starting from rest).
 struct GlobalPlannerSettings {
   std::string name = "kinodynamic_astar";
+  /// The hard collision constraint on the robot's centre (paper sec. III-C): "circumscribed" (the
+  /// centre farther than the circumscribed radius plus half a cell diagonal from every obstacle
+  /// cell: the footprint is clear at any heading) or "inscribed" (Nav2's 253: clear of the
+  /// inscribed disc only; the soft cost and the TEB keep the rest of the footprint away).
+  std::string hard_constraint = "circumscribed";
+  /// Extra clearance of the "circumscribed" constraint [m], for tracking errors.
+  double hard_margin = 0.05;
   double time_limit = 1.0;                    ///< wall-clock budget of one plan [s]
   std::map<std::string, std::string> params;  ///< planner parameters, as OMPL ParamSet strings
 };
@@ -46,6 +53,9 @@ struct LocalPlannerSettings {
   std::string kind = "teb";        ///< "teb" (TebLocalPlanner) or "none" (PlanFollower: the plan as is)
   double horizon_distance = 10.0;  ///< length of global trajectory the band covers [m]
   double horizon_time = 0.0;       ///< and at most this long [s]; 0 = no time cap
+  /// The band's end is kept until it is less than horizon_distance - horizon_step ahead, then
+  /// moved to a full horizon ahead [m]; 0 = move it every cycle.
+  double horizon_step = 5.0;
   double time_budget = 0.05;       ///< wall-clock budget of one TEB optimisation [s]
   TebSettings teb;
   ControllerSettings controller;
@@ -57,12 +67,17 @@ struct NavigatorParams {
   double replan_period = 0.0;          ///< replan at least this often [s]; 0 = only on events
   double deviation_tolerance = 0.5;    ///< replan when the robot is farther than this from the plan [m]
   double blocked_check_distance = 0.0; ///< check this much of the remaining plan for blockage [m]; 0 = all
-  /// A plan sample on a costmap cell of at least this Nav2 cost blocks the plan (the front end's
-  /// hard constraint: 253 = the centre within the inscribed radius of an obstacle).
-  int blocked_cost = 253;
+  /// A plan sample on a costmap cell of at least this Nav2 cost blocks the plan; 0 = the global
+  /// planner's own hard constraint (GlobalPlanner::hardCostThreshold).
+  int blocked_cost = 0;
   double goal_tolerance_xy = 0.15;     ///< [m]
   double goal_tolerance_yaw = 0.15;    ///< [rad]
   double goal_tolerance_speed = 0.05;  ///< the robot counts as at rest below this speed [m/s]
+  /// Progress checker (as Nav2's): when the robot has not moved progress_distance [m] within
+  /// progress_timeout [s] while navigating, the local planner starts afresh and the global plan is
+  /// replanned. 0 = off.
+  double progress_timeout = 5.0;
+  double progress_distance = 0.2;
 };
 
 }  // namespace kinonav

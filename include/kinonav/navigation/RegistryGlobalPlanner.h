@@ -7,11 +7,15 @@
 ///   KinodynamicObjective), started at the robot's position AND world-frame velocity, goal at rest.
 ///   Kinodynamic A* also gets the robot's current acceleration, so the new plan joins the executed
 ///   motion smoothly. The path becomes a Trajectory with toTrajectory().
-/// - Geometric planners (grid_astar, rrtstar, ...): SE(2) held to the same hard constraint as the
-///   control problem (the centre's cell cost below 253, inscribed; grid_astar plans on those cells
-///   directly), from the robot's pose; the
+/// - Geometric planners (grid_astar, rrtstar, ...): SE(2) with the centre-cost validity checker
+///   (grid_astar plans on the costmap's cells directly), from the robot's pose; the
 ///   path is timed by TimeParameterization, which starts and ends at rest: a position-only front end
 ///   ignores the robot's velocity (the paper's Fig. 4 point).
+///
+/// Both kinds are held to the same hard constraint on the robot's centre (hardCostThreshold(),
+/// settings.hard_constraint), so that only the front end differs between them. When the robot's
+/// own position violates it, that plan relaxes it just enough for the robot's cell (never closer to
+/// an obstacle than it is now; at most to 253, inscribed) and says so (GlobalPlanResult::cost_threshold).
 ///
 /// Parameters: `rho` and `rho_c` set the control problem's objective (eq. 5, 13) and, like every
 /// other key, are also handed to the planner's ParamSet when it declares them; unknown keys are an
@@ -34,11 +38,16 @@ public:
 
   std::string name() const override { return settings_.name; }
   GlobalPlanResult plan(const GlobalPlanRequest& request) override;
+  /// 253 for "inscribed"; for "circumscribed" the cost of a cell whose centre lies the
+  /// circumscribed radius plus half a cell diagonal plus hard_margin from an obstacle cell's centre (costs fall with
+  /// the distance, so a lower cost means farther). Throws InputError when the costmap's inflation
+  /// radius does not reach that far (the cost there would be 0).
+  std::uint8_t hardCostThreshold(const Costmap& costmap) const override;
   bool isKinodynamic() const { return control_; }
 
 private:
-  GlobalPlanResult planControl(const GlobalPlanRequest& request);
-  GlobalPlanResult planGeometric(const GlobalPlanRequest& request);
+  GlobalPlanResult planControl(const GlobalPlanRequest& request, std::uint8_t threshold);
+  GlobalPlanResult planGeometric(const GlobalPlanRequest& request, std::uint8_t threshold);
 
   RobotModel robot_;
   GlobalPlannerSettings settings_;

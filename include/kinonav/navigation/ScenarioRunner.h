@@ -10,6 +10,7 @@
 #include "kinonav/navigation/RobotBackend.h"
 #include "kinonav/navigation/Scenario.h"
 #include "kinonav/navigation/Simulation.h"
+#include "kinonav/optimization/TebConfig.h"
 
 #include <functional>
 #include <memory>
@@ -45,6 +46,9 @@ struct ScenarioRun {
   std::string backend;
 };
 
+/// The scenario's TEB settings applied to TebConfig's defaults (InputError naming the field), with
+/// local_planner.time_budget as the optimizer's time budget.
+TebConfig tebConfigOf(const Scenario& scenario);
 /// The scenario's global planner from the registry (see RegistryGlobalPlanner).
 std::unique_ptr<GlobalPlanner> makeGlobalPlanner(const Scenario& scenario, const RobotModel& robot);
 /// The scenario's TEB local planner (see TebLocalPlanner).

@@ -60,6 +60,7 @@ struct SimulationReport {
   double length_m = 0.0;          ///< executed path length
   double min_clearance_m = 0.0;   ///< least footprint distance to the true world (capped)
   std::size_t collisions = 0;     ///< separate contacts with the true world (entries into collision)
+  std::vector<TrajectorySample> collision_starts;  ///< the robot's state as each contact began
   double collision_time_s = 0.0;  ///< time spent in contact
   std::size_t replans = 0;        ///< global plans adopted after the first
   std::size_t planner_failures = 0;

@@ -5,11 +5,17 @@
 /// from the estimated state, warm-starting from the previous band (TebOptimizer::replan), against
 /// the latest costmap. The band is handed on resampled every sample_period as a continuous motion.
 ///
+/// Local window: the optimizer's obstacle grid (a distance field with bicubic interpolation) is
+/// built on the part of the costmap around the band only: the start and the reference plus
+/// window_margin, rebuilt when the costmap changes or the band leaves it (its edge counts as an
+/// obstacle for the optimizer, so the margin keeps it beyond the obstacle terms' reach).
+///
 /// Safety check: a band whose footprint (FootprintChecker, exact) collides with the costmap's
 /// obstacles within `safety_horizon` seconds is a failure (the navigator then stops the robot and
 /// the blocked plan is replanned); poses are only checked while the robot itself is clear, so a
 /// robot already touching an inflated obstacle may still move away.
 
+#include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/navigation/LocalPlanner.h"
 #include "kinonav/optimization/TebConfig.h"
 #include "kinonav/optimization/TebOptimizer.h"
@@ -21,7 +27,8 @@ namespace kinonav {
 
 class TebLocalPlanner : public LocalPlanner {
 public:
-  TebLocalPlanner(RobotModel robot, TebConfig config, double samplePeriod = 0.05, double safetyHorizon = 1.5);
+  TebLocalPlanner(RobotModel robot, TebConfig config, double samplePeriod = 0.05, double safetyHorizon = 1.5,
+                  double windowMargin = 2.0);
 
   std::string name() const override;
   LocalPlanResult optimize(const LocalPlanRequest& request) override;
@@ -33,8 +40,12 @@ private:
   TebConfig config_;
   double samplePeriod_;
   double safetyHorizon_;
+  double windowMargin_;
   std::unique_ptr<TebOptimizer> teb_;
-  const Costmap* lastCostmap_ = nullptr;
+  const Costmap* source_ = nullptr;                 ///< the costmap the window was cut from
+  std::shared_ptr<const Costmap> window_;           ///< the local window the optimizer sees
+  Eigen::Vector2d windowLo_ = Eigen::Vector2d::Zero(), windowHi_ = Eigen::Vector2d::Zero();
+  std::unique_ptr<FootprintChecker> checker_;       ///< on the window
 };
 
 }  // namespace kinonav

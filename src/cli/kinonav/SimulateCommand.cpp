@@ -54,6 +54,9 @@ nlohmann::json runJson(const ScenarioRun& run, const std::string& scenarioPath) 
   j["timeout"] = r.timeout;
   j["collisions"] = r.collisions;
   j["collision_time_s"] = r.collision_time_s;
+  nlohmann::json contacts = nlohmann::json::array();
+  for (const auto& c : r.collision_starts) contacts.push_back({{"t", c.t}, {"x", c.x}, {"y", c.y}, {"yaw", c.yaw}});
+  j["collision_events"] = contacts;
   j["total_time_s"] = r.total_time_s;
   j["effort"] = r.effort;
   j["length_m"] = r.length_m;

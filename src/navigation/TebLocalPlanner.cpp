@@ -1,0 +1,109 @@
+#include "kinonav/navigation/TebLocalPlanner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace kinonav {
+
+namespace {
+/// The part of \p costmap's grid inside [lo, hi] (cell-aligned), as a costmap of its own.
+std::shared_ptr<const Costmap> crop(const Costmap& costmap, const RobotModel& robot, const Eigen::Vector2d& lo,
+                                    const Eigen::Vector2d& hi) {
+  const OccupancyGrid& g = costmap.grid();
+  int x0, y0, x1, y1;
+  g.worldToCell(lo.x(), lo.y(), x0, y0);
+  g.worldToCell(hi.x(), hi.y(), x1, y1);
+  x0 = std::clamp(x0, 0, g.width() - 1);
+  x1 = std::clamp(x1, 0, g.width() - 1);
+  y0 = std::clamp(y0, 0, g.height() - 1);
+  y1 = std::clamp(y1, 0, g.height() - 1);
+  OccupancyGrid sub(x1 - x0 + 1, y1 - y0 + 1, g.resolution(), g.originX() + x0 * g.resolution(),
+                    g.originY() + y0 * g.resolution());
+  for (int cy = y0; cy <= y1; ++cy)
+    for (int cx = x0; cx <= x1; ++cx) sub.set(cx - x0, cy - y0, g.at(cx, cy));
+  sub.source = g.source;
+  return std::make_shared<const Costmap>(sub, robot, costmap.params());
+}
+}  // namespace
+
+TebLocalPlanner::TebLocalPlanner(RobotModel robot, TebConfig config, double samplePeriod, double safetyHorizon,
+                                 double windowMargin)
+    : robot_(std::move(robot)),
+      config_(config),
+      samplePeriod_(samplePeriod),
+      safetyHorizon_(safetyHorizon),
+      windowMargin_(windowMargin),
+      teb_(std::make_unique<TebOptimizer>(robot_, config_)) {}
+
+std::string TebLocalPlanner::name() const { return std::string("teb_") + toString(teb_->model()); }
+
+void TebLocalPlanner::reset() {
+  teb_ = std::make_unique<TebOptimizer>(robot_, config_);
+  source_ = nullptr;
+  window_.reset();
+}
+
+LocalPlanResult TebLocalPlanner::optimize(const LocalPlanRequest& r) {
+  LocalPlanResult out;
+  if (r.reference.empty()) {
+    out.message = "empty reference";
+    return out;
+  }
+  // The window the band needs: the start and the reference, with the margin.
+  Eigen::Vector2d lo(r.start.x, r.start.y), hi = lo;
+  for (const auto& s : r.reference.samples()) {
+    lo = lo.cwiseMin(Eigen::Vector2d(s.x, s.y));
+    hi = hi.cwiseMax(Eigen::Vector2d(s.x, s.y));
+  }
+  const Eigen::Vector2d need(windowMargin_, windowMargin_);
+  const bool inside = window_ && (lo - need).cwiseMax(windowLo_) == lo - need && (hi + need).cwiseMin(windowHi_) == hi + need;
+  if (r.costmap.get() != source_ || !inside) {
+    // A new window, half as large again as needed, so that it lasts several cycles.
+    windowLo_ = lo - 1.5 * need;
+    windowHi_ = hi + 1.5 * need;
+    window_ = crop(*r.costmap, robot_, windowLo_, windowHi_);
+    checker_ = std::make_unique<FootprintChecker>(*window_, robot_);
+    teb_->setCostmap(*window_);
+    source_ = r.costmap.get();
+  }
+  TebTask task;
+  Trajectory reference = r.reference;
+  if (r.ends_at_goal) {
+    // The band ends exactly at the goal pose, at rest (the front end stops within its tolerance).
+    TrajectorySample end = reference.back();
+    end.x = r.goal.x;
+    end.y = r.goal.y;
+    end.yaw = r.goal.yaw;
+    end.vx = end.vy = end.wz = end.ax = end.ay = 0.0;
+    if (reference.size() == 1) {
+      end.t = reference.back().t + config_.dt_ref;
+      reference.append(end);
+    } else {
+      reference.samples().back() = end;
+    }
+    task.goal_yaw = r.goal.yaw;
+  }
+  teb_->replan(reference, r.start, task);
+  out.band = teb_->resampled(samplePeriod_);
+  if (out.band.empty()) {
+    out.message = "the optimizer returned no band";
+    return out;
+  }
+  // Safety: the footprint along the first seconds of the band against the costmap's obstacles.
+  if (!checker_->inCollision(r.start.x, r.start.y, r.start.yaw)) {
+    for (const auto& s : out.band.samples()) {
+      if (s.t - r.start.t > safetyHorizon_) break;
+      if (checker_->inCollision(s.x, s.y, s.yaw)) {
+        std::ostringstream os;
+        os << "band collides with the costmap " << s.t - r.start.t << " s ahead at (" << s.x << ", " << s.y << ")";
+        out.message = os.str();
+        return out;
+      }
+    }
+  }
+  out.ok = true;
+  return out;
+}
+
+}  // namespace kinonav
