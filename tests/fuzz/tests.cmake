@@ -8,6 +8,14 @@
 # whose libFuzzer runtime links (Debian: clang + libclang-rt-14-dev), the target and its test
 # are skipped with a message.
 
+# KINONAV_BUILD_FUZZERS=OFF (preset asan) leaves all fuzz targets out: the sanitizer suite
+# builds only libraries, the CLI, plugins and test executables.
+option(KINONAV_BUILD_FUZZERS "Build the libFuzzer targets and their 'fuzz' tests (needs clang++)" ON)
+if(NOT KINONAV_BUILD_FUZZERS)
+  message(STATUS "fuzz: KINONAV_BUILD_FUZZERS is OFF: fuzz targets and tests are skipped")
+  return()
+endif()
+
 set(_fuzz_name fuzz_packet_parser)
 set(_fuzz_sources
   "${PROJECT_SOURCE_DIR}/tests/fuzz/PacketParserFuzz.cpp"

@@ -11,3 +11,11 @@ if(TARGET test_planning)
     KINONAV_TEST_PLUGIN_DIR="${PROJECT_BINARY_DIR}/test-plugins")
   target_link_libraries(test_planning PRIVATE ${CMAKE_DL_LIBS})
 endif()
+
+# The randomized planner property tests on the real maps, with more maps and queries (label long).
+if(TARGET test_planning)
+  add_test(NAME planning.property_sweep COMMAND test_planning --gtest_filter=PlannerProperties.*
+           WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(planning.property_sweep PROPERTIES LABELS long TIMEOUT 3600
+                       ENVIRONMENT KINONAV_PROPERTY_SWEEP=1)
+endif()
