@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(kinonav_test_support STATIC support/TestSupport.cpp)
+add_library(kinonav_test_support STATIC support/TestSupport.cpp support/ProgramRun.cpp)
 target_include_directories(kinonav_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(kinonav_test_support PUBLIC kinonav::common GTest::gtest)
 target_compile_definitions(kinonav_test_support PUBLIC

@@ -5,40 +5,32 @@
 #include "kinonav/planning/DoubleIntegratorGoal.h"
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
 #include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/QueryCheck.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include <cmath>
-#include <sstream>
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
 
 namespace kinonav {
 
-namespace {
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-}  // namespace
-
 ControlSetup makeControlSetup(std::shared_ptr<const Costmap> costmap, const RobotModel& robot,
                               const ControlSetupParams& params) {
   if (!costmap) throw std::invalid_argument("makeControlSetup: no costmap");
   const std::string source = robot.source.empty() ? "robot '" + robot.name + "'" : robot.source;
   if (!(robot.max_vel_x > 0.0) || !std::isfinite(robot.max_vel_x))
-    throw InputError(source, "max_vel_x", "must be > 0 for kinodynamic planning, got " + str(robot.max_vel_x));
+    throw InputError(source, "max_vel_x", "must be > 0 for kinodynamic planning, got " + numberText(robot.max_vel_x));
   if (!(robot.acc_lim_x > 0.0) || !std::isfinite(robot.acc_lim_x))
-    throw InputError(source, "acc_lim_x", "must be > 0 for kinodynamic planning, got " + str(robot.acc_lim_x));
+    throw InputError(source, "acc_lim_x", "must be > 0 for kinodynamic planning, got " + numberText(robot.acc_lim_x));
   const char* ps = "control setup parameters";
-  if (!(params.rho > 0.0) || !std::isfinite(params.rho)) throw InputError(ps, "rho", "must be > 0, got " + str(params.rho));
+  if (!(params.rho > 0.0) || !std::isfinite(params.rho)) throw InputError(ps, "rho", "must be > 0, got " + numberText(params.rho));
   if (!(params.rho_c >= 0.0) || !std::isfinite(params.rho_c))
-    throw InputError(ps, "rho_c", "must be >= 0, got " + str(params.rho_c));
+    throw InputError(ps, "rho_c", "must be >= 0, got " + numberText(params.rho_c));
   if (!(params.propagation_step > 0.0) || !std::isfinite(params.propagation_step))
-    throw InputError(ps, "propagation_step", "must be > 0, got " + str(params.propagation_step));
+    throw InputError(ps, "propagation_step", "must be > 0, got " + numberText(params.propagation_step));
   if (params.min_control_steps < 1 || params.max_control_steps < params.min_control_steps)
     throw InputError(ps, "max_control_steps", "need 1 <= min_control_steps <= max_control_steps");
   if (params.cost_threshold < 1) throw InputError(ps, "cost_threshold", "must be in [1, 255], got 0");
@@ -84,20 +76,12 @@ ControlSetup makeControlSetup(std::shared_ptr<const Costmap> costmap, const Robo
 void ControlSetup::setStartAndGoal(double sx, double sy, double svx, double svy, double gx, double gy,
                                    double positionTolerance, double velocityTolerance,
                                    const std::string& source) const {
-  const OccupancyGrid& grid = costmap->grid();
-  auto inside = [&](double x, double y) { return std::isfinite(x) && std::isfinite(y) && grid.containsPoint(x, y); };
-  const std::string extent = "[" + str(grid.originX()) + ", " + str(grid.originX() + grid.widthMeters()) + "] x [" +
-                             str(grid.originY()) + ", " + str(grid.originY() + grid.heightMeters()) + "]";
-  if (!inside(sx, sy))
-    throw InputError(source, "start", "(" + str(sx) + ", " + str(sy) + ") is outside the map " + extent);
-  if (!inside(gx, gy))
-    throw InputError(source, "goal", "(" + str(gx) + ", " + str(gy) + ") is outside the map " + extent);
+  checkQuery(costmap->grid(), sx, sy, gx, gy, positionTolerance, source);
   // A start above the speed limit is allowed: Kinodynamic A* slows down from it.
   if (!std::isfinite(svx) || !std::isfinite(svy))
-    throw InputError(source, "start velocity", "must be finite, got (" + str(svx) + ", " + str(svy) + ")");
-  if (!(positionTolerance > 0.0)) throw InputError(source, "goal tolerance", "must be > 0, got " + str(positionTolerance));
+    throw InputError(source, "start velocity", "must be finite, got (" + numberText(svx) + ", " + numberText(svy) + ")");
   if (!(velocityTolerance > 0.0))
-    throw InputError(source, "goal velocity tolerance", "must be > 0, got " + str(velocityTolerance));
+    throw InputError(source, "goal velocity tolerance", "must be > 0, got " + numberText(velocityTolerance));
   const oc::SpaceInformationPtr& si = simple->getSpaceInformation();
   ob::ScopedState<ob::RealVectorStateSpace> start(si);
   start[0] = sx;

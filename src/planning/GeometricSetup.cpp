@@ -4,26 +4,18 @@
 #include "kinonav/collision/SE2ValidityChecker.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/planning/GridAStar.h"
+#include "kinonav/planning/QueryCheck.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace kinonav {
-
-namespace {
-std::string str(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-}  // namespace
 
 GeometricSetup makeGeometricSetup(std::shared_ptr<const Costmap> costmap, const RobotModel& robot,
                                   const GeometricSetupParams& params) {
@@ -65,16 +57,9 @@ GeometricSetup makeGeometricSetup(std::shared_ptr<const Costmap> costmap, const 
 
 void GeometricSetup::setStartAndGoal(double sx, double sy, double syaw, double gx, double gy, double gyaw,
                                      double goalTolerance, const std::string& source) const {
-  const OccupancyGrid& grid = costmap->grid();
-  auto inside = [&](double x, double y) { return std::isfinite(x) && std::isfinite(y) && grid.containsPoint(x, y); };
-  const std::string extent = "[" + str(grid.originX()) + ", " + str(grid.originX() + grid.widthMeters()) + "] x [" +
-                             str(grid.originY()) + ", " + str(grid.originY() + grid.heightMeters()) + "]";
-  if (!inside(sx, sy)) throw InputError(source, "start", "(" + str(sx) + ", " + str(sy) + ") is outside the map " + extent);
-  if (!inside(gx, gy)) throw InputError(source, "goal", "(" + str(gx) + ", " + str(gy) + ") is outside the map " + extent);
+  checkQuery(costmap->grid(), sx, sy, gx, gy, goalTolerance, source);
   if (!std::isfinite(syaw) || !std::isfinite(gyaw))
-    throw InputError(source, "yaw", "must be finite, got " + str(syaw) + " and " + str(gyaw));
-  if (!(goalTolerance > 0.0) || !std::isfinite(goalTolerance))
-    throw InputError(source, "goal tolerance", "must be > 0, got " + str(goalTolerance));
+    throw InputError(source, "yaw", "must be finite, got " + numberText(syaw) + " and " + numberText(gyaw));
   const ob::SpaceInformationPtr& si = simple->getSpaceInformation();
   ob::ScopedState<> start(si), goal(si);
   if (space == GeometricSpace::SE2) {

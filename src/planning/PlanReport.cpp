@@ -1,14 +1,19 @@
 #include "kinonav/planning/PlanReport.h"
 
 #include "kinonav/collision/FootprintChecker.h"
+#include "kinonav/planning/GridAStar.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/TrajectoryConversion.h"
+#include "kinonav/planning/TrajectoryMetrics.h"
 
 #include <ompl/base/goals/GoalRegion.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/control/PathControl.h>
 #include <ompl/control/PlannerData.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +22,7 @@
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
+namespace og = ompl::geometric;
 
 namespace kinonav {
 
@@ -30,6 +36,9 @@ std::string reasonFor(ob::PlannerStatus status, const ob::Planner* planner) {
     const SearchTermination t = kastar->lastTermination();
     if (t != SearchTermination::Solved && t != SearchTermination::NotRun) return toString(t);
   }
+  // GridAStar ends its search early only when the grid has no path or time is up.
+  if (status == ob::PlannerStatus::APPROXIMATE_SOLUTION && dynamic_cast<const GridAStar*>(planner) != nullptr)
+    return "goal not reached: unreachable on the grid or time limit";
   switch (ob::PlannerStatus::StatusType(status)) {
     case ob::PlannerStatus::INVALID_START: return "start in collision";
     case ob::PlannerStatus::INVALID_GOAL: return "goal in collision";
@@ -40,28 +49,48 @@ std::string reasonFor(ob::PlannerStatus status, const ob::Planner* planner) {
   }
 }
 
+/// status, reason and planner name, the same for control and geometric solves.
+void setStatus(PlanReport& r, ob::PlannerStatus status, bool haveSolutionPath, const ob::PlannerPtr& planner) {
+  r.planner = planner ? planner->getName() : "";
+  const bool haveSolution = haveSolutionPath && (status == ob::PlannerStatus::EXACT_SOLUTION ||
+                                                 status == ob::PlannerStatus::APPROXIMATE_SOLUTION);
+  r.status = !haveSolution ? "none" : (status == ob::PlannerStatus::EXACT_SOLUTION ? "exact" : "approximate");
+  r.reason = reasonFor(status, planner.get());
+  if (haveSolution && r.status == "exact") r.reason.clear();
+}
+
+/// The size of the planner's graph, its "expansions INTEGER" property when it has one.
+void setGraphSize(PlanReport& r, const ob::PlannerData& data) {
+  r.samples = data.numVertices();
+  const auto it = data.properties.find("expansions INTEGER");
+  if (it != data.properties.end()) r.expansions = std::stoull(it->second);
+}
+
+/// (x, y) of an SE(2) state or the first two values of a real-vector state.
+Eigen::Vector2d planarPoint(const ob::StateSpace& space, const ob::State* s) {
+  if (dynamic_cast<const ob::SE2StateSpace*>(&space) != nullptr) {
+    const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+    return {se2->getX(), se2->getY()};
+  }
+  const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+  return {v[0], v[1]};
+}
+
 }  // namespace
 
 PlanReport makePlanReport(const ControlSetup& setup, ob::PlannerStatus status, double planningTime,
                           const PlanReportOptions& options) {
   oc::SimpleSetup& ss = *setup.simple;
   PlanReport r;
-  r.planner = ss.getPlanner() ? ss.getPlanner()->getName() : "";
   r.planning_time_s = planningTime;
-  const bool haveSolution = ss.haveSolutionPath() &&
-                            (status == ob::PlannerStatus::EXACT_SOLUTION ||
-                             status == ob::PlannerStatus::APPROXIMATE_SOLUTION);
-  r.status = !haveSolution ? "none" : (status == ob::PlannerStatus::EXACT_SOLUTION ? "exact" : "approximate");
-  r.reason = reasonFor(status, ss.getPlanner().get());
-  if (haveSolution && r.status == "exact") r.reason.clear();
+  setStatus(r, status, ss.haveSolutionPath(), ss.getPlanner());
+  const bool haveSolution = r.solved();
 
   // The search tree (and its size) from the planner's data.
   if (ss.getPlanner()) {
     oc::PlannerData data(ss.getSpaceInformation());
     ss.getPlanner()->getPlannerData(data);
-    r.samples = data.numVertices();
-    const auto it = data.properties.find("expansions INTEGER");
-    if (it != data.properties.end()) r.expansions = std::stoull(it->second);
+    setGraphSize(r, data);
     std::vector<unsigned int> out;
     for (unsigned int i = 0; i < data.numVertices() && r.tree.size() < options.max_tree_edges; ++i) {
       out.clear();
@@ -130,7 +159,70 @@ PlanReport makePlanReport(const ControlSetup& setup, ob::PlannerStatus status, d
     clearance = std::min(clearance, c);
   }
   r.min_clearance_m = clearance;
+  r.trajectory_length_m = r.trajectory.length();
   return r;
+}
+
+PlanReport makePlanReport(const GeometricSetup& setup, ob::PlannerStatus status, double planningTime,
+                          const SpeedLimits& limits, const PlanReportOptions& options) {
+  og::SimpleSetup& ss = *setup.simple;
+  PlanReport r;
+  r.planning_time_s = planningTime;
+  setStatus(r, status, ss.haveSolutionPath(), ss.getPlanner());
+  if (ss.getPlanner()) {
+    ob::PlannerData data(ss.getSpaceInformation());
+    ss.getPlanner()->getPlannerData(data);
+    setGraphSize(r, data);
+    const ob::StateSpace& space = *ss.getStateSpace();
+    std::vector<unsigned int> out;
+    for (unsigned int i = 0; i < data.numVertices() && r.tree.size() < options.max_tree_edges; ++i) {
+      out.clear();
+      data.getEdges(i, out);
+      for (unsigned int j : out)
+        r.tree.push_back(
+            {planarPoint(space, data.getVertex(i).getState()), planarPoint(space, data.getVertex(j).getState())});
+    }
+  }
+  if (!r.solved()) return r;
+
+  const og::PathGeometric& path = ss.getSolutionPath();
+  const std::vector<Eigen::Vector2d> points = planarPoints(path);
+  r.length_m = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) r.length_m += (points[i] - points[i - 1]).norm();
+  r.cost = path.cost(ss.getProblemDefinition()->getOptimizationObjective()
+                         ? ss.getProblemDefinition()->getOptimizationObjective()
+                         : std::make_shared<ob::PathLengthOptimizationObjective>(ss.getSpaceInformation()))
+               .value();
+  if (const auto* region = dynamic_cast<const ob::GoalRegion*>(ss.getGoal().get()))
+    r.goal_distance = region->distanceGoal(path.getState(path.getStateCount() - 1));
+
+  TimeParameterizationOptions timing;
+  timing.sample_period = options.sample_dt;
+  r.trajectory = geometricPathTrajectory(path, limits, timing);
+  r.duration_s = r.trajectory.duration();
+  r.trajectory_length_m = r.trajectory.length();
+  // Effort and clearance from ~1 cm samples of the same timing.
+  timing.sample_period = std::min(options.sample_dt, 0.01 / limits.max_speed);
+  const Trajectory fine = geometricPathTrajectory(path, limits, timing);
+  TrajectoryMetricsOptions metrics;
+  metrics.footprint = options.footprint;
+  r.effort = measureTrajectory(fine, *setup.costmap, metrics).effort;
+  double clearance = std::numeric_limits<double>::infinity();
+  for (const TrajectorySample& s : fine.samples()) {
+    const double c = options.footprint != nullptr ? options.footprint->clearance(s.x, s.y, s.yaw, 10.0)
+                                                  : setup.costmap->distance(s.x, s.y);
+    clearance = std::min(clearance, c);
+  }
+  r.min_clearance_m = clearance;
+  return r;
+}
+
+PlanReport solveAndReport(const GeometricSetup& setup, double timeLimit, const SpeedLimits& limits,
+                          const PlanReportOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ob::PlannerStatus status = setup.simple->solve(timeLimit);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return makePlanReport(setup, status, elapsed, limits, options);
 }
 
 PlanReport solveAndReport(const ControlSetup& setup, double timeLimit, const PlanReportOptions& options) {

@@ -3,23 +3,17 @@
 // stderr names the file, field or value at fault, that the run ends within kRunLimitSeconds
 // (killed otherwise), and that nothing was left in the case's --out directory.
 
+#include "ProgramRun.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
 
 namespace kinonav {
@@ -297,58 +291,6 @@ std::string replaceAll(std::string s, const std::string& from, const std::string
   return s;
 }
 
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-struct Outcome {
-  int exitCode = -1;
-  bool timedOut = false;
-  int signal = 0;
-  std::string err;
-  double seconds = 0.0;
-};
-
-Outcome runKinonav(const std::vector<std::string>& args, const std::string& stdoutPath, const std::string& stderrPath) {
-  std::vector<std::string> argvStrings = {KINONAV_CLI};
-  argvStrings.insert(argvStrings.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& s : argvStrings) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int out = ::open(stdoutPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = ::open(stderrPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (out < 0 || err < 0) ::_exit(125);
-    ::dup2(out, 1);
-    ::dup2(err, 2);
-    ::execv(argv[0], argv.data());
-    ::_exit(126);
-  }
-  Outcome o;
-  int status = 0;
-  for (;;) {
-    const pid_t r = ::waitpid(pid, &status, WNOHANG);
-    o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (r == pid) break;
-    if (o.seconds > kRunLimitSeconds) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      o.timedOut = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  if (WIFEXITED(status)) o.exitCode = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) o.signal = WTERMSIG(status);
-  o.err = readAll(stderrPath);
-  return o;
-}
-
 class BadInput : public ::testing::TestWithParam<BadCase> {};
 
 TEST_P(BadInput, ExitsWithMessageAndLeavesNoOutput) {
@@ -368,7 +310,9 @@ TEST_P(BadInput, ExitsWithMessageAndLeavesNoOutput) {
 
   std::vector<std::string> args;
   for (const std::string& a : c.args) args.push_back(replaceAll(replaceAll(a, "{out}", outDir), "{d}", dir.path()));
-  const Outcome o = runKinonav(args, dir.file("stdout.txt"), dir.file("stderr.txt"));
+  std::vector<std::string> argv{KINONAV_CLI};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const test::ProgramResult o = test::runProgram(argv, kRunLimitSeconds, dir.file("stdout.txt"), dir.file("stderr.txt"));
 
   ASSERT_FALSE(o.timedOut) << "killed after " << kRunLimitSeconds << " s";
   ASSERT_EQ(o.signal, 0) << "died of signal " << o.signal << "; stderr:\n" << o.err;

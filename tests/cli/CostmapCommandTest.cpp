@@ -5,15 +5,12 @@
 #include "kinonav/map/MapIO.h"
 #include "kinonav/robot/RobotModel.h"
 
+#include "ProgramRun.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -21,32 +18,14 @@
 namespace kinonav {
 namespace {
 
-struct Result {
-  int exitCode = -1;
-  std::string out;  // stdout and stderr together
-};
-
-Result runCli(const std::string& args) {
-  Result r;
-  const std::string cmd = std::string(KINONAV_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
 std::string sandbox() { return test::sharedMapsDir() + "/ros/tb3_sandbox.yaml"; }
 std::string robotFile() { return test::sourcePath("robots/jueying_mini.yaml"); }
 
 TEST(CostmapCommandTest, QueryMatchesTheLibrary) {
   KINONAV_REQUIRE_SHARED_MAPS();
-  const Result r = runCli("costmap --map " + sandbox() + " --robot " + robotFile() +
+  const test::ProgramResult r = test::runKinonav("costmap --map " + sandbox() + " --robot " + robotFile() +
                           " --query 0.5,-1.2 --inflation-radius 0.6 --cost-scaling 4 --json");
-  ASSERT_EQ(r.exitCode, 0) << r.out;
+  ASSERT_EQ(r.exitCode, 0) << r.output();
   const auto j = nlohmann::json::parse(r.out);
   const OccupancyGrid grid = loadMap(sandbox());
   CostmapParams params;
@@ -68,8 +47,8 @@ TEST(CostmapCommandTest, QueryMatchesTheLibrary) {
 }
 
 TEST(CostmapCommandTest, BareRunUsesTheBundledMapAndRobot) {
-  const Result r = runCli("costmap --json");
-  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const test::ProgramResult r = test::runKinonav("costmap --json");
+  ASSERT_EQ(r.exitCode, 0) << r.output();
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_NE(j["map"].get<std::string>().find("maps/polygon_world_30m.yaml"), std::string::npos);
   EXPECT_NE(j["robot"].get<std::string>().find("robots/jueying_mini.yaml"), std::string::npos);
@@ -78,8 +57,8 @@ TEST(CostmapCommandTest, BareRunUsesTheBundledMapAndRobot) {
 
 TEST(CostmapCommandTest, OutsideQueryIsLethalAndTextSummaryNamesIt) {
   KINONAV_REQUIRE_SHARED_MAPS();
-  const Result r = runCli("costmap --map " + sandbox() + " --robot " + robotFile() + " --query 50,50");
-  ASSERT_EQ(r.exitCode, 0) << r.out;
+  const test::ProgramResult r = test::runKinonav("costmap --map " + sandbox() + " --robot " + robotFile() + " --query 50,50");
+  ASSERT_EQ(r.exitCode, 0) << r.output();
   EXPECT_NE(r.out.find("outside the map"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("cost 254"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("384 x 384 cells"), std::string::npos) << r.out;
@@ -90,8 +69,8 @@ TEST(CostmapCommandTest, WritesPngAndSvg) {
   test::TempDir dir("cli-costmap");
   for (const std::string name : {"sub/costmap.png", "costmap.svg"}) {
     const std::string out = dir.file(name);
-    const Result r = runCli("costmap --map " + sandbox() + " --robot " + robotFile() + " --query 0,0 --out " + out);
-    ASSERT_EQ(r.exitCode, 0) << r.out;
+    const test::ProgramResult r = test::runKinonav("costmap --map " + sandbox() + " --robot " + robotFile() + " --query 0,0 --out " + out);
+    ASSERT_EQ(r.exitCode, 0) << r.output();
     ASSERT_TRUE(std::filesystem::exists(out)) << out;
     EXPECT_GT(std::filesystem::file_size(out), 1000u);
   }
@@ -107,24 +86,24 @@ TEST(CostmapCommandTest, BadInputExitsTwoNamingTheCulprit) {
   KINONAV_REQUIRE_SHARED_MAPS();
   test::TempDir dir("cli-costmap");
   const std::string base = "costmap --map " + sandbox() + " --robot " + robotFile();
-  Result r = runCli(base + " --query 1,x");
+  test::ProgramResult r = test::runKinonav(base + " --query 1,x");
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.out.find("--query"), std::string::npos) << r.out;
-  r = runCli(base + " --query 1");
+  EXPECT_NE(r.err.find("--query"), std::string::npos) << r.err;
+  r = test::runKinonav(base + " --query 1");
   EXPECT_EQ(r.exitCode, 2);
-  r = runCli(base + " --inflation-radius -1");
+  r = test::runKinonav(base + " --inflation-radius -1");
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.out.find("--inflation-radius"), std::string::npos) << r.out;
-  r = runCli(base + " --out " + dir.file("x.bmp"));
+  EXPECT_NE(r.err.find("--inflation-radius"), std::string::npos) << r.err;
+  r = test::runKinonav(base + " --out " + dir.file("x.bmp"));
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.out.find("x.bmp"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("x.bmp"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("x.bmp")));
-  r = runCli("costmap --map " + dir.file("missing.yaml") + " --robot " + robotFile());
+  r = test::runKinonav("costmap --map " + dir.file("missing.yaml") + " --robot " + robotFile());
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.out.find("missing.yaml"), std::string::npos) << r.out;
-  r = runCli(base + " --bogus");
+  EXPECT_NE(r.err.find("missing.yaml"), std::string::npos) << r.err;
+  r = test::runKinonav(base + " --bogus");
   EXPECT_EQ(r.exitCode, 2);
-  r = runCli("costmap --help");
+  r = test::runKinonav("costmap --help");
   EXPECT_EQ(r.exitCode, 0);
   EXPECT_NE(r.out.find("--query"), std::string::npos);
 }

@@ -9,27 +9,23 @@
 #include "kinonav/robot/VelocityLimits.h"
 #include "kinonav/trajectory/Trajectory.h"
 
+#include "ProgramRun.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fcntl.h>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
-
-extern char** environ;
 
 namespace kinonav {
 namespace {
@@ -38,74 +34,9 @@ using bridge::Ipv4Endpoint;
 using bridge::UdpSocket;
 namespace dr = bridge::deeprobotics;
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-/// A child process with stdout and stderr in one file.
-class Process {
-public:
-  Process(const std::vector<std::string>& argv, std::string outPath) : out_(std::move(outPath)) {
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, out_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    if (posix_spawn(&pid_, args[0], &fa, nullptr, args.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&fa);
-  }
-  ~Process() {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
-  }
-  bool started() const { return pid_ > 0; }
-  void signal(int sig) { ::kill(pid_, sig); }
-  /// Exit code, 128 + signal when killed, -1 when still running after \p timeout_s (then killed).
-  int wait(double timeout_s) {
-    const double end = now() + timeout_s;
-    for (;;) {
-      int status = 0;
-      const pid_t r = ::waitpid(pid_, &status, WNOHANG);
-      if (r == pid_) {
-        exited_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      }
-      if (now() > end) {
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, nullptr, 0);
-        exited_ = true;
-        return -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  }
-  /// Waits until the output contains \p text.
-  bool waitForOutput(const std::string& text, double timeout_s) const {
-    const double end = now() + timeout_s;
-    while (now() < end) {
-      if (readFile(out_).find(text) != std::string::npos) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return false;
-  }
-  std::string output() const { return readFile(out_); }
-
-private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  std::string out_;
-};
+using test::ChildProcess;
+using test::readFile;
+using test::steadyNow;
 
 /// A UDP port on 127.0.0.1 free right now (bound, read back, released).
 std::string freePort() {
@@ -210,8 +141,8 @@ protected:
   }();
   std::string robotPort = freePort(), statePort = freePort();
 
-  std::unique_ptr<Process> startSimrobot(const std::string& log) {
-    auto sim = std::make_unique<Process>(
+  std::unique_ptr<ChildProcess> startSimrobot(const std::string& log) {
+    auto sim = std::make_unique<ChildProcess>(
         std::vector<std::string>{KINONAV_SIMROBOT, "--listen", robotPort, "--state-to", statePort, "--robot", robot,
                                  "--log", log, "--timeout-ms", "250", "--duration", "60"},
         dir.file("simrobot.out"));
@@ -228,7 +159,7 @@ protected:
 TEST_F(DriveCommandTest, StreamsTheClampedSignedTrajectoryAtFiftyHertzAndStopsSafely) {
   const std::string log = dir.file("commands.csv");
   auto sim = startSimrobot(log);
-  Process drive(driveArgs(trajectory), dir.file("drive.out"));
+  ChildProcess drive(driveArgs(trajectory), dir.file("drive.out"));
   ASSERT_EQ(drive.wait(30.0), 0) << drive.output();
   sim->signal(SIGTERM);
   ASSERT_EQ(sim->wait(10.0), 0) << sim->output();
@@ -316,14 +247,14 @@ TEST_F(DriveCommandTest, OdometryFeedbackEndsNearTheGoal) {
   }
   const std::string path = dir.file("line.csv");
   line.writeCsv(path);
-  auto sim = std::make_unique<Process>(
+  auto sim = std::make_unique<ChildProcess>(
       std::vector<std::string>{KINONAV_SIMROBOT, "--listen", robotPort, "--state-to", statePort, "--robot", robot,
                                "--noise", "0.05", "--seed", "3", "--duration", "60"},
       dir.file("simrobot.out"));
   ASSERT_TRUE(sim->waitForOutput("listening on", 10.0)) << sim->output();
   auto args = driveArgs(path);
   args.insert(args.end(), {"--feedback", "odometry", "--settle", "1.5"});
-  Process drive(args, dir.file("drive.out"));
+  ChildProcess drive(args, dir.file("drive.out"));
   ASSERT_EQ(drive.wait(30.0), 0) << drive.output();
   const std::string out = drive.output();
   const auto j = nlohmann::json::parse(out.substr(out.find('{')));
@@ -339,15 +270,15 @@ TEST_F(DriveCommandTest, OdometryFeedbackEndsNearTheGoal) {
 TEST_F(DriveCommandTest, KilledBridgeLeavesTheRobotToItsOwnTimeout) {
   const std::string log = dir.file("commands.csv");
   auto sim = startSimrobot(log);
-  Process drive(driveArgs(trajectory), dir.file("drive.out"));
+  ChildProcess drive(driveArgs(trajectory), dir.file("drive.out"));
   std::this_thread::sleep_for(std::chrono::milliseconds(800));  // inside segment A
   drive.signal(SIGKILL);                                           // no zeros, no manual mode
   EXPECT_EQ(drive.wait(5.0), 128 + SIGKILL);
   // Listen on the dead bridge's state port: the robot's body velocity decays to zero.
   UdpSocket state(Ipv4Endpoint::parse(statePort));
   double vx = 1.0;
-  const double end = now() + 3.0;
-  while (now() < end && std::fabs(vx) > 1e-3) {
+  const double end = steadyNow() + 3.0;
+  while (steadyNow() < end && std::fabs(vx) > 1e-3) {
     state.waitReadable(50000000);
     std::uint8_t b[256];
     long n;
@@ -374,7 +305,7 @@ TEST_F(DriveCommandTest, KilledBridgeLeavesTheRobotToItsOwnTimeout) {
 TEST_F(DriveCommandTest, SigintStopsTheRobotWithZerosAndManualMode) {
   const std::string log = dir.file("commands.csv");
   auto sim = startSimrobot(log);
-  Process drive(driveArgs(trajectory), dir.file("drive.out"));
+  ChildProcess drive(driveArgs(trajectory), dir.file("drive.out"));
   std::this_thread::sleep_for(std::chrono::milliseconds(800));
   drive.signal(SIGINT);
   EXPECT_EQ(drive.wait(5.0), 1) << drive.output();
@@ -426,12 +357,12 @@ TEST_F(DriveCommandTest, BadInputExitsTwoNamingTheCulprit) {
       if (it != args.end() && i + 1 < c.args.size()) *(it + 1) = c.args[i + 1];
       else args.insert(args.end(), c.args.begin() + i, c.args.begin() + i + std::min<std::size_t>(2, c.args.size() - i));
     }
-    Process p(args, dir.file("bad.out"));
+    ChildProcess p(args, dir.file("bad.out"));
     EXPECT_EQ(p.wait(10.0), 2) << c.expected << "\n" << p.output();
     EXPECT_NE(p.output().find(c.expected), std::string::npos) << "expected '" << c.expected << "' in:\n" << p.output();
   }
   // Missing required options.
-  Process bare({KINONAV_CLI, "drive"}, dir.file("bare.out"));
+  ChildProcess bare({KINONAV_CLI, "drive"}, dir.file("bare.out"));
   EXPECT_EQ(bare.wait(10.0), 2);
   EXPECT_NE(bare.output().find("--trajectory"), std::string::npos) << bare.output();
   // The simulated robot checks its options the same way.
@@ -441,7 +372,7 @@ TEST_F(DriveCommandTest, BadInputExitsTwoNamingTheCulprit) {
                                             {{"--log", dir.file("no/such/dir/log.csv")}, "does not exist"}}) {
     std::vector<std::string> args = {KINONAV_SIMROBOT, "--duration", "1"};
     args.insert(args.end(), c.args.begin(), c.args.end());
-    Process p(args, dir.file("badsim.out"));
+    ChildProcess p(args, dir.file("badsim.out"));
     EXPECT_EQ(p.wait(10.0), 2) << p.output();
     EXPECT_NE(p.output().find(c.expected), std::string::npos) << p.output();
     EXPECT_NE(p.output().find("kinonav-simrobot"), std::string::npos) << p.output();
@@ -451,7 +382,7 @@ TEST_F(DriveCommandTest, BadInputExitsTwoNamingTheCulprit) {
 TEST_F(DriveCommandTest, FeedbackWithoutARobotFailsCleanly) {
   auto args = driveArgs(trajectory);
   args.insert(args.end(), {"--feedback", "odometry", "--wait-odometry", "0.3"});
-  Process p(args, dir.file("nobody.out"));
+  ChildProcess p(args, dir.file("nobody.out"));
   EXPECT_EQ(p.wait(10.0), 1) << p.output();
   EXPECT_NE(p.output().find("no odometry"), std::string::npos) << p.output();
 }

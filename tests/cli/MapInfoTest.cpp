@@ -4,16 +4,12 @@
 #include "kinonav/map/MapIO.h"
 #include "kinonav/map/PolygonWorldGenerator.h"
 
+#include "ProgramRun.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -21,34 +17,6 @@
 
 namespace kinonav {
 namespace {
-
-struct CliRun {
-  int exitCode = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-CliRun runCli(const std::string& args) {
-  static int counter = 0;
-  const std::string errFile = std::string(KINONAV_BINARY_DIR) + "/test-tmp/mapinfo-stderr-" +
-                              std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  std::filesystem::create_directories(std::filesystem::path(errFile).parent_path());
-  CliRun r;
-  const std::string cmd = std::string(KINONAV_CLI) + " " + args + " 2>" + errFile;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream e(errFile);
-  std::stringstream ss;
-  ss << e.rdbuf();
-  r.err = ss.str();
-  std::filesystem::remove(errFile);
-  return r;
-}
 
 std::string fileBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -58,7 +26,7 @@ std::string fileBytes(const std::string& path) {
 }
 
 TEST(MapInfoCommand, DefaultMapJson) {
-  const CliRun r = runCli("map-info --json");
+  const test::ProgramResult r = test::runKinonav("map-info --json");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const OccupancyGrid g = loadMap(test::sourcePath("maps/polygon_world_30m.yaml"));
@@ -75,7 +43,7 @@ TEST(MapInfoCommand, DefaultMapJson) {
 TEST(MapInfoCommand, SharedRosAndMovingAiMaps) {
   KINONAV_REQUIRE_SHARED_MAPS();
   const std::string root = test::sharedMapsDir();
-  const CliRun w = runCli("map-info --map " + root + "/ros/warehouse.yaml --json");
+  const test::ProgramResult w = test::runKinonav("map-info --map " + root + "/ros/warehouse.yaml --json");
   ASSERT_EQ(w.exitCode, 0) << w.err;
   const auto j = nlohmann::json::parse(w.out);
   EXPECT_EQ(j["width"].get<int>(), 1006);
@@ -88,7 +56,7 @@ TEST(MapInfoCommand, SharedRosAndMovingAiMaps) {
   EXPECT_EQ(j["occupied"].get<std::size_t>(), 30951u);
   EXPECT_EQ(j["unknown"].get<std::size_t>(), 230801u);
 
-  const CliRun m = runCli("map-info --map " + root + "/movingai/random-32-32-10.map --resolution 0.5 --json");
+  const test::ProgramResult m = test::runKinonav("map-info --map " + root + "/movingai/random-32-32-10.map --resolution 0.5 --json");
   ASSERT_EQ(m.exitCode, 0) << m.err;
   const auto k = nlohmann::json::parse(m.out);
   EXPECT_EQ(k["width"].get<int>(), 32);
@@ -96,7 +64,7 @@ TEST(MapInfoCommand, SharedRosAndMovingAiMaps) {
   EXPECT_EQ(k["free"].get<std::size_t>(), 922u);
   EXPECT_EQ(k["occupied"].get<std::size_t>(), 102u);
 
-  const CliRun text = runCli("map-info --map " + root + "/ros/tb3_sandbox.yaml");
+  const test::ProgramResult text = test::runKinonav("map-info --map " + root + "/ros/tb3_sandbox.yaml");
   ASSERT_EQ(text.exitCode, 0) << text.err;
   EXPECT_NE(text.out.find("384 x 384 cells of 0.05 m"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("origin (-10, -10, 0)"), std::string::npos) << text.out;
@@ -105,28 +73,28 @@ TEST(MapInfoCommand, SharedRosAndMovingAiMaps) {
 
 TEST(MapInfoCommand, BadInputExitsTwoNamingTheCulprit) {
   test::TempDir dir("mapinfo");
-  const CliRun missing = runCli("map-info --map " + dir.file("nope.yaml"));
+  const test::ProgramResult missing = test::runKinonav("map-info --map " + dir.file("nope.yaml"));
   EXPECT_EQ(missing.exitCode, 2);
   EXPECT_NE(missing.err.find(dir.file("nope.yaml")), std::string::npos) << missing.err;
 
   dir.write("m.pgm", "P5\n2 1\n255\n\x00\xfe");
   const std::string bad = dir.write("bad.yaml", "image: m.pgm\nresolution: -1\norigin: [0, 0, 0]\nnegate: 0\n"
                                                 "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
-  const CliRun badRes = runCli("map-info --map " + bad);
+  const test::ProgramResult badRes = test::runKinonav("map-info --map " + bad);
   EXPECT_EQ(badRes.exitCode, 2);
   EXPECT_NE(badRes.err.find("bad.yaml"), std::string::npos) << badRes.err;
   EXPECT_NE(badRes.err.find("field 'resolution'"), std::string::npos) << badRes.err;
   EXPECT_TRUE(badRes.out.empty()) << badRes.out;
 
-  const CliRun unknownOption = runCli("map-info --colour red");
+  const test::ProgramResult unknownOption = test::runKinonav("map-info --colour red");
   EXPECT_EQ(unknownOption.exitCode, 2);
   EXPECT_NE(unknownOption.err.find("--colour"), std::string::npos) << unknownOption.err;
 
-  const CliRun resolutionForRos = runCli("map-info --resolution 0.1");
+  const test::ProgramResult resolutionForRos = test::runKinonav("map-info --resolution 0.1");
   EXPECT_EQ(resolutionForRos.exitCode, 2);
   EXPECT_NE(resolutionForRos.err.find("--resolution"), std::string::npos) << resolutionForRos.err;
 
-  const CliRun help = runCli("map-info --help");
+  const test::ProgramResult help = test::runKinonav("map-info --help");
   EXPECT_EQ(help.exitCode, 0);
   EXPECT_NE(help.out.find("--map FILE"), std::string::npos);
 }
@@ -135,9 +103,9 @@ TEST(MakeMapCommand, WritesTheGeneratorsMapReproducibly) {
   test::TempDir dir("makemap");
   const std::string a = dir.file("a.yaml"), b = dir.file("b.yaml");
   const std::string opts = " --seed 5 --size 12 --obstacles 9 --min-gap 1.0 --max-radius 1.5";
-  const CliRun ra = runCli("make-map --out " + a + opts + " --json");
+  const test::ProgramResult ra = test::runKinonav("make-map --out " + a + opts + " --json");
   ASSERT_EQ(ra.exitCode, 0) << ra.err;
-  const CliRun rb = runCli("make-map --out " + b + opts + " --png " + dir.file("b.png"));
+  const test::ProgramResult rb = test::runKinonav("make-map --out " + b + opts + " --png " + dir.file("b.png"));
   ASSERT_EQ(rb.exitCode, 0) << rb.err;
   EXPECT_NE(rb.out.find("one connected free region"), std::string::npos) << rb.out;
   const std::string pa = fileBytes(dir.file("a.pgm")), pb = fileBytes(dir.file("b.pgm"));
@@ -160,13 +128,13 @@ TEST(MakeMapCommand, WritesTheGeneratorsMapReproducibly) {
   EXPECT_EQ(j["free_components"].get<int>(), 1);
   EXPECT_NE(fileBytes(a).find("# regenerate: kinonav make-map --out " + a + opts), std::string::npos) << fileBytes(a);
 
-  const CliRun badGap = runCli("make-map --out " + dir.file("c.yaml") + " --min-gap 0.01");
+  const test::ProgramResult badGap = test::runKinonav("make-map --out " + dir.file("c.yaml") + " --min-gap 0.01");
   EXPECT_EQ(badGap.exitCode, 2);
   EXPECT_NE(badGap.err.find("min_gap"), std::string::npos) << badGap.err;
-  const CliRun badDir = runCli("make-map --out " + dir.file("no/such/dir/c.yaml"));
+  const test::ProgramResult badDir = test::runKinonav("make-map --out " + dir.file("no/such/dir/c.yaml"));
   EXPECT_EQ(badDir.exitCode, 2);
   EXPECT_NE(badDir.err.find("no/such/dir/c.yaml"), std::string::npos) << badDir.err;
-  const CliRun noOut = runCli("make-map --seed 1");
+  const test::ProgramResult noOut = test::runKinonav("make-map --seed 1");
   EXPECT_EQ(noOut.exitCode, 2);
   EXPECT_NE(noOut.err.find("--out"), std::string::npos) << noOut.err;
   EXPECT_FALSE(std::filesystem::exists(dir.file("c.yaml")));

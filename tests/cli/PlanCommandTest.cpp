@@ -6,51 +6,23 @@
 #include "kinonav/robot/RobotModel.h"
 #include "kinonav/trajectory/Trajectory.h"
 
+#include "ProgramRun.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace kinonav {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliRun {
-  int exitCode = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-CliRun runCli(const std::string& args) {
-  static int counter = 0;
-  const std::string errFile = std::string(KINONAV_BINARY_DIR) + "/test-tmp/plan-stderr-" + std::to_string(::getpid()) +
-                              "-" + std::to_string(counter++);
-  fs::create_directories(fs::path(errFile).parent_path());
-  CliRun r;
-  const std::string cmd = std::string(KINONAV_CLI) + " " + args + " 2>" + errFile;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(errFile);
-  r.err.assign(std::istreambuf_iterator<char>(err), std::istreambuf_iterator<char>());
-  fs::remove(errFile);
-  return r;
-}
 
 /// A 12 m x 8 m room map with a wall and a closed box, saved as ROS YAML + PGM.
 std::string roomMap(const test::TempDir& dir) {
@@ -73,7 +45,7 @@ std::string robotFile() { return test::sourcePath("robots/jueying_mini.yaml"); }
 
 TEST(PlanCommandTest, BareRunPlansTheDemoAndWritesEveryOutput) {
   test::TempDir dir("cli-plan");
-  const CliRun r = runCli("plan --out " + dir.path());
+  const test::ProgramResult r = test::runKinonav("plan --out " + dir.path());
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("exact"), std::string::npos) << r.out;
   for (const char* f : {"trajectory.csv", "plan.json", "plan.png", "plan.svg"})
@@ -117,7 +89,7 @@ TEST(PlanCommandTest, BareRunPlansTheDemoAndWritesEveryOutput) {
 TEST(PlanCommandTest, JsonGoesToStdout) {
   test::TempDir dir("cli-plan-json");
   const std::string map = roomMap(dir);
-  const CliRun r = runCli("plan --map " + map + " --robot " + robotFile() + " --start 1,1 --goal 3,6.5 --json");
+  const test::ProgramResult r = test::runKinonav("plan --map " + map + " --robot " + robotFile() + " --start 1,1 --goal 3,6.5 --json");
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "exact");
@@ -128,7 +100,7 @@ TEST(PlanCommandTest, JsonGoesToStdout) {
 TEST(PlanCommandTest, MovingStartWithYaw) {
   test::TempDir dir("cli-plan-moving");
   const std::string map = roomMap(dir);
-  const CliRun r = runCli("plan --map " + map + " --robot " + robotFile() +
+  const test::ProgramResult r = test::runKinonav("plan --map " + map + " --robot " + robotFile() +
                           " --start 1,1,0.5,0.3,0.2 --goal 3,6.5,1.57 --out " + dir.path() + " --json");
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   const Trajectory traj = Trajectory::readCsv(dir.file("trajectory.csv"));
@@ -142,15 +114,15 @@ TEST(PlanCommandTest, NoSolutionExitsThreeWithTheReason) {
   test::TempDir dir("cli-plan-none");
   const std::string map = roomMap(dir);
   const std::string base = "plan --map " + map + " --robot " + robotFile();
-  CliRun r = runCli(base + " --start 5.2,2 --goal 3,6.5 --out " + dir.file("a"));
+  test::ProgramResult r = test::runKinonav(base + " --start 5.2,2 --goal 3,6.5 --out " + dir.file("a"));
   EXPECT_EQ(r.exitCode, 3) << r.out << r.err;
   EXPECT_NE(r.err.find("start in collision"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("a/plan.json")));
-  r = runCli(base + " --start 1,1 --goal 5.2,2");
+  r = test::runKinonav(base + " --start 1,1 --goal 5.2,2");
   EXPECT_EQ(r.exitCode, 3);
   EXPECT_NE(r.err.find("goal in collision"), std::string::npos) << r.err;
   // Inside the closed box: the search runs dry; the approximate path is still written.
-  r = runCli(base + " --start 1,1 --goal 10,3.5 --time-limit 30 --out " + dir.file("b"));
+  r = test::runKinonav(base + " --start 1,1 --goal 10,3.5 --time-limit 30 --out " + dir.file("b"));
   EXPECT_EQ(r.exitCode, 3) << r.out << r.err;
   EXPECT_NE(r.err.find("goal unreachable"), std::string::npos) << r.err;
   ASSERT_TRUE(fs::exists(dir.file("b/plan.json")));
@@ -161,7 +133,7 @@ TEST(PlanCommandTest, NoSolutionExitsThreeWithTheReason) {
 TEST(PlanCommandTest, TimeLimitIsReported) {
   KINONAV_REQUIRE_SHARED_MAPS();
   // An admissible, slow configuration across a large office with a 5 ms budget.
-  const CliRun r = runCli("plan --map " + test::sharedMapsDir() + "/ros/willow-full-0.05.yaml --robot " + robotFile() +
+  const test::ProgramResult r = test::runKinonav("plan --map " + test::sharedMapsDir() + "/ros/willow-full-0.05.yaml --robot " + robotFile() +
                           " --start 12,20 --goal 48,12 --time-limit 0.005 --param lambda_heuristic=1"
                           " --param obstacle_heuristic=0 --json");
   EXPECT_EQ(r.exitCode, 3) << r.out << r.err;
@@ -173,7 +145,7 @@ TEST(PlanCommandTest, TimeLimitIsReported) {
 TEST(PlanCommandTest, TebRefinesThePlanThroughAViaPoint) {
   test::TempDir dir("cli-plan-teb");
   const std::string map = roomMap(dir);
-  const CliRun r = runCli("plan --map " + map + " --robot " + robotFile() +
+  const test::ProgramResult r = test::runKinonav("plan --map " + map + " --robot " + robotFile() +
                           " --start 1,1,0 --goal 3,6.5 --optimize teb --via 2.5,4,1.57,1 --out " + dir.path() + " --json");
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -198,6 +170,109 @@ TEST(PlanCommandTest, TebRefinesThePlanThroughAViaPoint) {
   EXPECT_GE(held, 0.9);       // for its 1 s
 }
 
+/// One line of a MovingAI scenario file.
+struct ScenarioLine {
+  int height = 0, sx = 0, sy = 0, gx = 0, gy = 0;
+  double optimal = 0.0;
+};
+
+std::vector<ScenarioLine> readScenario(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // "version 1"
+  std::vector<ScenarioLine> out;
+  while (std::getline(in, line)) {
+    std::istringstream ss(line);
+    ScenarioLine l;
+    int bucket = 0, width = 0;
+    std::string map;
+    if (ss >> bucket >> map >> width >> l.height >> l.sx >> l.sy >> l.gx >> l.gy >> l.optimal) out.push_back(l);
+  }
+  return out;
+}
+
+/// The world point of MovingAI cell (x, y): 1 m cells, row 0 at the top.
+std::string cellCentre(int x, int y, int height) {
+  std::ostringstream s;
+  s.precision(17);
+  s << x + 0.5 << "," << height - y - 0.5;
+  return s.str();
+}
+
+TEST(PlanCommandTest, GridAStarFromTheCliMatchesMovingAiOptimalLengths) {
+  KINONAV_REQUIRE_SHARED_MAPS();
+  const std::string dir = test::sharedMapsDir() + "/movingai/";
+  const std::vector<ScenarioLine> lines = readScenario(dir + "random-32-32-10-random-1.scen");
+  ASSERT_EQ(lines.size(), 461u);
+  const RobotModel point = RobotModel::fromYaml(test::sourcePath("robots/point.yaml"));
+  const OccupancyGrid grid = loadMap(dir + "random-32-32-10.map");
+  // Eight lines spread over the file (short to long), and the file's last one.
+  std::vector<std::size_t> picks;
+  for (std::size_t k = 0; k < lines.size(); k += 57) picks.push_back(k);
+  picks.push_back(lines.size() - 1);
+  for (const std::size_t k : picks) {
+    const ScenarioLine& l = lines[k];
+    test::TempDir out("cli-plan-grid");
+    const std::string start = cellCentre(l.sx, l.sy, l.height), goal = cellCentre(l.gx, l.gy, l.height);
+    const test::ProgramResult r =
+        test::runKinonav("plan --planner grid_astar --robot " + test::sourcePath("robots/point.yaml") + " --map " + dir +
+                         "random-32-32-10.map --start " + start + " --goal " + goal + " --out " + out.path());
+    ASSERT_EQ(r.exitCode, 0) << "line " << k + 2 << ": " << r.out << r.err;
+    for (const char* f : {"trajectory.csv", "plan.json", "plan.png", "plan.svg"})
+      EXPECT_TRUE(fs::exists(out.file(f)) && fs::file_size(out.file(f)) > 0) << f;
+    std::ifstream in(out.file("plan.json"));
+    const auto j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["status"], "exact");
+    EXPECT_EQ(j["planner"], "grid_astar");
+    EXPECT_NEAR(j["length_m"].get<double>(), l.optimal, 1e-6 * l.optimal) << "line " << k + 2 << ": " << start << " -> " << goal;
+    EXPECT_GT(j["expansions"].get<int>(), 0);
+    // The timed trajectory: from the start to the goal at rest, within the point robot's limits
+    // (heading along the path: speed <= max_vel_x, yaw rate <= max_vel_theta), on free cells; its
+    // blended corners make it at most as long as the grid path.
+    const Trajectory traj = Trajectory::readCsv(out.file("trajectory.csv"));
+    ASSERT_GE(traj.size(), 2u);
+    EXPECT_NEAR(traj.front().x, l.sx + 0.5, 1e-9);
+    EXPECT_NEAR(traj.front().y, l.height - l.sy - 0.5, 1e-9);
+    EXPECT_NEAR(traj.back().x, l.gx + 0.5, 1e-9);
+    EXPECT_NEAR(traj.back().y, l.height - l.gy - 0.5, 1e-9);
+    EXPECT_NEAR(std::hypot(traj.back().vx, traj.back().vy), 0.0, 1e-9);
+    EXPECT_NEAR(traj.duration(), j["duration_s"].get<double>(), 1e-6);
+    EXPECT_LE(j["trajectory_length_m"].get<double>(), j["length_m"].get<double>() + 1e-9);
+    EXPECT_NEAR(traj.length(), j["trajectory_length_m"].get<double>(), 1e-6 * l.optimal + 0.01);
+    for (const auto& s : traj.samples()) {
+      EXPECT_LE(std::hypot(s.vx, s.vy), point.max_vel_x + 1e-6) << "t " << s.t;
+      EXPECT_LE(std::fabs(s.wz), point.max_vel_theta + 1e-6) << "t " << s.t;
+      int cx = 0, cy = 0;
+      ASSERT_TRUE(grid.worldToCell(s.x, s.y, cx, cy));
+      EXPECT_NE(grid.at(cx, cy), CellState::Occupied) << "t " << s.t << " at " << s.x << "," << s.y;
+    }
+  }
+}
+
+TEST(PlanCommandTest, GeometricPlannersOnSe2AndTheirBadInput) {
+  test::TempDir dir("cli-plan-se2");
+  const std::string map = roomMap(dir);
+  const std::string base = "plan --map " + map + " --robot " + robotFile();
+  const test::ProgramResult r =
+      test::runKinonav(base + " --planner grid_astar --space se2 --start 1,1,0 --goal 3,6.5,1.57 --json");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "exact");
+  EXPECT_GT(j["length_m"].get<double>(), std::hypot(2.0, 5.5) - 1e-9);
+  struct Case {
+    std::string args, expect;
+  };
+  for (const Case& c : {Case{" --planner grid_astar --space sphere --start 1,1 --goal 3,3", "--space"},
+                        Case{" --planner kinodynamic_astar --space se2 --start 1,1 --goal 3,3", "--space"},
+                        Case{" --planner grid_astar --start 1,1,0,0.5,0 --goal 3,3", "--start"},
+                        Case{" --planner grid_astar --start 1,1 --goal 3,3 --optimize teb --via 2,2", "--via"},
+                        Case{" --planner grid_astar --start 1,1 --goal 3,3 --param tau=1", "tau"}}) {
+    const test::ProgramResult bad = test::runKinonav(base + c.args);
+    EXPECT_EQ(bad.exitCode, 2) << c.args << "\n" << bad.out << bad.err;
+    EXPECT_NE(bad.err.find(c.expect), std::string::npos) << c.args << ": " << bad.err;
+  }
+}
+
 TEST(PlanCommandTest, BadInputExitsTwoNamingIt) {
   test::TempDir dir("cli-plan-bad");
   const std::string map = roomMap(dir);
@@ -217,11 +292,11 @@ TEST(PlanCommandTest, BadInputExitsTwoNamingIt) {
                         Case{" --start 1,1 --goal 3,3 --optimize teb --model tank", "--model"},
                         Case{" --start 1,1 --goal 3,3 --optimize teb --teb-param dt_ref=-1", "dt_ref"},
                         Case{" --start 1,1 --goal 3,3 --optimize teb --teb-param nope=1", "nope"}}) {
-    const CliRun r = runCli(base + c.args);
+    const test::ProgramResult r = test::runKinonav(base + c.args);
     EXPECT_EQ(r.exitCode, 2) << c.args << "\n" << r.out << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << ": " << r.err;
   }
-  const CliRun missing = runCli("plan --map " + dir.file("none.yaml") + " --start 1,1 --goal 3,3");
+  const test::ProgramResult missing = test::runKinonav("plan --map " + dir.file("none.yaml") + " --start 1,1 --goal 3,3");
   EXPECT_EQ(missing.exitCode, 2);
   EXPECT_NE(missing.err.find("none.yaml"), std::string::npos) << missing.err;
 }

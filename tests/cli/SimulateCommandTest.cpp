@@ -5,94 +5,27 @@
 #include "kinonav/bridge/UdpSocket.h"
 #include "kinonav/trajectory/Trajectory.h"
 
+#include "ProgramRun.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <thread>
 #include <vector>
-
-extern char** environ;
 
 namespace kinonav {
 namespace {
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
-
-/// A child process with stdout and stderr in one file.
-class Process {
-public:
-  Process(const std::vector<std::string>& argv, std::string outPath) : out_(std::move(outPath)) {
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, out_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&fa, 1, 2);
-    if (posix_spawn(&pid_, args[0], &fa, nullptr, args.data(), environ) != 0) pid_ = -1;
-    posix_spawn_file_actions_destroy(&fa);
-  }
-  ~Process() {
-    if (pid_ > 0 && !exited_) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, nullptr, 0);
-    }
-  }
-  void signal(int sig) { ::kill(pid_, sig); }
-  /// Exit code, 128 + signal when killed, -1 when still running after \p timeout_s (then killed).
-  int wait(double timeout_s) {
-    const double end = now() + timeout_s;
-    for (;;) {
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        exited_ = true;
-        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      }
-      if (now() > end) {
-        ::kill(pid_, SIGKILL);
-        ::waitpid(pid_, nullptr, 0);
-        exited_ = true;
-        return -1;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  }
-  bool waitForOutput(const std::string& text, double timeout_s) const {
-    const double end = now() + timeout_s;
-    while (now() < end) {
-      if (readFile(out_).find(text) != std::string::npos) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    return false;
-  }
-  std::string output() const { return readFile(out_); }
-
-private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  std::string out_;
-};
+using test::ChildProcess;
+using test::readFile;
 
 std::string freePort() {
   bridge::UdpSocket s(bridge::Ipv4Endpoint::loopback(0));
@@ -112,7 +45,7 @@ std::string shortScenario(const test::TempDir& dir) {
 int runSimulate(const std::vector<std::string>& args, const std::string& outFile, double timeout = 120.0) {
   std::vector<std::string> argv{KINONAV_CLI, "simulate"};
   argv.insert(argv.end(), args.begin(), args.end());
-  Process p(argv, outFile);
+  ChildProcess p(argv, outFile);
   return p.wait(timeout);
 }
 
@@ -145,7 +78,7 @@ TEST(SimulateCommand, ShortScenarioWritesEverything) {
 TEST(SimulateCommand, BridgeDrivesSimrobotOverLoopback) {
   test::TempDir dir("simulate-bridge");
   const std::string robotPort = freePort(), statePort = freePort();
-  Process robot({KINONAV_SIMROBOT, "--listen", robotPort, "--state-to", statePort, "--robot",
+  ChildProcess robot({KINONAV_SIMROBOT, "--listen", robotPort, "--state-to", statePort, "--robot",
                  test::sourcePath("robots/jueying_mini.yaml")},
                 dir.file("simrobot.out"));
   ASSERT_TRUE(robot.waitForOutput("listening on", 10.0)) << robot.output();

@@ -4,6 +4,8 @@
 /// CLI (`kinonav plan`), the benchmark harness and the navigation loop share.
 
 #include "kinonav/planning/ControlSetup.h"
+#include "kinonav/planning/GeometricSetup.h"
+#include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/trajectory/Trajectory.h"
 
 #include <ompl/base/PlannerStatus.h>
@@ -36,8 +38,12 @@ struct PlanReport {
   double planning_time_s = 0.0;
   double duration_s = 0.0;     ///< trajectory duration
   double effort = 0.0;         ///< J = integral |a|^2 dt (eq. 4), exact for the path's constant controls
-  double cost = 0.0;           ///< the objective's cost of the path (KinodynamicObjective: eq. 8 + rho_c eq. 19)
-  double length_m = 0.0;       ///< path length (from 1 cm samples)
+  double cost = 0.0;           ///< the objective's cost of the path (KinodynamicObjective: eq. 8 + rho_c eq. 19;
+                               ///< geometric problems: OMPL's default, the path length)
+  /// Length of the planned path: control paths from 1 cm samples; geometric paths the polyline's
+  /// own length (x, y), which the timed trajectory's corner blends may shorten (trajectory_length_m).
+  double length_m = 0.0;
+  double trajectory_length_m = 0.0;  ///< length of `trajectory` (from its samples)
   double min_clearance_m = 0.0;
   double goal_distance = 0.0;  ///< the goal's distance of the path's end (0 for exact)
   std::size_t expansions = 0;  ///< nodes expanded (planners that report "expansions INTEGER"), else 0
@@ -54,5 +60,16 @@ PlanReport solveAndReport(const ControlSetup& setup, double timeLimit, const Pla
 /// The report after a solve that returned \p status in \p planningTime seconds.
 PlanReport makePlanReport(const ControlSetup& setup, ompl::base::PlannerStatus status, double planningTime,
                           const PlanReportOptions& options = {});
+
+/// Runs a geometric planner (setup.simple's) and builds the report: the path is timed by
+/// TimeParameterization under \p limits (SE(2) paths keep their own yaw, see
+/// geometricPathTrajectory), sampled every options.sample_dt; duration, effort and clearance are
+/// the timed trajectory's, length_m and cost the planned path's.
+PlanReport solveAndReport(const GeometricSetup& setup, double timeLimit, const SpeedLimits& limits,
+                          const PlanReportOptions& options = {});
+
+/// The report of a geometric solve that returned \p status in \p planningTime seconds.
+PlanReport makePlanReport(const GeometricSetup& setup, ompl::base::PlannerStatus status, double planningTime,
+                          const SpeedLimits& limits, const PlanReportOptions& options = {});
 
 }  // namespace kinonav

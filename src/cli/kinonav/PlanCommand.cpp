@@ -10,9 +10,11 @@
 #include "kinonav/map/Costmap.h"
 #include "kinonav/map/MapIO.h"
 #include "kinonav/planning/ControlSetup.h"
+#include "kinonav/planning/GeometricSetup.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlanReport.h"
 #include "kinonav/planning/PlannerRegistry.h"
+#include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryMetrics.h"
 #include "kinonav/render/MapCanvas.h"
 #include "kinonav/robot/RobotModel.h"
@@ -56,6 +58,15 @@ ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ControlSet
   return planner;
 }
 
+/// A geometric planner by name; the setup configures it (GridAStar's cells) before the user's parameters.
+ompl::base::PlannerPtr allocatePlanner(const std::string& name, const GeometricSetup& setup,
+                                       const std::map<std::string, std::string>& params) {
+  ompl::base::PlannerPtr planner = PlannerRegistry::instance().allocate(name, setup.simple->getSpaceInformation());
+  setup.configure(*planner);
+  PlannerRegistry::applyParameters(*planner, params, name);
+  return planner;
+}
+
 nlohmann::json toJson(const PlanReport& r, const std::string& plannerName) {
   nlohmann::json j;
   j["status"] = r.status;
@@ -65,6 +76,7 @@ nlohmann::json toJson(const PlanReport& r, const std::string& plannerName) {
   j["effort"] = r.effort;
   j["cost"] = r.cost;
   j["length_m"] = r.length_m;
+  j["trajectory_length_m"] = r.trajectory_length_m;
   j["min_clearance_m"] = r.min_clearance_m;
   j["expansions"] = r.expansions;
   j["samples"] = r.samples;
@@ -138,7 +150,7 @@ int run(const std::vector<std::string>& args) {
   CommandLine cl(
       "plan",
       "kinonav plan [--map YAML] [--robot YAML] --start X,Y[,YAW[,VX,VY]] --goal X,Y[,YAW] [--planner NAME]\n"
-      "             [--time-limit S] [--optimize teb [--model omni|diff] [--via X,Y[,YAW[,DWELL]]]...]\n"
+      "             [--space plane|se2] [--time-limit S] [--optimize teb [--model omni|diff] [--via X,Y[,YAW[,DWELL]]]...]\n"
       "             [--out DIR] [--json]",
       "Plans a trajectory from start to goal (at rest) with Kinodynamic A* (paper §III): constant-\n"
       "acceleration primitives over x, y with the OBVP heuristic, hard collision constraint on the\n"
@@ -150,13 +162,19 @@ int run(const std::vector<std::string>& args) {
       "With --optimize teb the Timed Elastic Band post-optimizer (paper §IV) refines the plan: yaw,\n"
       "robot-frame limits, footprint clearance, via points (the front end plans through them, the\n"
       "band faces YAW and holds still DWELL seconds there); the outputs are the refined trajectory,\n"
-      "and the picture adds the footprint along it and its velocity profile against the limits.",
+      "and the picture adds the footprint along it and its velocity profile against the limits.\n"
+      "A geometric --planner (grid_astar, rrtstar, ...) plans position only (or SE(2) poses with --space\n"
+      "se2) from rest; its path is timed by a trapezoidal speed profile under the robot's limits, heading\n"
+      "along the path. length_m in plan.json is the planned path's length (trajectory_length_m the\n"
+      "timed trajectory's, whose corners are blended).",
       {{"map", "FILE", std::string("map file: ROS map_server YAML or MovingAI .map (default ") + kDefaultMap + ")"},
        {"robot", "FILE", std::string("robot file (default ") + kDefaultRobot + ")"},
        {"start", "X,Y[,YAW[,VX,VY]]", "start pose [m, rad] and world-frame velocity [m/s] (default 2.2,2.2)"},
        {"goal", "X,Y[,YAW]", "goal position [m] (reached at rest) (default 27.8,27.8)"},
        {"planner", "NAME",
-        std::string("control planner from the registry: kinodynamic_astar (default), sst, rrt, est, ...")},
+        "planner from the registry: control (kinodynamic_astar (default), sst, rrt, est, ...) or geometric "
+        "(grid_astar, rrtstar, prmstar, ...)"},
+       {"space", "NAME", "geometric planners: plane (default: the centre on the costmap) or se2 (the footprint at each pose)"},
        {"param", "KEY=VALUE", "planner parameter, e.g. lambda_heuristic=1.5 (repeatable)", true},
        {"time-limit", "S", "planning time limit [s] (default 5)"},
        {"goal-tolerance", "M", "goal position tolerance [m] (default 0.1)"},
@@ -205,25 +223,49 @@ int run(const std::vector<std::string>& args) {
   const std::string outDir = cl.valueOr("out", "");
   if (!cl.has("verbose")) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
+  const PlannerKind kind = PlannerRegistry::instance().entry(plannerName).kind;
+  const bool geometric = kind == PlannerKind::Geometric;
+  const std::string spaceName = cl.valueOr("space", "plane");
+  if (spaceName != "plane" && spaceName != "se2")
+    cl.fail("option '--space': expected plane or se2, got '" + spaceName + "'");
+  if (!geometric && cl.has("space"))
+    cl.fail("option '--space' is for geometric planners; '" + plannerName + "' is a control planner");
+  if (geometric && start.size() == 5 && (start[3] != 0.0 || start[4] != 0.0))
+    cl.fail("option '--start': geometric planner '" + plannerName + "' plans from rest; give X,Y[,YAW]");
+  if (geometric && !via.empty())
+    cl.fail("option '--via' needs a control planner (the front end plans through the via points); '" + plannerName +
+            "' is geometric");
+
   const OccupancyGrid grid = loadMap(mapPath);
   const RobotModel robot = RobotModel::fromYaml(robotPath);
   const auto costmap = std::make_shared<Costmap>(grid, robot, CostmapParams{});
-  const ControlSetup setup = makeControlSetup(costmap, robot, setupParams);
   const double svx = start.size() == 5 ? start[3] : 0.0, svy = start.size() == 5 ? start[4] : 0.0;
-  setup.setStartAndGoal(start[0], start[1], svx, svy, goal[0], goal[1], goalTolerance, 0.1, "command line");
-  setup.simple->setPlanner(allocatePlanner(plannerName, setup, plannerParams));
-
   const FootprintChecker footprint(*costmap, robot);
   PlanReportOptions reportOptions;
   if (start.size() >= 3) reportOptions.start_yaw = start[2];
   reportOptions.footprint = &footprint;
   PlanReport report;
-  if (via.empty()) {
-    report = solveAndReport(setup, timeLimit, reportOptions);
-    if (!report.solved()) throw NoSolutionError(report.reason.empty() ? "no path found" : report.reason);
+  if (geometric) {
+    // Geometric planners: position (plane) or pose (SE(2)) only; the path is timed afterwards with
+    // the trapezoidal profile under the robot's body-frame limits (heading along the path).
+    GeometricSetupParams geometricParams;
+    geometricParams.space = spaceName == "se2" ? GeometricSpace::SE2 : GeometricSpace::Plane;
+    const GeometricSetup setup = makeGeometricSetup(costmap, robot, geometricParams);
+    setup.setStartAndGoal(start[0], start[1], start.size() >= 3 ? start[2] : 0.0, goal[0], goal[1],
+                          goal.size() >= 3 ? goal[2] : 0.0, goalTolerance, "command line");
+    setup.simple->setPlanner(allocatePlanner(plannerName, setup, plannerParams));
+    const SpeedLimits limits = SpeedLimits::fromRobot(robot, true);
+    limits.validate(robotPath);
+    report = solveAndReport(setup, timeLimit, limits, reportOptions);
   } else {
-    report = planThroughViaPoints(setup, start, goal, via, goalTolerance, timeLimit, reportOptions);
+    const ControlSetup setup = makeControlSetup(costmap, robot, setupParams);
+    setup.setStartAndGoal(start[0], start[1], svx, svy, goal[0], goal[1], goalTolerance, 0.1, "command line");
+    setup.simple->setPlanner(allocatePlanner(plannerName, setup, plannerParams));
+    report = via.empty() ? solveAndReport(setup, timeLimit, reportOptions)
+                         : planThroughViaPoints(setup, start, goal, via, goalTolerance, timeLimit, reportOptions);
   }
+  if (!report.solved()) throw NoSolutionError(report.reason.empty() ? "no path found" : report.reason);
+  const double maxSpeed = robot.max_vel_x;
 
   // Back end: the TEB post-optimizer refines the trajectory before anything is written; the
   // metrics are recomputed from the refined trajectory.
@@ -252,6 +294,7 @@ int run(const std::vector<std::string>& args) {
     report.effort = m.effort;
     report.cost = m.kinodynamic_cost;
     report.length_m = m.length;
+    report.trajectory_length_m = m.length;
     report.min_clearance_m = m.min_clearance;
   }
 
@@ -264,8 +307,8 @@ int run(const std::vector<std::string>& args) {
     const std::string title =
         plannerName + (teb ? " + TEB (" + std::string(toString(tebReport.model)) + ")" : std::string()) + " on " +
         std::filesystem::path(mapPath).filename().string() + " (" + report.status + ")";
-    if (teb) drawTebPlan(outDir + "/plan", *costmap, robot, frontEnd, report.trajectory, start, goal, via, title, setup.max_speed);
-    else drawPlan(outDir + "/plan", *costmap, robot, report, start, goal, title, setup.max_speed);
+    if (teb) drawTebPlan(outDir + "/plan", *costmap, robot, frontEnd, report.trajectory, start, goal, via, title, maxSpeed);
+    else drawPlan(outDir + "/plan", *costmap, robot, report, start, goal, title, maxSpeed);
   }
   if (cl.has("json")) {
     nlohmann::json json = toJson(report, plannerName);
