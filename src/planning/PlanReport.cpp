@@ -76,6 +76,15 @@ Eigen::Vector2d planarPoint(const ob::StateSpace& space, const ob::State* s) {
   return {v[0], v[1]};
 }
 
+/// Least clearance along \p samples: the footprint's (at the samples' yaw) when given, else the centre's.
+double minClearance(const Trajectory& samples, const Costmap& costmap, const FootprintChecker* footprint) {
+  double clearance = std::numeric_limits<double>::infinity();
+  for (const TrajectorySample& s : samples.samples())
+    clearance = std::min(clearance, footprint != nullptr ? footprint->clearance(s.x, s.y, s.yaw, 10.0)
+                                                         : costmap.distance(s.x, s.y));
+  return clearance;
+}
+
 }  // namespace
 
 PlanReport makePlanReport(const ControlSetup& setup, ob::PlannerStatus status, double planningTime,
@@ -152,13 +161,7 @@ PlanReport makePlanReport(const ControlSetup& setup, ob::PlannerStatus status, d
   const double fineDt = setup.max_speed > 0.0 ? 0.01 / setup.max_speed : 0.01;
   const Trajectory fine = toTrajectory(path, std::min(fineDt, options.sample_dt), startYaw);
   r.length_m = fine.length();
-  double clearance = std::numeric_limits<double>::infinity();
-  for (const TrajectorySample& s : fine.samples()) {
-    const double c = options.footprint != nullptr ? options.footprint->clearance(s.x, s.y, s.yaw, 10.0)
-                                                  : setup.costmap->distance(s.x, s.y);
-    clearance = std::min(clearance, c);
-  }
-  r.min_clearance_m = clearance;
+  r.min_clearance_m = minClearance(fine, *setup.costmap, options.footprint);
   r.trajectory_length_m = r.trajectory.length();
   return r;
 }
@@ -207,13 +210,7 @@ PlanReport makePlanReport(const GeometricSetup& setup, ob::PlannerStatus status,
   TrajectoryMetricsOptions metrics;
   metrics.footprint = options.footprint;
   r.effort = measureTrajectory(fine, *setup.costmap, metrics).effort;
-  double clearance = std::numeric_limits<double>::infinity();
-  for (const TrajectorySample& s : fine.samples()) {
-    const double c = options.footprint != nullptr ? options.footprint->clearance(s.x, s.y, s.yaw, 10.0)
-                                                  : setup.costmap->distance(s.x, s.y);
-    clearance = std::min(clearance, c);
-  }
-  r.min_clearance_m = clearance;
+  r.min_clearance_m = minClearance(fine, *setup.costmap, options.footprint);
   return r;
 }
 

@@ -1,6 +1,7 @@
 // kinonav plan, run as a program: outputs are complete and consistent, the trajectory respects
 // the robot's limits and the map, no-solution cases exit 3 with their reason, bad input exits 2.
 
+#include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/map/Costmap.h"
 #include "kinonav/map/MapIO.h"
 #include "kinonav/robot/RobotModel.h"
@@ -249,28 +250,26 @@ TEST(PlanCommandTest, GridAStarFromTheCliMatchesMovingAiOptimalLengths) {
   }
 }
 
-TEST(PlanCommandTest, GeometricPlannersOnSe2AndTheirBadInput) {
+TEST(PlanCommandTest, GeometricPlannerOnSe2) {
   test::TempDir dir("cli-plan-se2");
   const std::string map = roomMap(dir);
   const std::string base = "plan --map " + map + " --robot " + robotFile();
   const test::ProgramResult r =
-      test::runKinonav(base + " --planner grid_astar --space se2 --start 1,1,0 --goal 3,6.5,1.57 --json");
+      test::runKinonav(base + " --planner grid_astar --space se2 --start 1,1,0 --goal 3,6.5,1.57 --json --out " +
+                       dir.file("out"));
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "exact");
   EXPECT_GT(j["length_m"].get<double>(), std::hypot(2.0, 5.5) - 1e-9);
-  struct Case {
-    std::string args, expect;
-  };
-  for (const Case& c : {Case{" --planner grid_astar --space sphere --start 1,1 --goal 3,3", "--space"},
-                        Case{" --planner kinodynamic_astar --space se2 --start 1,1 --goal 3,3", "--space"},
-                        Case{" --planner grid_astar --start 1,1,0,0.5,0 --goal 3,3", "--start"},
-                        Case{" --planner grid_astar --start 1,1 --goal 3,3 --optimize teb --via 2,2", "--via"},
-                        Case{" --planner grid_astar --start 1,1 --goal 3,3 --param tau=1", "tau"}}) {
-    const test::ProgramResult bad = test::runKinonav(base + c.args);
-    EXPECT_EQ(bad.exitCode, 2) << c.args << "\n" << bad.out << bad.err;
-    EXPECT_NE(bad.err.find(c.expect), std::string::npos) << c.args << ": " << bad.err;
-  }
+  // The footprint (SE(2) plans keep their own yaw) stays clear of the room's walls and box.
+  const RobotModel robot = RobotModel::fromYaml(robotFile());
+  const Costmap costmap(loadMap(map), robot);
+  const FootprintChecker footprint(costmap, robot);
+  const Trajectory traj = Trajectory::readCsv(dir.file("out/trajectory.csv"));
+  ASSERT_GT(traj.size(), 10u);
+  EXPECT_NEAR(traj.front().yaw, 0.0, 1e-9);
+  EXPECT_NEAR(traj.back().yaw, 1.57, 1e-9);
+  for (const auto& s : traj.samples()) EXPECT_FALSE(footprint.inCollision(s.x, s.y, s.yaw)) << "t " << s.t;
 }
 
 TEST(PlanCommandTest, BadInputExitsTwoNamingIt) {
@@ -291,7 +290,12 @@ TEST(PlanCommandTest, BadInputExitsTwoNamingIt) {
                         Case{" --start 1,1 --goal 3,3 --optimize teb --via 2,2,0,-1", "DWELL"},
                         Case{" --start 1,1 --goal 3,3 --optimize teb --model tank", "--model"},
                         Case{" --start 1,1 --goal 3,3 --optimize teb --teb-param dt_ref=-1", "dt_ref"},
-                        Case{" --start 1,1 --goal 3,3 --optimize teb --teb-param nope=1", "nope"}}) {
+                        Case{" --start 1,1 --goal 3,3 --optimize teb --teb-param nope=1", "nope"},
+                        Case{" --planner grid_astar --space sphere --start 1,1 --goal 3,3", "--space"},
+                        Case{" --planner kinodynamic_astar --space se2 --start 1,1 --goal 3,3", "--space"},
+                        Case{" --planner grid_astar --start 1,1,0,0.5,0 --goal 3,3", "--start"},
+                        Case{" --planner grid_astar --start 1,1 --goal 3,3 --optimize teb --via 2,2", "--via"},
+                        Case{" --planner grid_astar --start 1,1 --goal 3,3 --param tau=1", "tau"}}) {
     const test::ProgramResult r = test::runKinonav(base + c.args);
     EXPECT_EQ(r.exitCode, 2) << c.args << "\n" << r.out << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << ": " << r.err;
