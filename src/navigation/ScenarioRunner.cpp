@@ -7,6 +7,10 @@
 #include "kinonav/navigation/PlanFollower.h"
 #include "kinonav/navigation/TebLocalPlanner.h"
 
+#include <cmath>
+#include <sstream>
+#include <string>
+
 namespace kinonav {
 
 TebConfig tebConfigOf(const Scenario& scenario) {
@@ -31,6 +35,19 @@ ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& opti
   run.scenario = scenario;
   run.robot = RobotModel::fromYaml(scenario.robot_path);
   const OccupancyGrid known = loadMap(scenario.map_path);
+  // A start or goal off the map is bad input (exit 2), not a navigation failure to report.
+  const auto requireOnMap = [&](double x, double y, const std::string& field) {
+    if (std::isfinite(x) && std::isfinite(y) && known.containsPoint(x, y)) return;
+    std::ostringstream m;
+    m << "(" << x << ", " << y << ") is outside the map " << scenario.map_path << " (x in [" << known.originX() << ", "
+      << known.originX() + known.widthMeters() << "], y in [" << known.originY() << ", "
+      << known.originY() + known.heightMeters() << "])";
+    throw InputError(scenario.source, field, m.str());
+  };
+  requireOnMap(scenario.start.x, scenario.start.y, "start");
+  for (std::size_t i = 0; i < scenario.goals.size(); ++i)
+    requireOnMap(scenario.goals[i].x, scenario.goals[i].y,
+                 scenario.goals.size() == 1 ? "goal" : "via_points[" + std::to_string(i) + "]");
   run.world = scenario.buildWorld(known);
 
   LidarSensor lidar(scenario.lidar, scenario.seed);

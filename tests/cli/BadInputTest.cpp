@@ -2,6 +2,7 @@
 // made for it and checks the exit code (2 bad input, 3 valid input without a solution), that
 // stderr names the file, field or value at fault, that the run ends within kRunLimitSeconds
 // (killed otherwise), and that nothing was left in the case's --out directory.
+// KINONAV_SHOW_STDERR=1 prints every case's stderr (to review the messages).
 
 #include "ProgramRun.h"
 #include "TestSupport.h"
@@ -139,6 +140,26 @@ Args makeMap(Args extra) {
 Args drive(const std::string& traj, Args extra = {}) {
   Args a = {"drive", "--trajectory", traj, "--robot", "{d}/robot.yaml", "--driver", "deeprobotics",
             "--robot-address", "127.0.0.1:9", "--listen", "127.0.0.1:0", "--wait-odometry", "0", "--settle", "0"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+/// A small scenario on the good map: from the left of the wall to its right, through the gap.
+std::string scenarioYaml(const std::string& extra = "", const std::string& start = "{x: 0.5, y: 0.5, yaw: 0}",
+                         const std::string& goal = "goal: {x: 3.5, y: 0.5, yaw: 0}\n") {
+  return "map: good.yaml\nrobot: robot.yaml\nstart: " + start + "\n" + goal + "time_limit: 30\nseed: 1\n" + extra;
+}
+Args simulate(const std::string& scenario = "{d}/s.yaml", Args extra = {}) {
+  Args a = {"simulate", scenario, "--out", "{out}/sim", "--frame-period", "0"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+/// A small benchmark on the good map: one query, grid A*, one run.
+std::string benchYaml(const std::string& extra = "", const std::string& queries = "queries:\n  - start: [0.5, 0.5]\n    goal: [3.5, 0.5]\n",
+                      const std::string& planners = "planners:\n  - planner: grid_astar\n") {
+  return "name: t\nrobot: robot.yaml\nmaps:\n  - file: good.yaml\n" + queries + planners + "runs: 1\ntime_limit: 1\n" + extra;
+}
+Args bench(const std::string& file = "{d}/b.yaml", Args extra = {}) {
+  Args a = {"bench", file, "--out", "{out}/bench", "--no-plots", "--quiet"};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }
@@ -281,6 +302,165 @@ std::vector<BadCase> cases() {
       {"PlanGoalEnclosed", {"plan", "--map", "{d}/pocket.yaml", "--robot", "{d}/robot.yaml", "--start", "0.5,0.5",
                             "--goal", "2,2", "--time-limit", "1"},
        {}, 3, "goal unreachable"},
+      // simulate: scenario files.
+      {"ScenarioMissing", simulate("{d}/none.yaml"), {}, 2, "none.yaml"},
+      {"ScenarioEmpty", simulate(), {{"s.yaml", ""}}, 2, "s.yaml: file is empty"},
+      {"ScenarioMalformed", simulate(), {{"s.yaml", "map: [good.yaml\n"}}, 2, "malformed YAML"},
+      {"ScenarioNotMapping", simulate(), {{"s.yaml", "- map\n"}}, 2, "expected a YAML mapping"},
+      {"ScenarioUnknownKey", simulate(), {{"s.yaml", scenarioYaml("speed_of_light: 3\n")}}, 2, "s.yaml: unknown field(s): speed_of_light"},
+      {"ScenarioMapMissing", simulate(), {{"s.yaml", "map: nope.yaml\n" + scenarioYaml().substr(14)}}, 2, "field 'map': no such file 'nope.yaml'"},
+      {"ScenarioBadMap", simulate(), {{"s.yaml", scenarioYaml()}, {"good.yaml", mapYaml("good.pgm", "-0.1")}}, 2,
+       "good.yaml: field 'resolution': must be > 0, got -0.1"},
+      {"ScenarioBadRobot", simulate(), {{"s.yaml", scenarioYaml()}, {"robot.yaml", robotYaml("acc_lim_x", "-1")}}, 2,
+       "robot.yaml: field 'acc_lim_x'"},
+      {"ScenarioNoGoal", simulate(), {{"s.yaml", scenarioYaml("", "{x: 0.5, y: 0.5, yaw: 0}", "")}}, 2,
+       "give exactly one of 'goal' or 'via_points'"},
+      {"ScenarioGoalAndViaPoints", simulate(),
+       {{"s.yaml", scenarioYaml("via_points: [{x: 1, y: 1, yaw: 0}]\n")}}, 2, "give exactly one of 'goal' or 'via_points'"},
+      {"ScenarioViaPointsEmpty", simulate(), {{"s.yaml", scenarioYaml("via_points: []\n", "{x: 0.5, y: 0.5, yaw: 0}", "")}},
+       2, "'via_points': expected at least one via point"},
+      {"ScenarioStartNaN", simulate(), {{"s.yaml", scenarioYaml("", "{x: .nan, y: 0.5}")}}, 2, "field 'start.x': expected a finite number, got '.nan'"},
+      {"ScenarioStartWrongType", simulate(), {{"s.yaml", scenarioYaml("", "{x: left, y: 0.5}")}}, 2, "field 'start.x': expected a finite number, got 'left'"},
+      {"ScenarioGoalYawMissing", simulate(), {{"s.yaml", scenarioYaml("", "{x: 0.5, y: 0.5}", "goal: {x: 3.5, y: 0.5}\n")}},
+       2, "'goal.yaw': missing"},
+      {"ScenarioGoalNegativeDwell", simulate(),
+       {{"s.yaml", scenarioYaml("via_points: [{x: 3.5, y: 0.5, yaw: 0, dwell: -1}]\n", "{x: 0.5, y: 0.5}", "")}}, 2,
+       "'via_points[0].dwell': must be >= 0, got -1"},
+      {"ScenarioStartOutsideMap", simulate(), {{"s.yaml", scenarioYaml("", "{x: -5, y: 0.5}")}}, 2, "field 'start': (-5, 0.5) is outside the map"},
+      {"ScenarioGoalOutsideMap", simulate(), {{"s.yaml", scenarioYaml("", "{x: 0.5, y: 0.5}", "goal: {x: 3.5, y: 40, yaw: 0}\n")}},
+       2, "field 'goal': (3.5, 40) is outside the map"},
+      {"ScenarioTimeLimitNegative", simulate(), {{"s.yaml", "map: good.yaml\nrobot: robot.yaml\nstart: {x: 0.5, y: 0.5}\n"
+                                                          "goal: {x: 3.5, y: 0.5, yaw: 0}\ntime_limit: -1\n"}},
+       2, "'time_limit': must be > 0, got -1"},
+      {"ScenarioSeedNegative", simulate(), {{"s.yaml", "map: good.yaml\nrobot: robot.yaml\nstart: {x: 0.5, y: 0.5}\n"
+                                                     "goal: {x: 3.5, y: 0.5, yaw: 0}\nseed: -4\n"}},
+       2, "'seed': must be >= 0, got -4"},
+      {"ScenarioWorldUnknownCells", simulate(), {{"s.yaml", scenarioYaml("world: {unknown_cells: maybe}\n")}}, 2, "'maybe'"},
+      {"ScenarioBoxNegativeSize", simulate(), {{"s.yaml", scenarioYaml("world: {add: [{box: {center: [1, 1], size: [-1, 1]}}]}\n")}},
+       2, "'world.add[0].box.size': must be two lengths > 0"},
+      {"ScenarioShapeTwoKinds", simulate(),
+       {{"s.yaml", scenarioYaml("world: {add: [{box: {center: [1, 1], size: [1, 1]}, disc: {center: [1, 1], radius: 1}}]}\n")}},
+       2, "expected exactly one of"},
+      {"ScenarioDiscZeroRadius", simulate(), {{"s.yaml", scenarioYaml("world: {add: [{disc: {center: [1, 1], radius: 0}}]}\n")}},
+       2, "'world.add[0].disc.radius': must be > 0, got 0"},
+      {"ScenarioPolygonTwoPoints", simulate(), {{"s.yaml", scenarioYaml("world: {add: [{polygon: [[0, 0], [1, 1]]}]}\n")}}, 2,
+       "'world.add[0].polygon': expected at least 3 points, got 2"},
+      {"ScenarioMovingObstacleNoMotion", simulate(),
+       {{"s.yaml", scenarioYaml("moving_obstacles: [{disc: {radius: 0.2}}]\n")}}, 2,
+       "expected either 'start' + 'velocity' or 'waypoints' + 'speed'"},
+      {"ScenarioMovingObstacleZeroSpeed", simulate(),
+       {{"s.yaml", scenarioYaml("moving_obstacles: [{disc: {radius: 0.2}, waypoints: [[1, 1], [2, 2]], speed: 0}]\n")}}, 2,
+       "'moving_obstacles[0].speed': must be > 0, got 0"},
+      {"ScenarioPlannerUnknown", simulate(), {{"s.yaml", scenarioYaml("planner: {name: teleport}\n")}}, 2, "teleport"},
+      {"ScenarioPlannerZeroTimeLimit", simulate(), {{"s.yaml", scenarioYaml("planner: {time_limit: 0}\n")}}, 2,
+       "'planner.time_limit': must be > 0, got 0"},
+      {"ScenarioPlannerHardConstraint", simulate(), {{"s.yaml", scenarioYaml("planner: {hard_constraint: loose}\n")}}, 2,
+       "'loose'"},
+      {"ScenarioPlannerUnknownParam", simulate(), {{"s.yaml", scenarioYaml("planner: {params: {warp: 9}}\n")}}, 2, "unknown parameter 'warp'"},
+      {"ScenarioLocalPlannerKind", simulate(), {{"s.yaml", scenarioYaml("local_planner: {kind: dwa}\n")}}, 2, "'dwa'"},
+      {"ScenarioLidarFov", simulate(), {{"s.yaml", scenarioYaml("lidar: {fov_deg: 400}\n")}}, 2, "'lidar.fov_deg': must be in (0, 360], got 400"},
+      {"ScenarioLidarBeamsZero", simulate(), {{"s.yaml", scenarioYaml("lidar: {beams: 0}\n")}}, 2, "'lidar.beams': must be >= 1, got 0"},
+      {"ScenarioLidarRangeInf", simulate(), {{"s.yaml", scenarioYaml("lidar: {range_max: .inf}\n")}}, 2, "'lidar.range_max': expected a finite number, got '.inf'"},
+      {"ScenarioCommandRateNotMultiple", simulate(),
+       {{"s.yaml", scenarioYaml("navigation: {local_rate: 10, command_rate: 15}\n")}}, 2, "'navigation.command_rate': must be a whole multiple of local_rate"},
+      {"ScenarioCostmapNegativeInflation", simulate(), {{"s.yaml", scenarioYaml("costmap: {inflation_radius: -1}\n")}}, 2,
+       "'costmap.inflation_radius': must be >= 0, got -1"},
+      {"ScenarioTebUnknownParameter", simulate(), {{"s.yaml", scenarioYaml("teb: {warp_factor: 9}\n")}}, 2, "'teb.warp_factor': unknown TEB parameter"},
+      // simulate: command-line values.
+      {"SimulateLocalPlannerUnknown", simulate("{d}/s.yaml", {"--local-planner", "dwa"}), {{"s.yaml", scenarioYaml()}}, 2,
+       "'dwa'"},
+      {"SimulatePlannerUnknown", simulate("{d}/s.yaml", {"--planner", "teleport"}), {{"s.yaml", scenarioYaml()}}, 2,
+       "teleport"},
+      {"SimulateRobotMissing", simulate("{d}/s.yaml", {"--robot", "{d}/nobody.yaml"}), {{"s.yaml", scenarioYaml()}}, 2,
+       "nobody.yaml"},
+      {"SimulateZeroTimeLimit", simulate("{d}/s.yaml", {"--time-limit", "0"}), {{"s.yaml", scenarioYaml()}}, 2,
+       "--time-limit"},
+      {"SimulateNegativeSeed", simulate("{d}/s.yaml", {"--seed", "-1"}), {{"s.yaml", scenarioYaml()}}, 2, "--seed"},
+      {"SimulateNegativeFramePeriod", {"simulate", "{d}/s.yaml", "--out", "{out}/sim", "--frame-period", "-1"}, {{"s.yaml", scenarioYaml()}}, 2,
+       "option '--frame-period': must be >= 0, got '-1'"},
+      {"SimulateBridgeWithRealtime", simulate("{d}/s.yaml", {"--bridge", "127.0.0.1:9", "--realtime"}),
+       {{"s.yaml", scenarioYaml()}}, 2, "--realtime"},
+      {"SimulateBridgeLocalAlone", simulate("{d}/s.yaml", {"--bridge-local", "127.0.0.1:9"}), {{"s.yaml", scenarioYaml()}},
+       2, "--bridge-local"},
+      {"SimulateBridgeMalformed", simulate("{d}/s.yaml", {"--bridge", "robot-dog"}), {{"s.yaml", scenarioYaml()}}, 2,
+       "robot-dog"},
+      // bench: benchmark files.
+      {"BenchMissing", bench("{d}/none.yaml"), {}, 2, "none.yaml"},
+      {"BenchEmpty", bench(), {{"b.yaml", ""}}, 2, "b.yaml: file is empty"},
+      {"BenchMalformed", bench(), {{"b.yaml", "maps: [\n"}}, 2, "malformed YAML"},
+      {"BenchUnknownKey", bench(), {{"b.yaml", benchYaml("colour: red\n")}}, 2, "b.yaml: unknown field(s): colour"},
+      {"BenchNameBad", bench(), {{"b.yaml", "name: a b\n" + benchYaml().substr(8)}}, 2, "'a b'"},
+      {"BenchRobotEmpty", bench(), {{"b.yaml", benchYaml()}, {"robot.yaml", ""}}, 2, "robot.yaml: file is empty"},
+      {"BenchMapsEmpty", bench(), {{"b.yaml", "name: t\nrobot: robot.yaml\nmaps: []\nqueries:\n  - start: [0.5, 0.5]\n"
+                                            "    goal: [3.5, 0.5]\nplanners:\n  - planner: grid_astar\n"}},
+       2, "'maps'"},
+      {"BenchMapFileMissing", bench(), {{"b.yaml", "name: t\nrobot: robot.yaml\nmaps:\n  - file: nope.yaml\n"
+                                                 "queries:\n  - start: [0.5, 0.5]\n    goal: [3.5, 0.5]\n"
+                                                 "planners:\n  - planner: grid_astar\n"}},
+       2, "'maps[0].file': file 'nope.yaml' not found"},
+      {"BenchBadMap", bench(), {{"b.yaml", benchYaml()}, {"good.yaml", mapYaml("good.pgm", "0.1", "[0, 0, 0]", "2")}}, 2,
+       "good.yaml: field 'occupied_thresh'"},
+      {"BenchDuplicateMapName", bench(),
+       {{"b.yaml", "name: t\nrobot: robot.yaml\nmaps:\n  - file: good.yaml\n  - file: good.yaml\n"
+                   "queries:\n  - random: {count: 1, seed: 1}\nplanners:\n  - planner: grid_astar\n"}},
+       2, "duplicate map name"},
+      {"BenchUnknownPlanner", bench(), {{"b.yaml", benchYaml("", "queries:\n  - start: [0.5, 0.5]\n    goal: [3.5, 0.5]\n",
+                                                            "planners:\n  - planner: teleport\n")}},
+       2, "unknown planner 'teleport'"},
+      {"BenchPlannerUnknownParam", bench(),
+       {{"b.yaml", benchYaml("", "queries:\n  - start: [0.5, 0.5]\n    goal: [3.5, 0.5]\n",
+                             "planners:\n  - planner: grid_astar\n    params: {warp: 9}\n")}},
+       2, "unknown parameter 'warp'"},
+      {"BenchPlannerParamNotScalar", bench(),
+       {{"b.yaml", benchYaml("", "queries:\n  - start: [0.5, 0.5]\n    goal: [3.5, 0.5]\n",
+                             "planners:\n  - planner: grid_astar\n    params: {cost_weight: [1, 2]}\n")}},
+       2, "'planners[0].params.cost_weight': expected a single value"},
+      {"BenchPlannerZeroRuns", bench(),
+       {{"b.yaml", benchYaml("", "queries:\n  - start: [0.5, 0.5]\n    goal: [3.5, 0.5]\n",
+                             "planners:\n  - planner: grid_astar\n    runs: 0\n")}},
+       2, "'planners[0].runs': must be >= 1, got 0"},
+      {"BenchTimeLimitNegative", bench(), {{"b.yaml", "time_limit: -2\n" + benchYaml().substr(0, benchYaml().size() - 14)}},
+       2, "'time_limit': must be > 0, got -2"},
+      {"BenchTimeLimitNaN", bench(), {{"b.yaml", "time_limit: .nan\n" + benchYaml().substr(0, benchYaml().size() - 14)}},
+       2, "'time_limit': expected a finite number, got '.nan'"},
+      {"BenchSeedZero", bench(), {{"b.yaml", benchYaml("seed: 0\n")}}, 2, "'seed': expected an integer in [1, 4294967295], got 0"},
+      {"BenchQueryStartOutsideMap", bench(), {{"b.yaml", benchYaml("", "queries:\n  - start: [-5, 0.5]\n    goal: [3.5, 0.5]\n")}},
+       2, "'queries[0].start': (-5, 0.5) is outside map 'good'"},
+      {"BenchQueryStartInObstacle", bench(),
+       {{"b.yaml", benchYaml("", "queries:\n  - start: [2.05, 2.5]\n    goal: [3.5, 0.5]\n")}}, 2, "'queries[0].start': (2.05, 2.5) is in collision"},
+      {"BenchQueryGoalMissing", bench(), {{"b.yaml", benchYaml("", "queries:\n  - start: [0.5, 0.5]\n")}}, 2,
+       "missing (start is given)"},
+      {"BenchQueryStartNaN", bench(), {{"b.yaml", benchYaml("", "queries:\n  - start: [.nan, 0.5]\n    goal: [3.5, 0.5]\n")}},
+       2, "'queries[0].start': element 0: expected a finite number, got '.nan'"},
+      {"BenchQueryRandomAndExplicit", bench(),
+       {{"b.yaml", benchYaml("", "queries:\n  - start: [0.5, 0.5]\n    goal: [3.5, 0.5]\n    random: {count: 1}\n")}}, 2,
+       "give either start and goal or random"},
+      {"BenchRandomCountZero", bench(), {{"b.yaml", benchYaml("", "queries:\n  - random: {count: 0}\n")}}, 2, "'queries[0].random.count': must be in [1, 100000], got 0"},
+      {"BenchRandomDistancesOutOfOrder", bench(),
+       {{"b.yaml", benchYaml("", "queries:\n  - random: {count: 1, min_distance: 3, max_distance: 1}\n")}}, 2,
+       "must be >= min_distance"},
+      {"BenchRandomImpossible", bench(),
+       {{"b.yaml", benchYaml("", "queries:\n  - random: {count: 2, min_distance: 50, max_distance: 60}\n")}}, 2, "'queries[0].random': found only 0 of 2"},
+      {"BenchQueryUnknownMap", bench(),
+       {{"b.yaml", benchYaml("", "queries:\n  - {map: elsewhere, start: [0.5, 0.5], goal: [3.5, 0.5]}\n")}}, 2,
+       "unknown map 'elsewhere'"},
+      {"BenchCostThresholdOutOfRange", bench(), {{"b.yaml", benchYaml("problem: {cost_threshold: 300}\n")}}, 2,
+       "'problem.cost_threshold': must be in [1, 255], got 300"},
+      {"BenchGeometricSpaceUnknown", bench(), {{"b.yaml", benchYaml("problem: {geometric_space: r3}\n")}}, 2, "'r3'"},
+      {"BenchControlStepsOutOfOrder", bench(),
+       {{"b.yaml", benchYaml("problem: {min_control_steps: 5, max_control_steps: 2}\n")}}, 2, "'problem.max_control_steps': must be >= min_control_steps"},
+      {"BenchMetricsDtTooLarge", bench(), {{"b.yaml", benchYaml("problem: {metrics_dt: 1}\n")}}, 2, "'problem.metrics_dt': must be <= 0.1 s"},
+      {"BenchReferenceUnknown", bench(), {{"b.yaml", benchYaml("report: {reference: nobody}\n")}}, 2, "'nobody'"},
+      // bench: command-line values.
+      {"BenchRunsOptionZero", bench("{d}/b.yaml", {"--runs", "0"}), {{"b.yaml", benchYaml()}}, 2, "--runs"},
+      {"BenchTimeLimitOptionZero", bench("{d}/b.yaml", {"--time-limit", "0"}), {{"b.yaml", benchYaml()}}, 2,
+       "--time-limit"},
+      {"BenchShardOutOfRange", bench("{d}/b.yaml", {"--shard", "3/2"}), {{"b.yaml", benchYaml()}}, 2, "'3/2'"},
+      {"BenchShardMalformed", bench("{d}/b.yaml", {"--shard", "half"}), {{"b.yaml", benchYaml()}}, 2, "'half'"},
+      {"BenchMergeWithShard", bench("{d}/b.yaml", {"--shard", "0/2", "--merge"}), {{"b.yaml", benchYaml()}}, 2,
+       "'--merge' and '--shard'"},
+      {"BenchTwoFiles", {"bench", "{d}/b.yaml", "{d}/b.yaml", "--out", "{out}/bench"}, {{"b.yaml", benchYaml()}}, 2,
+       "only one FILE.yaml may be given"},
   };
 }
 
@@ -314,6 +494,7 @@ TEST_P(BadInput, ExitsWithMessageAndLeavesNoOutput) {
   argv.insert(argv.end(), args.begin(), args.end());
   const test::ProgramResult o = test::runProgram(argv, kRunLimitSeconds, dir.file("stdout.txt"), dir.file("stderr.txt"));
 
+  if (std::getenv("KINONAV_SHOW_STDERR")) std::cout << "STDERR[" << c.name << "] " << o.err;
   ASSERT_FALSE(o.timedOut) << "killed after " << kRunLimitSeconds << " s";
   ASSERT_EQ(o.signal, 0) << "died of signal " << o.signal << "; stderr:\n" << o.err;
   EXPECT_EQ(o.exitCode, c.exitCode) << "stderr:\n" << o.err;
