@@ -1,5 +1,6 @@
 #include "kinonav/benchmarking/BenchmarkConfig.h"
 
+#include "kinonav/common/FileSystem.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/common/YamlFields.h"
 #include "kinonav/planning/PlannerRegistry.h"
@@ -36,12 +37,12 @@ std::string resolvePath(const YamlFields& f, const std::string& key, const std::
   if (given.empty()) f.fail(key, "expected a file name, got ''");
   const fs::path p(given);
   if (p.is_absolute()) {
-    if (!fs::exists(p)) f.fail(key, "file '" + given + "' not found");
+    if (!pathExists(p)) f.fail(key, "file '" + given + "' not found");
     return p.lexically_normal().string();
   }
   const fs::path besideYaml = (fs::path(yamlPath).parent_path() / p).lexically_normal();
-  if (fs::exists(besideYaml)) return besideYaml.string();
-  if (fs::exists(p)) return p.lexically_normal().string();
+  if (isRegularFile(besideYaml)) return besideYaml.string();
+  if (isRegularFile(p)) return p.lexically_normal().string();
   f.fail(key, "file '" + given + "' not found beside the benchmark file (" + besideYaml.string() +
                   ") nor in the current directory (" + (fs::current_path() / p).lexically_normal().string() + ")");
 }

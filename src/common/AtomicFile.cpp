@@ -1,5 +1,7 @@
 #include "kinonav/common/AtomicFile.h"
 
+#include "kinonav/common/FileSystem.h"
+
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -47,7 +49,7 @@ void ensureDirectory(const std::string& dir) {
   if (dir.empty()) return;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
+  if (ec || !isDirectory(dir))
     throw std::runtime_error(dir + ": cannot create directory (" + ec.message() + ")");
 }
 

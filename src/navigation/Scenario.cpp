@@ -1,5 +1,6 @@
 #include "kinonav/navigation/Scenario.h"
 
+#include "kinonav/common/FileSystem.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/common/YamlFields.h"
 #include "kinonav/optimization/TebConfig.h"
@@ -30,7 +31,7 @@ std::string resolvePath(const std::string& scenarioPath, const std::string& rela
 std::string requireFile(const YamlFields& f, const std::string& key) {
   const std::string value = f.requireString(key);
   const std::string path = resolvePath(f.source(), value);
-  if (!std::filesystem::is_regular_file(path)) f.fail(key, "no such file '" + value + "' (looked for " + path + ")");
+  if (!isRegularFile(path)) f.fail(key, "no such file '" + value + "' (looked for " + path + ")");
   return path;
 }
 

@@ -1,5 +1,6 @@
 #include "kinonav/planning/PlannerRegistry.h"
 
+#include "kinonav/common/FileSystem.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
 #include "kinonav/planning/GridAStar.h"
@@ -380,7 +381,7 @@ std::string PlannerRegistry::resolvePluginPath(const std::string& pathOrName) co
   namespace fs = std::filesystem;
   if (pathOrName.empty()) throw InputError("planner plugin", "", "empty plugin name");
   if (pathOrName.find('/') != std::string::npos) {
-    if (!fs::is_regular_file(pathOrName))
+    if (!isRegularFile(pathOrName))
       throw InputError(pathOrName, "", "planner plugin module not found (no such file)");
     return fs::canonical(pathOrName).string();
   }

@@ -8,6 +8,10 @@
 # whose libFuzzer runtime links (Debian: clang + libclang-rt-14-dev), the target and its test
 # are skipped with a message.
 
+# A fixed seed keeps the CTest runs reproducible (a CI failure can be replayed with the same
+# seed); 0 lets libFuzzer pick one, for exploratory runs: -DKINONAV_FUZZ_SEED=0.
+set(KINONAV_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed for the fuzz tests (0 = random)")
+
 set(_fuzz_name fuzz_packet_parser)
 set(_fuzz_sources
   "${PROJECT_SOURCE_DIR}/tests/fuzz/PacketParserFuzz.cpp"
@@ -65,7 +69,7 @@ add_test(NAME ${_fuzz_name}_dirs
          COMMAND "${CMAKE_COMMAND}" -E make_directory "${_fuzz_work}/corpus-packets" "${_fuzz_work}/artifacts")
 set_tests_properties(${_fuzz_name}_dirs PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_packet_dirs)
 add_test(NAME ${_fuzz_name}
-         COMMAND "${_fuzz_bin}" -max_total_time=20 -print_final_stats=1
+         COMMAND "${_fuzz_bin}" -seed=${KINONAV_FUZZ_SEED} -max_total_time=20 -print_final_stats=1
                  "-dict=${PROJECT_SOURCE_DIR}/tests/fuzz/packets.dict"
                  "-artifact_prefix=${_fuzz_work}/artifacts/"
                  "${_fuzz_work}/corpus-packets" "${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/packets")
@@ -90,7 +94,7 @@ set(_map_sources ${_raster_sources} "${_src}/map/RosMapLoader.cpp" "${_src}/map/
 file(GLOB _navigation_scenario_sources CONFIGURE_DEPENDS
      "${_src}/navigation/Scenario.cpp" "${_src}/navigation/Shape.cpp" "${_src}/navigation/MovingObstacle.cpp"
      "${_src}/navigation/SimWorld.cpp" "${_src}/map/Costmap.cpp" "${_src}/map/DistanceField.cpp"
-     "${_src}/robot/RobotModel.cpp" "${_src}/robot/VelocityLimits.cpp")
+     "${_src}/robot/RobotModel.cpp" "${_src}/robot/VelocityLimits.cpp" "${_src}/optimization/TebConfig.cpp")
 file(GLOB_RECURSE _fuzz_all_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/kinonav/*.h"
      "${_src}/map/*.h" "${PROJECT_SOURCE_DIR}/tests/fuzz/*.h")
 
@@ -118,7 +122,7 @@ function(kinonav_add_parser_fuzzer name corpus harness)
     set(dict_arg "-dict=${dict}")
   endif()
   add_test(NAME ${name}
-           COMMAND "${bin}" -max_total_time=${KINONAV_FUZZ_SECONDS} -rss_limit_mb=1536 -timeout=10
+           COMMAND "${bin}" -seed=${KINONAV_FUZZ_SEED} -max_total_time=${KINONAV_FUZZ_SECONDS} -rss_limit_mb=1536 -timeout=10
                    -max_len=65536 -print_final_stats=1 ${dict_arg}
                    "-artifact_prefix=${work}/artifacts/${name}-"
                    "${work}/corpus-${corpus}" "${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${corpus}")

@@ -224,3 +224,17 @@ TEST(Scenario, NonScalarPlannerParameterNameIsAnInputError) {
     EXPECT_NE(std::string(e.what()).find("not a plain name"), std::string::npos) << e.what();
   }
 }
+
+// Found by fuzz_scenario: a file name longer than the OS allows made std::filesystem throw
+// filesystem_error ("File name too long") instead of the field's InputError.
+TEST(Scenario, FileNameTooLongForTheOsIsAnInputError) {
+  test::TempDir dir("scenario-long-name");
+  const std::string path = dir.write("s.yaml", "map: " + std::string(5000, 'm') + ".yaml\nrobot: r.yaml\n" + kMinimal);
+  try {
+    Scenario::fromYaml(path);
+    FAIL() << "accepted a map name of 5000 characters";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "map");
+    EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
+  }
+}

@@ -2,6 +2,7 @@
 
 #include "kinonav/common/YamlFields.h"
 
+#include "kinonav/common/FileSystem.h"
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -144,11 +145,11 @@ std::string dataPath(const std::string& relative) {
   namespace fs = std::filesystem;
   if (const char* root = std::getenv("KINONAV_DATA_DIR")) {
     const fs::path p = fs::path(root) / relative;
-    if (fs::exists(p)) return p.string();
+    if (pathExists(p)) return p.string();
   }
   for (const char* root : {KINONAV_SOURCE_DIR, KINONAV_INSTALL_DATA_DIR}) {
     const fs::path p = fs::path(root) / relative;
-    if (fs::exists(p)) return p.string();
+    if (pathExists(p)) return p.string();
   }
   return (fs::path(KINONAV_SOURCE_DIR) / relative).string();
 }

@@ -5,6 +5,7 @@
 #include "CommandLine.h"
 
 #include "kinonav/common/AtomicFile.h"
+#include "kinonav/common/FileSystem.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/navigation/BridgeRobotBackend.h"
 #include "kinonav/navigation/RunPictures.h"
@@ -142,7 +143,7 @@ int runSimulate(const std::vector<std::string>& args) {
   }
   if (cl.has("robot")) {
     scenario.robot_path = cl.value("robot");
-    if (!std::filesystem::is_regular_file(scenario.robot_path))
+    if (!isRegularFile(scenario.robot_path))
       cl.fail("option '--robot': no such file '" + scenario.robot_path + "'");
   }
   if (cl.has("time-limit")) scenario.time_limit = cl.positiveNumber("time-limit", scenario.time_limit);

@@ -6,6 +6,7 @@
 #include "../kinonav/CommandLine.h"
 
 #include "kinonav/bridge/DeepRoboticsSimPeer.h"
+#include "kinonav/common/FileSystem.h"
 #include "kinonav/bridge/Ipv4Endpoint.h"
 #include "kinonav/bridge/SignalStop.h"
 #include "kinonav/common/InputError.h"
@@ -75,7 +76,7 @@ int run(const std::vector<std::string>& args) {
   const std::string log = cl.valueOr("log", "");
   if (!log.empty()) {
     const std::filesystem::path parent = std::filesystem::absolute(log).parent_path();
-    if (!std::filesystem::is_directory(parent))
+    if (!kinonav::isDirectory(parent))
       cl.fail("option '--log': directory '" + parent.string() + "' does not exist");
   }
   const std::string robotPath = cl.has("robot") ? cl.value("robot") : dataPath("robots/deeprobotics_lite3.yaml");
