@@ -13,5 +13,5 @@ moving_obstacles:
 planner: {name: kinodynamic_astar, time_limit: 1.0}
 lidar: {range_max: 10.0, fov_deg: 360, beams: 360, noise_std: 0.01}
 navigation: {local_rate: 10, command_rate: 50, replan_period: 0, deviation_tolerance: 0.5}
-time_limit: 120
+time_limit: 240
 seed: 1

@@ -10,5 +10,5 @@ moving_obstacles:
   - {name: drifter, disc: {radius: 0.25}, waypoints: [[15.1, 13.6], [13.6, 16.8]], speed: 0.25}
 planner: {name: kinodynamic_astar, time_limit: 1.0}
 lidar: {range_max: 8.0, fov_deg: 360, beams: 360, noise_std: 0.01}
-time_limit: 120
+time_limit: 240
 seed: 3

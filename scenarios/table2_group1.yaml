@@ -5,5 +5,5 @@ robot: ../robots/jueying_mini.yaml
 start: {x: 2.0, y: 2.0, yaw: 0.785}
 goal: {x: 17.0, y: 18.0, yaw: 0.785}
 planner: {name: kinodynamic_astar, time_limit: 2.0}
-time_limit: 120
+time_limit: 240
 seed: 1

@@ -5,5 +5,5 @@ robot: ../robots/jueying_mini.yaml
 start: {x: 22.0, y: 2.0, yaw: 3.1416}
 goal: {x: 12.0, y: 6.0, yaw: 3.1416}
 planner: {name: kinodynamic_astar, time_limit: 2.0}
-time_limit: 120
+time_limit: 240
 seed: 2

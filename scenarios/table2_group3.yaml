@@ -5,5 +5,5 @@ robot: ../robots/jueying_mini.yaml
 start: {x: 2.0, y: 27.0, yaw: 0.0}
 goal: {x: 15.0, y: 17.0, yaw: 0.0}
 planner: {name: kinodynamic_astar, time_limit: 2.0}
-time_limit: 120
+time_limit: 240
 seed: 3

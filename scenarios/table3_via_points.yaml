@@ -9,5 +9,5 @@ via_points:
   - {x: 14.5, y: 2.0, yaw: 1.5708, dwell: 2.0}
   - {x: 17.0, y: 2.0, yaw: 1.5708, dwell: 2.0}
 planner: {name: kinodynamic_astar, time_limit: 1.0}
-time_limit: 120
+time_limit: 240
 seed: 5

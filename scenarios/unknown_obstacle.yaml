@@ -10,5 +10,5 @@ world:
     - box: {center: [7.5, 2.85], size: [0.4, 5.3], yaw: 0.0}   # from the border wall up to y = 5.5
 planner: {name: kinodynamic_astar, time_limit: 1.0}
 lidar: {range_max: 10.0, fov_deg: 360, beams: 360, noise_std: 0.01}
-time_limit: 90
+time_limit: 240
 seed: 2

@@ -1,18 +1,35 @@
 #include "kinonav/navigation/BandTracker.h"
 
 #include "kinonav/common/Angles.h"
+#include "kinonav/common/InputError.h"
 #include "kinonav/robot/VelocityLimits.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace kinonav {
 
 BandTracker::BandTracker(RobotModel robot, ControllerSettings settings)
-    : robot_(std::move(robot)), settings_(settings) {}
+    : robot_(std::move(robot)), settings_(std::move(settings)) {
+  if (settings_.law != "carrot" && settings_.law != "feedforward")
+    throw InputError("controller", "law", "expected 'carrot' or 'feedforward', got '" + settings_.law + "'");
+}
 
 BodyVelocity BandTracker::command(const TrajectorySample& state) const {
   if (band_.empty()) return {};
   const double t = state.t;
+  if (settings_.law == "carrot") {
+    const double T = std::max(settings_.lookahead, 1e-3);
+    const TrajectorySample carrot = band_.sampleAt(t + T);  // clamped to the band's end: the goal
+    const double vxWorld = (carrot.x - state.x) / T;
+    const double vyWorld = (carrot.y - state.y) / T;
+    double wz = angleDifference(carrot.yaw, state.yaw) / T;
+    const double c = std::cos(state.yaw), s = std::sin(state.yaw);
+    double vx = c * vxWorld + s * vyWorld;  // world -> body (eq. 22)
+    double vy = -s * vxWorld + c * vyWorld;
+    clampToVelocityLimits(robot_, vx, vy, wz);
+    return {vx, vy, wz};
+  }
   // Where the band wants the robot now, and the velocity it wants one lag time ahead.
   const TrajectorySample now = band_.sampleAt(t);
   TrajectorySample ahead = band_.sampleAt(t + settings_.lookahead);

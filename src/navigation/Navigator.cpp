@@ -237,6 +237,9 @@ bool Navigator::optimizeLocal(const TrajectorySample& state, const std::shared_p
     stop(state.t, error);
     return false;
   }
+  record.band_duration = result.band.duration();
+  const TrajectorySample ahead = result.band.sampleAt(state.t + 1.0);
+  record.band_speed = std::hypot(ahead.x - state.x, ahead.y - state.y) / std::min(1.0, std::max(1e-9, result.band.endTime() - state.t));
   tracker_.setBand(std::move(result.band));
   return true;
 }

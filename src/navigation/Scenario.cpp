@@ -285,7 +285,10 @@ Scenario Scenario::fromYaml(const std::string& path) {
     s.local.time_budget = optionalPositive(l, "time_budget", s.local.time_budget);
     if (l.has("controller")) {
       const YamlFields c = l.child("controller");
-      c.rejectUnknownKeys({"lookahead", "k_position", "k_yaw"});
+      c.rejectUnknownKeys({"law", "lookahead", "k_position", "k_yaw"});
+      s.local.controller.law = c.optionalString("law", s.local.controller.law);
+      if (s.local.controller.law != "carrot" && s.local.controller.law != "feedforward")
+        c.fail("law", "expected 'carrot' or 'feedforward', got '" + s.local.controller.law + "'");
       s.local.controller.lookahead = optionalNonNegative(c, "lookahead", s.local.controller.lookahead);
       s.local.controller.k_position = optionalNonNegative(c, "k_position", s.local.controller.k_position);
       s.local.controller.k_yaw = optionalNonNegative(c, "k_yaw", s.local.controller.k_yaw);

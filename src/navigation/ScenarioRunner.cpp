@@ -9,10 +9,12 @@
 
 namespace kinonav {
 
-TebConfig tebConfigOf(const Scenario& scenario) {
+TebConfig tebConfigOf(const Scenario& scenario, bool realTime) {
   TebConfig config;
   for (const auto& [key, value] : scenario.local.teb) config.set(key, value, scenario.source + ": field 'teb." + key + "'");
-  config.time_budget = scenario.local.time_budget;
+  // In virtual time the loop waits for the optimizer anyway, and a wall-clock budget would only make
+  // runs depend on the machine's load: the iteration counts bound the work instead.
+  config.time_budget = realTime ? scenario.local.time_budget : 0.0;
   config.validate(scenario.source + ": teb");
   return config;
 }
@@ -21,9 +23,9 @@ std::unique_ptr<GlobalPlanner> makeGlobalPlanner(const Scenario& scenario, const
   return std::make_unique<RegistryGlobalPlanner>(robot, scenario.planner, scenario.source);
 }
 
-std::unique_ptr<LocalPlanner> makeLocalPlanner(const Scenario& scenario, const RobotModel& robot) {
+std::unique_ptr<LocalPlanner> makeLocalPlanner(const Scenario& scenario, const RobotModel& robot, bool realTime) {
   if (scenario.local.kind == "none") return std::make_unique<PlanFollower>(robot);
-  return std::make_unique<TebLocalPlanner>(robot, tebConfigOf(scenario));
+  return std::make_unique<TebLocalPlanner>(robot, tebConfigOf(scenario, realTime));
 }
 
 ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& options) {
@@ -40,7 +42,9 @@ ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& opti
 
   std::unique_ptr<GlobalPlanner> global =
       options.make_global ? options.make_global(scenario, run.robot) : makeGlobalPlanner(scenario, run.robot);
-  std::unique_ptr<LocalPlanner> local = makeLocalPlanner(scenario, run.robot);
+  std::unique_ptr<LocalPlanner> local =
+      options.make_local ? options.make_local(scenario, run.robot)
+                         : makeLocalPlanner(scenario, run.robot, options.realtime || options.make_backend != nullptr);
   Navigator navigator(run.robot, scenario.navigation, scenario.local, scenario.planner, std::move(global),
                       std::move(local), scenario.goals);
 

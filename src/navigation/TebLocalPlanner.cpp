@@ -38,10 +38,17 @@ TebLocalPlanner::TebLocalPlanner(RobotModel robot, TebConfig config, double samp
 
 std::string TebLocalPlanner::name() const { return std::string("teb_") + toString(teb_->model()); }
 
-void TebLocalPlanner::reset() {
+void TebLocalPlanner::freshOptimizer() {
   teb_ = std::make_unique<TebOptimizer>(robot_, config_);
+  if (window_) teb_->setCostmap(*window_);  // a small window: cheap to set again
+}
+
+void TebLocalPlanner::reset() {
+  window_.reset();
+  freshOptimizer();
   source_ = nullptr;
   window_.reset();
+  haveEnd_ = false;
 }
 
 LocalPlanResult TebLocalPlanner::optimize(const LocalPlanRequest& r) {
@@ -63,10 +70,15 @@ LocalPlanResult TebLocalPlanner::optimize(const LocalPlanRequest& r) {
     windowLo_ = lo - 1.5 * need;
     windowHi_ = hi + 1.5 * need;
     window_ = crop(*r.costmap, robot_, windowLo_, windowHi_);
-    checker_ = std::make_unique<FootprintChecker>(*window_, robot_);
     teb_->setCostmap(*window_);
     source_ = r.costmap.get();
   }
+  // Warm start only while the band's end stays where it was (the navigator keeps the local goal
+  // for several cycles); a moved end starts a fresh band from the reference.
+  const Eigen::Vector2d end(r.ends_at_goal ? r.goal.x : r.reference.back().x, r.ends_at_goal ? r.goal.y : r.reference.back().y);
+  if (haveEnd_ && (end - lastEnd_).norm() > 1e-6) freshOptimizer();
+  lastEnd_ = end;
+  haveEnd_ = true;
   TebTask task;
   Trajectory reference = r.reference;
   if (r.ends_at_goal) {
@@ -91,10 +103,11 @@ LocalPlanResult TebLocalPlanner::optimize(const LocalPlanRequest& r) {
     return out;
   }
   // Safety: the footprint along the first seconds of the band against the costmap's obstacles.
-  if (!checker_->inCollision(r.start.x, r.start.y, r.start.yaw)) {
+  const FootprintChecker& checker = *teb_->footprintChecker();  // exact, on the window
+  if (!checker.inCollision(r.start.x, r.start.y, r.start.yaw)) {
     for (const auto& s : out.band.samples()) {
       if (s.t - r.start.t > safetyHorizon_) break;
-      if (checker_->inCollision(s.x, s.y, s.yaw)) {
+      if (checker.inCollision(s.x, s.y, s.yaw)) {
         std::ostringstream os;
         os << "band collides with the costmap " << s.t - r.start.t << " s ahead at (" << s.x << ", " << s.y << ")";
         out.message = os.str();

@@ -6,6 +6,7 @@
 #include "kinonav/navigation/Simulation.h"
 
 #include "kinonav/common/Angles.h"
+#include "kinonav/common/InputError.h"
 
 #include "StandInPlanners.h"
 
@@ -63,7 +64,10 @@ TEST(SeriesSummary, NearestRankPercentile) {
 
 TEST(BandTracker, ZeroWithoutBandAndFollowsAStraightBand) {
   const RobotModel robot = testRobot();
-  BandTracker tracker(robot, ControllerSettings{});
+  ControllerSettings feedforward;
+  feedforward.law = "feedforward";
+  feedforward.lookahead = 0.15;
+  BandTracker tracker(robot, feedforward);
   TrajectorySample state;
   const BodyVelocity none = tracker.command(state);
   EXPECT_EQ(none.vx, 0.0);
@@ -108,6 +112,59 @@ TEST(BandTracker, ZeroWithoutBandAndFollowsAStraightBand) {
   // Past the end of the band the robot is regulated to its last pose and stops there.
   EXPECT_NEAR(sim.pose().y, 2.0, 0.05);
   EXPECT_NEAR(std::hypot(sim.vx(), sim.vy()), 0.0, 0.02);
+}
+
+TEST(BandTracker, CarrotHeadsForTheBandOneLookaheadLater) {
+  const RobotModel robot = testRobot();
+  BandTracker tracker(robot, ControllerSettings{});  // carrot, T = 0.5 s
+  Trajectory band;
+  for (int k = 0; k <= 50; ++k) {
+    TrajectorySample s;
+    s.t = 0.1 * k;
+    s.y = 0.04 * k;
+    s.yaw = M_PI / 2;
+    s.vy = 0.4;
+    band.append(s);
+  }
+  tracker.setBand(band);
+  TrajectorySample state;
+  state.yaw = M_PI / 2;
+  BodyVelocity c = tracker.command(state);
+  EXPECT_NEAR(c.vx, 0.4, 1e-9);  // (0.2 - 0) / 0.5
+  EXPECT_NEAR(c.vy, 0.0, 1e-9);
+  state.y = -0.1;
+  state.x = 0.05;
+  c = tracker.command(state);
+  EXPECT_NEAR(c.vx, (0.2 + 0.1) / 0.5, 1e-9);
+  EXPECT_NEAR(c.vy, 0.05 / 0.5, 1e-9);
+  // A band that hesitates (no motion for its first 0.3 s) still gets the robot going.
+  Trajectory hesitant;
+  for (int k = 0; k <= 20; ++k) {
+    TrajectorySample s;
+    s.t = 0.1 * k;
+    s.x = k <= 3 ? 0.0 : 0.05 * (k - 3);
+    hesitant.append(s);
+  }
+  tracker.setBand(hesitant);
+  TrajectorySample still;
+  EXPECT_NEAR(tracker.command(still).vx, 0.1 / 0.5, 1e-9);
+  // Closed loop on the straight band: the error settles.
+  tracker.setBand(band);
+  SimulatedQuadruped sim(robot, SimulatedQuadrupedParams{}, PlanarPose{0.0, 0.0, M_PI / 2});
+  double worst = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    TrajectorySample est = toSample(sim.odometry());
+    est.t = sim.time();
+    const BodyVelocity u = tracker.command(est);
+    sim.setCommand(u.vx, u.vy, u.wz);
+    sim.step(0.02);
+    const TrajectorySample want = band.sampleAt(sim.time());
+    if (sim.time() > 2.0 && sim.time() < 4.5)
+      worst = std::max(worst, std::hypot(sim.pose().x - want.x, sim.pose().y - want.y));
+  }
+  EXPECT_LT(worst, 0.05);
+  EXPECT_NEAR(sim.pose().y, 2.0, 0.03);
+  EXPECT_THROW(BandTracker(robot, ControllerSettings{"magic", 0.5, 1.0, 1.0}), InputError);
 }
 
 TEST(Navigator, ReachesGoalOnOpenMapWithoutCollision) {

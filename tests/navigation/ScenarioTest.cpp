@@ -56,7 +56,7 @@ local_planner:
   horizon_distance: 6
   horizon_time: 8
   time_budget: 0.03
-  controller: {lookahead: 0.2, k_position: 0.8, k_yaw: 2}
+  controller: {law: feedforward, lookahead: 0.2, k_position: 0.8, k_yaw: 2}
 lidar: {range_max: 8, fov_deg: 270, beams: 271, noise_std: 0.01}
 costmap: {inflation_radius: 0.6, cost_scaling_factor: 4, unknown_is_obstacle: false}
 robot_sim: {time_constant: 0.2, linear_noise: 0.01, angular_noise: 0.02}
@@ -85,6 +85,7 @@ seed: 7
   EXPECT_DOUBLE_EQ(s.local.horizon_time, 8.0);
   EXPECT_EQ(s.local.teb.at("dt_ref"), "0.25");
   EXPECT_DOUBLE_EQ(s.local.controller.k_yaw, 2.0);
+  EXPECT_EQ(s.local.controller.law, "feedforward");
   EXPECT_NEAR(s.lidar.fov, 1.5 * M_PI, 1e-12);
   EXPECT_EQ(s.lidar.beams, 271);
   EXPECT_FALSE(s.costmap.unknown_is_obstacle);

@@ -1,17 +1,19 @@
 #pragma once
 /// \file
 /// The controller between the band and the robot: turns the latest band into body-frame velocity
-/// commands at the command rate, from the estimated state.
+/// commands at the command rate, from the estimated state. Two laws (world frame, then rotated into
+/// the body and clamped to the robot's limits):
 ///
-/// Tracking law (feed-forward + proportional feedback, world frame, then rotated into the body):
-///   v_cmd  = v_band(t + lookahead) + k_position (p_band(t) - p_est)
-///   wz_cmd = wz_band(t + lookahead) + k_yaw angleDiff(yaw_band(t), yaw_est)
-/// The look-ahead feeds forward the velocity the band wants one lag time later, which cancels the
-/// base's first-order velocity lag on ramps; the feedback pulls the robot back onto the band
-/// between re-optimisations (the band itself is re-planned from the estimated state every local
-/// cycle, so the errors it corrects stay small). Past the band's end the reference is its last
-/// pose at rest, so the law becomes a pose regulator for the final approach. Commands are clamped
-/// to the robot's limits.
+/// - "carrot" (default): head for where the band will be one look-ahead T later,
+///     v_cmd = (p_band(t + T) - p_est) / T,   wz_cmd = angleDiff(yaw_band(t + T), yaw_est) / T.
+///   It is the band's mean velocity over [t, t + T] (feed-forward) plus the current error times 1/T
+///   (feedback). Averaging over T also carries the robot through a band whose first interval
+///   hesitates (a re-optimised band starts at the robot's own, possibly near-zero, velocity).
+/// - "feedforward": v_cmd = v_band(t + T) + k_position (p_band(t) - p_est), likewise for yaw with
+///   k_yaw; with T the base's lag time this cancels a first-order velocity lag on ramps.
+///
+/// Past the band's end the reference is its last pose at rest, so both become pose regulators for
+/// the final approach.
 
 #include "kinonav/navigation/NavigatorParams.h"
 #include "kinonav/robot/RobotModel.h"

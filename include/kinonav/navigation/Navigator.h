@@ -54,6 +54,8 @@ struct CycleRecord {
   double local_s = 0.0;     ///< wall time of the local optimisation [s]
   double check_s = 0.0;     ///< wall time of the plan checks (blockage, deviation) [s]
   bool commanding = false;  ///< the cycle ended with a band to follow (false: zero command)
+  double band_duration = 0.0;  ///< of the band handed to the tracker [s]
+  double band_speed = 0.0;     ///< the band's mean speed over its first second [m/s]
 };
 
 enum class NavigatorStatus { Navigating, Dwelling, Stopped, Arrived };

@@ -42,11 +42,12 @@ struct GlobalPlannerSettings {
 /// and values are validated against the optimizer when the scenario is read).
 using TebSettings = std::map<std::string, std::string>;
 
-/// Turns the band into body-frame velocity commands (see Navigator::command()).
+/// Turns the band into body-frame velocity commands (see BandTracker for both laws).
 struct ControllerSettings {
-  double lookahead = 0.15;   ///< feed-forward the band velocity this far ahead [s] (covers the base's lag)
-  double k_position = 1.0;   ///< position error gain [1/s]
-  double k_yaw = 1.5;        ///< yaw error gain [1/s]
+  std::string law = "carrot";   ///< "carrot" (head for the band's pose one look-ahead later) or "feedforward"
+  double lookahead = 0.5;       ///< carrot: how far ahead on the band [s]; feedforward: velocity look-ahead [s]
+  double k_position = 1.0;      ///< feedforward: position error gain [1/s]
+  double k_yaw = 1.5;           ///< feedforward: yaw error gain [1/s]
 };
 
 struct LocalPlannerSettings {

@@ -25,6 +25,8 @@ struct ScenarioRunOptions {
   double settle_time = 0.0;       ///< keep simulating this long after arrival [s]
   /// Replace the scenario's planner (tests inject failing ones); nullptr = from the scenario.
   std::function<std::unique_ptr<GlobalPlanner>(const Scenario&, const RobotModel&)> make_global;
+  /// Replace the scenario's local planner; nullptr = from the scenario.
+  std::function<std::unique_ptr<LocalPlanner>(const Scenario&, const RobotModel&)> make_local;
   /// Drive this robot instead of a SimulatedQuadruped (the bridge); nullptr = simulate.
   std::function<std::unique_ptr<RobotBackend>(const Scenario&, const RobotModel&)> make_backend;
   std::function<void(double, const Navigator&)> progress;  ///< called every progress_period loop seconds
@@ -47,12 +49,13 @@ struct ScenarioRun {
 };
 
 /// The scenario's TEB settings applied to TebConfig's defaults (InputError naming the field), with
-/// local_planner.time_budget as the optimizer's time budget.
-TebConfig tebConfigOf(const Scenario& scenario);
+/// local_planner.time_budget as the optimizer's wall-clock budget when the loop runs in real time
+/// (in virtual time none: the iteration counts bound the work and runs are reproducible).
+TebConfig tebConfigOf(const Scenario& scenario, bool realTime);
 /// The scenario's global planner from the registry (see RegistryGlobalPlanner).
 std::unique_ptr<GlobalPlanner> makeGlobalPlanner(const Scenario& scenario, const RobotModel& robot);
-/// The scenario's TEB local planner (see TebLocalPlanner).
-std::unique_ptr<LocalPlanner> makeLocalPlanner(const Scenario& scenario, const RobotModel& robot);
+/// The scenario's local planner: TebLocalPlanner, or PlanFollower for kind "none".
+std::unique_ptr<LocalPlanner> makeLocalPlanner(const Scenario& scenario, const RobotModel& robot, bool realTime);
 
 /// Loads the map and robot, builds the world and the stack, runs to the end. Bad input is an
 /// InputError; planner failures are reported in the result, never thrown.

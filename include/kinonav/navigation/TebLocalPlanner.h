@@ -2,8 +2,9 @@
 /// \file
 /// The TEB post-optimizer (TebOptimizer, omnidirectional or diff-drive model) as the navigator's
 /// local planner: at every cycle it re-optimises the band over the horizon of the global trajectory
-/// from the estimated state, warm-starting from the previous band (TebOptimizer::replan), against
-/// the latest costmap. The band is handed on resampled every sample_period as a continuous motion.
+/// from the estimated state, warm-starting from the previous band (TebOptimizer::replan) while the
+/// band's end stays put (a moved end starts a fresh band from the reference), against the latest
+/// costmap. The band is handed on resampled every sample_period as a continuous motion.
 ///
 /// Local window: the optimizer's obstacle grid (a distance field with bicubic interpolation) is
 /// built on the part of the costmap around the band only: the start and the reference plus
@@ -27,7 +28,7 @@ namespace kinonav {
 
 class TebLocalPlanner : public LocalPlanner {
 public:
-  TebLocalPlanner(RobotModel robot, TebConfig config, double samplePeriod = 0.05, double safetyHorizon = 1.5,
+  TebLocalPlanner(RobotModel robot, TebConfig config, double samplePeriod = 0.05, double safetyHorizon = 0.5,
                   double windowMargin = 2.0);
 
   std::string name() const override;
@@ -36,6 +37,9 @@ public:
   const TebOptimizer& optimizer() const { return *teb_; }
 
 private:
+  /// A new optimizer (no warm start) on the current obstacle grid.
+  void freshOptimizer();
+
   RobotModel robot_;
   TebConfig config_;
   double samplePeriod_;
@@ -45,7 +49,8 @@ private:
   const Costmap* source_ = nullptr;                 ///< the costmap the window was cut from
   std::shared_ptr<const Costmap> window_;           ///< the local window the optimizer sees
   Eigen::Vector2d windowLo_ = Eigen::Vector2d::Zero(), windowHi_ = Eigen::Vector2d::Zero();
-  std::unique_ptr<FootprintChecker> checker_;       ///< on the window
+  Eigen::Vector2d lastEnd_ = Eigen::Vector2d::Zero();
+  bool haveEnd_ = false;
 };
 
 }  // namespace kinonav

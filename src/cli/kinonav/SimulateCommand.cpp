@@ -83,7 +83,9 @@ nlohmann::json runJson(const ScenarioRun& run, const std::string& scenarioPath) 
                       {"global_s", c.global_s},
                       {"local_s", c.local_s},
                       {"check_s", c.check_s},
-                      {"commanding", c.commanding}});
+                      {"commanding", c.commanding},
+                      {"band_duration_s", c.band_duration},
+                      {"band_speed", c.band_speed}});
   j["cycles"] = cycles;
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : run.events) events.push_back({{"t", e.t}, {"kind", toString(e.kind)}, {"detail", e.detail}});
