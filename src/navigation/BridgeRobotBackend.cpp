@@ -44,6 +44,10 @@ void BridgeRobotBackend::waitForOdometry() {
   odomX0_ = first.x;
   odomY0_ = first.y;
   odomYaw0_ = first.yaw;
+  for (int i = 0; i < params_.mode_repeats; ++i) {
+    driver_->setMode(bridge::DriverMode::kAutonomous);  // the driver's sends are thread-safe
+    std::this_thread::sleep_for(std::chrono::duration<double>(params_.mode_repeat_period));
+  }
   start_ = std::chrono::steady_clock::now();
 }
 

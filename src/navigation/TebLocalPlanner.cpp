@@ -1,5 +1,7 @@
 #include "kinonav/navigation/TebLocalPlanner.h"
 
+#include "kinonav/common/Angles.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -26,6 +28,17 @@ std::shared_ptr<const Costmap> crop(const Costmap& costmap, const RobotModel& ro
   return std::make_shared<const Costmap>(sub, robot, costmap.params());
 }
 }  // namespace
+
+bool TebLocalPlanner::hesitates(const Trajectory& band, const TrajectorySample& start) const {
+  const double T = kHesitationWindow;
+  if (band.empty() || band.endTime() < start.t + 2.0 * T) return false;  // arriving: slow is right
+  if (std::hypot(start.vx, start.vy) > kAtRestSpeed || std::fabs(start.wz) > kAtRestSpeed) return false;
+  // A quarter of what the acceleration limits allow from rest within T.
+  const double move = 0.25 * 0.5 * std::min(robot_.acc_lim_x, robot_.max_vel_x / T) * T * T;
+  const double turn = 0.25 * 0.5 * robot_.acc_lim_theta * T * T;
+  const TrajectorySample a = band.sampleAt(start.t + T);
+  return std::hypot(a.x - start.x, a.y - start.y) < move && std::fabs(angleDifference(a.yaw, start.yaw)) < turn;
+}
 
 TebLocalPlanner::TebLocalPlanner(RobotModel robot, TebConfig config, double samplePeriod, double safetyHorizon,
                                  double windowMargin)
@@ -97,6 +110,19 @@ LocalPlanResult TebLocalPlanner::optimize(const LocalPlanRequest& r) {
     task.goal_yaw = r.goal.yaw;
   }
   teb_->replan(reference, r.start, task);
+  // A warm band that has grown far slower than the plan it follows is dropped for a fresh one:
+  // each warm start keeps the previous band's intervals, including those stretched to the limits
+  // around a slow start, and a slow band makes a slow robot (measured: bands of 200 s for a 25 s
+  // horizon, the robot crawling until the progress checker replanned).
+  // A warm band that hesitates while the robot stands still (it first backs off the kept band's
+  // next poses, measured) would hold the robot at rest cycle after cycle: start fresh as well.
+  const double planned = reference.back().t - reference.front().t;
+  if (teb_->lastReplanWasWarm() &&
+      (teb_->band().duration() > kSlowBandFactor * planned + kSlowBandSlack || hesitates(teb_->resampled(samplePeriod_), r.start))) {
+    freshOptimizer();
+    teb_->replan(reference, r.start, task);
+    ++coldRestarts_;
+  }
   out.band = teb_->resampled(samplePeriod_);
   if (out.band.empty()) {
     out.message = "the optimizer returned no band";

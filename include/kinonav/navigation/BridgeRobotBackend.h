@@ -29,6 +29,12 @@ struct BridgeRobotBackendParams {
   double stream_rate_hz = 50.0;
   /// How long the constructor waits for the first odometry report [s].
   double connect_timeout = 3.0;
+  /// The streamer sends the autonomous-mode switch once; waitForOdometry() repeats it this many
+  /// times, mode_repeat_period apart, so that one lost datagram does not leave the robot in manual
+  /// mode (ignoring every velocity command). Only at connection: later, a manual mode is the
+  /// operator's and is not overridden.
+  int mode_repeats = 5;
+  double mode_repeat_period = 0.02;  ///< [s]
 };
 
 class BridgeRobotBackend : public RobotBackend {
@@ -37,7 +43,8 @@ public:
   /// \p robotEndpoint. Throws std::runtime_error naming the address when the port is taken.
   BridgeRobotBackend(const RobotModel& robot, const bridge::Ipv4Endpoint& robotEndpoint, PlanarPose mapStart,
                      BridgeRobotBackendParams params = {});
-  /// Waits for the first odometry report (it fixes map <- odom and starts the loop clock).
+  /// Waits for the first odometry report (it fixes map <- odom and starts the loop clock), then
+  /// repeats the autonomous-mode switch (see mode_repeats).
   /// Throws std::runtime_error naming both addresses when none arrives within connect_timeout.
   void waitForOdometry();
   bridge::Ipv4Endpoint localEndpoint() const { return driver_->localEndpoint(); }

@@ -3,8 +3,8 @@
 /// The TEB post-optimizer (TebOptimizer, omnidirectional or diff-drive model) as the navigator's
 /// local planner: at every cycle it re-optimises the band over the horizon of the global trajectory
 /// from the estimated state, warm-starting from the previous band (TebOptimizer::replan) while the
-/// band's end stays put (a moved end starts a fresh band from the reference), against the latest
-/// costmap. The band is handed on resampled every sample_period as a continuous motion.
+/// band's end stays put (a moved end starts a fresh band from the reference) and the warm band is
+/// not much slower than the plan, against the latest costmap. The band is handed on resampled every sample_period as a continuous motion.
 ///
 /// Local window: the optimizer's obstacle grid (a distance field with bicubic interpolation) is
 /// built on the part of the costmap around the band only: the start and the reference plus
@@ -35,6 +35,18 @@ public:
   LocalPlanResult optimize(const LocalPlanRequest& request) override;
   void reset() override;
   const TebOptimizer& optimizer() const { return *teb_; }
+  /// How often a warm band was replaced by a fresh one: slower than kSlowBandFactor x the plan
+  /// (+ kSlowBandSlack), or hesitating (see hesitates()).
+  std::size_t coldRestarts() const { return coldRestarts_; }
+  /// Whether \p band, starting at \p start with the robot at rest (below kAtRestSpeed), gets less
+  /// than a quarter of the way (distance and turn) that the acceleration limits allow from rest
+  /// within kHesitationWindow, while it does not end within twice that.
+  bool hesitates(const Trajectory& band, const TrajectorySample& start) const;
+
+  static constexpr double kSlowBandFactor = 1.5;
+  static constexpr double kSlowBandSlack = 2.0;     ///< [s]
+  static constexpr double kHesitationWindow = 0.5;  ///< [s]
+  static constexpr double kAtRestSpeed = 0.05;      ///< [m/s], [rad/s]
 
 private:
   /// A new optimizer (no warm start) on the current obstacle grid.
@@ -51,6 +63,7 @@ private:
   Eigen::Vector2d windowLo_ = Eigen::Vector2d::Zero(), windowHi_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d lastEnd_ = Eigen::Vector2d::Zero();
   bool haveEnd_ = false;
+  std::size_t coldRestarts_ = 0;
 };
 
 }  // namespace kinonav

@@ -1,0 +1,135 @@
+// The bundled closed-loop scenarios with the real stack (Kinodynamic A* + TEB local planner,
+// lidar, costmap updates, simulated quadruped) in virtual time: an obstacle the map does not know
+// and moving obstacles. Each must reach its goal without touching the true world, within the
+// robot's limits, in bounded simulated time. And the same stack with a local planner that throws
+// mid-run: the robot is stopped with zero commands and the error is reported.
+
+#include "kinonav/navigation/ScenarioRunner.h"
+
+#include "kinonav/common/Angles.h"
+#include "kinonav/navigation/TebLocalPlanner.h"
+
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+using namespace kinonav;
+
+namespace {
+
+/// Every executed state within the robot's body-frame limits (the simulated base clamps its
+/// commands; the tolerance covers the first-order lag's overshoot of nothing but rounding).
+void expectWithinLimits(const ScenarioRun& run) {
+  const RobotModel& r = run.robot;
+  const double tol = 1e-3;
+  for (const auto& s : run.report.executed.samples()) {
+    const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
+    const double vx = c * s.vx + sn * s.vy, vy = -sn * s.vx + c * s.vy;
+    ASSERT_LE(vx, r.max_vel_x + tol) << "t = " << s.t;
+    ASSERT_GE(vx, -r.max_vel_x_backwards - tol) << "t = " << s.t;
+    ASSERT_LE(std::fabs(vy), r.max_vel_y + tol) << "t = " << s.t;
+    ASSERT_LE(std::fabs(s.wz), r.max_vel_theta + tol) << "t = " << s.t;
+  }
+}
+
+std::size_t countEvents(const ScenarioRun& run, NavigatorEvent::Kind kind) {
+  std::size_t n = 0;
+  for (const auto& e : run.events) n += e.kind == kind;
+  return n;
+}
+
+void expectArrivedCleanly(const ScenarioRun& run) {
+  const SimulationReport& r = run.report;
+  EXPECT_TRUE(r.success) << r.error;
+  EXPECT_EQ(r.collisions, 0u);
+  EXPECT_FALSE(r.timeout);
+  EXPECT_GT(r.min_clearance_m, 0.0);
+  const NavigationGoal& goal = run.scenario.goals.back();
+  const TrajectorySample& end = r.executed.back();
+  EXPECT_LE(std::hypot(end.x - goal.x, end.y - goal.y), run.scenario.navigation.goal_tolerance_xy + 1e-9);
+  EXPECT_LE(std::fabs(angleDifference(end.yaw, goal.yaw)), run.scenario.navigation.goal_tolerance_yaw + 1e-9);
+  expectWithinLimits(run);
+}
+
+/// A TEB local planner that throws from its \p failAt-th call on.
+class ThrowingTeb : public TebLocalPlanner {
+public:
+  ThrowingTeb(const RobotModel& robot, TebConfig config, int failAt) : TebLocalPlanner(robot, config), failAt_(failAt) {}
+  LocalPlanResult optimize(const LocalPlanRequest& request) override {
+    if (++calls >= failAt_) throw std::runtime_error("local planner exploded on purpose");
+    return TebLocalPlanner::optimize(request);
+  }
+  int calls = 0;
+
+private:
+  int failAt_;
+};
+
+}  // namespace
+
+TEST(ScenarioRunner, UnknownObstacleIsRevealedAndAvoidedWithTeb) {
+  const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/unknown_obstacle.yaml"));
+  ScenarioRunOptions options;
+  options.frame_period = 0.0;
+  const ScenarioRun run = runScenario(scenario, options);
+  EXPECT_EQ(run.local_planner, "teb_omni");
+  EXPECT_EQ(run.global_planner, "kinodynamic_astar");
+  expectArrivedCleanly(run);
+  // The first plan runs through the hidden wall (x = 7.5, y < 5.5); the lidar reveals it, the plan
+  // is blocked and replanned around the wall's top end.
+  EXPECT_GE(countEvents(run, NavigatorEvent::Kind::Blocked), 1u);
+  EXPECT_GE(run.report.replans, 1u);
+  ASSERT_GE(run.plans.size(), 2u);
+  bool firstCrossesWall = false;
+  for (const auto& s : run.plans.front().samples()) firstCrossesWall |= std::fabs(s.x - 7.5) < 0.2 && s.y < 5.5;
+  EXPECT_TRUE(firstCrossesWall) << "the scenario no longer tests an unknown obstacle";
+  bool passedAbove = false;
+  for (const auto& s : run.report.executed.samples()) passedAbove |= std::fabs(s.x - 7.5) < 0.1 && s.y > 5.5;
+  EXPECT_TRUE(passedAbove);
+  // Bounded: about 14 m of route at up to 0.75 m/s; generous for the crawl along the wall.
+  EXPECT_LT(run.report.total_time_s, 90.0);
+}
+
+TEST(ScenarioRunner, MovingObstaclesAreAvoidedWithTeb) {
+  const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/moving_obstacles.yaml"));
+  ASSERT_EQ(scenario.moving_obstacles.size(), 2u);
+  ScenarioRunOptions options;
+  options.frame_period = 0.0;
+  const ScenarioRun run = runScenario(scenario, options);
+  EXPECT_EQ(run.local_planner, "teb_omni");
+  expectArrivedCleanly(run);
+  EXPECT_LT(run.report.total_time_s, 120.0);
+}
+
+TEST(ScenarioRunner, LocalPlannerExceptionStopsTheRobotAndIsReported) {
+  Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/unknown_obstacle.yaml"));
+  scenario.time_limit = 8.0;
+  ScenarioRunOptions options;
+  options.frame_period = 0.0;
+  ThrowingTeb* planner = nullptr;
+  options.make_local = [&](const Scenario& s, const RobotModel& robot) {
+    auto p = std::make_unique<ThrowingTeb>(robot, tebConfigOf(s, false), 40);  // at t = 3.9 s, under way
+    planner = p.get();
+    return p;
+  };
+  const ScenarioRun run = runScenario(scenario, options);
+  ASSERT_NE(planner, nullptr);
+  EXPECT_FALSE(run.report.success);
+  EXPECT_NE(run.report.error.find("local planner exploded on purpose"), std::string::npos) << run.report.error;
+  EXPECT_GE(run.report.planner_failures, 1u);
+  EXPECT_GE(countEvents(run, NavigatorEvent::Kind::Stopped), 1u);
+  EXPECT_EQ(run.report.collisions, 0u);
+  // From the first failure on every cycle ends without a band: zero commands, the robot comes to rest.
+  ASSERT_GE(run.cycles.size(), 60u);
+  for (std::size_t i = 39; i < run.cycles.size(); ++i) EXPECT_FALSE(run.cycles[i].commanding) << "cycle " << i;
+  EXPECT_EQ(run.report.zero_command_cycles, run.cycles.size() - 39);
+  bool movedBefore = false;
+  for (const auto& s : run.report.executed.samples()) movedBefore |= s.t < 3.9 && std::hypot(s.vx, s.vy) > 0.1;
+  EXPECT_TRUE(movedBefore) << "the failure should come while the robot is walking";
+  const TrajectorySample& end = run.report.executed.back();
+  EXPECT_LT(std::hypot(end.vx, end.vy), 1e-3);
+  EXPECT_LT(std::fabs(end.wz), 1e-3);
+}
