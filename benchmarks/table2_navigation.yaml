@@ -13,3 +13,8 @@ runs:
   - {group: "4", scenario: scenarios/table2_group4.yaml}
   - {group: "Fig. 4", scenario: scenarios/fig4_moving_away.yaml}
 frame_period: 0      # no animation frames for benchmark runs (pictures are still drawn)
+# Run with the scenario's own planners only (Kinodynamic A* + TEB): paper sec. V-C.
+single_runs:
+  - {group: "unknown obstacle", scenario: scenarios/unknown_obstacle.yaml}
+  - {group: "moving obstacles", scenario: scenarios/moving_obstacles.yaml}
+  - {group: "default (demo)", scenario: scenarios/default.yaml}

@@ -219,7 +219,9 @@ TEST(CostmapUpdater, MovingObstaclesAreMarkedWhereTheyAreGoing) {
   SimWorld world(known);
   world.addMovingObstacle(MovingObstacle::constantVelocity("m", Shape::disc({0, 0}, 0.25), {3.0, 2.5}, {0.5, 0.0}));
   LidarSensor lidar;
-  CostmapUpdater updater(known, smallRobot());  // prediction_time 1 s
+  CostmapUpdaterParams params;
+  params.prediction_time = 1.0;
+  CostmapUpdater updater(known, smallRobot(), params);
   const Eigen::Vector2d o(3.0, 0.5);            // the disc passes 2 m above the sensor, moving +x
   updater.integrate(lidar.scan(world, o.x(), o.y(), 0.0, 0.0));
   Eigen::Vector2d v;

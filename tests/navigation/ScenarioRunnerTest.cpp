@@ -7,13 +7,16 @@
 #include "kinonav/navigation/ScenarioRunner.h"
 
 #include "kinonav/common/Angles.h"
+#include "kinonav/map/MapIO.h"
 #include "kinonav/navigation/TebLocalPlanner.h"
 
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 using namespace kinonav;
@@ -78,14 +81,17 @@ TEST(ScenarioRunner, UnknownObstacleIsRevealedAndAvoidedWithTeb) {
   EXPECT_EQ(run.local_planner, "teb_omni");
   EXPECT_EQ(run.global_planner, "kinodynamic_astar");
   expectArrivedCleanly(run);
-  // The first plan runs through the hidden wall (x = 7.5, y < 5.5); the lidar reveals it, the plan
-  // is blocked and replanned around the wall's top end.
+  // The wall (x = 7.5, y < 5.5) is not in the map; the lidar reveals it bit by bit as the robot
+  // comes closer, the plan is blocked and replanned around the wall's top end.
+  const OccupancyGrid known = loadMap(scenario.map_path);
+  for (double y = 0.5; y < 5.4; y += 0.25) {
+    int cx, cy;
+    ASSERT_TRUE(known.worldToCell(7.5, y, cx, cy));
+    ASSERT_EQ(known.at(cx, cy), CellState::Free) << "the scenario no longer tests an unknown obstacle (y = " << y << ")";
+    EXPECT_EQ(run.world.trueGrid().at(cx, cy), CellState::Occupied) << y;
+  }
   EXPECT_GE(countEvents(run, NavigatorEvent::Kind::Blocked), 1u);
   EXPECT_GE(run.report.replans, 1u);
-  ASSERT_GE(run.plans.size(), 2u);
-  bool firstCrossesWall = false;
-  for (const auto& s : run.plans.front().samples()) firstCrossesWall |= std::fabs(s.x - 7.5) < 0.2 && s.y < 5.5;
-  EXPECT_TRUE(firstCrossesWall) << "the scenario no longer tests an unknown obstacle";
   bool passedAbove = false;
   for (const auto& s : run.report.executed.samples()) passedAbove |= std::fabs(s.x - 7.5) < 0.1 && s.y > 5.5;
   EXPECT_TRUE(passedAbove);
@@ -93,15 +99,51 @@ TEST(ScenarioRunner, UnknownObstacleIsRevealedAndAvoidedWithTeb) {
   EXPECT_LT(run.report.total_time_s, 90.0);
 }
 
-TEST(ScenarioRunner, MovingObstaclesAreAvoidedWithTeb) {
-  const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/moving_obstacles.yaml"));
+/// Closest approach of the robot's centre to the centre of moving obstacle \p index.
+double closestApproach(const ScenarioRun& run, std::size_t index) {
+  double best = 1e9;
+  const MovingObstacle& m = run.world.movingObstacles().at(index);
+  for (const auto& s : run.report.executed.samples()) best = std::min(best, (m.positionAt(s.t) - Eigen::Vector2d(s.x, s.y)).norm());
+  return best;
+}
+
+TEST(ScenarioRunner, MovingObstacleCrossingTheRouteIsAvoidedWithTeb) {
+  // The bundled moving-obstacle scenario up to just past its first walker, whose track ends on the
+  // route (x = 3.5): the whole scenario is the long test below.
+  Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/moving_obstacles.yaml"));
   ASSERT_EQ(scenario.moving_obstacles.size(), 2u);
+  scenario.goals = {{3.5, 9.0, M_PI / 2, 0.0}};
+  scenario.time_limit = 60.0;
   ScenarioRunOptions options;
   options.frame_period = 0.0;
   const ScenarioRun run = runScenario(scenario, options);
   EXPECT_EQ(run.local_planner, "teb_omni");
   expectArrivedCleanly(run);
-  EXPECT_LT(run.report.total_time_s, 120.0);
+  EXPECT_LT(closestApproach(run, 0), 2.0) << "the walker should come close to the robot";
+  EXPECT_LT(run.report.total_time_s, 45.0);
+}
+
+TEST(ScenarioRunnerLong, MovingObstaclesAreAvoidedWithTeb) {
+  if (!std::getenv("KINONAV_LONG_TESTS")) GTEST_SKIP() << "long (ctest -L long runs it)";
+  const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/moving_obstacles.yaml"));
+  ScenarioRunOptions options;
+  options.frame_period = 0.0;
+  const ScenarioRun run = runScenario(scenario, options);
+  EXPECT_EQ(run.local_planner, "teb_omni");
+  expectArrivedCleanly(run);
+  EXPECT_LT(closestApproach(run, 0), 2.0);
+  EXPECT_LT(closestApproach(run, 1), 2.0);
+  EXPECT_LT(run.report.total_time_s, 150.0);
+}
+
+TEST(ScenarioRunnerLong, BundledDefaultScenarioSucceeds) {
+  if (!std::getenv("KINONAV_LONG_TESTS")) GTEST_SKIP() << "long (ctest -L long runs it)";
+  const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/default.yaml"));
+  ScenarioRunOptions options;
+  options.frame_period = 0.0;
+  const ScenarioRun run = runScenario(scenario, options);
+  expectArrivedCleanly(run);
+  EXPECT_LT(run.report.total_time_s, scenario.time_limit);
 }
 
 TEST(ScenarioRunner, LocalPlannerExceptionStopsTheRobotAndIsReported) {

@@ -41,7 +41,7 @@ struct CostmapUpdaterParams {
   double mark_depth = -1.0;
   /// Moving obstacles are marked along their estimated velocity this far ahead [s]; 0 = only where
   /// they are now.
-  double prediction_time = 2.0;
+  double prediction_time = 1.0;
 };
 
 class CostmapUpdater {

@@ -28,7 +28,7 @@ namespace kinonav {
 
 class TebLocalPlanner : public LocalPlanner {
 public:
-  TebLocalPlanner(RobotModel robot, TebConfig config, double samplePeriod = 0.05, double safetyHorizon = 0.5,
+  TebLocalPlanner(RobotModel robot, TebConfig config, double samplePeriod = 0.05, double safetyHorizon = 1.5,
                   double windowMargin = 2.0);
 
   std::string name() const override;
