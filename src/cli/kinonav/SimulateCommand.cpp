@@ -111,8 +111,8 @@ int runSimulate(const std::vector<std::string>& args) {
       "time with --realtime) or, with --bridge, for kinonav-simrobot over UDP through the driver bridge.\n"
       "A lidar reveals obstacles the map does not have and moving obstacles; collisions are refereed\n"
       "against the true world. Writes DIR/run.json, DIR/run.csv (executed states), DIR/run.png and .svg,\n"
-      "DIR/frames/frame_NNNN.png and DIR/run_animation.svg. Bare, runs scenarios/default.yaml.\n"
-      "Exit code 0 when every goal was reached without collision, 3 when not.",
+      "DIR/frames/frame_NNNN.png, DIR/run.gif and DIR/run_animation.svg. Bare, runs\n"
+      "scenarios/default.yaml. Exit code 0 when every goal was reached without collision, 3 when not.",
       {{"out", "DIR", "output folder (default out/simulate)"},
        {"realtime", "", "pace the simulation to the wall clock"},
        {"bridge", "HOST:PORT", "drive kinonav-simrobot at HOST:PORT through the bridge (real time)"},
@@ -243,8 +243,8 @@ int runSimulate(const std::vector<std::string>& args) {
               << " ms, costmap " << fixed(1e3 * r.costmap_s.p95, 1) << " ms, cycle " << fixed(1e3 * r.cycle_s.p95, 1)
               << " ms (period " << fixed(1e3 * r.cycle_period_s, 0) << " ms)\n";
     if (!r.error.empty()) std::cout << "last error   " << r.error << "\n";
-    std::cout << "wrote        " << out << "/run.json, run.csv, run.png, run.svg, run_animation.svg, frames/ (" << frames
-              << " frames)\n";
+    std::cout << "wrote        " << out << "/run.json, run.csv, run.png, run.svg, " << (frames > 0 ? "run.gif, " : "")
+              << "run_animation.svg, frames/ (" << frames << " frames)\n";
   }
   return r.success ? kExitOk : kExitNoSolution;
 }
