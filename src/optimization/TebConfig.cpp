@@ -63,6 +63,7 @@ const std::map<std::string, Setter>& setters() {
       {"max_samples", integer(&TebConfig::max_samples)},
       {"no_outer_iterations", integer(&TebConfig::no_outer_iterations)},
       {"no_inner_iterations", integer(&TebConfig::no_inner_iterations)},
+      {"no_collision_repair_rounds", integer(&TebConfig::no_collision_repair_rounds)},
       {"time_budget", number(&TebConfig::time_budget)},
       {"penalty_epsilon", number(&TebConfig::penalty_epsilon)},
       {"min_obstacle_dist", number(&TebConfig::min_obstacle_dist)},
@@ -138,6 +139,7 @@ void TebConfig::validate(const std::string& source) const {
   if (max_samples < min_samples) fail("max_samples", "must be >= min_samples", max_samples);
   if (no_outer_iterations < 1) fail("no_outer_iterations", "must be >= 1", no_outer_iterations);
   if (no_inner_iterations < 1) fail("no_inner_iterations", "must be >= 1", no_inner_iterations);
+  if (no_collision_repair_rounds < 0) fail("no_collision_repair_rounds", "must be >= 0", no_collision_repair_rounds);
   if (!std::isfinite(time_budget)) fail("time_budget", "must be finite", time_budget);
   if (!(penalty_epsilon >= 0.0)) fail("penalty_epsilon", "must be >= 0", penalty_epsilon);
   if (!(min_obstacle_dist >= 0.0)) fail("min_obstacle_dist", "must be >= 0", min_obstacle_dist);

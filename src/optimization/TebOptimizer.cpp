@@ -294,11 +294,8 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
   // The start to compare the result with: the seed at the optimizer's own discretisation.
   resize();
   TimedElasticBand feasibleStart = band_;
-  for (int round = 0; round < config_.no_outer_iterations; ++round) {
-    if (budget > 0.0 && elapsed() >= budget) {
-      report_.time_budget_hit = true;
-      break;
-    }
+  // One round: resize, rebuild the problem with this round's weights, a few LM iterations.
+  auto solveRound = [&](int round) {
     resize();
     ceres::Problem problem;
     buildProblem(problem, band_, weightsOfRound(round));
@@ -322,7 +319,15 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
     ceres::Solve(options, &problem, &summary);
     report_.solver_iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
     ++report_.outer_iterations;
-    if (budget > 0.0 && elapsed() >= budget && round + 1 < config_.no_outer_iterations) report_.time_budget_hit = true;
+  };
+  auto budgetLeft = [&] { return budget <= 0.0 || elapsed() < budget; };
+  for (int round = 0; round < config_.no_outer_iterations; ++round) {
+    if (!budgetLeft()) {
+      report_.time_budget_hit = true;
+      break;
+    }
+    solveRound(round);
+    if (!budgetLeft() && round + 1 < config_.no_outer_iterations) report_.time_budget_hit = true;
   }
 
   // Penalties are soft: stretch the intervals wherever a limit is still exceeded (geometry kept).
@@ -330,27 +335,58 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
                                               goalVelocityOf(feasibleStart), goalVelocityFree_);
   report_.stretched_intervals =
       slowDownToLimits(band_, hardLimits_, startVelocity_, goalVelocityOf(band_), goalVelocityFree_);
-  // Never hand back something worse than the (stretched) start by the final round's own measure.
+
+  // The obstacle term is soft too: where it lost against time and the limits, raise its weight
+  // further (teb's weight adaptation, continued) for a few repair rounds while the exact footprint
+  // check still finds an overlap. If one remains and the start had none, the start is kept.
+  double checkTime = 0.0;
+  auto timedClearance = [&](const TimedElasticBand& b) {
+    const double t0 = elapsed();
+    ClearanceCheck c = checkClearance(b, *checker_, *grid_);
+    checkTime += elapsed() - t0;
+    return c;
+  };
+  std::optional<ClearanceCheck> clearance;
+  bool startFree = false;
+  if (checker_ && config_.no_collision_repair_rounds > 0) {
+    clearance = timedClearance(band_);
+    for (int repair = 0; !clearance->collisionFree() && repair < config_.no_collision_repair_rounds && budgetLeft();
+         ++repair) {
+      solveRound(config_.no_outer_iterations + repair);
+      ++report_.repair_rounds;
+      report_.stretched_intervals =
+          slowDownToLimits(band_, hardLimits_, startVelocity_, goalVelocityOf(band_), goalVelocityFree_);
+      clearance = timedClearance(band_);
+    }
+    startFree = !clearance->collisionFree() && timedClearance(feasibleStart).collisionFree();
+  }
+
+  // Never hand back something worse than the (stretched) start by the final round's own measure,
+  // nor a band that overlaps an obstacle when the start does not.
   const int lastRound = std::max(report_.outer_iterations - 1, 0);
   report_.final_cost = objective(band_, lastRound);
   report_.initial_cost = objective(feasibleStart, lastRound);
   report_.initial_duration = feasibleStart.duration();
-  if (report_.final_cost > report_.initial_cost) {
+  const bool stillColliding = startFree && !clearance->collisionFree();
+  if (report_.final_cost > report_.initial_cost || stillColliding) {
+    report_.fell_back_for_collision = report_.final_cost <= report_.initial_cost;
     band_ = std::move(feasibleStart);
     report_.final_cost = report_.initial_cost;
     report_.stretched_intervals = startStretched;
     report_.fell_back_to_initial = true;
+    clearance.reset();
   }
 
   // Final check against the robot and the map.
-  const double checkStart = elapsed();
+  const double limitsStart = elapsed();
   const BandProfile result = profile();
   report_.limits = checkLimits(result, robot_, model_);
-  if (checker_) report_.clearance = checkClearance(band_, *checker_, *grid_);
+  checkTime += elapsed() - limitsStart;
+  if (checker_) report_.clearance = clearance ? *clearance : timedClearance(band_);
   report_.poses = static_cast<int>(band_.poseCount());
   report_.duration = band_.duration();
   report_.solve_time = elapsed();
-  report_.check_time = report_.solve_time - checkStart;
+  report_.check_time = checkTime;  // every clearance check and the limits check
   return result.atPoses();
 }
 

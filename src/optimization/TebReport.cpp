@@ -25,8 +25,11 @@ std::string TebReport::summary() const {
      << initial_duration << " s";
   if (input_duration > 0.0) os << ", input " << input_duration << " s";
   os << ")\n";
-  os << "  cost " << initial_cost << " -> " << final_cost << (fell_back_to_initial ? " (kept the initial band)" : "")
-     << ", " << outer_iterations << " rounds, " << solver_iterations << " solver iterations, "
+  os << "  cost " << initial_cost << " -> " << final_cost << (fell_back_for_collision ? " (kept the initial band: the optimum overlapped an obstacle)"
+                                                 : fell_back_to_initial ? " (kept the initial band)" : "")
+     << ", " << outer_iterations << " rounds"
+     << (repair_rounds > 0 ? " (" + std::to_string(repair_rounds) + " collision repair)" : std::string()) << ", "
+     << solver_iterations << " solver iterations, "
      << solve_time * 1e3 << " ms" << (time_budget_hit ? " (time budget hit)" : "");
   if (stretched_intervals > 0) os << ", " << stretched_intervals << " intervals stretched to the limits";
   os << "\n";

@@ -191,6 +191,45 @@ TEST(TebOptimizer, RotatesToPassANarrowGap) {
   EXPECT_LE(teb.report().worstRelativeExcess(), 1e-6);
 }
 
+// The obstacle term is a soft penalty: when it loses (here: made weak on purpose, two rounds), the
+// repair rounds raise its weight until the exact footprint check passes, and say so in the report.
+// (Measured: starting weights 0.3, 1 and 3 need 3-4 repair rounds at weight_adapt_factor 30.)
+TEST(TebOptimizer, CollisionRepairRoundsRaiseTheObstacleWeightUntilTheFootprintIsFree) {
+  const RobotModel robot = jueyingMini();
+  // A box whose edge is 0.1 m beside a straight path: the 0.4 m wide footprint overlaps it.
+  OccupancyGrid grid = freeGrid(8.0, 6.0);
+  fillBox(grid, 3.5, 3.1, 4.5, 4.0);
+  const Costmap costmap(grid, robot);
+  const Trajectory input = timeFeasibly(straightPoses(1.0, 3.0, 7.0, 3.0, 0.0), robot);
+  TebTask task;
+  task.goal_yaw = 0.0;
+  auto run = [&](int repairRounds, TebReport& report) {
+    TebConfig config;
+    config.min_obstacle_dist = 0.05;
+    config.no_outer_iterations = 2;
+    config.weight_obstacle = 1.0;
+    config.weight_adapt_factor = 30.0;
+    config.no_collision_repair_rounds = repairRounds;
+    config.time_budget = 0.0;
+    TebOptimizer teb(robot, config);
+    teb.setCostmap(costmap);
+    const Trajectory out = teb.optimize(input, task);
+    report = teb.report();
+    return collidingSamples(out.resampled(0.01), robot, grid);
+  };
+  TebReport without, with;
+  ASSERT_GT(run(0, without), 0) << "precondition: the weak obstacle term alone leaves an overlap\n" << without.summary();
+  EXPECT_FALSE(without.clearance.collisionFree()) << "the report must say so";
+  EXPECT_EQ(without.repair_rounds, 0);
+  EXPECT_EQ(run(6, with), 0) << with.summary();
+  EXPECT_TRUE(with.clearance.collisionFree());
+  EXPECT_GE(with.repair_rounds, 1);
+  EXPECT_LE(with.repair_rounds, 6);
+  EXPECT_EQ(with.outer_iterations, 2 + with.repair_rounds);
+  EXPECT_FALSE(with.fell_back_to_initial);  // the input collides: nothing to fall back to
+  EXPECT_LE(with.worstRelativeExcess(), 1e-6);
+}
+
 // Warm start: after a first plan, re-planning from a state along it keeps and prunes the band.
 TEST(TebOptimizer, WarmStartPrunesThePassedPart) {
   const RobotModel robot = jueyingMini();

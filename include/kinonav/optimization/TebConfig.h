@@ -38,6 +38,9 @@ struct TebConfig {
   // Solver.
   int no_outer_iterations = 4;  ///< resize + rebuild + solve rounds
   int no_inner_iterations = 5;  ///< Levenberg-Marquardt iterations per round
+  /// Extra rounds, each with the obstacle weight raised by weight_adapt_factor again, while the
+  /// final check still finds the footprint overlapping an obstacle (0: report the overlap only).
+  int no_collision_repair_rounds = 3;
   double time_budget = 0.1;     ///< hard stop on the whole optimisation [s]; <= 0 for none
   TebLinearSolver linear_solver = TebLinearSolver::SparseNormalCholesky;
 

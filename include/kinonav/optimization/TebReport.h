@@ -48,11 +48,15 @@ struct TebReport {
   double final_cost = 0.0;
   bool fell_back_to_initial = false;  ///< the optimum was worse than the start (kept the start)
   int stretched_intervals = 0;        ///< intervals the final stretch lengthened to meet the limits
-  int outer_iterations = 0;
+  int outer_iterations = 0;           ///< rounds solved, repair rounds included
+  int repair_rounds = 0;              ///< of which collision-repair rounds (raised obstacle weight)
+  /// The result still overlapped an obstacle after the repair rounds while the (stretched) start
+  /// did not: the start was kept. fell_back_to_initial is set too.
+  bool fell_back_for_collision = false;
   int solver_iterations = 0;  ///< Levenberg-Marquardt iterations, all rounds
   double solve_time = 0.0;    ///< wall time of the whole call [s]
   double init_time = 0.0;     ///< of which initialising the band [s]
-  double check_time = 0.0;    ///< of which the final check [s]
+  double check_time = 0.0;    ///< of which checking: footprint clearance (final and repair) and limits [s]
   bool time_budget_hit = false;
 
   /// The largest relativeExcess() of all limits.

@@ -32,6 +32,8 @@ nlohmann::json tebReportJson(const TebReport& r) {
   j["initial_cost"] = r.initial_cost;
   j["final_cost"] = r.final_cost;
   j["kept_initial_band"] = r.fell_back_to_initial;
+  j["kept_initial_band_for_collision"] = r.fell_back_for_collision;
+  j["collision_repair_rounds"] = r.repair_rounds;
   j["stretched_intervals"] = r.stretched_intervals;
   j["rounds"] = r.outer_iterations;
   j["solver_iterations"] = r.solver_iterations;
