@@ -1,5 +1,7 @@
 #include "kinonav/navigation/TebLocalPlanner.h"
 
+#include "kinonav/common/Angles.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -27,6 +29,17 @@ std::shared_ptr<const Costmap> crop(const Costmap& costmap, const RobotModel& ro
 }
 }  // namespace
 
+bool TebLocalPlanner::hesitates(const Trajectory& band, const TrajectorySample& start) const {
+  const double T = kHesitationWindow;
+  if (band.empty() || band.endTime() < start.t + 2.0 * T) return false;  // arriving: slow is right
+  if (std::hypot(start.vx, start.vy) > kAtRestSpeed || std::fabs(start.wz) > kAtRestSpeed) return false;
+  // A quarter of what the acceleration limits allow from rest within T.
+  const double move = 0.25 * 0.5 * std::min(robot_.acc_lim_x, robot_.max_vel_x / T) * T * T;
+  const double turn = 0.25 * 0.5 * robot_.acc_lim_theta * T * T;
+  const TrajectorySample a = band.sampleAt(start.t + T);
+  return std::hypot(a.x - start.x, a.y - start.y) < move && std::fabs(angleDifference(a.yaw, start.yaw)) < turn;
+}
+
 TebLocalPlanner::TebLocalPlanner(RobotModel robot, TebConfig config, double samplePeriod, double safetyHorizon,
                                  double windowMargin)
     : robot_(std::move(robot)),
@@ -38,10 +51,17 @@ TebLocalPlanner::TebLocalPlanner(RobotModel robot, TebConfig config, double samp
 
 std::string TebLocalPlanner::name() const { return std::string("teb_") + toString(teb_->model()); }
 
-void TebLocalPlanner::reset() {
+void TebLocalPlanner::freshOptimizer() {
   teb_ = std::make_unique<TebOptimizer>(robot_, config_);
+  if (window_) teb_->setCostmap(*window_);  // a small window: cheap to set again
+}
+
+void TebLocalPlanner::reset() {
+  window_.reset();
+  freshOptimizer();
   source_ = nullptr;
   window_.reset();
+  haveEnd_ = false;
 }
 
 LocalPlanResult TebLocalPlanner::optimize(const LocalPlanRequest& r) {
@@ -63,10 +83,15 @@ LocalPlanResult TebLocalPlanner::optimize(const LocalPlanRequest& r) {
     windowLo_ = lo - 1.5 * need;
     windowHi_ = hi + 1.5 * need;
     window_ = crop(*r.costmap, robot_, windowLo_, windowHi_);
-    checker_ = std::make_unique<FootprintChecker>(*window_, robot_);
     teb_->setCostmap(*window_);
     source_ = r.costmap.get();
   }
+  // Warm start only while the band's end stays where it was (the navigator keeps the local goal
+  // for several cycles); a moved end starts a fresh band from the reference.
+  const Eigen::Vector2d end(r.ends_at_goal ? r.goal.x : r.reference.back().x, r.ends_at_goal ? r.goal.y : r.reference.back().y);
+  if (haveEnd_ && (end - lastEnd_).norm() > 1e-6) freshOptimizer();
+  lastEnd_ = end;
+  haveEnd_ = true;
   TebTask task;
   Trajectory reference = r.reference;
   if (r.ends_at_goal) {
@@ -85,16 +110,30 @@ LocalPlanResult TebLocalPlanner::optimize(const LocalPlanRequest& r) {
     task.goal_yaw = r.goal.yaw;
   }
   teb_->replan(reference, r.start, task);
+  // A warm band that has grown far slower than the plan it follows is dropped for a fresh one:
+  // each warm start keeps the previous band's intervals, including those stretched to the limits
+  // around a slow start, and a slow band makes a slow robot (measured: bands of 200 s for a 25 s
+  // horizon, the robot crawling until the progress checker replanned).
+  // A warm band that hesitates while the robot stands still (it first backs off the kept band's
+  // next poses, measured) would hold the robot at rest cycle after cycle: start fresh as well.
+  const double planned = reference.back().t - reference.front().t;
+  if (teb_->lastReplanWasWarm() &&
+      (teb_->band().duration() > kSlowBandFactor * planned + kSlowBandSlack || hesitates(teb_->resampled(samplePeriod_), r.start))) {
+    freshOptimizer();
+    teb_->replan(reference, r.start, task);
+    ++coldRestarts_;
+  }
   out.band = teb_->resampled(samplePeriod_);
   if (out.band.empty()) {
     out.message = "the optimizer returned no band";
     return out;
   }
   // Safety: the footprint along the first seconds of the band against the costmap's obstacles.
-  if (!checker_->inCollision(r.start.x, r.start.y, r.start.yaw)) {
+  const FootprintChecker& checker = *teb_->footprintChecker();  // exact, on the window
+  if (!checker.inCollision(r.start.x, r.start.y, r.start.yaw)) {
     for (const auto& s : out.band.samples()) {
       if (s.t - r.start.t > safetyHorizon_) break;
-      if (checker_->inCollision(s.x, s.y, s.yaw)) {
+      if (checker.inCollision(s.x, s.y, s.yaw)) {
         std::ostringstream os;
         os << "band collides with the costmap " << s.t - r.start.t << " s ahead at (" << s.x << ", " << s.y << ")";
         out.message = os.str();
