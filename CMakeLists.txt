@@ -43,12 +43,13 @@ kinonav_add_layer(trajectory   PUBLIC_DEPS kinonav::common)
 kinonav_add_layer(map          PUBLIC_DEPS kinonav::common kinonav::robot PRIVATE_DEPS PNG::PNG)
 kinonav_add_layer(render       PUBLIC_DEPS kinonav::map kinonav::trajectory PRIVATE_DEPS PkgConfig::Cairo)
 kinonav_add_layer(collision    PUBLIC_DEPS kinonav::map kinonav::robot ompl::ompl fcl)
-kinonav_add_layer(planning     PUBLIC_DEPS kinonav::collision kinonav::trajectory ompl::ompl
+kinonav_add_layer(optimization PUBLIC_DEPS kinonav::collision kinonav::trajectory ompl::ompl Ceres::ceres)
+# planning's TebRefinePlanner (plan, then refine with TEB) is the one piece above optimization.
+kinonav_add_layer(planning     PUBLIC_DEPS kinonav::collision kinonav::trajectory kinonav::optimization ompl::ompl
                                PRIVATE_DEPS Boost::filesystem ${CMAKE_DL_LIBS})
 # PlannerRegistry searches the install plugin directory for bare plugin names.
 target_compile_definitions(kinonav_planning PRIVATE
   KINONAV_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/kinonav/plugins")
-kinonav_add_layer(optimization PUBLIC_DEPS kinonav::collision kinonav::trajectory ompl::ompl Ceres::ceres)
 # Benchmark harness: experiments, OMPL benchmark logs, Planner Arena databases, summaries.
 kinonav_add_layer(benchmarking PUBLIC_DEPS kinonav::planning PRIVATE_DEPS SQLite::SQLite3)
 # nlohmann_json is header-only: its headers only, so that the exported static library needs no JSON target.

@@ -8,7 +8,8 @@
 /// - planning: KinodynamicAStar and GridAStar (OMPL planners), the double-integrator propagator, goal
 ///   and objective, obvp() (eq. 9-11), the front end's problem (makeControlSetup) and its report
 ///   (PlanReport), time parameterization of geometric paths, conversion of control paths to
-///   trajectories, and PlannerRegistry (planners by name, Boost.DLL plugins);
+///   trajectories, PlannerRegistry (planners by name, Boost.DLL plugins) and TebRefinePlanner
+///   ("plan with X, then refine with TEB": teb_refine, geometric_teb_refine);
 /// - optimization: TebOptimizer (paper §IV: Timed Elastic Band post-optimizer with the
 ///   omnidirectional model) for any OMPL plan or kinonav::Trajectory, its config, task and report.
 ///
@@ -39,6 +40,7 @@
 #include "kinonav/planning/Obvp.h"
 #include "kinonav/planning/PlanReport.h"
 #include "kinonav/planning/PlannerRegistry.h"
+#include "kinonav/planning/TebRefinePlanner.h"
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryConversion.h"
 

@@ -5,6 +5,7 @@
 #include "kinonav/common/InputError.h"
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/GeometricSetup.h"
+#include "kinonav/planning/TebRefinePlanner.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryMetrics.h"
@@ -83,6 +84,8 @@ ob::PlannerPtr makePlanner(const BenchmarkExperiment& e, const BenchmarkPlanner&
   ob::PlannerPtr planner;
   try {
     planner = PlannerRegistry::instance().allocate(bp.planner, si);
+    // "Plan, then refine" refines for the experiment's robot (a `robot` parameter may override it).
+    if (auto* refine = dynamic_cast<TebRefinePlanner*>(planner.get())) refine->setRobot(e.robot());
     configure(*planner);  // before the parameters, so that the file can override what it sets
     PlannerRegistry::applyParameters(*planner, bp.params, bp.planner);
   } catch (const InputError& err) {

@@ -5,6 +5,7 @@
 #include "kinonav/planning/GridAStar.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PluginApi.h"
+#include "kinonav/planning/TebRefinePlanner.h"
 
 #include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/config.h>
@@ -194,6 +195,16 @@ void PlannerRegistry::addBuiltins() {
       "primitives, OBVP heuristic (eq. 9-11), soft collision cost (eq. 13-19)",
       controlAllocatorFor<KinodynamicAStar>(), doubleIntegratorRequirement);
 
+  // Plan with an inner planner, then refine with TEB: one entry per kind of problem.
+  for (const PlannerKind kind : {K::Control, K::Geometric}) {
+    const TebRefineVariant v = tebRefineVariant(kind);
+    add(v.name, kind, v.description,
+        [v](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr {
+          return std::make_shared<TebRefinePlanner>(si, v.default_inner, v.name);
+        },
+        TebRefinePlanner::requirement);
+  }
+
   // OMPL control planners (the unprefixed names).
   add("sst", K::Control, "OMPL control::SST: stable sparse RRT, asymptotically near-optimal",
       controlAllocatorFor<oc::SST>());
@@ -307,15 +318,14 @@ ob::PlannerPtr PlannerRegistry::allocate(const std::string& name, const ob::Spac
 void PlannerRegistry::applyParameters(ob::Planner& planner, const std::map<std::string, std::string>& params,
                                       const std::string& plannerName) {
   const std::string source = "planner '" + plannerName + "'";
+  // Keys are applied in order and each is looked up when its turn comes, so that a parameter may
+  // declare others (TebRefinePlanner's "inner" declares "inner.NAME", which sorts after it).
   std::vector<std::string> unknown;
-  for (const auto& kv : params)
-    if (!planner.params().hasParam(kv.first)) unknown.push_back(kv.first);
-  if (!unknown.empty())
-    throw InputError(source, unknown.size() == 1 ? unknown.front() : join(unknown),
-                     std::string(unknown.size() == 1 ? "unknown parameter " : "unknown parameters ") +
-                         quoteList(unknown) + "; valid parameters: " + describeParameters(planner));
-
   for (const auto& [key, raw] : params) {
+    if (!planner.params().hasParam(key)) {
+      unknown.push_back(key);
+      continue;
+    }
     const std::string value = trim(raw);
     const std::string range = planner.params().getParam(key)->getRangeSuggestion();
     const std::string hint = range.empty() ? "" : " (suggested range " + range + ")";
@@ -348,6 +358,10 @@ void PlannerRegistry::applyParameters(ob::Planner& planner, const std::map<std::
       throw InputError(source, key, bad + ": a number is expected" + hint);
     }
   }
+  if (!unknown.empty())
+    throw InputError(source, unknown.size() == 1 ? unknown.front() : join(unknown),
+                     std::string(unknown.size() == 1 ? "unknown parameter " : "unknown parameters ") +
+                         quoteList(unknown) + "; valid parameters: " + describeParameters(planner));
 }
 
 std::vector<std::string> PlannerRegistry::pluginSearchPath() const {

@@ -12,7 +12,9 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <map>
 #include <sstream>
+#include <vector>
 
 namespace kinonav {
 namespace {
@@ -136,6 +138,47 @@ TEST(BenchmarkRunner, RunsWritesLogsAndMergesShardsIntoOneDatabase) {
     for (const auto& run : m.runs)
       if (run.planner == "ka" && run.problem == p) b = run.kinodynamic_cost;
     EXPECT_DOUBLE_EQ(a, b) << p;
+  }
+}
+
+TEST(BenchmarkRunner, PlanThenRefineDecoratorsRunInTheHarness) {
+  TempDir dir("runner-teb");
+  const BenchmarkExperiment e = load(
+      dir, "name: teb\nrobot: " + test::sourcePath("robots/jueying_mini.yaml") + "\nmaps:\n  - file: " +
+               test::sourcePath("maps/polygon_world_20m.yaml") +
+               "\nqueries:\n  - start: [2, 2]\n    goal: [8, 6]\n"
+               "planners:\n  - planner: teb_refine\n    name: ka_teb\n    params: {inner.tau: 0.4}\n"
+               "  - planner: geometric_teb_refine\n    name: grid_teb\n"
+               "problem: {geometric_space: se2}\nruns: 1\ntime_limit: 10\nseed: 3\n");
+  BenchmarkRunOptions options;
+  options.log_dir = benchmarkLogDirectory(dir.file("logs"));
+  const BenchmarkRunResult r = runBenchmark(e, options);
+  ASSERT_EQ(r.logs.size(), 2u);
+  // OMPL's log: the run properties' names, then one line of values per run.
+  for (const std::string& log : r.logs) {
+    std::istringstream in(slurp(log));
+    std::vector<std::string> names;
+    std::string line;
+    while (std::getline(in, line) && line.find("properties for each run") == std::string::npos) {
+    }
+    while (std::getline(in, line) && line.find(" runs") == std::string::npos) names.push_back(line);
+    ASSERT_TRUE(std::getline(in, line)) << log;
+    std::vector<std::string> values;
+    std::istringstream row(line);
+    for (std::string v; std::getline(row, v, ';');) values.push_back(v.empty() || v[0] != ' ' ? v : v.substr(1));
+    std::map<std::string, std::string> run;
+    for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) run[names[i]] = values[i];
+    EXPECT_EQ(run["teb_refined BOOLEAN"], "1") << log;
+    EXPECT_EQ(run["correct solution BOOLEAN"], "1") << log;  // OMPL's path->check()
+  }
+  BenchmarkReportOptions noPlots;
+  noPlots.plots = false;
+  const BenchmarkResults results = readBenchmarkDatabase(writeBenchmarkReport(e, dir.file("logs"), noPlots).database);
+  ASSERT_EQ(results.runs.size(), 2u);
+  for (const BenchmarkRun& run : results.runs) {
+    EXPECT_TRUE(run.solved) << run.planner;
+    EXPECT_TRUE(run.valid) << run.planner;
+    EXPECT_LE(run.speed_violation, 1e-9) << run.planner;
   }
 }
 

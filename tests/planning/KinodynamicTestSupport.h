@@ -160,6 +160,38 @@ void expectPathFeasible(const oc::PathControl& path, const oc::SpaceInformation&
   }
 }
 
+/// A planar double integrator (state x, y, vx, vy; control ax, ay) on [0, 5]^2, propagated by the
+/// project's exact propagator, with a validity checker of its own (a disc at 2.5, 2.5).
+inline oc::SpaceInformationPtr discDoubleIntegrator() {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(4);
+  ob::RealVectorBounds b(4);
+  b.setLow(0, 0.0);
+  b.setHigh(0, 5.0);
+  b.setLow(1, 0.0);
+  b.setHigh(1, 5.0);
+  b.setLow(2, -1.0);
+  b.setHigh(2, 1.0);
+  b.setLow(3, -1.0);
+  b.setHigh(3, 1.0);
+  space->setBounds(b);
+  auto controls = std::make_shared<oc::RealVectorControlSpace>(space, 2);
+  controls->setBounds(ob::RealVectorBounds(2));
+  ob::RealVectorBounds cb(2);
+  cb.setLow(-1.0);
+  cb.setHigh(1.0);
+  controls->setBounds(cb);
+  auto si = std::make_shared<oc::SpaceInformation>(space, controls);
+  si->setStatePropagator(std::make_shared<DoubleIntegratorPropagator>(si));
+  si->setStateValidityChecker([si = si.get()](const ob::State* s) {
+    const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+    return si->satisfiesBounds(s) && std::hypot(v[0] - 2.5, v[1] - 2.5) > 0.5;
+  });
+  si->setPropagationStepSize(0.1);
+  si->setMinMaxControlDuration(1, 20);
+  si->setup();
+  return si;
+}
+
 inline std::shared_ptr<Costmap> makeCostmap(const OccupancyGrid& grid, double inflation = 0.6) {
   RobotModel robot;
   robot.footprint_radius = 0.2;

@@ -5,6 +5,7 @@
 #include "kinonav/planning/GridAStar.h"
 #include "kinonav/planning/PluginApi.h"
 
+#include "KinodynamicTestSupport.h"
 #include "TestSupport.h"
 
 #include <ompl/base/ProblemDefinition.h>
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <dlfcn.h>
+#include <map>
 #include <set>
 
 using namespace kinonav;
@@ -75,37 +77,7 @@ ob::ProblemDefinitionPtr geometricProblem(const ob::SpaceInformationPtr& si) {
   return pdef;
 }
 
-/// A planar double integrator (state x, y, vx, vy; control ax, ay) on [0, 5]^2, propagated by the
-/// project's exact propagator, with a validity checker of its own (a disc at 2.5, 2.5).
-oc::SpaceInformationPtr controlSpace() {
-  auto space = std::make_shared<ob::RealVectorStateSpace>(4);
-  ob::RealVectorBounds b(4);
-  b.setLow(0, 0.0);
-  b.setHigh(0, 5.0);
-  b.setLow(1, 0.0);
-  b.setHigh(1, 5.0);
-  b.setLow(2, -1.0);
-  b.setHigh(2, 1.0);
-  b.setLow(3, -1.0);
-  b.setHigh(3, 1.0);
-  space->setBounds(b);
-  auto controls = std::make_shared<oc::RealVectorControlSpace>(space, 2);
-  controls->setBounds(ob::RealVectorBounds(2));
-  ob::RealVectorBounds cb(2);
-  cb.setLow(-1.0);
-  cb.setHigh(1.0);
-  controls->setBounds(cb);
-  auto si = std::make_shared<oc::SpaceInformation>(space, controls);
-  si->setStatePropagator(std::make_shared<DoubleIntegratorPropagator>(si));
-  si->setStateValidityChecker([si = si.get()](const ob::State* s) {
-    const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
-    return si->satisfiesBounds(s) && std::hypot(v[0] - 2.5, v[1] - 2.5) > 0.5;
-  });
-  si->setPropagationStepSize(0.1);
-  si->setMinMaxControlDuration(1, 20);
-  si->setup();
-  return si;
-}
+oc::SpaceInformationPtr controlSpace() { return test::discDoubleIntegrator(); }
 
 ob::ProblemDefinitionPtr controlProblem(const ob::SpaceInformationPtr& si) {
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -158,18 +130,7 @@ public:
   void registerProjections() override {}
 };
 
-std::string messageOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  } catch (const std::exception& e) {
-    return std::string("not an InputError: ") + e.what();
-  }
-  return "no exception";
-}
-
-#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
+const auto messageOf = test::inputErrorMessage;
 
 /// Whether \p path is currently mapped into the process (dlopen with RTLD_NOLOAD loads nothing).
 bool isLoaded(const std::string& path) {
@@ -222,7 +183,10 @@ TEST_F(PlannerRegistryTest, EveryBuiltInAllocatesAndSolvesAToyProblem) {
     const bool isControl = e.kind == PlannerKind::Control;
     const ob::SpaceInformationPtr si = isControl ? ob::SpaceInformationPtr(control) : geometric;
     const auto pdef = isControl ? controlProblem(si) : geometricProblem(si);
-    ob::PlannerPtr planner = reg.allocate(name, si);
+    // The refining decorator needs the robot's limits on a geometric problem.
+    std::map<std::string, std::string> params;
+    if (name == "geometric_teb_refine") params["robot"] = test::sourcePath("robots/point.yaml");
+    ob::PlannerPtr planner = reg.allocate(name, si, params);
     ASSERT_TRUE(planner);
     // LBT-RRT publishes its solution only when time is up: give it 2 s instead of the safety limit.
     ASSERT_EQ(solveFirst(planner, pdef, name == "lbtrrt" ? 2.0 : 60.0), ob::PlannerStatus::EXACT_SOLUTION);

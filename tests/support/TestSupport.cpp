@@ -1,5 +1,7 @@
 #include "TestSupport.h"
 
+#include "kinonav/common/InputError.h"
+
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -31,6 +33,17 @@ std::string TempDir::write(const std::string& name, const std::string& content) 
   const std::string p = file(name);
   std::ofstream(p, std::ios::binary) << content;
   return p;
+}
+
+std::string inputErrorMessage(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("not an InputError: ") + e.what();
+  }
+  return "no exception";
 }
 
 }  // namespace kinonav::test

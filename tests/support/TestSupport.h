@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <string>
 
 namespace kinonav::test {
@@ -27,7 +28,16 @@ private:
   std::string path_;
 };
 
+/// The message of the kinonav::InputError \p f throws; "not an InputError: ..." for another
+/// exception, "no exception" when it returns.
+std::string inputErrorMessage(const std::function<void()>& f);
+
 }  // namespace kinonav::test
+
+/// \p text contains \p part (printing \p text otherwise).
+#ifndef EXPECT_CONTAINS
+#define EXPECT_CONTAINS(text, part) EXPECT_NE(std::string(text).find(part), std::string::npos) << (text)
+#endif
 
 /// Skips the current test with a clear message when ../shared/maps is absent.
 #define KINONAV_REQUIRE_SHARED_MAPS()                                                          \

@@ -8,6 +8,7 @@
 #include "kinonav/map/Costmap.h"
 #include "kinonav/optimization/TebConfig.h"
 #include "kinonav/optimization/TebReport.h"
+#include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/robot/RobotModel.h"
 #include "kinonav/trajectory/Trajectory.h"
 
@@ -26,23 +27,37 @@ struct TebRefineOutcome {
   std::string reason;      ///< why the inner path was kept (empty when refined)
   TebReport report;        ///< the optimizer's report (when attempted)
   Trajectory trajectory;   ///< the refined trajectory (when attempted, also when rejected)
+  /// Control problems: largest distance [m] between the returned path and the refined trajectory
+  /// at the path's states.
+  double tracking_deviation = 0.0;
 };
+
+/// The decorator's two registry names, one per kind of problem (the registry's convention:
+/// unprefixed for control, `geometric_` for the geometric namesake): `teb_refine` (inner planner
+/// `kinodynamic_astar`) and `geometric_teb_refine` (inner planner `grid_astar`).
+struct TebRefineVariant {
+  std::string name;
+  std::string default_inner;
+  PlannerKind kind = PlannerKind::Control;
+  std::string description;
+};
+TebRefineVariant tebRefineVariant(PlannerKind kind);
 
 /// Decorator planner: inner planner (by registry name) + TebOptimizer + validation.
 ///
 /// Works on
 /// - an `ompl::control::SpaceInformation` over kinonav's double integrator (RealVectorStateSpace
 ///   (x, y, vx, vy), RealVectorControlSpace (ax, ay)): the refined path is an
-///   `ompl::control::PathControl` that visits the refined trajectory's states every
-///   `segment_duration` seconds exactly, with two constant accelerations per segment (which the
-///   double integrator's closed form reproduces);
+///   `ompl::control::PathControl` of one constant acceleration every `segment_duration` seconds
+///   (rounded to whole propagation steps of the SI, so that PathControl::check() holds) that tracks the refined trajectory within the control bounds (its states are the double
+///   integrator's closed form, so the path is consistent), at most `tracking_tolerance` metres
+///   from it;
 /// - a geometric SpaceInformation over SE(2) (x, y, yaw: the refined headings) or R^2 (x, y): an
 ///   `ompl::geometric::PathGeometric` of the refined trajectory's poses.
 ///
 /// Checks before the refined path replaces the inner one: every state satisfies the
 /// SpaceInformation's bounds and validity checker, densely along the path (at most the SI's
-/// longest valid segment apart; geometric paths with checkMotion), controls lie within the control
-/// bounds, the first state is the start, the last satisfies the goal, and the TEB report's robot
+/// longest valid segment apart; geometric paths with checkMotion), the first state is the start, the last satisfies the goal, and the TEB report's robot
 /// limits are met (relative excess <= `limit_tolerance`). Any failure: the inner path remains the
 /// solution, lastOutcome().reason says why, OMPL_WARN logs it and the planner data carries
 /// `teb_refined BOOLEAN` = 0 (benchmarks record it).
@@ -56,7 +71,8 @@ struct TebRefineOutcome {
 /// obstacles and only the final check guards the map.
 ///
 /// Parameters (ParamSet): `inner` (registry name; the inner planner's own parameters follow as
-/// `inner.NAME` once it is chosen), `robot`, `limit_tolerance`, `segment_duration` (control paths)
+/// `inner.NAME` once it is chosen), `robot`, `limit_tolerance`, `segment_duration` and
+/// `tracking_tolerance` (control paths)
 /// and every TebConfig parameter under its own name (`model` auto|omni|diff, `dt_ref`,
 /// `weight_obstacle`, `time_budget`, ...).
 class TebRefinePlanner : public ompl::base::Planner {
@@ -83,13 +99,14 @@ public:
   double getLimitTolerance() const { return limitTolerance_; }
   void setSegmentDuration(double seconds);
   double getSegmentDuration() const { return segmentDuration_; }
+  void setTrackingTolerance(double metres);
+  double getTrackingTolerance() const { return trackingTolerance_; }
 
   const TebRefineOutcome& lastOutcome() const { return outcome_; }
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
   void setup() override;
-  void checkValidity() override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
   void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
 
@@ -110,7 +127,8 @@ private:
   std::shared_ptr<const Costmap> costmap_;
   TebConfig config_;
   double limitTolerance_ = 1e-6;
-  double segmentDuration_ = 0.1;
+  double segmentDuration_ = 0.05;
+  double trackingTolerance_ = 0.05;
   bool control_ = false;
   TebRefineOutcome outcome_;
 };

@@ -14,6 +14,7 @@
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlanReport.h"
 #include "kinonav/planning/PlannerRegistry.h"
+#include "kinonav/planning/TebRefinePlanner.h"
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryMetrics.h"
 #include "kinonav/render/MapCanvas.h"
@@ -50,19 +51,21 @@ std::string fixed(double v, int decimals) {
 
 /// The planner by name from the registry; Kinodynamic A* first takes what the setup knows (speed
 /// bound, collision resolution), then the user's "key=value" parameters (which may override it).
-ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ControlSetup& setup,
+ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ControlSetup& setup, const RobotModel& robot,
                                        const std::map<std::string, std::string>& params) {
   ompl::base::PlannerPtr planner = PlannerRegistry::instance().allocate(name, setup.simple->getSpaceInformation());
   if (auto* kastar = dynamic_cast<KinodynamicAStar*>(planner.get())) setup.configure(*kastar);
+  if (auto* refine = dynamic_cast<TebRefinePlanner*>(planner.get())) refine->setRobot(robot);
   PlannerRegistry::applyParameters(*planner, params, name);
   return planner;
 }
 
 /// A geometric planner by name; the setup configures it (GridAStar's cells) before the user's parameters.
-ompl::base::PlannerPtr allocatePlanner(const std::string& name, const GeometricSetup& setup,
+ompl::base::PlannerPtr allocatePlanner(const std::string& name, const GeometricSetup& setup, const RobotModel& robot,
                                        const std::map<std::string, std::string>& params) {
   ompl::base::PlannerPtr planner = PlannerRegistry::instance().allocate(name, setup.simple->getSpaceInformation());
   setup.configure(*planner);
+  if (auto* refine = dynamic_cast<TebRefinePlanner*>(planner.get())) refine->setRobot(robot);
   PlannerRegistry::applyParameters(*planner, params, name);
   return planner;
 }
@@ -253,14 +256,14 @@ int run(const std::vector<std::string>& args) {
     const GeometricSetup setup = makeGeometricSetup(costmap, robot, geometricParams);
     setup.setStartAndGoal(start[0], start[1], start.size() >= 3 ? start[2] : 0.0, goal[0], goal[1],
                           goal.size() >= 3 ? goal[2] : 0.0, goalTolerance, "command line");
-    setup.simple->setPlanner(allocatePlanner(plannerName, setup, plannerParams));
+    setup.simple->setPlanner(allocatePlanner(plannerName, setup, robot, plannerParams));
     const SpeedLimits limits = SpeedLimits::fromRobot(robot, true);
     limits.validate(robotPath);
     report = solveAndReport(setup, timeLimit, limits, reportOptions);
   } else {
     const ControlSetup setup = makeControlSetup(costmap, robot, setupParams);
     setup.setStartAndGoal(start[0], start[1], svx, svy, goal[0], goal[1], goalTolerance, 0.1, "command line");
-    setup.simple->setPlanner(allocatePlanner(plannerName, setup, plannerParams));
+    setup.simple->setPlanner(allocatePlanner(plannerName, setup, robot, plannerParams));
     report = via.empty() ? solveAndReport(setup, timeLimit, reportOptions)
                          : planThroughViaPoints(setup, start, goal, via, goalTolerance, timeLimit, reportOptions);
   }
