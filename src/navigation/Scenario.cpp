@@ -1,5 +1,6 @@
 #include "kinonav/navigation/Scenario.h"
 
+#include "kinonav/common/FileSystem.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/common/YamlFields.h"
 #include "kinonav/optimization/TebConfig.h"
@@ -30,7 +31,7 @@ std::string resolvePath(const std::string& scenarioPath, const std::string& rela
 std::string requireFile(const YamlFields& f, const std::string& key) {
   const std::string value = f.requireString(key);
   const std::string path = resolvePath(f.source(), value);
-  if (!std::filesystem::is_regular_file(path)) f.fail(key, "no such file '" + value + "' (looked for " + path + ")");
+  if (!isRegularFile(path)) f.fail(key, "no such file '" + value + "' (looked for " + path + ")");
   return path;
 }
 
@@ -285,7 +286,10 @@ Scenario Scenario::fromYaml(const std::string& path) {
     s.local.time_budget = optionalPositive(l, "time_budget", s.local.time_budget);
     if (l.has("controller")) {
       const YamlFields c = l.child("controller");
-      c.rejectUnknownKeys({"lookahead", "k_position", "k_yaw"});
+      c.rejectUnknownKeys({"law", "lookahead", "k_position", "k_yaw"});
+      s.local.controller.law = c.optionalString("law", s.local.controller.law);
+      if (s.local.controller.law != "carrot" && s.local.controller.law != "feedforward")
+        c.fail("law", "expected 'carrot' or 'feedforward', got '" + s.local.controller.law + "'");
       s.local.controller.lookahead = optionalNonNegative(c, "lookahead", s.local.controller.lookahead);
       s.local.controller.k_position = optionalNonNegative(c, "k_position", s.local.controller.k_position);
       s.local.controller.k_yaw = optionalNonNegative(c, "k_yaw", s.local.controller.k_yaw);

@@ -5,6 +5,7 @@
 #include "CommandLine.h"
 
 #include "kinonav/common/AtomicFile.h"
+#include "kinonav/common/FileSystem.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/navigation/BridgeRobotBackend.h"
 #include "kinonav/navigation/RunPictures.h"
@@ -83,7 +84,9 @@ nlohmann::json runJson(const ScenarioRun& run, const std::string& scenarioPath) 
                       {"global_s", c.global_s},
                       {"local_s", c.local_s},
                       {"check_s", c.check_s},
-                      {"commanding", c.commanding}});
+                      {"commanding", c.commanding},
+                      {"band_duration_s", c.band_duration},
+                      {"band_speed", c.band_speed}});
   j["cycles"] = cycles;
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : run.events) events.push_back({{"t", e.t}, {"kind", toString(e.kind)}, {"detail", e.detail}});
@@ -142,7 +145,7 @@ int runSimulate(const std::vector<std::string>& args) {
   }
   if (cl.has("robot")) {
     scenario.robot_path = cl.value("robot");
-    if (!std::filesystem::is_regular_file(scenario.robot_path))
+    if (!isRegularFile(scenario.robot_path))
       cl.fail("option '--robot': no such file '" + scenario.robot_path + "'");
   }
   if (cl.has("time-limit")) scenario.time_limit = cl.positiveNumber("time-limit", scenario.time_limit);
