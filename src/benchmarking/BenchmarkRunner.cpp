@@ -291,11 +291,14 @@ void validatePlanners(const BenchmarkExperiment& e) {
       if (!control) control = std::make_unique<ControlSetup>(buildControlSetup(e, p));
       makePlanner(e, bp, control->simple->getSpaceInformation(), [&](ob::Planner& planner) {
         if (auto* kastar = dynamic_cast<KinodynamicAStar*>(&planner)) control->configure(*kastar);
+        if (auto* refine = dynamic_cast<TebRefinePlanner*>(&planner)) refine->configureFor(*control);
       });
     } else {
       if (!geometric) geometric = std::make_unique<GeometricSetup>(buildGeometricSetup(e, p));
-      makePlanner(e, bp, geometric->simple->getSpaceInformation(),
-                  [&](ob::Planner& planner) { geometric->configure(planner); });
+      makePlanner(e, bp, geometric->simple->getSpaceInformation(), [&](ob::Planner& planner) {
+        if (auto* refine = dynamic_cast<TebRefinePlanner*>(&planner)) refine->configureFor(*geometric);
+        else geometric->configure(planner);
+      });
     }
   }
   timeParameterizationLimits(e);
@@ -343,6 +346,7 @@ BenchmarkRunResult runBenchmark(const BenchmarkExperiment& e, const BenchmarkRun
         for (std::size_t i : g.planners)
           planners.push_back(makePlanner(e, c.planners[i], ss.getSpaceInformation(), [&](ob::Planner& planner) {
             if (auto* kastar = dynamic_cast<KinodynamicAStar*>(&planner)) setup.configure(*kastar);
+            if (auto* refine = dynamic_cast<TebRefinePlanner*>(&planner)) refine->configureFor(setup);
           }));
         for (const auto& planner : planners) b.addPlanner(planner);
         ss.setPlanner(planners.front());  // else SimpleSetup::setup() allocates a default planner
@@ -364,8 +368,10 @@ BenchmarkRunResult runBenchmark(const BenchmarkExperiment& e, const BenchmarkRun
         ot::Benchmark b(ss, name.substr(0, name.size() - 4));
         std::vector<ob::PlannerPtr> planners;
         for (std::size_t i : g.planners)
-          planners.push_back(makePlanner(e, c.planners[i], ss.getSpaceInformation(),
-                                         [&](ob::Planner& planner) { setup.configure(planner); }));
+          planners.push_back(makePlanner(e, c.planners[i], ss.getSpaceInformation(), [&](ob::Planner& planner) {
+            if (auto* refine = dynamic_cast<TebRefinePlanner*>(&planner)) refine->configureFor(setup);
+            else setup.configure(planner);
+          }));
         for (const auto& planner : planners) b.addPlanner(planner);
         ss.setPlanner(planners.front());
         addProblemParameters(b, e, problem, g);

@@ -5,7 +5,6 @@
 #include "kinonav/common/InputError.h"
 #include "kinonav/planning/GridAStar.h"
 #include "kinonav/planning/QueryCheck.h"
-#include "kinonav/planning/TebRefinePlanner.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -81,11 +80,6 @@ void GeometricSetup::setStartAndGoal(double sx, double sy, double syaw, double g
 }
 
 void GeometricSetup::configure(ob::Planner& planner) const {
-  if (auto* refine = dynamic_cast<TebRefinePlanner*>(&planner)) {
-    refine->setCostmap(costmap);
-    configure(*refine->innerPlanner());
-    return;
-  }
   if (auto* grid = dynamic_cast<GridAStar*>(&planner)) {
     if (space == GeometricSpace::Plane && cost_threshold == costs::kInscribed) {
       grid->setCostmap(costmap);

@@ -6,6 +6,7 @@
 #include "kinonav/common/InputError.h"
 #include "kinonav/optimization/TebOptimizer.h"
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
+#include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/planning/QueryCheck.h"
 
@@ -144,6 +145,16 @@ void TebRefinePlanner::setRobotFile(const std::string& path) {
 }
 
 void TebRefinePlanner::setCostmap(std::shared_ptr<const Costmap> costmap) { costmap_ = std::move(costmap); }
+
+void TebRefinePlanner::configureFor(const ControlSetup& setup) {
+  costmap_ = setup.costmap;
+  if (auto* kastar = dynamic_cast<KinodynamicAStar*>(inner_.get())) setup.configure(*kastar);
+}
+
+void TebRefinePlanner::configureFor(const GeometricSetup& setup) {
+  costmap_ = setup.costmap;
+  setup.configure(*inner_);
+}
 
 void TebRefinePlanner::setLimitTolerance(double tolerance) {
   if (!(tolerance >= 0.0) || !std::isfinite(tolerance))

@@ -46,9 +46,8 @@ struct GeometricSetup {
                        const std::string& source = "start/goal") const;
   /// What a planner cannot read from the SpaceInformation: a GridAStar plans on the costmap's cells
   /// in the plane (its fast path, when the threshold is GridAStar's own 253), else on cells of the
-  /// costmap's resolution checked by the validity checker (the footprint on SE(2)). A
-  /// TebRefinePlanner gets the costmap for its band's obstacle term and its inner planner is
-  /// configured. Other planners are left as they are.
+  /// costmap's resolution checked by the validity checker (the footprint on SE(2)). Other planners
+  /// are left as they are.
   void configure(ompl::base::Planner& planner) const;
 };
 

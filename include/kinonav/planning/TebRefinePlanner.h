@@ -8,6 +8,8 @@
 #include "kinonav/map/Costmap.h"
 #include "kinonav/optimization/TebConfig.h"
 #include "kinonav/optimization/TebReport.h"
+#include "kinonav/planning/ControlSetup.h"
+#include "kinonav/planning/GeometricSetup.h"
 #include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/robot/RobotModel.h"
 #include "kinonav/trajectory/Trajectory.h"
@@ -93,6 +95,10 @@ public:
   /// Reads the robot from a YAML file (InputError naming the file and field).
   void setRobotFile(const std::string& path);
   void setCostmap(std::shared_ptr<const Costmap> costmap);
+  /// For kinonav's own problems: the setup's costmap for the band and the setup's configuration of
+  /// the inner planner (ControlSetup::configure for Kinodynamic A*, GeometricSetup::configure).
+  void configureFor(const ControlSetup& setup);
+  void configureFor(const GeometricSetup& setup);
   TebConfig& tebConfig() { return config_; }
   const TebConfig& tebConfig() const { return config_; }
   void setLimitTolerance(double tolerance);

@@ -55,7 +55,10 @@ ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ControlSet
                                        const std::map<std::string, std::string>& params) {
   ompl::base::PlannerPtr planner = PlannerRegistry::instance().allocate(name, setup.simple->getSpaceInformation());
   if (auto* kastar = dynamic_cast<KinodynamicAStar*>(planner.get())) setup.configure(*kastar);
-  if (auto* refine = dynamic_cast<TebRefinePlanner*>(planner.get())) refine->setRobot(robot);
+  if (auto* refine = dynamic_cast<TebRefinePlanner*>(planner.get())) {
+    refine->setRobot(robot);
+    refine->configureFor(setup);
+  }
   PlannerRegistry::applyParameters(*planner, params, name);
   return planner;
 }
@@ -64,8 +67,12 @@ ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ControlSet
 ompl::base::PlannerPtr allocatePlanner(const std::string& name, const GeometricSetup& setup, const RobotModel& robot,
                                        const std::map<std::string, std::string>& params) {
   ompl::base::PlannerPtr planner = PlannerRegistry::instance().allocate(name, setup.simple->getSpaceInformation());
-  setup.configure(*planner);
-  if (auto* refine = dynamic_cast<TebRefinePlanner*>(planner.get())) refine->setRobot(robot);
+  if (auto* refine = dynamic_cast<TebRefinePlanner*>(planner.get())) {
+    refine->setRobot(robot);
+    refine->configureFor(setup);
+  } else {
+    setup.configure(*planner);
+  }
   PlannerRegistry::applyParameters(*planner, params, name);
   return planner;
 }
