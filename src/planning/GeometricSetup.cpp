@@ -1,5 +1,6 @@
 #include "kinonav/planning/GeometricSetup.h"
 
+#include "kinonav/collision/GridMotionValidator.h"
 #include "kinonav/collision/PointValidityChecker.h"
 #include "kinonav/collision/SE2ValidityChecker.h"
 #include "kinonav/common/InputError.h"
@@ -49,6 +50,7 @@ GeometricSetup makeGeometricSetup(std::shared_ptr<const Costmap> costmap, const 
     si->setStateValidityChecker(std::make_shared<SE2ValidityChecker>(si, setup.footprint));
   } else {
     si->setStateValidityChecker(std::make_shared<PointValidityChecker>(si, costmap, params.cost_threshold));
+    si->setMotionValidator(std::make_shared<GridMotionValidator>(si));  // every cell a segment crosses
   }
   // OMPL's longest unchecked segment (resolution x maximum extent) = one costmap cell.
   si->setStateValidityCheckingResolution(costmap->resolution() / space->getMaximumExtent());
