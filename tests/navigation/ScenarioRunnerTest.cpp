@@ -143,7 +143,8 @@ TEST(ScenarioRunnerLong, BundledDefaultScenarioSucceeds) {
   options.frame_period = 0.0;
   const ScenarioRun run = runScenario(scenario, options);
   expectArrivedCleanly(run);
-  EXPECT_LT(run.report.total_time_s, scenario.time_limit);
+  // 39 m; measured 81 s (173 s before slow and hesitating warm bands were replaced).
+  EXPECT_LT(run.report.total_time_s, 120.0);
 }
 
 TEST(ScenarioRunner, LocalPlannerExceptionStopsTheRobotAndIsReported) {
