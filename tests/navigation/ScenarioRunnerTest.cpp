@@ -8,6 +8,7 @@
 
 #include "kinonav/common/Angles.h"
 #include "kinonav/map/MapIO.h"
+#include "kinonav/navigation/RegistryGlobalPlanner.h"
 #include "kinonav/navigation/TebLocalPlanner.h"
 
 #include "TestSupport.h"
@@ -64,6 +65,21 @@ public:
   LocalPlanResult optimize(const LocalPlanRequest& request) override {
     if (++calls >= failAt_) throw std::runtime_error("local planner exploded on purpose");
     return TebLocalPlanner::optimize(request);
+  }
+  int calls = 0;
+
+private:
+  int failAt_;
+};
+
+/// The scenario's own Kinodynamic A*, throwing from its \p failAt-th plan on.
+class ThrowingKinodynamicAStar : public RegistryGlobalPlanner {
+public:
+  ThrowingKinodynamicAStar(const Scenario& s, const RobotModel& robot, int failAt)
+      : RegistryGlobalPlanner(robot, s.planner, s.source), failAt_(failAt) {}
+  GlobalPlanResult plan(const GlobalPlanRequest& request) override {
+    if (++calls >= failAt_) throw std::runtime_error("global planner exploded on purpose");
+    return RegistryGlobalPlanner::plan(request);
   }
   int calls = 0;
 
@@ -175,4 +191,47 @@ TEST(ScenarioRunner, LocalPlannerExceptionStopsTheRobotAndIsReported) {
   const TrajectorySample& end = run.report.executed.back();
   EXPECT_LT(std::hypot(end.vx, end.vy), 1e-3);
   EXPECT_LT(std::fabs(end.wz), 1e-3);
+}
+
+TEST(ScenarioRunner, GlobalPlannerExceptionOnABlockedPlanStopsTheRobotAndIsReported) {
+  // unknown_obstacle.yaml: the first plan is blocked within a second as the lidar sees more of
+  // the wall; every replan throws, and a blocked plan must not be followed.
+  Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/unknown_obstacle.yaml"));
+  scenario.time_limit = 8.0;
+  ScenarioRunOptions options;
+  options.frame_period = 0.0;
+  ThrowingKinodynamicAStar* planner = nullptr;
+  options.make_global = [&](const Scenario& s, const RobotModel& robot) {
+    auto p = std::make_unique<ThrowingKinodynamicAStar>(s, robot, 2);
+    planner = p.get();
+    return p;
+  };
+  const ScenarioRun run = runScenario(scenario, options);
+  ASSERT_NE(planner, nullptr);
+  ASSERT_GE(planner->calls, 2);
+  EXPECT_FALSE(run.report.success);
+  EXPECT_NE(run.report.error.find("global planner exploded on purpose"), std::string::npos) << run.report.error;
+  EXPECT_GE(run.report.planner_failures, 1u);
+  EXPECT_GE(countEvents(run, NavigatorEvent::Kind::GlobalFailure), 1u);
+  EXPECT_GE(countEvents(run, NavigatorEvent::Kind::Stopped), 1u);
+  EXPECT_EQ(run.report.collisions, 0u);
+  // Every cycle whose replan of a BLOCKED plan threw ends without a band (zero command); after a
+  // failed periodic or no-progress replan the unblocked old plan may still be followed. In between,
+  // the old plan is followed again whenever the latest costmap no longer blocks it (the noisy
+  // lidar makes the wall's cells flicker), which the referee shows to be safe.
+  std::size_t blockedFailures = 0;
+  for (const auto& e : run.events) {
+    if (e.kind != NavigatorEvent::Kind::GlobalFailure) continue;
+    EXPECT_NE(e.detail.find("exploded on purpose"), std::string::npos) << e.detail;
+    if (e.detail.find("(blocked)") == std::string::npos) continue;
+    ++blockedFailures;
+    const auto cycle = std::find_if(run.cycles.begin(), run.cycles.end(),
+                                    [&](const CycleRecord& c) { return std::fabs(c.t - e.t) < 1e-9; });
+    ASSERT_NE(cycle, run.cycles.end()) << e.t;
+    EXPECT_TRUE(cycle->replanned);
+    EXPECT_FALSE(cycle->commanding) << "t = " << e.t;
+  }
+  EXPECT_GE(blockedFailures, 1u);
+  EXPECT_EQ(countEvents(run, NavigatorEvent::Kind::GlobalFailure), run.report.planner_failures);
+  EXPECT_EQ(countEvents(run, NavigatorEvent::Kind::Replan), 1u);  // only the initial plan was adopted
 }
