@@ -8,6 +8,14 @@
 # whose libFuzzer runtime links (Debian: clang + libclang-rt-14-dev), the target and its test
 # are skipped with a message.
 
+# KINONAV_BUILD_FUZZERS=OFF (preset asan) leaves all fuzz targets out: the sanitizer suite
+# builds only libraries, the CLI, plugins and test executables.
+option(KINONAV_BUILD_FUZZERS "Build the libFuzzer targets and their 'fuzz' tests (needs clang++)" ON)
+if(NOT KINONAV_BUILD_FUZZERS)
+  message(STATUS "fuzz: KINONAV_BUILD_FUZZERS is OFF: fuzz targets and tests are skipped")
+  return()
+endif()
+
 # A fixed seed keeps the CTest runs reproducible (a CI failure can be replayed with the same
 # seed); 0 lets libFuzzer pick one, for exploratory runs: -DKINONAV_FUZZ_SEED=0.
 set(KINONAV_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed for the fuzz tests (0 = random)")
