@@ -272,6 +272,20 @@ TEST(PlanCommandTest, GeometricPlannerOnSe2) {
   for (const auto& s : traj.samples()) EXPECT_FALSE(footprint.inCollision(s.x, s.y, s.yaw)) << "t " << s.t;
 }
 
+// The plan-then-refine decorators by name: the command gives them the robot and the costmap.
+TEST(PlanCommandTest, RefiningDecoratorsPlanByName) {
+  test::TempDir dir("cli-plan-refine");
+  const std::string map = roomMap(dir);
+  const std::string base = "plan --map " + map + " --robot " + robotFile() + " --json";
+  for (const std::string& planner : {std::string("teb_refine"), std::string("geometric_teb_refine --space se2")}) {
+    const test::ProgramResult r = test::runKinonav(base + " --planner " + planner + " --start 1,1,0 --goal 3,6.5,1.57");
+    ASSERT_EQ(r.exitCode, 0) << planner << "\n" << r.out << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["status"], "exact") << planner;
+    EXPECT_GT(j["length_m"].get<double>(), std::hypot(2.0, 5.5) - 0.2) << planner;
+  }
+}
+
 TEST(PlanCommandTest, BadInputExitsTwoNamingIt) {
   test::TempDir dir("cli-plan-bad");
   const std::string map = roomMap(dir);
