@@ -283,6 +283,15 @@ TEST(PlanCommandTest, RefiningDecoratorsPlanByName) {
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["status"], "exact") << planner;
     EXPECT_GT(j["length_m"].get<double>(), std::hypot(2.0, 5.5) - 0.2) << planner;
+    ASSERT_TRUE(j.contains("refined")) << planner;
+    if (j["refined"].get<bool>()) {
+      // The output is the refined trajectory: within the robot's limits, as TEB measured it.
+      EXPECT_LE(j["teb"]["worst_limit_excess"].get<double>(), 1e-6) << planner;
+      EXPECT_TRUE(j["teb"]["collision_free"].get<bool>()) << planner;
+      EXPECT_NEAR(j["duration_s"].get<double>(), j["teb"]["duration_s"].get<double>(), 1e-6) << planner;
+    } else {
+      EXPECT_FALSE(j["refine_reason"].get<std::string>().empty()) << planner;
+    }
   }
 }
 

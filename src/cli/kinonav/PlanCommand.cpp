@@ -255,6 +255,7 @@ int run(const std::vector<std::string>& args) {
   if (start.size() >= 3) reportOptions.start_yaw = start[2];
   reportOptions.footprint = &footprint;
   PlanReport report;
+  ompl::base::PlannerPtr planner;
   if (geometric) {
     // Geometric planners: position (plane) or pose (SE(2)) only; the path is timed afterwards with
     // the trapezoidal profile under the robot's body-frame limits (heading along the path).
@@ -263,24 +264,50 @@ int run(const std::vector<std::string>& args) {
     const GeometricSetup setup = makeGeometricSetup(costmap, robot, geometricParams);
     setup.setStartAndGoal(start[0], start[1], start.size() >= 3 ? start[2] : 0.0, goal[0], goal[1],
                           goal.size() >= 3 ? goal[2] : 0.0, goalTolerance, "command line");
-    setup.simple->setPlanner(allocatePlanner(plannerName, setup, robot, plannerParams));
+    planner = allocatePlanner(plannerName, setup, robot, plannerParams);
+    setup.simple->setPlanner(planner);
     const SpeedLimits limits = SpeedLimits::fromRobot(robot, true);
     limits.validate(robotPath);
     report = solveAndReport(setup, timeLimit, limits, reportOptions);
   } else {
     const ControlSetup setup = makeControlSetup(costmap, robot, setupParams);
     setup.setStartAndGoal(start[0], start[1], svx, svy, goal[0], goal[1], goalTolerance, 0.1, "command line");
-    setup.simple->setPlanner(allocatePlanner(plannerName, setup, robot, plannerParams));
+    planner = allocatePlanner(plannerName, setup, robot, plannerParams);
+    setup.simple->setPlanner(planner);
     report = via.empty() ? solveAndReport(setup, timeLimit, reportOptions)
                          : planThroughViaPoints(setup, start, goal, via, goalTolerance, timeLimit, reportOptions);
   }
   if (!report.solved()) throw NoSolutionError(report.reason.empty() ? "no path found" : report.reason);
   const double maxSpeed = robot.max_vel_x;
 
+  // The metrics of a trajectory that replaces the planner's (TEB's): measured anew.
+  const auto remeasure = [&] {
+    TrajectoryMetricsOptions metricsOptions;
+    metricsOptions.rho = setupParams.rho;
+    metricsOptions.rho_c = setupParams.rho_c;
+    metricsOptions.footprint = &footprint;
+    const TrajectoryMetrics m = measureTrajectory(report.trajectory, *costmap, metricsOptions);
+    report.duration_s = m.duration;
+    report.effort = m.effort;
+    report.cost = m.kinodynamic_cost;
+    report.length_m = m.length;
+    report.trajectory_length_m = m.length;
+    report.min_clearance_m = m.min_clearance;
+  };
+  // A plan-then-refine decorator (teb_refine, ...): its refined trajectory, with TEB's headings and
+  // timing, is the output when it passed the problem's checks; else the inner path's, with the reason.
+  const auto* refine = dynamic_cast<const TebRefinePlanner*>(planner.get());
+  const bool refined = refine != nullptr && refine->lastOutcome().refined;
+  TebReport tebReport;
+  if (refined) {
+    tebReport = refine->lastOutcome().report;
+    report.trajectory = refine->lastOutcome().trajectory;
+    remeasure();
+  }
+
   // Back end: the TEB post-optimizer refines the trajectory before anything is written; the
   // metrics are recomputed from the refined trajectory.
   Trajectory frontEnd;
-  TebReport tebReport;
   if (teb) {
     TebOptimizer optimizer(robot, tebConfig);
     optimizer.setCostmap(*costmap);
@@ -295,24 +322,21 @@ int run(const std::vector<std::string>& args) {
     optimizer.optimize(frontEnd, task);
     report.trajectory = optimizer.resampled(reportOptions.sample_dt);
     tebReport = optimizer.report();
-    TrajectoryMetricsOptions metricsOptions;
-    metricsOptions.rho = setupParams.rho;
-    metricsOptions.rho_c = setupParams.rho_c;
-    metricsOptions.footprint = &footprint;
-    const TrajectoryMetrics m = measureTrajectory(report.trajectory, *costmap, metricsOptions);
-    report.duration_s = m.duration;
-    report.effort = m.effort;
-    report.cost = m.kinodynamic_cost;
-    report.length_m = m.length;
-    report.trajectory_length_m = m.length;
-    report.min_clearance_m = m.min_clearance;
+    remeasure();
   }
+  const auto addRefinement = [&](nlohmann::json& json) {
+    if (teb || refined) json["teb"] = tebReportJson(tebReport);
+    if (refine != nullptr) {
+      json["refined"] = refined;
+      if (!refined) json["refine_reason"] = refine->lastOutcome().reason;
+    }
+  };
 
   if (!outDir.empty()) {
     ensureDirectory(outDir);
     report.trajectory.writeCsv(outDir + "/trajectory.csv");
     nlohmann::json json = toJson(report, plannerName);
-    if (teb) json["teb"] = tebReportJson(tebReport);
+    addRefinement(json);
     writeFileAtomically(outDir + "/plan.json", json.dump(2) + "\n");
     const std::string title =
         plannerName + (teb ? " + TEB (" + std::string(toString(tebReport.model)) + ")" : std::string()) + " on " +
@@ -322,7 +346,7 @@ int run(const std::vector<std::string>& args) {
   }
   if (cl.has("json")) {
     nlohmann::json json = toJson(report, plannerName);
-    if (teb) json["teb"] = tebReportJson(tebReport);
+    addRefinement(json);
     std::cout << json.dump(2) << "\n";
   } else {
     std::cout << "plan     " << plannerName << " on " << mapPath << " for " << robot.name << ": " << report.status
