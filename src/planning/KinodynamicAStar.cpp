@@ -162,6 +162,23 @@ void KinodynamicAStar::setup() {
   if (scratchControl_ == nullptr) scratchControl_ = siC_->allocControl();
 }
 
+int KinodynamicAStar::collisionSamples(double maxSpeed, double duration) const {
+  // Spacing <= collision resolution (the condition after eq. 14) ...
+  int samples = std::max(1, static_cast<int>(std::ceil(maxSpeed * duration / effCollisionResolution_)));
+  // ... and a multiple of the propagation steps, so that every state PathControl::check() visits
+  // (propagateWhileValid, one step at a time) is one the search has checked.
+  if (stepSize_ > 0.0) {
+    const int steps = std::max(1, static_cast<int>(std::lround(duration / stepSize_)));
+    samples = steps * ((samples + steps - 1) / steps);
+  }
+  return samples;
+}
+
+double KinodynamicAStar::wholeSteps(double duration) const {
+  if (!(stepSize_ > 0.0)) return duration;
+  return stepSize_ * std::max(1.0, std::round(duration / stepSize_));
+}
+
 void KinodynamicAStar::freeMemory() {
   for (ob::State* s : exportedStates_) si_->freeState(s);
   for (oc::Control* c : exportedControls_) siC_->freeControl(c);
@@ -199,6 +216,11 @@ void KinodynamicAStar::prepareProblem() {
   if (pdef_ && pdef_->hasOptimizationObjective())
     objective_ = dynamic_cast<const KinodynamicObjective*>(pdef_->getOptimizationObjective().get());
   effRho_ = objective_ != nullptr ? objective_->rho() : rho_;
+  stepSize_ = siC_->getPropagationStepSize();
+  effTau_ = wholeSteps(tau_);
+  if (std::fabs(effTau_ - tau_) > 1e-9 * tau_)
+    OMPL_INFORM("%s: tau %g s is searched as %g s, a whole number of propagation steps (%g s)", getName().c_str(), tau_,
+                effTau_, stepSize_);
   // The total speed bound: ours, else the one kinonav's validity checker enforces.
   effMaxSpeed_ = maxSpeed_;
   if (effMaxSpeed_ == 0.0)
@@ -250,7 +272,7 @@ void KinodynamicAStar::prepareProblem() {
   if (effVelocityResolution_ < 0.0) {
     effVelocityResolution_ = std::numeric_limits<double>::infinity();
     for (unsigned int i = 0; i < n_; ++i)
-      if (latticeStep_[i] > 0.0) effVelocityResolution_ = std::min(effVelocityResolution_, latticeStep_[i] * tau_);
+      if (latticeStep_[i] > 0.0) effVelocityResolution_ = std::min(effVelocityResolution_, latticeStep_[i] * effTau_);
     if (!std::isfinite(effVelocityResolution_)) effVelocityResolution_ = 0.0;
   }
 
@@ -461,7 +483,7 @@ bool KinodynamicAStar::checkMotion(const double* from, const double* u, double d
     if (!positionInBounds(end)) return false;
     if (soft) cost = objective_->primitiveCost(from, from + n_, u, duration);
     const double vmax = std::max(norm(from + n_, n_), norm(end + n_, n_));
-    const int I = std::max(1, static_cast<int>(std::ceil(vmax * duration / effCollisionResolution_)));
+    const int I = collisionSamples(vmax, duration);
     double x[2 * kMaxDim];
     for (int i = 1; i <= I; ++i) {
       DoubleIntegratorPropagator::integrate(from, u, duration * i / I, n_, x);
@@ -471,7 +493,7 @@ bool KinodynamicAStar::checkMotion(const double* from, const double* u, double d
   }
 
   // The user's propagator, in steps no longer than collision_resolution at the speed cap.
-  const int I = std::max(1, static_cast<int>(std::ceil(speedCapNorm_ * duration / effCollisionResolution_)));
+  const int I = collisionSamples(speedCapNorm_, duration);
   const double dt = duration / I;
   std::copy(u, u + n_, valuesOf(scratchControl_));
   writeState(from, scratch2_);
@@ -549,20 +571,26 @@ void KinodynamicAStar::expand(std::uint32_t node) {
     bool a0Feasible = true;
     for (unsigned int i = 0; i < n_; ++i)
       a0Feasible = a0Feasible && a0[i] >= uLow_[i] - kEps && a0[i] <= uHigh_[i] + kEps;
-    if (a0Feasible)
-      for (double k : kKeepDurations) tryPrimitive(node, a0.data(), k * tau_);
+    if (a0Feasible) {
+      double previous = 0.0;
+      for (double k : kKeepDurations) {
+        const double duration = wholeSteps(k * effTau_);
+        if (duration > previous + kEps) tryPrimitive(node, a0.data(), duration);  // rounding may repeat one
+        previous = duration;
+      }
+    }
     for (std::size_t p = 0; p < primitives_.size(); p += n_) {
       bool near = true;
       for (unsigned int i = 0; i < n_; ++i) {
         const double jump = maxStartJump_ >= 0.0 ? maxStartJump_ : latticeStep_[i];
         near = near && std::fabs(primitives_[p + i] - a0[i]) <= jump + kEps;
       }
-      if (near) tryPrimitive(node, &primitives_[p], tau_);
+      if (near) tryPrimitive(node, &primitives_[p], effTau_);
     }
     if (nodes_.size() > before) return;
     OMPL_INFORM("%s: no primitive near the start acceleration is feasible; trying all", getName().c_str());
   }
-  for (std::size_t p = 0; p < primitives_.size(); p += n_) tryPrimitive(node, &primitives_[p], tau_);
+  for (std::size_t p = 0; p < primitives_.size(); p += n_) tryPrimitive(node, &primitives_[p], effTau_);
 }
 
 void KinodynamicAStar::tryShot(std::uint32_t node) {
@@ -577,12 +605,19 @@ void KinodynamicAStar::tryShot(std::uint32_t node) {
     const ObvpResult r = t.freeVelocity ? obvpFreeVelocity(from, from + n_, g, n_, effRho_)
                                         : obvp(from, from + n_, g, g + n_, n_, effRho_);
     if (!(r.T > kEps)) continue;  // already there: the goal test of the node decides
+    // K segments of two constant-acceleration pieces each (below); each piece a whole number of
+    // propagation steps, so the shot's duration is the optimal T_h (eq. 11) rounded up to that grid
+    // and the cubic is the fixed-time OBVP solution for it.
+    const int K = std::max(1, static_cast<int>(std::ceil(r.T / (0.5 * effTau_))));
+    double piece = 0.5 * r.T / K;
+    if (stepSize_ > 0.0) piece = stepSize_ * std::max(1.0, std::ceil(piece / stepSize_ - 1e-9));
+    const double h = 2.0 * piece, T = K * h;
     const Eigen::Map<const Eigen::VectorXd> p0(from, n_), v0(from + n_, n_), p1(g, n_), v1(g + n_, n_);
-    const ObvpCubic cubic = t.freeVelocity ? obvpFreeVelocityTrajectory(p0, v0, p1, r.T)
-                                           : obvpTrajectory(p0, v0, p1, v1, r.T);
+    const ObvpCubic cubic = t.freeVelocity ? obvpFreeVelocityTrajectory(p0, v0, p1, T)
+                                           : obvpTrajectory(p0, v0, p1, v1, T);
     // Acceleration is affine in t: inside the (convex) control box at both ends means inside throughout,
     // and every piece's constant acceleration is a value of a(t).
-    const Eigen::VectorXd aStart = cubic.acceleration(0.0), aEnd = cubic.acceleration(r.T);
+    const Eigen::VectorXd aStart = cubic.acceleration(0.0), aEnd = cubic.acceleration(T);
     bool ok = true;
     for (unsigned int i = 0; i < n_ && ok; ++i)
       ok = aStart[i] >= uLow_[i] - kEps && aStart[i] <= uHigh_[i] + kEps && aEnd[i] >= uLow_[i] - kEps &&
@@ -591,8 +626,6 @@ void KinodynamicAStar::tryShot(std::uint32_t node) {
 
     // Two constant-acceleration pieces per segment [t_k, t_k + h], holding a(t_k + h/6) then
     // a(t_k + 5h/6) for h/2 each, end exactly on the cubic's position and velocity at t_k + h.
-    const int K = std::max(1, static_cast<int>(std::ceil(r.T / (0.5 * tau_))));
-    const double h = r.T / K;
     std::vector<double> pieces;  // per piece: end state (2n), control (n), cost
     pieces.reserve(static_cast<std::size_t>(2 * K) * (stride_ + 1));
     double cur[2 * kMaxDim], end[2 * kMaxDim], u[kMaxDim];
@@ -602,7 +635,7 @@ void KinodynamicAStar::tryShot(std::uint32_t node) {
         const Eigen::VectorXd a = cubic.acceleration(k * h + frac * h);
         for (unsigned int i = 0; i < n_; ++i) u[i] = std::clamp(a[i], uLow_[i], uHigh_[i]);
         double cost = 0.0;
-        if (!checkMotion(cur, u, 0.5 * h, end, cost)) {
+        if (!checkMotion(cur, u, piece, end, cost)) {
           ok = false;
           break;
         }
@@ -622,7 +655,7 @@ void KinodynamicAStar::tryShot(std::uint32_t node) {
     for (std::size_t k = 0; k < count; ++k) {
       const double* rec = &pieces[k * (stride_ + 1)];
       gAcc += rec[stride_];
-      parent = addNode(rec, rec + 2 * n_, 0.5 * h, parent, gAcc,
+      parent = addNode(rec, rec + 2 * n_, piece, parent, gAcc,
                        k + 1 == count ? NodeKind::ShotEnd : NodeKind::ShotPiece);
     }
     nodes_[parent].h = 0.0;

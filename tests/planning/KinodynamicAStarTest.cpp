@@ -100,7 +100,10 @@ TEST_F(KinodynamicAStarTest, PathsRespectEveryBoundAndAvoidObstacles) {
     const auto status = planner->solve(ompl::base::timedPlannerTerminationCondition(20.0));
     ASSERT_TRUE(status) << "no path at all";
     const auto& path = solutionPath(p);
-    expectPathFeasible(path, *p.si, limits, [&](const double* x) { return check.clear(x[0], x[1]); });
+    // Checked every 1 cm: the disc must be clear everywhere (the planner checks the margin-inflated
+    // checker once per cell of travel; the margin is what covers the chords between its samples).
+    expectPathFeasible(path, *p.si, limits, [&](const double* x) { return check.discClear(x[0], x[1]); });
+    EXPECT_TRUE(path.check());  // and every propagation step against the checker itself
     if (status == ompl::base::PlannerStatus::EXACT_SOLUTION) {
       ++solved;
       const double* end = path.getState(path.getStateCount() - 1)->as<ob::RealVectorStateSpace::StateType>()->values;
@@ -114,6 +117,45 @@ TEST_F(KinodynamicAStarTest, PathsRespectEveryBoundAndAvoidObstacles) {
     }
   }
   EXPECT_GE(solved, 10);
+}
+
+// OMPL's PathControl::check() (and so the "correct solution" column of ompl::tools::Benchmark)
+// re-propagates every control for round(duration / step) whole propagation steps: every duration
+// the planner emits, primitives, keep-acceleration pieces and shot pieces alike, must be whole
+// steps, whatever the step size, with a moving start and with shots.
+TEST_F(KinodynamicAStarTest, SolutionsPassOmplsPathCheckForAnyPropagationStep) {
+  Limits limits{0.75, 0.75, 1.0};
+  auto map = makeCostmap(clutteredGrid());
+  const double radius = 0.25;
+  DiscValidityChecker check(nullptr, map, radius);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> X(0.5, 19.5), Y(0.5, 11.5);
+  int checked = 0;
+  for (const double step : {0.05, 0.067, 0.1, 0.13}) {
+    for (int tried = 0; tried < 3;) {
+      const double sx = X(rng), sy = Y(rng), gx = X(rng), gy = Y(rng);
+      if (!check.clear(sx, sy) || !check.clear(gx, gy) || std::hypot(gx - sx, gy - sy) < 4.0) continue;
+      ++tried;
+      auto p = makeProblem2D(map, limits, radius, 1.0, 0.5);
+      p.si->setPropagationStepSize(step);
+      setStartGoal(p, sx, sy, gx, gy, 0.1, tried == 1 ? 0.3 : 0.0, 0.0);  // one moving start per step
+      auto planner = makePlanner(p);
+      planner->setShotDistance(3.0);
+      const auto status = planner->solve(ompl::base::timedPlannerTerminationCondition(20.0));
+      if (status != ompl::base::PlannerStatus::EXACT_SOLUTION) continue;
+      const auto& path = solutionPath(p);
+      EXPECT_TRUE(path.check()) << "step " << step << " query " << tried;
+      for (std::size_t i = 0; i < path.getControlCount(); ++i) {
+        const double steps = path.getControlDuration(i) / step;
+        EXPECT_NEAR(steps, std::round(steps), 1e-9) << "control " << i << " step " << step;
+      }
+      // Bounds and continuity; collisions at the search's own sample spacing (the check above visits
+      // every propagation step; finer sampling is PathsRespectEveryBoundAndAvoidObstacles' business).
+      expectPathFeasible(path, *p.si, limits, [](const double*) { return true; });
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 10);
 }
 
 TEST_F(KinodynamicAStarTest, HonoursAShortTerminationCondition) {

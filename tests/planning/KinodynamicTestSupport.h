@@ -37,6 +37,12 @@ public:
     if (!map_->grid().containsPoint(x, y) || !map_->isTraversable(x, y)) return false;
     return map_->distanceField().distance(x, y) >= radius_ + map_->resolution() * 0.7072;
   }
+  /// The disc itself clear, without the half-diagonal margin: what sampling the motion at one cell
+  /// of travel guarantees between its samples (the margin covers a chord that clips a cell).
+  bool discClear(double x, double y) const {
+    if (!map_->grid().containsPoint(x, y) || !map_->isTraversable(x, y)) return false;
+    return map_->distanceField().distance(x, y) >= radius_;
+  }
 
 private:
   std::shared_ptr<const Costmap> map_;

@@ -265,6 +265,15 @@ protected:
   bool closedForm_ = false;
   const KinodynamicObjective* objective_ = nullptr;
   double effRho_ = 1.0;
+  /// tau as searched: a whole number of the SpaceInformation's propagation steps (see wholeSteps()).
+  double effTau_ = 0.5;
+  double stepSize_ = 0.0;
+  /// \p duration rounded to a whole number (>= 1) of propagation steps: OMPL's PathControl::check()
+  /// (and Benchmark's "correct solution") re-propagates each control for round(duration / step)
+  /// steps, so any other duration makes a correct path fail the check.
+  double wholeSteps(double duration) const;
+  /// Collision samples over a motion of \p duration at speeds up to \p maxSpeed.
+  int collisionSamples(double maxSpeed, double duration) const;
   double effCollisionResolution_ = 0.0;
   double effVelocityResolution_ = 0.0;
   double effMaxSpeed_ = 0.0;
