@@ -272,6 +272,29 @@ TEST(PlanCommandTest, GeometricPlannerOnSe2) {
   for (const auto& s : traj.samples()) EXPECT_FALSE(footprint.inCollision(s.x, s.y, s.yaw)) << "t " << s.t;
 }
 
+// The plan-then-refine decorators by name: the command gives them the robot and the costmap.
+TEST(PlanCommandTest, RefiningDecoratorsPlanByName) {
+  test::TempDir dir("cli-plan-refine");
+  const std::string map = roomMap(dir);
+  const std::string base = "plan --map " + map + " --robot " + robotFile() + " --json";
+  for (const std::string& planner : {std::string("teb_refine"), std::string("geometric_teb_refine --space se2")}) {
+    const test::ProgramResult r = test::runKinonav(base + " --planner " + planner + " --start 1,1,0 --goal 3,6.5,1.57");
+    ASSERT_EQ(r.exitCode, 0) << planner << "\n" << r.out << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["status"], "exact") << planner;
+    EXPECT_GT(j["length_m"].get<double>(), std::hypot(2.0, 5.5) - 0.2) << planner;
+    ASSERT_TRUE(j.contains("refined")) << planner;
+    if (j["refined"].get<bool>()) {
+      // The output is the refined trajectory: within the robot's limits, as TEB measured it.
+      EXPECT_LE(j["teb"]["worst_limit_excess"].get<double>(), 1e-6) << planner;
+      EXPECT_TRUE(j["teb"]["collision_free"].get<bool>()) << planner;
+      EXPECT_NEAR(j["duration_s"].get<double>(), j["teb"]["duration_s"].get<double>(), 1e-6) << planner;
+    } else {
+      EXPECT_FALSE(j["refine_reason"].get<std::string>().empty()) << planner;
+    }
+  }
+}
+
 TEST(PlanCommandTest, BadInputExitsTwoNamingIt) {
   test::TempDir dir("cli-plan-bad");
   const std::string map = roomMap(dir);
