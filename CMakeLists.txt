@@ -20,6 +20,11 @@ if(KINONAV_SANITIZE)
   list(JOIN KINONAV_SANITIZE "," _kinonav_sanitizers)
   add_compile_options(-fsanitize=${_kinonav_sanitizers} -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=${_kinonav_sanitizers})
+  # Eigen stops assuming glibc's 16-byte-aligned malloc under ASan (__SANITIZE_ADDRESS__) and then
+  # frees with its own offset scheme; OMPL's prebuilt library frees the same Eigen objects (e.g.
+  # RealVectorRandomLinearProjectionEvaluator's matrix) with plain free(): "attempting free on
+  # address which was not malloc()-ed". Keep the library's assumption in the sanitizer build.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_program(CCACHE_PROGRAM ccache)
