@@ -75,16 +75,17 @@ private:
 /// The scenario's own Kinodynamic A*, throwing from its \p failAt-th plan on.
 class ThrowingKinodynamicAStar : public RegistryGlobalPlanner {
 public:
-  ThrowingKinodynamicAStar(const Scenario& s, const RobotModel& robot, int failAt)
-      : RegistryGlobalPlanner(robot, s.planner, s.source), failAt_(failAt) {}
+  /// \p calls counts the plans in the test's own variable: the planner dies with the run.
+  ThrowingKinodynamicAStar(const Scenario& s, const RobotModel& robot, int failAt, int& calls)
+      : RegistryGlobalPlanner(robot, s.planner, s.source), failAt_(failAt), calls_(calls) {}
   GlobalPlanResult plan(const GlobalPlanRequest& request) override {
-    if (++calls >= failAt_) throw std::runtime_error("global planner exploded on purpose");
+    if (++calls_ >= failAt_) throw std::runtime_error("global planner exploded on purpose");
     return RegistryGlobalPlanner::plan(request);
   }
-  int calls = 0;
 
 private:
   int failAt_;
+  int& calls_;
 };
 
 }  // namespace
@@ -200,15 +201,12 @@ TEST(ScenarioRunner, GlobalPlannerExceptionOnABlockedPlanStopsTheRobotAndIsRepor
   scenario.time_limit = 8.0;
   ScenarioRunOptions options;
   options.frame_period = 0.0;
-  ThrowingKinodynamicAStar* planner = nullptr;
+  int calls = 0;
   options.make_global = [&](const Scenario& s, const RobotModel& robot) {
-    auto p = std::make_unique<ThrowingKinodynamicAStar>(s, robot, 2);
-    planner = p.get();
-    return p;
+    return std::make_unique<ThrowingKinodynamicAStar>(s, robot, 2, calls);
   };
   const ScenarioRun run = runScenario(scenario, options);
-  ASSERT_NE(planner, nullptr);
-  ASSERT_GE(planner->calls, 2);
+  ASSERT_GE(calls, 2);
   EXPECT_FALSE(run.report.success);
   EXPECT_NE(run.report.error.find("global planner exploded on purpose"), std::string::npos) << run.report.error;
   EXPECT_GE(run.report.planner_failures, 1u);
