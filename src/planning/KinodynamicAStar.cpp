@@ -608,9 +608,15 @@ void KinodynamicAStar::tryShot(std::uint32_t node) {
     // K segments of two constant-acceleration pieces each (below); each piece a whole number of
     // propagation steps, so the shot's duration is the optimal T_h (eq. 11) rounded up to that grid
     // and the cubic is the fixed-time OBVP solution for it.
-    const int K = std::max(1, static_cast<int>(std::ceil(r.T / (0.5 * effTau_))));
+    // Pieces of about tau / 4 (K >= T_h / (tau / 2) segments), made whole steps; K is then chosen
+    // so that T = 2 K piece is the whole-piece duration nearest to T_h (rounding each piece up
+    // instead would stretch a 3 s shot to 4.8 s at a 0.1 s step, and cost many more expansions).
+    int K = std::max(1, static_cast<int>(std::ceil(r.T / (0.5 * effTau_))));
     double piece = 0.5 * r.T / K;
-    if (stepSize_ > 0.0) piece = stepSize_ * std::max(1.0, std::ceil(piece / stepSize_ - 1e-9));
+    if (stepSize_ > 0.0) {
+      piece = stepSize_ * std::max(1.0, std::round(piece / stepSize_));
+      K = std::max(1, static_cast<int>(std::lround(r.T / (2.0 * piece))));
+    }
     const double h = 2.0 * piece, T = K * h;
     const Eigen::Map<const Eigen::VectorXd> p0(from, n_), v0(from + n_, n_), p1(g, n_), v1(g + n_, n_);
     const ObvpCubic cubic = t.freeVelocity ? obvpFreeVelocityTrajectory(p0, v0, p1, T)
