@@ -133,6 +133,15 @@ bool parseNumber(const std::string& s, double& out) {
   return end == s.c_str() + s.size() && std::isfinite(out);
 }
 
+/// The first number of an OMPL range suggestion ("8:1000", "[0.:1.:10.]", "0,1"), if any.
+bool suggestedLowerBound(const std::string& range, std::string& text, double& value) {
+  const std::size_t begin = range.find_first_not_of("[( ");
+  if (begin == std::string::npos) return false;
+  const std::size_t end = range.find_first_of(":,", begin);
+  text = range.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+  return parseNumber(text, value);
+}
+
 std::string describeParameters(const ob::Planner& planner) {
   std::vector<std::string> items;
   for (const auto& [name, param] : planner.params().getParams()) {
@@ -331,6 +340,13 @@ void PlannerRegistry::applyParameters(ob::Planner& planner, const std::map<std::
     const std::string range = planner.params().getParam(key)->getRangeSuggestion();
     const std::string hint = range.empty() ? "" : " (suggested range " + range + ")";
     const std::string bad = "bad value '" + raw + "'";
+    // A negative number for a parameter whose suggested range starts at >= 0 is refused before
+    // OMPL sees it: OMPL wraps "-1" to 4294967295 for an unsigned and may act on it at once (PRM's
+    // max_nearest_neighbors reserves 4294967295 neighbours, 32 GB, in the setter).
+    double asNumber = 0.0, lowest = 0.0;
+    std::string lowestText;
+    if (parseNumber(value, asNumber) && asNumber < 0.0 && suggestedLowerBound(range, lowestText, lowest) && lowest >= 0.0)
+      throw InputError(source, key, bad + ": must be >= " + lowestText + hint);
     bool ok = false;
     try {
       ok = planner.params().setParam(key, value);

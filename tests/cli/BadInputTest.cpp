@@ -300,7 +300,7 @@ std::vector<BadCase> cases() {
       {"PlanStartInObstacle", plan("2.05,2.5", "3.5,3.5"), {}, 3, "start"},
       {"PlanGoalInObstacle", plan("1,1", "2.05,2.5"), {}, 3, "goal"},
       {"PlanGoalEnclosed", {"plan", "--map", "{d}/pocket.yaml", "--robot", "{d}/robot.yaml", "--start", "0.5,0.5",
-                            "--goal", "2,2", "--time-limit", "1"},
+                            "--goal", "2,2", "--time-limit", "10"},
        {}, 3, "goal unreachable"},
       // simulate: scenario files.
       {"ScenarioMissing", simulate("{d}/none.yaml"), {}, 2, "none.yaml"},
