@@ -333,8 +333,11 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
   // Penalties are soft: stretch the intervals wherever a limit is still exceeded (geometry kept).
   const int startStretched = slowDownToLimits(feasibleStart, hardLimits_, startVelocity_,
                                               goalVelocityOf(feasibleStart), goalVelocityFree_);
-  report_.stretched_intervals =
-      slowDownToLimits(band_, hardLimits_, startVelocity_, goalVelocityOf(band_), goalVelocityFree_);
+  auto stretchBand = [&] {
+    report_.stretched_intervals =
+        slowDownToLimits(band_, hardLimits_, startVelocity_, goalVelocityOf(band_), goalVelocityFree_);
+  };
+  stretchBand();
 
   // The obstacle term is soft too: where it lost against time and the limits, raise its weight
   // further (teb's weight adaptation, continued) for a few repair rounds while the exact footprint
@@ -347,19 +350,18 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
     return c;
   };
   std::optional<ClearanceCheck> clearance;
-  bool startFree = false;
   if (checker_ && config_.no_collision_repair_rounds > 0) {
     clearance = timedClearance(band_);
     for (int repair = 0; !clearance->collisionFree() && repair < config_.no_collision_repair_rounds && budgetLeft();
          ++repair) {
       solveRound(config_.no_outer_iterations + repair);
       ++report_.repair_rounds;
-      report_.stretched_intervals =
-          slowDownToLimits(band_, hardLimits_, startVelocity_, goalVelocityOf(band_), goalVelocityFree_);
+      stretchBand();
       clearance = timedClearance(band_);
     }
-    startFree = !clearance->collisionFree() && timedClearance(feasibleStart).collisionFree();
   }
+  const bool onlyStartIsFree =
+      clearance && !clearance->collisionFree() && timedClearance(feasibleStart).collisionFree();
 
   // Never hand back something worse than the (stretched) start by the final round's own measure,
   // nor a band that overlaps an obstacle when the start does not.
@@ -367,8 +369,7 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
   report_.final_cost = objective(band_, lastRound);
   report_.initial_cost = objective(feasibleStart, lastRound);
   report_.initial_duration = feasibleStart.duration();
-  const bool stillColliding = startFree && !clearance->collisionFree();
-  if (report_.final_cost > report_.initial_cost || stillColliding) {
+  if (report_.final_cost > report_.initial_cost || onlyStartIsFree) {
     report_.fell_back_for_collision = report_.final_cost <= report_.initial_cost;
     band_ = std::move(feasibleStart);
     report_.final_cost = report_.initial_cost;
@@ -402,21 +403,23 @@ Trajectory TebOptimizer::optimize(const Trajectory& initial, const TebTask& task
 Trajectory TebOptimizer::optimize(const ompl::control::PathControl& path, const TebTask& task) {
   const Stopwatch clock;
   const OmplPathSamples samples = samplesFromPath(path, task.start_yaw);
-  TebTask t = task;
-  if (samples.has_heading && !t.goal_yaw) t.goal_yaw_from_input = true;
-  BandSeed seed = initializer().initialize(samples.trajectory, t, samples.timed, "OMPL control path");
-  task_ = t;
-  return run(std::move(seed), samples.timed ? samples.trajectory.duration() : 0.0, clock.seconds());
+  return optimizeOmplSamples(samples, task, "OMPL control path", clock.seconds());
 }
 
 Trajectory TebOptimizer::optimize(const ompl::geometric::PathGeometric& path, const TebTask& task) {
   const Stopwatch clock;
   const OmplPathSamples samples = samplesFromPath(path, task.start_yaw);
+  return optimizeOmplSamples(samples, task, "OMPL geometric path", clock.seconds());
+}
+
+Trajectory TebOptimizer::optimizeOmplSamples(const OmplPathSamples& samples, const TebTask& task, const char* source,
+                                             double conversionTime) {
+  const Stopwatch clock;
   TebTask t = task;
   if (samples.has_heading && !t.goal_yaw) t.goal_yaw_from_input = true;
-  BandSeed seed = initializer().initialize(samples.trajectory, t, samples.timed, "OMPL geometric path");
+  BandSeed seed = initializer().initialize(samples.trajectory, t, samples.timed, source);
   task_ = t;
-  return run(std::move(seed), samples.timed ? samples.trajectory.duration() : 0.0, clock.seconds());
+  return run(std::move(seed), samples.timed ? samples.trajectory.duration() : 0.0, conversionTime + clock.seconds());
 }
 
 Trajectory TebOptimizer::replan(const Trajectory& globalPlan, const TrajectorySample& robotState, const TebTask& task) {

@@ -44,6 +44,8 @@ class PathGeometric;
 
 namespace kinonav {
 
+struct OmplPathSamples;
+
 class TebOptimizer {
 public:
   /// Validates \p config (InputError); the model Auto resolves from the robot.
@@ -100,6 +102,9 @@ private:
   /// Adds every term of eq. 24 for \p band to \p problem. The one place the problem is assembled.
   void buildProblem(ceres::Problem& problem, TimedElasticBand& band, const Weights& weights) const;
   Trajectory run(BandSeed seed, double inputDuration, double initTime);
+  /// Both OMPL entry points after their path conversion (which took \p conversionTime seconds).
+  Trajectory optimizeOmplSamples(const OmplPathSamples& samples, const TebTask& task, const char* source,
+                                 double conversionTime);
   BandInitializer initializer() const;
   Weights weightsOfRound(int round) const;
 
