@@ -2,6 +2,7 @@
 
 #include "kinonav/map/MapIO.h"
 
+#include "kinonav/common/FileSystem.h"
 #include "kinonav/common/InputError.h"
 
 #include <cctype>
@@ -11,8 +12,7 @@ namespace kinonav {
 
 OccupancyGrid loadMap(const std::string& path, double movingAiResolution) {
   if (path.empty()) throw InputError("map", "", "no map file given");
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "map file does not exist");
+  if (!pathExists(path)) throw InputError(path, "", "map file does not exist");
   std::string ext = std::filesystem::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".yaml" || ext == ".yml") return loadRosMap(path);

@@ -2,6 +2,7 @@
 
 #include "RasterImage.h"
 
+#include "kinonav/common/FileSystem.h"
 #include "kinonav/common/InputError.h"
 
 #include <algorithm>
@@ -12,9 +13,8 @@
 namespace kinonav::detail {
 
 RasterImage readRasterImage(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "image file does not exist");
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, "", "is a directory, not an image file");
+  if (!pathExists(path)) throw InputError(path, "", "image file does not exist");
+  if (isDirectory(path)) throw InputError(path, "", "is a directory, not an image file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open image file");
   char head[8] = {0};
