@@ -49,14 +49,21 @@ int runSimulate(const std::vector<std::string>& args, const std::string& outFile
   return p.wait(timeout);
 }
 
-void expectRunFiles(const std::string& out) {
+/// \p clockIsSimulated false (--bridge): the report's times count control ticks, which keep the
+/// robot's real clock only while the loop keeps up; under ASan or load the ticks fall behind
+/// while the real robot walks on, so the physical lower bound on the time is not asserted there
+/// (the simulated robot's own final pose is).
+void expectRunFiles(const std::string& out, bool clockIsSimulated = true) {
   const nlohmann::json j = nlohmann::json::parse(readFile(out + "/run.json"));
   for (const char* key : {"success", "collisions", "total_time_s", "effort", "length_m", "min_clearance_m", "replans",
                           "cycles", "timing", "events", "goals", "global_planner", "local_planner"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_TRUE(j["success"].get<bool>()) << j.dump(2).substr(0, 2000);
   EXPECT_EQ(j["collisions"].get<int>(), 0);
-  EXPECT_GT(j["total_time_s"].get<double>(), 2.5 / 0.75);
+  if (clockIsSimulated) {
+    EXPECT_GT(j["total_time_s"].get<double>(), 2.5 / 0.75);  // 2.5 m at <= 0.75 m/s
+  }
+  EXPECT_GT(j["total_time_s"].get<double>(), 0.0);
   EXPECT_GT(j["cycles"].size(), 20u);
   EXPECT_TRUE(j["timing"]["local_s"].contains("p95"));
   const Trajectory executed = Trajectory::readCsv(out + "/run.csv");
@@ -87,7 +94,7 @@ TEST(SimulateCommand, BridgeDrivesSimrobotOverLoopback) {
                                dir.file("stdout"), 90.0);
   EXPECT_EQ(code, 0) << readFile(dir.file("stdout"));
   EXPECT_NE(readFile(dir.file("stdout")).find("bridge to " + robotPort), std::string::npos) << readFile(dir.file("stdout"));
-  expectRunFiles(dir.file("out"));
+  expectRunFiles(dir.file("out"), false);
   robot.signal(SIGINT);
   EXPECT_EQ(robot.wait(10.0), 0);
   // The simulated robot walked the 2.5 m in its own odometry frame (it booted at the origin).
