@@ -1,5 +1,7 @@
 #include "kinonav/navigation/CostmapUpdater.h"
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -46,6 +48,78 @@ void CostmapUpdater::forEachCellOnSegment(const OccupancyGrid& grid, const Eigen
   }
 }
 
+namespace {
+/// Least-squares circle through \p points (Kasa: x^2 + y^2 + D x + E y + F = 0, linear in D, E, F).
+bool fitCircle(const std::vector<Eigen::Vector2d>& points, Eigen::Vector2d& centre, double& radius) {
+  if (points.size() < 5) return false;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();  // fitted around the mean, for conditioning
+  for (const auto& p : points) mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (const auto& point : points) {
+    const Eigen::Vector2d p = point - mean;
+    const Eigen::Vector3d row(p.x(), p.y(), 1.0);
+    A += row * row.transpose();
+    b -= row * p.squaredNorm();
+  }
+  const Eigen::Vector3d x = A.colPivHouseholderQr().solve(b);
+  if (!x.allFinite()) return false;
+  centre = Eigen::Vector2d(-0.5 * x(0), -0.5 * x(1));
+  const double r2 = centre.squaredNorm() - x(2);
+  if (!(r2 > 0.0)) return false;
+  radius = std::sqrt(r2);
+  centre += mean;
+  return centre.allFinite() && std::isfinite(radius);
+}
+}  // namespace
+
+void CostmapUpdater::fitDisc(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& origin, Track& track) const {
+  // The returns lie on the near side. A round body: the fitted circle (its centre beyond the
+  // returns as seen from the sensor, a radius of the returns' size). Otherwise (a flat face: a
+  // huge or misplaced circle) the centroid with twice the spread, which covers a round body seen
+  // over at least 120 degrees of its outline (a semicircle's centroid lies 2r/pi from its centre,
+  // its far side 1.64 r away; the returns reach 1.19 r).
+  const double cell = persistent_.resolution();
+  Eigen::Vector2d centre;
+  double radius = 0.0;
+  if (fitCircle(points, centre, radius) && radius <= 2.0 * track.spread + cell &&
+      (centre - track.centroid).dot(track.centroid - origin) > 0.0) {
+    double reach = radius;
+    for (const auto& p : points) reach = std::max(reach, (p - centre).norm());
+    track.centre = centre;
+    track.radius = reach + params_.mark_depth + 0.5 * cell;  // the points lie mark_depth inside the body
+  } else {
+    track.centre = track.centroid;
+    track.radius = 2.0 * track.spread + params_.mark_depth + 0.5 * cell;
+  }
+}
+
+void CostmapUpdater::discVelocity(Track& track) {
+  // Least-squares slope of the disc centre over the window: the fitted centre does not wander with
+  // the viewpoint as the returns' centroid does, and the window averages the fit's noise.
+  const auto& h = track.history;
+  track.hasDiscVelocity = false;
+  if (h.size() < 3 || h.back().first - h.front().first < 0.5 * kDiscVelocityWindow) return;
+  double tm = 0.0;
+  Eigen::Vector2d pm = Eigen::Vector2d::Zero();
+  for (const auto& [t, p] : h) {
+    tm += t;
+    pm += p;
+  }
+  tm /= static_cast<double>(h.size());
+  pm /= static_cast<double>(h.size());
+  double stt = 0.0;
+  Eigen::Vector2d stp = Eigen::Vector2d::Zero();
+  for (const auto& [t, p] : h) {
+    stt += (t - tm) * (t - tm);
+    stp += (t - tm) * (p - pm);
+  }
+  if (!(stt > 0.0)) return;
+  track.discVelocity = stp / stt;
+  track.hasDiscVelocity = track.discVelocity.allFinite();
+}
+
 void CostmapUpdater::integrate(const LaserScan& scan) {
   OccupancyGrid& g = persistent_;
   // A cell cleared by one beam may be marked again by another: compare the layer as a whole.
@@ -77,6 +151,8 @@ void CostmapUpdater::integrate(const LaserScan& scan) {
     Track track;
     for (const auto& p : points) track.centroid += p;
     track.centroid /= static_cast<double>(points.size());
+    for (const auto& p : points) track.spread = std::max(track.spread, (p - track.centroid).norm());
+    fitDisc(points, scan.origin, track);
     track.stamp = scan.stamp;
     const auto previous = tracks_.find(id);
     if (previous != tracks_.end() && scan.stamp > previous->second.stamp) {
@@ -84,7 +160,12 @@ void CostmapUpdater::integrate(const LaserScan& scan) {
       // A light low-pass: the centroid of the visible side wanders as the viewpoint moves.
       track.velocity = previous->second.hasVelocity ? 0.5 * (v + previous->second.velocity) : v;
       track.hasVelocity = true;
+      track.history = previous->second.history;
     }
+    track.history.emplace_back(scan.stamp, track.centre);
+    while (track.history.size() > 1 && scan.stamp - track.history.front().first > kDiscVelocityWindow + 1e-9)
+      track.history.erase(track.history.begin());
+    discVelocity(track);
     tracks.emplace(id, track);
     if (!track.hasVelocity || !(params_.prediction_time > 0.0)) continue;
     const double sweep = track.velocity.norm() * params_.prediction_time;
@@ -139,6 +220,21 @@ bool CostmapUpdater::movingVelocity(int id, Eigen::Vector2d& velocity) const {
   if (it == tracks_.end() || !it->second.hasVelocity) return false;
   velocity = it->second.velocity;
   return true;
+}
+
+std::vector<PredictedObstacle> CostmapUpdater::predictedObstacles() const {
+  std::vector<PredictedObstacle> out;
+  for (const auto& [id, track] : tracks_) {
+    PredictedObstacle o;
+    o.id = id;
+    o.position = track.centre;
+    o.velocity = track.hasDiscVelocity ? track.discVelocity
+                                       : (track.hasVelocity ? track.velocity : Eigen::Vector2d::Zero());
+    o.radius = track.radius;
+    o.stamp = track.stamp;
+    out.push_back(o);
+  }
+  return out;
 }
 
 OccupancyGrid CostmapUpdater::belief() const {

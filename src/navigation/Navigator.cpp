@@ -30,6 +30,7 @@ const char* toString(NavigatorEvent::Kind kind) {
     case NavigatorEvent::Kind::NoProgress: return "no_progress";
     case NavigatorEvent::Kind::GoalReached: return "goal_reached";
     case NavigatorEvent::Kind::Arrived: return "arrived";
+    case NavigatorEvent::Kind::Evasion: return "evasion";
   }
   return "?";
 }
@@ -40,6 +41,7 @@ const char* toString(NavigatorStatus status) {
     case NavigatorStatus::Dwelling: return "dwelling";
     case NavigatorStatus::Stopped: return "stopped";
     case NavigatorStatus::Arrived: return "arrived";
+    case NavigatorStatus::Evading: return "evading";
   }
   return "?";
 }
@@ -58,6 +60,7 @@ Navigator::Navigator(RobotModel robot, NavigatorParams params, LocalPlannerSetti
   if (goals_.empty()) throw InputError("navigator", "goals", "needs at least one goal");
   if (!globalPlanner_ || !localPlanner_) throw InputError("navigator", "planners", "both planners are required");
   goalTimes_.assign(goals_.size(), std::numeric_limits<double>::quiet_NaN());
+  if (params_.evasion.enabled) evasionPlanner_.emplace(robot_, params_.evasion);
 }
 
 Navigator::~Navigator() = default;
@@ -141,9 +144,16 @@ std::string Navigator::replanReason(const TrajectorySample& state, const Costmap
 
 bool Navigator::replan(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
                        const std::string& reason, CycleRecord& record) {
+  GlobalPlanResult result;
+  if (!planGlobal(state, costmap, reason, record, result)) return false;
+  adoptPlan(state, *costmap, std::move(result), reason);
+  return true;
+}
+
+bool Navigator::planGlobal(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
+                           const std::string& reason, CycleRecord& record, GlobalPlanResult& result) {
   record.replanned = true;
   const auto t0 = std::chrono::steady_clock::now();
-  GlobalPlanResult result;
   std::string error;
   try {
     GlobalPlanRequest request;
@@ -159,19 +169,24 @@ bool Navigator::replan(const TrajectorySample& state, const std::shared_ptr<cons
   } catch (...) {
     error = "global planner threw a non-standard exception (" + reason + ")";
   }
-  record.global_s = seconds(t0);
+  record.global_s += seconds(t0);
   if (!error.empty()) {
     ++failures_;
     lastError_ = error;
     event(state.t, NavigatorEvent::Kind::GlobalFailure, error);
     return false;
   }
+  return true;
+}
+
+void Navigator::adoptPlan(const TrajectorySample& state, const Costmap& costmap, GlobalPlanResult result,
+                          const std::string& reason) {
   // Adopt the plan in absolute time.
   Trajectory plan = std::move(result.trajectory);
   const double shift = state.t - plan.front().t;
   for (auto& s : plan.samples()) s.t += shift;
   plan_ = std::move(plan);
-  planThreshold_ = result.cost_threshold > 0 ? result.cost_threshold : globalPlanner_->hardCostThreshold(*costmap);
+  planThreshold_ = result.cost_threshold > 0 ? result.cost_threshold : globalPlanner_->hardCostThreshold(costmap);
   planTime_ = state.t;
   progressX_ = state.x;
   progressY_ = state.y;
@@ -184,7 +199,6 @@ bool Navigator::replan(const TrajectorySample& state, const std::shared_ptr<cons
   planHistory_.push_back(plan_);
   localPlanner_->reset();
   event(state.t, NavigatorEvent::Kind::Replan, reason);
-  return true;
 }
 
 bool Navigator::optimizeLocal(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
@@ -233,8 +247,8 @@ bool Navigator::optimizeLocal(const TrajectorySample& state, const std::shared_p
   record.local_s = seconds(start);
   if (!error.empty()) {
     ++failures_;
+    lastError_ = error;
     event(state.t, NavigatorEvent::Kind::LocalFailure, error);
-    stop(state.t, error);
     return false;
   }
   record.band_duration = result.band.duration();
@@ -273,6 +287,10 @@ void Navigator::cycleImpl(const TrajectorySample& state, const std::shared_ptr<c
     stop(state.t, "no costmap");
     return;
   }
+  if (status_ == NavigatorStatus::Evading) {
+    evasionCycle(state, costmap, record);
+    return;
+  }
   const auto checkStart = std::chrono::steady_clock::now();
   const std::string reason = replanReason(state, *costmap);
   record.check_s = seconds(checkStart);
@@ -280,17 +298,97 @@ void Navigator::cycleImpl(const TrajectorySample& state, const std::shared_ptr<c
   if (!reason.empty() && !replan(state, costmap, reason, record)) {
     // Keep following the previous plan only when it is still usable.
     if (needPlan_ || reason == "blocked") {
-      stop(state.t, lastError_);
+      stopOrEvade(state, *costmap, record);
       return;
     }
   }
   if (!reason.empty()) updateProgress(state);
-  if (!optimizeLocal(state, costmap, record)) return;
+  if (!optimizeLocal(state, costmap, record)) {
+    stopOrEvade(state, *costmap, record);
+    return;
+  }
   status_ = NavigatorStatus::Navigating;
   record.commanding = true;
 }
 
+void Navigator::stopOrEvade(const TrajectorySample& state, const Costmap& costmap, CycleRecord& record) {
+  const std::string why = lastError_;
+  std::string note;
+  if (tryEvade(state, costmap, why, true, note)) {
+    record.commanding = true;
+    return;
+  }
+  stop(state.t, note.empty() ? why : why + "; " + note);
+}
+
+bool Navigator::tryEvade(const TrajectorySample& state, const Costmap& costmap, const std::string& why,
+                         bool onlyWhenThreatened, std::string& note) {
+  note.clear();
+  if (!evasionPlanner_ || obstacles_.empty()) return false;
+  try {
+    if (onlyWhenThreatened && !evasionPlanner_->threatened(state, obstacles_)) return false;
+    EvasionRequest request;
+    request.start = state;
+    request.obstacles = obstacles_;
+    request.preferred = Eigen::Vector2d(goals_[goalIndex_].x, goals_[goalIndex_].y);
+    EvasionResult result = evasionPlanner_->plan(costmap, request);
+    if (!result.found) {
+      note = result.message;
+      return false;
+    }
+    evasion_ = std::move(result);
+  } catch (const std::exception& e) {
+    note = std::string("evasion planner threw: ") + e.what();
+    return false;
+  }
+  ++evasions_;
+  nextEvasionRetry_ = evasion_.arrival;
+  tracker_.setBand(evasion_.trajectory);
+  status_ = NavigatorStatus::Evading;
+  event(state.t, NavigatorEvent::Kind::Evasion, evasion_.message + " (" + why + ")");
+  return true;
+}
+
+void Navigator::evasionCycle(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
+                             CycleRecord& record) {
+  const EvasionParams& p = params_.evasion;
+  // The manoeuvre, and the wait at its end, must stay clear of the latest predictions.
+  if (!evasionPlanner_->clearOf(evasion_.trajectory, state.t, obstacles_, p.path_margin, true)) {
+    std::string note;
+    if (tryEvade(state, *costmap, "the evasion is no longer clear", false, note)) {
+      record.commanding = true;
+      return;
+    }
+    // No better way out: carry on (standing still in the obstacle's path is no better).
+    event(state.t, NavigatorEvent::Kind::Evasion, "the evasion is no longer clear, none better: carrying on; " + note);
+  }
+  record.commanding = true;
+  // Arrived: wait, and try a plan every retry period; resume when it keeps clear of the predicted
+  // discs over the horizon (the way is clear).
+  if (state.t + 1e-9 < nextEvasionRetry_) return;
+  nextEvasionRetry_ = state.t + p.retry_period;
+  GlobalPlanResult result;
+  if (!planGlobal(state, costmap, "after evasion", record, result)) return;
+  Trajectory shifted = result.trajectory;
+  const double shift = state.t - shifted.front().t;
+  for (auto& s : shifted.samples()) s.t += shift;
+  if (!evasionPlanner_->clearOf(shifted, state.t, obstacles_, p.margin, false)) return;
+  adoptPlan(state, *costmap, std::move(result), "after evasion");
+  status_ = NavigatorStatus::Navigating;
+  updateProgress(state);
+  if (!optimizeLocal(state, costmap, record)) {
+    record.commanding = false;
+    stopOrEvade(state, *costmap, record);
+  }
+}
+
 void Navigator::cycle(const TrajectorySample& state, std::shared_ptr<const Costmap> costmap) {
+  cycle(state, std::move(costmap), {});
+}
+
+void Navigator::cycle(const TrajectorySample& state, std::shared_ptr<const Costmap> costmap,
+                      std::vector<PredictedObstacle> obstacles) {
+  obstacles_ = std::move(obstacles);
   CycleRecord record;
   record.t = state.t;
   try {
@@ -306,7 +404,7 @@ void Navigator::cycle(const TrajectorySample& state, std::shared_ptr<const Costm
 }
 
 BodyVelocity Navigator::command(const TrajectorySample& state) const {
-  if (status_ != NavigatorStatus::Navigating || !tracker_.hasBand()) return {};
+  if ((status_ != NavigatorStatus::Navigating && status_ != NavigatorStatus::Evading) || !tracker_.hasBand()) return {};
   try {
     return tracker_.command(state);
   } catch (...) {

@@ -62,7 +62,9 @@ ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& opti
   std::unique_ptr<LocalPlanner> local =
       options.make_local ? options.make_local(scenario, run.robot)
                          : makeLocalPlanner(scenario, run.robot, options.realtime || options.make_backend != nullptr);
-  Navigator navigator(run.robot, scenario.navigation, scenario.local, scenario.planner, std::move(global),
+  NavigatorParams navigation = scenario.navigation;
+  navigation.evasion.marks_horizon = updaterParams.prediction_time;  // the updater's predicted marks
+  Navigator navigator(run.robot, navigation, scenario.local, scenario.planner, std::move(global),
                       std::move(local), scenario.goals);
 
   std::unique_ptr<RobotBackend> backend;

@@ -101,7 +101,7 @@ SimulationReport Simulation::run() {
       updater_.clearFootprint(robot_.footprintAt(odometry.x, odometry.y, odometry.yaw));
       const std::shared_ptr<const Costmap> costmap = updater_.costmap();
       costmapS.push_back(secondsSince(mapStart));
-      navigator_.cycle(estimate, costmap);
+      navigator_.cycle(estimate, costmap, updater_.predictedObstacles());
       const CycleRecord& record = navigator_.cycles().back();
       if (record.replanned) globalS.push_back(record.global_s);
       localS.push_back(record.local_s);
@@ -173,6 +173,7 @@ SimulationReport Simulation::run() {
   report.min_clearance_m = minClearance;
   report.replans = navigator_.replans() > 0 ? navigator_.replans() - 1 : 0;
   report.planner_failures = navigator_.failures();
+  report.evasions = navigator_.evasions();
   report.error = navigator_.lastError();
   report.goal_times = navigator_.goalTimes();
   report.global_s = SeriesSummary::of(globalS);

@@ -271,3 +271,72 @@ TEST(Navigator, ViaPointsAreReachedInOrderAndHeld) {
   EXPECT_GE(r.goal_times[1] - r.goal_times[0], 2.0);
   EXPECT_EQ(r.global_s.count, 3u);  // one plan per goal
 }
+
+namespace {
+/// The straight line, but failing while any of it lies on an inscribed (or worse) costmap cell:
+/// a planner that cannot go around what blocks its plan.
+class BlockedLinePlanner : public StraightLinePlanner {
+public:
+  GlobalPlanResult plan(const GlobalPlanRequest& r) override {
+    GlobalPlanResult out = StraightLinePlanner::plan(r);
+    for (const auto& s : out.trajectory.samples())
+      if (r.costmap->cost(s.x, s.y) >= costs::kInscribed) {
+        out.solved = false;
+        out.message = "the line is blocked";
+        break;
+      }
+    return out;
+  }
+};
+
+/// A walker coming head-on along the robot's route y = 4 at 0.4 m/s; it does not avoid the robot.
+Loop headOnWalker(bool evade) {
+  OccupancyGrid known(280, 160, 0.05);  // 14 m x 8 m, empty
+  SimWorld truth(known);
+  truth.addMovingObstacle(
+      MovingObstacle::constantVelocity("walker", Shape::disc({0.0, 0.0}, 0.3), {13.0, 4.0}, {-0.4, 0.0}));
+  NavigatorParams params;
+  params.evasion.enabled = evade;
+  Loop loop(known, std::move(truth), std::make_unique<BlockedLinePlanner>(), {{12.0, 4.0, 0.0, 0.0}},
+            PlanarPose{1.0, 4.0, 0.0}, params);
+  loop.settings.time_limit = 60.0;
+  loop.settings.frame_period = 0.0;
+  return loop;
+}
+}  // namespace
+
+TEST(Navigator, StoppingInAWalkersLaneGetsTheRobotHit) {
+  // The control case of the next test: without evasion the blocked plan stops the robot on the
+  // walker's line and the walker walks into it.
+  Loop loop = headOnWalker(false);
+  const SimulationReport r = loop.run();
+  EXPECT_GE(r.collisions, 1u);
+  EXPECT_EQ(r.evasions, 0u);
+}
+
+TEST(Navigator, EvadesAWalkerAndResumesOnceItHasPassed) {
+  Loop loop = headOnWalker(true);
+  const SimulationReport r = loop.run();
+  EXPECT_TRUE(r.success) << r.error;
+  EXPECT_EQ(r.collisions, 0u);
+  EXPECT_GE(r.evasions, 1u);
+  EXPECT_EQ(r.evasions, loop.navigator->evasions());
+  bool evading = false, resumed = false;
+  for (const auto& e : loop.navigator->events()) {
+    evading |= e.kind == NavigatorEvent::Kind::Evasion;
+    resumed |= evading && e.kind == NavigatorEvent::Kind::Replan && e.detail == "after evasion";
+  }
+  EXPECT_TRUE(resumed);
+  // It left the line y = 4 while the walker passed (disc 0.3 m + half the robot's width 0.2 m).
+  const MovingObstacle& walker = loop.world.movingObstacles().front();
+  double offsetWhenPassing = 0.0;
+  for (const auto& s : r.executed.samples())
+    if (std::fabs(walker.positionAt(s.t).x() - s.x) < 0.3) offsetWhenPassing = std::max(offsetWhenPassing, std::fabs(s.y - 4.0));
+  EXPECT_GT(offsetWhenPassing, 0.5);
+  // Within the limits all along (the simulated base clamps, the manoeuvre respects them).
+  for (const auto& s : r.executed.samples()) {
+    const BodyVelocity b = toBodyFrame(s);
+    EXPECT_LE(b.vx, loop.robot.max_vel_x + 1e-6);
+    EXPECT_LE(std::fabs(b.vy), loop.robot.max_vel_y + 1e-6);
+  }
+}

@@ -140,6 +140,34 @@ TEST(ScenarioRunner, MovingObstacleCrossingTheRouteIsAvoidedWithTeb) {
   EXPECT_LT(run.report.total_time_s, 45.0);
 }
 
+TEST(ScenarioRunner, RobotStepsOutOfABlindWalkersLaneInsteadOfStoppingInIt) {
+  // scenarios/walker_meets_robot.yaml: the walker (0.4 m/s, blind: it does not avoid the robot)
+  // turns at the end of its track and comes back along it just as the robot crosses at (22, 22).
+  // Its predicted marks block the plan and the replan fails; stopping there got the robot hit
+  // (t = 80 s). The robot must evade instead, wait, replan and reach the goal untouched.
+  const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/walker_meets_robot.yaml"));
+  ASSERT_EQ(scenario.moving_obstacles.size(), 1u);
+  ScenarioRunOptions options;
+  options.frame_period = 0.0;
+  const ScenarioRun run = runScenario(scenario, options);
+  expectArrivedCleanly(run);
+  EXPECT_GE(run.report.evasions, 1u);
+  EXPECT_EQ(run.report.evasions, countEvents(run, NavigatorEvent::Kind::Evasion) -
+                                     [&] {
+                                       std::size_t carriedOn = 0;
+                                       for (const auto& e : run.events)
+                                         carriedOn += e.kind == NavigatorEvent::Kind::Evasion &&
+                                                      e.detail.find("carrying on") != std::string::npos;
+                                       return carriedOn;
+                                     }());
+  EXPECT_LT(closestApproach(run, 0), 1.5) << "the walker should meet the robot";
+  // Replanned after the evasion and went on.
+  bool resumed = false;
+  for (const auto& e : run.events) resumed |= e.kind == NavigatorEvent::Kind::Replan && e.detail == "after evasion";
+  EXPECT_TRUE(resumed);
+  EXPECT_LT(run.report.total_time_s, 150.0);
+}
+
 TEST(ScenarioRunnerLong, MovingObstaclesAreAvoidedWithTeb) {
   if (!std::getenv("KINONAV_LONG_TESTS")) GTEST_SKIP() << "long (ctest -L long runs it)";
   const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/moving_obstacles.yaml"));

@@ -21,6 +21,7 @@
 
 #include "kinonav/map/Costmap.h"
 #include "kinonav/navigation/LidarSensor.h"
+#include "kinonav/navigation/PredictedObstacle.h"
 #include "kinonav/robot/RobotModel.h"
 
 #include <functional>
@@ -61,6 +62,12 @@ public:
   /// Estimated velocity of moving obstacle \p id (LaserScan::source) from the last two scans that
   /// saw it; false while unknown.
   bool movingVelocity(int id, Eigen::Vector2d& velocity) const;
+  /// The movers seen in the last scan as discs at constant velocity (zero while unknown), for the
+  /// evasion planner: a least-squares circle through a round body's returns, else (a flat face)
+  /// the returns' centroid with twice their spread as radius (see fitDisc in the source); the
+  /// velocity is the least-squares slope of that centre over the last second (the returns'
+  /// centroid, which the marks use, wanders as the robot's viewpoint moves).
+  std::vector<PredictedObstacle> predictedObstacles() const;
   /// Persistent layer with the moving cells marked occupied: what the costmap is built from.
   OccupancyGrid belief() const;
   /// The costmap of the current belief; rebuilt only when the belief changed since the last call.
@@ -87,8 +94,17 @@ private:
     double stamp = 0.0;
     Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
     bool hasVelocity = false;
+    double spread = 0.0;  ///< largest distance of a return from the centroid [m]
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< of the disc covering the mover
+    double radius = 0.0;
+    std::vector<std::pair<double, Eigen::Vector2d>> history;  ///< (stamp, centre) over the velocity window
+    Eigen::Vector2d discVelocity = Eigen::Vector2d::Zero();     ///< of the disc centre, over the window
+    bool hasDiscVelocity = false;
   };
   std::map<int, Track> tracks_;
+  void fitDisc(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& origin, Track& track) const;
+  static void discVelocity(Track& track);
+  static constexpr double kDiscVelocityWindow = 1.0;  ///< [s]
   std::shared_ptr<const Costmap> costmap_;
   bool stale_ = true;
   double lastRebuildSeconds_ = 0.0;

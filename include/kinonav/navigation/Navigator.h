@@ -12,6 +12,15 @@
 /// a plan sample whose centre lies on a cell of at least that cost, so a plan the planner just
 /// found is never blocked on the costmap it was planned on.
 ///
+/// Moving obstacles (Evading): when the robot would be stopped (the plan is blocked and the replan
+/// failed, or the local planner failed) while a moving obstacle's predicted path sweeps its
+/// footprint within the evasion horizon, it does not stop in that path: the EvasionPlanner picks a
+/// nearby pose clear of every predicted sweep, the tracker drives the manoeuvre there, and the robot
+/// waits at rest. Every cycle the manoeuvre is re-checked against the latest predictions (a new one
+/// is planned when it is no longer clear); once arrived, the navigator replans every retry period
+/// and resumes with a plan that keeps clear of the predicted discs over the horizon. Without a
+/// threat, or without a safe pose, the robot is stopped as before.
+///
 /// Safety: every planner call is wrapped; a failure or exception is recorded as an event and the
 /// robot is commanded zero velocity until a later cycle succeeds (a failed periodic or deviation
 /// replan keeps the previous plan while it is not blocked). The navigator never throws from cycle()
@@ -25,6 +34,7 @@
 
 #include "kinonav/map/Costmap.h"
 #include "kinonav/navigation/BandTracker.h"
+#include "kinonav/navigation/EvasionPlanner.h"
 #include "kinonav/navigation/GlobalPlanner.h"
 #include "kinonav/navigation/LocalPlanner.h"
 #include "kinonav/navigation/NavigatorParams.h"
@@ -32,6 +42,7 @@
 #include "kinonav/trajectory/Trajectory.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,10 +50,10 @@ namespace kinonav {
 
 /// Something that happened during navigation, for reports.
 struct NavigatorEvent {
-  enum class Kind { Replan, GlobalFailure, LocalFailure, Blocked, Stopped, NoProgress, GoalReached, Arrived };
+  enum class Kind { Replan, GlobalFailure, LocalFailure, Blocked, Stopped, NoProgress, GoalReached, Arrived, Evasion };
   double t = 0.0;
   Kind kind = Kind::Replan;
-  std::string detail;  ///< replan reason, error message, goal index
+  std::string detail;  ///< replan reason, error message, goal index, evasion manoeuvre
 };
 const char* toString(NavigatorEvent::Kind kind);
 
@@ -58,7 +69,8 @@ struct CycleRecord {
   double band_speed = 0.0;     ///< the band's mean speed over its first second [m/s]
 };
 
-enum class NavigatorStatus { Navigating, Dwelling, Stopped, Arrived };
+/// Evading: driving to, or waiting at, a pose out of a moving obstacle's way.
+enum class NavigatorStatus { Navigating, Dwelling, Stopped, Arrived, Evading };
 const char* toString(NavigatorStatus status);
 
 class Navigator {
@@ -71,6 +83,10 @@ public:
 
   /// One local cycle at time state.t on \p costmap (the latest belief). Never throws.
   void cycle(const TrajectorySample& state, std::shared_ptr<const Costmap> costmap);
+  /// The same with the moving obstacles perceived now (constant-velocity predictions), which the
+  /// robot gets out of the way of when it would otherwise stop.
+  void cycle(const TrajectorySample& state, std::shared_ptr<const Costmap> costmap,
+             std::vector<PredictedObstacle> obstacles);
   /// Body-frame velocity command for the estimated \p state (zero unless navigating with a band).
   /// Cheap: call it at the command rate between cycles. Never throws.
   BodyVelocity command(const TrajectorySample& state) const;
@@ -90,6 +106,7 @@ public:
   const std::vector<CycleRecord>& cycles() const { return cycles_; }
   std::size_t replans() const { return replans_; }         ///< global plans adopted (the first one included)
   std::size_t failures() const { return failures_; }       ///< failed or throwing planner calls
+  std::size_t evasions() const { return evasions_; }       ///< evasive manoeuvres started
   const std::string& lastError() const { return lastError_; }
   const RobotModel& robot() const { return robot_; }
   std::string globalPlannerName() const;
@@ -105,6 +122,19 @@ private:
   bool planBlocked(const Costmap& costmap) const;
   bool replan(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap, const std::string& reason,
               CycleRecord& record);
+  /// The global planner's attempt alone (events and failure counts included); false on failure.
+  bool planGlobal(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
+                  const std::string& reason, CycleRecord& record, GlobalPlanResult& result);
+  void adoptPlan(const TrajectorySample& state, const Costmap& costmap, GlobalPlanResult result, const std::string& reason);
+  /// Starts an evasive manoeuvre (when \p onlyWhenThreatened: only if a moving obstacle threatens
+  /// the robot; \p why: what would have stopped it); false, with \p note saying why when an
+  /// evasion was sought and none exists.
+  bool tryEvade(const TrajectorySample& state, const Costmap& costmap, const std::string& why, bool onlyWhenThreatened,
+                std::string& note);
+  /// What the robot does instead of following a plan: evade when threatened, else stop.
+  void stopOrEvade(const TrajectorySample& state, const Costmap& costmap, CycleRecord& record);
+  /// A cycle while evading: keep the manoeuvre safe, wait, replan and resume when the way is clear.
+  void evasionCycle(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap, CycleRecord& record);
   bool optimizeLocal(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
                      CycleRecord& record);
   /// Zero command from now on until a cycle succeeds; records a Stopped event with \p message.
@@ -138,6 +168,11 @@ private:
   std::vector<CycleRecord> cycles_;
   std::size_t replans_ = 0;
   std::size_t failures_ = 0;
+  std::optional<EvasionPlanner> evasionPlanner_;  ///< unset when evasion is disabled
+  std::vector<PredictedObstacle> obstacles_;      ///< as perceived in the current cycle
+  EvasionResult evasion_;                         ///< the manoeuvre being driven (status Evading)
+  double nextEvasionRetry_ = 0.0;
+  std::size_t evasions_ = 0;
   std::string lastError_;
 };
 

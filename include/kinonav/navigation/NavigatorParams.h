@@ -62,6 +62,33 @@ struct LocalPlannerSettings {
   ControllerSettings controller;
 };
 
+/// The evasive manoeuvre (EvasionPlanner): when the robot must stop or wait (the plan is blocked
+/// and cannot be replaced, or the local planner fails) while a moving obstacle's predicted path
+/// will sweep its footprint, it drives to a nearby pose clear of every predicted sweep instead,
+/// waits there and replans once the way is clear.
+struct EvasionParams {
+  bool enabled = true;
+  double horizon = 6.0;          ///< constant-velocity prediction horizon [s]; the pose must be reached within it
+  double search_radius = 3.0;    ///< candidate poses at most this far from where the robot comes to rest [m]
+  double ring_step = 0.25;       ///< spacing of the candidate rings [m]
+  double angle_step_deg = 15.0;  ///< spacing of the candidates on a ring [deg]
+  double margin = 0.15;          ///< footprint clearance of the evasion pose to the swept discs [m]
+  /// Footprint clearance of the manoeuvre (and of the wait there) to the predicted discs [m]; when
+  /// the robot starts closer than this, it may not get any closer.
+  double path_margin = 0.05;
+  double static_margin = 0.05;   ///< footprint clearance of the evasion pose to the map's obstacles [m]
+  double time_step = 0.05;       ///< sample spacing of the manoeuvre, and of its checks [s]
+  /// The costmap updater's prediction_time [s]: grid cells within an obstacle's disc swept this
+  /// long are its own marks, which the static check leaves to the (exact) space-time check.
+  double marks_horizon = 1.0;
+  /// Cost of a candidate = arrival time [s] + progress_weight * (added distance to the goal) /
+  /// max_vel_x - clearance_weight * min(sweep clearance, clearance_cap) / max_vel_x.
+  double progress_weight = 1.0;
+  double clearance_weight = 1.0;
+  double clearance_cap = 1.0;    ///< [m]
+  double retry_period = 0.5;     ///< while waiting at the pose, replan at most this often [s]
+};
+
 struct NavigatorParams {
   double local_rate = 10.0;            ///< TEB, controller update, scan and costmap rate [Hz]
   double command_rate = 50.0;          ///< rate at which commands are evaluated and streamed [Hz]
@@ -79,6 +106,7 @@ struct NavigatorParams {
   /// replanned. 0 = off.
   double progress_timeout = 5.0;
   double progress_distance = 0.2;
+  EvasionParams evasion;
 };
 
 }  // namespace kinonav

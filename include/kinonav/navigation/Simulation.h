@@ -64,6 +64,7 @@ struct SimulationReport {
   double collision_time_s = 0.0;  ///< time spent in contact
   std::size_t replans = 0;        ///< global plans adopted after the first
   std::size_t planner_failures = 0;
+  std::size_t evasions = 0;              ///< evasive manoeuvres out of a moving obstacle's way
   std::size_t zero_command_cycles = 0;   ///< local cycles that ended without a band (robot stopped)
   std::vector<double> goal_times;        ///< arrival time at each goal
   Trajectory executed;                   ///< the state at every command tick (world frame)

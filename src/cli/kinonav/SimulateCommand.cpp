@@ -64,6 +64,7 @@ nlohmann::json runJson(const ScenarioRun& run, const std::string& scenarioPath) 
   j["min_clearance_m"] = r.min_clearance_m;
   j["replans"] = r.replans;
   j["planner_failures"] = r.planner_failures;
+  j["evasions"] = r.evasions;
   j["zero_command_cycles"] = r.zero_command_cycles;
   j["error"] = r.error;
   nlohmann::json goals = nlohmann::json::array();
@@ -238,7 +239,7 @@ int runSimulate(const std::vector<std::string>& args) {
               << "effort J     " << fixed(r.effort, 4) << "   length " << fixed(r.length_m, 2) << " m   min clearance "
               << fixed(r.min_clearance_m, 3) << " m\n"
               << "collisions   " << r.collisions << "   replans " << r.replans << "   planner failures "
-              << r.planner_failures << "\n"
+              << r.planner_failures << "   evasions " << r.evasions << "\n"
               << "compute p95  global " << fixed(1e3 * r.global_s.p95, 1) << " ms, local " << fixed(1e3 * r.local_s.p95, 1)
               << " ms, costmap " << fixed(1e3 * r.costmap_s.p95, 1) << " ms, cycle " << fixed(1e3 * r.cycle_s.p95, 1)
               << " ms (period " << fixed(1e3 * r.cycle_period_s, 0) << " ms)\n";
