@@ -1,6 +1,7 @@
 # The bundled demo: across the ~30 m polygon world (paper sec. V-B) with Kinodynamic A* + TEB,
-# a box the map does not know about, and one person walking across the route (0.3 m/s; at 0.4 m/s
-# the robot currently gets hit: scenarios/walker_meets_robot.yaml, a known failure).
+# a box the map does not know about, and one person walking across the route at 0.4 m/s (blind:
+# it does not avoid the robot). It comes back along its track just as the robot crosses it at
+# (22, 22); the robot steps out of its way (an evasion, see EvasionPlanner), waits and goes on.
 # Run: kinonav simulate   (or: kinonav simulate scenarios/default.yaml --out out/simulate)
 map: ../maps/polygon_world_30m.yaml
 robot: ../robots/jueying_mini.yaml
@@ -10,7 +11,7 @@ world:
   add:
     - box: {center: [12.0, 12.5], size: [1.2, 1.2], yaw: 0.4}
 moving_obstacles:
-  - {name: walker, disc: {radius: 0.3}, waypoints: [[19.9, 24.1], [24.1, 19.9]], speed: 0.3}
+  - {name: walker, disc: {radius: 0.3}, waypoints: [[19.9, 24.1], [24.1, 19.9]], speed: 0.4}
 planner: {name: kinodynamic_astar, time_limit: 1.0}
 lidar: {range_max: 10.0, fov_deg: 360, beams: 360, noise_std: 0.01}
 navigation: {local_rate: 10, command_rate: 50, replan_period: 0, deviation_tolerance: 0.5}

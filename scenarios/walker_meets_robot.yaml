@@ -1,8 +1,10 @@
-# KNOWN FAILURE (kept as a reproducer): the bundled demo as it was until 2026-12-12 10:50 UTC, with
-# the walker at 0.4 m/s. It meets the robot at (22, 22) at t = 78-81 s: the walker's predicted marks
-# block the plan, the replan fails, the navigator stops the robot in the walker's lane and the
-# (blind) walker walks into it - 1 collision. The demo (default.yaml) now uses 0.3 m/s; the
-# behaviour (stop in a moving obstacle's path) is still to be fixed. See benchmarks/results/navigation.md.
+# Regression case (was a known failure until 2026-12-12): the bundled demo with the walker at
+# 0.4 m/s (blind: it does not avoid the robot). It meets the robot at (22, 22) at t = 78 s: the
+# walker's predicted marks block the plan and the replan fails. The navigator used to stop the
+# robot there, in the walker's lane, and the walker walked into it (1 collision at t = 80 s). Now
+# the robot evades (EvasionPlanner: a pose clear of the walker's predicted sweep, reached within
+# its limits), waits and replans: 0 collisions. Test: ScenarioRunner.RobotStepsOutOfABlindWalkers-
+# LaneInsteadOfStoppingInIt. See benchmarks/results/navigation.md.
 # Run: kinonav simulate scenarios/walker_meets_robot.yaml
 map: ../maps/polygon_world_30m.yaml
 robot: ../robots/jueying_mini.yaml

@@ -52,7 +52,7 @@ int runSimulate(const std::vector<std::string>& args, const std::string& outFile
 void expectRunFiles(const std::string& out) {
   const nlohmann::json j = nlohmann::json::parse(readFile(out + "/run.json"));
   for (const char* key : {"success", "collisions", "total_time_s", "effort", "length_m", "min_clearance_m", "replans",
-                          "cycles", "timing", "events", "goals", "global_planner", "local_planner"})
+                          "cycles", "timing", "events", "goals", "global_planner", "local_planner", "evasions"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_TRUE(j["success"].get<bool>()) << j.dump(2).substr(0, 2000);
   EXPECT_EQ(j["collisions"].get<int>(), 0);

@@ -188,8 +188,9 @@ TEST(ScenarioRunnerLong, BundledDefaultScenarioSucceeds) {
   options.frame_period = 0.0;
   const ScenarioRun run = runScenario(scenario, options);
   expectArrivedCleanly(run);
-  // 39 m; measured 81 s (173 s before slow and hesitating warm bands were replaced).
-  EXPECT_LT(run.report.total_time_s, 120.0);
+  // 40 m; measured 109.4 s with the walker at 0.4 m/s and one evasion (2026-12-12).
+  EXPECT_LT(run.report.total_time_s, 130.0);
+  EXPECT_GE(run.report.evasions, 1u);
 }
 
 TEST(ScenarioRunner, LocalPlannerExceptionStopsTheRobotAndIsReported) {
