@@ -334,7 +334,7 @@ Scenario Scenario::fromYaml(const std::string& path) {
     const YamlFields n = top.child("navigation");
     n.rejectUnknownKeys({"local_rate", "command_rate", "replan_period", "deviation_tolerance", "blocked_check_distance",
                          "blocked_cost", "progress_timeout", "progress_distance",
-                         "goal_tolerance_xy", "goal_tolerance_yaw", "goal_tolerance_speed"});
+                         "goal_tolerance_xy", "goal_tolerance_yaw", "goal_tolerance_speed", "evasion"});
     NavigatorParams& p = s.navigation;
     p.local_rate = optionalPositive(n, "local_rate", p.local_rate);
     p.command_rate = optionalPositive(n, "command_rate", p.command_rate);
@@ -354,6 +354,26 @@ Scenario Scenario::fromYaml(const std::string& path) {
     p.goal_tolerance_xy = optionalPositive(n, "goal_tolerance_xy", p.goal_tolerance_xy);
     p.goal_tolerance_yaw = optionalPositive(n, "goal_tolerance_yaw", p.goal_tolerance_yaw);
     p.goal_tolerance_speed = optionalPositive(n, "goal_tolerance_speed", p.goal_tolerance_speed);
+    if (n.has("evasion")) {
+      const YamlFields e = n.child("evasion");
+      e.rejectUnknownKeys({"enabled", "horizon", "search_radius", "ring_step", "angle_step_deg", "margin", "path_margin",
+                           "static_margin", "time_step", "progress_weight", "clearance_weight", "clearance_cap",
+                           "retry_period"});
+      EvasionParams& v = p.evasion;
+      v.enabled = e.optionalBool("enabled", v.enabled);
+      v.horizon = optionalPositive(e, "horizon", v.horizon);
+      v.search_radius = optionalPositive(e, "search_radius", v.search_radius);
+      v.ring_step = optionalPositive(e, "ring_step", v.ring_step);
+      v.angle_step_deg = optionalPositive(e, "angle_step_deg", v.angle_step_deg);
+      v.margin = optionalNonNegative(e, "margin", v.margin);
+      v.path_margin = optionalNonNegative(e, "path_margin", v.path_margin);
+      v.static_margin = optionalNonNegative(e, "static_margin", v.static_margin);
+      v.time_step = optionalPositive(e, "time_step", v.time_step);
+      v.progress_weight = optionalNonNegative(e, "progress_weight", v.progress_weight);
+      v.clearance_weight = optionalNonNegative(e, "clearance_weight", v.clearance_weight);
+      v.clearance_cap = optionalNonNegative(e, "clearance_cap", v.clearance_cap);
+      v.retry_period = optionalNonNegative(e, "retry_period", v.retry_period);
+    }
   }
 
   s.time_limit = top.has("time_limit") ? top.requirePositive("time_limit") : s.time_limit;

@@ -326,8 +326,8 @@ TEST(EvasionPlanner, RandomConfigurationsGiveSafeManoeuvresOrReportNone) {
   std::mt19937 rng(20261212);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const EvasionPlanner planner(kRobot);
-  int found = 0, none = 0, threatened = 0;
-  for (int trial = 0; trial < 60; ++trial) {
+  int found = 0, none = 0, threatened = 0, evaded = 0;
+  for (int trial = 0; trial < 200; ++trial) {
     // A 10 m x 10 m map with 6-12 random boxes.
     OccupancyGrid g = openGrid();
     const int boxes = 6 + static_cast<int>(unit(rng) * 7);
@@ -363,10 +363,12 @@ TEST(EvasionPlanner, RandomConfigurationsGiveSafeManoeuvresOrReportNone) {
     }
     if (unit(rng) < 0.5) request.preferred = Eigen::Vector2d(10.0 * unit(rng), 10.0 * unit(rng));
     const std::string label = "trial " + std::to_string(trial);
-    threatened += planner.threatened(request.start, request.obstacles);
+    const bool threat = planner.threatened(request.start, request.obstacles);
+    threatened += threat;
     const EvasionResult r = planner.plan(costmapOf(g), request);
     if (r.found) {
       ++found;
+      evaded += threat && r.manoeuvre != "brake";
       verifyManoeuvre(planner, g, request, r, label);
     } else {
       ++none;
@@ -384,9 +386,13 @@ TEST(EvasionPlanner, RandomConfigurationsGiveSafeManoeuvresOrReportNone) {
       }
     }
   }
-  // Most random threats have a way out; the check above would be vacuous otherwise.
-  EXPECT_GE(found, 40) << "none: " << none;
-  EXPECT_GE(threatened, 30);
+  RecordProperty("found", found);
+  RecordProperty("none", none);
+  RecordProperty("threatened", threatened);
+  RecordProperty("evaded", evaded);
+  // Most random threats have a way out; the checks above would be vacuous otherwise.
+  EXPECT_GE(threatened, 120);
+  EXPECT_GE(evaded, 100) << "found " << found << ", none " << none;
 }
 
 TEST(EvasionPlanner, ClearOfSeesAManoeuvreThroughAPredictedDisc) {

@@ -61,7 +61,8 @@ lidar: {range_max: 8, fov_deg: 270, beams: 271, noise_std: 0.01}
 costmap: {inflation_radius: 0.6, cost_scaling_factor: 4, unknown_is_obstacle: false}
 robot_sim: {time_constant: 0.2, linear_noise: 0.01, angular_noise: 0.02}
 navigation: {local_rate: 5, command_rate: 25, replan_period: 4, deviation_tolerance: 0.7,
-             blocked_check_distance: 5, goal_tolerance_xy: 0.2, goal_tolerance_yaw: 0.1, goal_tolerance_speed: 0.03}
+             blocked_check_distance: 5, goal_tolerance_xy: 0.2, goal_tolerance_yaw: 0.1, goal_tolerance_speed: 0.03,
+             evasion: {enabled: false, horizon: 4.5, search_radius: 2, margin: 0.2, retry_period: 1}}
 time_limit: 90
 seed: 7
 )");
@@ -92,6 +93,12 @@ seed: 7
   EXPECT_DOUBLE_EQ(s.robot_sim.time_constant, 0.2);
   EXPECT_DOUBLE_EQ(s.navigation.command_rate, 25.0);
   EXPECT_DOUBLE_EQ(s.navigation.goal_tolerance_speed, 0.03);
+  EXPECT_FALSE(s.navigation.evasion.enabled);
+  EXPECT_DOUBLE_EQ(s.navigation.evasion.horizon, 4.5);
+  EXPECT_DOUBLE_EQ(s.navigation.evasion.search_radius, 2.0);
+  EXPECT_DOUBLE_EQ(s.navigation.evasion.margin, 0.2);
+  EXPECT_DOUBLE_EQ(s.navigation.evasion.retry_period, 1.0);
+  EXPECT_DOUBLE_EQ(s.navigation.evasion.path_margin, EvasionParams{}.path_margin);
   EXPECT_DOUBLE_EQ(s.time_limit, 90.0);
   EXPECT_EQ(s.seed, 7u);
 
@@ -168,6 +175,12 @@ TEST(Scenario, ErrorsNameFileFieldAndValue) {
        "got -10"},
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nnavigation: {local_rate: 20, command_rate: 10}\n",
        "navigation.command_rate", "local_rate"},
+      {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nnavigation: {evasion: {horizon: 0}}\n",
+       "navigation.evasion.horizon", "got 0"},
+      {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nnavigation: {evasion: {enabled: sometimes}}\n",
+       "navigation.evasion.enabled", "'sometimes'"},
+      {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nnavigation: {evasion: {dodge: 1}}\n",
+       "navigation.evasion.dodge", "unknown"},
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nteb: {warp_factor: 9}\n", "teb.warp_factor", "unknown"},
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nteb: {dt_ref: fast}\n", "teb.dt_ref", "fast"},
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nteb: {dt_ref: -0.3}\n", "teb.dt_ref", "-0.3"},

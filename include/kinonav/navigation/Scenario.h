@@ -23,7 +23,8 @@
 /// lidar: {range_max: 10, fov_deg: 360, beams: 360, noise_std: 0.01}
 /// costmap: {inflation_radius: 0.8, cost_scaling_factor: 3.0, unknown_is_obstacle: true}
 /// robot_sim: {time_constant: 0.15, linear_noise: 0.0, angular_noise: 0.0}
-/// navigation: {local_rate: 10, horizon_distance: 10, replan_period: 5, ...}
+/// navigation: {local_rate: 10, horizon_distance: 10, replan_period: 5, ...,
+///              evasion: {enabled: true, horizon: 6, search_radius: 3, margin: 0.15, ...}}  # EvasionParams
 /// time_limit: 120
 /// seed: 1
 /// \endcode
