@@ -139,6 +139,13 @@ Eigen::Vector2d toBody(const Eigen::Vector2d& world, double yaw) {
   return {c * world.x() + s * world.y(), -s * world.x() + c * world.y()};
 }
 
+/// The footprint at a pose; a point robot is its centre.
+std::vector<Eigen::Vector2d> bodyAt(const RobotModel& robot, double x, double y, double yaw) {
+  std::vector<Eigen::Vector2d> body = robot.footprintAt(x, y, yaw);
+  if (body.empty()) body.emplace_back(x, y);
+  return body;
+}
+
 /// Distance from polygon \p poly to the disc (centre \p c, radius \p r); negative inside.
 double discDistance(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& c, double r) {
   if (geometry::polygonContains(poly, c)) return -r;
@@ -150,7 +157,7 @@ double discDistance(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vecto
 
 /// Least distance from the footprint at sample \p s to the predicted discs at s.t.
 double nearestDisc(const RobotModel& robot, const TrajectorySample& s, const std::vector<PredictedObstacle>& obstacles) {
-  const auto footprint = robot.footprintAt(s.x, s.y, s.yaw);
+  const auto footprint = bodyAt(robot, s.x, s.y, s.yaw);
   double d = kInf;
   for (const auto& o : obstacles) d = std::min(d, discDistance(footprint, o.positionAt(s.t), o.radius));
   return d;
@@ -196,7 +203,7 @@ EvasionPlanner::EvasionPlanner(RobotModel robot, EvasionParams params) : robot_(
 double EvasionPlanner::sweptDistance(const std::vector<Eigen::Vector2d>& footprint, const PredictedObstacle& o,
                                      double t0, double t1) {
   const Eigen::Vector2d a = o.positionAt(t0), b = o.positionAt(t1);
-  if (footprint.empty()) return geometry::pointSegmentDistance(Eigen::Vector2d::Zero(), a, b) - o.radius;
+  if (footprint.empty()) return kInf;
   if (geometry::polygonContains(footprint, a)) return -o.radius;
   double d = kInf;
   for (std::size_t i = 0; i < footprint.size(); ++i)
@@ -248,7 +255,7 @@ bool EvasionPlanner::threatened(const TrajectorySample& state, const std::vector
   const double t1 = state.t + params_.horizon;
   const Trajectory braking = brakingTrajectory(state);
   for (const auto& s : braking.samples())
-    if (nearestSweep(robot_.footprintAt(s.x, s.y, s.yaw), obstacles, state.t, t1) < params_.margin) return true;
+    if (nearestSweep(bodyAt(robot_, s.x, s.y, s.yaw), obstacles, state.t, t1) < params_.margin) return true;
   return false;
 }
 
@@ -269,7 +276,7 @@ bool EvasionPlanner::clearOf(const Trajectory& trajectory, double from, const st
   }
   if (!holdEnd || trajectory.endTime() >= until) return true;
   const TrajectorySample& end = trajectory.back();
-  const double sweep = nearestSweep(robot_.footprintAt(end.x, end.y, end.yaw), obstacles,
+  const double sweep = nearestSweep(bodyAt(robot_, end.x, end.y, end.yaw), obstacles,
                                     std::max(from, trajectory.endTime()), until);
   return sweep > 0.0 && sweep >= (first ? margin : threshold) - kEps;
 }
@@ -402,7 +409,7 @@ EvasionResult EvasionPlanner::plan(const Costmap& costmap, const EvasionRequest&
       ++result.rejected_static;
       return;
     }
-    const double sweep = nearestSweep(robot_.footprintAt(target.x(), target.y(), finalYaw), obstacles, t0, until);
+    const double sweep = nearestSweep(bodyAt(robot_, target.x(), target.y(), finalYaw), obstacles, t0, until);
     if (sweep < params_.margin) {
       ++result.rejected_sweep;
       return;

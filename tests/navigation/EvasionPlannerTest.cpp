@@ -414,3 +414,24 @@ TEST(EvasionPlanner, ClearOfSeesAManoeuvreThroughAPredictedDisc) {
   EXPECT_TRUE(planner.clearOf(line, 10.0, {later}, 0.05, false));
   EXPECT_FALSE(planner.clearOf(line, 10.0, {later}, 0.05, true));
 }
+
+TEST(EvasionPlanner, APointRobotIsItsCentre) {
+  RobotModel point = kRobot;
+  point.footprint.clear();
+  point.footprint_radius = 0.0;
+  const EvasionPlanner planner(point);
+  const OccupancyGrid g = openGrid();
+  EvasionRequest request;
+  request.start = atRest(5, 5, 0.0);
+  const PredictedObstacle o = walker({5.0, 7.0}, {0.0, -0.4}, 0.3);
+  request.obstacles = {o};
+  EXPECT_TRUE(planner.threatened(request.start, request.obstacles));
+  EXPECT_NEAR(EvasionPlanner::sweptDistance({{5.5, 5.0}}, o, 0.0, 6.0), 0.5 - 0.3, 1e-12);
+  const EvasionResult r = planner.plan(costmapOf(g), request);
+  ASSERT_TRUE(r.found) << r.message;
+  const Eigen::Vector2d p(r.x, r.y);
+  EXPECT_GE(geometry::pointSegmentDistance(p, o.positionAt(0.0), o.positionAt(6.0)) - o.radius,
+            planner.params().margin - 1e-9);
+  for (const auto& s : r.trajectory.samples())
+    EXPECT_GE((Eigen::Vector2d(s.x, s.y) - o.positionAt(s.t)).norm() - o.radius, planner.params().path_margin - 1e-9);
+}

@@ -91,7 +91,8 @@ public:
   Trajectory brakingTrajectory(const TrajectorySample& start) const;
 
   /// Distance from the \p footprint polygon to the disc of \p obstacle swept over [t0, t1]
-  /// (the capsule of its centre's segment, minus its radius); negative when they overlap.
+  /// (the capsule of its centre's segment, minus its radius); negative when they overlap. A single
+  /// vertex is a point (a point robot); no vertex: infinity.
   static double sweptDistance(const std::vector<Eigen::Vector2d>& footprint, const PredictedObstacle& obstacle,
                               double t0, double t1);
 
