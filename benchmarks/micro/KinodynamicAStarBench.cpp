@@ -167,13 +167,14 @@ void BM_KinodynamicAStarMaps(benchmark::State& state) {
     }
   }
   setup.simple->setPlanner(planner);
-  std::vector<double> times, cpuTimes, expansions, durations;
+  std::vector<double> times, cpuTimes, expansions, durations, costs;
   int solved = 0;
   for (auto _ : state) {
     times.clear();
     cpuTimes.clear();
     expansions.clear();
     durations.clear();
+    costs.clear();
     solved = 0;
     for (const auto& p : f->pairs) {
       setup.setStartAndGoal(p[0], p[1], 0.0, 0.0, p[2], p[3]);
@@ -188,6 +189,7 @@ void BM_KinodynamicAStarMaps(benchmark::State& state) {
       if (status == ompl::base::PlannerStatus::EXACT_SOLUTION) {
         ++solved;
         durations.push_back(setup.simple->getSolutionPath().length());
+        costs.push_back(planner->lastStatistics().solutionCost);
       }
     }
   }
@@ -207,6 +209,8 @@ void BM_KinodynamicAStarMaps(benchmark::State& state) {
   state.counters["cpu_p95_ms"] = quantile(cpuTimes, 0.95);
   state.counters["median_expansions"] = quantile(expansions, 0.5);
   state.counters["median_duration_s"] = quantile(durations, 0.5);
+  // g of the solution: effort + rho T + rho_c soft cost (eq. 8, 19), to compare solution quality.
+  state.counters["median_cost"] = quantile(costs, 0.5);
   state.SetLabel(f->name + " lambda " + std::to_string(lambda).substr(0, 3));
 }
 BENCHMARK(BM_KinodynamicAStarMaps)

@@ -2,6 +2,7 @@
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -36,6 +37,29 @@ DoubleIntegratorValidityChecker::DoubleIntegratorValidityChecker(const ompl::bas
 bool DoubleIntegratorValidityChecker::positionAndSpeedValid(double x, double y, double vx, double vy) const {
   if (options_.max_speed > 0.0 && !(vx * vx + vy * vy <= options_.max_speed * options_.max_speed)) return false;
   return costmap_->cost(x, y) < options_.cost_threshold;
+}
+
+double DoubleIntegratorValidityChecker::clearRadius(double x, double y) const {
+  // Valid cells: field distance > l (l1 for 253 = inscribed, 0 for 254 = lethal; see Costmap).
+  // The field holds the distance from cell centres to the nearest obstacle cell centre, which is
+  // 1-Lipschitz between centres; a point within r of (x, y) has its cell centre within
+  // r + sqrt(2) res of the centre of (x, y)'s cell. Unknown cells must be in the field.
+  if (!costmap_->params().unknown_is_obstacle) return 0.0;
+  double l = 0.0;
+  if (options_.cost_threshold == costs::kInscribed)
+    l = costmap_->l1();
+  else if (options_.cost_threshold != costs::kLethal)
+    return 0.0;
+  const OccupancyGrid& grid = costmap_->grid();
+  int cx = 0, cy = 0;
+  if (!grid.worldToCell(x, y, cx, cy)) return 0.0;
+  const double res = grid.resolution();
+  // Margin: the l1 tolerance of Costmap (1e-6 res) and the field's float storage, both far below.
+  const double fromObstacles = costmap_->distanceField().cellDistance(cx, cy) - l - std::sqrt(2.0) * res - 1e-3 * res;
+  // Inside the map: the disc must not reach the map's edge (outside is lethal).
+  const double fromEdges = std::min({x - grid.originX(), grid.originX() + grid.widthMeters() - x, y - grid.originY(),
+                                     grid.originY() + grid.heightMeters() - y}) - 1e-3 * res;
+  return std::max(0.0, std::min(fromObstacles, fromEdges));
 }
 
 bool DoubleIntegratorValidityChecker::isValid(const ompl::base::State* state) const {

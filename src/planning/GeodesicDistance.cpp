@@ -12,16 +12,20 @@ constexpr double kSqrt2 = 1.4142135623730951;
 
 bool GeodesicDistance::worse(const Entry& a, const Entry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); }
 
-GeodesicDistance::GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize)
-    : costmap_(&costmap), threshold_(costThreshold) {
+GeodesicDistance::GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize, CostRate rate)
+    : costmap_(&costmap), threshold_(costThreshold), rate_(rate) {
   const double r = costmap.resolution();
   if (!(cellSize > 0.0) || !std::isfinite(cellSize)) throw std::invalid_argument("GeodesicDistance: cell size must be > 0");
+  if (!(rate.per_metre > 0.0) || !std::isfinite(rate.per_metre) || !(rate.soft_per_metre >= 0.0) ||
+      !std::isfinite(rate.soft_per_metre))
+    throw std::invalid_argument("GeodesicDistance: cost rate needs per_metre > 0 and soft_per_metre >= 0");
   factor_ = std::max(1, static_cast<int>(std::lround(cellSize / r)));
   cell_ = factor_ * r;
   width_ = (costmap.grid().width() + factor_ - 1) / factor_;
   height_ = (costmap.grid().height() + factor_ - 1) / factor_;
   const std::size_t cells = static_cast<std::size_t>(width_) * height_;
   occupancy_.assign(cells, kUnknown);
+  rate_of_.assign(cells, rate.per_metre);
   g_.assign(cells, kUnreachable);
   closed_.assign(cells, 0);
 }
@@ -37,14 +41,28 @@ bool GeodesicDistance::freeCell(int index) {
           o = kFree;
           break;
         }
+    if (o == kFree && rate_.soft_per_metre > 0.0) {
+      // min F over the cell = F(largest distance in it): Costmap::distance() interpolates
+      // bilinearly between cell-centre distances, so inside this coarse cell it never exceeds the
+      // largest centre distance of its fine cells and their one-cell ring (F falls with distance).
+      const DistanceField& field = costmap_->distanceField();
+      double lMax = 0.0;
+      for (int y = std::max(0, cy * factor_ - 1); y <= std::min(field.height() - 1, (cy + 1) * factor_); ++y)
+        for (int x = std::max(0, cx * factor_ - 1); x <= std::min(field.width() - 1, (cx + 1) * factor_); ++x)
+          lMax = std::max(lMax, field.cellDistance(x, y));
+      const double fMin = costmap_->softCostAtDistance(lMax);
+      rate_of_[static_cast<std::size_t>(index)] = rate_.per_metre + rate_.soft_per_metre * fMin;
+    }
   }
   return o == kFree;
 }
 
+double GeodesicDistance::cellRate(int index) const { return rate_of_[static_cast<std::size_t>(index)]; }
+
 double GeodesicDistance::heuristicTo(int index) const {
-  // Octile distance to the hint cell: consistent on the 8-connected grid.
+  // Octile distance to the hint cell at the smallest rate: consistent on the 8-connected grid.
   const double dx = std::abs(index % width_ - hintX_), dy = std::abs(index / width_ - hintY_);
-  return cell_ * (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
+  return rate_.per_metre * cell_ * (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
 }
 
 bool GeodesicDistance::setGoal(double gx, double gy, double hintX, double hintY) {
@@ -92,7 +110,8 @@ void GeodesicDistance::expandUntilClosed(int target) {
       if (closed_[ni] || !freeCell(n)) continue;
       // A diagonal step needs one of the two side cells free (the robot passes the corner).
       if (k >= 4 && !freeCell(y * width_ + nx) && !freeCell(ny * width_ + x)) continue;
-      const double g = e.g + (k < 4 ? cell_ : kSqrt2 * cell_);
+      // Half the step in each cell.
+      const double g = e.g + (k < 4 ? cell_ : kSqrt2 * cell_) * 0.5 * (cellRate(e.cell) + cellRate(n));
       if (g < g_[ni]) {
         if (g_[ni] == kUnreachable) touched_.push_back(static_cast<std::uint32_t>(n));
         g_[ni] = g;

@@ -14,6 +14,7 @@
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
+#include <typeinfo>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -99,6 +100,8 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
                        &KinodynamicAStar::getMaxStartAccelerationJump, "-1.0:0.05:10.0");
   declareParam<bool>("obstacle_heuristic", this, &KinodynamicAStar::setObstacleHeuristic,
                      &KinodynamicAStar::getObstacleHeuristic, "0,1");
+  declareParam<bool>("soft_cost_heuristic", this, &KinodynamicAStar::setSoftCostHeuristic,
+                     &KinodynamicAStar::getSoftCostHeuristic, "0,1");
   declareParam<double>("obstacle_heuristic_resolution", this, &KinodynamicAStar::setObstacleHeuristicResolution,
                        &KinodynamicAStar::getObstacleHeuristicResolution, "0.05:0.05:2.0");
 
@@ -221,6 +224,10 @@ void KinodynamicAStar::prepareProblem() {
   if (std::fabs(effTau_ - tau_) > 1e-9 * tau_)
     OMPL_INFORM("%s: tau %g s is searched as %g s, a whole number of propagation steps (%g s)", getName().c_str(), tau_,
                 effTau_, stepSize_);
+  clearanceChecker_ = nullptr;
+  if (const auto* checker = si_->getStateValidityChecker().get();
+      checker != nullptr && n_ == 2 && typeid(*checker) == typeid(DoubleIntegratorValidityChecker))
+    clearanceChecker_ = static_cast<const DoubleIntegratorValidityChecker*>(checker);
   // The total speed bound: ours, else the one kinonav's validity checker enforces.
   effMaxSpeed_ = maxSpeed_;
   if (effMaxSpeed_ == 0.0)
@@ -314,6 +321,12 @@ bool KinodynamicAStar::positionInBounds(const double* x) const {
   return true;
 }
 
+bool KinodynamicAStar::discInPositionBounds(const double* x, double radius) const {
+  for (unsigned int i = 0; i < n_; ++i)
+    if (!(x[i] - radius >= posLow_[i] && x[i] + radius <= posHigh_[i])) return false;
+  return true;
+}
+
 bool KinodynamicAStar::velocityAllowed(const double* vStart, const double* v) const {
   // Inside every limit, or (for a start above a limit) strictly back towards it.
   for (unsigned int i = 0; i < n_; ++i) {
@@ -383,6 +396,15 @@ double KinodynamicAStar::heuristic(const double* x) {
     tGeo = std::max(0.0, d / 1.0824 - std::sqrt(2.0) * geodesic_->cellSize()) / geodesicSpeed_;
   }
   if (lambda_ == 0.0) return 0.0;
+  // Time plus soft cost along the cheapest grid path, rho T + rho_c integral F ds >= (rho / v_max)
+  // L + rho_c integral F ds (eq. 13, 18), with the same corrections for the grid as tGeo (the first
+  // and last cells at the largest rate). Effort is >= 0, so this alone bounds the completion too.
+  double timeAndSoft = 0.0;
+  if (softGeodesic_) {
+    const double c = softGeodesic_->distance(x[0], x[1]);
+    if (c == GeodesicDistance::kUnreachable) return std::numeric_limits<double>::infinity();
+    timeAndSoft = std::max(0.0, c / 1.0824 - std::sqrt(2.0) * softGeodesic_->cellSize() * softGeodesic_->maxRate());
+  }
   double best = std::numeric_limits<double>::infinity();
   for (const GoalTarget& t : targets_) {
     const double* g = t.state.data();
@@ -398,7 +420,7 @@ double KinodynamicAStar::heuristic(const double* x) {
                                         : obvp(x, x + n_, g, g + n_, n_, effRho_, tMin);
     best = std::min(best, r.cost);
   }
-  return lambda_ * best;
+  return lambda_ * std::max(best, timeAndSoft);
 }
 
 double KinodynamicAStar::goalDistance(const double* x, bool& satisfied) const {
@@ -470,7 +492,7 @@ bool KinodynamicAStar::popOpen(std::uint32_t& node) {
 
 bool KinodynamicAStar::checkMotion(const double* from, const double* u, double duration, double* end,
                                    double& cost) {
-  // Cost first (cheap); collision last.
+  // Effort and time first (cheap); collision, then the soft cost of what is valid.
   double u2 = 0.0;
   for (unsigned int i = 0; i < n_; ++i) u2 += u[i] * u[i];
   cost = (u2 + effRho_) * duration;  // eq. 8
@@ -481,14 +503,22 @@ bool KinodynamicAStar::checkMotion(const double* from, const double* u, double d
     // Velocity is affine in t and every limit is convex: the ends decide.
     if (!velocityAllowed(from + n_, end + n_)) return false;
     if (!positionInBounds(end)) return false;
-    if (soft) cost = objective_->primitiveCost(from, from + n_, u, duration);
     const double vmax = std::max(norm(from + n_, n_), norm(end + n_, n_));
+    // |p(t) - p0| <= (largest speed) t, and the speed is largest at an end: the motion stays in the
+    // disc of radius vmax duration. If that disc is clear (and in bounds) every sample is valid.
+    if (clearanceChecker_ != nullptr && discInPositionBounds(from, vmax * duration) &&
+        clearanceChecker_->clearRadius(from[0], from[1]) > vmax * duration) {
+      if (soft) cost = objective_->primitiveCost(from, from + n_, u, duration);
+      return true;
+    }
     const int I = collisionSamples(vmax, duration);
     double x[2 * kMaxDim];
     for (int i = 1; i <= I; ++i) {
       DoubleIntegratorPropagator::integrate(from, u, duration * i / I, n_, x);
       if (!positionInBounds(x) || !isValidState(x)) return false;
     }
+    // The soft cost only for motions that survive (about half of them do not near walls).
+    if (soft) cost = objective_->primitiveCost(from, from + n_, u, duration);
     return true;
   }
 
@@ -704,6 +734,7 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
 
   // Obstacle-aware heuristic: a lazily searched coarse grid from the goal towards the first start.
   geodesic_.reset();
+  softGeodesic_.reset();
   if (obstacleHeuristic_ && n_ == 2 && targets_.size() == 1 && pdef_->getStartStateCount() > 0)
     if (const auto* checker =
             dynamic_cast<const DoubleIntegratorValidityChecker*>(si_->getStateValidityChecker().get())) {
@@ -713,6 +744,14 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
                                                        obstacleHeuristicResolution_);
         const double* s0 = valuesOf(pdef_->getStartState(0));
         if (!geodesic_->setGoal(targets_[0].state[0], targets_[0].state[1], s0[0], s0[1])) geodesic_.reset();
+        // The soft cost's own lower bound, when the objective's F is read from the checker's costmap.
+        if (geodesic_ && softCostHeuristic_ && objective_ != nullptr && objective_->hasSoftCost() &&
+            objective_->costmap().get() == &checker->costmap()) {
+          softGeodesic_ = std::make_unique<GeodesicDistance>(
+              checker->costmap(), checker->options().cost_threshold, obstacleHeuristicResolution_,
+              GeodesicDistance::CostRate{effRho_ / geodesicSpeed_, objective_->rhoC()});
+          softGeodesic_->setGoal(targets_[0].state[0], targets_[0].state[1], s0[0], s0[1]);
+        }
       }
     }
 

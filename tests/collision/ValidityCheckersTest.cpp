@@ -97,6 +97,48 @@ TEST(DoubleIntegratorValidityCheckerTest, MatchesItsDefinitionOnRandomStates) {
   EXPECT_GT(inscribedOnly, 100);   // the threshold matters on this map
 }
 
+TEST(DoubleIntegratorValidityCheckerTest, EveryPointInsideTheClearRadiusIsValid) {
+  // Brute force: points on rings up to the clear radius (and its boundary) all have cost below the
+  // threshold and lie in the map; the radius is not trivially 0 in open space; and it is 0 where
+  // the checker cannot tell (threshold 200, unknown cells free).
+  const OccupancyGrid g = makeGrid();
+  auto costmap = std::make_shared<const Costmap>(g, boxRobot());
+  CostmapParams unknownFree;
+  unknownFree.unknown_is_obstacle = false;
+  auto costmapUnknownFree = std::make_shared<const Costmap>(g, boxRobot(), unknownFree);
+  auto si = doubleIntegratorSpace(g, 0.75, 0.3);
+  const DoubleIntegratorValidityChecker inscribed(si, costmap);
+  const DoubleIntegratorValidityChecker lethal(si, costmap, {costs::kLethal, 0.0});
+  const DoubleIntegratorValidityChecker other(si, costmap, {200, 0.0});
+  const DoubleIntegratorValidityChecker unknownIsFree(si, costmapUnknownFree);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> ux(-1.2, 5.2), uy(-1.2, 4.2), angle(0.0, 2.0 * M_PI), unit(0.0, 1.0);
+  int positive = 0, tight = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const double x = ux(rng), y = uy(rng);
+    for (const auto* checker : {&inscribed, &lethal}) {
+      const double r = checker->clearRadius(x, y);
+      ASSERT_GE(r, 0.0);
+      if (r == 0.0) continue;
+      ++positive;
+      for (int j = 0; j < 64; ++j) {
+        const double a = angle(rng), rho = j < 16 ? r : r * std::sqrt(unit(rng));
+        const double px = x + rho * std::cos(a), py = y + rho * std::sin(a);
+        ASSERT_TRUE(g.containsPoint(px, py)) << px << " " << py;
+        ASSERT_LT(costmap->cost(px, py), checker->options().cost_threshold)
+            << "(" << px << ", " << py << ") at " << rho << " of (" << x << ", " << y << "), r = " << r;
+      }
+      // Conservative by at most the documented margins (sqrt(2) cells and the cell's own offset).
+      const double exactish = checker == &inscribed ? costmap->distance(x, y) - costmap->l1() : costmap->distance(x, y);
+      if (r > exactish - 0.2) ++tight;
+    }
+    EXPECT_EQ(other.clearRadius(x, y), 0.0);
+    EXPECT_EQ(unknownIsFree.clearRadius(x, y), 0.0);
+  }
+  EXPECT_GT(positive, 3000);
+  EXPECT_GT(tight, positive * 9 / 10);
+}
+
 TEST(DoubleIntegratorValidityCheckerTest, InscribedCentresCollideAtEveryHeading) {
   // Why 253 is the default: a centre on an inscribed cell collides whatever the yaw.
   const OccupancyGrid g = makeGrid();

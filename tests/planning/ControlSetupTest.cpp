@@ -8,6 +8,8 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 
+#include <cstdio>
+
 namespace kinonav::test {
 namespace {
 
@@ -102,6 +104,75 @@ TEST(ControlSetup, BadInputNamesTheFieldAndValue) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("goal"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("12"), std::string::npos) << e.what();
+  }
+}
+
+
+TEST(ControlSetup, SoftCostBoundInTheHeuristicKeepsTheOptimumAndSavesExpansions) {
+  // A 1.4 m corridor: F > 0 across all of it (l2 = 0.8 m), so its soft cost cannot be avoided and
+  // the heuristic's time-plus-soft bound (GeodesicDistance with rate rho / v_max + rho_c F) sees
+  // it. With lambda = 1 both heuristics are admissible (the obstacle-aware time bound is on in both
+  // runs): the same optimum, fewer expansions with the soft bound.
+  OccupancyGrid g(200, 160, 0.05);
+  for (int x = 40; x < 160; ++x)
+    for (int y : {52, 53, 80, 81}) g.set(x, y, CellState::Occupied);  // walls at y = 2.6 and 4.0 m
+  for (int y = 0; y < 160; ++y)
+    if (y < 54 || y > 79) g.set(100, y, CellState::Occupied);  // the corridor is the only way
+  const auto map = std::make_shared<Costmap>(g, jueying(), CostmapParams{});
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  double cost[2] = {0.0, 0.0};
+  std::size_t expansions[2] = {0, 0};
+  for (int withBound = 0; withBound < 2; ++withBound) {
+    auto setup = makeControlSetup(map, jueying(), {});
+    setup.setStartAndGoal(1.0, 6.0, 0.0, 0.0, 9.0, 6.0);
+    auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
+    setup.configure(*planner);
+    planner->setLambdaHeuristic(1.0);
+    planner->setSoftCostHeuristic(withBound == 1);
+    planner->setMaxExpansions(1000000);
+    setup.simple->setPlanner(planner);
+    ASSERT_EQ(setup.simple->solve(ompl::base::timedPlannerTerminationCondition(120.0)),
+              ompl::base::PlannerStatus::EXACT_SOLUTION);
+    cost[withBound] = planner->lastStatistics().solutionCost;
+    expansions[withBound] = planner->lastStatistics().expansions;
+  }
+  EXPECT_NEAR(cost[1], cost[0], 0.02 * cost[0]);
+  EXPECT_LT(expansions[1], expansions[0]);
+  std::printf("[ soft bound ] cost %.3f vs %.3f, expansions %zu vs %zu (without / with the bound)\n", cost[0],
+              cost[1], expansions[0], expansions[1]);
+}
+
+TEST(ControlSetup, ClearRadiusShortcutGivesTheSameSearch) {
+  // Kinodynamic A* accepts a motion inside kinonav's checker's clear radius without checking its
+  // samples; a subclass of the checker (the same answers, another type) turns the shortcut off.
+  // The searches must agree node for node; the shortcut only saves validity checks.
+  struct SameCheckerOtherType : DoubleIntegratorValidityChecker {
+    using DoubleIntegratorValidityChecker::DoubleIntegratorValidityChecker;
+  };
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const auto map = roomCostmap();
+  const double queries[3][4] = {{1.0, 1.0, 9.0, 1.0}, {1.0, 7.0, 9.0, 2.0}, {2.0, 4.0, 8.5, 6.5}};
+  for (const auto& q : queries) {
+    SearchStatistics stats[2];
+    for (int shortcut = 0; shortcut < 2; ++shortcut) {
+      auto setup = makeControlSetup(map, jueying(), {});
+      const auto si = setup.simple->getSpaceInformation();
+      if (shortcut == 0) {
+        const auto* ours = static_cast<const DoubleIntegratorValidityChecker*>(si->getStateValidityChecker().get());
+        si->setStateValidityChecker(std::make_shared<SameCheckerOtherType>(si, map, ours->options()));
+      }
+      setup.setStartAndGoal(q[0], q[1], 0.0, 0.0, q[2], q[3]);
+      auto planner = std::make_shared<KinodynamicAStar>(si);
+      setup.configure(*planner);
+      setup.simple->setPlanner(planner);
+      ASSERT_EQ(setup.simple->solve(ompl::base::timedPlannerTerminationCondition(30.0)),
+                ompl::base::PlannerStatus::EXACT_SOLUTION);
+      stats[shortcut] = planner->lastStatistics();
+    }
+    EXPECT_EQ(stats[1].expansions, stats[0].expansions);
+    EXPECT_EQ(stats[1].generated, stats[0].generated);
+    EXPECT_DOUBLE_EQ(stats[1].solutionCost, stats[0].solutionCost);
+    EXPECT_LT(stats[1].validityChecks, stats[0].validityChecks / 2);
   }
 }
 

@@ -95,5 +95,86 @@ TEST(GeodesicDistance, IsOptimisticAboutPartlyFreeCells) {
   EXPECT_GT(geo.expansions(), 0u);
 }
 
+
+/// 12 m x 9 m: random boxes and a wall with a door; the front end's l1 = 0.2 m, l2 = 0.8 m.
+Costmap boxMap(std::mt19937& rng) {
+  OccupancyGrid g(240, 180, 0.05);
+  std::uniform_int_distribution<int> X(0, 230), Y(0, 170), S(2, 16);
+  for (int b = 0; b < 14; ++b) {
+    const int x0 = X(rng), y0 = Y(rng), w = S(rng), h = S(rng);
+    for (int y = y0; y < std::min(180, y0 + h); ++y)
+      for (int x = x0; x < std::min(240, x0 + w); ++x) g.set(x, y, CellState::Occupied);
+  }
+  for (int y = 0; y < 180; ++y)
+    if (y < 80 || y > 99) g.set(120, y, CellState::Occupied);
+  RobotModel robot;
+  robot.footprint_radius = 0.2;
+  return Costmap(g, robot, CostmapParams{});
+}
+
+TEST(GeodesicDistance, WeightedCostBoundsTimeAndSoftCostOfFreeSegments) {
+  // What Kinodynamic A*'s heuristic relies on: with rate a + b F, the corrected grid cost
+  // c / 1.0824 - sqrt(2) s maxRate never exceeds integral (a + b F(p)) ds along a motion the
+  // centre can make (brute force: 1 mm steps of straight segments whose every step is free).
+  std::mt19937 rng(11);
+  int checked = 0, longOnes = 0, tight = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Costmap map = boxMap(rng);
+    const GeodesicCostRate rate{1.0 / 0.75, 5.0};
+    GeodesicDistance geo(map, costs::kInscribed, 0.25, rate);
+    std::uniform_real_distribution<double> X(0.0, 12.0), Y(0.0, 9.0);
+    for (int q = 0; q < 200; ++q) {
+      const double x0 = X(rng), y0 = Y(rng), x1 = X(rng), y1 = Y(rng);
+      const double len = std::hypot(x1 - x0, y1 - y0);
+      const int steps = std::max(1, static_cast<int>(std::ceil(len / 0.001)));
+      double integral = 0.0;
+      bool free = true;
+      for (int i = 0; i <= steps && free; ++i) {
+        const double t = static_cast<double>(i) / steps;
+        const double x = x0 + t * (x1 - x0), y = y0 + t * (y1 - y0);
+        free = map.cost(x, y) < costs::kInscribed;
+        const double w = (i == 0 || i == steps) ? 0.5 : 1.0;  // trapezoid rule
+        integral += w * (rate.per_metre + rate.soft_per_metre * map.softCost(x, y)) * len / steps;
+      }
+      if (!free) continue;
+      ASSERT_TRUE(geo.setGoal(x1, y1, x0, y0));
+      const double c = geo.distance(x0, y0);
+      ASSERT_NE(c, GeodesicDistance::kUnreachable);
+      const double bound = std::max(0.0, c / 1.0824 - std::sqrt(2.0) * geo.cellSize() * geo.maxRate());
+      EXPECT_LE(bound, integral + 1e-9) << "trial " << trial << " (" << x0 << ", " << y0 << ") -> (" << x1 << ", "
+                                        << y1 << ")";
+      ++checked;
+      if (len > 4.0) {
+        ++longOnes;
+        if (c > 0.5 * integral) ++tight;
+      }
+    }
+  }
+  EXPECT_GT(checked, 300);
+  // A bound, and a useful one: the grid cost before its fixed end correction (about 2.2 here,
+  // which matters less on the planner's 30 m paths) is more than half of the true integral.
+  EXPECT_GT(longOnes, 50);
+  EXPECT_GT(tight, longOnes * 3 / 4);
+}
+
+TEST(GeodesicDistance, ConstantRateScalesTheDistance) {
+  std::mt19937 rng(5);
+  const Costmap map = boxMap(rng);
+  GeodesicDistance metres(map, costs::kInscribed, 0.25);
+  GeodesicDistance scaled(map, costs::kInscribed, 0.25, GeodesicCostRate{1.5, 0.0});
+  ASSERT_TRUE(metres.setGoal(11.5, 8.5, 0.5, 0.5) == scaled.setGoal(11.5, 8.5, 0.5, 0.5));
+  std::uniform_real_distribution<double> X(0.0, 12.0), Y(0.0, 9.0);
+  for (int q = 0; q < 200; ++q) {
+    const double x = X(rng), y = Y(rng);
+    const double d = metres.distance(x, y);
+    if (d == GeodesicDistance::kUnreachable)
+      EXPECT_EQ(scaled.distance(x, y), GeodesicDistance::kUnreachable);
+    else
+      EXPECT_NEAR(scaled.distance(x, y), 1.5 * d, 1e-9);
+  }
+  EXPECT_THROW(GeodesicDistance(map, costs::kInscribed, 0.25, GeodesicCostRate{0.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(GeodesicDistance(map, costs::kInscribed, 0.25, GeodesicCostRate{1.0, -1.0}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace kinonav

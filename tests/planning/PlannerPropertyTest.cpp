@@ -410,6 +410,9 @@ protected:
 
 TEST_F(PlannerProperties, KinodynamicAStarTrajectoriesAreValidAndDeterministic) {
   Expectations e;  // collision checks every costmap cell of travel (ControlSetup::configure)
+  // Checks at most one cell apart (the condition after eq. 14) do not stop the chord between two
+  // of them from clipping an inscribed cell's corner; the exact disc check covers that travel.
+  e.centreConstraint = false;
   int repeats = 0;
   const Tally tally = runQueries(
       "kinodynamic_astar", queries(8, 40), 1.0, 15.0, 11, e, 2,

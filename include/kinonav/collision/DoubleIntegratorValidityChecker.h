@@ -42,6 +42,11 @@ public:
   const DoubleIntegratorValidityOptions& options() const { return options_; }
   /// The same test on plain numbers (no bounds check): cost and speed only.
   bool positionAndSpeedValid(double x, double y, double vx, double vy) const;
+  /// A radius r >= 0 such that every point within r of (x, y) is inside the map and has a cell
+  /// cost below the threshold (conservative: from the distance field; 0 when it cannot tell,
+  /// e.g. for thresholds other than 253 and 254 or when unknown cells are not obstacles). Lets a
+  /// planner accept a whole short motion with one look-up instead of one per cell of travel.
+  double clearRadius(double x, double y) const;
 
 private:
   std::shared_ptr<const Costmap> costmap_;

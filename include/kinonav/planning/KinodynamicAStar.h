@@ -18,6 +18,8 @@
 
 namespace kinonav {
 
+class DoubleIntegratorValidityChecker;
+
 class KinodynamicObjective;
 
 /// Why the last solve() stopped.
@@ -92,6 +94,14 @@ struct SearchStatistics {
 /// Rooms and dead ends then stop attracting the search. That bound is admissible only up to the
 /// grid's discretisation (a continuous path that hugs cell corners can be shorter than the grid
 /// allows), so the strict statement above holds with obstacle_heuristic = false.
+///
+/// Soft-cost bound (soft_cost_heuristic, on by default; with the obstacle-aware heuristic and a
+/// KinodynamicObjective with rho_c > 0 whose costmap is the checker's): a second lazy grid search
+/// whose path cost per metre is rho / v_max + rho_c F_min, F_min the least soft cost F (eq. 15-16)
+/// anywhere in the coarse cell, bounds rho T + rho_c integral F ds (eq. 13, 18) of every completion;
+/// h = lambda * max(J*, that bound corrected for the grid as above). Without it the soft cost of
+/// corridors and doors narrower than 2 l2 is invisible to h, and with rho_c = 5 the search spends
+/// most of its expansions rediscovering it (willow: 89 k instead of 1.8 k median expansions).
 ///
 /// Search: one node per cell of (position cells of size `resolution`, velocity cells of size
 /// velocity_resolution unless that is 0); a cell is closed once expanded; a cheaper arrival in an open cell replaces
@@ -168,6 +178,10 @@ public:
   /// the validity checker is kinonav's DoubleIntegratorValidityChecker (which knows the costmap).
   void setObstacleHeuristic(bool on) { obstacleHeuristic_ = on; }
   bool getObstacleHeuristic() const { return obstacleHeuristic_; }
+  /// With the obstacle-aware heuristic and a soft cost (rho_c > 0): also bound time plus soft cost
+  /// along the cheapest grid path (see the class comment).
+  void setSoftCostHeuristic(bool on) { softCostHeuristic_ = on; }
+  bool getSoftCostHeuristic() const { return softCostHeuristic_; }
   /// Coarse cell size of the obstacle-aware heuristic's grid [m] (> 0).
   void setObstacleHeuristicResolution(double resolution);
   double getObstacleHeuristicResolution() const { return obstacleHeuristicResolution_; }
@@ -223,6 +237,8 @@ protected:
   bool popOpen(std::uint32_t& node);
 
   bool positionInBounds(const double* x) const;
+  /// The disc (ball) of \p radius around x's position inside the position bounds.
+  bool discInPositionBounds(const double* x, double radius) const;
   bool velocityAllowed(const double* vStart, const double* v) const;
   /// si->isValid() of [p; v], with v brought inside the velocity limits first (see the class comment).
   bool isValidState(const double* x);
@@ -256,6 +272,7 @@ protected:
   double maxSpeed_ = 0.0;
   double maxStartJump_ = -1.0;
   bool obstacleHeuristic_ = true;
+  bool softCostHeuristic_ = true;
   double obstacleHeuristicResolution_ = 0.25;
   std::vector<double> startAcceleration_;
 
@@ -263,6 +280,9 @@ protected:
   unsigned int n_ = 0;
   std::size_t stride_ = 0;
   bool closedForm_ = false;
+  /// kinonav's own checker (exactly that type, n = 2): whole motions inside its clear radius are
+  /// accepted with one look-up (the same answer as checking every sample).
+  const DoubleIntegratorValidityChecker* clearanceChecker_ = nullptr;
   const KinodynamicObjective* objective_ = nullptr;
   double effRho_ = 1.0;
   /// tau as searched: a whole number of the SpaceInformation's propagation steps (see wholeSteps()).
@@ -285,6 +305,8 @@ protected:
   std::vector<GoalTarget> targets_;
   std::unique_ptr<GeodesicDistance> geodesic_;  ///< obstacle-aware heuristic of this solve, if any
   double geodesicSpeed_ = 0.0;                  ///< speed bound converting its length to time
+  /// Same grid, path cost rho / v_max + rho_c F per metre: bounds time plus soft cost (if rho_c > 0).
+  std::unique_ptr<GeodesicDistance> softGeodesic_;
 
   // Search.
   std::vector<Node> nodes_;
