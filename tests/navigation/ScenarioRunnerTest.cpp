@@ -140,32 +140,78 @@ TEST(ScenarioRunner, MovingObstacleCrossingTheRouteIsAvoidedWithTeb) {
   EXPECT_LT(run.report.total_time_s, 45.0);
 }
 
-TEST(ScenarioRunner, RobotStepsOutOfABlindWalkersLaneInsteadOfStoppingInIt) {
+TEST(ScenarioRunner, BlindWalkerScenarioEndsWithoutCollision) {
   // scenarios/walker_meets_robot.yaml: the walker (0.4 m/s, blind: it does not avoid the robot)
-  // turns at the end of its track and comes back along it just as the robot crosses at (22, 22).
-  // Its predicted marks block the plan and the replan fails; stopping there got the robot hit
-  // (t = 80 s). The robot must evade instead, wait, replan and reach the goal untouched.
+  // crosses the route at (22, 22). On main before 12:05 UTC the robot met it there, the replan
+  // failed and the robot, stopped in the walker's lane, was hit (t = 80 s); with evasion it
+  // stepped aside (one evasion, 0 collisions). Since the Kinodynamic A* heuristic change the robot
+  // meets the walker later and passes without needing to stop; the run must stay collision-free
+  // either way. The evasion itself is forced in the next test.
   const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/walker_meets_robot.yaml"));
   ASSERT_EQ(scenario.moving_obstacles.size(), 1u);
   ScenarioRunOptions options;
   options.frame_period = 0.0;
   const ScenarioRun run = runScenario(scenario, options);
   expectArrivedCleanly(run);
-  EXPECT_GE(run.report.evasions, 1u);
-  EXPECT_EQ(run.report.evasions, countEvents(run, NavigatorEvent::Kind::Evasion) -
-                                     [&] {
-                                       std::size_t carriedOn = 0;
-                                       for (const auto& e : run.events)
-                                         carriedOn += e.kind == NavigatorEvent::Kind::Evasion &&
-                                                      e.detail.find("carrying on") != std::string::npos;
-                                       return carriedOn;
-                                     }());
-  EXPECT_LT(closestApproach(run, 0), 1.5) << "the walker should meet the robot";
-  // Replanned after the evasion and went on.
-  bool resumed = false;
-  for (const auto& e : run.events) resumed |= e.kind == NavigatorEvent::Kind::Replan && e.detail == "after evasion";
-  EXPECT_TRUE(resumed);
+  EXPECT_LT(closestApproach(run, 0), 2.0) << "the walker should meet the robot";
+  // Every evasion ends with the robot going on after a replan.
+  std::size_t started = 0, resumed = 0;
+  for (const auto& e : run.events) {
+    started += e.kind == NavigatorEvent::Kind::Evasion && e.detail.find("carrying on") == std::string::npos;
+    resumed += e.kind == NavigatorEvent::Kind::Replan && e.detail == "after evasion";
+  }
+  EXPECT_EQ(started, run.report.evasions);
+  EXPECT_GE(resumed, run.report.evasions > 0 ? 1u : 0u);
   EXPECT_LT(run.report.total_time_s, 150.0);
+}
+
+namespace {
+/// The robot at rest on the walker's line at (22, 22), the walker 3 m away walking at it (0.4 m/s,
+/// blind), and a goal inside an obstacle: every plan fails, so the navigator must stop or wait,
+/// whatever the planners do. Full stack: lidar, costmap updater (its predicted discs), Kinodynamic
+/// A*, tracker, simulated robot.
+ScenarioRun standingInAWalkersLane(bool evade) {
+  Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/walker_meets_robot.yaml"));
+  scenario.start = StartState{22.0, 22.0, 0.785, 0.0, 0.0, 0.0};
+  scenario.goals = {{25.5, 25.5, 0.0, 0.0}};
+  scenario.time_limit = 25.0;
+  scenario.navigation.evasion.enabled = evade;
+  const OccupancyGrid known = loadMap(scenario.map_path);
+  int cx, cy;
+  EXPECT_TRUE(known.worldToCell(25.5, 25.5, cx, cy));
+  EXPECT_EQ(known.at(cx, cy), CellState::Occupied) << "the goal should be unreachable";
+  ScenarioRunOptions options;
+  options.frame_period = 0.0;
+  return runScenario(scenario, options);
+}
+}  // namespace
+
+TEST(ScenarioRunner, StoppedInABlindWalkersLaneTheRobotIsHit) {
+  // The control case of the next test: stopping is the old behaviour and gets the robot hit.
+  const ScenarioRun run = standingInAWalkersLane(false);
+  EXPECT_GE(run.report.collisions, 1u);
+  EXPECT_EQ(run.report.evasions, 0u);
+}
+
+TEST(ScenarioRunner, RobotStepsOutOfABlindWalkersLaneInsteadOfStoppingInIt) {
+  const ScenarioRun run = standingInAWalkersLane(true);
+  EXPECT_FALSE(run.report.arrived);
+  EXPECT_EQ(run.report.collisions, 0u);
+  EXPECT_GT(run.report.min_clearance_m, 0.0);
+  EXPECT_GE(run.report.evasions, 1u);
+  EXPECT_GE(countEvents(run, NavigatorEvent::Kind::Evasion), 1u);
+  expectWithinLimits(run);
+  // The walker went right through where the robot stood, and the robot was elsewhere then.
+  const MovingObstacle& walker = run.world.movingObstacles().front();
+  bool walkerCrossedStart = false;
+  for (const auto& s : run.report.executed.samples()) {
+    const Eigen::Vector2d w = walker.positionAt(s.t);
+    if ((w - Eigen::Vector2d(22.0, 22.0)).norm() < 0.1) {
+      walkerCrossedStart = true;
+      EXPECT_GT(std::hypot(s.x - 22.0, s.y - 22.0), 0.6) << "t = " << s.t;
+    }
+  }
+  EXPECT_TRUE(walkerCrossedStart);
 }
 
 TEST(ScenarioRunnerLong, MovingObstaclesAreAvoidedWithTeb) {
@@ -188,9 +234,9 @@ TEST(ScenarioRunnerLong, BundledDefaultScenarioSucceeds) {
   options.frame_period = 0.0;
   const ScenarioRun run = runScenario(scenario, options);
   expectArrivedCleanly(run);
-  // 40 m; measured 109.4 s with the walker at 0.4 m/s and one evasion (2026-12-12).
+  // 40 m; measured 110.1 s with the walker at 0.4 m/s (109.4 s with one evasion before the
+  // Kinodynamic A* heuristic change of 12:05 UTC, which changed when the robot meets the walker).
   EXPECT_LT(run.report.total_time_s, 130.0);
-  EXPECT_GE(run.report.evasions, 1u);
 }
 
 TEST(ScenarioRunner, LocalPlannerExceptionStopsTheRobotAndIsReported) {
