@@ -1,7 +1,7 @@
 # The bundled demo: across the ~30 m polygon world (paper sec. V-B) with Kinodynamic A* + TEB,
-# a box the map does not know about, and one person walking across the route at 0.4 m/s (blind:
-# it does not avoid the robot). It comes back along its track just as the robot crosses it at
-# (22, 22); the robot steps out of its way (an evasion, see EvasionPlanner), waits and goes on.
+# a box the map does not know about, and one person walking back and forth across the route at
+# 0.4 m/s (blind: it does not avoid the robot). A robot that would have to stop in its way steps
+# out of it instead (an evasion, see EvasionPlanner); same as scenarios/walker_meets_robot.yaml.
 # Run: kinonav simulate   (or: kinonav simulate scenarios/default.yaml --out out/simulate)
 map: ../maps/polygon_world_30m.yaml
 robot: ../robots/jueying_mini.yaml

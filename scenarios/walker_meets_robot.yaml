@@ -1,10 +1,11 @@
-# Regression case (was a known failure until 2026-12-12): the bundled demo with the walker at
-# 0.4 m/s (blind: it does not avoid the robot). It meets the robot at (22, 22) at t = 78 s: the
-# walker's predicted marks block the plan and the replan fails. The navigator used to stop the
-# robot there, in the walker's lane, and the walker walked into it (1 collision at t = 80 s). Now
-# the robot evades (EvasionPlanner: a pose clear of the walker's predicted sweep, reached within
-# its limits), waits and replans: 0 collisions. Test: ScenarioRunner.RobotStepsOutOfABlindWalkers-
-# LaneInsteadOfStoppingInIt. See benchmarks/results/navigation.md.
+# Regression case (a known failure until 2026-12-12): the bundled demo with the walker at 0.4 m/s
+# (blind: it does not avoid the robot). On main at 11:30 UTC it met the robot at (22, 22) at
+# t = 78 s, its predicted marks blocked the plan, the replan failed and the navigator stopped the
+# robot in the walker's lane: 1 collision at t = 80 s. With evasion (EvasionPlanner) the robot
+# stepped out of the way, waited and replanned: 0 collisions. Since the Kinodynamic A* heuristic
+# change (12:05) the robot meets the walker later and passes without stopping. Tests:
+# ScenarioRunner.BlindWalkerScenarioEndsWithoutCollision, and the forced evasion next to it.
+# See benchmarks/results/navigation.md.
 # Run: kinonav simulate scenarios/walker_meets_robot.yaml
 map: ../maps/polygon_world_30m.yaml
 robot: ../robots/jueying_mini.yaml
