@@ -1,10 +1,12 @@
 # Regression case (was a known failure until 2026-12-12): the bundled demo with the walker at
-# 0.4 m/s (blind: it does not avoid the robot). It meets the robot at (22, 22) at t = 78 s: the
-# walker's predicted marks block the plan and the replan fails. The navigator used to stop the
-# robot there, in the walker's lane, and the walker walked into it (1 collision at t = 80 s). Now
-# the robot evades (EvasionPlanner: a pose clear of the walker's predicted sweep, reached within
-# its limits), waits and replans: 0 collisions. Test: ScenarioRunner.RobotStepsOutOfABlindWalkers-
-# LaneInsteadOfStoppingInIt. See benchmarks/results/navigation.md.
+# 0.4 m/s (blind: it does not avoid the robot). When it was written the walker met the robot at
+# (22, 22) at t = 78 s: its predicted marks blocked the plan and the replan failed. The navigator
+# used to stop the robot there, in the walker's lane, and the walker walked into it (1 collision at
+# t = 80 s); now the robot evades (EvasionPlanner: a pose clear of the walker's predicted sweep,
+# reached within its limits), waits and replans. When the robot reaches the track depends on every
+# planner detail (since the soft-cost heuristic of Kinodynamic A* it crosses at t = 91 s, after the
+# walker has passed), so the test ScenarioRunner.RobotStepsOutOfABlindWalkersLaneInsteadOfStoppingInIt
+# times the encounter itself from this file's track and speed. See benchmarks/results/navigation.md.
 # Run: kinonav simulate scenarios/walker_meets_robot.yaml
 map: ../maps/polygon_world_30m.yaml
 robot: ../robots/jueying_mini.yaml

@@ -141,14 +141,49 @@ TEST(ScenarioRunner, MovingObstacleCrossingTheRouteIsAvoidedWithTeb) {
 }
 
 TEST(ScenarioRunner, RobotStepsOutOfABlindWalkersLaneInsteadOfStoppingInIt) {
-  // scenarios/walker_meets_robot.yaml: the walker (0.4 m/s, blind: it does not avoid the robot)
-  // turns at the end of its track and comes back along it just as the robot crosses at (22, 22).
-  // Its predicted marks block the plan and the replan fails; stopping there got the robot hit
-  // (t = 80 s). The robot must evade instead, wait, replan and reach the goal untouched.
-  const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/walker_meets_robot.yaml"));
+  // scenarios/walker_meets_robot.yaml: a blind walker (0.4 m/s, it does not avoid the robot) comes
+  // back along its track just as the robot crosses it near (22, 22). Its predicted marks block the
+  // plan and the replan fails; stopping there got the robot hit. The robot must evade instead,
+  // wait, replan and reach the goal untouched.
+  // When the robot reaches the track depends on every planner detail, so the encounter is timed
+  // here: a first run without the walker gives the crossing time t*, then the walker walks the
+  // track's direction at its speed (constant velocity) so that at t* it is 1.3 m short of the
+  // crossing, coming towards it, as in the scenario file when it was written.
+  Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/walker_meets_robot.yaml"));
   ASSERT_EQ(scenario.moving_obstacles.size(), 1u);
+  const MovingObstacle trackWalker = scenario.moving_obstacles[0];
+  ASSERT_TRUE(trackWalker.isBouncing());
+  const Eigen::Vector2d E = trackWalker.waypoints()[0], B = trackWalker.waypoints()[1];
+  const Eigen::Vector2d towardsE = (E - B).normalized();
+  const double speed = trackWalker.velocityAt(0.0).norm();
+  ASSERT_NEAR(speed, 0.4, 1e-9);
   ScenarioRunOptions options;
   options.frame_period = 0.0;
+
+  Scenario calm = scenario;
+  calm.moving_obstacles.clear();
+  const ScenarioRun calmRun = runScenario(calm, options);
+  ASSERT_TRUE(calmRun.report.success);
+  // t*: when the robot crosses the track's line (between its ends), and where.
+  const Eigen::Vector2d normal(-towardsE.y(), towardsE.x());
+  double tStar = -1.0;
+  Eigen::Vector2d crossing = Eigen::Vector2d::Zero();
+  const auto& samples = calmRun.report.executed.samples();
+  for (std::size_t i = 1; i < samples.size() && tStar < 0.0; ++i) {
+    const Eigen::Vector2d a(samples[i - 1].x, samples[i - 1].y), b(samples[i].x, samples[i].y);
+    const double sa = normal.dot(a - B), sb = normal.dot(b - B);
+    if ((sa < 0.0) == (sb < 0.0)) continue;
+    const Eigen::Vector2d p = a + sa / (sa - sb) * (b - a);
+    const double along = towardsE.dot(p - B);
+    if (along < 0.0 || along > (E - B).norm()) continue;
+    tStar = samples[i].t;
+    crossing = p;
+  }
+  ASSERT_GT(tStar, 0.0) << "the robot's route no longer crosses the walker's track";
+  const Eigen::Vector2d atTStar = crossing - 1.3 * towardsE;
+  scenario.moving_obstacles = {MovingObstacle::constantVelocity(trackWalker.name(), trackWalker.body(),
+                                                                atTStar - speed * tStar * towardsE, speed * towardsE)};
+
   const ScenarioRun run = runScenario(scenario, options);
   expectArrivedCleanly(run);
   EXPECT_GE(run.report.evasions, 1u);
