@@ -140,28 +140,66 @@ TEST(ScenarioRunner, MovingObstacleCrossingTheRouteIsAvoidedWithTeb) {
   EXPECT_LT(run.report.total_time_s, 45.0);
 }
 
-TEST(ScenarioRunner, BlindWalkerScenarioEndsWithoutCollision) {
-  // scenarios/walker_meets_robot.yaml: the walker (0.4 m/s, blind: it does not avoid the robot)
-  // crosses the route at (22, 22). On main before 12:05 UTC the robot met it there, the replan
-  // failed and the robot, stopped in the walker's lane, was hit (t = 80 s); with evasion it
-  // stepped aside (one evasion, 0 collisions). Since the Kinodynamic A* heuristic change the robot
-  // meets the walker later and passes without needing to stop; the run must stay collision-free
-  // either way. The evasion itself is forced in the next test.
-  const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/walker_meets_robot.yaml"));
+TEST(ScenarioRunner, RobotStepsOutOfABlindWalkersLaneInsteadOfStoppingInIt) {
+  // scenarios/walker_meets_robot.yaml: a blind walker (0.4 m/s, it does not avoid the robot) comes
+  // back along its track just as the robot crosses it near (22, 22). Its predicted marks block the
+  // plan and the replan fails; stopping there got the robot hit. The robot must evade instead,
+  // wait, replan and reach the goal untouched.
+  // When the robot reaches the track depends on every planner detail, so the encounter is timed
+  // here: a first run without the walker gives the crossing time t*, then the walker walks the
+  // track's direction at its speed (constant velocity) so that at t* it is 1.3 m short of the
+  // crossing, coming towards it, as in the scenario file when it was written.
+  Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/walker_meets_robot.yaml"));
   ASSERT_EQ(scenario.moving_obstacles.size(), 1u);
+  const MovingObstacle trackWalker = scenario.moving_obstacles[0];
+  ASSERT_TRUE(trackWalker.isBouncing());
+  const Eigen::Vector2d E = trackWalker.waypoints()[0], B = trackWalker.waypoints()[1];
+  const Eigen::Vector2d towardsE = (E - B).normalized();
+  const double speed = trackWalker.velocityAt(0.0).norm();
+  ASSERT_NEAR(speed, 0.4, 1e-9);
   ScenarioRunOptions options;
   options.frame_period = 0.0;
+
+  Scenario calm = scenario;
+  calm.moving_obstacles.clear();
+  const ScenarioRun calmRun = runScenario(calm, options);
+  ASSERT_TRUE(calmRun.report.success);
+  // t*: when the robot crosses the track's line (between its ends), and where.
+  const Eigen::Vector2d normal(-towardsE.y(), towardsE.x());
+  double tStar = -1.0;
+  Eigen::Vector2d crossing = Eigen::Vector2d::Zero();
+  const auto& samples = calmRun.report.executed.samples();
+  for (std::size_t i = 1; i < samples.size() && tStar < 0.0; ++i) {
+    const Eigen::Vector2d a(samples[i - 1].x, samples[i - 1].y), b(samples[i].x, samples[i].y);
+    const double sa = normal.dot(a - B), sb = normal.dot(b - B);
+    if ((sa < 0.0) == (sb < 0.0)) continue;
+    const Eigen::Vector2d p = a + sa / (sa - sb) * (b - a);
+    const double along = towardsE.dot(p - B);
+    if (along < 0.0 || along > (E - B).norm()) continue;
+    tStar = samples[i].t;
+    crossing = p;
+  }
+  ASSERT_GT(tStar, 0.0) << "the robot's route no longer crosses the walker's track";
+  const Eigen::Vector2d atTStar = crossing - 1.3 * towardsE;
+  scenario.moving_obstacles = {MovingObstacle::constantVelocity(trackWalker.name(), trackWalker.body(),
+                                                                atTStar - speed * tStar * towardsE, speed * towardsE)};
+
   const ScenarioRun run = runScenario(scenario, options);
   expectArrivedCleanly(run);
-  EXPECT_LT(closestApproach(run, 0), 2.0) << "the walker should meet the robot";
-  // Every evasion ends with the robot going on after a replan.
-  std::size_t started = 0, resumed = 0;
-  for (const auto& e : run.events) {
-    started += e.kind == NavigatorEvent::Kind::Evasion && e.detail.find("carrying on") == std::string::npos;
-    resumed += e.kind == NavigatorEvent::Kind::Replan && e.detail == "after evasion";
-  }
-  EXPECT_EQ(started, run.report.evasions);
-  EXPECT_GE(resumed, run.report.evasions > 0 ? 1u : 0u);
+  EXPECT_GE(run.report.evasions, 1u);
+  EXPECT_EQ(run.report.evasions, countEvents(run, NavigatorEvent::Kind::Evasion) -
+                                     [&] {
+                                       std::size_t carriedOn = 0;
+                                       for (const auto& e : run.events)
+                                         carriedOn += e.kind == NavigatorEvent::Kind::Evasion &&
+                                                      e.detail.find("carrying on") != std::string::npos;
+                                       return carriedOn;
+                                     }());
+  EXPECT_LT(closestApproach(run, 0), 1.5) << "the walker should meet the robot";
+  // Replanned after the evasion and went on.
+  bool resumed = false;
+  for (const auto& e : run.events) resumed |= e.kind == NavigatorEvent::Kind::Replan && e.detail == "after evasion";
+  EXPECT_TRUE(resumed);
   EXPECT_LT(run.report.total_time_s, 150.0);
 }
 
@@ -193,7 +231,7 @@ TEST(ScenarioRunner, StoppedInABlindWalkersLaneTheRobotIsHit) {
   EXPECT_EQ(run.report.evasions, 0u);
 }
 
-TEST(ScenarioRunner, RobotStepsOutOfABlindWalkersLaneInsteadOfStoppingInIt) {
+TEST(ScenarioRunner, RobotAtRestInABlindWalkersLaneStepsOutOfIt) {
   const ScenarioRun run = standingInAWalkersLane(true);
   EXPECT_FALSE(run.report.arrived);
   EXPECT_EQ(run.report.collisions, 0u);
