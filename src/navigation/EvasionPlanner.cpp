@@ -189,6 +189,10 @@ EvasionPlanner::EvasionPlanner(RobotModel robot, EvasionParams params) : robot_(
   requirePositive(params_.static_margin, "static_margin", true);
   requirePositive(params_.time_step, "time_step");
   requirePositive(params_.marks_horizon, "marks_horizon", true);
+  requirePositive(params_.pose_horizon, "pose_horizon");
+  if (params_.pose_horizon < params_.horizon)
+    throw InputError(kSource, "pose_horizon", "must be >= horizon (" + std::to_string(params_.horizon) + "), got " +
+                                                  std::to_string(params_.pose_horizon));
   requirePositive(params_.progress_weight, "progress_weight", true);
   requirePositive(params_.clearance_weight, "clearance_weight", true);
   requirePositive(params_.clearance_cap, "clearance_cap", true);
@@ -409,7 +413,8 @@ EvasionResult EvasionPlanner::plan(const Costmap& costmap, const EvasionRequest&
       ++result.rejected_static;
       return;
     }
-    const double sweep = nearestSweep(bodyAt(robot_, target.x(), target.y(), finalYaw), obstacles, t0, until);
+    const double sweep =
+        nearestSweep(bodyAt(robot_, target.x(), target.y(), finalYaw), obstacles, t0, t0 + params_.pose_horizon);
     if (sweep < params_.margin) {
       ++result.rejected_sweep;
       return;

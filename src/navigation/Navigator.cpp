@@ -262,7 +262,16 @@ void Navigator::cycleImpl(const TrajectorySample& state, const std::shared_ptr<c
                           CycleRecord& record) {
   if (status_ == NavigatorStatus::Arrived) return;
   if (status_ == NavigatorStatus::Dwelling) {
-    if (state.t < dwellUntil_) return;
+    if (state.t < dwellUntil_) {
+      // Holding at a via point is waiting too: out of a moving obstacle's way, back, and the dwell
+      // starts again on return.
+      std::string note;
+      if (costmap && tryEvade(state, *costmap, "dwelling at via point " + std::to_string(goalIndex_), true, note)) {
+        needPlan_ = true;
+        record.commanding = true;
+      }
+      return;
+    }
     ++goalIndex_;
     needPlan_ = true;
     status_ = NavigatorStatus::Navigating;
@@ -372,7 +381,8 @@ void Navigator::evasionCycle(const TrajectorySample& state, const std::shared_pt
   Trajectory shifted = result.trajectory;
   const double shift = state.t - shifted.front().t;
   for (auto& s : shifted.samples()) s.t += shift;
-  if (!evasionPlanner_->clearOf(shifted, state.t, obstacles_, p.margin, false)) return;
+  // Held at its end too: the plan ends at rest at the goal (or a via point to dwell at).
+  if (!evasionPlanner_->clearOf(shifted, state.t, obstacles_, p.margin, true)) return;
   adoptPlan(state, *costmap, std::move(result), "after evasion");
   status_ = NavigatorStatus::Navigating;
   updateProgress(state);

@@ -356,12 +356,15 @@ Scenario Scenario::fromYaml(const std::string& path) {
     p.goal_tolerance_speed = optionalPositive(n, "goal_tolerance_speed", p.goal_tolerance_speed);
     if (n.has("evasion")) {
       const YamlFields e = n.child("evasion");
-      e.rejectUnknownKeys({"enabled", "horizon", "search_radius", "ring_step", "angle_step_deg", "margin", "path_margin",
+      e.rejectUnknownKeys({"enabled", "horizon", "pose_horizon", "search_radius", "ring_step", "angle_step_deg", "margin", "path_margin",
                            "static_margin", "time_step", "progress_weight", "clearance_weight", "clearance_cap",
                            "retry_period"});
       EvasionParams& v = p.evasion;
       v.enabled = e.optionalBool("enabled", v.enabled);
       v.horizon = optionalPositive(e, "horizon", v.horizon);
+      v.pose_horizon = optionalPositive(e, "pose_horizon", v.pose_horizon);
+      if (v.pose_horizon < v.horizon)
+        e.fail("pose_horizon", "must be >= horizon (" + std::to_string(v.horizon) + "), got " + std::to_string(v.pose_horizon));
       v.search_radius = optionalPositive(e, "search_radius", v.search_radius);
       v.ring_step = optionalPositive(e, "ring_step", v.ring_step);
       v.angle_step_deg = optionalPositive(e, "angle_step_deg", v.angle_step_deg);

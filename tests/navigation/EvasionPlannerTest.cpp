@@ -89,7 +89,7 @@ void verifyManoeuvre(const EvasionPlanner& planner, const OccupancyGrid& grid, c
   EXPECT_GE(gridClearance(grid, footprint, 1.0), p.static_margin - 1e-6) << label;
   for (const auto& o : request.obstacles) {
     // Sampling every 1 mm can miss at most 0.5 mm of the capsule.
-    EXPECT_GE(sampledSweep(footprint, o, request.start.t, request.start.t + p.horizon), p.margin - 5e-4)
+    EXPECT_GE(sampledSweep(footprint, o, request.start.t, request.start.t + p.pose_horizon), p.margin - 5e-4)
         << label << ", obstacle " << o.id;
   }
 
@@ -380,7 +380,7 @@ TEST(EvasionPlanner, RandomConfigurationsGiveSafeManoeuvresOrReportNone) {
         const auto fp = kRobot.footprintAt(rest.x, rest.y, rest.yaw);
         double sweep = 1e9;
         for (const auto& o : request.obstacles)
-          sweep = std::min(sweep, sampledSweep(fp, o, request.start.t, request.start.t + planner.params().horizon));
+          sweep = std::min(sweep, sampledSweep(fp, o, request.start.t, request.start.t + planner.params().pose_horizon));
         EXPECT_TRUE(sweep < planner.params().margin + 1e-3 || gridClearance(g, fp, 1.0) < planner.params().static_margin + 1e-3)
             << label << ": " << r.message;
       }

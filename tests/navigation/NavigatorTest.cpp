@@ -340,3 +340,50 @@ TEST(Navigator, EvadesAWalkerAndResumesOnceItHasPassed) {
     EXPECT_LE(std::fabs(b.vy), loop.robot.max_vel_y + 1e-6);
   }
 }
+
+namespace {
+/// Dwelling 15 s at the via point (6, 4) while a blind walker walks down x = 6 through it.
+Loop walkerThroughAViaPoint(bool evade) {
+  OccupancyGrid known(280, 320, 0.05);  // 14 m x 16 m, empty
+  SimWorld truth(known);
+  truth.addMovingObstacle(
+      MovingObstacle::constantVelocity("walker", Shape::disc({0.0, 0.0}, 0.3), {6.0, 12.0}, {0.0, -0.4}));
+  NavigatorParams params;
+  params.evasion.enabled = evade;
+  Loop loop(known, std::move(truth), std::make_unique<StraightLinePlanner>(),
+            {{6.0, 4.0, 0.0, 15.0}, {12.0, 4.0, 0.0, 0.0}}, PlanarPose{1.0, 4.0, 0.0}, params);
+  loop.settings.time_limit = 80.0;
+  loop.settings.frame_period = 0.0;
+  return loop;
+}
+}  // namespace
+
+TEST(Navigator, DwellingInAWalkersLaneGetsTheRobotHit) {
+  Loop loop = walkerThroughAViaPoint(false);
+  const SimulationReport r = loop.run();
+  EXPECT_GE(r.collisions, 1u);
+}
+
+TEST(Navigator, DwellingRobotEvadesAWalkerAndDwellsAgainOnReturn) {
+  Loop loop = walkerThroughAViaPoint(true);
+  const SimulationReport r = loop.run();
+  EXPECT_TRUE(r.success) << r.error;
+  EXPECT_EQ(r.collisions, 0u);
+  EXPECT_GE(r.evasions, 1u);
+  ASSERT_EQ(r.goal_times.size(), 2u);
+  std::size_t viaReached = 0;
+  double lastVia = 0.0, evadedAt = -1.0;
+  for (const auto& e : loop.navigator->events()) {
+    if (e.kind == NavigatorEvent::Kind::GoalReached && e.detail == "0") {
+      ++viaReached;
+      lastVia = e.t;
+    }
+    if (e.kind == NavigatorEvent::Kind::Evasion && evadedAt < 0.0) evadedAt = e.t;
+  }
+  EXPECT_EQ(viaReached, 2u) << "reached, left for the walker, reached again";
+  EXPECT_GT(evadedAt, 0.0);
+  EXPECT_GT(lastVia, evadedAt);
+  // Held for the whole dwell after the return, then on to the goal.
+  EXPECT_GE(r.goal_times[1] - lastVia, 15.0);
+  EXPECT_DOUBLE_EQ(r.goal_times[0], lastVia);
+}

@@ -6,8 +6,8 @@
 /// EvasionPlanner picks a nearby pose that is
 ///   - collision-free in the costmap's grid (exact footprint check, with a margin; the obstacles'
 ///     own marks, cells within their discs swept over marks_horizon, are left to the next check),
-///   - clear of every obstacle's swept disc over the whole horizon (the capsule from its position
-///     now to its predicted position at now + horizon, by margin),
+///   - clear of every obstacle's swept disc over pose_horizon (>= the horizon; the capsule from its
+///     position now to its predicted position then, by margin),
 /// and a manoeuvre to it that the robot can drive within its limits, ending at rest within the
 /// horizon. Two kinds, both braking the yaw rate first:
 ///   - "shift": from the current velocity, time-optimal per body axis (of the final heading) with

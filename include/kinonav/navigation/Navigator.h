@@ -13,7 +13,8 @@
 /// found is never blocked on the costmap it was planned on.
 ///
 /// Moving obstacles (Evading): when the robot would be stopped (the plan is blocked and the replan
-/// failed, or the local planner failed) while a moving obstacle's predicted path sweeps its
+/// failed, or the local planner failed), or dwells at a via point (the dwell starts again when it
+/// is back), while a moving obstacle's predicted path sweeps its
 /// footprint within the evasion horizon, it does not stop in that path: the EvasionPlanner picks a
 /// nearby pose clear of every predicted sweep, the tracker drives the manoeuvre there, and the robot
 /// waits at rest. Every cycle the manoeuvre is re-checked against the latest predictions (a new one

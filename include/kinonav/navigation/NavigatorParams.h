@@ -69,6 +69,9 @@ struct LocalPlannerSettings {
 struct EvasionParams {
   bool enabled = true;
   double horizon = 6.0;          ///< constant-velocity prediction horizon [s]; the pose must be reached within it
+  /// The pose stays clear of each obstacle's disc swept this long [s] (>= horizon): a pose just
+  /// beyond where the obstacle will be at the horizon would soon be in its way again.
+  double pose_horizon = 20.0;
   double search_radius = 3.0;    ///< candidate poses at most this far from where the robot comes to rest [m]
   double ring_step = 0.25;       ///< spacing of the candidate rings [m]
   double angle_step_deg = 15.0;  ///< spacing of the candidates on a ring [deg]
