@@ -140,6 +140,118 @@ TEST(ScenarioRunner, MovingObstacleCrossingTheRouteIsAvoidedWithTeb) {
   EXPECT_LT(run.report.total_time_s, 45.0);
 }
 
+TEST(ScenarioRunner, RobotStepsOutOfABlindWalkersLaneInsteadOfStoppingInIt) {
+  // scenarios/walker_meets_robot.yaml: a blind walker (0.4 m/s, it does not avoid the robot) comes
+  // back along its track just as the robot crosses it near (22, 22). Its predicted marks block the
+  // plan and the replan fails; stopping there got the robot hit. The robot must evade instead,
+  // wait, replan and reach the goal untouched.
+  // When the robot reaches the track depends on every planner detail, so the encounter is timed
+  // here: a first run without the walker gives the crossing time t*, then the walker walks the
+  // track's direction at its speed (constant velocity) so that at t* it is 1.3 m short of the
+  // crossing, coming towards it, as in the scenario file when it was written.
+  Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/walker_meets_robot.yaml"));
+  ASSERT_EQ(scenario.moving_obstacles.size(), 1u);
+  const MovingObstacle trackWalker = scenario.moving_obstacles[0];
+  ASSERT_TRUE(trackWalker.isBouncing());
+  const Eigen::Vector2d E = trackWalker.waypoints()[0], B = trackWalker.waypoints()[1];
+  const Eigen::Vector2d towardsE = (E - B).normalized();
+  const double speed = trackWalker.velocityAt(0.0).norm();
+  ASSERT_NEAR(speed, 0.4, 1e-9);
+  ScenarioRunOptions options;
+  options.frame_period = 0.0;
+
+  Scenario calm = scenario;
+  calm.moving_obstacles.clear();
+  const ScenarioRun calmRun = runScenario(calm, options);
+  ASSERT_TRUE(calmRun.report.success);
+  // t*: when the robot crosses the track's line (between its ends), and where.
+  const Eigen::Vector2d normal(-towardsE.y(), towardsE.x());
+  double tStar = -1.0;
+  Eigen::Vector2d crossing = Eigen::Vector2d::Zero();
+  const auto& samples = calmRun.report.executed.samples();
+  for (std::size_t i = 1; i < samples.size() && tStar < 0.0; ++i) {
+    const Eigen::Vector2d a(samples[i - 1].x, samples[i - 1].y), b(samples[i].x, samples[i].y);
+    const double sa = normal.dot(a - B), sb = normal.dot(b - B);
+    if ((sa < 0.0) == (sb < 0.0)) continue;
+    const Eigen::Vector2d p = a + sa / (sa - sb) * (b - a);
+    const double along = towardsE.dot(p - B);
+    if (along < 0.0 || along > (E - B).norm()) continue;
+    tStar = samples[i].t;
+    crossing = p;
+  }
+  ASSERT_GT(tStar, 0.0) << "the robot's route no longer crosses the walker's track";
+  const Eigen::Vector2d atTStar = crossing - 1.3 * towardsE;
+  scenario.moving_obstacles = {MovingObstacle::constantVelocity(trackWalker.name(), trackWalker.body(),
+                                                                atTStar - speed * tStar * towardsE, speed * towardsE)};
+
+  const ScenarioRun run = runScenario(scenario, options);
+  expectArrivedCleanly(run);
+  EXPECT_GE(run.report.evasions, 1u);
+  EXPECT_EQ(run.report.evasions, countEvents(run, NavigatorEvent::Kind::Evasion) -
+                                     [&] {
+                                       std::size_t carriedOn = 0;
+                                       for (const auto& e : run.events)
+                                         carriedOn += e.kind == NavigatorEvent::Kind::Evasion &&
+                                                      e.detail.find("carrying on") != std::string::npos;
+                                       return carriedOn;
+                                     }());
+  EXPECT_LT(closestApproach(run, 0), 1.5) << "the walker should meet the robot";
+  // Replanned after the evasion and went on.
+  bool resumed = false;
+  for (const auto& e : run.events) resumed |= e.kind == NavigatorEvent::Kind::Replan && e.detail == "after evasion";
+  EXPECT_TRUE(resumed);
+  EXPECT_LT(run.report.total_time_s, 150.0);
+}
+
+namespace {
+/// The robot at rest on the walker's line at (22, 22), the walker 3 m away walking at it (0.4 m/s,
+/// blind), and a goal inside an obstacle: every plan fails, so the navigator must stop or wait,
+/// whatever the planners do. Full stack: lidar, costmap updater (its predicted discs), Kinodynamic
+/// A*, tracker, simulated robot.
+ScenarioRun standingInAWalkersLane(bool evade) {
+  Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/walker_meets_robot.yaml"));
+  scenario.start = StartState{22.0, 22.0, 0.785, 0.0, 0.0, 0.0};
+  scenario.goals = {{25.5, 25.5, 0.0, 0.0}};
+  scenario.time_limit = 25.0;
+  scenario.navigation.evasion.enabled = evade;
+  const OccupancyGrid known = loadMap(scenario.map_path);
+  int cx, cy;
+  EXPECT_TRUE(known.worldToCell(25.5, 25.5, cx, cy));
+  EXPECT_EQ(known.at(cx, cy), CellState::Occupied) << "the goal should be unreachable";
+  ScenarioRunOptions options;
+  options.frame_period = 0.0;
+  return runScenario(scenario, options);
+}
+}  // namespace
+
+TEST(ScenarioRunner, StoppedInABlindWalkersLaneTheRobotIsHit) {
+  // The control case of the next test: stopping is the old behaviour and gets the robot hit.
+  const ScenarioRun run = standingInAWalkersLane(false);
+  EXPECT_GE(run.report.collisions, 1u);
+  EXPECT_EQ(run.report.evasions, 0u);
+}
+
+TEST(ScenarioRunner, RobotAtRestInABlindWalkersLaneStepsOutOfIt) {
+  const ScenarioRun run = standingInAWalkersLane(true);
+  EXPECT_FALSE(run.report.arrived);
+  EXPECT_EQ(run.report.collisions, 0u);
+  EXPECT_GT(run.report.min_clearance_m, 0.0);
+  EXPECT_GE(run.report.evasions, 1u);
+  EXPECT_GE(countEvents(run, NavigatorEvent::Kind::Evasion), 1u);
+  expectWithinLimits(run);
+  // The walker went right through where the robot stood, and the robot was elsewhere then.
+  const MovingObstacle& walker = run.world.movingObstacles().front();
+  bool walkerCrossedStart = false;
+  for (const auto& s : run.report.executed.samples()) {
+    const Eigen::Vector2d w = walker.positionAt(s.t);
+    if ((w - Eigen::Vector2d(22.0, 22.0)).norm() < 0.1) {
+      walkerCrossedStart = true;
+      EXPECT_GT(std::hypot(s.x - 22.0, s.y - 22.0), 0.6) << "t = " << s.t;
+    }
+  }
+  EXPECT_TRUE(walkerCrossedStart);
+}
+
 TEST(ScenarioRunnerLong, MovingObstaclesAreAvoidedWithTeb) {
   if (!std::getenv("KINONAV_LONG_TESTS")) GTEST_SKIP() << "long (ctest -L long runs it)";
   const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/moving_obstacles.yaml"));
@@ -160,8 +272,9 @@ TEST(ScenarioRunnerLong, BundledDefaultScenarioSucceeds) {
   options.frame_period = 0.0;
   const ScenarioRun run = runScenario(scenario, options);
   expectArrivedCleanly(run);
-  // 39 m; measured 81 s (173 s before slow and hesitating warm bands were replaced).
-  EXPECT_LT(run.report.total_time_s, 120.0);
+  // 40 m; measured 110.1 s with the walker at 0.4 m/s (109.4 s with one evasion before the
+  // Kinodynamic A* heuristic change of 12:05 UTC, which changed when the robot meets the walker).
+  EXPECT_LT(run.report.total_time_s, 130.0);
 }
 
 TEST(ScenarioRunner, LocalPlannerExceptionStopsTheRobotAndIsReported) {
