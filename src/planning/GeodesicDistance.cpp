@@ -12,7 +12,7 @@ constexpr double kSqrt2 = 1.4142135623730951;
 
 bool GeodesicDistance::worse(const Entry& a, const Entry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); }
 
-GeodesicDistance::GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize, CostRate rate)
+GeodesicDistance::GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize, GeodesicCostRate rate)
     : costmap_(&costmap), threshold_(costThreshold), rate_(rate) {
   const double r = costmap.resolution();
   if (!(cellSize > 0.0) || !std::isfinite(cellSize)) throw std::invalid_argument("GeodesicDistance: cell size must be > 0");
@@ -133,6 +133,12 @@ double GeodesicDistance::distance(double x, double y) {
     expandUntilClosed(cell);
   }
   return closed_[ci] ? g_[ci] : kUnreachable;
+}
+
+double GeodesicDistance::lowerBound(double x, double y) {
+  const double c = distance(x, y);
+  if (c == kUnreachable) return kUnreachable;
+  return std::max(0.0, c / 1.0824 - kSqrt2 * cell_ * maxRate());
 }
 
 }  // namespace kinonav

@@ -14,10 +14,10 @@
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
-#include <typeinfo>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <typeinfo>
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
@@ -391,19 +391,18 @@ double KinodynamicAStar::heuristic(const double* x) {
   // Obstacle-aware minimum travel time (one target only; see the class comment).
   double tGeo = 0.0;
   if (geodesic_) {
-    const double d = geodesic_->distance(x[0], x[1]);
+    const double d = geodesic_->lowerBound(x[0], x[1]);
     if (d == GeodesicDistance::kUnreachable) return std::numeric_limits<double>::infinity();
-    tGeo = std::max(0.0, d / 1.0824 - std::sqrt(2.0) * geodesic_->cellSize()) / geodesicSpeed_;
+    tGeo = d / geodesicSpeed_;
   }
   if (lambda_ == 0.0) return 0.0;
   // Time plus soft cost along the cheapest grid path, rho T + rho_c integral F ds >= (rho / v_max)
-  // L + rho_c integral F ds (eq. 13, 18), with the same corrections for the grid as tGeo (the first
-  // and last cells at the largest rate). Effort is >= 0, so this alone bounds the completion too.
+  // L + rho_c integral F ds (eq. 13, 18), with the same grid corrections as tGeo. Effort is >= 0,
+  // so this alone bounds the completion too.
   double timeAndSoft = 0.0;
   if (softGeodesic_) {
-    const double c = softGeodesic_->distance(x[0], x[1]);
-    if (c == GeodesicDistance::kUnreachable) return std::numeric_limits<double>::infinity();
-    timeAndSoft = std::max(0.0, c / 1.0824 - std::sqrt(2.0) * softGeodesic_->cellSize() * softGeodesic_->maxRate());
+    timeAndSoft = softGeodesic_->lowerBound(x[0], x[1]);
+    if (timeAndSoft == GeodesicDistance::kUnreachable) return std::numeric_limits<double>::infinity();
   }
   double best = std::numeric_limits<double>::infinity();
   for (const GoalTarget& t : targets_) {
@@ -506,16 +505,15 @@ bool KinodynamicAStar::checkMotion(const double* from, const double* u, double d
     const double vmax = std::max(norm(from + n_, n_), norm(end + n_, n_));
     // |p(t) - p0| <= (largest speed) t, and the speed is largest at an end: the motion stays in the
     // disc of radius vmax duration. If that disc is clear (and in bounds) every sample is valid.
-    if (clearanceChecker_ != nullptr && discInPositionBounds(from, vmax * duration) &&
-        clearanceChecker_->clearRadius(from[0], from[1]) > vmax * duration) {
-      if (soft) cost = objective_->primitiveCost(from, from + n_, u, duration);
-      return true;
-    }
-    const int I = collisionSamples(vmax, duration);
-    double x[2 * kMaxDim];
-    for (int i = 1; i <= I; ++i) {
-      DoubleIntegratorPropagator::integrate(from, u, duration * i / I, n_, x);
-      if (!positionInBounds(x) || !isValidState(x)) return false;
+    const bool clear = clearanceChecker_ != nullptr && discInPositionBounds(from, vmax * duration) &&
+                       clearanceChecker_->clearRadius(from[0], from[1]) > vmax * duration;
+    if (!clear) {
+      const int I = collisionSamples(vmax, duration);
+      double x[2 * kMaxDim];
+      for (int i = 1; i <= I; ++i) {
+        DoubleIntegratorPropagator::integrate(from, u, duration * i / I, n_, x);
+        if (!positionInBounds(x) || !isValidState(x)) return false;
+      }
     }
     // The soft cost only for motions that survive (about half of them do not near walls).
     if (soft) cost = objective_->primitiveCost(from, from + n_, u, duration);
@@ -749,7 +747,7 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
             objective_->costmap().get() == &checker->costmap()) {
           softGeodesic_ = std::make_unique<GeodesicDistance>(
               checker->costmap(), checker->options().cost_threshold, obstacleHeuristicResolution_,
-              GeodesicDistance::CostRate{effRho_ / geodesicSpeed_, objective_->rhoC()});
+              GeodesicCostRate{effRho_ / geodesicSpeed_, objective_->rhoC()});
           softGeodesic_->setGoal(targets_[0].state[0], targets_[0].state[1], s0[0], s0[1]);
         }
       }

@@ -140,7 +140,8 @@ TEST(GeodesicDistance, WeightedCostBoundsTimeAndSoftCostOfFreeSegments) {
       ASSERT_TRUE(geo.setGoal(x1, y1, x0, y0));
       const double c = geo.distance(x0, y0);
       ASSERT_NE(c, GeodesicDistance::kUnreachable);
-      const double bound = std::max(0.0, c / 1.0824 - std::sqrt(2.0) * geo.cellSize() * geo.maxRate());
+      const double bound = geo.lowerBound(x0, y0);
+      ASSERT_DOUBLE_EQ(bound, std::max(0.0, c / 1.0824 - std::sqrt(2.0) * geo.cellSize() * geo.maxRate()));
       EXPECT_LE(bound, integral + 1e-9) << "trial " << trial << " (" << x0 << ", " << y0 << ") -> (" << x1 << ", "
                                         << y1 << ")";
       ++checked;

@@ -28,13 +28,11 @@ class GeodesicDistance {
 public:
   static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
-  using CostRate = GeodesicCostRate;
-
   /// Coarse cells of about \p cellSize metres (a whole number of costmap cells). A coarse cell is
   /// free when ANY costmap cell in it has a cost below \p costThreshold (optimistic: a passage the
   /// robot centre can use is never closed; its freeness is looked up when first needed).
   /// Throws std::invalid_argument unless cellSize > 0, per_metre > 0 and soft_per_metre >= 0.
-  GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize, CostRate rate = {});
+  GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize, GeodesicCostRate rate = {});
 
   /// Restarts from a goal at (gx, gy); the search heads for (hintX, hintY) first (the start).
   /// Returns false when the goal's coarse cell is not free (then every distance is kUnreachable).
@@ -45,6 +43,11 @@ public:
   /// cell diagonal, each costing its length times the mean rate of its two cells). kUnreachable when
   /// (x, y) is outside the map, in a non-free coarse cell, or not connected to the goal.
   double distance(double x, double y);
+
+  /// distance() made a lower bound of the cost of any continuous path from (x, y) itself: divided
+  /// by 1.0824 (how much longer an 8-connected path can be than a straight one) and less the cost
+  /// of a cell diagonal at maxRate() (the start is not at its cell's centre); kUnreachable as there.
+  double lowerBound(double x, double y);
 
   double cellSize() const { return cell_; }
   /// The largest rate any cell can have (per_metre + soft_per_metre * C_max): bounds the cost of
@@ -67,7 +70,7 @@ private:
   int factor_ = 1;       ///< costmap cells per coarse cell side
   double cell_ = 0.0;    ///< coarse cell size [m]
   int width_ = 0, height_ = 0;
-  CostRate rate_;
+  GeodesicCostRate rate_;
   std::vector<std::uint8_t> occupancy_;  ///< per coarse cell: unknown / free / blocked (lazily filled)
   std::vector<double> rate_of_;           ///< per free coarse cell: its cost per metre (set with occupancy_)
   // Search state (reset by setGoal in time proportional to what was touched).
