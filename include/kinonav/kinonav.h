@@ -24,6 +24,7 @@
 
 #include "kinonav/map/Costmap.h"
 #include "kinonav/map/DistanceField.h"
+#include "kinonav/map/GridGeometry.h"
 #include "kinonav/map/MapIO.h"
 #include "kinonav/map/OccupancyGrid.h"
 

@@ -2,6 +2,7 @@
 //   type octile / height H / width W / map / H rows of W characters, row 0 the top of the map.
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/map/GridGeometry.h"
 #include "kinonav/map/MapIO.h"
 
 #include <cmath>
@@ -27,11 +28,8 @@ bool isBlank(const std::string& s) { return s.find_first_not_of(" \t") == std::s
 }  // namespace
 
 OccupancyGrid loadMovingAiMap(const std::string& path, double resolution) {
-  if (!std::isfinite(resolution) || !(resolution > 0.0)) {
-    std::ostringstream os;
-    os << "must be a finite number > 0, got " << resolution;
-    throw InputError(path, "resolution", os.str());
-  }
+  // The resolution is not in the file (the caller's option, 1 m by default) but it makes the extent.
+  if (const auto problem = checkResolution(resolution)) throw InputError(path, problem->field, problem->message);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open file");
   std::vector<std::string> lines;
@@ -71,6 +69,8 @@ OccupancyGrid loadMovingAiMap(const std::string& path, double resolution) {
   const std::size_t firstRow = i + 1;
   if (static_cast<std::size_t>(width) * height > (std::size_t(1) << 28))
     throw InputError(path, "", std::to_string(width) + " x " + std::to_string(height) + " cells is larger than supported");
+  if (const auto problem = checkGridGeometry(width, height, resolution, 0.0, 0.0))
+    throw InputError(path, problem->field, problem->message);
 
   OccupancyGrid grid(width, height, resolution, 0.0, 0.0, CellState::Free);
   grid.source = path;

@@ -1,5 +1,7 @@
 #include "kinonav/map/OccupancyGrid.h"
 
+#include "kinonav/map/GridGeometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -8,9 +10,9 @@ namespace kinonav {
 
 OccupancyGrid::OccupancyGrid(int width, int height, double resolution, double originX, double originY, CellState fill)
     : width_(width), height_(height), resolution_(resolution), originX_(originX), originY_(originY) {
-  if (width <= 0 || height <= 0) throw std::invalid_argument("OccupancyGrid: width and height must be > 0");
-  if (!(resolution > 0.0) || !std::isfinite(resolution))
-    throw std::invalid_argument("OccupancyGrid: resolution must be a finite number > 0");
+  // Loaders report these as InputErrors first; here they keep every grid safe by construction.
+  if (const auto problem = checkGridGeometry(width, height, resolution, originX, originY))
+    throw std::invalid_argument("OccupancyGrid: " + problem->field + ": " + problem->message);
   cells_.assign(static_cast<std::size_t>(width) * height, fill);
 }
 

@@ -2,6 +2,7 @@
 
 #include "kinonav/common/InputError.h"
 #include "kinonav/map/FreeSpaceComponents.h"
+#include "kinonav/map/GridGeometry.h"
 
 #include <Eigen/Geometry>
 
@@ -156,7 +157,7 @@ void PolygonWorldParams::validate() const {
   auto finitePositive = [&](double v, const char* field) {
     if (!std::isfinite(v) || !(v > 0.0)) throw InputError(src, field, "must be a finite number > 0, got " + show(v));
   };
-  finitePositive(resolution, "resolution");
+  if (const auto problem = checkResolution(resolution)) throw InputError(src, problem->field, problem->message);
   finitePositive(width, "width");
   finitePositive(height, "height");
   finitePositive(wall_thickness, "wall_thickness");

@@ -16,14 +16,14 @@
 
 #include "kinonav/common/AtomicFile.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/NumberText.h"
 #include "kinonav/common/YamlFields.h"
+#include "kinonav/map/GridGeometry.h"
 #include "kinonav/map/MapIO.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 
@@ -69,9 +69,11 @@ RosMapDescription readDescription(const std::string& yamlPath) {
   d.imagePath = imagePath.is_absolute() ? image : (fs::path(yamlPath).parent_path() / imagePath).string();
 
   d.resolution = f.requirePositive("resolution");
+  if (const auto problem = checkResolution(d.resolution)) f.fail(problem->field, problem->message);
   const std::vector<double> origin = f.requireDoubleList("origin", 3, 3);
   d.originX = origin[0];
   d.originY = origin[1];
+  if (const auto problem = checkOrigin(d.originX, d.originY)) f.fail(problem->field, problem->message);
   if (std::fabs(origin[2]) > 1e-9) {
     std::ostringstream os;
     os << "yaw " << origin[2] << " rad is not zero: rotated maps are not supported (rotate the image instead)";
@@ -142,16 +144,6 @@ CellState toCellState(int occupancy) {
   return occupancy >= 100 ? CellState::Occupied : CellState::Free;
 }
 
-/// Shortest decimal that reads back as exactly \p v.
-std::string formatExact(double v) {
-  char buf[40];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
-
 std::string yamlQuoted(const std::string& s) {
   bool plain = !s.empty();
   for (const char c : s)
@@ -178,6 +170,8 @@ OccupancyGrid loadRosMap(const std::string& yamlPath) {
   } catch (const InputError& e) {
     throw InputError(yamlPath, "image", e.what());
   }
+  if (const auto problem = checkGridGeometry(img.width, img.height, d.resolution, d.originX, d.originY))
+    throw InputError(yamlPath, "resolution", "image " + problem->field + ": " + problem->message);
   OccupancyGrid grid(img.width, img.height, d.resolution, d.originX, d.originY, CellState::Unknown);
   grid.source = yamlPath;
   for (int row = 0; row < img.height; ++row) {
@@ -216,8 +210,8 @@ void saveRosMap(const OccupancyGrid& grid, const std::string& yamlPath, const st
   }
   yaml << "image: " << yamlQuoted(imagePath.filename().string()) << "\n"
        << "mode: trinary\n"
-       << "resolution: " << formatExact(grid.resolution()) << "\n"
-       << "origin: [" << formatExact(grid.originX()) << ", " << formatExact(grid.originY()) << ", 0]\n"
+       << "resolution: " << shortestDecimal(grid.resolution()) << "\n"
+       << "origin: [" << shortestDecimal(grid.originX()) << ", " << shortestDecimal(grid.originY()) << ", 0]\n"
        << "negate: 0\n"
        << "occupied_thresh: 0.65\n"
        << "free_thresh: 0.196\n";

@@ -2,7 +2,9 @@
 
 #include "kinonav/common/FileSystem.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/NumberText.h"
 #include "kinonav/common/YamlFields.h"
+#include "kinonav/map/GridGeometry.h"
 #include "kinonav/optimization/TebConfig.h"
 
 #include <cmath>
@@ -35,9 +37,27 @@ std::string requireFile(const YamlFields& f, const std::string& key) {
   return path;
 }
 
+/// A world point [x, y] within GridGeometryLimits (a point the map layer can convert to cells).
 Eigen::Vector2d requirePoint(const YamlFields& f, const std::string& key) {
   const auto v = f.requireDoubleList(key, 2, 2);
+  if (const auto problem = checkWorldPoint(v[0], v[1])) f.fail(key, problem->message);
   return {v[0], v[1]};
+}
+
+/// A size or radius within GridGeometryLimits.
+double requireLength(const YamlFields& f, const std::string& key, double value) {
+  if (const auto problem = checkWorldLength(value)) f.fail(key, problem->message);
+  return value;
+}
+
+/// [length, width] of a box, both within GridGeometryLimits.
+std::vector<double> requireBoxSize(const YamlFields& f) {
+  const auto size = f.requireDoubleList("size", 2, 2);
+  for (const double v : size)
+    if (const auto problem = checkWorldLength(v))
+      f.fail("size", "must be two lengths in (0, " + shortestDecimal(GridGeometryLimits::kMaxExtent) + "] m, got [" +
+                         shortestDecimal(size[0]) + ", " + shortestDecimal(size[1]) + "]");
+  return size;
 }
 
 /// A sequence field: each element handed to \p each with its index.
@@ -62,6 +82,7 @@ std::vector<Eigen::Vector2d> requirePointList(const YamlFields& f, const std::st
     if (!p.IsSequence() || p.size() != 2 || !p[0].IsScalar() || !p[1].IsScalar() ||
         !parseFiniteDouble(p[0].Scalar(), x) || !parseFiniteDouble(p[1].Scalar(), y))
       f.fail(key, "point " + std::to_string(i) + ": expected [x, y] with finite numbers, got " + describe(p));
+    if (const auto problem = checkWorldPoint(x, y)) f.fail(key, "point " + std::to_string(i) + ": " + problem->message);
     points.emplace_back(x, y);
   }
   return points;
@@ -87,9 +108,7 @@ Shape parsePlacedShape(const YAML::Node& node, const std::string& source, const 
     const YamlFields b = f.child("box");
     b.rejectUnknownKeys({"center", "size", "yaw"});
     const Eigen::Vector2d c = requirePoint(b, "center");
-    const auto size = b.requireDoubleList("size", 2, 2);
-    if (!(size[0] > 0.0) || !(size[1] > 0.0))
-      b.fail("size", "must be two lengths > 0, got [" + std::to_string(size[0]) + ", " + std::to_string(size[1]) + "]");
+    const auto size = requireBoxSize(b);
     const double yaw = b.optionalDouble("yaw", 0.0);
     return makeShape(b, "size", [&] { return Shape::box(c, size[0], size[1], yaw); });
   }
@@ -97,7 +116,7 @@ Shape parsePlacedShape(const YAML::Node& node, const std::string& source, const 
     const YamlFields d = f.child("disc");
     d.rejectUnknownKeys({"center", "radius"});
     const Eigen::Vector2d c = requirePoint(d, "center");
-    const double r = d.requirePositive("radius");
+    const double r = requireLength(d, "radius", d.requirePositive("radius"));
     return Shape::disc(c, r);
   }
   const auto pts = requirePointList(f, "polygon", 3);
@@ -111,13 +130,11 @@ Shape parseBody(const YamlFields& f, const std::string& field) {
   if (f.has("disc")) {
     const YamlFields d = f.child("disc");
     d.rejectUnknownKeys({"radius"});
-    return Shape::disc({0.0, 0.0}, d.requirePositive("radius"));
+    return Shape::disc({0.0, 0.0}, requireLength(d, "radius", d.requirePositive("radius")));
   }
   const YamlFields b = f.child("box");
   b.rejectUnknownKeys({"size", "yaw"});
-  const auto size = b.requireDoubleList("size", 2, 2);
-  if (!(size[0] > 0.0) || !(size[1] > 0.0))
-    b.fail("size", "must be two lengths > 0, got [" + std::to_string(size[0]) + ", " + std::to_string(size[1]) + "]");
+  const auto size = requireBoxSize(b);
   return Shape::box({0.0, 0.0}, size[0], size[1], b.optionalDouble("yaw", 0.0));
 }
 
@@ -131,7 +148,10 @@ MovingObstacle parseMovingObstacle(const YAML::Node& node, const std::string& so
   const bool bouncing = f.has("waypoints") || f.has("speed");
   if (straight == bouncing)
     throw InputError(source, field, "expected either 'start' + 'velocity' or 'waypoints' + 'speed'");
-  if (straight) return MovingObstacle::constantVelocity(name, body, requirePoint(f, "start"), requirePoint(f, "velocity"));
+  if (straight) {
+    const auto velocity = f.requireDoubleList("velocity", 2, 2);
+    return MovingObstacle::constantVelocity(name, body, requirePoint(f, "start"), {velocity[0], velocity[1]});
+  }
   const auto waypoints = requirePointList(f, "waypoints", 2);
   const double speed = f.requirePositive("speed");
   try {
@@ -281,8 +301,8 @@ Scenario Scenario::fromYaml(const std::string& path) {
     s.local.horizon_time = optionalNonNegative(l, "horizon_time", s.local.horizon_time);
     s.local.horizon_step = optionalNonNegative(l, "horizon_step", s.local.horizon_step);
     if (s.local.horizon_step > s.local.horizon_distance)
-      l.fail("horizon_step", "must be at most horizon_distance (" + std::to_string(s.local.horizon_distance) +
-                                 "), got " + std::to_string(s.local.horizon_step));
+      l.fail("horizon_step", "must be at most horizon_distance (" + shortestDecimal(s.local.horizon_distance) +
+                                 "), got " + shortestDecimal(s.local.horizon_step));
     s.local.time_budget = optionalPositive(l, "time_budget", s.local.time_budget);
     if (l.has("controller")) {
       const YamlFields c = l.child("controller");
@@ -307,8 +327,12 @@ Scenario Scenario::fromYaml(const std::string& path) {
     }
     s.lidar.beams = l.optionalInt("beams", s.lidar.beams);
     const bool full = s.lidar.fov >= 2.0 * M_PI - 1e-9;
-    if (s.lidar.beams < (full ? 1 : 2))
-      l.fail("beams", std::string("must be >= ") + (full ? "1" : "2") + ", got " + std::to_string(s.lidar.beams));
+    // Every beam is traced through the costmap at every sensor update: more than a real lidar's
+    // 20 000 per revolution only makes the simulation crawl.
+    constexpr int kMaxBeams = 20000;
+    if (s.lidar.beams < (full ? 1 : 2) || s.lidar.beams > kMaxBeams)
+      l.fail("beams", std::string("must be in [") + (full ? "1" : "2") + ", " + std::to_string(kMaxBeams) + "], got " +
+                          std::to_string(s.lidar.beams));
     s.lidar.noise_std = optionalNonNegative(l, "noise_std", s.lidar.noise_std);
   }
 
@@ -340,8 +364,8 @@ Scenario Scenario::fromYaml(const std::string& path) {
     p.command_rate = optionalPositive(n, "command_rate", p.command_rate);
     const double ratio = p.command_rate / p.local_rate;
     if (ratio < 1.0 - 1e-9 || std::fabs(ratio - std::round(ratio)) > 1e-9)
-      n.fail("command_rate", "must be a whole multiple of local_rate (" + std::to_string(p.local_rate) + "), got " +
-                                 std::to_string(p.command_rate));
+      n.fail("command_rate", "must be a whole multiple of local_rate (" + shortestDecimal(p.local_rate) + "), got " +
+                                 shortestDecimal(p.command_rate));
     p.replan_period = optionalNonNegative(n, "replan_period", p.replan_period);
     p.deviation_tolerance = optionalPositive(n, "deviation_tolerance", p.deviation_tolerance);
     p.blocked_check_distance = optionalNonNegative(n, "blocked_check_distance", p.blocked_check_distance);
@@ -350,7 +374,7 @@ Scenario Scenario::fromYaml(const std::string& path) {
     p.blocked_cost = n.optionalInt("blocked_cost", p.blocked_cost);
     if (p.blocked_cost < 0 || p.blocked_cost > 255)
       n.fail("blocked_cost", "must be 0 (the planner's own) or a Nav2 cost in [1, 255], got " +
-                                 std::to_string(p.blocked_cost));
+                                 shortestDecimal(p.blocked_cost));
     p.goal_tolerance_xy = optionalPositive(n, "goal_tolerance_xy", p.goal_tolerance_xy);
     p.goal_tolerance_yaw = optionalPositive(n, "goal_tolerance_yaw", p.goal_tolerance_yaw);
     p.goal_tolerance_speed = optionalPositive(n, "goal_tolerance_speed", p.goal_tolerance_speed);
@@ -364,7 +388,7 @@ Scenario Scenario::fromYaml(const std::string& path) {
       v.horizon = optionalPositive(e, "horizon", v.horizon);
       v.pose_horizon = optionalPositive(e, "pose_horizon", v.pose_horizon);
       if (v.pose_horizon < v.horizon)
-        e.fail("pose_horizon", "must be >= horizon (" + std::to_string(v.horizon) + "), got " + std::to_string(v.pose_horizon));
+        e.fail("pose_horizon", "must be >= horizon (" + shortestDecimal(v.horizon) + "), got " + shortestDecimal(v.pose_horizon));
       v.search_radius = optionalPositive(e, "search_radius", v.search_radius);
       v.ring_step = optionalPositive(e, "ring_step", v.ring_step);
       v.angle_step_deg = optionalPositive(e, "angle_step_deg", v.angle_step_deg);

@@ -50,6 +50,20 @@ ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& opti
   for (std::size_t i = 0; i < scenario.goals.size(); ++i)
     requireOnMap(scenario.goals[i].x, scenario.goals[i].y,
                  scenario.goals.size() == 1 ? "goal" : "via_points[" + std::to_string(i) + "]");
+  // A moving body larger than the whole map is no obstacle a robot can meet (and would make the
+  // pictures' coordinates overflow): refuse it with the file and field.
+  const double mapDiagonal = std::hypot(known.widthMeters(), known.heightMeters());
+  for (std::size_t i = 0; i < scenario.moving_obstacles.size(); ++i) {
+    Eigen::Vector2d lo, hi;
+    scenario.moving_obstacles[i].body().bounds(lo, hi);
+    const double size = (hi - lo).maxCoeff();
+    if (size > mapDiagonal) {
+      std::ostringstream m;
+      m << "body " << scenario.moving_obstacles[i].name() << " is " << size << " m wide, larger than the map "
+        << scenario.map_path << " (" << mapDiagonal << " m diagonal)";
+      throw InputError(scenario.source, "moving_obstacles[" + std::to_string(i) + "]", m.str());
+    }
+  }
   run.world = scenario.buildWorld(known);
 
   LidarSensor lidar(scenario.lidar, scenario.seed);

@@ -2,6 +2,7 @@
 // Invariants of a loaded occupancy grid.
 
 #include "FuzzSupport.h"
+#include "kinonav/map/GridGeometry.h"
 #include "kinonav/map/OccupancyGrid.h"
 
 namespace kinonav::fuzz {
@@ -15,6 +16,10 @@ inline void checkGrid(const OccupancyGrid& g) {
   requireFinite(g.originY(), "origin y");
   requireFinite(g.widthMeters(), "width in metres");
   requireFinite(g.heightMeters(), "height in metres");
+  // Within the documented limits, so that every layer above can convert without overflow.
+  if (checkGridGeometry(g.width(), g.height(), g.resolution(), g.originX(), g.originY()))
+    bug("grid geometry outside GridGeometryLimits");
+  if (g.originX() + g.widthMeters() > 2 * GridGeometryLimits::kMaxAbsOrigin) bug("grid extent is too large");
   for (const CellState c : g.cells())
     if (c != CellState::Free && c != CellState::Occupied && c != CellState::Unknown) bug("cell state out of range");
   if (g.count(CellState::Free) + g.count(CellState::Occupied) + g.count(CellState::Unknown) != g.cells().size())

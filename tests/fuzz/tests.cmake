@@ -20,6 +20,23 @@ endif()
 # seed); 0 lets libFuzzer pick one, for exploratory runs: -DKINONAV_FUZZ_SEED=0.
 set(KINONAV_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed for the fuzz tests (0 = random)")
 
+# Two CTest entries per target. <name> (label 'fuzz', in the default suite) runs a fixed number of
+# executions with the fixed seed, so every machine does exactly the same work and a pass or a
+# failure does not depend on the machine's speed or load. <name>_long (labels 'fuzz;long', not in
+# `make test`) runs for KINONAV_FUZZ_LONG_SECONDS of wall time, to find new inputs.
+set(KINONAV_FUZZ_RUNS 10000 CACHE STRING "Executions of each file-parser fuzz test in the default suite")
+set(KINONAV_FUZZ_RUNS_PACKETS 200000 CACHE STRING "Executions of the packet-parser fuzz test in the default suite")
+set(KINONAV_FUZZ_LONG_SECONDS 600 CACHE STRING "Seconds each 'long' fuzz test runs")
+function(kinonav_add_fuzz_runs name bin dirs_fixture runs)
+  set(env "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  add_test(NAME ${name} COMMAND "${bin}" -seed=${KINONAV_FUZZ_SEED} -runs=${runs} -print_final_stats=1 ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 900 FIXTURES_REQUIRED ${dirs_fixture} ENVIRONMENT "${env}")
+  add_test(NAME ${name}_long
+           COMMAND "${bin}" -seed=${KINONAV_FUZZ_SEED} -max_total_time=${KINONAV_FUZZ_LONG_SECONDS} -print_final_stats=1 ${ARGN})
+  set_tests_properties(${name}_long PROPERTIES LABELS "fuzz;long" TIMEOUT 0 FIXTURES_REQUIRED ${dirs_fixture}
+                       ENVIRONMENT "${env}")
+endfunction()
+
 set(_fuzz_name fuzz_packet_parser)
 set(_fuzz_sources
   "${PROJECT_SOURCE_DIR}/tests/fuzz/PacketParserFuzz.cpp"
@@ -76,29 +93,26 @@ set(_fuzz_work "${PROJECT_BINARY_DIR}/fuzz")
 add_test(NAME ${_fuzz_name}_dirs
          COMMAND "${CMAKE_COMMAND}" -E make_directory "${_fuzz_work}/corpus-packets" "${_fuzz_work}/artifacts")
 set_tests_properties(${_fuzz_name}_dirs PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_packet_dirs)
-add_test(NAME ${_fuzz_name}
-         COMMAND "${_fuzz_bin}" -seed=${KINONAV_FUZZ_SEED} -max_total_time=20 -print_final_stats=1
-                 "-dict=${PROJECT_SOURCE_DIR}/tests/fuzz/packets.dict"
-                 "-artifact_prefix=${_fuzz_work}/artifacts/"
-                 "${_fuzz_work}/corpus-packets" "${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/packets")
-set_tests_properties(${_fuzz_name} PROPERTIES
-  LABELS fuzz TIMEOUT 120 FIXTURES_REQUIRED fuzz_packet_dirs
-  ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+kinonav_add_fuzz_runs(${_fuzz_name} "${_fuzz_bin}" fuzz_packet_dirs ${KINONAV_FUZZ_RUNS_PACKETS}
+  "-dict=${PROJECT_SOURCE_DIR}/tests/fuzz/packets.dict"
+  "-artifact_prefix=${_fuzz_work}/artifacts/"
+  "${_fuzz_work}/corpus-packets" "${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/packets")
 
 # ---- File-parser fuzz targets -------------------------------------------------------------
 # Same mechanism as above: each target compiles the parser's own sources with clang++ and the
 # fuzzer + ASan + UBSan runtime, linked against the system yaml-cpp / libpng. Property checked by
 # every harness (tests/fuzz/FuzzSupport.h): the parser returns a valid object (invariants checked)
 # or throws kinonav::InputError; any other exception aborts. One CTest entry per target, label
-# 'fuzz', bounded by -max_total_time; a crash, a leak or a broken property fails the test.
+# 'fuzz', a fixed number of executions (kinonav_add_fuzz_runs); a crash, a leak or a broken
+# property fails the test.
 find_path(KINONAV_FUZZ_EIGEN_DIR Eigen/Core PATH_SUFFIXES eigen3 DOC "Eigen headers for the fuzz targets")
-set(KINONAV_FUZZ_SECONDS 12 CACHE STRING "Seconds each file-parser fuzz test runs")
 
 set(_src "${PROJECT_SOURCE_DIR}/src")
-set(_common_sources "${_src}/common/InputError.cpp" "${_src}/common/YamlFields.cpp" "${_src}/common/AtomicFile.cpp")
+set(_common_sources "${_src}/common/InputError.cpp" "${_src}/common/YamlFields.cpp" "${_src}/common/AtomicFile.cpp"
+                    "${_src}/common/NumberText.cpp")
 set(_raster_sources "${_src}/map/PgmImage.cpp" "${_src}/map/PngImage.cpp" "${_src}/map/RasterImage.cpp")
 set(_map_sources ${_raster_sources} "${_src}/map/RosMapLoader.cpp" "${_src}/map/MovingAiLoader.cpp"
-                 "${_src}/map/OccupancyGrid.cpp" "${_src}/map/MapIO.cpp")
+                 "${_src}/map/OccupancyGrid.cpp" "${_src}/map/GridGeometry.cpp" "${_src}/map/MapIO.cpp")
 file(GLOB _navigation_scenario_sources CONFIGURE_DEPENDS
      "${_src}/navigation/Scenario.cpp" "${_src}/navigation/Shape.cpp" "${_src}/navigation/MovingObstacle.cpp"
      "${_src}/navigation/SimWorld.cpp" "${_src}/map/Costmap.cpp" "${_src}/map/DistanceField.cpp"
@@ -129,14 +143,10 @@ function(kinonav_add_parser_fuzzer name corpus harness)
   if(EXISTS "${dict}")
     set(dict_arg "-dict=${dict}")
   endif()
-  add_test(NAME ${name}
-           COMMAND "${bin}" -seed=${KINONAV_FUZZ_SEED} -max_total_time=${KINONAV_FUZZ_SECONDS} -rss_limit_mb=1536 -timeout=10
-                   -max_len=65536 -print_final_stats=1 ${dict_arg}
-                   "-artifact_prefix=${work}/artifacts/${name}-"
-                   "${work}/corpus-${corpus}" "${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${corpus}")
-  set_tests_properties(${name} PROPERTIES
-    LABELS fuzz TIMEOUT 120 FIXTURES_REQUIRED ${name}_dirs
-    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  kinonav_add_fuzz_runs(${name} "${bin}" ${name}_dirs ${KINONAV_FUZZ_RUNS}
+    -rss_limit_mb=1536 -timeout=10 -max_len=65536 ${dict_arg}
+    "-artifact_prefix=${work}/artifacts/${name}-"
+    "${work}/corpus-${corpus}" "${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${corpus}")
 endfunction()
 
 if(NOT KINONAV_FUZZ_EIGEN_DIR)

@@ -139,7 +139,7 @@ TEST(Scenario, ErrorsNameFileFieldAndValue) {
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nworld: {unknown_cells: maybe}\n", "world.unknown_cells",
        "'maybe'"},
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nworld: {add: [{box: {center: [1, 2], size: [0, 1]}}]}\n",
-       "world.add[0].box.size", "> 0"},
+       "world.add[0].box.size", "got [0, 1]"},
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nworld: {add: [{box: {center: [1], size: [1, 1]}}]}\n",
        "world.add[0].box.center", "expected 2"},
       {"start: {x: 1, y: 1}\ngoal: {x: 8, y: 6, yaw: 0}\nworld: {add: [{circle: {center: [1, 2]}}]}\n",
