@@ -125,8 +125,13 @@ void readProblem(const YamlFields& f, BenchmarkProblemSettings& p) {
   p.simplify = f.optionalBool("simplify", p.simplify);
   if (f.has("time_parameterization")) {
     const YamlFields t = f.child("time_parameterization");
-    t.rejectUnknownKeys({"max_speed", "max_acceleration", "max_lateral_acceleration", "max_yaw_rate",
+    t.rejectUnknownKeys({"model", "max_speed", "max_acceleration", "max_lateral_acceleration", "max_yaw_rate",
                          "max_corner_deviation"});
+    if (t.has("model")) {
+      const std::string model = t.requireString("model");
+      if (model != "isotropic" && model != "omni") t.fail("model", "expected isotropic or omni, got '" + model + "'");
+      p.tp_model = model == "omni" ? TimingModel::Omni : TimingModel::Isotropic;
+    }
     p.tp_max_speed = optionalNonNegative(t, "max_speed", p.tp_max_speed);
     p.tp_max_acceleration = optionalNonNegative(t, "max_acceleration", p.tp_max_acceleration);
     p.tp_max_lateral_acceleration = optionalNonNegative(t, "max_lateral_acceleration", p.tp_max_lateral_acceleration);

@@ -98,14 +98,13 @@ ob::PlannerPtr makePlanner(const BenchmarkExperiment& e, const BenchmarkPlanner&
 SpeedLimits timeParameterizationLimits(const BenchmarkExperiment& e) {
   const BenchmarkProblemSettings& s = e.config().problem;
   const RobotModel& r = e.robot();
-  SpeedLimits l;
-  l.max_speed = s.tp_max_speed > 0.0 ? s.tp_max_speed : r.max_vel_x;
-  // Tangential and lateral at acc_lim_x / sqrt(2) each: |a| <= acc_lim_x, so every world axis stays
-  // within the double integrator's per-axis bound whatever the path's direction.
-  l.max_acceleration = s.tp_max_acceleration > 0.0 ? s.tp_max_acceleration : r.acc_lim_x / std::sqrt(2.0);
-  l.max_lateral_acceleration =
-      s.tp_max_lateral_acceleration > 0.0 ? s.tp_max_lateral_acceleration : r.acc_lim_x / std::sqrt(2.0);
-  l.max_yaw_rate = s.tp_max_yaw_rate;
+  // The same limit model as the front end it is compared with (isotropic: the double integrator's
+  // speed and per-axis bounds; omni: the robot-frame limits, heading along the path).
+  SpeedLimits l = SpeedLimits::forModel(r, s.tp_model);
+  if (s.tp_max_speed > 0.0) l.max_speed = s.tp_max_speed;
+  if (s.tp_max_acceleration > 0.0) l.max_acceleration = s.tp_max_acceleration;
+  if (s.tp_max_lateral_acceleration > 0.0) l.max_lateral_acceleration = s.tp_max_lateral_acceleration;
+  if (s.tp_max_yaw_rate > 0.0) l.max_yaw_rate = s.tp_max_yaw_rate;
   l.validate(e.config().source + ": problem.time_parameterization");
   return l;
 }

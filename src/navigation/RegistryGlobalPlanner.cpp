@@ -99,6 +99,11 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
   goalTolerance_ = takeNumber(params, "goal_position_tolerance", goalTolerance_, true, source, settings_.name);
   goalVelocityTolerance_ = takeNumber(params, "goal_velocity_tolerance", goalVelocityTolerance_, true, source, settings_.name);
   samplePeriod_ = takeNumber(params, "sample_period", samplePeriod_, true, source, settings_.name);
+  // A geometric planner's path is timed under `model`, the name Kinodynamic A* plans under.
+  if (!control_ && params.count("model")) {
+    timingModel_ = parseTimingModel(params.at("model"), source, "planner.params.model");
+    params.erase("model");
+  }
   // rho / rho_c shape the control problem's objective; keep them for the planner only if it declares them.
   std::map<std::string, std::string> probe = params;
   rho_ = takeNumber(probe, "rho", rho_, true, source, settings_.name);
@@ -224,8 +229,9 @@ GlobalPlanResult RegistryGlobalPlanner::planGeometric(const GlobalPlanRequest& r
   const auto path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
   TimeParameterizationOptions options;
   options.sample_period = samplePeriod_;
-  // The heading follows the path: what a position-only front end hands the back end.
-  out.trajectory = timeParameterize(*path, SpeedLimits::fromRobot(robot_, true), options);
+  // Timed under the same limit model as the kinodynamic front end (heading along the path either way:
+  // what a position-only front end hands the back end).
+  out.trajectory = timeParameterize(*path, SpeedLimits::forModel(robot_, timingModel_), options);
   out.solved = !out.trajectory.empty();
   return out;
 }

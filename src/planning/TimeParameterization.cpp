@@ -26,7 +26,27 @@ void requirePositive(double v, const std::string& source, const char* field) {
   if (!std::isfinite(v) || !(v > 0.0))
     throw InputError(source, field, "must be a finite number > 0, got " + std::to_string(v));
 }
+
+/// max(|cos psi|, |sin psi|): the largest world-axis component of a unit vector at angle psi.
+double unitAxisNorm(double psi) { return std::max(std::abs(std::cos(psi)), std::abs(std::sin(psi))); }
+
+/// The largest unitAxisNorm over the angles [from, from + sweep], sweep >= 0. Between two multiples
+/// of pi/2 (where it is 1) the function falls to 1/sqrt(2) and rises again, so the maximum is 1 when
+/// the range holds such a multiple and at one of its ends otherwise.
+double largestAxisNorm(double from, double sweep) {
+  const double quarter = 0.5 * kPi;
+  if (std::ceil(from / quarter) * quarter <= from + sweep) return 1.0;
+  return std::max(unitAxisNorm(from), unitAxisNorm(from + sweep));
+}
 }  // namespace
+
+TimingModel parseTimingModel(const std::string& name, const std::string& source, const std::string& field) {
+  if (name == "isotropic") return TimingModel::Isotropic;
+  if (name == "omni") return TimingModel::Omni;
+  throw InputError(source, field, "expected isotropic or omni, got '" + name + "'");
+}
+
+const char* toString(TimingModel model) { return model == TimingModel::Omni ? "omni" : "isotropic"; }
 
 SpeedLimits SpeedLimits::fromRobot(const RobotModel& robot, bool headingFollowsPath) {
   SpeedLimits l;
@@ -37,6 +57,22 @@ SpeedLimits SpeedLimits::fromRobot(const RobotModel& robot, bool headingFollowsP
   return l;
 }
 
+SpeedLimits SpeedLimits::isotropic(const RobotModel& robot) {
+  SpeedLimits l;
+  l.max_speed = robot.max_vel_x;
+  l.max_axis_acceleration = robot.acc_lim_x;
+  // The box |a_x|, |a_y| <= acc_lim_x holds at most sqrt(2) acc_lim_x in any direction; the
+  // per-piece limits (buildPieces) are the exact ones.
+  l.max_acceleration = std::sqrt(2.0) * robot.acc_lim_x;
+  l.max_lateral_acceleration = std::sqrt(2.0) * robot.acc_lim_x;
+  l.max_yaw_rate = 0.0;
+  return l;
+}
+
+SpeedLimits SpeedLimits::forModel(const RobotModel& robot, TimingModel model) {
+  return model == TimingModel::Omni ? fromRobot(robot, true) : isotropic(robot);
+}
+
 void SpeedLimits::validate(const std::string& source) const {
   requirePositive(max_speed, source, "max_speed");
   requirePositive(max_acceleration, source, "max_acceleration");
@@ -44,6 +80,9 @@ void SpeedLimits::validate(const std::string& source) const {
   if (!std::isfinite(max_yaw_rate) || max_yaw_rate < 0.0)
     throw InputError(source, "max_yaw_rate", "must be a finite number >= 0 (0 = no limit), got " +
                                                  std::to_string(max_yaw_rate));
+  if (!std::isfinite(max_axis_acceleration) || max_axis_acceleration < 0.0)
+    throw InputError(source, "max_axis_acceleration",
+                     "must be a finite number >= 0 (0 = no limit), got " + std::to_string(max_axis_acceleration));
 }
 
 TimeParameterization::TimeParameterization(std::vector<Eigen::Vector2d> polyline, const SpeedLimits& limits,
@@ -120,6 +159,11 @@ void TimeParameterization::buildPieces(const std::vector<Eigen::Vector2d>& p) {
       line.direction = segDir[i];
       line.length = lineLength;
       line.speedCap = limits_.max_speed;
+      line.acceleration = limits_.max_acceleration;
+      // World-axis box: the tangential acceleration a d has its largest axis component a max(|d_x|, |d_y|).
+      if (limits_.max_axis_acceleration > 0.0)
+        line.acceleration = std::min(line.acceleration, limits_.max_axis_acceleration /
+                                                            std::max(std::abs(line.direction.x()), std::abs(line.direction.y())));
       addPiece(line);
     }
     const std::size_t v = i + 1;
@@ -137,8 +181,25 @@ void TimeParameterization::buildPieces(const std::vector<Eigen::Vector2d>& p) {
       const Eigen::Vector2d rel = tangentIn - arc.centre;
       arc.startAngle = std::atan2(rel.y(), rel.x());
       arc.length = radius[v] * std::abs(turn[v]);
+      double tangential = limits_.max_acceleration;
+      double lateral = limits_.max_lateral_acceleration;
+      if (limits_.max_axis_acceleration > 0.0) {
+        // Budget q for both: the acceleration is a_t T + c C with |a_t| <= q, 0 <= c <= q and T, C the
+        // tangent and the unit vector to the centre, so it lies in the square spanned by (±q T, q C),
+        // whose farthest corners (±q T + q C) are q sqrt(2) long at 45° to T. The arc sweeps the
+        // headings [phi, phi + |turn|]; the square stays in the box while q sqrt(2) times the largest
+        // axis component of a unit vector at those headings + 45° is at most the bound (the other
+        // corners, q T and q C, are shorter and never worse).
+        const double phiIn = std::atan2(segDir[i].y(), segDir[i].x());
+        const double phiLow = turn[v] > 0.0 ? phiIn : phiIn + turn[v];
+        const double q = limits_.max_axis_acceleration /
+                         (std::sqrt(2.0) * largestAxisNorm(phiLow + 0.25 * kPi, std::abs(turn[v])));
+        tangential = std::min(tangential, q);
+        lateral = std::min(lateral, q);
+      }
+      arc.acceleration = tangential;
       // Centripetal v^2/r <= a_lat and yaw rate v/r <= omega_max.
-      double cap = std::min(limits_.max_speed, std::sqrt(limits_.max_lateral_acceleration * radius[v]));
+      double cap = std::min(limits_.max_speed, std::sqrt(lateral * radius[v]));
       if (limits_.max_yaw_rate > 0.0) cap = std::min(cap, limits_.max_yaw_rate * radius[v]);
       arc.speedCap = cap;
       addPiece(arc);
@@ -149,20 +210,22 @@ void TimeParameterization::buildPieces(const std::vector<Eigen::Vector2d>& p) {
 void TimeParameterization::buildProfile() {
   const std::size_t m = pieces_.size();
   if (m == 0) return;
-  const double a = limits_.max_acceleration;
   // Boundary speeds: node k is the start of piece k; node m is the end (at rest).
   std::vector<double> u(m + 1, 0.0);
   for (std::size_t k = 1; k < m; ++k)
     u[k] = std::min({pieces_[k - 1].speedCap, pieces_[k].speedCap, boundaryCaps_[k]});
   u[0] = 0.0;
   u[m] = 0.0;
-  for (std::size_t k = 0; k < m; ++k) u[k + 1] = std::min(u[k + 1], std::sqrt(u[k] * u[k] + 2.0 * a * pieces_[k].length));
-  for (std::size_t k = m; k-- > 0;) u[k] = std::min(u[k], std::sqrt(u[k + 1] * u[k + 1] + 2.0 * a * pieces_[k].length));
+  for (std::size_t k = 0; k < m; ++k)
+    u[k + 1] = std::min(u[k + 1], std::sqrt(u[k] * u[k] + 2.0 * pieces_[k].acceleration * pieces_[k].length));
+  for (std::size_t k = m; k-- > 0;)
+    u[k] = std::min(u[k], std::sqrt(u[k + 1] * u[k + 1] + 2.0 * pieces_[k].acceleration * pieces_[k].length));
 
   double t = 0.0;
   length_ = 0.0;
   for (std::size_t k = 0; k < m; ++k) {
     Piece& pc = pieces_[k];
+    const double a = pc.acceleration;
     pc.v0 = u[k];
     pc.v1 = u[k + 1];
     const double L = pc.length;
@@ -193,7 +256,7 @@ TrajectorySample TimeParameterization::sample(double t) const {
   // The last piece starting at or before t.
   auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t, [](double v, const Piece& p) { return v < p.t0; });
   const Piece& pc = *std::prev(it);
-  const double a = limits_.max_acceleration;
+  const double a = pc.acceleration;
   const double tau = std::clamp(t - pc.t0, 0.0, pc.duration());
   double s, v, at;
   if (tau < pc.tAccel) {

@@ -43,7 +43,7 @@ TEST(BenchmarkConfig, ReadsEveryField) {
                     "problem:\n  rho: 2\n  rho_c: 0.5\n  cost_threshold: 254\n  goal_tolerance: 0.2\n"
                     "  goal_velocity_tolerance: 0.3\n  propagation_step: 0.05\n  max_control_steps: 20\n"
                     "  geometric_space: se2\n  simplify: true\n  collision_check: footprint\n"
-                    "  time_parameterization: {max_speed: 0.5, max_corner_deviation: 0.1}\n"
+                    "  time_parameterization: {model: omni, max_speed: 0.5, max_corner_deviation: 0.1}\n"
                     "queries:\n  - start: [2, 2]\n    goal: [8, 6, 1.5]\n"
                     "  - random: {count: 3, seed: 9, min_distance: 4, max_distance: 12, min_clearance: 0.3}\n"
                     "planners:\n  - planner: kinodynamic_astar\n    params: {tau: 0.4, mu: 2}\n"
@@ -64,6 +64,7 @@ TEST(BenchmarkConfig, ReadsEveryField) {
   EXPECT_EQ(c.problem.geometric_space, GeometricSpaceKind::SE2);
   EXPECT_TRUE(c.problem.simplify);
   EXPECT_EQ(c.problem.collision_check, CollisionCheckKind::Footprint);
+  EXPECT_EQ(c.problem.tp_model, TimingModel::Omni);
   EXPECT_DOUBLE_EQ(c.problem.tp_max_speed, 0.5);
   EXPECT_DOUBLE_EQ(c.problem.tp_max_corner_deviation, 0.1);
   ASSERT_EQ(c.queries.size(), 2u);
@@ -134,6 +135,8 @@ TEST(BenchmarkConfig, BadInputNamesFileFieldAndValue) {
   expectError(header() + kQueries + kPlanners + "problem: {rho: 0}\n", {"problem.rho", "0"});
   expectError(header() + kQueries + kPlanners + "problem: {time_parameterization: {max_jerk: 1}}\n",
               {"problem.time_parameterization.max_jerk"});
+  expectError(header() + kQueries + kPlanners + "problem: {time_parameterization: {model: holonomic}}\n",
+              {"problem.time_parameterization.model", "holonomic"});
   expectError(header() + kQueries + kPlanners + "report: {reference: rrt}\n", {"report.reference", "rrt"});
   expectError(header() + kQueries + kPlanners + "seed: 1.5\n", {"seed", "1.5"});
   expectError("name: t\nrobot: no/such/robot.yaml\nmaps:\n  - file: x.yaml\n" + kQueries + kPlanners,

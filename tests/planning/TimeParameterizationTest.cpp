@@ -307,3 +307,150 @@ TEST(TimeParameterization, GeometricPathsAndRobotLimits) {
   EXPECT_NEAR(traj.duration(), straightLineTime(5.0, 0.75, 1.0), 1e-12);
   EXPECT_NEAR(traj.length(), 5.0, 1e-9);
 }
+
+namespace {
+
+/// An 8-connected cell path of \p n random moves (cell centres of \p res), as grid A* returns.
+std::vector<Eigen::Vector2d> randomStaircase(std::mt19937& rng, int n, double res) {
+  std::uniform_int_distribution<int> turn(-1, 1);
+  std::uniform_int_distribution<int> first(0, 7);
+  int dir = first(rng);
+  std::vector<Eigen::Vector2d> pts{{0.0, 0.0}};
+  for (int i = 0; i < n; ++i) {
+    if (i % 3 == 0) dir = (dir + 8 + turn(rng)) % 8;
+    const double a = dir * kPi / 4;
+    pts.push_back(pts.back() + res * Eigen::Vector2d(std::round(std::cos(a)), std::round(std::sin(a))));
+  }
+  return pts;
+}
+
+/// World-frame velocity of a sample.
+Eigen::Vector2d velocityOf(const TrajectorySample& s) { return {s.vx, s.vy}; }
+
+}  // namespace
+
+TEST(TimeParameterization, TimingModelNames) {
+  EXPECT_EQ(parseTimingModel("isotropic", "src"), TimingModel::Isotropic);
+  EXPECT_EQ(parseTimingModel("omni", "src"), TimingModel::Omni);
+  EXPECT_STREQ(toString(TimingModel::Isotropic), "isotropic");
+  EXPECT_STREQ(toString(TimingModel::Omni), "omni");
+  try {
+    parseTimingModel("diff", "robot.yaml", "planner.params.model");
+    FAIL() << "no InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    for (const char* part : {"robot.yaml", "planner.params.model", "diff"})
+      EXPECT_NE(what.find(part), std::string::npos) << what;
+  }
+  SpeedLimits l = limits(1, 1, 1);
+  l.max_axis_acceleration = -0.5;
+  EXPECT_THROW(l.validate(), InputError);
+  l.max_axis_acceleration = NAN;
+  EXPECT_THROW(l.validate(), InputError);
+
+  const RobotModel robot = RobotModel::fromYaml(test::sourcePath("robots/jueying_mini.yaml"));
+  const SpeedLimits iso = SpeedLimits::forModel(robot, TimingModel::Isotropic);
+  EXPECT_EQ(iso.max_speed, robot.max_vel_x);
+  EXPECT_EQ(iso.max_axis_acceleration, robot.acc_lim_x);
+  EXPECT_EQ(iso.max_yaw_rate, 0.0);
+  const SpeedLimits omni = SpeedLimits::forModel(robot, TimingModel::Omni);
+  EXPECT_EQ(omni.max_axis_acceleration, 0.0);
+  EXPECT_EQ(omni.max_acceleration, robot.acc_lim_x);
+  EXPECT_EQ(omni.max_lateral_acceleration, robot.acc_lim_y);
+  EXPECT_EQ(omni.max_yaw_rate, robot.max_vel_theta);
+}
+
+TEST(TimeParameterization, IsotropicStraightLinesAccelerateAtTheBoxLimitOfTheirDirection) {
+  // A straight line at angle theta may accelerate until its larger world axis reaches the bound:
+  // a = A / max(|cos theta|, |sin theta|), from A on an axis to sqrt(2) A on a diagonal.
+  const RobotModel robot = RobotModel::fromYaml(test::sourcePath("robots/jueying_mini.yaml"));
+  const SpeedLimits iso = SpeedLimits::isotropic(robot);
+  const double A = robot.acc_lim_x, v = robot.max_vel_x;
+  for (double theta : {0.0, 0.3, kPi / 4, 1.0, kPi / 2, 2.5, -2.0}) {
+    for (double L : {0.1, 0.4, 5.0}) {
+      const Eigen::Vector2d d(std::cos(theta), std::sin(theta));
+      const TimeParameterization tp({{1.0, 2.0}, Eigen::Vector2d(1.0, 2.0) + L * d}, iso);
+      const double a = A / std::max(std::abs(d.x()), std::abs(d.y()));
+      EXPECT_NEAR(tp.duration(), straightLineTime(L, v, a), 1e-12) << theta << " " << L;
+    }
+  }
+  // The old disc model (acc_lim_x / sqrt(2) in every direction) along the x axis: slower.
+  const TimeParameterization axis({{0, 0}, {5, 0}}, iso);
+  EXPECT_NEAR(axis.duration(), 5.0 / 0.75 + 0.75 / 1.0, 1e-12);
+  EXPECT_LT(axis.duration(), straightLineTime(5.0, 0.75, 1.0 / std::sqrt(2.0)));
+}
+
+TEST(TimeParameterization, IsotropicTimingStaysInTheWorldAxisBoxOnRandomPaths) {
+  // Random polylines and grid staircases under the isotropic model with random bounds. The
+  // acceleration is taken from central differences of the sampled velocity (not from the samples'
+  // own ax, ay): a difference quotient is a mean of the acceleration over [t - h, t + h], so it lies in
+  // the (convex) box whenever the acceleration does, across phase switches too.
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> speed(0.3, 1.5), accel(0.2, 2.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    const auto pts = trial % 2 ? randomStaircase(rng, 10 + trial, 0.05 * (1 + trial % 3)) : randomPolyline(rng, 2 + trial % 9);
+    SpeedLimits l;
+    l.max_speed = speed(rng);
+    l.max_axis_acceleration = accel(rng);
+    l.max_acceleration = l.max_lateral_acceleration = std::sqrt(2.0) * l.max_axis_acceleration;
+    TimeParameterizationOptions opt;
+    opt.max_corner_deviation = 0.01 + 0.05 * (trial % 5);
+    const TimeParameterization tp(pts, l, opt);
+    const double T = tp.duration();
+    ASSERT_GT(T, 0.0);
+    const double h = 1e-4;
+    double largestAxis = 0.0;
+    for (int k = 0; k <= 4000; ++k) {
+      const double t = std::clamp(T * k / 4000.0, h, T - h);
+      const auto s = tp.sample(t);
+      ASSERT_LE(velocityOf(s).norm(), l.max_speed * (1 + 1e-12)) << "trial " << trial;
+      const Eigen::Vector2d a = (velocityOf(tp.sample(t + h)) - velocityOf(tp.sample(t - h))) / (2 * h);
+      ASSERT_LE(a.cwiseAbs().maxCoeff(), l.max_axis_acceleration * (1 + 1e-6)) << "trial " << trial << " t " << t;
+      ASSERT_LE(std::max(std::abs(s.ax), std::abs(s.ay)), l.max_axis_acceleration * (1 + 1e-9));
+      largestAxis = std::max(largestAxis, a.cwiseAbs().maxCoeff());
+    }
+    // The bound is used, not just respected (every path starts by accelerating along a line).
+    EXPECT_GT(largestAxis, 0.99 * l.max_axis_acceleration) << "trial " << trial;
+    // Never slower than the disc inscribed in the box (acc / sqrt(2) tangential and lateral), the
+    // limits the benchmark used before the box: every piece's limits are at least those.
+    SpeedLimits disc = l;
+    disc.max_axis_acceleration = 0.0;
+    disc.max_acceleration = disc.max_lateral_acceleration = l.max_axis_acceleration / std::sqrt(2.0);
+    EXPECT_LE(T, TimeParameterization(pts, disc, opt).duration() * (1 + 1e-12)) << "trial " << trial;
+  }
+}
+
+TEST(TimeParameterization, OmniTimingKeepsTheRobotFrameLimitsOnRandomPaths) {
+  // The robot faces along the path: in its own frame (yaw of the sample) the velocity is forward
+  // only, the acceleration's x part (tangential) within acc_lim_x and its y part (centripetal)
+  // within acc_lim_y, the yaw rate within max_vel_theta. Checked with central differences of the
+  // sampled velocity and yaw, rotated into the robot frame.
+  const RobotModel robot = RobotModel::fromYaml(test::sourcePath("robots/jueying_mini.yaml"));
+  const SpeedLimits omni = SpeedLimits::forModel(robot, TimingModel::Omni);
+  std::mt19937 rng(78);
+  for (int trial = 0; trial < 40; ++trial) {
+    const auto pts = trial % 2 ? randomStaircase(rng, 10 + trial, 0.05) : randomPolyline(rng, 2 + trial % 9);
+    const TimeParameterization tp(pts, omni);
+    const double T = tp.duration();
+    const double h = 1e-4;
+    for (int k = 0; k <= 4000; ++k) {
+      const double t = std::clamp(T * k / 4000.0, h, T - h);
+      const auto s = tp.sample(t), sm = tp.sample(t - h), sp = tp.sample(t + h);
+      const Eigen::Vector2d fwd(std::cos(s.yaw), std::sin(s.yaw)), left(-fwd.y(), fwd.x());
+      const Eigen::Vector2d v = velocityOf(s);
+      ASSERT_LE(v.dot(fwd), robot.max_vel_x * (1 + 1e-12));
+      ASSERT_GE(v.dot(fwd), -1e-12);
+      ASSERT_NEAR(v.dot(left), 0.0, 1e-9);
+      const Eigen::Vector2d a = (velocityOf(sp) - velocityOf(sm)) / (2 * h);
+      // The heading turns by at most max_vel_theta * h over the quotient's window.
+      const double slack = 1e-6 + robot.max_vel_x * robot.max_vel_theta * h;
+      ASSERT_LE(std::abs(a.dot(fwd)), robot.acc_lim_x * (1 + 1e-6) + slack) << "trial " << trial << " t " << t;
+      ASSERT_LE(std::abs(a.dot(left)), robot.acc_lim_y * (1 + 1e-6) + slack) << "trial " << trial << " t " << t;
+      if (v.norm() > 1e-6 && sm.t > 0.0 && sp.t < T) {
+        // Reversals (a stop and a heading flip) are the one place the yaw jumps.
+        const double w = std::remainder(sp.yaw - sm.yaw, 2 * kPi) / (2 * h);
+        ASSERT_LE(std::abs(w), robot.max_vel_theta * (1 + 1e-6)) << "trial " << trial << " t " << t;
+      }
+    }
+  }
+}

@@ -6,6 +6,7 @@
 /// keys and bad values are InputErrors naming the file, the field and the value.
 
 #include "kinonav/map/Costmap.h"
+#include "kinonav/planning/TimeParameterization.h"
 
 #include <cstdint>
 #include <map>
@@ -68,9 +69,10 @@ struct BenchmarkProblemSettings {
   unsigned int max_control_steps = 10;
   GeometricSpaceKind geometric_space = GeometricSpaceKind::R2;
   bool simplify = false;  ///< OMPL's path simplification of geometric solutions before measuring
-  /// Time parameterisation of geometric paths; 0 = derived from the robot (see docs/benchmarking.md):
-  /// max_speed = max_vel_x, tangential and lateral acceleration = acc_lim_x / sqrt(2) (so that every
-  /// world-axis acceleration stays within acc_lim_x, the double integrator's bound), yaw rate free.
+  /// Time parameterisation of geometric paths: the limits of tp_model (SpeedLimits::forModel; the
+  /// default is Kinodynamic A*'s isotropic double integrator: |v| <= max_vel_x, |a_x|, |a_y| <=
+  /// acc_lim_x per world axis); a tp_max_* value > 0 replaces that limit (see docs/benchmarking.md).
+  TimingModel tp_model = TimingModel::Isotropic;
   double tp_max_speed = 0.0;
   double tp_max_acceleration = 0.0;
   double tp_max_lateral_acceleration = 0.0;

@@ -10,7 +10,10 @@
 /// - Geometric planners (grid_astar, rrtstar, ...): SE(2) with the centre-cost validity checker
 ///   (grid_astar plans on the costmap's cells directly), from the robot's pose; the
 ///   path is timed by TimeParameterization, which starts and ends at rest: a position-only front end
-///   ignores the robot's velocity (the paper's Fig. 4 point).
+///   ignores the robot's velocity (the paper's Fig. 4 point). The timing's limits are those of the
+///   parameter `model` (isotropic, the default: Kinodynamic A*'s double integrator, |v| <= max_vel_x
+///   and |a_x|, |a_y| <= acc_lim_x; omni: the robot-frame limits, SpeedLimits::forModel), so that the
+///   baseline is timed under the same model as the front end it is compared with.
 ///
 /// Both kinds are held to the same hard constraint on the robot's centre (hardCostThreshold(),
 /// settings.hard_constraint), so that only the front end differs between them. When the robot's
@@ -23,6 +26,7 @@
 /// [m/s] (default 0.1) shape the goal region; `sample_period` [s] (default 0.05) the output.
 
 #include "kinonav/navigation/GlobalPlanner.h"
+#include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/robot/RobotModel.h"
 
 #include <map>
@@ -55,6 +59,7 @@ private:
   std::map<std::string, std::string> plannerParams_;  ///< the keys the planner itself declares
   double rho_ = 1.0, rhoC_ = 1.0;
   double goalTolerance_ = 0.1, goalVelocityTolerance_ = 0.1, samplePeriod_ = 0.05;
+  TimingModel timingModel_ = TimingModel::Isotropic;  ///< geometric planners: the timing's limit model
 };
 
 }  // namespace kinonav

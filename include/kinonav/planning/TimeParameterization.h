@@ -2,7 +2,8 @@
 /// \file
 /// Time parameterization of geometric (polyline) paths: corners blended with circular arcs, then a
 /// time-optimal trapezoidal speed profile along the blended path under speed, tangential
-/// acceleration, lateral (centripetal) acceleration and yaw-rate limits.
+/// acceleration, lateral (centripetal) acceleration, yaw-rate and (optionally) world-frame per-axis
+/// acceleration limits.
 
 #include "kinonav/robot/RobotModel.h"
 #include "kinonav/trajectory/Trajectory.h"
@@ -16,6 +17,20 @@
 
 namespace kinonav {
 
+/// The limit model a timing is held to, named as Kinodynamic A*'s planner parameter `model`, so
+/// that a geometric baseline can be timed under the same model as the front end it is compared with.
+enum class TimingModel {
+  /// The paper's front end: a world-frame double integrator, |v| <= max_vel_x and
+  /// |a_x|, |a_y| <= acc_lim_x per world axis (so up to sqrt(2) acc_lim_x on a diagonal).
+  Isotropic,
+  /// Robot-frame limits with the heading along the path: forward speed <= max_vel_x, tangential
+  /// (body x) acceleration <= acc_lim_x, centripetal (body y) <= acc_lim_y, yaw rate <= max_vel_theta.
+  Omni,
+};
+/// "isotropic" or "omni"; anything else is an InputError naming \p source, \p field and the value.
+TimingModel parseTimingModel(const std::string& name, const std::string& source, const std::string& field = "model");
+const char* toString(TimingModel model);
+
 /// Limits along the path. The heading follows the path tangent, so on an arc of radius r the
 /// centripetal acceleration is v²/r and the yaw rate v/r.
 struct SpeedLimits {
@@ -23,12 +38,26 @@ struct SpeedLimits {
   double max_acceleration = 0.0;          ///< tangential |dv/dt| [m/s²] > 0
   double max_lateral_acceleration = 0.0;  ///< centripetal v²/r [m/s²] > 0
   double max_yaw_rate = 0.0;              ///< v/r [rad/s]; 0 = no limit
+  /// World-frame bound on each axis of the whole acceleration (tangential + centripetal),
+  /// |a_x|, |a_y| <= this [m/s²]; 0 = none. With it a straight piece of direction d accelerates at
+  /// min(max_acceleration, this / max(|d_x|, |d_y|)), and an arc at the largest equal tangential and
+  /// centripetal budget q for which every combination (±q tangential, 0..q centripetal) stays in the
+  /// box at every heading the arc sweeps (at least this / sqrt(2)).
+  double max_axis_acceleration = 0.0;
 
   /// From a robot that faces along the path: max_speed = max_vel_x (capped by max_vel_trans when set),
   /// max_acceleration = acc_lim_x, lateral = acc_lim_y (acc_lim_x when the robot has no lateral axis),
   /// yaw rate = max_vel_theta when \p headingFollowsPath, else unlimited (an omnidirectional robot may
   /// translate without turning; the returned yaw still follows the tangent).
   static SpeedLimits fromRobot(const RobotModel& robot, bool headingFollowsPath = true);
+  /// TimingModel::Isotropic: max_speed = max_vel_x (the double integrator's speed bound, as
+  /// makeControlSetup), max_axis_acceleration = acc_lim_x, tangential and lateral at most
+  /// sqrt(2) acc_lim_x (the box's diagonal), no yaw-rate limit (the model has no heading).
+  static SpeedLimits isotropic(const RobotModel& robot);
+  /// Isotropic: isotropic(robot); Omni: fromRobot(robot, true). The yaw-acceleration limit
+  /// acc_lim_theta is not part of either: a line-and-arc path changes its curvature in steps, so
+  /// its yaw rate jumps at every arc end.
+  static SpeedLimits forModel(const RobotModel& robot, TimingModel model);
   /// Throws InputError naming \p source and the field when a limit is not a finite positive number.
   void validate(const std::string& source = "speed limits") const;
 };
@@ -44,9 +73,10 @@ struct TimeParameterizationOptions {
 /// A polyline made smooth (C¹: straight lines joined by tangent circular arcs) and timed with the
 /// fastest speed profile that respects the limits: on every piece the speed is capped (max_speed on
 /// lines; min(max_speed, √(a_lat·r), ω_max·r) on arcs of radius r); a forward and a backward pass
-/// over the piece boundaries give the boundary speeds, and each piece accelerates at
-/// max_acceleration, cruises at its cap and decelerates. Starts and ends at rest. Corners where the
-/// path reverses (turn of 180°) are passed at speed 0 and the heading flips there.
+/// over the piece boundaries give the boundary speeds, and each piece accelerates at its own
+/// tangential limit (max_acceleration, less under max_axis_acceleration), cruises at its cap and
+/// decelerates. Starts and ends at rest. Corners where the path reverses (turn of 180°) are passed
+/// at speed 0 and the heading flips there.
 class TimeParameterization {
 public:
   /// \p polyline: world-frame points (consecutive duplicates are ignored). Throws InputError on
@@ -74,6 +104,7 @@ public:
     double turn = 0.0;                                 ///< arc: signed sweep [rad] (+ = left)
     double length = 0.0;
     double speedCap = 0.0;
+    double acceleration = 0.0;  ///< tangential |dv/dt| used on this piece [m/s²]
     // Profile: v0 -> accelerate to vPeak -> cruise -> decelerate to v1.
     double v0 = 0.0, v1 = 0.0, vPeak = 0.0;
     double tAccel = 0.0, tCruise = 0.0, tDecel = 0.0;
