@@ -66,6 +66,14 @@ void expectRunFiles(const std::string& out, bool clockIsSimulated = true) {
   EXPECT_GT(j["total_time_s"].get<double>(), 0.0);
   EXPECT_GT(j["cycles"].size(), 20u);
   EXPECT_TRUE(j["timing"]["local_s"].contains("p95"));
+  // One entry per adopted global plan, the first made at t = 0 from the start (the promise a
+  // closed-loop benchmark compares the executed time with), then one per replan.
+  ASSERT_TRUE(j.contains("plans"));
+  ASSERT_EQ(j["plans"].size(), static_cast<std::size_t>(j["replans"].get<int>()) + 1);
+  const nlohmann::json& first = j["plans"].front();
+  EXPECT_NEAR(first["t"].get<double>(), 0.0, 1e-9);
+  EXPECT_GT(first["duration_s"].get<double>(), 2.5 / 0.75);  // 2.5 m from rest to rest at <= 0.75 m/s
+  EXPECT_GT(first["length_m"].get<double>(), 2.4);
   const Trajectory executed = Trajectory::readCsv(out + "/run.csv");
   ASSERT_GT(executed.size(), 100u);
   EXPECT_NEAR(executed.back().x, 4.5, 0.2);

@@ -89,6 +89,12 @@ nlohmann::json runJson(const ScenarioRun& run, const std::string& scenarioPath) 
                       {"band_duration_s", c.band_duration},
                       {"band_speed", c.band_speed}});
   j["cycles"] = cycles;
+  // Every adopted global plan: when it was made, how long it promises to take and how long it is.
+  nlohmann::json plans = nlohmann::json::array();
+  for (const Trajectory& plan : run.plans)
+    if (!plan.empty())
+      plans.push_back({{"t", plan.startTime()}, {"duration_s", plan.duration()}, {"length_m", plan.length()}});
+  j["plans"] = plans;
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : run.events) events.push_back({{"t", e.t}, {"kind", toString(e.kind)}, {"detail", e.detail}});
   j["events"] = events;
