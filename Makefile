@@ -5,8 +5,10 @@ BUILD_DIR ?= build
 BUILD_TYPE ?= RelWithDebInfo
 JOBS ?= $(shell nproc)
 CTEST_ARGS ?=
+# Debian's python3 has numpy and matplotlib (scripts/debian-packages.txt); a pyenv python may not.
+PYTHON ?= /usr/bin/python3
 
-.PHONY: all deps configure build test test-asan demo bench clean
+.PHONY: all deps configure build test test-asan demo bench bench-closed-loop clean
 
 all: build
 
@@ -34,6 +36,12 @@ demo: build
 bench: build
 	@cmake --build $(BUILD_DIR) --target bench_micro -j $(JOBS)
 	@./$(BUILD_DIR)/bench_micro
+
+# Closed loop on the real maps of ../shared/maps/ros (benchmarks/closed_loop.yaml, about 10-20 min):
+# writes benchmarks/results/closed_loop.md and its pictures; runs go to out/closed_loop/.
+bench-closed-loop: configure
+	@cmake --build $(BUILD_DIR) --target kinonav_cli -j $(JOBS)
+	@$(PYTHON) benchmarks/closed_loop.py --build $(BUILD_DIR)
 
 clean:
 	@rm -rf $(BUILD_DIR) build-asan

@@ -14,6 +14,9 @@ maps:
 problem:
   rho: 1.0        # time weight of eq. 5
   rho_c: 1.0      # soft collision weight of eq. 13
+  # The A* path is timed under Kinodynamic A*'s own (isotropic) limit model: |v| <= max_vel_x,
+  # |a_x|, |a_y| <= acc_lim_x per world axis. The omni comparison is benchmarks/table2_omni.yaml.
+  time_parameterization: {model: isotropic}
 queries:
   - {start: [2.0, 2.0, 0.785], goal: [17.0, 18.0, 0.785]}     # group 1
   - {start: [22.0, 2.0, 3.1416], goal: [12.0, 6.0, 3.1416]}   # group 2
