@@ -92,7 +92,8 @@ SimulationReport Simulation::run() {
     TrajectorySample estimate = toSample(odometry);
     estimate.t = t;
 
-    if (tick % ratio == 0 && !navigator_.arrived()) {
+    const bool cycled = tick % ratio == 0 && !navigator_.arrived();
+    if (cycled) {
       const auto cycleStart = std::chrono::steady_clock::now();
       const LaserScan scan = lidar_.scan(world_, odometry.x, odometry.y, odometry.yaw, t);
       scanS.push_back(secondsSince(cycleStart));
@@ -123,7 +124,9 @@ SimulationReport Simulation::run() {
     }
     if (collides) report.collision_time_s += dt;
     inCollision = collides;
-    minClearance = std::min(minClearance, collides ? 0.0 : world_.clearance(footprint, t, settings_.clearance_cap));
+    const double clearance = collides ? 0.0 : world_.clearance(footprint, t, settings_.clearance_cap);
+    minClearance = std::min(minClearance, clearance);
+    if (cycled) report.cycle_clearance_m.push_back(clearance);
     report.executed.append(estimate);
     if (std::isnan(arrivalTime) || t <= arrivalTime) {
       if (havePrevious) report.length_m += std::hypot(odometry.x - prevX, odometry.y - prevY);

@@ -68,6 +68,9 @@ struct SimulationReport {
   std::size_t zero_command_cycles = 0;   ///< local cycles that ended without a band (robot stopped)
   std::vector<double> goal_times;        ///< arrival time at each goal
   Trajectory executed;                   ///< the state at every command tick (world frame)
+  /// Footprint clearance to the true world at each local cycle (capped; 0 in contact), one per
+  /// Navigator::cycles() entry: where the time went near obstacles.
+  std::vector<double> cycle_clearance_m;
   SeriesSummary global_s, local_s, costmap_s, scan_s, check_s, cycle_s;  ///< compute per local cycle
   double cycle_period_s = 0.1;
   std::vector<SimulationFrame> frames;

@@ -79,7 +79,8 @@ nlohmann::json runJson(const ScenarioRun& run, const std::string& scenarioPath) 
                  {"scan_s", summaryJson(r.scan_s)},     {"check_s", summaryJson(r.check_s)},
                  {"cycle_s", summaryJson(r.cycle_s)}};
   nlohmann::json cycles = nlohmann::json::array();
-  for (const auto& c : run.cycles)
+  for (std::size_t i = 0; i < run.cycles.size(); ++i) {
+    const CycleRecord& c = run.cycles[i];
     cycles.push_back({{"t", c.t},
                       {"replanned", c.replanned},
                       {"global_s", c.global_s},
@@ -87,8 +88,19 @@ nlohmann::json runJson(const ScenarioRun& run, const std::string& scenarioPath) 
                       {"check_s", c.check_s},
                       {"commanding", c.commanding},
                       {"band_duration_s", c.band_duration},
-                      {"band_speed", c.band_speed}});
+                      {"band_speed", c.band_speed},
+                      {"clearance_m", number(i < r.cycle_clearance_m.size() ? r.cycle_clearance_m[i] : NAN)}});
+  }
   j["cycles"] = cycles;
+  // Every global plan adopted: when, how long it promised to take and how long it is.
+  nlohmann::json plans = nlohmann::json::array();
+  for (const Trajectory& p : run.plans) {
+    double length = 0.0;
+    for (std::size_t i = 1; i < p.size(); ++i)
+      length += std::hypot(p.samples()[i].x - p.samples()[i - 1].x, p.samples()[i].y - p.samples()[i - 1].y);
+    plans.push_back({{"t", p.empty() ? 0.0 : p.front().t}, {"duration_s", p.duration()}, {"length_m", length}});
+  }
+  j["plans"] = plans;
   nlohmann::json events = nlohmann::json::array();
   for (const auto& e : run.events) events.push_back({{"t", e.t}, {"kind", toString(e.kind)}, {"detail", e.detail}});
   j["events"] = events;
