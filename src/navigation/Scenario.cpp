@@ -273,7 +273,7 @@ Scenario Scenario::fromYaml(const std::string& path) {
 
   if (top.has("local_planner")) {
     const YamlFields l = top.child("local_planner");
-    l.rejectUnknownKeys({"kind", "horizon_distance", "horizon_time", "horizon_step", "time_budget", "controller"});
+    l.rejectUnknownKeys({"kind", "horizon_distance", "horizon_time", "horizon_step", "time_budget", "retime", "controller"});
     s.local.kind = l.optionalString("kind", s.local.kind);
     if (s.local.kind != "teb" && s.local.kind != "none")
       l.fail("kind", "expected 'teb' or 'none', got '" + s.local.kind + "'");
@@ -284,6 +284,7 @@ Scenario Scenario::fromYaml(const std::string& path) {
       l.fail("horizon_step", "must be at most horizon_distance (" + std::to_string(s.local.horizon_distance) +
                                  "), got " + std::to_string(s.local.horizon_step));
     s.local.time_budget = optionalPositive(l, "time_budget", s.local.time_budget);
+    s.local.retime = l.optionalBool("retime", s.local.retime);
     if (l.has("controller")) {
       const YamlFields c = l.child("controller");
       c.rejectUnknownKeys({"law", "lookahead", "k_position", "k_yaw"});

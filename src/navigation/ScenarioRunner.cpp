@@ -29,7 +29,7 @@ std::unique_ptr<GlobalPlanner> makeGlobalPlanner(const Scenario& scenario, const
 
 std::unique_ptr<LocalPlanner> makeLocalPlanner(const Scenario& scenario, const RobotModel& robot, bool realTime) {
   if (scenario.local.kind == "none") return std::make_unique<PlanFollower>(robot);
-  return std::make_unique<TebLocalPlanner>(robot, tebConfigOf(scenario, realTime));
+  return std::make_unique<TebLocalPlanner>(robot, tebConfigOf(scenario, realTime), 0.05, 1.5, 2.0, scenario.local.retime);
 }
 
 ScenarioRun runScenario(const Scenario& scenario, const ScenarioRunOptions& options) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 namespace kinonav {
@@ -41,13 +42,38 @@ bool TebLocalPlanner::hesitates(const Trajectory& band, const TrajectorySample& 
 }
 
 TebLocalPlanner::TebLocalPlanner(RobotModel robot, TebConfig config, double samplePeriod, double safetyHorizon,
-                                 double windowMargin)
+                                 double windowMargin, bool retime)
     : robot_(std::move(robot)),
       config_(config),
       samplePeriod_(samplePeriod),
       safetyHorizon_(safetyHorizon),
       windowMargin_(windowMargin),
+      retime_(retime),
       teb_(std::make_unique<TebOptimizer>(robot_, config_)) {}
+
+Trajectory TebLocalPlanner::retimedBand(const TrajectorySample& start, bool endsAtRest) const {
+  const TimedElasticBand& band = teb_->band();
+  if (band.segmentCount() == 0) return {};
+  std::vector<TimedElasticBand::Pose> poses;
+  for (std::size_t i = 0; i < band.poseCount(); ++i) poses.push_back(band.pose(i));
+  std::vector<double> dwells(band.segmentCount(), 0.0);
+  for (std::size_t i = 0; i < band.segmentCount(); ++i)
+    if (band.isDwell(i)) dwells[i] = band.dt(i);  // a dwell's time is the task's, not the limits'
+  // The measured start velocity in the first pose's frame (the robot's own heading).
+  const double c = std::cos(poses.front()[2]), sn = std::sin(poses.front()[2]);
+  const BodyVelocity startVelocity{c * start.vx + sn * start.vy, -sn * start.vx + c * start.vy, start.wz};
+  const std::optional<BodyVelocity> goal = endsAtRest ? std::optional<BodyVelocity>(BodyVelocity{}) : std::nullopt;
+  // The band's own poses (not a finer subdivision): its accelerations are measured between
+  // consecutive segments (eq. 23, velocities at mid-times), as the profile handed on moves.
+  const std::vector<double> dt = fastestIntervals(poses, teb_->limits(), startVelocity, goal, config_.dt_min, dwells);
+  TimedElasticBand timed = band;
+  for (std::size_t i = 0; i < timed.segmentCount(); ++i) timed.dt(i) = dt[i];
+  // The same measure the optimizer's result is held to (the TOPP's continuous model differs from it
+  // at the corners between segments).
+  slowDownToLimits(timed, teb_->limits(), startVelocity, BodyVelocity{}, !endsAtRest);
+  if (!(timed.duration() < band.duration() - 1e-6)) return {};
+  return BandProfile(timed, startVelocity, BodyVelocity{}, start.t, !endsAtRest).resampled(samplePeriod_);
+}
 
 std::string TebLocalPlanner::name() const { return std::string("teb_") + toString(teb_->model()); }
 
@@ -123,7 +149,8 @@ LocalPlanResult TebLocalPlanner::optimize(const LocalPlanRequest& r) {
     teb_->replan(reference, r.start, task);
     ++coldRestarts_;
   }
-  out.band = teb_->resampled(samplePeriod_);
+  if (retime_) out.band = retimedBand(r.start, r.ends_at_goal);
+  if (out.band.empty()) out.band = teb_->resampled(samplePeriod_);
   if (out.band.empty()) {
     out.message = "the optimizer returned no band";
     return out;

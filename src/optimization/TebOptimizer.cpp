@@ -454,16 +454,42 @@ Trajectory TebOptimizer::replan(const Trajectory& globalPlan, const TrajectorySa
     return optimize(fromRobot, task);
   }
 
-  // Warm: drop the poses the robot has passed, start at the robot, follow the new goal.
+  // Warm: drop the poses the robot has passed, start at the robot, follow the new goal. The robot
+  // lies somewhere on a segment of the previous band: that segment keeps only the part still ahead,
+  // and its interval shrinks with it. Keeping the whole interval for a shortened segment would slow
+  // the band's first segment far below the robot's speed, and stretching to the acceleration
+  // limits would then turn that into a stop of about a second (measured: bands whose first second
+  // moved 6 cm with the robot walking at 0.7 m/s, once every few cycles).
   std::size_t nearest = 0;
-  double best = std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity(), along = 0.0;
+  const Eigen::Vector2d robot(robotState.x, robotState.y);
   for (std::size_t i = 0; i + 1 < band_.poseCount(); ++i) {
-    const double d = std::hypot(band_.pose(i)[0] - robotState.x, band_.pose(i)[1] - robotState.y);
-    if (d < best) best = d, nearest = i;
+    if (band_.isDwell(i)) {  // a dwell's segment has no length to share: its poses only
+      const double d = (Eigen::Vector2d(band_.pose(i)[0], band_.pose(i)[1]) - robot).norm();
+      if (d < best) best = d, nearest = i, along = 0.0;
+      continue;
+    }
+    const Eigen::Vector2d a(band_.pose(i)[0], band_.pose(i)[1]), b(band_.pose(i + 1)[0], band_.pose(i + 1)[1]);
+    const Eigen::Vector2d ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double u = len2 > 0.0 ? std::clamp((robot - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double d = (a + u * ab - robot).norm();
+    if (d < best) best = d, nearest = i, along = u;
   }
   BandSeed seed;
   seed.band = band_;
   seed.band.pruneBefore(nearest);
+  if (seed.band.segmentCount() > 1 && !seed.band.isDwell(0)) {
+    // Keep the remaining fraction's time; a remainder too short to time (< dt_min) is dropped.
+    const double rest = (1.0 - along) * seed.band.dt(0);
+    if (rest < config_.dt_min && seed.band.fix(1) == PoseFix::Free && !seed.band.isDwell(1)) {
+      const double carried = rest;
+      seed.band.pruneBefore(1);
+      seed.band.dt(0) = std::max(seed.band.dt(0) + carried, config_.dt_min);
+    } else {
+      seed.band.dt(0) = std::max(rest, config_.dt_min);
+    }
+  }
   auto& first = seed.band.pose(0);
   first = {robotState.x, robotState.y, first[2] + angleDifference(robotState.yaw, first[2])};
   seed.band.setFix(0, PoseFix::Pose);

@@ -58,6 +58,9 @@ struct LocalPlannerSettings {
   /// moved to a full horizon ahead [m]; 0 = move it every cycle.
   double horizon_step = 5.0;
   double time_budget = 0.05;       ///< wall-clock budget of one TEB optimisation [s]
+  /// Time the band at the robot's limits along the optimizer's geometry (TebLocalPlanner); false
+  /// hands on the optimizer's own timing.
+  bool retime = true;
   TebSettings teb;
   ControllerSettings controller;
 };

@@ -11,6 +11,14 @@
 /// window_margin, rebuilt when the costmap changes or the band leaves it (its edge counts as an
 /// obstacle for the optimizer, so the margin keeps it beyond the obstacle terms' reach).
 ///
+/// Timing (retime, default on): the band handed on keeps the optimizer's geometry (poses and
+/// headings) but is timed afresh by the time-optimal parameterisation under the robot's limits
+/// (fastestIntervals, the measured start velocity, at rest at the goal, free at a horizon's end)
+/// whenever that is faster. The optimizer's own timing is a compromise of a few iterations
+/// warm-started from the previous band and the global plan's (slower) timing: measured, its first
+/// second moved at a median 0.36 m/s on the demo, the robot creeping in open space. Timing does not
+/// move a pose, so the clearance the optimizer found is kept.
+///
 /// Safety check: a band whose footprint (FootprintChecker, exact) collides with the costmap's
 /// obstacles within `safety_horizon` seconds is a failure (the navigator then stops the robot and
 /// the blocked plan is replanned); poses are only checked while the robot itself is clear, so a
@@ -29,7 +37,7 @@ namespace kinonav {
 class TebLocalPlanner : public LocalPlanner {
 public:
   TebLocalPlanner(RobotModel robot, TebConfig config, double samplePeriod = 0.05, double safetyHorizon = 1.5,
-                  double windowMargin = 2.0);
+                  double windowMargin = 2.0, bool retime = true);
 
   std::string name() const override;
   LocalPlanResult optimize(const LocalPlanRequest& request) override;
@@ -48,6 +56,10 @@ public:
   static constexpr double kHesitationWindow = 0.5;  ///< [s]
   static constexpr double kAtRestSpeed = 0.05;      ///< [m/s], [rad/s]
 
+  /// The optimizer's last band timed at the limits (see the file comment), sampled every sample
+  /// period from \p start; empty when the optimizer's own timing is as fast.
+  Trajectory retimedBand(const TrajectorySample& start, bool endsAtRest) const;
+
 private:
   /// A new optimizer (no warm start) on the current obstacle grid.
   void freshOptimizer();
@@ -57,6 +69,7 @@ private:
   double samplePeriod_;
   double safetyHorizon_;
   double windowMargin_;
+  bool retime_;
   std::unique_ptr<TebOptimizer> teb_;
   const Costmap* source_ = nullptr;                 ///< the costmap the window was cut from
   std::shared_ptr<const Costmap> window_;           ///< the local window the optimizer sees

@@ -54,6 +54,9 @@ public:
   const RobotModel& robot() const { return robot_; }
   const TebConfig& config() const { return config_; }
   TebModel model() const { return model_; }
+  /// The robot's limits shrunk by the penalty margin (0 lateral for the diff model): what the
+  /// initial timing uses.
+  const BandLimits& limits() const { return limits_; }
   /// The circles that stand for the footprint in the obstacle term (body frame).
   const std::vector<FootprintCircle>& footprintCircles() const { return circles_; }
 
