@@ -37,6 +37,9 @@ constexpr double kMaxStepRotation = 0.05;     // [rad]
 // (its primitives change acceleration every few tenths of a second) would make a body facing the
 // exact tangent stop at every jump (an instant change of yaw rate).
 constexpr double kTangentWindows[] = {0.5};
+// [m] of path over which the omni model's "face-blend" candidates turn into (and out of) the
+// direction of travel while walking.
+constexpr double kTurnBlends[] = {0.5, 1.5};
 
 double unwrapNear(double angle, double reference) { return reference + normalizeAngle(angle - reference); }
 
@@ -256,6 +259,26 @@ BandSeed BandInitializer::initialize(const Trajectory& input, const TebTask& tas
               }
             }
             candidates.push_back(std::move(c));
+            // Omni: turn while walking instead of on the spot - the heading blends from the start
+            // heading into the (smoothed) direction of travel over the first kTurnBlends metres of
+            // the leg, and out of it into the required end heading over the last ones (the robot
+            // side-steps while it turns). A 90-degree turn on the spot costs ~3.6 s at the Jueying's
+            // 0.7 rad/s and 0.52 rad/s^2, time in which it can already walk.
+            if (!omni || backwards || window <= 0.0) continue;
+            const double startOffset = angleDifference(heading, tangent[0]);
+            const double endOffset = endYaw ? angleDifference(*endYaw, tangent[m]) : 0.0;
+            for (const double blend : kTurnBlends) {
+              Candidate b{"face-blend-" + std::to_string(static_cast<int>(blend * 100)) + "cm", {}, {}, 0.0};
+              b.poses.push_back(pose(0, heading));
+              const double base = heading - startOffset;  // tangent[0] unwrapped near the heading
+              for (std::size_t j = 1; j <= m; ++j) {
+                const double fromStart = std::max(0.0, 1.0 - arc[j] / blend);
+                const double toEnd = std::max(0.0, 1.0 - (length - arc[j]) / blend);
+                b.poses.push_back(pose(j, base + (tangent[j] - tangent[0]) + startOffset * fromStart + endOffset * toEnd));
+                b.inputInterval.push_back(interval(j));
+              }
+              candidates.push_back(std::move(b));
+            }
           }
         }
       }
