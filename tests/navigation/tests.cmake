@@ -2,7 +2,7 @@
 # copies skip themselves unless KINONAV_LONG_TESTS is set, as it is for this entry.
 if(TARGET test_navigation)
   add_test(NAME navigation_long_scenarios
-    COMMAND test_navigation --gtest_filter=ScenarioRunnerLong.*
+    COMMAND test_navigation --gtest_filter=ScenarioRunnerLong.*:ClosedLoopSpeedLong.*
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(navigation_long_scenarios PROPERTIES
     LABELS "navigation;long" ENVIRONMENT KINONAV_LONG_TESTS=1 TIMEOUT 1200)

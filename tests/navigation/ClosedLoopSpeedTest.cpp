@@ -1,0 +1,84 @@
+// How fast the closed loop (Kinodynamic A* + TEB local planner + tracker + simulated quadruped, in
+// virtual time) walks, against its own first global plan and against the physical bound
+// L / v_max + v_max / a_max, with L the shortest collision-free route (issue 13). L is a lower
+// bound of the shortest route of the robot's centre on the true world (the centre's cell below the
+// inscribed cost, an 8-connected grid distance made a lower bound by GeodesicDistance), so the
+// ratios asserted here are never flattered by the estimate of L.
+
+#include "kinonav/navigation/ScenarioRunner.h"
+
+#include "kinonav/map/Costmap.h"
+#include "kinonav/map/MapIO.h"
+#include "kinonav/planning/GeodesicDistance.h"
+
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+using namespace kinonav;
+
+namespace {
+
+/// Lower bound of the shortest route from the scenario's start to its goal on the true world [m].
+double shortestRouteLowerBound(const ScenarioRun& run) {
+  const Costmap costmap(run.world.trueGrid(), run.robot);
+  GeodesicDistance geodesic(costmap, costs::kInscribed, costmap.resolution());
+  const NavigationGoal& goal = run.scenario.goals.back();
+  EXPECT_TRUE(geodesic.setGoal(goal.x, goal.y, run.scenario.start.x, run.scenario.start.y));
+  return geodesic.lowerBound(run.scenario.start.x, run.scenario.start.y);
+}
+
+double physicalBound(const ScenarioRun& run) {
+  return shortestRouteLowerBound(run) / run.robot.max_vel_x + run.robot.max_vel_x / run.robot.acc_lim_x;
+}
+
+ScenarioRun runBundled(const std::string& file) {
+  const Scenario scenario = Scenario::fromYaml(test::sourcePath(file));
+  ScenarioRunOptions options;
+  options.frame_period = 0.0;
+  return runScenario(scenario, options);
+}
+
+}  // namespace
+
+TEST(ClosedLoopSpeed, ShortestRouteLowerBoundOnAnEmptyMapIsTheStraightLine) {
+  // The bound's own check: 22 m apart on an empty map, the lower bound lies within the 8-connected
+  // grid's error (1 / 1.0824) and one cell diagonal below the straight line, never above it.
+  const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/empty_sideways.yaml"));
+  ScenarioRun run;
+  run.scenario = scenario;
+  run.robot = RobotModel::fromYaml(scenario.robot_path);
+  run.world = scenario.buildWorld(loadMap(scenario.map_path));
+  const double L = shortestRouteLowerBound(run);
+  const double straight = std::hypot(scenario.goals.back().x - scenario.start.x, scenario.goals.back().y - scenario.start.y);
+  EXPECT_LE(L, straight);
+  EXPECT_GE(L, straight / 1.0824 - 0.1);
+}
+
+TEST(ClosedLoopSpeed, SidewaysGoalOnAnEmptyMapKeepsItsPlansPromise) {
+  // Issue 13: the goal 22 m to the robot's right, start and goal facing +y. The loop must turn, walk
+  // forward at the limit and turn back within 1.2 x the duration of its own first global plan
+  // (measured before the fixes: 47.3 s for a 30.5 s plan, the band stalling for about a second every
+  // few cycles; now 36.6 s).
+  const ScenarioRun run = runBundled("scenarios/empty_sideways.yaml");
+  ASSERT_TRUE(run.report.arrived) << run.report.error;
+  EXPECT_EQ(run.report.collisions, 0u);
+  ASSERT_FALSE(run.plans.empty());
+  const double planned = run.plans.front().duration();
+  EXPECT_LE(run.report.total_time_s, 1.2 * planned + 1e-6) << "planned " << planned << " s";
+}
+
+TEST(ClosedLoopSpeedLong, DemoScenarioAgainstThePhysicalBound) {
+  if (!std::getenv("KINONAV_LONG_TESTS")) GTEST_SKIP() << "long (ctest -L long runs it)";
+  // scenarios/default.yaml (40 m through the polygon world, a box the map does not know, a walker).
+  // Issue 13's target is 1.3 x the bound; measured 2.03 x before the fixes of this test's commit
+  // and 1.73 x after them (96.5 s against 55.8 s): this asserts that level, not the target.
+  const ScenarioRun run = runBundled("scenarios/default.yaml");
+  ASSERT_TRUE(run.report.arrived) << run.report.error;
+  EXPECT_EQ(run.report.collisions, 0u);
+  const double bound = physicalBound(run);
+  EXPECT_LE(run.report.total_time_s / bound, 1.8) << run.report.total_time_s << " s against " << bound << " s";
+}
