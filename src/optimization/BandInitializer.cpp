@@ -185,6 +185,8 @@ BandSeed BandInitializer::initialize(const Trajectory& input, const TebTask& tas
       return Pose{points[A.index + j].p.x(), points[A.index + j].p.y(), theta};
     };
 
+    const bool dwellAtEnds = (A.via >= 0 && task.via_points[static_cast<std::size_t>(A.via)].dwell > 0.0) ||
+                             (B.via >= 0 && task.via_points[static_cast<std::size_t>(B.via)].dwell > 0.0);
     std::vector<Candidate> candidates;
     // Input headings.
     if (useInput || omni) {
@@ -263,8 +265,10 @@ BandSeed BandInitializer::initialize(const Trajectory& input, const TebTask& tas
             // heading into the (smoothed) direction of travel over the first kTurnBlends metres of
             // the leg, and out of it into the required end heading over the last ones (the robot
             // side-steps while it turns). A 90-degree turn on the spot costs ~3.6 s at the Jueying's
-            // 0.7 rad/s and 0.52 rad/s^2, time in which it can already walk.
-            if (!omni || backwards || window <= 0.0) continue;
+            // 0.7 rad/s and 0.52 rad/s^2, time in which it can already walk. Legs from or into a
+            // dwell (a pose to hold, as at the via points of paper Table III, where the omni model
+            // side-steps facing the object) keep the candidates above only.
+            if (!omni || backwards || window <= 0.0 || dwellAtEnds) continue;
             const double startOffset = angleDifference(heading, tangent[0]);
             const double endOffset = endYaw ? angleDifference(*endYaw, tangent[m]) : 0.0;
             for (const double blend : kTurnBlends) {
