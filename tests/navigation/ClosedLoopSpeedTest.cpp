@@ -74,11 +74,12 @@ TEST(ClosedLoopSpeed, SidewaysGoalOnAnEmptyMapKeepsItsPlansPromise) {
 TEST(ClosedLoopSpeedLong, DemoScenarioAgainstThePhysicalBound) {
   if (!std::getenv("KINONAV_LONG_TESTS")) GTEST_SKIP() << "long (ctest -L long runs it)";
   // scenarios/default.yaml (40 m through the polygon world, a box the map does not know, a walker).
-  // Issue 13's target is 1.3 x the bound; measured 2.03 x before the fixes of this test's commit
-  // and 1.73 x after them (96.5 s against 55.8 s): this asserts that level, not the target.
+  // Issue 13's target is 1.3 x the bound, not met yet: with this lower bound of L (36.0 m, a bound
+  // of 48.0 s) the run took 110.1 s = 2.29 x before the TEB warm-start fix and the band timed at
+  // the limits, 96.5 s = 2.01 x after them. This asserts that level, not the target.
   const ScenarioRun run = runBundled("scenarios/default.yaml");
   ASSERT_TRUE(run.report.arrived) << run.report.error;
   EXPECT_EQ(run.report.collisions, 0u);
   const double bound = physicalBound(run);
-  EXPECT_LE(run.report.total_time_s / bound, 1.8) << run.report.total_time_s << " s against " << bound << " s";
+  EXPECT_LE(run.report.total_time_s / bound, 2.1) << run.report.total_time_s << " s against " << bound << " s";
 }

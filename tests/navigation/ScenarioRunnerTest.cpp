@@ -147,8 +147,10 @@ TEST(ScenarioRunner, RobotStepsOutOfABlindWalkersLaneInsteadOfStoppingInIt) {
   // wait, replan and reach the goal untouched.
   // When the robot reaches the track depends on every planner detail, so the encounter is timed
   // here: a first run without the walker gives the crossing time t*, then the walker walks the
-  // track's direction at its speed (constant velocity) so that at t* it is 1.3 m short of the
-  // crossing, coming towards it, as in the scenario file when it was written.
+  // track's direction at its speed (constant velocity) so that at t* it is 1.0 m short of the
+  // crossing, coming towards it. (1.3 m when the loop walked slower; since the band is timed at the
+  // limits the robot crosses faster, and at 1.3 m or 1.6 m the walker passes behind it without an
+  // evasion being needed.)
   Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/walker_meets_robot.yaml"));
   ASSERT_EQ(scenario.moving_obstacles.size(), 1u);
   const MovingObstacle trackWalker = scenario.moving_obstacles[0];
@@ -180,7 +182,7 @@ TEST(ScenarioRunner, RobotStepsOutOfABlindWalkersLaneInsteadOfStoppingInIt) {
     crossing = p;
   }
   ASSERT_GT(tStar, 0.0) << "the robot's route no longer crosses the walker's track";
-  const Eigen::Vector2d atTStar = crossing - 1.3 * towardsE;
+  const Eigen::Vector2d atTStar = crossing - 1.0 * towardsE;
   scenario.moving_obstacles = {MovingObstacle::constantVelocity(trackWalker.name(), trackWalker.body(),
                                                                 atTStar - speed * tStar * towardsE, speed * towardsE)};
 
@@ -272,9 +274,9 @@ TEST(ScenarioRunnerLong, BundledDefaultScenarioSucceeds) {
   options.frame_period = 0.0;
   const ScenarioRun run = runScenario(scenario, options);
   expectArrivedCleanly(run);
-  // 40 m; measured 110.1 s with the walker at 0.4 m/s (109.4 s with one evasion before the
-  // Kinodynamic A* heuristic change of 12:05 UTC, which changed when the robot meets the walker).
-  EXPECT_LT(run.report.total_time_s, 130.0);
+  // 40 m; measured 96.5 s with the walker at 0.4 m/s (110.1 s before the TEB warm-start interval
+  // fix and the band timed at the limits; see ClosedLoopSpeedLong for the ratio to the bound).
+  EXPECT_LT(run.report.total_time_s, 110.0);
 }
 
 TEST(ScenarioRunner, LocalPlannerExceptionStopsTheRobotAndIsReported) {
