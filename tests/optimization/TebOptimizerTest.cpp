@@ -255,6 +255,32 @@ TEST(TebOptimizer, WarmStartPrunesThePassedPart) {
   EXPECT_NEAR(teb.band().pose(teb.band().poseCount() - 1)[1], 4.0, 1e-9);
 }
 
+// Warm start from a robot cruising along the band, at many points between its poses: the kept band
+// must go on at about the robot's speed. (The segment the robot stands on keeps only the remaining
+// part of its interval; with its whole interval that segment's velocity fell with the robot's
+// position on it, and the stretch to the acceleration limits turned that into a near stop.)
+TEST(TebOptimizer, WarmStartFromACruisingRobotKeepsItsSpeed) {
+  const RobotModel robot = jueyingMini();
+  const Trajectory plan = timeFeasibly(straightPoses(0, 0, 12, 0, 0), robot);
+  TebOptimizer reference(robot);
+  const Trajectory first = reference.optimize(plan);
+  int checked = 0;
+  for (double t = 2.0; t <= 5.0 + 1e-9; t += 0.07) {
+    const TrajectorySample state = first.sampleAt(first.startTime() + t);
+    const double speed = std::hypot(state.vx, state.vy);
+    if (speed < 0.9 * robot.max_vel_x) continue;  // cruising only
+    TebOptimizer teb(robot);
+    teb.optimize(plan);
+    const Trajectory warm = teb.replan(plan, state);
+    ASSERT_TRUE(teb.lastReplanWasWarm());
+    const TrajectorySample ahead = warm.sampleAt(state.t + 0.5);
+    const double moved = std::hypot(ahead.x - state.x, ahead.y - state.y);
+    EXPECT_GE(moved / 0.5, 0.8 * speed) << "t = " << t << ", robot at x = " << state.x << "\n" << teb.report().summary();
+    ++checked;
+  }
+  EXPECT_GE(checked, 20);
+}
+
 // A horizon ends moving: with free_goal_velocity nothing is imposed there, otherwise the input's last
 // velocity is the goal velocity (here 0.5 m/s forward, within the limits either way).
 TEST(TebOptimizer, FreeGoalVelocityForAHorizon) {
