@@ -3,6 +3,7 @@
 //   ./build/bench_micro --benchmark_filter=Obvp
 //   ./build/bench_micro --benchmark_filter=KinodynamicAStarExpansion
 //   ./build/bench_micro --benchmark_filter=KinodynamicAStarMaps
+//   ./build/bench_micro --benchmark_filter=KinodynamicAStarOmniMaps   (the omni planning model)
 // The map runs use makeControlSetup (jueying_mini, default costmap) exactly as `kinonav plan` does;
 // KA_PARAMS="key=value,..." sets further planner parameters (e.g. KA_PARAMS=tau=0.6,shot_distance=5).
 #include "kinonav/map/Costmap.h"
@@ -139,7 +140,9 @@ const MapFixture* mapFixture(int index) {
 
 // ---- Planning time on real maps: each benchmark iteration plans all pairs. ----
 
-void BM_KinodynamicAStarMaps(benchmark::State& state) {
+/// Plans every pair of a map with the given planning model; omni queries get seeded random start
+/// and goal yaws (the isotropic model plans position only).
+void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const MapFixture* f = mapFixture(static_cast<int>(state.range(0)));
   if (f == nullptr) {
@@ -148,7 +151,9 @@ void BM_KinodynamicAStarMaps(benchmark::State& state) {
   }
   const double lambda = state.range(1) / 10.0;
   const double timeLimit = 1.0;
-  const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, {});
+  kinonav::ControlSetupParams params;
+  params.model = model;
+  const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, params);
   auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
   planner->setLambdaHeuristic(lambda);
   setup.configure(*planner);
@@ -176,8 +181,14 @@ void BM_KinodynamicAStarMaps(benchmark::State& state) {
     durations.clear();
     costs.clear();
     solved = 0;
+    std::mt19937 yawRng(7);
+    std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
     for (const auto& p : f->pairs) {
-      setup.setStartAndGoal(p[0], p[1], 0.0, 0.0, p[2], p[3]);
+      kinonav::ControlQuery query;
+      query.start_x = p[0], query.start_y = p[1], query.goal_x = p[2], query.goal_y = p[3];
+      query.start_yaw = yaw(yawRng);
+      query.goal_yaw = yaw(yawRng);
+      setup.setQuery(query);
       setup.simple->getProblemDefinition()->clearSolutionPaths();
       planner->clear();
       const auto t0 = std::chrono::steady_clock::now();
@@ -211,8 +222,16 @@ void BM_KinodynamicAStarMaps(benchmark::State& state) {
   state.counters["median_duration_s"] = quantile(durations, 0.5);
   // g of the solution: effort + rho T + rho_c soft cost (eq. 8, 19), to compare solution quality.
   state.counters["median_cost"] = quantile(costs, 0.5);
-  state.SetLabel(f->name + " lambda " + std::to_string(lambda).substr(0, 3));
+  state.SetLabel(f->name + " lambda " + std::to_string(lambda).substr(0, 3) + " " + kinonav::toString(model));
 }
+
+void BM_KinodynamicAStarMaps(benchmark::State& state) { planMaps(state, kinonav::PlanningModel::Isotropic); }
+void BM_KinodynamicAStarOmniMaps(benchmark::State& state) { planMaps(state, kinonav::PlanningModel::Omni); }
+BENCHMARK(BM_KinodynamicAStarOmniMaps)
+    ->ArgsProduct({{0, 1, 2}, {15, 20, 30}})
+    ->ArgNames({"map", "lambda_x10"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_KinodynamicAStarMaps)
     ->ArgsProduct({{0, 1, 2}, {15, 20, 30}})
     ->ArgNames({"map", "lambda_x10"})

@@ -21,8 +21,9 @@ DoubleIntegratorValidityChecker::DoubleIntegratorValidityChecker(const ompl::bas
     : ompl::base::StateValidityChecker(si), costmap_(std::move(costmap)), options_(options) {
   if (!si) throw std::invalid_argument("DoubleIntegratorValidityChecker: no space information");
   const auto* space = dynamic_cast<const ompl::base::RealVectorStateSpace*>(si->getStateSpace().get());
-  if (!space || space->getDimension() != 4)
-    throw std::invalid_argument("DoubleIntegratorValidityChecker: needs a 4-D RealVectorStateSpace (x, y, vx, vy), got '" +
+  if (!space || (space->getDimension() != 4 && space->getDimension() != 6))
+    throw std::invalid_argument("DoubleIntegratorValidityChecker: needs a 4-D RealVectorStateSpace (x, y, vx, vy) or "
+                                "the 6-D omni one (x, y, yaw, vx, vy, wz), got '" +
                                 si->getStateSpace()->getName() + "' of dimension " +
                                 std::to_string(si->getStateSpace()->getDimension()));
   if (!costmap_) throw std::invalid_argument("DoubleIntegratorValidityChecker: no costmap");
@@ -65,7 +66,8 @@ double DoubleIntegratorValidityChecker::clearRadius(double x, double y) const {
 bool DoubleIntegratorValidityChecker::isValid(const ompl::base::State* state) const {
   if (!si_->satisfiesBounds(state)) return false;
   const double* v = values(state);
-  return positionAndSpeedValid(v[0], v[1], v[2], v[3]);
+  const unsigned int n = si_->getStateDimension() / 2;  // velocities start at n
+  return positionAndSpeedValid(v[0], v[1], v[n], v[n + 1]);
 }
 
 bool DoubleIntegratorValidityChecker::isValid(const ompl::base::State* state, double& dist) const {

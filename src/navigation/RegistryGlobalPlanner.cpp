@@ -99,6 +99,11 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
   goalTolerance_ = takeNumber(params, "goal_position_tolerance", goalTolerance_, true, source, settings_.name);
   goalVelocityTolerance_ = takeNumber(params, "goal_velocity_tolerance", goalVelocityTolerance_, true, source, settings_.name);
   samplePeriod_ = takeNumber(params, "sample_period", samplePeriod_, true, source, settings_.name);
+  // The planning model selects the control problem: omni (the robot's body-frame limits) for
+  // Kinodynamic A* unless the scenario names "model: isotropic".
+  if (control_)
+    model_ = takePlanningModel(params, settings_.name == "kinodynamic_astar" ? PlanningModel::Omni : PlanningModel::Isotropic,
+                               source + ": planner.params");
   // rho / rho_c shape the control problem's objective; keep them for the planner only if it declares them.
   std::map<std::string, std::string> probe = params;
   rho_ = takeNumber(probe, "rho", rho_, true, source, settings_.name);
@@ -107,6 +112,7 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
     ob::PlannerPtr planner;
     if (control_) {
       ControlSetupParams csp;
+      csp.model = model_;
       csp.rho = rho_;
       csp.rho_c = rhoC_;
       const ControlSetup setup = makeControlSetup(emptyCostmap(robot_), robot_, csp);
@@ -120,6 +126,7 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
     // Let the registry reject unknown keys and bad values now, naming the planner.
     if (control_) {
       ControlSetupParams csp;
+      csp.model = model_;
       csp.rho = rho_;
       csp.rho_c = rhoC_;
       const ControlSetup setup = makeControlSetup(emptyCostmap(robot_), robot_, csp);
@@ -170,19 +177,33 @@ GlobalPlanResult RegistryGlobalPlanner::plan(const GlobalPlanRequest& request) {
 GlobalPlanResult RegistryGlobalPlanner::planControl(const GlobalPlanRequest& r, std::uint8_t threshold) {
   GlobalPlanResult out;
   ControlSetupParams csp;
+  csp.model = model_;
   csp.rho = rho_;
   csp.rho_c = rhoC_;
   csp.cost_threshold = threshold;
   const ControlSetup setup = makeControlSetup(r.costmap, robot_, csp);
-  setup.setStartAndGoal(r.start.x, r.start.y, r.start.vx, r.start.vy, r.goal.x, r.goal.y, goalTolerance_,
-                        goalVelocityTolerance_, "navigation state");
+  ControlQuery query;
+  query.start_x = r.start.x, query.start_y = r.start.y, query.start_yaw = r.start.yaw;
+  query.start_vx = r.start.vx, query.start_vy = r.start.vy, query.start_wz = r.start.wz;
+  query.goal_x = r.goal.x, query.goal_y = r.goal.y, query.goal_yaw = r.goal.yaw;
+  query.position_tolerance = goalTolerance_;
+  query.velocity_tolerance = goalVelocityTolerance_;
+  setup.setQuery(query, "navigation state");
   // As `kinonav plan` does: the setup configures Kinodynamic A* first (speed bound, collision
   // resolution), then the scenario's parameters may override it.
   const ob::PlannerPtr planner = PlannerRegistry::instance().allocate(settings_.name, setup.simple->getSpaceInformation());
   auto* kastar = dynamic_cast<KinodynamicAStar*>(planner.get());
   if (kastar) setup.configure(*kastar);
   PlannerRegistry::applyParameters(*planner, plannerParams_, settings_.name);
-  if (kastar) kastar->setStartAcceleration({r.start.ax, r.start.ay});  // join the executed motion without a jump
+  // Join the executed motion without an acceleration jump: the world-frame acceleration, or for the
+  // omni model its body-frame form u = R^T a - wz S v_b (OmniMotion; yaw acceleration 0).
+  if (kastar && model_ == PlanningModel::Isotropic) kastar->setStartAcceleration({r.start.ax, r.start.ay});
+  if (kastar && model_ == PlanningModel::Omni) {
+    const double c = std::cos(r.start.yaw), s = std::sin(r.start.yaw);
+    const double vbx = c * r.start.vx + s * r.start.vy, vby = -s * r.start.vx + c * r.start.vy;
+    const double abx = c * r.start.ax + s * r.start.ay, aby = -s * r.start.ax + c * r.start.ay;
+    kastar->setStartAcceleration({abx + r.start.wz * vby, aby - r.start.wz * vbx, 0.0});
+  }
   setup.simple->setPlanner(planner);
   const ob::PlannerStatus status = setup.simple->solve(r.time_limit);
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {

@@ -5,6 +5,9 @@
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
 #include "kinonav/planning/KinodynamicObjective.h"
 #include "kinonav/planning/Obvp.h"
+#include "kinonav/planning/OmniMotion.h"
+#include "kinonav/planning/OmniPropagator.h"
+#include "kinonav/planning/PrimitiveLattice.h"
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -104,6 +107,10 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
                      &KinodynamicAStar::getSoftCostHeuristic, "0,1");
   declareParam<double>("obstacle_heuristic_resolution", this, &KinodynamicAStar::setObstacleHeuristicResolution,
                        &KinodynamicAStar::getObstacleHeuristicResolution, "0.05:0.05:2.0");
+  declareParam<std::string>("model", this, &KinodynamicAStar::setModel, &KinodynamicAStar::getModel,
+                            "auto,isotropic,omni");
+  declareParam<double>("yaw_resolution", this, &KinodynamicAStar::setYawResolution,
+                       &KinodynamicAStar::getYawResolution, "0.05:0.05:3.14");
 
   addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(stats_.expansions); });
   addPlannerProgressProperty("generated nodes INTEGER", [this] { return std::to_string(stats_.generated); });
@@ -149,6 +156,12 @@ void KinodynamicAStar::setObstacleHeuristicResolution(double r) {
   requirePositive(r, "obstacle_heuristic_resolution");
   obstacleHeuristicResolution_ = r;
 }
+void KinodynamicAStar::setModel(const std::string& model) {
+  if (model != "auto" && model != "isotropic" && model != "omni")
+    throw std::invalid_argument("KinodynamicAStar: model must be auto, isotropic or omni, got '" + model + "'");
+  model_ = model;
+}
+void KinodynamicAStar::setYawResolution(double r) { requirePositive(r, "yaw_resolution"); yawResolution_ = r; }
 void KinodynamicAStar::setStartAcceleration(const std::vector<double>& a) {
   for (double x : a)
     if (!std::isfinite(x)) throw std::invalid_argument("KinodynamicAStar: start acceleration must be finite");
@@ -226,7 +239,8 @@ void KinodynamicAStar::prepareProblem() {
                 effTau_, stepSize_);
   clearanceChecker_ = nullptr;
   if (const auto* checker = si_->getStateValidityChecker().get();
-      checker != nullptr && n_ == 2 && typeid(*checker) == typeid(DoubleIntegratorValidityChecker))
+      checker != nullptr && (n_ == 2 || omniPropagatorOf(*siC_) != nullptr) &&
+      typeid(*checker) == typeid(DoubleIntegratorValidityChecker))
     clearanceChecker_ = static_cast<const DoubleIntegratorValidityChecker*>(checker);
   // The total speed bound: ours, else the one kinonav's validity checker enforces.
   effMaxSpeed_ = maxSpeed_;
@@ -248,28 +262,8 @@ void KinodynamicAStar::prepareProblem() {
   // Acceleration lattice (eq. 6): mu steps on each side of 0 per axis.
   std::vector<std::vector<double>> axis(n_);
   latticeStep_.assign(n_, 0.0);
-  for (unsigned int i = 0; i < n_; ++i) {
-    const double lo = uLow_[i], hi = uHigh_[i];
-    if (lo <= 0.0 && hi >= 0.0) {
-      for (unsigned int k = mu_; k >= 1; --k) axis[i].push_back(lo * k / mu_);
-      axis[i].push_back(0.0);
-      for (unsigned int k = 1; k <= mu_; ++k) axis[i].push_back(hi * k / mu_);
-      latticeStep_[i] = std::max(-lo, hi) / mu_;
-    } else {
-      for (unsigned int k = 0; k <= 2 * mu_; ++k) axis[i].push_back(lo + (hi - lo) * k / (2.0 * mu_));
-      latticeStep_[i] = (hi - lo) / (2.0 * mu_);
-    }
-    // Collapse duplicates (a zero-width axis).
-    axis[i].erase(std::unique(axis[i].begin(), axis[i].end()), axis[i].end());
-  }
-  primitives_.clear();
-  std::vector<std::size_t> digit(n_, 0);
-  while (true) {
-    for (unsigned int i = 0; i < n_; ++i) primitives_.push_back(axis[i][digit[i]]);
-    unsigned int i = 0;
-    while (i < n_ && ++digit[i] == axis[i].size()) digit[i++] = 0;
-    if (i == n_) break;
-  }
+  for (unsigned int i = 0; i < n_; ++i) axis[i] = latticeAxis(uLow_[i], uHigh_[i], mu_, latticeStep_[i]);
+  primitives_ = latticeProduct(axis);
 
   // Velocity cells: by default one lattice step of velocity change (u_max / mu * tau), so that a
   // node at rest and one that has just accelerated do not compete for the same cell. Cells by
@@ -313,6 +307,7 @@ void KinodynamicAStar::prepareProblem() {
       targets_.push_back(std::move(t));
     }
   }
+  prepareOmni();
 }
 
 bool KinodynamicAStar::positionInBounds(const double* x) const {
@@ -362,6 +357,7 @@ bool KinodynamicAStar::isValidState(const double* x) {
 }
 
 bool KinodynamicAStar::cellKey(const double* x, std::uint64_t& key) const {
+  if (omni_ != nullptr) return omniCellKey(x, key);
   // Truncation is floor for the non-negative offsets (libm's floor is a call on plain x86-64).
   key = 0;
   std::uint64_t mult = 1;
@@ -404,6 +400,7 @@ double KinodynamicAStar::heuristic(const double* x) {
     timeAndSoft = softGeodesic_->lowerBound(x[0], x[1]);
     if (timeAndSoft == GeodesicDistance::kUnreachable) return std::numeric_limits<double>::infinity();
   }
+  if (omni_ != nullptr) return omniHeuristic(x, tGeo, timeAndSoft);
   double best = std::numeric_limits<double>::infinity();
   for (const GoalTarget& t : targets_) {
     const double* g = t.state.data();
@@ -491,6 +488,7 @@ bool KinodynamicAStar::popOpen(std::uint32_t& node) {
 
 bool KinodynamicAStar::checkMotion(const double* from, const double* u, double duration, double* end,
                                    double& cost) {
+  if (omni_ != nullptr) return omniCheckMotion(from, u, duration, end, cost);
   // Effort and time first (cheap); collision, then the soft cost of what is valid.
   double u2 = 0.0;
   for (unsigned int i = 0; i < n_; ++i) u2 += u[i] * u[i];
@@ -547,21 +545,30 @@ void KinodynamicAStar::tryPrimitive(std::uint32_t parent, const double* u, doubl
 
   std::uint32_t existing = kNone;
   std::uint64_t key = 0;
-  if (closedForm_) {
+  const bool exactEnd = closedForm_ || omni_ != nullptr;
+  if (exactEnd) {
     // Cheap rejections before any validity check: closed or cheaper cell.
-    DoubleIntegratorPropagator::integrate(from, u, duration, n_, end);
+    if (omni_ != nullptr)
+      OmniMotion::integrate(from, u, duration, end);
+    else
+      DoubleIntegratorPropagator::integrate(from, u, duration, n_, end);
     if (!cellKey(end, key)) return;
     existing = cells_.find(key);
     if (existing != kNone) {
       if (nodes_[existing].closed) return;
-      double u2 = 0.0;
-      for (unsigned int i = 0; i < n_; ++i) u2 += u[i] * u[i];
-      if (g0 + (u2 + effRho_) * duration >= nodes_[existing].g) return;  // soft cost only adds
+      double effort = 0.0;
+      if (omni_ != nullptr) {
+        effort = OmniMotion::effort(from, u, duration);
+      } else {
+        for (unsigned int i = 0; i < n_; ++i) effort += u[i] * u[i];
+        effort *= duration;
+      }
+      if (g0 + effort + effRho_ * duration >= nodes_[existing].g) return;  // soft cost only adds
     }
   }
   double cost = 0.0;
   if (!checkMotion(from, u, duration, end, cost)) return;
-  if (!closedForm_) {
+  if (!exactEnd) {
     if (!cellKey(end, key)) return;
     existing = cells_.find(key);
     if (existing != kNone && nodes_[existing].closed) return;
@@ -622,6 +629,10 @@ void KinodynamicAStar::expand(std::uint32_t node) {
 }
 
 void KinodynamicAStar::tryShot(std::uint32_t node) {
+  if (omni_ != nullptr) {
+    omniTryShot(node);
+    return;
+  }
   double from[2 * kMaxDim];
   std::copy(stateOf(node), stateOf(node) + 2 * n_, from);
   for (const GoalTarget& t : targets_) {
@@ -682,24 +693,29 @@ void KinodynamicAStar::tryShot(std::uint32_t node) {
     bool satisfied = false;
     const double dist = goalDistance(cur, satisfied);
     if (!satisfied) continue;  // e.g. a user's propagator that is not an exact double integrator
-    ++stats_.shotsValid;
-    std::uint32_t parent = node;
-    double gAcc = nodes_[node].g;
-    const std::size_t count = pieces.size() / (stride_ + 1);
-    for (std::size_t k = 0; k < count; ++k) {
-      const double* rec = &pieces[k * (stride_ + 1)];
-      gAcc += rec[stride_];
-      parent = addNode(rec, rec + 2 * n_, piece, parent, gAcc,
-                       k + 1 == count ? NodeKind::ShotEnd : NodeKind::ShotPiece);
-    }
-    nodes_[parent].h = 0.0;
-    pushOpen(parent);
-    if (closest_ == kNone || dist < closestDistance_) {
-      closest_ = parent;
-      closestDistance_ = dist;
-    }
-    if (bestShotEnd_ == kNone || gAcc < nodes_[bestShotEnd_].g) bestShotEnd_ = parent;
+    addShot(node, pieces, piece, dist);
   }
+}
+
+void KinodynamicAStar::addShot(std::uint32_t node, const std::vector<double>& pieces, double pieceDuration,
+                               double distance) {
+  ++stats_.shotsValid;
+  std::uint32_t parent = node;
+  double gAcc = nodes_[node].g;
+  const std::size_t count = pieces.size() / (stride_ + 1);
+  for (std::size_t k = 0; k < count; ++k) {
+    const double* rec = &pieces[k * (stride_ + 1)];
+    gAcc += rec[stride_];
+    parent = addNode(rec, rec + 2 * n_, pieceDuration, parent, gAcc,
+                     k + 1 == count ? NodeKind::ShotEnd : NodeKind::ShotPiece);
+  }
+  nodes_[parent].h = 0.0;
+  pushOpen(parent);
+  if (closest_ == kNone || distance < closestDistance_) {
+    closest_ = parent;
+    closestDistance_ = distance;
+  }
+  if (bestShotEnd_ == kNone || gAcc < nodes_[bestShotEnd_].g) bestShotEnd_ = parent;
 }
 
 ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -733,7 +749,7 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   // Obstacle-aware heuristic: a lazily searched coarse grid from the goal towards the first start.
   geodesic_.reset();
   softGeodesic_.reset();
-  if (obstacleHeuristic_ && n_ == 2 && targets_.size() == 1 && pdef_->getStartStateCount() > 0)
+  if (obstacleHeuristic_ && (n_ == 2 || omni_ != nullptr) && targets_.size() == 1 && pdef_->getStartStateCount() > 0)
     if (const auto* checker =
             dynamic_cast<const DoubleIntegratorValidityChecker*>(si_->getStateValidityChecker().get())) {
       geodesicSpeed_ = effMaxSpeed_ > 0.0 ? effMaxSpeed_ : speedCapNorm_;

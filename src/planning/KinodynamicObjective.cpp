@@ -1,5 +1,7 @@
 #include "kinonav/planning/KinodynamicObjective.h"
 
+#include "kinonav/planning/OmniMotion.h"
+
 #include "kinonav/planning/Obvp.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -74,6 +76,33 @@ double KinodynamicObjective::softCost(const double* p0, const double* v0, const 
     sum += w * costmap_->softCost(px, py) * std::sqrt(vx * vx + vy * vy);  // eq. 18: F(p_i) |v_i| dt
   }
   return sum * dt;
+}
+
+double KinodynamicObjective::omniSoftCost(const double* x, const double* u, double tau) const {
+  if (!costmap_ || !(tau > 0.0)) return 0.0;
+  double end[6];
+  OmniMotion::integrate(x, u, tau, end);
+  // |v| = |v_b| is affine in t: the larger end speed bounds it, as for the double integrator.
+  const double vmax = std::max(planarSpeed(x + 3), planarSpeed(end + 3));
+  if (costmap_->grid().containsPoint(x[0], x[1]) &&
+      costmap_->distance(x[0], x[1]) > costmap_->l2() + std::sqrt(2.0) * vmax * tau + 1e-3 * costmap_->resolution())
+    return 0.0;
+  const int Ic = std::max(2, static_cast<int>(std::ceil(vmax * tau / costmap_->resolution())) + 1);  // eq. 17
+  const double dt = tau / (Ic - 1);
+  double s[6];
+  std::copy(x, x + 6, s);
+  double sum = 0.5 * costmap_->softCost(s[0], s[1]) * planarSpeed(s + 3);
+  for (int i = 1; i < Ic; ++i) {
+    OmniMotion::integrate(s, u, dt, s);
+    sum += (i + 1 == Ic ? 0.5 : 1.0) * costmap_->softCost(s[0], s[1]) * planarSpeed(s + 3);  // eq. 18
+  }
+  return sum * dt;
+}
+
+double KinodynamicObjective::omniPrimitiveCost(const double* x, const double* u, double tau) const {
+  double c = OmniMotion::effort(x, u, tau) + rho_ * tau;
+  if (hasSoftCost()) c += rhoC_ * omniSoftCost(x, u, tau);
+  return c;
 }
 
 double KinodynamicObjective::primitiveCost(const double* p0, const double* v0, const double* u, double tau) const {

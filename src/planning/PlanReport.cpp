@@ -3,6 +3,7 @@
 #include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/planning/GridAStar.h"
 #include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/OmniMotion.h"
 #include "kinonav/planning/TrajectoryConversion.h"
 #include "kinonav/planning/TrajectoryMetrics.h"
 
@@ -95,6 +96,7 @@ PlanReport makePlanReport(const ControlSetup& setup, ob::PlannerStatus status, d
   setStatus(r, status, ss.haveSolutionPath(), ss.getPlanner());
   const bool haveSolution = r.solved();
 
+  const bool omni = setup.model == PlanningModel::Omni;
   // The search tree (and its size) from the planner's data.
   if (ss.getPlanner()) {
     oc::PlannerData data(ss.getSpaceInformation());
@@ -116,7 +118,13 @@ PlanReport makePlanReport(const ControlSetup& setup, ob::PlannerStatus status, d
           const int k = std::max(2, static_cast<int>(std::ceil(d / 0.1)) + 1);
           for (int s = 0; s < k; ++s) {
             const double t = d * s / (k - 1);
-            curve.emplace_back(from[0] + from[2] * t + 0.5 * u[0] * t * t, from[1] + from[3] * t + 0.5 * u[1] * t * t);
+            if (omni) {
+              double y[6];
+              OmniMotion::integrate(from, u, t, y);
+              curve.emplace_back(y[0], y[1]);
+            } else {
+              curve.emplace_back(from[0] + from[2] * t + 0.5 * u[0] * t * t, from[1] + from[3] * t + 0.5 * u[1] * t * t);
+            }
           }
         } else {
           curve = {Eigen::Vector2d(from[0], from[1]), Eigen::Vector2d(to[0], to[1])};
@@ -155,7 +163,8 @@ PlanReport makePlanReport(const ControlSetup& setup, ob::PlannerStatus status, d
   for (std::size_t k = 0; k < path.getControlCount(); ++k) {
     const double* x = stateValues(path.getState(k));
     const double* u = controlValues(path.getControl(k));
-    r.cost += setup.objective->primitiveCost(x, x + 2, u, path.getControlDuration(k));
+    r.cost += omni ? setup.objective->omniPrimitiveCost(x, u, path.getControlDuration(k))
+                   : setup.objective->primitiveCost(x, x + 2, u, path.getControlDuration(k));
   }
   // Length and clearance from ~1 cm samples.
   const double fineDt = setup.max_speed > 0.0 ? 0.01 / setup.max_speed : 0.01;

@@ -1,5 +1,7 @@
 #include "kinonav/planning/TrajectoryConversion.h"
 
+#include "kinonav/planning/OmniPropagator.h"
+
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
@@ -19,11 +21,37 @@ const double* controlValues(const oc::Control* c) {
 unsigned int halfDim(const oc::PathControl& path) {
   return path.getSpaceInformation()->getStateDimension() / 2;
 }
+bool isOmni(const oc::PathControl& path) {
+  const auto* si = dynamic_cast<const oc::SpaceInformation*>(path.getSpaceInformation().get());
+  return si != nullptr && omniPropagatorOf(*si) != nullptr;
+}
+
+/// The omni model's sample at \p s into a control held from state \p x (OmniMotion's exact form).
+TrajectorySample omniSample(double t, const double* x, const double* u, double s) {
+  double y[6];
+  OmniMotion::integrate(x, u, s, y);
+  TrajectorySample out;
+  out.t = t;
+  out.x = y[0];
+  out.y = y[1];
+  out.yaw = y[2];
+  out.vx = y[3];
+  out.vy = y[4];
+  out.wz = y[5];
+  OmniMotion::worldAcceleration(y, u, out.ax, out.ay);
+  return out;
+}
 }  // namespace
 
 double controlEffort(const oc::PathControl& path) {
   const unsigned int n = halfDim(path);
   double J = 0.0;
+  if (isOmni(path)) {
+    for (std::size_t k = 0; k < path.getControlCount(); ++k)
+      J += OmniMotion::effort(stateValues(path.getState(k)), controlValues(path.getControl(k)),
+                              path.getControlDuration(k));
+    return J;
+  }
   for (std::size_t k = 0; k < path.getControlCount(); ++k) {
     const double* u = controlValues(path.getControl(k));
     double u2 = 0.0;
@@ -39,7 +67,9 @@ Trajectory toTrajectory(const oc::PathControl& path, double dt, double initialYa
   const unsigned int n = halfDim(path);
   if (n < 2) throw std::invalid_argument("toTrajectory: needs at least two position dimensions");
 
+  const bool omni = isOmni(path);
   auto sampleOf = [&](double t, const double* x, const double* u, double s) {
+    if (omni) return omniSample(t, x, u, s);
     TrajectorySample out;
     out.t = t;
     out.x = x[0] + x[n] * s + 0.5 * u[0] * s * s;
@@ -55,7 +85,7 @@ Trajectory toTrajectory(const oc::PathControl& path, double dt, double initialYa
   const std::size_t controls = path.getControlCount();
   double total = 0.0;
   for (std::size_t k = 0; k < controls; ++k) total += path.getControlDuration(k);
-  const double zero[2] = {0.0, 0.0};
+  const double zero[3] = {0.0, 0.0, 0.0};
   if (controls == 0 || !(total > 0.0)) {
     samples.push_back(sampleOf(0.0, stateValues(path.getState(0)), zero, 0.0));
     return Trajectory(std::move(samples));
@@ -77,7 +107,7 @@ Trajectory toTrajectory(const oc::PathControl& path, double dt, double initialYa
   TrajectorySample end = sampleOf(total, last, controlValues(path.getControl(controls - 1)), 0.0);
   samples.push_back(end);
   Trajectory trajectory(std::move(samples));
-  trajectory.setYawFromVelocity(initialYaw);
+  if (!omni) trajectory.setYawFromVelocity(initialYaw);
   return trajectory;
 }
 

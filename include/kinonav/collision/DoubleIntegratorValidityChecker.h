@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// OMPL state validity for the double integrator of the front end (paper §III): states of a
-/// RealVectorStateSpace of dimension 4, (x, y, vx, vy). The robot is reduced to its centre on the
+/// RealVectorStateSpace of dimension 4, (x, y, vx, vy), or of the omni planning model, dimension 6,
+/// (x, y, yaw, vx, vy, wz). The robot is reduced to its centre on the
 /// inflated costmap, as the paper's hard collision constraint does.
 
 #include "kinonav/map/Costmap.h"
@@ -29,7 +30,7 @@ struct DoubleIntegratorValidityOptions {
 /// specs say. Thread-safe for concurrent calls (read-only).
 class DoubleIntegratorValidityChecker : public ompl::base::StateValidityChecker {
 public:
-  /// Throws std::invalid_argument unless the space is a 4-D RealVectorStateSpace, \p costmap is
+  /// Throws std::invalid_argument unless the space is a 4-D or 6-D RealVectorStateSpace, \p costmap is
   /// set, the threshold is in [1, 255] and max_speed is finite and >= 0.
   DoubleIntegratorValidityChecker(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const Costmap> costmap,
                                   DoubleIntegratorValidityOptions options = {});

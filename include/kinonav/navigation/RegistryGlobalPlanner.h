@@ -17,12 +17,17 @@
 /// own position violates it, that plan relaxes it just enough for the robot's cell (never closer to
 /// an obstacle than it is now; at most to 253, inscribed) and says so (GlobalPlanResult::cost_threshold).
 ///
+/// Planning model (control planners): the parameter `model` (isotropic | omni) selects the control
+/// problem (ControlSetup); Kinodynamic A* plans the omni model by default (the robot's body-frame
+/// limits, start yaw and yaw rate, goal yaw), the other control planners the isotropic one.
+///
 /// Parameters: `rho` and `rho_c` set the control problem's objective (eq. 5, 13) and, like every
 /// other key, are also handed to the planner's ParamSet when it declares them; unknown keys are an
 /// InputError naming the planner. `goal_tolerance` [m] (default 0.1) and `goal_velocity_tolerance`
 /// [m/s] (default 0.1) shape the goal region; `sample_period` [s] (default 0.05) the output.
 
 #include "kinonav/navigation/GlobalPlanner.h"
+#include "kinonav/planning/ControlSetup.h"
 #include "kinonav/robot/RobotModel.h"
 
 #include <map>
@@ -53,6 +58,7 @@ private:
   GlobalPlannerSettings settings_;
   bool control_ = false;
   std::map<std::string, std::string> plannerParams_;  ///< the keys the planner itself declares
+  PlanningModel model_ = PlanningModel::Isotropic;  ///< of control planners
   double rho_ = 1.0, rhoC_ = 1.0;
   double goalTolerance_ = 0.1, goalVelocityTolerance_ = 0.1, samplePeriod_ = 0.05;
 };

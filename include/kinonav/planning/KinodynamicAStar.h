@@ -6,6 +6,7 @@
 
 #include "kinonav/planning/CellIndex.h"
 #include "kinonav/planning/GeodesicDistance.h"
+#include "kinonav/planning/OmniHeuristic.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/control/SpaceInformation.h>
@@ -21,6 +22,7 @@ namespace kinonav {
 class DoubleIntegratorValidityChecker;
 
 class KinodynamicObjective;
+class OmniMotion;
 
 /// Why the last solve() stopped.
 enum class SearchTermination {
@@ -114,6 +116,25 @@ struct SearchStatistics {
 /// f = g; a failed shot does not end the search. When the termination condition fires, the
 /// expansions run out or the open list empties, the path to the node closest to the goal is
 /// returned as an approximate solution (its end velocity is that node's own).
+///
+/// Planning models (parameter `model`). "isotropic" is the above: the n-D double integrator of the
+/// paper. "omni" plans a legged robot over (x, y, yaw) within its body-frame limits, on the problem
+/// of an OmniPropagator (6-D state x, y, yaw, vx, vy, wz with world-frame velocity; 3-D control,
+/// the body-frame acceleration and the yaw acceleration; see OmniMotion for how body velocity and
+/// acceleration are defined and why a primitive within the limits at both ends is within them
+/// throughout). Its pieces: a pruned body-frame lattice ((2 mu + 1) x 3 x 3 controls: mu steps of
+/// acc_lim_x forward/backward, -acc_lim_y, 0, acc_lim_y laterally, -acc_lim_theta, 0,
+/// acc_lim_theta in yaw), each primitive accepted when OmniMotion::velocityAllowed (exact); the
+/// cost effort + rho T + rho_c soft cost with the world-frame effort integral |a_w|^2 + alpha^2
+/// (OmniMotion::effort) and the soft cost sampled as eq. 17-19; the heuristic OmniHeuristic (the
+/// 3-axis OBVP lower bound with T_min from the largest planar speed, the turn and the geodesic
+/// bound, yaw wrap-around handled) with the same obstacle-aware and soft-cost bounds as above;
+/// the shot OmniShot (the cubic tracked by body-frame pieces of about tau / 4, each checked like a
+/// primitive, tried for 1, 1.4 and 2 times the OBVP's duration); closed-set cells of (x, y at
+/// `resolution`, yaw at `yaw_resolution`, body velocity at one lattice step of acc_lim_x tau and
+/// yaw rate at acc_lim_theta tau; the lateral velocity is not hashed). "auto" (default) is omni on
+/// an OmniPropagator's problem and isotropic otherwise; naming a model the problem does not have
+/// is an error at solve().
 class KinodynamicAStar : public ompl::base::Planner {
 public:
   explicit KinodynamicAStar(const ompl::control::SpaceInformationPtr& si);
@@ -186,6 +207,15 @@ public:
   void setObstacleHeuristicResolution(double resolution);
   double getObstacleHeuristicResolution() const { return obstacleHeuristicResolution_; }
 
+  /// Planning model: "auto" (default), "isotropic" or "omni" (see the class comment).
+  void setModel(const std::string& model);
+  const std::string& getModel() const { return model_; }
+  /// Yaw cell size of the omni model's closed set [rad] (> 0).
+  void setYawResolution(double resolution);
+  double getYawResolution() const { return yawResolution_; }
+  /// True when the last setup / solve planned with the omni model.
+  bool omniModel() const { return omni_ != nullptr; }
+
   /// Acceleration the robot has at the start (n values) for smooth replanning; see the class comment.
   void setStartAcceleration(const std::vector<double>& acceleration);
   void clearStartAcceleration() { startAcceleration_.clear(); }
@@ -255,6 +285,15 @@ protected:
   void buildSolution(std::uint32_t node, bool approximate, double distance);
   void writeState(const double* x, ompl::base::State* s) const;
 
+  // The omni model's glue (KinodynamicAStarOmni.cpp).
+  void prepareOmni();
+  bool omniCellKey(const double* x, std::uint64_t& key) const;
+  double omniHeuristic(const double* x, double tGeo, double timeAndSoft);
+  bool omniCheckMotion(const double* from, const double* u, double duration, double* end, double& cost);
+  void omniTryShot(std::uint32_t node);
+  /// Adds the checked pieces of a valid shot as nodes and queues its end (both models).
+  void addShot(std::uint32_t node, const std::vector<double>& pieces, double pieceDuration, double distance);
+
   const ompl::control::SpaceInformation* siC_;
 
   // Parameters.
@@ -275,6 +314,8 @@ protected:
   bool softCostHeuristic_ = true;
   double obstacleHeuristicResolution_ = 0.25;
   std::vector<double> startAcceleration_;
+  std::string model_ = "auto";
+  double yawResolution_ = 0.3927;
 
   // Problem, fixed by setup() / solve().
   unsigned int n_ = 0;
@@ -307,6 +348,11 @@ protected:
   double geodesicSpeed_ = 0.0;                  ///< speed bound converting its length to time
   /// Same grid, path cost rho / v_max + rho_c F per metre: bounds time plus soft cost (if rho_c > 0).
   std::unique_ptr<GeodesicDistance> softGeodesic_;
+  /// The omni model of this solve (the OmniPropagator's), else nullptr.
+  const OmniMotion* omni_ = nullptr;
+  std::unique_ptr<OmniHeuristic> omniHeuristic_;
+  std::vector<OmniTarget> omniTargets_;  ///< targets_ as the omni heuristic sees them
+  double omniCell_[3] = {0.0, 0.0, 0.0};  ///< cell sizes of body vx, yaw rate, and yaw
 
   // Search.
   std::vector<Node> nodes_;

@@ -36,6 +36,13 @@ public:
   /// constant-acceleration motion), trapezoid weights so that consecutive primitives do not count
   /// their shared point twice. Not multiplied by rho_c.
   double softCost(const double* p0, const double* v0, const double* u, double tau) const;
+  /// The omni planning model's primitive (OmniMotion: state x, y, yaw, vx, vy, wz; body-frame
+  /// control \p u held for \p tau): world-frame effort (OmniMotion::effort) + rho tau (eq. 8) +
+  /// rho_c * omniSoftCost (eq. 19).
+  double omniPrimitiveCost(const double* x, const double* u, double tau) const;
+  /// Soft cost integral F |v| dt (eq. 17-18) of an omni primitive: the same samples, weights and
+  /// exact early out as softCost(). Not multiplied by rho_c.
+  double omniSoftCost(const double* x, const double* u, double tau) const;
   /// F(p) |v| at one state (for callers that integrate along their own samples); 0 without costmap.
   double softCostRate(const double* p, const double* v) const;
   /// True when the soft term can be non-zero.

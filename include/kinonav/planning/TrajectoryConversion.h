@@ -15,10 +15,13 @@ namespace kinonav {
 /// for any path propagated by DoubleIntegratorPropagator. x, y are the first two positions (n >= 2);
 /// ax, ay the acceleration held at that time (the later control at a boundary); yaw follows the
 /// direction of travel from \p initialYaw (Trajectory::setYawFromVelocity). Throws
-/// std::invalid_argument for an empty path, n < 2 or dt <= 0.
+/// std::invalid_argument for an empty path, n < 2 or dt <= 0. A path of the omni planning model
+/// (its SpaceInformation's propagator an OmniPropagator) is sampled with OmniMotion's exact form
+/// instead: yaw and wz are the planned ones, ax, ay the world-frame acceleration, \p initialYaw unused.
 Trajectory toTrajectory(const ompl::control::PathControl& path, double dt, double initialYaw = 0.0);
 
-/// Effort J = integral |u|^2 dt (eq. 4), exact for piecewise-constant controls.
+/// Effort J = integral |u|^2 dt (eq. 4), exact for piecewise-constant controls; for an omni path
+/// the world-frame effort of OmniMotion::effort.
 double controlEffort(const ompl::control::PathControl& path);
 
 }  // namespace kinonav

@@ -77,10 +77,11 @@ ompl::base::PlannerPtr allocatePlanner(const std::string& name, const GeometricS
   return planner;
 }
 
-nlohmann::json toJson(const PlanReport& r, const std::string& plannerName) {
+nlohmann::json toJson(const PlanReport& r, const std::string& plannerName, const std::string& model) {
   nlohmann::json j;
   j["status"] = r.status;
   j["planner"] = plannerName;
+  j["model"] = model;
   j["planning_time_s"] = r.planning_time_s;
   j["duration_s"] = r.duration_s;
   j["effort"] = r.effort;
@@ -126,7 +127,13 @@ PlanReport planThroughViaPoints(const ControlSetup& setup, const std::vector<dou
   double svx = start.size() == 5 ? start[3] : 0.0, svy = start.size() == 5 ? start[4] : 0.0;
   for (std::size_t k = 0; k < targets.size(); ++k) {
     const std::string leg = k < via.size() ? "via point " + std::to_string(k + 1) : "goal";
-    setup.setStartAndGoal(sx, sy, svx, svy, targets[k][0], targets[k][1], goalTolerance, 0.1, "option '--via'");
+    ControlQuery query;
+    query.start_x = sx, query.start_y = sy, query.start_vx = svx, query.start_vy = svy;
+    query.start_yaw = options.start_yaw.value_or(std::hypot(svx, svy) > 1e-9 ? std::atan2(svy, svx) : 0.0);
+    query.goal_x = targets[k][0], query.goal_y = targets[k][1];
+    if (k + 1 == targets.size() && goal.size() >= 3) query.goal_yaw = goal[2];
+    query.position_tolerance = goalTolerance;
+    setup.setQuery(query, "option '--via'");
     setup.simple->getProblemDefinition()->clearSolutionPaths();
     setup.simple->getPlanner()->clear();
     PlanReport part = solveAndReport(setup, timeLimit, options);
@@ -160,14 +167,18 @@ int run(const std::vector<std::string>& args) {
   CommandLine cl(
       "plan",
       "kinonav plan [--map YAML] [--robot YAML] --start X,Y[,YAW[,VX,VY]] --goal X,Y[,YAW] [--planner NAME]\n"
-      "             [--space plane|se2] [--time-limit S] [--optimize teb [--model omni|diff] [--via X,Y[,YAW[,DWELL]]]...]\n"
+      "             [--model omni|isotropic] [--space plane|se2] [--time-limit S]\n"
+      "             [--optimize teb [--teb-model omni|diff] [--via X,Y[,YAW[,DWELL]]]...]\n"
       "             [--out DIR] [--json]",
       "Plans a trajectory from start to goal (at rest) with Kinodynamic A* (paper §III): constant-\n"
-      "acceleration primitives over x, y with the OBVP heuristic, hard collision constraint on the\n"
-      "costmap and soft collision cost. Prints a summary; with --out writes DIR/trajectory.csv (every\n"
-      "0.05 s: t,x,y,yaw,vx,vy,wz,ax,ay), DIR/plan.json and DIR/plan.png + .svg. Called bare it plans\n"
-      "across the bundled map. Yaw follows the direction of travel; the goal yaw is drawn only (the\n"
-      "front end plans position). Exit 0 when the goal is reached; exit 3 (with the reason) when there\n"
+      "acceleration primitives with the OBVP heuristic, hard collision constraint on the costmap and\n"
+      "soft collision cost. Prints a summary; with --out writes DIR/trajectory.csv (every 0.05 s:\n"
+      "t,x,y,yaw,vx,vy,wz,ax,ay), DIR/plan.json and DIR/plan.png + .svg. Called bare it plans across\n"
+      "the bundled map. --model omni (the default for kinodynamic_astar) plans x, y and yaw within the\n"
+      "robot file's body-frame limits (forward, backward, lateral, yaw rate and their accelerations),\n"
+      "from the start yaw (default: along the start velocity, else 0) to the goal yaw (default: any);\n"
+      "--model isotropic is the paper's model: x, y at max_vel_x in any direction, yaw following the\n"
+      "direction of travel, the goal yaw drawn only. Exit 0 when the goal is reached; exit 3 (with the reason) when there\n"
       "is no solution, and also for an approximate one, whose outputs are still written.\n"
       "With --optimize teb the Timed Elastic Band post-optimizer (paper §IV) refines the plan: yaw,\n"
       "robot-frame limits, footprint clearance, via points (the front end plans through them, the\n"
@@ -191,7 +202,10 @@ int run(const std::vector<std::string>& args) {
        {"rho", "R", "time weight rho of eq. 5 (default 1)"},
        {"rho-c", "R", "soft collision weight rho_c of eq. 13 (default 5)"},
        {"optimize", "NAME", "back end after the front end: none (default) or teb"},
-       {"model", "NAME", "with --optimize teb: auto (default: omni if the robot strafes), omni or diff"},
+       {"model", "NAME",
+        "control planners' planning model: omni (default for kinodynamic_astar: the robot's body-frame limits) or "
+        "isotropic (the paper's; default for the other control planners)"},
+       {"teb-model", "NAME", "with --optimize teb: auto (default: omni if the robot strafes), omni or diff"},
        {"via", "X,Y[,YAW[,DWELL]]", "with --optimize teb: a via point, in order (repeatable)", true},
        {"teb-param", "KEY=VALUE", "with --optimize teb: a TEB parameter, e.g. no_inner_iterations=10 (repeatable)", true},
        {"out", "DIR", "write trajectory.csv, plan.json, plan.png and plan.svg into DIR"},
@@ -225,11 +239,11 @@ int run(const std::vector<std::string>& args) {
   if (optimizer != "none" && optimizer != "teb")
     cl.fail("option '--optimize': unknown back end '" + optimizer + "' (available: none, teb)");
   const bool teb = optimizer == "teb";
-  if (!teb && (cl.has("model") || cl.has("via") || cl.has("teb-param")))
-    cl.fail("options '--model', '--via' and '--teb-param' need --optimize teb");
+  if (!teb && (cl.has("teb-model") || cl.has("via") || cl.has("teb-param")))
+    cl.fail("options '--teb-model', '--via' and '--teb-param' need --optimize teb");
   std::vector<ViaPoint> via;
   for (const std::string& text : cl.values("via")) via.push_back(TebTask::parseViaPoint(text, "option '--via'"));
-  const TebConfig tebConfig = teb ? tebConfigFromOptions(cl.valueOr("model", "auto"), cl.values("teb-param")) : TebConfig{};
+  const TebConfig tebConfig = teb ? tebConfigFromOptions(cl.valueOr("teb-model", "auto"), cl.values("teb-param")) : TebConfig{};
   const std::string outDir = cl.valueOr("out", "");
   if (!cl.has("verbose")) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
@@ -242,6 +256,13 @@ int run(const std::vector<std::string>& args) {
     cl.fail("option '--space' is for geometric planners; '" + plannerName + "' is a control planner");
   if (geometric && start.size() == 5 && (start[3] != 0.0 || start[4] != 0.0))
     cl.fail("option '--start': geometric planner '" + plannerName + "' plans from rest; give X,Y[,YAW]");
+  if (geometric && cl.has("model"))
+    cl.fail("option '--model' is for control planners; '" + plannerName + "' is geometric (see --space)");
+  // The planning model: --model, or the planner parameter "model", else omni for Kinodynamic A*.
+  PlanningModel model = plannerName == kDefaultPlanner ? PlanningModel::Omni : PlanningModel::Isotropic;
+  if (!geometric) model = takePlanningModel(plannerParams, model, "option '--param'");
+  if (cl.has("model")) model = planningModelFromString(cl.value("model"), "command line", "--model");
+  setupParams.model = model;
   if (geometric && !via.empty())
     cl.fail("option '--via' needs a control planner (the front end plans through the via points); '" + plannerName +
             "' is geometric");
@@ -271,13 +292,20 @@ int run(const std::vector<std::string>& args) {
     report = solveAndReport(setup, timeLimit, limits, reportOptions);
   } else {
     const ControlSetup setup = makeControlSetup(costmap, robot, setupParams);
-    setup.setStartAndGoal(start[0], start[1], svx, svy, goal[0], goal[1], goalTolerance, 0.1, "command line");
+    ControlQuery query;
+    query.start_x = start[0], query.start_y = start[1], query.start_vx = svx, query.start_vy = svy;
+    query.start_yaw = start.size() >= 3 ? start[2] : (std::hypot(svx, svy) > 1e-9 ? std::atan2(svy, svx) : 0.0);
+    query.goal_x = goal[0], query.goal_y = goal[1];
+    if (goal.size() >= 3) query.goal_yaw = goal[2];
+    query.position_tolerance = goalTolerance;
+    setup.setQuery(query, "command line");
     planner = allocatePlanner(plannerName, setup, robot, plannerParams);
     setup.simple->setPlanner(planner);
     report = via.empty() ? solveAndReport(setup, timeLimit, reportOptions)
                          : planThroughViaPoints(setup, start, goal, via, goalTolerance, timeLimit, reportOptions);
   }
   if (!report.solved()) throw NoSolutionError(report.reason.empty() ? "no path found" : report.reason);
+  const std::string modelName = geometric ? spaceName : toString(model);
   const double maxSpeed = robot.max_vel_x;
 
   // The metrics of a trajectory that replaces the planner's (TEB's): measured anew.
@@ -335,7 +363,7 @@ int run(const std::vector<std::string>& args) {
   if (!outDir.empty()) {
     ensureDirectory(outDir);
     report.trajectory.writeCsv(outDir + "/trajectory.csv");
-    nlohmann::json json = toJson(report, plannerName);
+    nlohmann::json json = toJson(report, plannerName, modelName);
     addRefinement(json);
     writeFileAtomically(outDir + "/plan.json", json.dump(2) + "\n");
     const std::string title =
@@ -345,7 +373,7 @@ int run(const std::vector<std::string>& args) {
     else drawPlan(outDir + "/plan", *costmap, robot, report, start, goal, title, maxSpeed);
   }
   if (cl.has("json")) {
-    nlohmann::json json = toJson(report, plannerName);
+    nlohmann::json json = toJson(report, plannerName, modelName);
     addRefinement(json);
     std::cout << json.dump(2) << "\n";
   } else {

@@ -12,7 +12,7 @@ namespace kinonav::cli {
 
 TebConfig tebConfigFromOptions(const std::string& model, const std::vector<std::string>& params) {
   TebConfig config;
-  config.set("model", model, "option '--model'");
+  config.set("model", model, "option '--teb-model'");
   for (const std::string& kv : params) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)

@@ -15,7 +15,7 @@
 
 namespace kinonav::cli {
 
-/// The TEB configuration of `--model` (auto|omni|diff) and `--teb-param KEY=VALUE` options;
+/// The TEB configuration of `--teb-model` (auto|omni|diff) and `--teb-param KEY=VALUE` options;
 /// bad values are InputErrors naming the option.
 TebConfig tebConfigFromOptions(const std::string& model, const std::vector<std::string>& params);
 

@@ -1,0 +1,196 @@
+// Kinodynamic A*'s omni planning model: how the search uses OmniMotion (primitives and their
+// exact limit check), OmniHeuristic and OmniShot. The search itself is KinodynamicAStar.cpp.
+
+#include "kinonav/planning/KinodynamicAStar.h"
+
+#include "kinonav/collision/DoubleIntegratorValidityChecker.h"
+#include "kinonav/planning/KinodynamicObjective.h"
+#include "kinonav/planning/OmniGoal.h"
+#include "kinonav/planning/OmniMotion.h"
+#include "kinonav/planning/OmniPropagator.h"
+#include "kinonav/planning/OmniShot.h"
+#include "kinonav/planning/PrimitiveLattice.h"
+
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace kinonav {
+
+namespace {
+constexpr double kEps = 1e-9;
+/// The omni shot is tried for these multiples of the OBVP's duration (the first that works).
+constexpr double kShotStretch[] = {1.0, 1.4, 2.0};
+/// Slack of the shot's cheap pre-check against the limits (its pieces are clamped and checked exactly).
+constexpr double kShotSlack = 1.05;
+
+double planarSpeed(const double* x) { return std::hypot(x[3], x[4]); }
+}  // namespace
+
+void KinodynamicAStar::prepareOmni() {
+  omni_ = nullptr;
+  omniHeuristic_.reset();
+  omniTargets_.clear();
+  const OmniPropagator* propagator = omniPropagatorOf(*siC_);
+  if (model_ == "omni" && propagator == nullptr)
+    throw ompl::Exception("KinodynamicAStar: model 'omni' needs the omni problem (an OmniPropagator over x, y, yaw, "
+                          "vx, vy, wz); this problem is a double integrator");
+  if (model_ == "isotropic" && propagator != nullptr)
+    throw ompl::Exception("KinodynamicAStar: model 'isotropic' needs a double-integrator problem; this problem is "
+                          "the omni one (OmniPropagator)");
+  if (propagator == nullptr) return;
+  omni_ = &propagator->motion();
+  const OmniLimits& l = omni_->limits();
+
+  // Body-frame lattice: mu steps of acc_lim_x, one step of acc_lim_y and of acc_lim_theta per side.
+  std::vector<std::vector<double>> axes(3);
+  latticeStep_.assign(3, 0.0);
+  axes[0] = latticeAxis(-l.acc_lim_x, l.acc_lim_x, mu_, latticeStep_[0]);
+  axes[1] = latticeAxis(-l.acc_lim_y, l.acc_lim_y, 1, latticeStep_[1]);
+  axes[2] = latticeAxis(-l.acc_lim_theta, l.acc_lim_theta, 1, latticeStep_[2]);
+  primitives_ = latticeProduct(axes);
+  for (int i = 0; i < 3; ++i) {
+    uLow_[i] = std::max(uLow_[i], -axes[i].back());
+    uHigh_[i] = std::min(uHigh_[i], axes[i].back());
+  }
+
+  // Cells: x, y; yaw; body forward velocity and yaw rate at one lattice step of change.
+  effVelocityResolution_ = velocityResolution_ < 0.0 ? latticeStep_[0] * effTau_ : velocityResolution_;
+  omniCell_[0] = effVelocityResolution_;
+  omniCell_[1] = velocityResolution_ == 0.0 ? 0.0 : latticeStep_[2] * effTau_;
+  omniCell_[2] = yawResolution_;
+  radix_.assign(6, 1);
+  long double total = 1.0L;
+  for (int i = 0; i < 2; ++i) {
+    radix_[i] = static_cast<std::uint64_t>(std::floor((posHigh_[i] - posLow_[i]) / resolution_)) + 1;
+    total *= radix_[i];
+  }
+  radix_[2] = static_cast<std::uint64_t>(std::ceil(2.0 * M_PI / yawResolution_));
+  total *= radix_[2];
+  if (omniCell_[0] > 0.0) {
+    radix_[3] = static_cast<std::uint64_t>(std::floor((l.max_vel_x + l.max_vel_x_backwards) / omniCell_[0])) + 1;
+    radix_[4] = static_cast<std::uint64_t>(std::floor(2.0 * l.max_vel_theta / omniCell_[1])) + 1;
+    total *= radix_[3] * radix_[4];
+  }
+  if (total > 9.0e18L)
+    throw ompl::Exception("KinodynamicAStar: resolution too fine for the state bounds (more than 2^63 cells)");
+  keySpace_ = static_cast<std::uint64_t>(total);
+
+  // The planar speed bound of the heuristic and the geodesic bound is the limit box's own.
+  effMaxSpeed_ = l.maxPlanarSpeed();
+  omniHeuristic_ = std::make_unique<OmniHeuristic>(effRho_, effMaxSpeed_, l.max_vel_theta);
+  const auto* goal = dynamic_cast<const OmniGoal*>(pdef_->getGoal().get());
+  for (GoalTarget& t : targets_) {
+    OmniTarget o;
+    o.x = t.state[0];
+    o.y = t.state[1];
+    o.yaw = t.state[2];
+    o.yaw_free = goal != nullptr && goal->spec().yaw_free;
+    o.vx = t.state[3];
+    o.vy = t.state[4];
+    o.wz = t.state[5];
+    t.freeVelocity = t.freeVelocity || (goal != nullptr && goal->velocityFree());
+    o.velocity_free = t.freeVelocity;
+    omniTargets_.push_back(o);
+  }
+}
+
+bool KinodynamicAStar::omniCellKey(const double* x, std::uint64_t& key) const {
+  key = 0;
+  std::uint64_t mult = 1;
+  const auto cellOf = [](double offset, double size, std::uint64_t cells) {
+    const double c = offset / size;
+    return c <= 0.0 ? std::uint64_t{0} : std::min(static_cast<std::uint64_t>(c), cells - 1);
+  };
+  if (omniCell_[0] > 0.0) {
+    const OmniLimits& l = omni_->limits();
+    double vbx = 0.0, vby = 0.0;
+    OmniMotion::bodyVelocity(x, vbx, vby);
+    key += cellOf(vbx + l.max_vel_x_backwards, omniCell_[0], radix_[3]) * mult;
+    mult *= radix_[3];
+    key += cellOf(x[5] + l.max_vel_theta, omniCell_[1], radix_[4]) * mult;
+    mult *= radix_[4];
+  }
+  key += cellOf(x[2] + M_PI, omniCell_[2], radix_[2]) * mult;
+  mult *= radix_[2];
+  const double inv = 1.0 / resolution_;
+  for (unsigned int i = 0; i < 2; ++i) {
+    const double c = (x[i] - posLow_[i]) * inv;
+    if (!(c >= 0.0) || c >= static_cast<double>(radix_[i])) return false;
+    key += static_cast<std::uint64_t>(c) * mult;
+    mult *= radix_[i];
+  }
+  return true;
+}
+
+double KinodynamicAStar::omniHeuristic(const double* x, double tGeo, double timeAndSoft) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const OmniTarget& t : omniTargets_) best = std::min(best, omniHeuristic_->lowerBound(x, t, tGeo));
+  return lambda_ * std::max(best, timeAndSoft);
+}
+
+bool KinodynamicAStar::omniCheckMotion(const double* from, const double* u, double duration, double* end,
+                                       double& cost) {
+  OmniMotion::integrate(from, u, duration, end);
+  if (!omni_->controlAllowed(u) || !omni_->velocityAllowed(from, end) || !positionInBounds(end)) return false;
+  cost = OmniMotion::effort(from, u, duration) + effRho_ * duration;  // eq. 8 with the world-frame effort
+  // |p(t) - p0| <= (largest planar speed) t, largest at an end (|v| = |v_b|, affine): the disc test
+  // of the isotropic model holds as it is.
+  const double vmax = std::max(planarSpeed(from), planarSpeed(end));
+  const double r = vmax * duration;
+  const bool inBounds = from[0] - r >= posLow_[0] && from[0] + r <= posHigh_[0] && from[1] - r >= posLow_[1] &&
+                        from[1] + r <= posHigh_[1];
+  const bool clear = clearanceChecker_ != nullptr && inBounds && clearanceChecker_->clearRadius(from[0], from[1]) > r;
+  if (!clear) {
+    const int I = collisionSamples(vmax, duration);
+    double x[6];
+    std::copy(from, from + 6, x);
+    for (int i = 1; i <= I; ++i) {
+      OmniMotion::integrate(x, u, duration / I, x);
+      if (!positionInBounds(x) || !isValidState(x)) return false;
+    }
+  }
+  // The soft cost only for motions that survive.
+  if (objective_ != nullptr && objective_->hasSoftCost()) cost = objective_->omniPrimitiveCost(from, u, duration);
+  return true;
+}
+
+void KinodynamicAStar::omniTryShot(std::uint32_t node) {
+  double from[6];
+  std::copy(stateOf(node), stateOf(node) + 6, from);
+  const OmniShot shot(*omni_);
+  const double piece = wholeSteps(0.25 * effTau_);
+  for (const OmniTarget& t : omniTargets_) {
+    if (std::hypot(t.x - from[0], t.y - from[1]) > shotDistance_) continue;
+    ++stats_.shotsTried;
+    double goalYaw = 0.0;
+    const ObvpResult r = omniHeuristic_->nearestObvp(from, t, 0.0, goalYaw);
+    if (!(r.T > kEps)) continue;  // already there: the goal test of the node decides
+    for (double stretch : kShotStretch) {
+      const double T = piece * std::max(1.0, std::round(stretch * r.T / piece));
+      if (!shot.plausible(from, t, goalYaw, T, kShotSlack)) continue;
+      std::vector<double> pieces;  // per piece: end state (6), control (3), cost
+      double cur[6];
+      std::copy(from, from + 6, cur);
+      const bool ok = shot.run(from, t, goalYaw, T, piece, [&](const double* u, double duration, double* next) {
+        double cost = 0.0;
+        if (!checkMotion(cur, u, duration, next, cost)) return false;
+        pieces.insert(pieces.end(), next, next + 6);
+        pieces.insert(pieces.end(), u, u + 3);
+        pieces.push_back(cost);
+        std::copy(next, next + 6, cur);
+        return true;
+      });
+      if (!ok) continue;
+      bool satisfied = false;
+      const double dist = goalDistance(cur, satisfied);
+      if (!satisfied) continue;
+      addShot(node, pieces, piece, dist);
+      break;
+    }
+  }
+}
+
+}  // namespace kinonav

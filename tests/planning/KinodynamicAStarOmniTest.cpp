@@ -1,0 +1,170 @@
+// Kinodynamic A* with the omni planning model: plans within the robot's body-frame limits (checked
+// on the output trajectory with finite differences), honours start and goal yaw and the start
+// velocity, turns rather than crabs, and its heuristic stays below the cost it finds.
+
+#include "kinonav/common/Angles.h"
+#include "kinonav/planning/ControlSetup.h"
+#include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/OmniHeuristic.h"
+#include "kinonav/planning/PlanReport.h"
+#include "kinonav/planning/TrajectoryConversion.h"
+#include "kinonav/robot/RobotModel.h"
+
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+
+#include <cmath>
+#include <random>
+
+namespace kinonav {
+namespace {
+
+RobotModel robot() { return RobotModel::fromYaml(test::sourcePath("robots/jueying_mini.yaml")); }
+
+std::shared_ptr<const Costmap> emptyMap(double w, double h) {
+  return std::make_shared<Costmap>(OccupancyGrid(static_cast<int>(w / 0.05), static_cast<int>(h / 0.05), 0.05), robot(),
+                                   CostmapParams{});
+}
+
+struct Planned {
+  ompl::base::PlannerStatus status;
+  Trajectory trajectory;
+  double cost = 0.0;
+  double duration = 0.0;
+  std::shared_ptr<KinodynamicAStar> planner;
+};
+
+Planned plan(const std::shared_ptr<const Costmap>& map, const ControlQuery& q, PlanningModel model, double lambda = 2.0) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  ControlSetupParams params;
+  params.model = model;
+  const ControlSetup setup = makeControlSetup(map, robot(), params);
+  setup.setQuery(q);
+  Planned p;
+  p.planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
+  setup.configure(*p.planner);
+  p.planner->setLambdaHeuristic(lambda);
+  setup.simple->setPlanner(p.planner);
+  p.status = setup.simple->solve(5.0);
+  if (setup.simple->haveSolutionPath()) {
+    p.trajectory = toTrajectory(setup.simple->getSolutionPath(), 0.05);
+    p.duration = setup.simple->getSolutionPath().length();
+    p.cost = p.planner->lastStatistics().solutionCost;
+  }
+  return p;
+}
+
+/// Body-frame limits of a trajectory, from its samples alone, within 1 %.
+void expectWithinLimits(const Trajectory& t, const RobotModel& r) {
+  const double tol = 1.01;
+  const auto& s = t.samples();
+  auto body = [](const TrajectorySample& q, double& bx, double& by) {
+    bx = std::cos(q.yaw) * q.vx + std::sin(q.yaw) * q.vy;
+    by = -std::sin(q.yaw) * q.vx + std::cos(q.yaw) * q.vy;
+  };
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double bx = 0, by = 0;
+    body(s[i], bx, by);
+    ASSERT_LE(bx, tol * r.max_vel_x) << "t " << s[i].t;
+    ASSERT_LE(-bx, tol * r.max_vel_x_backwards + 1e-6) << "t " << s[i].t;
+    ASSERT_LE(std::fabs(by), tol * r.max_vel_y) << "t " << s[i].t;
+    ASSERT_LE(std::fabs(s[i].wz), tol * r.max_vel_theta) << "t " << s[i].t;
+    if (i == 0) continue;
+    const double dt = s[i].t - s[i - 1].t;
+    if (dt < 1e-6) continue;
+    double px = 0, py = 0;
+    body(s[i - 1], px, py);
+    ASSERT_LE(std::fabs(bx - px) / dt, tol * r.acc_lim_x + 1e-6) << "t " << s[i].t;
+    ASSERT_LE(std::fabs(by - py) / dt, tol * r.acc_lim_y + 1e-6) << "t " << s[i].t;
+    ASSERT_LE(std::fabs(s[i].wz - s[i - 1].wz) / dt, tol * r.acc_lim_theta + 1e-6) << "t " << s[i].t;
+    ASSERT_LE(std::fabs(angleDifference(s[i].yaw, s[i - 1].yaw)) / dt, tol * r.max_vel_theta) << "t " << s[i].t;
+  }
+}
+
+TEST(KinodynamicAStarOmni, GoalToTheRightTurnsAndWalksForwardInsteadOfCrabbing) {
+  // Start and goal facing +y; the goal 22 m to the robot's right (-x is its left when facing +y).
+  const auto map = emptyMap(30.0, 10.0);
+  ControlQuery q;
+  q.start_x = 4.0, q.start_y = 5.0, q.start_yaw = M_PI / 2;
+  q.goal_x = 26.0, q.goal_y = 5.0, q.goal_yaw = M_PI / 2;
+  const Planned omni = plan(map, q, PlanningModel::Omni);
+  ASSERT_EQ(omni.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+  expectWithinLimits(omni.trajectory, robot());
+  // Crabbing at 0.2 m/s would take 110 s; walking forward 22 m at 0.75 m/s plus two quarter turns ~ 35 s.
+  EXPECT_LT(omni.duration, 45.0);
+  EXPECT_GT(omni.duration, 22.0 / 0.75);
+  // It walks forward most of the way: somewhere mid-route the heading is within 0.3 rad of +x.
+  const TrajectorySample mid = omni.trajectory.sampleAt(0.5 * omni.trajectory.duration());
+  EXPECT_LT(std::fabs(angleDifference(mid.yaw, 0.0)), 0.3) << mid.yaw;
+  EXPECT_NEAR(std::hypot(mid.vx, mid.vy), 0.75, 0.05);
+  // Start and goal yaw honoured.
+  EXPECT_NEAR(omni.trajectory.front().yaw, M_PI / 2, 1e-9);
+  EXPECT_LT(std::fabs(angleDifference(omni.trajectory.back().yaw, M_PI / 2)), 0.1 + 1e-9);
+  EXPECT_LT(std::hypot(omni.trajectory.back().x - 26.0, omni.trajectory.back().y - 5.0), 0.1 + 1e-9);
+}
+
+TEST(KinodynamicAStarOmni, StartVelocityAndYawRateAreTheTrajectorysFirstSample) {
+  const auto map = emptyMap(20.0, 10.0);
+  ControlQuery q;
+  q.start_x = 3.0, q.start_y = 5.0, q.start_yaw = 0.3;
+  q.start_vx = 0.5 * std::cos(0.3), q.start_vy = 0.5 * std::sin(0.3), q.start_wz = 0.2;
+  q.goal_x = 15.0, q.goal_y = 3.0, q.goal_yaw = -2.5;
+  const Planned p = plan(map, q, PlanningModel::Omni);
+  ASSERT_EQ(p.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_NEAR(p.trajectory.front().vx, q.start_vx, 1e-12);
+  EXPECT_NEAR(p.trajectory.front().vy, q.start_vy, 1e-12);
+  EXPECT_NEAR(p.trajectory.front().wz, 0.2, 1e-12);
+  EXPECT_LT(std::fabs(angleDifference(p.trajectory.back().yaw, -2.5)), 0.1 + 1e-9);
+  expectWithinLimits(p.trajectory, robot());
+}
+
+TEST(KinodynamicAStarOmni, HeuristicAtTheStartStaysBelowTheCostFound) {
+  // lambda = 1, no obstacle bounds in play (empty map): h(start) <= the found solution's cost g.
+  const auto map = emptyMap(12.0, 12.0);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> P(1.5, 10.5), Y(-M_PI, M_PI);
+  const OmniLimits limits = OmniLimits::fromRobot(robot());
+  const OmniHeuristic h(1.0, limits.maxPlanarSpeed(), limits.max_vel_theta);
+  int solved = 0;
+  for (int k = 0; k < 12; ++k) {
+    ControlQuery q;
+    q.start_x = P(rng), q.start_y = P(rng), q.start_yaw = Y(rng);
+    q.goal_x = P(rng), q.goal_y = P(rng), q.goal_yaw = Y(rng);
+    if (std::hypot(q.goal_x - q.start_x, q.goal_y - q.start_y) < 1.0) continue;
+    const Planned p = plan(map, q, PlanningModel::Omni, 1.0);
+    if (p.status != ompl::base::PlannerStatus::EXACT_SOLUTION) continue;
+    ++solved;
+    const double x[6] = {q.start_x, q.start_y, q.start_yaw, 0, 0, 0};
+    OmniTarget g;
+    g.x = q.goal_x, g.y = q.goal_y, g.yaw = *q.goal_yaw;
+    EXPECT_LE(h.lowerBound(x, g), p.cost + 1e-9) << k;
+    expectWithinLimits(p.trajectory, robot());
+  }
+  EXPECT_GE(solved, 8);
+}
+
+TEST(KinodynamicAStarOmni, ModelParameterMustMatchTheProblem) {
+  const auto map = emptyMap(10.0, 10.0);
+  ControlQuery q;
+  q.start_x = 2.0, q.start_y = 2.0, q.goal_x = 8.0, q.goal_y = 8.0;
+  for (PlanningModel problem : {PlanningModel::Isotropic, PlanningModel::Omni}) {
+    ControlSetupParams params;
+    params.model = problem;
+    const ControlSetup setup = makeControlSetup(map, robot(), params);
+    setup.setQuery(q);
+    auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
+    setup.configure(*planner);
+    ASSERT_TRUE(planner->params().setParam("model", problem == PlanningModel::Omni ? "isotropic" : "omni"));
+    setup.simple->setPlanner(planner);
+    EXPECT_THROW(setup.simple->solve(1.0), ompl::Exception);
+  }
+  EXPECT_THROW(KinodynamicAStar(makeControlSetup(map, robot()).simple->getSpaceInformation()).setModel("holonomic"),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace kinonav

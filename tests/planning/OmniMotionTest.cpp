@@ -1,0 +1,189 @@
+// The omni model's primitive against independent numerics: fine RK4 integration of the body-frame
+// dynamics, finite differences of the world velocity, and dense sampling of the limits.
+
+#include "kinonav/planning/OmniMotion.h"
+
+#include "kinonav/common/Angles.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace kinonav {
+namespace {
+
+OmniLimits jueyingLimits() {
+  OmniLimits l;
+  l.max_vel_x = 0.75;
+  l.max_vel_x_backwards = 0.10;
+  l.max_vel_y = 0.20;
+  l.max_vel_theta = 0.70;
+  l.max_vel_trans = 0.75;
+  l.acc_lim_x = 1.0;
+  l.acc_lim_y = 0.17;
+  l.acc_lim_theta = 0.52;
+  return l;
+}
+
+/// RK4 on z = (x, y, yaw, vbx, vby, wz): x' = R(yaw) v_b, yaw' = wz, v_b' = u, wz' = alpha.
+void rk4(const double* x0, const double* u, double t, int steps, double* out) {
+  double vbx = 0.0, vby = 0.0;
+  OmniMotion::bodyVelocity(x0, vbx, vby);
+  double z[6] = {x0[0], x0[1], x0[2], vbx, vby, x0[5]};
+  auto f = [&](const double* s, double* d) {
+    d[0] = std::cos(s[2]) * s[3] - std::sin(s[2]) * s[4];
+    d[1] = std::sin(s[2]) * s[3] + std::cos(s[2]) * s[4];
+    d[2] = s[5];
+    d[3] = u[0];
+    d[4] = u[1];
+    d[5] = u[2];
+  };
+  const double h = t / steps;
+  for (int k = 0; k < steps; ++k) {
+    double k1[6], k2[6], k3[6], k4[6], tmp[6];
+    f(z, k1);
+    for (int i = 0; i < 6; ++i) tmp[i] = z[i] + 0.5 * h * k1[i];
+    f(tmp, k2);
+    for (int i = 0; i < 6; ++i) tmp[i] = z[i] + 0.5 * h * k2[i];
+    f(tmp, k3);
+    for (int i = 0; i < 6; ++i) tmp[i] = z[i] + h * k3[i];
+    f(tmp, k4);
+    for (int i = 0; i < 6; ++i) z[i] += h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  }
+  out[0] = z[0];
+  out[1] = z[1];
+  out[2] = z[2];
+  out[3] = std::cos(z[2]) * z[3] - std::sin(z[2]) * z[4];
+  out[4] = std::sin(z[2]) * z[3] + std::cos(z[2]) * z[4];
+  out[5] = z[5];
+}
+
+struct Case {
+  double x[6];
+  double u[3];
+  double t;
+};
+
+Case randomCase(std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  Case c;
+  const double yaw = M_PI * U(rng);
+  const double vbx = 0.4 + 0.4 * U(rng), vby = 0.2 * U(rng);
+  c.x[0] = 5.0 * U(rng);
+  c.x[1] = 5.0 * U(rng);
+  c.x[2] = yaw;
+  c.x[3] = std::cos(yaw) * vbx - std::sin(yaw) * vby;
+  c.x[4] = std::sin(yaw) * vbx + std::cos(yaw) * vby;
+  c.x[5] = 0.7 * U(rng);
+  c.u[0] = U(rng);
+  c.u[1] = 0.17 * U(rng);
+  c.u[2] = 0.52 * U(rng);
+  c.t = 0.05 + 0.95 * (0.5 + 0.5 * U(rng));
+  return c;
+}
+
+TEST(OmniMotion, IntegrationMatchesFineRungeKutta) {
+  std::mt19937 rng(11);
+  for (int k = 0; k < 500; ++k) {
+    const Case c = randomCase(rng);
+    double a[6], b[6];
+    OmniMotion::integrate(c.x, c.u, c.t, a);
+    rk4(c.x, c.u, c.t, 2000, b);
+    EXPECT_NEAR(a[0], b[0], 1e-7);
+    EXPECT_NEAR(a[1], b[1], 1e-7);
+    EXPECT_NEAR(angleDifference(a[2], b[2]), 0.0, 1e-9);
+    for (int i = 3; i < 6; ++i) EXPECT_NEAR(a[i], b[i], 1e-9);
+    EXPECT_GT(a[2], -M_PI - 1e-12);
+    EXPECT_LE(a[2], M_PI + 1e-12);
+  }
+}
+
+TEST(OmniMotion, BodyAccelerationIsTheControlAndWorldAccelerationMatchesFiniteDifferences) {
+  std::mt19937 rng(12);
+  for (int k = 0; k < 300; ++k) {
+    const Case c = randomCase(rng);
+    const double s = 0.3 * c.t, h = 1e-5;
+    double p[6], q[6], mid[6];
+    OmniMotion::integrate(c.x, c.u, s - h, p);
+    OmniMotion::integrate(c.x, c.u, s + h, q);
+    OmniMotion::integrate(c.x, c.u, s, mid);
+    double ax = 0.0, ay = 0.0;
+    OmniMotion::worldAcceleration(mid, c.u, ax, ay);
+    EXPECT_NEAR(ax, (q[3] - p[3]) / (2 * h), 1e-5);
+    EXPECT_NEAR(ay, (q[4] - p[4]) / (2 * h), 1e-5);
+    double bpx = 0, bpy = 0, bqx = 0, bqy = 0;
+    OmniMotion::bodyVelocity(p, bpx, bpy);
+    OmniMotion::bodyVelocity(q, bqx, bqy);
+    EXPECT_NEAR((bqx - bpx) / (2 * h), c.u[0], 1e-5);  // d/dt v_b = u
+    EXPECT_NEAR((bqy - bpy) / (2 * h), c.u[1], 1e-5);
+  }
+}
+
+TEST(OmniMotion, EffortIsTheIntegralOfWorldAccelerationSquaredPlusYawAcceleration) {
+  std::mt19937 rng(13);
+  for (int k = 0; k < 300; ++k) {
+    const Case c = randomCase(rng);
+    const int N = 4000;
+    double sum = 0.0;
+    for (int i = 0; i < N; ++i) {  // midpoint rule
+      double y[6];
+      OmniMotion::integrate(c.x, c.u, (i + 0.5) * c.t / N, y);
+      double ax = 0, ay = 0;
+      OmniMotion::worldAcceleration(y, c.u, ax, ay);
+      sum += (ax * ax + ay * ay + c.u[2] * c.u[2]) * c.t / N;
+    }
+    EXPECT_NEAR(OmniMotion::effort(c.x, c.u, c.t), sum, 1e-6 * (1.0 + sum));
+  }
+}
+
+TEST(OmniMotion, VelocityCheckAtTheEndsIsExactForTheWholeMotion) {
+  const OmniMotion motion(jueyingLimits());
+  const OmniLimits& l = motion.limits();
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  int allowed = 0, refused = 0;
+  for (int k = 0; k < 3000; ++k) {
+    // A start within the limits.
+    const double yaw = M_PI * U(rng);
+    const double vbx = 0.425 * (U(rng) + 1.0) - 0.1, vby = 0.2 * U(rng);
+    if (std::hypot(vbx, vby) > l.max_vel_trans) continue;
+    const double x[6] = {0, 0, yaw, std::cos(yaw) * vbx - std::sin(yaw) * vby, std::sin(yaw) * vbx + std::cos(yaw) * vby,
+                         0.7 * U(rng)};
+    const double u[3] = {U(rng), 0.17 * U(rng), 0.52 * U(rng)};
+    const double t = 0.5;
+    double end[6];
+    OmniMotion::integrate(x, u, t, end);
+    bool denseOk = true;
+    for (int i = 1; i <= 200; ++i) {
+      double y[6];
+      OmniMotion::integrate(x, u, t * i / 200, y);
+      double bx = 0, by = 0;
+      OmniMotion::bodyVelocity(y, bx, by);
+      denseOk = denseOk && bx <= l.max_vel_x + 1e-9 && -bx <= l.max_vel_x_backwards + 1e-9 &&
+                std::fabs(by) <= l.max_vel_y + 1e-9 && std::fabs(y[5]) <= l.max_vel_theta + 1e-9 &&
+                std::hypot(bx, by) <= l.max_vel_trans + 1e-9;
+    }
+    const bool ok = motion.velocityAllowed(x, end);
+    EXPECT_EQ(ok, denseOk) << k;
+    (ok ? allowed : refused)++;
+  }
+  EXPECT_GT(allowed, 300);
+  EXPECT_GT(refused, 300);
+}
+
+TEST(OmniMotion, ControlBoxIsTheAccelerationLimits) {
+  const OmniMotion motion(jueyingLimits());
+  const double inside[3] = {1.0, -0.17, 0.52}, outside[3] = {0.0, 0.18, 0.0};
+  EXPECT_TRUE(motion.controlAllowed(inside));
+  EXPECT_FALSE(motion.controlAllowed(outside));
+  double u[3] = {2.0, -1.0, 0.1};
+  motion.clampControl(u);
+  EXPECT_EQ(u[0], 1.0);
+  EXPECT_EQ(u[1], -0.17);
+  EXPECT_EQ(u[2], 0.1);
+  EXPECT_NEAR(jueyingLimits().maxPlanarSpeed(), 0.75, 1e-12);
+}
+
+}  // namespace
+}  // namespace kinonav
