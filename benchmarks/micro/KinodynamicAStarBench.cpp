@@ -173,7 +173,7 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
   }
   setup.simple->setPlanner(planner);
   std::vector<double> times, cpuTimes, expansions, durations, costs;
-  int solved = 0;
+  int solved = 0, exhausted = 0;
   for (auto _ : state) {
     times.clear();
     cpuTimes.clear();
@@ -181,6 +181,7 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
     durations.clear();
     costs.clear();
     solved = 0;
+    exhausted = 0;
     std::mt19937 yawRng(7);
     std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
     for (const auto& p : f->pairs) {
@@ -197,6 +198,7 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
       cpuTimes.push_back(threadCpuMs() - c0);
       times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3);
       expansions.push_back(static_cast<double>(planner->lastStatistics().expansions));
+      if (planner->lastTermination() == kinonav::SearchTermination::OpenListExhausted) ++exhausted;
       if (status == ompl::base::PlannerStatus::EXACT_SOLUTION) {
         ++solved;
         durations.push_back(setup.simple->getSolutionPath().length());
@@ -213,6 +215,7 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
   };
   state.counters["pairs"] = static_cast<double>(f->pairs.size());
   state.counters["success_%"] = 100.0 * solved / std::max<std::size_t>(1, f->pairs.size());
+  state.counters["exhausted"] = exhausted;  // searches that ran dry (not the time limit)
   state.counters["median_ms"] = quantile(times, 0.5);
   state.counters["p95_ms"] = quantile(times, 0.95);
   state.counters["max_ms"] = quantile(times, 1.0);

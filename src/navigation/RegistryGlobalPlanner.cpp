@@ -99,11 +99,10 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
   goalTolerance_ = takeNumber(params, "goal_position_tolerance", goalTolerance_, true, source, settings_.name);
   goalVelocityTolerance_ = takeNumber(params, "goal_velocity_tolerance", goalVelocityTolerance_, true, source, settings_.name);
   samplePeriod_ = takeNumber(params, "sample_period", samplePeriod_, true, source, settings_.name);
-  // The planning model selects the control problem: omni (the robot's body-frame limits) for
-  // Kinodynamic A* unless the scenario names "model: isotropic".
-  if (control_)
-    model_ = takePlanningModel(params, settings_.name == "kinodynamic_astar" ? PlanningModel::Omni : PlanningModel::Isotropic,
-                               source + ": planner.params");
+  // The planning model selects the control problem: "model: omni" plans within the robot's
+  // body-frame limits. The default stays isotropic until the omni model meets the closed loop's
+  // 1 s planning budget on the real maps (benchmarks/results/kinodynamic_astar.md).
+  if (control_) model_ = takePlanningModel(params, PlanningModel::Isotropic, source + ": planner.params");
   // rho / rho_c shape the control problem's objective; keep them for the planner only if it declares them.
   std::map<std::string, std::string> probe = params;
   rho_ = takeNumber(probe, "rho", rho_, true, source, settings_.name);

@@ -2,9 +2,11 @@
 
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
 #include "kinonav/planning/DoubleIntegratorGoal.h"
+#include "kinonav/planning/DoubleIntegratorShot.h"
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
 #include "kinonav/planning/KinodynamicObjective.h"
 #include "kinonav/planning/Obvp.h"
+#include "kinonav/planning/OmniGoal.h"
 #include "kinonav/planning/OmniMotion.h"
 #include "kinonav/planning/OmniPropagator.h"
 #include "kinonav/planning/PrimitiveLattice.h"
@@ -548,22 +550,24 @@ void KinodynamicAStar::tryPrimitive(std::uint32_t parent, const double* u, doubl
   const bool exactEnd = closedForm_ || omni_ != nullptr;
   if (exactEnd) {
     // Cheap rejections before any validity check: closed or cheaper cell.
-    if (omni_ != nullptr)
+    if (omni_ != nullptr) {
+      if (!omni_->velocityAllowed(from, u, duration)) return;  // before any integration
       OmniMotion::integrate(from, u, duration, end);
-    else
+    } else
       DoubleIntegratorPropagator::integrate(from, u, duration, n_, end);
     if (!cellKey(end, key)) return;
     existing = cells_.find(key);
     if (existing != kNone) {
       if (nodes_[existing].closed) return;
-      double effort = 0.0;
+      double effortTime = 0.0;
       if (omni_ != nullptr) {
-        effort = OmniMotion::effort(from, u, duration);
+        effortTime = OmniMotion::effort(from, u, duration) + effRho_ * duration;
       } else {
-        for (unsigned int i = 0; i < n_; ++i) effort += u[i] * u[i];
-        effort *= duration;
+        double u2 = 0.0;
+        for (unsigned int i = 0; i < n_; ++i) u2 += u[i] * u[i];
+        effortTime = (u2 + effRho_) * duration;
       }
-      if (g0 + effort + effRho_ * duration >= nodes_[existing].g) return;  // soft cost only adds
+      if (g0 + effortTime >= nodes_[existing].g) return;  // soft cost only adds
     }
   }
   double cost = 0.0;
@@ -641,54 +645,20 @@ void KinodynamicAStar::tryShot(std::uint32_t node) {
     for (unsigned int i = 0; i < n_; ++i) d2 += (g[i] - from[i]) * (g[i] - from[i]);
     if (std::sqrt(d2) > shotDistance_) continue;
     ++stats_.shotsTried;
-    const ObvpResult r = t.freeVelocity ? obvpFreeVelocity(from, from + n_, g, n_, effRho_)
-                                        : obvp(from, from + n_, g, g + n_, n_, effRho_);
-    if (!(r.T > kEps)) continue;  // already there: the goal test of the node decides
-    // K segments of two constant-acceleration pieces each (below); each piece a whole number of
-    // propagation steps, so the shot's duration is the optimal T_h (eq. 11) rounded up to that grid
-    // and the cubic is the fixed-time OBVP solution for it.
-    // Pieces of about tau / 4 (K >= T_h / (tau / 2) segments), made whole steps; K is then chosen
-    // so that T = 2 K piece is the whole-piece duration nearest to T_h (rounding each piece up
-    // instead would stretch a 3 s shot to 4.8 s at a 0.1 s step, and cost many more expansions).
-    int K = std::max(1, static_cast<int>(std::ceil(r.T / (0.5 * effTau_))));
-    double piece = 0.5 * r.T / K;
-    if (stepSize_ > 0.0) {
-      piece = stepSize_ * std::max(1.0, std::round(piece / stepSize_));
-      K = std::max(1, static_cast<int>(std::lround(r.T / (2.0 * piece))));
-    }
-    const double h = 2.0 * piece, T = K * h;
-    const Eigen::Map<const Eigen::VectorXd> p0(from, n_), v0(from + n_, n_), p1(g, n_), v1(g + n_, n_);
-    const ObvpCubic cubic = t.freeVelocity ? obvpFreeVelocityTrajectory(p0, v0, p1, T)
-                                           : obvpTrajectory(p0, v0, p1, v1, T);
-    // Acceleration is affine in t: inside the (convex) control box at both ends means inside throughout,
-    // and every piece's constant acceleration is a value of a(t).
-    const Eigen::VectorXd aStart = cubic.acceleration(0.0), aEnd = cubic.acceleration(T);
-    bool ok = true;
-    for (unsigned int i = 0; i < n_ && ok; ++i)
-      ok = aStart[i] >= uLow_[i] - kEps && aStart[i] <= uHigh_[i] + kEps && aEnd[i] >= uLow_[i] - kEps &&
-           aEnd[i] <= uHigh_[i] + kEps;
-    if (!ok) continue;
-
-    // Two constant-acceleration pieces per segment [t_k, t_k + h], holding a(t_k + h/6) then
-    // a(t_k + 5h/6) for h/2 each, end exactly on the cubic's position and velocity at t_k + h.
+    const DoubleIntegratorShotProblem problem{n_, effRho_, effTau_, stepSize_, uLow_.data(), uHigh_.data()};
     std::vector<double> pieces;  // per piece: end state (2n), control (n), cost
-    pieces.reserve(static_cast<std::size_t>(2 * K) * (stride_ + 1));
-    double cur[2 * kMaxDim], end[2 * kMaxDim], u[kMaxDim];
+    double cur[2 * kMaxDim], piece = 0.0;
     std::copy(from, from + 2 * n_, cur);
-    for (int k = 0; k < K && ok; ++k)
-      for (double frac : {1.0 / 6.0, 5.0 / 6.0}) {
-        const Eigen::VectorXd a = cubic.acceleration(k * h + frac * h);
-        for (unsigned int i = 0; i < n_; ++i) u[i] = std::clamp(a[i], uLow_[i], uHigh_[i]);
-        double cost = 0.0;
-        if (!checkMotion(cur, u, piece, end, cost)) {
-          ok = false;
-          break;
-        }
-        pieces.insert(pieces.end(), end, end + 2 * n_);
-        pieces.insert(pieces.end(), u, u + n_);
-        pieces.push_back(cost);
-        std::copy(end, end + 2 * n_, cur);
-      }
+    const bool ok = runDoubleIntegratorShot(problem, from, g, t.freeVelocity, piece,
+                                            [&](const double* u, double duration, double* next) {
+                                              double cost = 0.0;
+                                              if (!checkMotion(cur, u, duration, next, cost)) return false;
+                                              pieces.insert(pieces.end(), next, next + 2 * n_);
+                                              pieces.insert(pieces.end(), u, u + n_);
+                                              pieces.push_back(cost);
+                                              std::copy(next, next + 2 * n_, cur);
+                                              return true;
+                                            });
     if (!ok) continue;
     bool satisfied = false;
     const double dist = goalDistance(cur, satisfied);
@@ -737,7 +707,8 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   // Goal states given explicitly must be valid places; sampled ones that are not are dropped.
   const ob::Goal* goal = pdef_->getGoal().get();
   const bool explicitGoal = goal->hasType(ob::GOAL_STATE) || goal->hasType(ob::GOAL_STATES) ||
-                            dynamic_cast<const DoubleIntegratorGoal*>(goal) != nullptr;
+                            dynamic_cast<const DoubleIntegratorGoal*>(goal) != nullptr ||
+                            dynamic_cast<const OmniGoal*>(goal) != nullptr;
   const bool hadTargets = !targets_.empty();
   {
     std::vector<GoalTarget> valid;

@@ -56,10 +56,12 @@ void KinodynamicAStar::prepareOmni() {
     uHigh_[i] = std::min(uHigh_[i], axes[i].back());
   }
 
-  // Cells: x, y; yaw; body forward velocity and yaw rate at one lattice step of change.
-  effVelocityResolution_ = velocityResolution_ < 0.0 ? latticeStep_[0] * effTau_ : velocityResolution_;
+  // Cells: x, y and yaw (hybrid-A* style, the default: velocity_resolution < 0 or 0), or also the
+  // body forward velocity at velocity_resolution > 0 and the yaw rate in three cells (on the real
+  // maps of bench_micro fine velocity cells multiply the expansions by about 2.4).
+  effVelocityResolution_ = velocityResolution_ > 0.0 ? velocityResolution_ : 0.0;
   omniCell_[0] = effVelocityResolution_;
-  omniCell_[1] = velocityResolution_ == 0.0 ? 0.0 : latticeStep_[2] * effTau_;
+  omniCell_[1] = effVelocityResolution_ > 0.0 ? 2.0 * l.max_vel_theta / 3.0 : 0.0;  // turning left, not, right
   omniCell_[2] = yawResolution_;
   radix_.assign(6, 1);
   long double total = 1.0L;
@@ -80,7 +82,7 @@ void KinodynamicAStar::prepareOmni() {
 
   // The planar speed bound of the heuristic and the geodesic bound is the limit box's own.
   effMaxSpeed_ = l.maxPlanarSpeed();
-  omniHeuristic_ = std::make_unique<OmniHeuristic>(effRho_, effMaxSpeed_, l.max_vel_theta);
+  omniHeuristic_ = std::make_unique<OmniHeuristic>(effRho_, l);
   const auto* goal = dynamic_cast<const OmniGoal*>(pdef_->getGoal().get());
   for (GoalTarget& t : targets_) {
     OmniTarget o;
@@ -133,8 +135,9 @@ double KinodynamicAStar::omniHeuristic(const double* x, double tGeo, double time
 
 bool KinodynamicAStar::omniCheckMotion(const double* from, const double* u, double duration, double* end,
                                        double& cost) {
+  if (!omni_->controlAllowed(u) || !omni_->velocityAllowed(from, u, duration)) return false;
   OmniMotion::integrate(from, u, duration, end);
-  if (!omni_->controlAllowed(u) || !omni_->velocityAllowed(from, end) || !positionInBounds(end)) return false;
+  if (!positionInBounds(end)) return false;
   cost = OmniMotion::effort(from, u, duration) + effRho_ * duration;  // eq. 8 with the world-frame effort
   // |p(t) - p0| <= (largest planar speed) t, largest at an end (|v| = |v_b|, affine): the disc test
   // of the isotropic model holds as it is.
@@ -146,9 +149,11 @@ bool KinodynamicAStar::omniCheckMotion(const double* from, const double* u, doub
   if (!clear) {
     const int I = collisionSamples(vmax, duration);
     double x[6];
-    std::copy(from, from + 6, x);
     for (int i = 1; i <= I; ++i) {
-      OmniMotion::integrate(x, u, duration / I, x);
+      if (i == I)
+        std::copy(end, end + 6, x);
+      else
+        OmniMotion::sampleBetween(from, end, duration, duration * i / I, x);
       if (!positionInBounds(x) || !isValidState(x)) return false;
     }
   }
@@ -168,21 +173,62 @@ void KinodynamicAStar::omniTryShot(std::uint32_t node) {
     double goalYaw = 0.0;
     const ObvpResult r = omniHeuristic_->nearestObvp(from, t, 0.0, goalYaw);
     if (!(r.T > kEps)) continue;  // already there: the goal test of the node decides
+    // The shot's pieces, checked like primitives and recorded as nodes' values.
+    std::vector<double> pieces;  // per piece: end state (6), control (3), cost
+    double cur[6];
+    const OmniShot::Step step = [&](const double* u, double duration, double* next) {
+      double cost = 0.0;
+      if (!checkMotion(cur, u, duration, next, cost)) return false;
+      pieces.insert(pieces.end(), next, next + 6);
+      pieces.insert(pieces.end(), u, u + 3);
+      pieces.push_back(cost);
+      std::copy(next, next + 6, cur);
+      return true;
+    };
+    bool done = false;
     for (double stretch : kShotStretch) {
       const double T = piece * std::max(1.0, std::round(stretch * r.T / piece));
       if (!shot.plausible(from, t, goalYaw, T, kShotSlack)) continue;
-      std::vector<double> pieces;  // per piece: end state (6), control (3), cost
-      double cur[6];
+      pieces.clear();
       std::copy(from, from + 6, cur);
-      const bool ok = shot.run(from, t, goalYaw, T, piece, [&](const double* u, double duration, double* next) {
-        double cost = 0.0;
-        if (!checkMotion(cur, u, duration, next, cost)) return false;
-        pieces.insert(pieces.end(), next, next + 6);
-        pieces.insert(pieces.end(), u, u + 3);
-        pieces.push_back(cost);
-        std::copy(next, next + 6, cur);
-        return true;
-      });
+      const bool ok = shot.run(from, t, goalYaw, T, piece, step);
+      if (!ok) continue;
+      bool satisfied = false;
+      const double dist = goalDistance(cur, satisfied);
+      if (!satisfied) continue;
+      addShot(node, pieces, piece, dist);
+      done = true;
+      break;
+    }
+    if (done || t.yaw_free) continue;
+    // Two stages: to the goal position at rest with any heading, then turn on the spot (the centre
+    // stays on the valid goal). Slower than one cubic, but it reaches goals whose heading the
+    // approach cannot bring along (next to walls, against the direction of travel).
+    OmniTarget anyYaw = t;
+    anyYaw.yaw_free = true;
+    double unused = 0.0;
+    const ObvpResult ra = omniHeuristic_->nearestObvp(from, anyYaw, 0.0, unused);
+    for (double stretch : kShotStretch) {
+      const double Ta = piece * std::max(1.0, std::round(stretch * ra.T / piece));
+      if (!(ra.T > kEps) || !shot.plausible(from, anyYaw, from[2], Ta, kShotSlack)) continue;
+      pieces.clear();
+      std::copy(from, from + 6, cur);
+      if (!shot.run(from, anyYaw, from[2], Ta, piece, step)) continue;
+      double yawGoalB = 0.0;
+      const ObvpResult rb = omniHeuristic_->nearestObvp(cur, t, 0.0, yawGoalB);
+      double mid[6];
+      std::copy(cur, cur + 6, mid);
+      bool ok = false;
+      for (double stretchB : kShotStretch) {
+        const double Tb = piece * std::max(1.0, std::round(stretchB * rb.T / piece));
+        const std::size_t keep = pieces.size();
+        std::copy(mid, mid + 6, cur);
+        if (shot.plausible(mid, t, yawGoalB, Tb, kShotSlack) && shot.run(mid, t, yawGoalB, Tb, piece, step)) {
+          ok = true;
+          break;
+        }
+        pieces.resize(keep);
+      }
       if (!ok) continue;
       bool satisfied = false;
       const double dist = goalDistance(cur, satisfied);

@@ -89,12 +89,21 @@ double KinodynamicObjective::omniSoftCost(const double* x, const double* u, doub
     return 0.0;
   const int Ic = std::max(2, static_cast<int>(std::ceil(vmax * tau / costmap_->resolution())) + 1);  // eq. 17
   const double dt = tau / (Ic - 1);
-  double s[6];
-  std::copy(x, x + 6, s);
-  double sum = 0.5 * costmap_->softCost(s[0], s[1]) * planarSpeed(s + 3);
-  for (int i = 1; i < Ic; ++i) {
-    OmniMotion::integrate(s, u, dt, s);
-    sum += (i + 1 == Ic ? 0.5 : 1.0) * costmap_->softCost(s[0], s[1]) * planarSpeed(s + 3);  // eq. 18
+  // |v| exactly from the body velocity v_b0 + (ux, uy) t; positions as OmniMotion::sampleBetween.
+  double vbx = 0.0, vby = 0.0;
+  OmniMotion::bodyVelocity(x, vbx, vby);
+  double sum = 0.0;
+  for (int i = 0; i < Ic; ++i) {
+    const double t = i * dt;
+    double s[6];
+    if (i == 0)
+      std::copy(x, x + 6, s);
+    else if (i + 1 == Ic)
+      std::copy(end, end + 6, s);
+    else
+      OmniMotion::sampleBetween(x, end, tau, t, s);
+    const double w = (i == 0 || i + 1 == Ic) ? 0.5 : 1.0;
+    sum += w * costmap_->softCost(s[0], s[1]) * std::hypot(vbx + u[0] * t, vby + u[1] * t);  // eq. 18
   }
   return sum * dt;
 }

@@ -16,7 +16,7 @@ constexpr double kEps = 1e-9;
 constexpr double kNode[3] = {0.5 - 0.38729833462074168852, 0.5, 0.5 + 0.38729833462074168852};
 constexpr double kWeight[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
 /// Largest turn over one quadrature sub-interval [rad].
-constexpr double kMaxTurnPerStep = 0.2;
+constexpr double kMaxTurnPerStep = 0.5;
 
 void requireLimit(const RobotModel& robot, double value, const char* field, bool positive) {
   const std::string source = robot.source.empty() ? "robot '" + robot.name + "'" : robot.source;
@@ -91,6 +91,20 @@ void OmniMotion::integrate(const double* x, const double* u, double t, double* o
   out[5] = w1;
 }
 
+void OmniMotion::sampleBetween(const double* x0, const double* x1, double t, double s, double* out) {
+  const double r = s / t, r2 = r * r, r3 = r2 * r;
+  // Hermite basis on [0, 1] and its derivative.
+  const double h00 = 2 * r3 - 3 * r2 + 1, h10 = r3 - 2 * r2 + r, h01 = -2 * r3 + 3 * r2, h11 = r3 - r2;
+  const double d00 = (6 * r2 - 6 * r) / t, d10 = 3 * r2 - 4 * r + 1, d01 = (-6 * r2 + 6 * r) / t, d11 = 3 * r2 - 2 * r;
+  for (int i = 0; i < 2; ++i) {
+    out[i] = h00 * x0[i] + h10 * t * x0[3 + i] + h01 * x1[i] + h11 * t * x1[3 + i];
+    out[3 + i] = d00 * x0[i] + d10 * x0[3 + i] + d01 * x1[i] + d11 * x1[3 + i];
+  }
+  const double alpha = (x1[5] - x0[5]) / t;
+  out[2] = normalizeAngle(x0[2] + x0[5] * s + 0.5 * alpha * s * s);
+  out[5] = x0[5] + alpha * s;
+}
+
 void OmniMotion::worldAcceleration(const double* x, const double* u, double& ax, double& ay) {
   double vbx = 0.0, vby = 0.0;
   bodyVelocity(x, vbx, vby);
@@ -118,13 +132,34 @@ double OmniMotion::effort(const double* x, const double* u, double t) {
 OmniVelocityExcess OmniMotion::excess(const double* x) const {
   double vbx = 0.0, vby = 0.0;
   bodyVelocity(x, vbx, vby);
+  return excess(vbx, vby, x[5]);
+}
+
+OmniVelocityExcess OmniMotion::excess(double vbx, double vby, double wz) const {
   OmniVelocityExcess e;
   e.value[0] = std::max(0.0, vbx - limits_.max_vel_x);
   e.value[1] = std::max(0.0, -vbx - limits_.max_vel_x_backwards);
   e.value[2] = std::max(0.0, std::fabs(vby) - limits_.max_vel_y);
-  e.value[3] = std::max(0.0, std::fabs(x[5]) - limits_.max_vel_theta);
+  e.value[3] = std::max(0.0, std::fabs(wz) - limits_.max_vel_theta);
   if (limits_.max_vel_trans > 0.0) e.value[4] = std::max(0.0, std::hypot(vbx, vby) - limits_.max_vel_trans);
   return e;
+}
+
+namespace {
+bool excessAllowed(const OmniVelocityExcess& e, const OmniVelocityExcess& start) {
+  for (int i = 0; i < 5; ++i)
+    if (e.value[i] > kEps && !(e.value[i] < start.value[i])) return false;
+  return true;
+}
+}  // namespace
+
+bool OmniMotion::velocityAllowed(const double* from, const double* u, double t) const {
+  double vbx = 0.0, vby = 0.0;
+  bodyVelocity(from, vbx, vby);
+  const OmniVelocityExcess e = excess(vbx + u[0] * t, vby + u[1] * t, from[5] + u[2] * t);
+  bool anyOver = false;
+  for (double v : e.value) anyOver = anyOver || v > kEps;
+  return !anyOver || excessAllowed(e, excess(vbx, vby, from[5]));
 }
 
 bool OmniMotion::velocityAllowed(const double* from, const double* end) const {

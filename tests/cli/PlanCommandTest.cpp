@@ -58,6 +58,7 @@ TEST(PlanCommandTest, BareRunPlansTheDemoAndWritesEveryOutput) {
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["status"], "exact");
   EXPECT_EQ(j["planner"], "kinodynamic_astar");
+  EXPECT_EQ(j["model"], "omni");  // the default planning model for a robot file
   EXPECT_GT(j["expansions"].get<int>(), 0);
   EXPECT_GT(j["samples"].get<int>(), j["expansions"].get<int>());
 
@@ -107,8 +108,17 @@ TEST(PlanCommandTest, MovingStartWithYaw) {
   const Trajectory traj = Trajectory::readCsv(dir.file("trajectory.csv"));
   EXPECT_NEAR(traj.front().vx, 0.3, 1e-9);
   EXPECT_NEAR(traj.front().vy, 0.2, 1e-9);
-  // The front end plans position only: yaw is the direction of travel wherever the robot moves.
-  EXPECT_NEAR(traj.front().yaw, std::atan2(0.2, 0.3), 1e-9);
+  // The omni model (the default) starts from the given yaw and ends on the goal yaw.
+  EXPECT_NEAR(traj.front().yaw, 0.5, 1e-9);
+  EXPECT_LT(std::fabs(std::remainder(traj.back().yaw - 1.57, 2 * M_PI)), 0.1 + 1e-6);
+  // The isotropic model plans position only: yaw is the direction of travel wherever the robot moves.
+  const test::ProgramResult iso = test::runKinonav("plan --map " + map + " --robot " + robotFile() +
+                                  " --start 1,1,0.5,0.3,0.2 --goal 3,6.5,1.57 --model isotropic --out " + dir.path());
+  ASSERT_EQ(iso.exitCode, 0) << iso.out << iso.err;
+  const Trajectory isoTraj = Trajectory::readCsv(dir.file("trajectory.csv"));
+  EXPECT_NEAR(isoTraj.front().yaw, std::atan2(0.2, 0.3), 1e-9);
+  std::ifstream in(dir.file("plan.json"));
+  EXPECT_EQ(nlohmann::json::parse(in)["model"], "isotropic");
 }
 
 TEST(PlanCommandTest, NoSolutionExitsThreeWithTheReason) {

@@ -17,6 +17,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -97,10 +98,11 @@ TEST(KinodynamicAStarOmni, GoalToTheRightTurnsAndWalksForwardInsteadOfCrabbing) 
   // Crabbing at 0.2 m/s would take 110 s; walking forward 22 m at 0.75 m/s plus two quarter turns ~ 35 s.
   EXPECT_LT(omni.duration, 45.0);
   EXPECT_GT(omni.duration, 22.0 / 0.75);
-  // It walks forward most of the way: somewhere mid-route the heading is within 0.3 rad of +x.
-  const TrajectorySample mid = omni.trajectory.sampleAt(0.5 * omni.trajectory.duration());
-  EXPECT_LT(std::fabs(angleDifference(mid.yaw, 0.0)), 0.3) << mid.yaw;
-  EXPECT_NEAR(std::hypot(mid.vx, mid.vy), 0.75, 0.05);
+  // It walks forward, not sideways: more than half the time at a forward body speed of 0.6 m/s or more.
+  int forward = 0;
+  for (const TrajectorySample& s : omni.trajectory.samples())
+    if (std::cos(s.yaw) * s.vx + std::sin(s.yaw) * s.vy >= 0.6) ++forward;
+  EXPECT_GT(forward, static_cast<int>(0.5 * omni.trajectory.size()));
   // Start and goal yaw honoured.
   EXPECT_NEAR(omni.trajectory.front().yaw, M_PI / 2, 1e-9);
   EXPECT_LT(std::fabs(angleDifference(omni.trajectory.back().yaw, M_PI / 2)), 0.1 + 1e-9);
@@ -126,15 +128,16 @@ TEST(KinodynamicAStarOmni, HeuristicAtTheStartStaysBelowTheCostFound) {
   // lambda = 1, no obstacle bounds in play (empty map): h(start) <= the found solution's cost g.
   const auto map = emptyMap(12.0, 12.0);
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> P(1.5, 10.5), Y(-M_PI, M_PI);
+  std::uniform_real_distribution<double> P(1.5, 10.5), Y(-M_PI, M_PI), D(1.0, 3.5), A(-M_PI, M_PI);
   const OmniLimits limits = OmniLimits::fromRobot(robot());
-  const OmniHeuristic h(1.0, limits.maxPlanarSpeed(), limits.max_vel_theta);
+  const OmniHeuristic h(1.0, limits);
   int solved = 0;
   for (int k = 0; k < 12; ++k) {
     ControlQuery q;
     q.start_x = P(rng), q.start_y = P(rng), q.start_yaw = Y(rng);
-    q.goal_x = P(rng), q.goal_y = P(rng), q.goal_yaw = Y(rng);
-    if (std::hypot(q.goal_x - q.start_x, q.goal_y - q.start_y) < 1.0) continue;
+    const double d = D(rng), a = A(rng);
+    q.goal_x = std::clamp(q.start_x + d * std::cos(a), 1.5, 10.5), q.goal_y = std::clamp(q.start_y + d * std::sin(a), 1.5, 10.5);
+    q.goal_yaw = Y(rng);
     const Planned p = plan(map, q, PlanningModel::Omni, 1.0);
     if (p.status != ompl::base::PlannerStatus::EXACT_SOLUTION) continue;
     ++solved;

@@ -77,7 +77,7 @@ OmniTarget targetAt(const double* e) {
 TEST(OmniHeuristic, NeverExceedsTheCostOfAFeasibleWalk) {
   const OmniMotion motion(limits());
   for (double rho : {0.2, 1.0, 5.0}) {
-    const OmniHeuristic h(rho, limits().maxPlanarSpeed(), limits().max_vel_theta);
+    const OmniHeuristic h(rho, limits());
     std::mt19937 rng(21);
     int tested = 0, tight = 0;
     for (int k = 0; k < 20000 && tested < 4000; ++k) {
@@ -104,7 +104,7 @@ TEST(OmniHeuristic, NeverExceedsTheCostOfAFeasibleWalk) {
 }
 
 TEST(OmniHeuristic, TurnOnTheSpotCostsAtLeastTheTurnAtTheYawRateLimit) {
-  const OmniHeuristic h(1.0, 0.75, 0.7);
+  const OmniHeuristic h(1.0, limits());
   const double x[6] = {0, 0, 0, 0, 0, 0};
   OmniTarget g;
   g.yaw = 3.0;
@@ -112,8 +112,11 @@ TEST(OmniHeuristic, TurnOnTheSpotCostsAtLeastTheTurnAtTheYawRateLimit) {
   // Wrap-around: -3.0 and 3.0 are 0.28 rad apart the short way.
   g.yaw = -3.0;
   const double x2[6] = {0, 0, 3.0, 0, 0, 0};
-  EXPECT_LT(h.lowerBound(x2, g), 1.0);
+  OmniTarget shortTurn;
+  shortTurn.yaw = 2 * M_PI - 6.0;
+  EXPECT_NEAR(h.lowerBound(x2, g), h.lowerBound(x, shortTurn), 1e-9);
   EXPECT_GE(h.lowerBound(x2, g), (2 * M_PI - 6.0) / 0.7);
+  EXPECT_LT(h.lowerBound(x2, g), h.lowerBound(x, g));
 }
 
 }  // namespace

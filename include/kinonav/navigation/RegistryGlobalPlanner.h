@@ -18,8 +18,8 @@
 /// an obstacle than it is now; at most to 253, inscribed) and says so (GlobalPlanResult::cost_threshold).
 ///
 /// Planning model (control planners): the parameter `model` (isotropic | omni) selects the control
-/// problem (ControlSetup); Kinodynamic A* plans the omni model by default (the robot's body-frame
-/// limits, start yaw and yaw rate, goal yaw), the other control planners the isotropic one.
+/// problem (ControlSetup); with omni, Kinodynamic A* plans within the robot's body-frame limits
+/// from the robot's yaw and yaw rate to the goal yaw. The default is isotropic (see the .cpp).
 ///
 /// Parameters: `rho` and `rho_c` set the control problem's objective (eq. 5, 13) and, like every
 /// other key, are also handed to the planner's ParamSet when it declares them; unknown keys are an

@@ -131,8 +131,8 @@ struct SearchStatistics {
 /// bound, yaw wrap-around handled) with the same obstacle-aware and soft-cost bounds as above;
 /// the shot OmniShot (the cubic tracked by body-frame pieces of about tau / 4, each checked like a
 /// primitive, tried for 1, 1.4 and 2 times the OBVP's duration); closed-set cells of (x, y at
-/// `resolution`, yaw at `yaw_resolution`, body velocity at one lattice step of acc_lim_x tau and
-/// yaw rate at acc_lim_theta tau; the lateral velocity is not hashed). "auto" (default) is omni on
+/// `resolution` and yaw at `yaw_resolution`; with velocity_resolution > 0 also the body forward
+/// velocity at that size and the yaw rate in three cells: turning left, not turning, right). "auto" (default) is omni on
 /// an OmniPropagator's problem and isotropic otherwise; naming a model the problem does not have
 /// is an error at solve().
 class KinodynamicAStar : public ompl::base::Planner {

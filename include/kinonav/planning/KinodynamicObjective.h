@@ -41,7 +41,7 @@ public:
   /// rho_c * omniSoftCost (eq. 19).
   double omniPrimitiveCost(const double* x, const double* u, double tau) const;
   /// Soft cost integral F |v| dt (eq. 17-18) of an omni primitive: the same samples, weights and
-  /// exact early out as softCost(). Not multiplied by rho_c.
+  /// exact early out as softCost(), positions from OmniMotion::sampleBetween. Not multiplied by rho_c.
   double omniSoftCost(const double* x, const double* u, double tau) const;
   /// F(p) |v| at one state (for callers that integrate along their own samples); 0 without costmap.
   double softCostRate(const double* p, const double* v) const;

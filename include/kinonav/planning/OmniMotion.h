@@ -16,8 +16,8 @@
 ///
 /// A primitive holds u constant for its duration t: wz(s) = wz0 + alpha s, yaw(s) = yaw0 + wz0 s +
 /// alpha s^2 / 2 and v_b(s) = v_b0 + (ux, uy) s are exact; the position p(s) = p0 + integral R(yaw)
-/// v_b is integrated by 3-point Gauss-Legendre quadrature on sub-intervals of at most 0.2 rad of
-/// turning (error far below a micrometre per primitive). Because v_b and wz are affine in s and
+/// v_b is integrated by 3-point Gauss-Legendre quadrature on sub-intervals of at most 0.5 rad of
+/// turning (error below 1e-5 m per primitive, tested against fine Runge-Kutta). Because v_b and wz are affine in s and
 /// every velocity limit is a convex set of (v_b, wz), a motion is within the limits throughout
 /// exactly when both ends are; the acceleration limits are the control box |ux| <= acc_lim_x,
 /// |uy| <= acc_lim_y, |alpha| <= acc_lim_theta. No sampling is involved in either check.
@@ -65,6 +65,12 @@ public:
   static void bodyVelocity(const double* x, double& vbx, double& vby);
   /// The end of holding \p u for \p t >= 0 from \p x (see the file comment); \p out may alias \p x.
   static void integrate(const double* x, const double* u, double t, double* out);
+  /// The state at time \p s of a primitive of duration \p t from \p x0 to \p x1 (its integrate()
+  /// end) without trigonometry, for collision and soft-cost samples: yaw and yaw rate exact;
+  /// position and world velocity from the cubic Hermite interpolation of the two ends (position
+  /// error at most t^4 / 384 max |d^4 p / dt^4|: below 0.5 mm for primitives of up to 0.5 s at the
+  /// limits, far below the costmap cell that separates the samples).
+  static void sampleBetween(const double* x0, const double* x1, double t, double s, double* out);
   /// World acceleration (ax, ay) at state \p x under control \p u: R(yaw) (u + wz S v_b).
   static void worldAcceleration(const double* x, const double* u, double& ax, double& ay);
   /// Effort of the primitive in the world frame, integral of |a_w|^2 + alpha^2 over [0, t]: the
@@ -73,10 +79,15 @@ public:
 
   /// Velocity excess of state \p x.
   OmniVelocityExcess excess(const double* x) const;
+  /// Excess of body velocity (vbx, vby) and yaw rate wz.
+  OmniVelocityExcess excess(double vbx, double vby, double wz) const;
   /// A motion from \p from to \p end under a constant control is allowed when every limit holds at
   /// \p end, or (for a start beyond a limit) the excess over it has strictly decreased: exact for
   /// the whole motion (affine body velocity, convex limits).
   bool velocityAllowed(const double* from, const double* end) const;
+  /// The same test for holding \p u for \p t from \p from, without integrating the position
+  /// (the end's body velocity is v_b0 + (ux, uy) t, its yaw rate wz0 + alpha t).
+  bool velocityAllowed(const double* from, const double* u, double t) const;
   /// The control box (acceleration limits), with a relative tolerance of 1e-9.
   bool controlAllowed(const double* u) const;
   /// \p u clamped into the control box.
