@@ -155,8 +155,8 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
   params.model = model;
   const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, params);
   auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
-  planner->setLambdaHeuristic(lambda);
   setup.configure(*planner);
+  planner->setLambdaHeuristic(lambda);
   // Extra planner parameters for experiments: KA_PARAMS="key=value,key=value".
   if (const char* extra = std::getenv("KA_PARAMS")) {
     std::string list = extra;

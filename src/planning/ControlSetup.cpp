@@ -183,6 +183,10 @@ PlanningModel takePlanningModel(std::map<std::string, std::string>& params, Plan
 void ControlSetup::configure(KinodynamicAStar& planner) const {
   planner.setMaxSpeed(max_speed);
   planner.setCollisionResolution(costmap->resolution());
+  // The omni model's heuristic is looser (it knows the heading only at the two ends): lambda 3
+  // solves more of the real-map queries of bench_micro within 1 s than 2 (see
+  // benchmarks/results/kinodynamic_astar.md).
+  if (model == PlanningModel::Omni) planner.setLambdaHeuristic(3.0);
 }
 
 }  // namespace kinonav

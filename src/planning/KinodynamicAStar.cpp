@@ -797,6 +797,13 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
     if (shotDistance_ > 0.0 && !targets_.empty()) tryShot(node);
     expand(node);
   }
+  // The omni model's cells without velocity can close a passage to every arrival but the first
+  // (too fast to turn there): a search that runs dry is repeated once with velocity cells.
+  if (omniRetryWithVelocityCells(solution)) {
+    const ob::PlannerStatus status = solve(ptc);
+    omniVelocityCells_ = false;
+    return status;
+  }
   // A valid shot found before the budget ran out is an exact solution.
   if (solution == kNone && bestShotEnd_ != kNone) {
     solution = bestShotEnd_;

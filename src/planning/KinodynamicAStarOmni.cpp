@@ -21,10 +21,13 @@ namespace kinonav {
 
 namespace {
 constexpr double kEps = 1e-9;
+constexpr std::uint32_t kNone_ = CellIndex::kNone;
 /// The omni shot is tried for these multiples of the OBVP's duration (the first that works).
 constexpr double kShotStretch[] = {1.0, 1.4, 2.0};
 /// Slack of the shot's cheap pre-check against the limits (its pieces are clamped and checked exactly).
 constexpr double kShotSlack = 1.05;
+/// Body forward velocity cell of the retry with velocity cells [m/s].
+constexpr double kRetryVelocityCell = 0.4;
 
 double planarSpeed(const double* x) { return std::hypot(x[3], x[4]); }
 }  // namespace
@@ -59,7 +62,7 @@ void KinodynamicAStar::prepareOmni() {
   // Cells: x, y and yaw (hybrid-A* style, the default: velocity_resolution < 0 or 0), or also the
   // body forward velocity at velocity_resolution > 0 and the yaw rate in three cells (on the real
   // maps of bench_micro fine velocity cells multiply the expansions by about 2.4).
-  effVelocityResolution_ = velocityResolution_ > 0.0 ? velocityResolution_ : 0.0;
+  effVelocityResolution_ = velocityResolution_ > 0.0 ? velocityResolution_ : (omniVelocityCells_ ? kRetryVelocityCell : 0.0);
   omniCell_[0] = effVelocityResolution_;
   omniCell_[1] = effVelocityResolution_ > 0.0 ? 2.0 * l.max_vel_theta / 3.0 : 0.0;  // turning left, not, right
   omniCell_[2] = yawResolution_;
@@ -97,6 +100,15 @@ void KinodynamicAStar::prepareOmni() {
     o.velocity_free = t.freeVelocity;
     omniTargets_.push_back(o);
   }
+}
+
+bool KinodynamicAStar::omniRetryWithVelocityCells(std::uint32_t solution) {
+  if (omni_ == nullptr || omniVelocityCells_ || omniCell_[0] > 0.0 || solution != kNone_ ||
+      bestShotEnd_ != kNone_ || termination_ != SearchTermination::OpenListExhausted)
+    return false;
+  OMPL_INFORM("%s: the search ran dry; repeating it with velocity cells", getName().c_str());
+  omniVelocityCells_ = true;
+  return true;
 }
 
 bool KinodynamicAStar::omniCellKey(const double* x, std::uint64_t& key) const {

@@ -79,8 +79,11 @@ TEST(PlanCommandTest, BareRunPlansTheDemoAndWritesEveryOutput) {
     if (i + 2 < traj.size()) EXPECT_NEAR(traj.samples()[i + 1].t - s.t, 0.05, 1e-6);  // the last step is shorter
     if (i + 2 == traj.size()) EXPECT_LE(traj.samples()[i + 1].t - s.t, 0.05 + 1e-6);
     EXPECT_LE(std::hypot(s.vx, s.vy), robot.max_vel_x + 1e-6) << "t " << s.t;
-    EXPECT_LE(std::fabs(s.ax), robot.acc_lim_x + 1e-6);
-    EXPECT_LE(std::fabs(s.ay), robot.acc_lim_x + 1e-6);
+    // The omni model's limits are in the body frame (PlanLimitsTest checks them all from the CSV).
+    const BodyVelocity b = toBodyFrame(s);
+    EXPECT_LE(std::fabs(b.vy), 1.01 * robot.max_vel_y) << "t " << s.t;
+    EXPECT_GE(b.vx, -1.01 * robot.max_vel_x_backwards - 1e-6) << "t " << s.t;
+    EXPECT_LE(std::fabs(s.wz), 1.01 * robot.max_vel_theta) << "t " << s.t;
     EXPECT_LT(costmap.cost(s.x, s.y), costs::kInscribed) << "t " << s.t;
   }
   EXPECT_NEAR(traj.length(), j["length_m"].get<double>(), 0.02 * j["length_m"].get<double>());
@@ -168,8 +171,10 @@ TEST(PlanCommandTest, TebRefinesThePlanThroughAViaPoint) {
     EXPECT_TRUE(fs::exists(dir.file(f)) && fs::file_size(dir.file(f)) > 0) << f;
   const Trajectory traj = Trajectory::readCsv(dir.file("trajectory.csv"));
   EXPECT_NEAR(traj.front().x, 1.0, 1e-9);
-  EXPECT_NEAR(traj.back().x, 3.0, 1e-6);
-  EXPECT_NEAR(traj.back().y, 6.5, 1e-6);
+  // The band ends where the front end ended: the omni model's shot tracks its cubic to within a
+  // fraction of a millimetre of the goal (the isotropic shot ends exactly on it).
+  EXPECT_NEAR(traj.back().x, 3.0, 1e-3);
+  EXPECT_NEAR(traj.back().y, 6.5, 1e-3);
   EXPECT_NEAR(traj.duration(), j["duration_s"].get<double>(), 1e-6);
   double closest = 1e9, held = 0.0;
   for (const auto& s : traj.samples()) {

@@ -1,14 +1,19 @@
 #include "kinonav/planning/ControlSetup.h"
 
 #include "KinodynamicTestSupport.h"
+#include "TestSupport.h"
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/OmniGoal.h"
+#include "kinonav/planning/OmniPropagator.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 
+#include <cmath>
 #include <cstdio>
+#include <map>
 
 namespace kinonav::test {
 namespace {
@@ -50,6 +55,43 @@ TEST(ControlSetup, BuildsThePapersFrontEndProblem) {
   EXPECT_NEAR(si->getStateValidityCheckingResolution() * si->getStateSpace()->getMaximumExtent(), 0.05, 1e-12);
   EXPECT_EQ(setup.simple->getProblemDefinition()->getOptimizationObjective(), setup.objective);
   EXPECT_DOUBLE_EQ(setup.objective->rhoC(), 5.0);  // the documented default
+}
+
+TEST(ControlSetup, BuildsTheOmniProblemFromTheRobotFilesBodyFrameLimits) {
+  RobotModel r = jueying();
+  r.max_vel_x_backwards = 0.1;
+  r.max_vel_theta = 0.7;
+  r.acc_lim_theta = 0.52;
+  ControlSetupParams params;
+  params.model = PlanningModel::Omni;
+  auto setup = makeControlSetup(roomCostmap(), r, params);
+  EXPECT_EQ(setup.model, PlanningModel::Omni);
+  const auto& si = setup.simple->getSpaceInformation();
+  ASSERT_EQ(si->getStateDimension(), 6u);
+  const auto& b = si->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+  EXPECT_DOUBLE_EQ(b.low[2], -M_PI);
+  EXPECT_DOUBLE_EQ(b.high[5], 0.7);
+  EXPECT_NEAR(b.high[3], std::hypot(0.75, 0.2), 1e-12);  // no max_vel_trans in this robot: the box's corner
+  const auto& cb = si->getControlSpace()->as<oc::RealVectorControlSpace>()->getBounds();
+  EXPECT_DOUBLE_EQ(cb.high[0], 1.0);
+  EXPECT_DOUBLE_EQ(cb.high[1], 0.17);
+  EXPECT_DOUBLE_EQ(cb.high[2], 0.52);
+  EXPECT_NE(omniPropagatorOf(*si), nullptr);
+  ControlQuery q;
+  q.start_x = 2.0, q.start_y = 2.0, q.start_yaw = 4.0, q.goal_x = 3.0, q.goal_y = 2.0, q.goal_yaw = 1.0;
+  setup.setQuery(q);
+  const double* s0 = setup.simple->getProblemDefinition()->getStartState(0)->as<ob::RealVectorStateSpace::StateType>()->values;
+  EXPECT_NEAR(s0[2], 4.0 - 2 * M_PI, 1e-12);  // wrapped into (-pi, pi]
+  EXPECT_NE(dynamic_cast<const OmniGoal*>(setup.simple->getGoal().get()), nullptr);
+  // A robot file without the turn limits cannot plan the omni model: the error names the field.
+  EXPECT_NE(inputErrorMessage([&] { makeControlSetup(roomCostmap(), jueying(), params); }).find("max_vel_theta"),
+            std::string::npos);
+  std::map<std::string, std::string> planner{{"model", "omni"}, {"tau", "0.5"}};
+  EXPECT_EQ(takePlanningModel(planner, PlanningModel::Isotropic, "test"), PlanningModel::Omni);
+  EXPECT_EQ(planner.count("model"), 0u);
+  planner["model"] = "sideways";
+  EXPECT_NE(inputErrorMessage([&] { takePlanningModel(planner, PlanningModel::Isotropic, "test"); }).find("sideways"),
+            std::string::npos);
 }
 
 TEST(ControlSetup, KinodynamicAStarPlansOnItWithoutExtraConfiguration) {

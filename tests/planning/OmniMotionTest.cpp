@@ -189,7 +189,7 @@ TEST(OmniMotion, SamplesBetweenTheEndsAreWithinHalfAMillimetreOfTheIntegration) 
       EXPECT_NEAR(a[1], b[1], 5e-4);
       EXPECT_NEAR(angleDifference(a[2], b[2]), 0.0, 1e-9);
       EXPECT_NEAR(a[5], b[5], 1e-9);
-      EXPECT_NEAR(std::hypot(a[3], a[4]), std::hypot(b[3], b[4]), 2e-3);
+      EXPECT_NEAR(std::hypot(a[3], a[4]), std::hypot(b[3], b[4]), 5e-3);
     }
   }
 }

@@ -86,7 +86,8 @@ struct ControlSetup {
                        double positionTolerance = 0.1, double velocityTolerance = 0.1,
                        const std::string& source = "start/goal") const;
   /// Sets on \p planner what it cannot read from the SpaceInformation: the total speed bound and
-  /// the collision resolution (the costmap resolution, the condition after eq. 14).
+  /// the collision resolution (the costmap resolution, the condition after eq. 14); for the omni
+  /// model also lambda_heuristic 3.
   void configure(KinodynamicAStar& planner) const;
 };
 

@@ -132,7 +132,9 @@ struct SearchStatistics {
 /// the shot OmniShot (the cubic tracked by body-frame pieces of about tau / 4, each checked like a
 /// primitive, tried for 1, 1.4 and 2 times the OBVP's duration); closed-set cells of (x, y at
 /// `resolution` and yaw at `yaw_resolution`; with velocity_resolution > 0 also the body forward
-/// velocity at that size and the yaw rate in three cells: turning left, not turning, right). "auto" (default) is omni on
+/// velocity at that size and the yaw rate in three cells: turning left, not turning, right; a
+/// search without velocity cells that runs dry is repeated once with cells of 0.4 m/s, since the
+/// first arrival in a narrow passage may be too fast to turn there). "auto" (default) is omni on
 /// an OmniPropagator's problem and isotropic otherwise; naming a model the problem does not have
 /// is an error at solve().
 class KinodynamicAStar : public ompl::base::Planner {
@@ -291,6 +293,9 @@ protected:
   double omniHeuristic(const double* x, double tGeo, double timeAndSoft);
   bool omniCheckMotion(const double* from, const double* u, double duration, double* end, double& cost);
   void omniTryShot(std::uint32_t node);
+  /// True (and velocity cells on for the next solve) when an omni search without velocity cells
+  /// ran dry without a solution.
+  bool omniRetryWithVelocityCells(std::uint32_t solution);
   /// Adds the checked pieces of a valid shot as nodes and queues its end (both models).
   void addShot(std::uint32_t node, const std::vector<double>& pieces, double pieceDuration, double distance);
 
@@ -353,6 +358,7 @@ protected:
   std::unique_ptr<OmniHeuristic> omniHeuristic_;
   std::vector<OmniTarget> omniTargets_;  ///< targets_ as the omni heuristic sees them
   double omniCell_[3] = {0.0, 0.0, 0.0};  ///< cell sizes of body vx, yaw rate, and yaw
+  bool omniVelocityCells_ = false;        ///< this solve is the retry with velocity cells
 
   // Search.
   std::vector<Node> nodes_;
