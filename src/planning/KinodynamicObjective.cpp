@@ -53,59 +53,68 @@ double KinodynamicObjective::softCostRate(const double* p, const double* v) cons
   return costmap_->softCost(p[0], p[1]) * planarSpeed(v);
 }
 
+namespace {
+
+/// eq. 17-18 along one motion of duration \p tau from \p p0 whose speed is at most \p vmax:
+/// integral F(p(t)) |v(t)| dt over I_c samples, \p at(i, t, px, py, speed) giving the i-th sample.
+template <typename SampleAt>
+double sampledSoftCost(const Costmap& costmap, const double* p0, double vmax, double tau, SampleAt at) {
+  // Exact early out: F = 0 beyond l2, and the interpolated distance changes by at most sqrt(2)
+  // per metre (bilinear between exact cell distances), so a motion no longer than vmax tau that
+  // starts more than l2 + sqrt(2) vmax tau from every obstacle has no soft cost.
+  if (costmap.grid().containsPoint(p0[0], p0[1]) &&
+      costmap.distance(p0[0], p0[1]) > costmap.l2() + std::sqrt(2.0) * vmax * tau + 1e-3 * costmap.resolution())
+    return 0.0;
+  // eq. 17: I_c = v_max tau / R samples (rounded up; both ends included).
+  const int Ic = std::max(2, static_cast<int>(std::ceil(vmax * tau / costmap.resolution())) + 1);
+  const double dt = tau / (Ic - 1);
+  double sum = 0.0;
+  for (int i = 0; i < Ic; ++i) {
+    double px = 0.0, py = 0.0, speed = 0.0;
+    at(i, Ic, i * dt, px, py, speed);
+    const double w = (i == 0 || i == Ic - 1) ? 0.5 : 1.0;
+    sum += w * costmap.softCost(px, py) * speed;  // eq. 18: F(p_i) |v_i| dt
+  }
+  return sum * dt;
+}
+
+}  // namespace
+
 double KinodynamicObjective::softCost(const double* p0, const double* v0, const double* u, double tau) const {
   if (!costmap_ || !(tau > 0.0)) return 0.0;
   const double v1[2] = {v0[0] + u[0] * tau, v0[1] + u[1] * tau};
   const double vmax = std::max(planarSpeed(v0), planarSpeed(v1));
-  // Exact early out: F = 0 beyond l2, and the interpolated distance changes by at most sqrt(2)
-  // per metre (bilinear between exact cell distances), so a motion no longer than vmax tau that
-  // starts more than l2 + sqrt(2) vmax tau from every obstacle has no soft cost.
-  if (costmap_->grid().containsPoint(p0[0], p0[1]) &&
-      costmap_->distance(p0[0], p0[1]) > costmap_->l2() + std::sqrt(2.0) * vmax * tau + 1e-3 * costmap_->resolution())
-    return 0.0;
-  // eq. 17: I_c = v_max tau / R samples (rounded up; both ends included).
-  const int Ic = std::max(2, static_cast<int>(std::ceil(vmax * tau / costmap_->resolution())) + 1);
-  const double dt = tau / (Ic - 1);
-  double sum = 0.0;
-  for (int i = 0; i < Ic; ++i) {
-    const double t = i * dt;
-    const double px = p0[0] + v0[0] * t + 0.5 * u[0] * t * t;
-    const double py = p0[1] + v0[1] * t + 0.5 * u[1] * t * t;
-    const double vx = v0[0] + u[0] * t, vy = v0[1] + u[1] * t;
-    const double w = (i == 0 || i == Ic - 1) ? 0.5 : 1.0;
-    sum += w * costmap_->softCost(px, py) * std::sqrt(vx * vx + vy * vy);  // eq. 18: F(p_i) |v_i| dt
-  }
-  return sum * dt;
+  return sampledSoftCost(*costmap_, p0, vmax, tau,
+                         [&](int, int, double t, double& px, double& py, double& speed) {
+                           px = p0[0] + v0[0] * t + 0.5 * u[0] * t * t;
+                           py = p0[1] + v0[1] * t + 0.5 * u[1] * t * t;
+                           const double vx = v0[0] + u[0] * t, vy = v0[1] + u[1] * t;
+                           speed = std::sqrt(vx * vx + vy * vy);
+                         });
 }
 
 double KinodynamicObjective::omniSoftCost(const double* x, const double* u, double tau) const {
   if (!costmap_ || !(tau > 0.0)) return 0.0;
   double end[6];
   OmniMotion::integrate(x, u, tau, end);
-  // |v| = |v_b| is affine in t: the larger end speed bounds it, as for the double integrator.
+  // |v| = |v_b| is affine in t: the larger end speed bounds it, as for the double integrator; the
+  // samples' |v| exactly from v_b0 + (ux, uy) t, their positions as OmniMotion::sampleBetween.
   const double vmax = std::max(planarSpeed(x + 3), planarSpeed(end + 3));
-  if (costmap_->grid().containsPoint(x[0], x[1]) &&
-      costmap_->distance(x[0], x[1]) > costmap_->l2() + std::sqrt(2.0) * vmax * tau + 1e-3 * costmap_->resolution())
-    return 0.0;
-  const int Ic = std::max(2, static_cast<int>(std::ceil(vmax * tau / costmap_->resolution())) + 1);  // eq. 17
-  const double dt = tau / (Ic - 1);
-  // |v| exactly from the body velocity v_b0 + (ux, uy) t; positions as OmniMotion::sampleBetween.
   double vbx = 0.0, vby = 0.0;
   OmniMotion::bodyVelocity(x, vbx, vby);
-  double sum = 0.0;
-  for (int i = 0; i < Ic; ++i) {
-    const double t = i * dt;
-    double s[6];
-    if (i == 0)
-      std::copy(x, x + 6, s);
-    else if (i + 1 == Ic)
-      std::copy(end, end + 6, s);
-    else
-      OmniMotion::sampleBetween(x, end, tau, t, s);
-    const double w = (i == 0 || i + 1 == Ic) ? 0.5 : 1.0;
-    sum += w * costmap_->softCost(s[0], s[1]) * std::hypot(vbx + u[0] * t, vby + u[1] * t);  // eq. 18
-  }
-  return sum * dt;
+  return sampledSoftCost(*costmap_, x, vmax, tau,
+                         [&](int i, int count, double t, double& px, double& py, double& speed) {
+                           double s[6];
+                           if (i == 0)
+                             std::copy(x, x + 6, s);
+                           else if (i + 1 == count)
+                             std::copy(end, end + 6, s);
+                           else
+                             OmniMotion::sampleBetween(x, end, tau, t, s);
+                           px = s[0];
+                           py = s[1];
+                           speed = std::hypot(vbx + u[0] * t, vby + u[1] * t);
+                         });
 }
 
 double KinodynamicObjective::omniPrimitiveCost(const double* x, const double* u, double tau) const {
