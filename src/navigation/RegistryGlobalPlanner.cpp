@@ -103,6 +103,11 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
   // body-frame limits. The default stays isotropic until the omni model meets the closed loop's
   // 1 s planning budget on the real maps (benchmarks/results/kinodynamic_astar.md).
   if (control_) model_ = takePlanningModel(params, PlanningModel::Isotropic, source + ": planner.params");
+  // A geometric planner's path is timed under `model`, the name Kinodynamic A* plans under.
+  if (!control_ && params.count("model")) {
+    timingModel_ = parseTimingModel(params.at("model"), source, "planner.params.model");
+    params.erase("model");
+  }
   // rho / rho_c shape the control problem's objective; keep them for the planner only if it declares them.
   std::map<std::string, std::string> probe = params;
   rho_ = takeNumber(probe, "rho", rho_, true, source, settings_.name);
@@ -244,8 +249,9 @@ GlobalPlanResult RegistryGlobalPlanner::planGeometric(const GlobalPlanRequest& r
   const auto path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
   TimeParameterizationOptions options;
   options.sample_period = samplePeriod_;
-  // The heading follows the path: what a position-only front end hands the back end.
-  out.trajectory = timeParameterize(*path, SpeedLimits::fromRobot(robot_, true), options);
+  // Timed under the same limit model as the kinodynamic front end (heading along the path either way:
+  // what a position-only front end hands the back end).
+  out.trajectory = timeParameterize(*path, SpeedLimits::forModel(robot_, timingModel_), options);
   out.solved = !out.trajectory.empty();
   return out;
 }
