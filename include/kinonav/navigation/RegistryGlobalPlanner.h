@@ -30,11 +30,8 @@
 /// [m/s] (default 0.1) shape the goal region; `sample_period` [s] (default 0.05) the output.
 
 #include "kinonav/navigation/GlobalPlanner.h"
-<<<<<<< HEAD
 #include "kinonav/planning/ControlSetup.h"
-=======
 #include "kinonav/planning/TimeParameterization.h"
->>>>>>> main
 #include "kinonav/robot/RobotModel.h"
 
 #include <map>
