@@ -335,8 +335,10 @@ std::vector<BadCase> cases() {
        "'max_vel_y'"},
       {"PlanStartInObstacle", plan("2.05,2.5", "3.5,3.5"), {}, 3, "start"},
       {"PlanGoalInObstacle", plan("1,1", "2.05,2.5"), {}, 3, "goal"},
+      // The isotropic model exhausts its search; the omni model's (x, y, yaw) cells reach the
+      // expansion limit first (also exit 3, "expansion limit").
       {"PlanGoalEnclosed", {"plan", "--map", "{d}/pocket.yaml", "--robot", "{d}/robot.yaml", "--start", "0.5,0.5",
-                            "--goal", "2,2", "--time-limit", "10"},
+                            "--goal", "2,2", "--time-limit", "10", "--model", "isotropic"},
        {}, 3, "goal unreachable"},
       // simulate: scenario files.
       {"ScenarioMissing", simulate("{d}/none.yaml"), {}, 2, "none.yaml"},
