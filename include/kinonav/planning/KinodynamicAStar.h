@@ -130,7 +130,8 @@ struct SearchStatistics {
 /// 3-axis OBVP lower bound with T_min from the largest planar speed, the turn and the geodesic
 /// bound, yaw wrap-around handled) with the same obstacle-aware and soft-cost bounds as above;
 /// the shot OmniShot (the cubic tracked by body-frame pieces of about tau / 4, each checked like a
-/// primitive, tried for 1, 1.4 and 2 times the OBVP's duration); closed-set cells of (x, y at
+/// primitive, tried for 1, 1.4 and 2 times the OBVP's duration, and when none reaches the goal, in
+/// two stages: to the goal position at rest, then a turn on the spot); closed-set cells of (x, y at
 /// `resolution` and yaw at `yaw_resolution`; with velocity_resolution > 0 also the body forward
 /// velocity at that size and the yaw rate in three cells: turning left, not turning, right; a
 /// search without velocity cells that runs dry is repeated once with cells of 0.4 m/s, since the
