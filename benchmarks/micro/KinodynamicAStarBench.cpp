@@ -3,6 +3,7 @@
 //   ./build/bench_micro --benchmark_filter=Obvp
 //   ./build/bench_micro --benchmark_filter=KinodynamicAStarExpansion
 //   ./build/bench_micro --benchmark_filter=KinodynamicAStarMaps
+//   ./build/bench_micro --benchmark_filter=KinodynamicAStarOmniMaps   (the omni planning model)
 // The map runs use makeControlSetup (jueying_mini, default costmap) exactly as `kinonav plan` does;
 // KA_PARAMS="key=value,..." sets further planner parameters (e.g. KA_PARAMS=tau=0.6,shot_distance=5).
 #include "kinonav/map/Costmap.h"
@@ -139,7 +140,9 @@ const MapFixture* mapFixture(int index) {
 
 // ---- Planning time on real maps: each benchmark iteration plans all pairs. ----
 
-void BM_KinodynamicAStarMaps(benchmark::State& state) {
+/// Plans every pair of a map with the given planning model; omni queries get seeded random start
+/// and goal yaws (the isotropic model plans position only).
+void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const MapFixture* f = mapFixture(static_cast<int>(state.range(0)));
   if (f == nullptr) {
@@ -148,10 +151,12 @@ void BM_KinodynamicAStarMaps(benchmark::State& state) {
   }
   const double lambda = state.range(1) / 10.0;
   const double timeLimit = 1.0;
-  const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, {});
+  kinonav::ControlSetupParams params;
+  params.model = model;
+  const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, params);
   auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
-  planner->setLambdaHeuristic(lambda);
   setup.configure(*planner);
+  planner->setLambdaHeuristic(lambda);
   // Extra planner parameters for experiments: KA_PARAMS="key=value,key=value".
   if (const char* extra = std::getenv("KA_PARAMS")) {
     std::string list = extra;
@@ -168,7 +173,7 @@ void BM_KinodynamicAStarMaps(benchmark::State& state) {
   }
   setup.simple->setPlanner(planner);
   std::vector<double> times, cpuTimes, expansions, durations, costs;
-  int solved = 0;
+  int solved = 0, exhausted = 0;
   for (auto _ : state) {
     times.clear();
     cpuTimes.clear();
@@ -176,8 +181,15 @@ void BM_KinodynamicAStarMaps(benchmark::State& state) {
     durations.clear();
     costs.clear();
     solved = 0;
+    exhausted = 0;
+    std::mt19937 yawRng(7);
+    std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
     for (const auto& p : f->pairs) {
-      setup.setStartAndGoal(p[0], p[1], 0.0, 0.0, p[2], p[3]);
+      kinonav::ControlQuery query;
+      query.start_x = p[0], query.start_y = p[1], query.goal_x = p[2], query.goal_y = p[3];
+      query.start_yaw = yaw(yawRng);
+      query.goal_yaw = yaw(yawRng);
+      setup.setQuery(query);
       setup.simple->getProblemDefinition()->clearSolutionPaths();
       planner->clear();
       const auto t0 = std::chrono::steady_clock::now();
@@ -186,6 +198,7 @@ void BM_KinodynamicAStarMaps(benchmark::State& state) {
       cpuTimes.push_back(threadCpuMs() - c0);
       times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3);
       expansions.push_back(static_cast<double>(planner->lastStatistics().expansions));
+      if (planner->lastTermination() == kinonav::SearchTermination::OpenListExhausted) ++exhausted;
       if (status == ompl::base::PlannerStatus::EXACT_SOLUTION) {
         ++solved;
         durations.push_back(setup.simple->getSolutionPath().length());
@@ -202,6 +215,7 @@ void BM_KinodynamicAStarMaps(benchmark::State& state) {
   };
   state.counters["pairs"] = static_cast<double>(f->pairs.size());
   state.counters["success_%"] = 100.0 * solved / std::max<std::size_t>(1, f->pairs.size());
+  state.counters["exhausted"] = exhausted;  // searches that ran dry (not the time limit)
   state.counters["median_ms"] = quantile(times, 0.5);
   state.counters["p95_ms"] = quantile(times, 0.95);
   state.counters["max_ms"] = quantile(times, 1.0);
@@ -211,8 +225,16 @@ void BM_KinodynamicAStarMaps(benchmark::State& state) {
   state.counters["median_duration_s"] = quantile(durations, 0.5);
   // g of the solution: effort + rho T + rho_c soft cost (eq. 8, 19), to compare solution quality.
   state.counters["median_cost"] = quantile(costs, 0.5);
-  state.SetLabel(f->name + " lambda " + std::to_string(lambda).substr(0, 3));
+  state.SetLabel(f->name + " lambda " + std::to_string(lambda).substr(0, 3) + " " + kinonav::toString(model));
 }
+
+void BM_KinodynamicAStarMaps(benchmark::State& state) { planMaps(state, kinonav::PlanningModel::Isotropic); }
+void BM_KinodynamicAStarOmniMaps(benchmark::State& state) { planMaps(state, kinonav::PlanningModel::Omni); }
+BENCHMARK(BM_KinodynamicAStarOmniMaps)
+    ->ArgsProduct({{0, 1, 2}, {15, 20, 30}})
+    ->ArgNames({"map", "lambda_x10"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_KinodynamicAStarMaps)
     ->ArgsProduct({{0, 1, 2}, {15, 20, 30}})
     ->ArgNames({"map", "lambda_x10"})

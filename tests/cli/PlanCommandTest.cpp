@@ -58,6 +58,7 @@ TEST(PlanCommandTest, BareRunPlansTheDemoAndWritesEveryOutput) {
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["status"], "exact");
   EXPECT_EQ(j["planner"], "kinodynamic_astar");
+  EXPECT_EQ(j["model"], "omni");  // the default planning model for a robot file
   EXPECT_GT(j["expansions"].get<int>(), 0);
   EXPECT_GT(j["samples"].get<int>(), j["expansions"].get<int>());
 
@@ -78,8 +79,11 @@ TEST(PlanCommandTest, BareRunPlansTheDemoAndWritesEveryOutput) {
     if (i + 2 < traj.size()) EXPECT_NEAR(traj.samples()[i + 1].t - s.t, 0.05, 1e-6);  // the last step is shorter
     if (i + 2 == traj.size()) EXPECT_LE(traj.samples()[i + 1].t - s.t, 0.05 + 1e-6);
     EXPECT_LE(std::hypot(s.vx, s.vy), robot.max_vel_x + 1e-6) << "t " << s.t;
-    EXPECT_LE(std::fabs(s.ax), robot.acc_lim_x + 1e-6);
-    EXPECT_LE(std::fabs(s.ay), robot.acc_lim_x + 1e-6);
+    // The omni model's limits are in the body frame (PlanLimitsTest checks them all from the CSV).
+    const BodyVelocity b = toBodyFrame(s);
+    EXPECT_LE(std::fabs(b.vy), 1.01 * robot.max_vel_y) << "t " << s.t;
+    EXPECT_GE(b.vx, -1.01 * robot.max_vel_x_backwards - 1e-6) << "t " << s.t;
+    EXPECT_LE(std::fabs(s.wz), 1.01 * robot.max_vel_theta) << "t " << s.t;
     EXPECT_LT(costmap.cost(s.x, s.y), costs::kInscribed) << "t " << s.t;
   }
   EXPECT_NEAR(traj.length(), j["length_m"].get<double>(), 0.02 * j["length_m"].get<double>());
@@ -107,8 +111,17 @@ TEST(PlanCommandTest, MovingStartWithYaw) {
   const Trajectory traj = Trajectory::readCsv(dir.file("trajectory.csv"));
   EXPECT_NEAR(traj.front().vx, 0.3, 1e-9);
   EXPECT_NEAR(traj.front().vy, 0.2, 1e-9);
-  // The front end plans position only: yaw is the direction of travel wherever the robot moves.
-  EXPECT_NEAR(traj.front().yaw, std::atan2(0.2, 0.3), 1e-9);
+  // The omni model (the default) starts from the given yaw and ends on the goal yaw.
+  EXPECT_NEAR(traj.front().yaw, 0.5, 1e-9);
+  EXPECT_LT(std::fabs(std::remainder(traj.back().yaw - 1.57, 2 * M_PI)), 0.1 + 1e-6);
+  // The isotropic model plans position only: yaw is the direction of travel wherever the robot moves.
+  const test::ProgramResult iso = test::runKinonav("plan --map " + map + " --robot " + robotFile() +
+                                  " --start 1,1,0.5,0.3,0.2 --goal 3,6.5,1.57 --model isotropic --out " + dir.path());
+  ASSERT_EQ(iso.exitCode, 0) << iso.out << iso.err;
+  const Trajectory isoTraj = Trajectory::readCsv(dir.file("trajectory.csv"));
+  EXPECT_NEAR(isoTraj.front().yaw, std::atan2(0.2, 0.3), 1e-9);
+  std::ifstream in(dir.file("plan.json"));
+  EXPECT_EQ(nlohmann::json::parse(in)["model"], "isotropic");
 }
 
 TEST(PlanCommandTest, NoSolutionExitsThreeWithTheReason) {
@@ -158,8 +171,10 @@ TEST(PlanCommandTest, TebRefinesThePlanThroughAViaPoint) {
     EXPECT_TRUE(fs::exists(dir.file(f)) && fs::file_size(dir.file(f)) > 0) << f;
   const Trajectory traj = Trajectory::readCsv(dir.file("trajectory.csv"));
   EXPECT_NEAR(traj.front().x, 1.0, 1e-9);
-  EXPECT_NEAR(traj.back().x, 3.0, 1e-6);
-  EXPECT_NEAR(traj.back().y, 6.5, 1e-6);
+  // The band ends where the front end ended: the omni model's shot tracks its cubic to within a
+  // fraction of a millimetre of the goal (the isotropic shot ends exactly on it).
+  EXPECT_NEAR(traj.back().x, 3.0, 1e-3);
+  EXPECT_NEAR(traj.back().y, 6.5, 1e-3);
   EXPECT_NEAR(traj.duration(), j["duration_s"].get<double>(), 1e-6);
   double closest = 1e9, held = 0.0;
   for (const auto& s : traj.samples()) {
@@ -311,7 +326,10 @@ TEST(PlanCommandTest, BadInputExitsTwoNamingIt) {
                         Case{" --start 1,1 --goal 3,3 --via 2,2", "--via"},
                         Case{" --start 1,1 --goal 3,3 --optimize teb --via 2", "--via"},
                         Case{" --start 1,1 --goal 3,3 --optimize teb --via 2,2,0,-1", "DWELL"},
-                        Case{" --start 1,1 --goal 3,3 --optimize teb --model tank", "--model"},
+                        Case{" --start 1,1 --goal 3,3 --optimize teb --teb-model tank", "--teb-model"},
+                        Case{" --start 1,1 --goal 3,3 --model holonomic", "--model"},
+                        Case{" --start 1,1 --goal 3,3 --param model=holonomic", "model"},
+                        Case{" --planner grid_astar --start 1,1 --goal 3,3 --model omni", "--model"},
                         Case{" --start 1,1 --goal 3,3 --optimize teb --teb-param dt_ref=-1", "dt_ref"},
                         Case{" --start 1,1 --goal 3,3 --optimize teb --teb-param nope=1", "nope"},
                         Case{" --planner grid_astar --space sphere --start 1,1 --goal 3,3", "--space"},
