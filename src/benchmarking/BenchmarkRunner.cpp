@@ -287,6 +287,13 @@ void validatePlanners(const BenchmarkExperiment& e) {
   for (const BenchmarkPlanner& bp : e.config().planners) {
     const PlannerEntry entry = PlannerRegistry::instance().entry(bp.planner);
     if (entry.kind == PlannerKind::Control) {
+      // The runner builds one isotropic control problem per query (buildControlSetup); a planner
+      // asked for the omni model would fail inside OMPL's benchmark thread. Refuse it here instead.
+      const auto model = bp.params.find("model");
+      if (model != bp.params.end() && model->second == "omni")
+        throw InputError(e.config().source, bp.field + ".params.model",
+                         "'omni' is not supported by kinonav bench yet (it builds the isotropic control problem); "
+                         "plan the omni model with kinonav plan --model omni");
       if (!control) control = std::make_unique<ControlSetup>(buildControlSetup(e, p));
       makePlanner(e, bp, control->simple->getSpaceInformation(), [&](ob::Planner& planner) {
         if (auto* kastar = dynamic_cast<KinodynamicAStar*>(&planner)) control->configure(*kastar);
