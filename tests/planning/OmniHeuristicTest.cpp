@@ -7,6 +7,8 @@
 
 #include "kinonav/common/Angles.h"
 
+#include "JueyingMiniLimits.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,19 +18,6 @@
 
 namespace kinonav {
 namespace {
-
-OmniLimits limits() {
-  OmniLimits l;
-  l.max_vel_x = 0.75;
-  l.max_vel_x_backwards = 0.10;
-  l.max_vel_y = 0.20;
-  l.max_vel_theta = 0.70;
-  l.max_vel_trans = 0.75;
-  l.acc_lim_x = 1.0;
-  l.acc_lim_y = 0.17;
-  l.acc_lim_theta = 0.52;
-  return l;
-}
 
 struct Walk {
   double start[6];
@@ -75,9 +64,9 @@ OmniTarget targetAt(const double* e) {
 }
 
 TEST(OmniHeuristic, NeverExceedsTheCostOfAFeasibleWalk) {
-  const OmniMotion motion(limits());
+  const OmniMotion motion(test::jueyingMiniLimits());
   for (double rho : {0.2, 1.0, 5.0}) {
-    const OmniHeuristic h(rho, limits());
+    const OmniHeuristic h(rho, test::jueyingMiniLimits());
     std::mt19937 rng(21);
     int tested = 0, tight = 0;
     for (int k = 0; k < 20000 && tested < 4000; ++k) {
@@ -104,7 +93,7 @@ TEST(OmniHeuristic, NeverExceedsTheCostOfAFeasibleWalk) {
 }
 
 TEST(OmniHeuristic, TurnOnTheSpotCostsAtLeastTheTurnAtTheYawRateLimit) {
-  const OmniHeuristic h(1.0, limits());
+  const OmniHeuristic h(1.0, test::jueyingMiniLimits());
   const double x[6] = {0, 0, 0, 0, 0, 0};
   OmniTarget g;
   g.yaw = 3.0;

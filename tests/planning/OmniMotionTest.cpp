@@ -5,6 +5,8 @@
 
 #include "kinonav/common/Angles.h"
 
+#include "JueyingMiniLimits.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,19 +15,6 @@
 
 namespace kinonav {
 namespace {
-
-OmniLimits jueyingLimits() {
-  OmniLimits l;
-  l.max_vel_x = 0.75;
-  l.max_vel_x_backwards = 0.10;
-  l.max_vel_y = 0.20;
-  l.max_vel_theta = 0.70;
-  l.max_vel_trans = 0.75;
-  l.acc_lim_x = 1.0;
-  l.acc_lim_y = 0.17;
-  l.acc_lim_theta = 0.52;
-  return l;
-}
 
 /// RK4 on z = (x, y, yaw, vbx, vby, wz): x' = R(yaw) v_b, yaw' = wz, v_b' = u, wz' = alpha.
 void rk4(const double* x0, const double* u, double t, int steps, double* out) {
@@ -139,7 +128,7 @@ TEST(OmniMotion, EffortIsTheIntegralOfWorldAccelerationSquaredPlusYawAcceleratio
 }
 
 TEST(OmniMotion, VelocityCheckAtTheEndsIsExactForTheWholeMotion) {
-  const OmniMotion motion(jueyingLimits());
+  const OmniMotion motion(test::jueyingMiniLimits());
   const OmniLimits& l = motion.limits();
   std::mt19937 rng(14);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
@@ -195,7 +184,7 @@ TEST(OmniMotion, SamplesBetweenTheEndsAreWithinHalfAMillimetreOfTheIntegration) 
 }
 
 TEST(OmniMotion, ControlBoxIsTheAccelerationLimits) {
-  const OmniMotion motion(jueyingLimits());
+  const OmniMotion motion(test::jueyingMiniLimits());
   const double inside[3] = {1.0, -0.17, 0.52}, outside[3] = {0.0, 0.18, 0.0};
   EXPECT_TRUE(motion.controlAllowed(inside));
   EXPECT_FALSE(motion.controlAllowed(outside));
@@ -204,7 +193,7 @@ TEST(OmniMotion, ControlBoxIsTheAccelerationLimits) {
   EXPECT_EQ(u[0], 1.0);
   EXPECT_EQ(u[1], -0.17);
   EXPECT_EQ(u[2], 0.1);
-  EXPECT_NEAR(jueyingLimits().maxPlanarSpeed(), 0.75, 1e-12);
+  EXPECT_NEAR(test::jueyingMiniLimits().maxPlanarSpeed(), 0.75, 1e-12);
 }
 
 }  // namespace
