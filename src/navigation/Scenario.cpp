@@ -54,7 +54,7 @@ double requireLength(const YamlFields& f, const std::string& key, double value) 
 std::vector<double> requireBoxSize(const YamlFields& f) {
   const auto size = f.requireDoubleList("size", 2, 2);
   for (const double v : size)
-    if (const auto problem = checkWorldLength(v))
+    if (checkWorldLength(v))
       f.fail("size", "must be two lengths in (0, " + shortestDecimal(GridGeometryLimits::kMaxExtent) + "] m, got [" +
                          shortestDecimal(size[0]) + ", " + shortestDecimal(size[1]) + "]");
   return size;
