@@ -1,6 +1,7 @@
 #include "kinonav/common/YamlFields.h"
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/InputLimits.h"
 
 #include <cerrno>
 #include <cmath>
@@ -23,7 +24,35 @@ bool parseFiniteDouble(const std::string& text, double& value) {
   return true;
 }
 
+namespace {
+
+/// Refuses any list or mapping of more than \p maxItems items, naming it by its path from the top
+/// ("world.add", "queries[3].random"); the walk is bounded by the document's size, which the
+/// caller has already bounded.
+void requireListsWithin(const YAML::Node& node, const std::string& where, std::uint64_t maxItems,
+                        const std::string& path) {
+  if (node.IsSequence()) {
+    if (node.size() > maxItems)
+      throw InputError(path, where, "list of " + std::to_string(node.size()) + " items is more than the budget of " +
+                                        std::to_string(maxItems) + " (set KINONAV_MAX_LIST_ITEMS to raise it)");
+    std::size_t i = 0;
+    for (const YAML::Node& item : node) requireListsWithin(item, where + "[" + std::to_string(i++) + "]", maxItems, path);
+  } else if (node.IsMap()) {
+    if (node.size() > maxItems)
+      throw InputError(path, where, "mapping of " + std::to_string(node.size()) + " keys is more than the budget of " +
+                                        std::to_string(maxItems) + " (set KINONAV_MAX_LIST_ITEMS to raise it)");
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string("?");
+      requireListsWithin(entry.second, where.empty() ? key : where + "." + key, maxItems, path);
+    }
+  }
+}
+
+}  // namespace
+
 YAML::Node loadYamlFile(const std::string& path) {
+  const InputLimits& limits = InputLimits::current();
+  requireFileSizeWithin(path, limits.max_yaml_bytes, "KINONAV_MAX_YAML_BYTES");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open file");
   std::stringstream buffer;
@@ -33,6 +62,7 @@ YAML::Node loadYamlFile(const std::string& path) {
   try {
     YAML::Node node = YAML::Load(text);
     if (!node.IsMap()) throw InputError(path, "", "expected a YAML mapping at the top level");
+    requireListsWithin(node, "", limits.max_list_items, path);
     return node;
   } catch (const YAML::Exception& e) {
     throw InputError(path, "", std::string("malformed YAML: ") + e.what());

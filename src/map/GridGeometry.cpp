@@ -1,5 +1,6 @@
 #include "kinonav/map/GridGeometry.h"
 
+#include "kinonav/common/InputLimits.h"
 #include "kinonav/common/NumberText.h"
 
 #include <cmath>
@@ -60,6 +61,10 @@ std::optional<GridGeometryProblem> checkGridGeometry(int width, int height, doub
                                             show(metres) + " m, more than the " + show(L::kMaxExtent) +
                                             " m supported"};
   }
+  if (const std::string problem = mapCellBudgetProblem(static_cast<std::uint64_t>(width),
+                                                       static_cast<std::uint64_t>(height), "grid");
+      !problem.empty())
+    return GridGeometryProblem{"width", problem};
   return std::nullopt;
 }
 

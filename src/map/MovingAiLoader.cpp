@@ -2,6 +2,7 @@
 //   type octile / height H / width W / map / H rows of W characters, row 0 the top of the map.
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/InputLimits.h"
 #include "kinonav/map/GridGeometry.h"
 #include "kinonav/map/MapIO.h"
 
@@ -30,6 +31,7 @@ bool isBlank(const std::string& s) { return s.find_first_not_of(" \t") == std::s
 OccupancyGrid loadMovingAiMap(const std::string& path, double resolution) {
   // The resolution is not in the file (the caller's option, 1 m by default) but it makes the extent.
   if (const auto problem = checkResolution(resolution)) throw InputError(path, problem->field, problem->message);
+  requireFileSizeWithin(path, InputLimits::current().max_file_bytes, "KINONAV_MAX_FILE_BYTES");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open file");
   std::vector<std::string> lines;
@@ -67,8 +69,8 @@ OccupancyGrid loadMovingAiMap(const std::string& path, double resolution) {
   if (height == 0) fail("height", i, "missing before 'map'");
   if (width == 0) fail("width", i, "missing before 'map'");
   const std::size_t firstRow = i + 1;
-  if (static_cast<std::size_t>(width) * height > (std::size_t(1) << 28))
-    throw InputError(path, "", std::to_string(width) + " x " + std::to_string(height) + " cells is larger than supported");
+  if (const std::string problem = mapCellBudgetProblem(width, height, "header: map"); !problem.empty())
+    throw InputError(path, "", problem);
   if (const auto problem = checkGridGeometry(width, height, resolution, 0.0, 0.0))
     throw InputError(path, problem->field, problem->message);
 

@@ -3,6 +3,7 @@
 #include "RasterImage.h"
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/InputLimits.h"
 
 #include <algorithm>
 #include <cctype>
@@ -106,9 +107,9 @@ RasterImage decodePgm(const std::string& bytes, const std::string& path) {
     tok.fail("header field 'maxval': " + std::to_string(maxval) +
              " is above 255 (16-bit PGM is not supported; save the map with 8 bits per pixel)");
   const std::uint64_t pixels = std::uint64_t(width) * height;
-  if (width > 1000000 || height > 1000000 || pixels > kMaxImagePixels)
-    tok.fail("header: image of " + std::to_string(width) + " x " + std::to_string(height) +
-             " pixels is larger than supported (" + std::to_string(kMaxImagePixels) + " pixels)");
+  // Before anything of the image's size is allocated (a header may claim 100 000 x 100 000).
+  if (const std::string problem = mapCellBudgetProblem(width, height, "header: image"); !problem.empty())
+    tok.fail(problem);
   img.width = static_cast<int>(width);
   img.height = static_cast<int>(height);
   img.channels = 1;

@@ -7,6 +7,7 @@
 #include "RasterImage.h"
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/InputLimits.h"
 
 #include <png.h>
 
@@ -72,9 +73,8 @@ RasterImage readPng(const std::string& path) {
   const png_uint_32 height = png_get_image_height(r->png, r->info);
   const int colorType = png_get_color_type(r->png, r->info);
   const int bitDepth = png_get_bit_depth(r->png, r->info);
-  if (std::uint64_t(width) * height > kMaxImagePixels)
-    throw InputError(path, "", "PNG: image of " + std::to_string(width) + " x " + std::to_string(height) +
-                                   " pixels is larger than supported (" + std::to_string(kMaxImagePixels) + " pixels)");
+  if (const std::string problem = mapCellBudgetProblem(width, height, "PNG: image"); !problem.empty())
+    throw InputError(path, "", problem);
   // Normalise to 8 or 16 bits per sample, gray / gray+alpha / RGB / RGBA; keep 16-bit precision.
   if (colorType == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(r->png);
   if (colorType == PNG_COLOR_TYPE_GRAY && bitDepth < 8) png_set_expand_gray_1_2_4_to_8(r->png);

@@ -1,6 +1,7 @@
 #include "kinonav/map/PolygonWorldGenerator.h"
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/InputLimits.h"
 #include "kinonav/map/FreeSpaceComponents.h"
 #include "kinonav/map/GridGeometry.h"
 
@@ -170,6 +171,11 @@ void PolygonWorldParams::validate() const {
       throw InputError(src, field, show(v) + " m is not a whole number of " + show(resolution) + " m cells");
     if (cells > 20000) throw InputError(src, field, show(v) + " m is more than 20000 cells");
   }
+  if (const std::string problem = mapCellBudgetProblem(static_cast<std::uint64_t>(std::lround(width / resolution)),
+                                                       static_cast<std::uint64_t>(std::lround(height / resolution)),
+                                                       "the map");
+      !problem.empty())
+    throw InputError(src, "width", problem);
   if (wall_thickness < resolution)
     throw InputError(src, "wall_thickness", "must be at least one cell (" + show(resolution) + " m), got " + show(wall_thickness));
   if (min_obstacle_radius < 2.0 * resolution)

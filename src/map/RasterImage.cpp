@@ -4,6 +4,7 @@
 
 #include "kinonav/common/FileSystem.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/InputLimits.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -15,6 +16,7 @@ namespace kinonav::detail {
 RasterImage readRasterImage(const std::string& path) {
   if (!pathExists(path)) throw InputError(path, "", "image file does not exist");
   if (isDirectory(path)) throw InputError(path, "", "is a directory, not an image file");
+  requireFileSizeWithin(path, InputLimits::current().max_file_bytes, "KINONAV_MAX_FILE_BYTES");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "cannot open image file");
   char head[8] = {0};

@@ -10,9 +10,6 @@
 
 namespace kinonav::detail {
 
-/// Largest image we decode (cells); guards against absurd headers allocating gigabytes.
-constexpr std::size_t kMaxImagePixels = std::size_t(1) << 28;
-
 struct RasterImage {
   int width = 0;
   int height = 0;

@@ -3,6 +3,7 @@
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/AtomicFile.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/InputLimits.h"
 #include "kinonav/common/YamlFields.h"
 
 #include <algorithm>
@@ -100,6 +101,7 @@ void Trajectory::writeCsv(const std::string& path) const {
 }
 
 Trajectory Trajectory::readCsv(const std::string& path) {
+  requireFileSizeWithin(path, InputLimits::current().max_file_bytes, "KINONAV_MAX_FILE_BYTES");
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open trajectory file");
   std::string line;

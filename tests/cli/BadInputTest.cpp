@@ -121,6 +121,7 @@ struct BadCase {
   std::map<std::string, std::string> files;    ///< written into {d} on top of the good defaults
   int exitCode;
   std::string message;                         ///< stderr must contain it ("{d}" replaced)
+  std::vector<std::string> environment = {};   ///< NAME=value set for the run (the input budgets' overrides)
 };
 
 std::ostream& operator<<(std::ostream& os, const BadCase& c) { return os << c.name; }
@@ -168,6 +169,13 @@ Args plan(const std::string& start, const std::string& goal, Args extra = {}) {
             "--time-limit", "2", "--out", "{out}/plan"};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
+}
+
+/// \p count boxes the map does not know, one per line of world.add.
+std::string manyBoxes(int count) {
+  std::string out = "world:\n  add:\n";
+  for (int i = 0; i < count; ++i) out += "    - {box: {center: [3, 3], size: [0.1, 0.1]}}\n";
+  return out;
 }
 
 std::vector<BadCase> cases() {
@@ -244,7 +252,8 @@ std::vector<BadCase> cases() {
       {"ImagePgmTruncated", mapInfo("{d}/m.yaml"), {{"m.yaml", mapYaml("t.pgm")}, {"t.pgm", P5Header + "abc"}}, 2,
        "truncated: expected 16 bytes"},
       {"ImagePgmOversized", mapInfo("{d}/m.yaml"), {{"m.yaml", mapYaml("o.pgm")}, {"o.pgm", "P5\n900000 900000\n255\n"}},
-       2, "larger than supported"},
+       2, "o.pgm: PGM header: image of 900000 x 900000 = 810 000 000 000 cells is more than the map cell budget of "
+          "67 108 864 cells (set KINONAV_MAX_MAP_CELLS to raise it)"},
       {"ImagePgmMaxval16Bit", mapInfo("{d}/m.yaml"), {{"m.yaml", mapYaml("x.pgm")}, {"x.pgm", "P5\n1 1\n65535\n\0\0"}}, 2,
        "'maxval'"},
       {"ImagePgmZeroWidth", mapInfo("{d}/m.yaml"), {{"m.yaml", mapYaml("z.pgm")}, {"z.pgm", "P5\n0 4\n255\n"}}, 2,
@@ -254,7 +263,7 @@ std::vector<BadCase> cases() {
       {"ImagePngBadCrc", mapInfo("{d}/m.yaml"),
        {{"m.yaml", mapYaml("c.png")}, {"c.png", [] { std::string p = png(8, 8); p[29] ^= 0x55; return p; }()}}, 2, "PNG"},
       {"ImagePngOversized", mapInfo("{d}/m.yaml"), {{"m.yaml", mapYaml("h.png")}, {"h.png", png(100000, 100000, false)}},
-       2, "larger than supported"},
+       2, "h.png: PNG: image of 100000 x 100000 = 10 000 000 000 cells is more than the map cell budget"},
       // MovingAI maps.
       {"MovingAiWrongType", mapInfo("{d}/g.map"), {{"g.map", "type hex\nheight 1\nwidth 1\nmap\n.\n"}}, 2, "'hex'"},
       {"MovingAiTruncated", mapInfo("{d}/g.map"), {{"g.map", "type octile\nheight 3\nwidth 2\nmap\n..\n"}}, 2,
@@ -497,6 +506,31 @@ std::vector<BadCase> cases() {
        {{"b.yaml", benchYaml("problem: {min_control_steps: 5, max_control_steps: 2}\n")}}, 2, "'problem.max_control_steps': must be >= min_control_steps"},
       {"BenchMetricsDtTooLarge", bench(), {{"b.yaml", benchYaml("problem: {metrics_dt: 1}\n")}}, 2, "'problem.metrics_dt': must be <= 0.1 s"},
       {"BenchReferenceUnknown", bench(), {{"b.yaml", benchYaml("report: {reference: nobody}\n")}}, 2, "'nobody'"},
+      // Input budgets (common/InputLimits.h): refused before anything of the claimed size is allocated.
+      // (The PGM and PNG headers claiming 900 000^2 and 100 000^2 cells are ImagePgmOversized, ImagePngOversized.)
+      {"BudgetMovingAiHeader", {"map-info", "--map", "{d}/g.map"},
+       {{"g.map", "type octile\nheight 9000\nwidth 9000\nmap\n"}}, 2,
+       "g.map: header: map of 9000 x 9000 = 81 000 000 cells is more than the map cell budget"},
+      {"BudgetMakeMap", makeMap({"--width", "450", "--height", "450", "--resolution", "0.05"}), {}, 2,
+       "field 'width': the map of 9000 x 9000 = 81 000 000 cells is more than the map cell budget"},
+      {"BudgetMapCellsOverridden", costmapWith("{d}/good.yaml"), {}, 2,
+       "good.pgm: PGM header: image of 40 x 40 = 1 600 cells is more than the map cell budget of 1 000 cells",
+       {"KINONAV_MAX_MAP_CELLS=1000"}},
+      {"BudgetOverrideNotANumber", mapInfo("{d}/good.yaml"), {}, 2,
+       "environment: field 'KINONAV_MAX_MAP_CELLS': expected a positive integer (at most 18 digits), got '64M'",
+       {"KINONAV_MAX_MAP_CELLS=64M"}},
+      {"BudgetOverrideZero", plan("0.5,0.5", "3.5,0.5"), {}, 2, "field 'KINONAV_MAX_YAML_BYTES'",
+       {"KINONAV_MAX_YAML_BYTES=0"}},
+      {"BudgetYamlFileTooLarge", costmapWith("{d}/good.yaml", "{d}/big.yaml"),
+       {{"big.yaml", robotYaml() + "# " + std::string(1100000, 'x') + "\n"}}, 2,
+       "big.yaml: file of 1 100 157 bytes is larger than the budget of 1 048 576 bytes (set KINONAV_MAX_YAML_BYTES"},
+      {"BudgetScenarioHugeList", simulate(), {{"s.yaml", scenarioYaml(manyBoxes(10001))}}, 2,
+       "s.yaml: field 'world.add': list of 10001 items is more than the budget of 10000 (set KINONAV_MAX_LIST_ITEMS"},
+      {"BudgetListItemsOverridden", simulate(), {{"s.yaml", scenarioYaml(manyBoxes(8))}}, 2,
+       "s.yaml: field 'world.add': list of 8 items is more than the budget of 7", {"KINONAV_MAX_LIST_ITEMS=7"}},
+      {"BudgetTrajectoryFile", drive("{d}/traj.csv"), {}, 2,
+       "traj.csv: file of 87 bytes is larger than the budget of 50 bytes (set KINONAV_MAX_FILE_BYTES",
+       {"KINONAV_MAX_FILE_BYTES=50"}},
       // bench: command-line values.
       {"BenchRunsOptionZero", bench("{d}/b.yaml", {"--runs", "0"}), {{"b.yaml", benchYaml()}}, 2, "--runs"},
       {"BenchTimeLimitOptionZero", bench("{d}/b.yaml", {"--time-limit", "0"}), {{"b.yaml", benchYaml()}}, 2,
@@ -536,7 +570,12 @@ TEST_P(BadInput, ExitsWithMessageAndLeavesNoOutput) {
 
   std::vector<std::string> args;
   for (const std::string& a : c.args) args.push_back(replaceAll(replaceAll(a, "{out}", outDir), "{d}", dir.path()));
-  std::vector<std::string> argv{KINONAV_CLI};
+  std::vector<std::string> argv;
+  if (!c.environment.empty()) {
+    argv.push_back("/usr/bin/env");
+    argv.insert(argv.end(), c.environment.begin(), c.environment.end());
+  }
+  argv.push_back(KINONAV_CLI);
   argv.insert(argv.end(), args.begin(), args.end());
   const test::ProgramResult o = test::runProgram(argv, kRunLimitSeconds, dir.file("stdout.txt"), dir.file("stderr.txt"));
 

@@ -109,7 +109,7 @@ find_path(KINONAV_FUZZ_EIGEN_DIR Eigen/Core PATH_SUFFIXES eigen3 DOC "Eigen head
 
 set(_src "${PROJECT_SOURCE_DIR}/src")
 set(_common_sources "${_src}/common/InputError.cpp" "${_src}/common/YamlFields.cpp" "${_src}/common/AtomicFile.cpp"
-                    "${_src}/common/NumberText.cpp")
+                    "${_src}/common/NumberText.cpp" "${_src}/common/InputLimits.cpp")
 set(_raster_sources "${_src}/map/PgmImage.cpp" "${_src}/map/PngImage.cpp" "${_src}/map/RasterImage.cpp")
 set(_map_sources ${_raster_sources} "${_src}/map/RosMapLoader.cpp" "${_src}/map/MovingAiLoader.cpp"
                  "${_src}/map/OccupancyGrid.cpp" "${_src}/map/GridGeometry.cpp" "${_src}/map/MapIO.cpp")

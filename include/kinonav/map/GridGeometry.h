@@ -36,7 +36,8 @@ std::optional<GridGeometryProblem> checkOrigin(double originX, double originY);
 std::optional<GridGeometryProblem> checkWorldPoint(double x, double y);
 /// A length (a size, a radius): finite, > 0 and at most kMaxExtent (field "length").
 std::optional<GridGeometryProblem> checkWorldLength(double length);
-/// All of the above plus width, height > 0 and width·resolution, height·resolution ≤ kMaxExtent.
+/// All of the above plus width, height > 0, width·resolution, height·resolution ≤ kMaxExtent and
+/// width·height within the map cell budget (InputLimits::max_map_cells, field "width").
 std::optional<GridGeometryProblem> checkGridGeometry(int width, int height, double resolution, double originX,
                                                      double originY);
 
