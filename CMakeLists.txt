@@ -57,11 +57,16 @@ target_compile_definitions(kinonav_planning PRIVATE
   KINONAV_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/kinonav/plugins")
 # Benchmark harness: experiments, OMPL benchmark logs, Planner Arena databases, summaries.
 kinonav_add_layer(benchmarking PUBLIC_DEPS kinonav::planning PRIVATE_DEPS SQLite::SQLite3)
-# nlohmann_json is header-only: its headers only, so that the exported static library needs no JSON target.
-target_include_directories(kinonav_benchmarking PRIVATE
-  $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
+# nlohmann_json is header-only: its headers only, so that the exported static libraries need no JSON
+# target (plan.json in planning, run.json in navigation, summaries in benchmarking).
+foreach(_json_layer benchmarking planning)
+  target_include_directories(kinonav_${_json_layer} PRIVATE
+    $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
+endforeach()
 kinonav_add_layer(bridge       PUBLIC_DEPS kinonav::robot kinonav::trajectory Threads::Threads)
 kinonav_add_layer(navigation   PUBLIC_DEPS kinonav::planning kinonav::optimization kinonav::bridge kinonav::render)
+target_include_directories(kinonav_navigation PRIVATE
+  $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
 
 # The umbrella target downstream code links: kinonav::kinonav.
 add_library(kinonav INTERFACE)
@@ -70,6 +75,23 @@ target_link_libraries(kinonav INTERFACE ${KINONAV_LAYER_TARGETS})
 
 add_subdirectory(src/cli)
 add_subdirectory(ompl_plugins)
+
+# The kinonav Python module (pybind11): on by default when Python 3 and pybind11 are found.
+# Debian's python3 (numpy, pytest, pybind11 from scripts/debian-packages.txt), not a pyenv one on PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+find_package(pybind11 CONFIG QUIET)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(_kinonav_python_default ON)
+else()
+  set(_kinonav_python_default OFF)
+endif()
+option(KINONAV_BUILD_PYTHON "Build the kinonav Python module (needs Python 3 and pybind11)" ${_kinonav_python_default})
+if(KINONAV_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(KINONAV_BUILD_TESTS)
   enable_testing()

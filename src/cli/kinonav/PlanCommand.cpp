@@ -12,6 +12,7 @@
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/GeometricSetup.h"
 #include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/PlanQuery.h"
 #include "kinonav/planning/PlanReport.h"
 #include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/planning/TebRefinePlanner.h"
@@ -49,53 +50,6 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
-/// The planner by name from the registry; Kinodynamic A* first takes what the setup knows (speed
-/// bound, collision resolution), then the user's "key=value" parameters (which may override it).
-ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ControlSetup& setup, const RobotModel& robot,
-                                       const std::map<std::string, std::string>& params) {
-  ompl::base::PlannerPtr planner = PlannerRegistry::instance().allocate(name, setup.simple->getSpaceInformation());
-  if (auto* kastar = dynamic_cast<KinodynamicAStar*>(planner.get())) setup.configure(*kastar);
-  if (auto* refine = dynamic_cast<TebRefinePlanner*>(planner.get())) {
-    refine->setRobot(robot);
-    refine->configureFor(setup);
-  }
-  PlannerRegistry::applyParameters(*planner, params, name);
-  return planner;
-}
-
-/// A geometric planner by name; the setup configures it (GridAStar's cells) before the user's parameters.
-ompl::base::PlannerPtr allocatePlanner(const std::string& name, const GeometricSetup& setup, const RobotModel& robot,
-                                       const std::map<std::string, std::string>& params) {
-  ompl::base::PlannerPtr planner = PlannerRegistry::instance().allocate(name, setup.simple->getSpaceInformation());
-  if (auto* refine = dynamic_cast<TebRefinePlanner*>(planner.get())) {
-    refine->setRobot(robot);
-    refine->configureFor(setup);
-  } else {
-    setup.configure(*planner);
-  }
-  PlannerRegistry::applyParameters(*planner, params, name);
-  return planner;
-}
-
-nlohmann::json toJson(const PlanReport& r, const std::string& plannerName, const std::string& model) {
-  nlohmann::json j;
-  j["status"] = r.status;
-  j["planner"] = plannerName;
-  j["model"] = model;
-  j["planning_time_s"] = r.planning_time_s;
-  j["duration_s"] = r.duration_s;
-  j["effort"] = r.effort;
-  j["cost"] = r.cost;
-  j["length_m"] = r.length_m;
-  j["trajectory_length_m"] = r.trajectory_length_m;
-  j["min_clearance_m"] = r.min_clearance_m;
-  j["expansions"] = r.expansions;
-  j["samples"] = r.samples;
-  j["goal_distance"] = r.goal_distance;
-  if (!r.reason.empty()) j["reason"] = r.reason;
-  return j;
-}
-
 void drawPlan(const std::string& base, const Costmap& costmap, const RobotModel& robot, const PlanReport& r,
               const std::vector<double>& start, const std::vector<double>& goal, const std::string& title,
               double maxSpeed) {
@@ -112,55 +66,6 @@ void drawPlan(const std::string& base, const Costmap& costmap, const RobotModel&
   canvas.drawMarker(goal[0], goal[1], goal.size() >= 3 ? goal[2] : nan, MarkerKind::Goal, "goal");
   canvas.save(base + ".png");
   canvas.save(base + ".svg");
-}
-
-/// The front end from the start through each via point (reached at rest) to the goal: one plan
-/// per leg, joined into one trajectory (times continued, the legs' search trees together).
-PlanReport planThroughViaPoints(const ControlSetup& setup, const std::vector<double>& start,
-                                const std::vector<double>& goal, const std::vector<ViaPoint>& via, double goalTolerance,
-                                double timeLimit, PlanReportOptions options) {
-  std::vector<std::array<double, 2>> targets;
-  for (const ViaPoint& v : via) targets.push_back({v.x, v.y});
-  targets.push_back({goal[0], goal[1]});
-  PlanReport joined;
-  double sx = start[0], sy = start[1];
-  double svx = start.size() == 5 ? start[3] : 0.0, svy = start.size() == 5 ? start[4] : 0.0;
-  for (std::size_t k = 0; k < targets.size(); ++k) {
-    const std::string leg = k < via.size() ? "via point " + std::to_string(k + 1) : "goal";
-    ControlQuery query;
-    query.start_x = sx, query.start_y = sy, query.start_vx = svx, query.start_vy = svy;
-    query.start_yaw = options.start_yaw.value_or(std::hypot(svx, svy) > 1e-9 ? std::atan2(svy, svx) : 0.0);
-    query.goal_x = targets[k][0], query.goal_y = targets[k][1];
-    if (k + 1 == targets.size() && goal.size() >= 3) query.goal_yaw = goal[2];
-    query.position_tolerance = goalTolerance;
-    setup.setQuery(query, "option '--via'");
-    setup.simple->getProblemDefinition()->clearSolutionPaths();
-    setup.simple->getPlanner()->clear();
-    PlanReport part = solveAndReport(setup, timeLimit, options);
-    if (!part.solved() || part.status != "exact")
-      throw NoSolutionError("no path to " + leg + (part.reason.empty() ? "" : ": " + part.reason));
-    const double offset = joined.trajectory.empty() ? 0.0 : joined.trajectory.endTime() - part.trajectory.startTime();
-    for (std::size_t i = joined.trajectory.empty() ? 0 : 1; i < part.trajectory.size(); ++i) {
-      TrajectorySample s = part.trajectory.samples()[i];
-      s.t += offset;
-      joined.trajectory.append(s);
-    }
-    joined.tree.insert(joined.tree.end(), part.tree.begin(), part.tree.end());
-    joined.planning_time_s += part.planning_time_s;
-    joined.expansions += part.expansions;
-    joined.samples += part.samples;
-    joined.effort += part.effort;
-    joined.cost += part.cost;
-    joined.length_m += part.length_m;
-    joined.min_clearance_m = k == 0 ? part.min_clearance_m : std::min(joined.min_clearance_m, part.min_clearance_m);
-    joined.status = part.status;
-    joined.planner = part.planner;
-    // The next leg leaves from where this one ended, with its heading.
-    sx = part.trajectory.back().x, sy = part.trajectory.back().y, svx = 0.0, svy = 0.0;
-    options.start_yaw = part.trajectory.back().yaw;
-  }
-  joined.duration_s = joined.trajectory.duration();
-  return joined;
 }
 
 int run(const std::vector<std::string>& args) {
@@ -270,102 +175,30 @@ int run(const std::vector<std::string>& args) {
   const OccupancyGrid grid = loadMap(mapPath);
   const RobotModel robot = RobotModel::fromYaml(robotPath);
   const auto costmap = std::make_shared<Costmap>(grid, robot, CostmapParams{});
-  const double svx = start.size() == 5 ? start[3] : 0.0, svy = start.size() == 5 ? start[4] : 0.0;
-  const FootprintChecker footprint(*costmap, robot);
-  PlanReportOptions reportOptions;
-  if (start.size() >= 3) reportOptions.start_yaw = start[2];
-  reportOptions.footprint = &footprint;
-  PlanReport report;
-  ompl::base::PlannerPtr planner;
-  if (geometric) {
-    // Geometric planners: position (plane) or pose (SE(2)) only; the path is timed afterwards with
-    // the trapezoidal profile under the robot's body-frame limits (heading along the path).
-    GeometricSetupParams geometricParams;
-    geometricParams.space = spaceName == "se2" ? GeometricSpace::SE2 : GeometricSpace::Plane;
-    const GeometricSetup setup = makeGeometricSetup(costmap, robot, geometricParams);
-    setup.setStartAndGoal(start[0], start[1], start.size() >= 3 ? start[2] : 0.0, goal[0], goal[1],
-                          goal.size() >= 3 ? goal[2] : 0.0, goalTolerance, "command line");
-    planner = allocatePlanner(plannerName, setup, robot, plannerParams);
-    setup.simple->setPlanner(planner);
-    const SpeedLimits limits = SpeedLimits::fromRobot(robot, true);
-    limits.validate(robotPath);
-    report = solveAndReport(setup, timeLimit, limits, reportOptions);
-  } else {
-    const ControlSetup setup = makeControlSetup(costmap, robot, setupParams);
-    ControlQuery query;
-    query.start_x = start[0], query.start_y = start[1], query.start_vx = svx, query.start_vy = svy;
-    query.start_yaw = start.size() >= 3 ? start[2] : (std::hypot(svx, svy) > 1e-9 ? std::atan2(svy, svx) : 0.0);
-    query.goal_x = goal[0], query.goal_y = goal[1];
-    if (goal.size() >= 3) query.goal_yaw = goal[2];
-    query.position_tolerance = goalTolerance;
-    setup.setQuery(query, "command line");
-    planner = allocatePlanner(plannerName, setup, robot, plannerParams);
-    setup.simple->setPlanner(planner);
-    report = via.empty() ? solveAndReport(setup, timeLimit, reportOptions)
-                         : planThroughViaPoints(setup, start, goal, via, goalTolerance, timeLimit, reportOptions);
-  }
-  if (!report.solved()) throw NoSolutionError(report.reason.empty() ? "no path found" : report.reason);
-  const std::string modelName = geometric ? spaceName : toString(model);
+  PlanQuery query;
+  query.start = start;
+  query.goal = goal;
+  query.planner = plannerName;
+  query.params = plannerParams;
+  query.time_limit = timeLimit;
+  query.goal_tolerance = goalTolerance;
+  query.rho = setupParams.rho;
+  query.rho_c = setupParams.rho_c;
+  if (!geometric) query.model = model;
+  query.space = spaceName == "se2" ? GeometricSpace::SE2 : GeometricSpace::Plane;
+  query.via = via;
+  if (teb) query.teb = tebConfig;
+  query.source = "command line";
+  const PlanOutcome outcome = planQuery(costmap, robot, query);
+  const PlanReport& report = outcome.report;
+  const TebReport& tebReport = outcome.teb_report;
+  const Trajectory& frontEnd = outcome.front_end;
   const double maxSpeed = robot.max_vel_x;
-
-  // The metrics of a trajectory that replaces the planner's (TEB's): measured anew.
-  const auto remeasure = [&] {
-    TrajectoryMetricsOptions metricsOptions;
-    metricsOptions.rho = setupParams.rho;
-    metricsOptions.rho_c = setupParams.rho_c;
-    metricsOptions.footprint = &footprint;
-    const TrajectoryMetrics m = measureTrajectory(report.trajectory, *costmap, metricsOptions);
-    report.duration_s = m.duration;
-    report.effort = m.effort;
-    report.cost = m.kinodynamic_cost;
-    report.length_m = m.length;
-    report.trajectory_length_m = m.length;
-    report.min_clearance_m = m.min_clearance;
-  };
-  // A plan-then-refine decorator (teb_refine, ...): its refined trajectory, with TEB's headings and
-  // timing, is the output when it passed the problem's checks; else the inner path's, with the reason.
-  const auto* refine = dynamic_cast<const TebRefinePlanner*>(planner.get());
-  const bool refined = refine != nullptr && refine->lastOutcome().refined;
-  TebReport tebReport;
-  if (refined) {
-    tebReport = refine->lastOutcome().report;
-    report.trajectory = refine->lastOutcome().trajectory;
-    remeasure();
-  }
-
-  // Back end: the TEB post-optimizer refines the trajectory before anything is written; the
-  // metrics are recomputed from the refined trajectory.
-  Trajectory frontEnd;
-  if (teb) {
-    TebOptimizer optimizer(robot, tebConfig);
-    optimizer.setCostmap(*costmap);
-    TebTask task;
-    task.via_points = via;
-    if (start.size() >= 3) task.start_yaw = start[2];
-    if (goal.size() >= 3) task.goal_yaw = goal[2];
-    // The robot's measured state: the given start velocity, not turning; the goal at rest.
-    task.start_velocity = PlanarVelocity{svx, svy, 0.0};
-    task.goal_velocity = PlanarVelocity{};
-    frontEnd = report.trajectory;
-    optimizer.optimize(frontEnd, task);
-    report.trajectory = optimizer.resampled(reportOptions.sample_dt);
-    tebReport = optimizer.report();
-    remeasure();
-  }
-  const auto addRefinement = [&](nlohmann::json& json) {
-    if (teb || refined) json["teb"] = tebReportJson(tebReport);
-    if (refine != nullptr) {
-      json["refined"] = refined;
-      if (!refined) json["refine_reason"] = refine->lastOutcome().reason;
-    }
-  };
 
   if (!outDir.empty()) {
     ensureDirectory(outDir);
     report.trajectory.writeCsv(outDir + "/trajectory.csv");
-    nlohmann::json json = toJson(report, plannerName, modelName);
-    addRefinement(json);
-    writeFileAtomically(outDir + "/plan.json", json.dump(2) + "\n");
+    writeFileAtomically(outDir + "/plan.json", planJson(outcome) + "\n");
     const std::string title =
         plannerName + (teb ? " + TEB (" + std::string(toString(tebReport.model)) + ")" : std::string()) + " on " +
         std::filesystem::path(mapPath).filename().string() + " (" + report.status + ")";
@@ -373,9 +206,7 @@ int run(const std::vector<std::string>& args) {
     else drawPlan(outDir + "/plan", *costmap, robot, report, start, goal, title, maxSpeed);
   }
   if (cl.has("json")) {
-    nlohmann::json json = toJson(report, plannerName, modelName);
-    addRefinement(json);
-    std::cout << json.dump(2) << "\n";
+    std::cout << planJson(outcome) << "\n";
   } else {
     std::cout << "plan     " << plannerName << " on " << mapPath << " for " << robot.name << ": " << report.status
               << (report.reason.empty() ? "" : " (" + report.reason + ")") << " in "

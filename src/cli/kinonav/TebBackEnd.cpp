@@ -23,35 +23,6 @@ TebConfig tebConfigFromOptions(const std::string& model, const std::vector<std::
   return config;
 }
 
-nlohmann::json tebReportJson(const TebReport& r) {
-  nlohmann::json j;
-  j["model"] = toString(r.model);
-  j["duration_s"] = r.duration;
-  j["input_duration_s"] = r.input_duration;
-  j["poses"] = r.poses;
-  j["initial_cost"] = r.initial_cost;
-  j["final_cost"] = r.final_cost;
-  j["kept_initial_band"] = r.fell_back_to_initial;
-  j["kept_initial_band_for_collision"] = r.fell_back_for_collision;
-  j["collision_repair_rounds"] = r.repair_rounds;
-  j["stretched_intervals"] = r.stretched_intervals;
-  j["rounds"] = r.outer_iterations;
-  j["solver_iterations"] = r.solver_iterations;
-  j["time_s"] = r.solve_time;
-  j["time_budget_hit"] = r.time_budget_hit;
-  j["worst_limit_excess"] = r.worstRelativeExcess();
-  nlohmann::json limits = nlohmann::json::object();
-  for (const LimitCheck& l : r.limits) limits[l.name] = {{"limit", l.limit}, {"peak", l.peak}, {"excess", l.excess()}};
-  j["limits"] = limits;
-  if (r.clearance.checked) {
-    j["collision_free"] = r.clearance.collisionFree();
-    j["min_clearance_m"] = r.clearance.min_clearance;
-    j["colliding_samples"] = r.clearance.colliding_samples;
-  }
-  j["headings"] = r.leg_headings;
-  return j;
-}
-
 void drawTebPlan(const std::string& base, const Costmap& costmap, const RobotModel& robot, const Trajectory& frontEnd,
                  const Trajectory& refined, const std::vector<double>& start, const std::vector<double>& goal,
                  const std::vector<ViaPoint>& via, const std::string& title, double maxSpeed) {

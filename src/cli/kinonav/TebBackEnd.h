@@ -8,8 +8,6 @@
 #include "kinonav/robot/RobotModel.h"
 #include "kinonav/trajectory/Trajectory.h"
 
-#include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
@@ -18,9 +16,6 @@ namespace kinonav::cli {
 /// The TEB configuration of `--teb-model` (auto|omni|diff) and `--teb-param KEY=VALUE` options;
 /// bad values are InputErrors naming the option.
 TebConfig tebConfigFromOptions(const std::string& model, const std::vector<std::string>& params);
-
-/// The optimizer's report as JSON (limits with peaks, clearance, cost, iterations, time).
-nlohmann::json tebReportJson(const TebReport& report);
 
 /// One picture (PNG and SVG at \p base + ".png" / ".svg"): the costmap with the front end's path
 /// (thin, dashed), the refined trajectory coloured by speed, footprints along it and the markers;
