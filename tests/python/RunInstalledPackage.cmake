@@ -22,8 +22,7 @@ file(COPY "${CHECK_SCRIPT}" DESTINATION "${WORK_DIR}")
 get_filename_component(script "${CHECK_SCRIPT}" NAME)
 execute_process(
   COMMAND ${CMAKE_COMMAND} -E env --unset=KINONAV_PLUGIN_PATH "PYTHONPATH=${prefix}/${PYTHON_INSTALL_DIR}"
-          "${PYTHON}" -I -c "import sys, runpy; sys.path.insert(0, sys.argv[1]); runpy.run_path(sys.argv[2], run_name='__main__')"
-          "${prefix}/${PYTHON_INSTALL_DIR}" "${WORK_DIR}/${script}" "${prefix}"
+          "${PYTHON}" -s "${WORK_DIR}/${script}" "${prefix}"
   WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message(STATUS "${out}")
 if(NOT rc EQUAL 0)
