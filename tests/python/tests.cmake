@@ -3,7 +3,7 @@
 # ASan-built extension does not load into a non-ASan interpreter.
 if(TARGET kinonav_python)
   add_test(NAME python.pytest
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${PROJECT_BINARY_DIR}/test-tmp/pytest
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${PROJECT_BINARY_DIR}/pytest-tmp
             ${PROJECT_SOURCE_DIR}/python/tests
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 300
