@@ -37,13 +37,37 @@ def plan_all(costmap, robot, results, key):
     results[key] = [kinonav.plan(costmap, robot, start=s, goal=g, time_limit=10.0).trajectory for s, g in QUERIES]
 
 
+def test_python_runs_while_a_plan_is_being_made(robot, map20):
+    # While another thread is inside kinonav.plan, this thread keeps running Python code: the GIL is
+    # released. (Held, no Python would run here between the plan's start and end.)
+    costmap = map20.costmap(robot)
+    window = {}
+
+    def work():
+        window["start"] = time.perf_counter()
+        kinonav.plan(costmap, robot, start=(2.0, 2.0), goal=(16.0, 12.0), time_limit=10.0)
+        window["end"] = time.perf_counter()
+
+    worker = threading.Thread(target=work)
+    stamps = []
+    worker.start()
+    while worker.is_alive():
+        stamps.append(time.perf_counter())
+    worker.join()
+    start, end = window["start"], window["end"]
+    inner = [t for t in stamps if start + 0.25 * (end - start) < t < end - 0.25 * (end - start)]
+    assert end - start > 0.02
+    assert len(inner) > 100, (len(inner), end - start)
+
+
 def test_two_threads_plan_at_once_and_faster_than_in_sequence(robot, map20):
-    # Planning releases the GIL, so two threads' plans overlap on two cores. The machine is shared
-    # with other builds and tests: the bound has slack (ideal 0.5, one after the other 1.0).
+    # Planning releases the GIL, so two threads' plans overlap on two cores. The ratio needs the two
+    # cores (CTest runs this test alone, RUN_SERIAL); the machine is shared with other builds, so the
+    # bound has slack (ideal 0.5, one after the other 1.0) and the best of five rounds counts.
     costmap = map20.costmap(robot)
     plan_all(costmap, robot, {}, "warm-up")
     best_ratio = None
-    for _ in range(3):
+    for _ in range(5):
         results = {}
         t0 = time.perf_counter()
         plan_all(costmap, robot, results, "a")
