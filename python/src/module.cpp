@@ -14,6 +14,8 @@ PYBIND11_MODULE(_kinonav, m) {
   // Bad input (file, field, value): a ValueError; no solution: a RuntimeError.
   static py::exception<kinonav::InputError> inputError(m, "InputError", PyExc_ValueError);
   static py::exception<kinonav::NoSolutionError> noSolutionError(m, "NoSolutionError", PyExc_RuntimeError);
+  inputError.attr("__module__") = "kinonav";
+  noSolutionError.attr("__module__") = "kinonav";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

@@ -83,3 +83,17 @@ def test_map_cells_view(map20):
     assert set(np.unique(cells)) <= {kinonav.FREE, kinonav.OCCUPIED, kinonav.UNKNOWN}
     xmin, xmax, ymin, ymax = map20.extent
     assert (xmax - xmin, ymax - ymin) == pytest.approx((map20.width * map20.resolution, map20.height * map20.resolution))
+
+
+def test_movingai_map(tmp_path):
+    rows = ["..@.", ".T..", "...."]  # row 0 is the top of the map
+    path = tmp_path / "tiny.map"
+    path.write_text("type octile\nheight 3\nwidth 4\nmap\n" + "\n".join(rows) + "\n")
+    grid = kinonav.load_map(str(path), movingai_resolution=0.5)
+    assert (grid.width, grid.height, grid.resolution, grid.origin) == (4, 3, 0.5, (0.0, 0.0))
+    expected = np.array([[kinonav.FREE if c == "." else kinonav.OCCUPIED for c in row] for row in reversed(rows)])
+    assert np.array_equal(grid.cells, expected)
+    with pytest.raises(kinonav.InputError, match="tiny_bad.map"):
+        bad = tmp_path / "tiny_bad.map"
+        bad.write_text("type octile\nheight 3\nwidth 4\nmap\n..\n")
+        kinonav.load_map(str(bad))
