@@ -4,31 +4,24 @@
 #include "CommandLine.h"
 #include "TebBackEnd.h"
 
-#include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/common/AtomicFile.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/map/Costmap.h"
 #include "kinonav/map/MapIO.h"
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/GeometricSetup.h"
-#include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlanQuery.h"
 #include "kinonav/planning/PlanReport.h"
 #include "kinonav/planning/PlannerRegistry.h"
-#include "kinonav/planning/TebRefinePlanner.h"
-#include "kinonav/planning/TimeParameterization.h"
-#include "kinonav/planning/TrajectoryMetrics.h"
 #include "kinonav/render/MapCanvas.h"
 #include "kinonav/robot/RobotModel.h"
 
 #include <ompl/util/Console.h>
-#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <array>
 #include <map>
 #include <memory>
 #include <string>
@@ -167,7 +160,6 @@ int run(const std::vector<std::string>& args) {
   PlanningModel model = plannerName == kDefaultPlanner ? PlanningModel::Omni : PlanningModel::Isotropic;
   if (!geometric) model = takePlanningModel(plannerParams, model, "option '--param'");
   if (cl.has("model")) model = planningModelFromString(cl.value("model"), "command line", "--model");
-  setupParams.model = model;
   if (geometric && !via.empty())
     cl.fail("option '--via' needs a control planner (the front end plans through the via points); '" + plannerName +
             "' is geometric");
