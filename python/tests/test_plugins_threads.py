@@ -63,11 +63,11 @@ def test_python_runs_while_a_plan_is_being_made(robot, map20):
 def test_two_threads_plan_at_once_and_faster_than_in_sequence(robot, map20):
     # Planning releases the GIL, so two threads' plans overlap on two cores. The ratio needs the two
     # cores (CTest runs this test alone, RUN_SERIAL); the machine is shared with other builds, so the
-    # bound has slack (ideal 0.5, one after the other 1.0) and the best of five rounds counts.
+    # bound has slack (ideal 0.5, one after the other 1.0) and the best of up to eight rounds counts.
     costmap = map20.costmap(robot)
     plan_all(costmap, robot, {}, "warm-up")
     best_ratio = None
-    for _ in range(5):
+    for _ in range(8):
         results = {}
         t0 = time.perf_counter()
         plan_all(costmap, robot, results, "a")
