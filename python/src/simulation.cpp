@@ -56,8 +56,10 @@ void bindSimulation(py::module_& m) {
               input.plans = &r.run.plans;
               input.goals = r.run.scenario.goals;
               input.start = r.run.scenario.start;
+              const SimulationReport& report = r.run.report;
               input.title = std::filesystem::path(r.scenario_path).filename().string() + ": " + r.run.global_planner +
-                            " + " + r.run.local_planner;
+                            " + " + r.run.local_planner +
+                            (report.success ? "" : report.arrived ? " (collision)" : " (not arrived)");
               writeRunPictures(input, dir);
             }
           },
