@@ -8,7 +8,7 @@ CTEST_ARGS ?=
 # Debian's python3 has numpy and matplotlib (scripts/debian-packages.txt); a pyenv python may not.
 PYTHON ?= /usr/bin/python3
 
-.PHONY: all deps configure build test test-asan demo bench bench-closed-loop clean
+.PHONY: all deps configure build test test-asan test-tsan demo bench bench-closed-loop clean
 
 all: build
 
@@ -30,6 +30,13 @@ test-asan: deps
 	@cmake --build --preset asan -j $(JOBS)
 	@ctest --preset asan -j $(JOBS) --timeout 900
 
+# The tests that run planners, the benchmark runner and the bridge in parallel threads, under
+# ThreadSanitizer (CMakePresets.json "tsan"; not part of .ci/run: a third full build).
+test-tsan: deps
+	@cmake --preset tsan >/dev/null
+	@cmake --build --preset tsan -j $(JOBS)
+	@ctest --preset tsan -j $(JOBS) --timeout 900
+
 demo: build
 	@bash scripts/demo.sh $(BUILD_DIR)
 
@@ -44,4 +51,4 @@ bench-closed-loop: configure
 	@$(PYTHON) benchmarks/closed_loop.py --build $(BUILD_DIR)
 
 clean:
-	@rm -rf $(BUILD_DIR) build-asan
+	@rm -rf $(BUILD_DIR) build-asan build-tsan
