@@ -47,6 +47,19 @@ kinonav_add_layer(robot        PUBLIC_DEPS kinonav::common)
 kinonav_add_layer(trajectory   PUBLIC_DEPS kinonav::common)
 kinonav_add_layer(map          PUBLIC_DEPS kinonav::common kinonav::robot PRIVATE_DEPS PNG::PNG)
 kinonav_add_layer(render       PUBLIC_DEPS kinonav::map kinonav::trajectory PRIVATE_DEPS PkgConfig::Cairo)
+# The HTML viewer's page (viewer/*.html, .js, .css) is embedded into render at build time.
+set(KINONAV_VIEWER_FILES "${CMAKE_CURRENT_SOURCE_DIR}/viewer/view.html" "${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.js"
+                         "${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.css")
+set(KINONAV_VIEWER_ASSETS "${CMAKE_CURRENT_BINARY_DIR}/generated/ViewerAssets.cpp")
+add_custom_command(OUTPUT "${KINONAV_VIEWER_ASSETS}"
+  COMMAND ${CMAKE_COMMAND} "-DOUTPUT=${KINONAV_VIEWER_ASSETS}" "-DINPUTS=${KINONAV_VIEWER_FILES}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedViewer.cmake"
+  DEPENDS ${KINONAV_VIEWER_FILES} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedViewer.cmake"
+  COMMENT "Embedding the viewer page" VERBATIM)
+target_sources(kinonav_render PRIVATE "${KINONAV_VIEWER_ASSETS}")
+# nlohmann_json is header-only: its headers only (as for benchmarking).
+target_include_directories(kinonav_render PRIVATE
+  $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
 kinonav_add_layer(collision    PUBLIC_DEPS kinonav::map kinonav::robot ompl::ompl fcl)
 kinonav_add_layer(optimization PUBLIC_DEPS kinonav::collision kinonav::trajectory ompl::ompl Ceres::ceres)
 # planning's TebRefinePlanner (plan, then refine with TEB) is the one piece above optimization.
@@ -56,12 +69,14 @@ kinonav_add_layer(planning     PUBLIC_DEPS kinonav::collision kinonav::trajector
 target_compile_definitions(kinonav_planning PRIVATE
   KINONAV_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/kinonav/plugins")
 # Benchmark harness: experiments, OMPL benchmark logs, Planner Arena databases, summaries.
-kinonav_add_layer(benchmarking PUBLIC_DEPS kinonav::planning PRIVATE_DEPS SQLite::SQLite3)
+kinonav_add_layer(benchmarking PUBLIC_DEPS kinonav::planning kinonav::render PRIVATE_DEPS SQLite::SQLite3)
 # nlohmann_json is header-only: its headers only, so that the exported static library needs no JSON target.
 target_include_directories(kinonav_benchmarking PRIVATE
   $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
 kinonav_add_layer(bridge       PUBLIC_DEPS kinonav::robot kinonav::trajectory Threads::Threads)
 kinonav_add_layer(navigation   PUBLIC_DEPS kinonav::planning kinonav::optimization kinonav::bridge kinonav::render)
+target_include_directories(kinonav_navigation PRIVATE
+  $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
 
 # The umbrella target downstream code links: kinonav::kinonav.
 add_library(kinonav INTERFACE)

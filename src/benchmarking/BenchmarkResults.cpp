@@ -138,6 +138,22 @@ BenchmarkResults readBenchmarkDatabase(const std::string& dbPath) {
       out.runs.push_back(std::move(r));
     }
   }
+  // OMPL writes the progress table only when some planner reported progress properties.
+  if (columnsOf(d, "progress").count("best_cost")) {
+    Statement s(d,
+                "SELECT e.problem, p.name, r.id, g.time, g.best_cost FROM progress g JOIN runs r ON g.runid = r.id "
+                "JOIN plannerConfigs p ON r.plannerid = p.id JOIN experiments e ON r.experimentid = e.id "
+                "ORDER BY r.id, g.time");
+    while (s.step(d)) {
+      BenchmarkProgressPoint g;
+      g.problem = s.integer(0);
+      g.planner = label(s.text(1));
+      g.run = s.integer(2);
+      g.time = s.real(3);
+      g.best_cost = s.real(4);
+      out.progress.push_back(std::move(g));
+    }
+  }
   return out;
 }
 

@@ -102,6 +102,7 @@ SimulationReport Simulation::run() {
       updater_.clearFootprint(robot_.footprintAt(odometry.x, odometry.y, odometry.yaw));
       const std::shared_ptr<const Costmap> costmap = updater_.costmap();
       costmapS.push_back(secondsSince(mapStart));
+      report.cycle_costmap_s.push_back(costmapS.back());
       navigator_.cycle(estimate, costmap, updater_.predictedObstacles());
       const CycleRecord& record = navigator_.cycles().back();
       if (record.replanned) globalS.push_back(record.global_s);

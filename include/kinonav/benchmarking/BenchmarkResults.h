@@ -28,8 +28,19 @@ struct BenchmarkProblemRecord {
   double straight_distance = 0.0;
 };
 
+/// One point of an anytime planner's progress (the database's progress table): the best solution
+/// cost so far at a time of one run.
+struct BenchmarkProgressPoint {
+  long problem = -1;
+  std::string planner;  ///< label
+  long run = -1;        ///< the run's id in the database
+  double time = 0.0;    ///< [s] since the run's start
+  double best_cost = 0.0;  ///< NaN before the first solution
+};
+
 struct BenchmarkResults {
   std::vector<BenchmarkRun> runs;
+  std::vector<BenchmarkProgressPoint> progress;  ///< empty when the database has none
   std::map<long, BenchmarkProblemRecord> problems;
   std::vector<std::string> planners;  ///< labels in the order of the database's planner ids
   std::map<std::string, double> time_limits;  ///< per label, from its experiments

@@ -71,6 +71,7 @@ struct SimulationReport {
   /// Footprint clearance to the true world at each local cycle (capped; 0 in contact), one per
   /// Navigator::cycles() entry: where the time went near obstacles.
   std::vector<double> cycle_clearance_m;
+  std::vector<double> cycle_costmap_s;  ///< costmap update wall time of each local cycle [s]
   SeriesSummary global_s, local_s, costmap_s, scan_s, check_s, cycle_s;  ///< compute per local cycle
   double cycle_period_s = 0.1;
   std::vector<SimulationFrame> frames;

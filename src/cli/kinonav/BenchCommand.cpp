@@ -10,7 +10,9 @@
 #include "kinonav/benchmarking/BenchmarkResults.h"
 #include "kinonav/benchmarking/BenchmarkRunner.h"
 #include "kinonav/benchmarking/BenchmarkSummary.h"
+#include "kinonav/benchmarking/BenchmarkView.h"
 #include "kinonav/benchmarking/Shard.h"
+#include "kinonav/render/ViewerPage.h"
 
 #include <unistd.h>
 
@@ -59,7 +61,7 @@ int runBench(const std::vector<std::string>& args) {
                  "harness: every planner on every start/goal problem, each solution measured the same way\n"
                  "(executed duration, effort, kinodynamic cost, clearance, limits, collisions). Writes OMPL logs\n"
                  "to DIR/logs, merges them into one Planner Arena database DIR/<name>.db (ompl_benchmark_statistics)\n"
-                 "with plots, and the tables DIR/summary.md and DIR/summary.json.\n"
+                 "with plots, the tables DIR/summary.md and DIR/summary.json and the viewer page DIR/view.html.\n"
                  "With --shard I/N only the problems whose index is I modulo N run (0 <= I < N) and only their logs\n"
                  "are written; merge all shards' logs afterwards with --merge (see docs/benchmarking.md).",
                  {{"out", "DIR", "output folder (default benchmark-results/<name>)"},
@@ -68,6 +70,7 @@ int runBench(const std::vector<std::string>& args) {
                   {"time-limit", "S", "time limit per run in seconds (overrides the file and every planner's own)"},
                   {"merge", "", "do not run: merge the logs in DIR/logs into the database and summaries"},
                   {"no-plots", "", "skip the PNG and PDF plots"},
+                  {"no-html", "", "do not write DIR/view.html (the viewer page)"},
                   {"quiet", "", "no progress display even on a terminal"}},
                  "FILE.yaml");
   if (!cl.parse(args)) return kExitOk;
@@ -120,9 +123,12 @@ int runBench(const std::vector<std::string>& args) {
   if (!r.missing_problems.empty())
     std::fprintf(stderr, "kinonav bench: warning: %zu of %zu problems have no (complete) logs yet\n",
                  r.missing_problems.size(), experiment.problems().size());
+  if (!cl.has("no-html"))
+    writeViewerPage(out + "/view.html", benchmarkViewJson(experiment, r.database), "benchmark " + c.name);
   printPlannerTable(r.database, c);
   std::printf("database %s (%zu logs), summary %s", r.database.c_str(), r.logs.size(), r.summary_markdown.c_str());
   if (!r.plots.empty()) std::printf(", %zu plots", r.plots.size());
+  if (!cl.has("no-html")) std::printf(", viewer %s/view.html", out.c_str());
   std::printf("\n");
   return kExitOk;
 }

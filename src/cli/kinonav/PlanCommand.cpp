@@ -18,6 +18,8 @@
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryMetrics.h"
 #include "kinonav/render/MapCanvas.h"
+#include "kinonav/render/PlanView.h"
+#include "kinonav/render/ViewerPage.h"
 #include "kinonav/robot/RobotModel.h"
 
 #include <ompl/util/Console.h>
@@ -173,7 +175,7 @@ int run(const std::vector<std::string>& args) {
       "Plans a trajectory from start to goal (at rest) with Kinodynamic A* (paper §III): constant-\n"
       "acceleration primitives with the OBVP heuristic, hard collision constraint on the costmap and\n"
       "soft collision cost. Prints a summary; with --out writes DIR/trajectory.csv (every 0.05 s:\n"
-      "t,x,y,yaw,vx,vy,wz,ax,ay), DIR/plan.json and DIR/plan.png + .svg. Called bare it plans across\n"
+      "t,x,y,yaw,vx,vy,wz,ax,ay), DIR/plan.json, DIR/plan.png + .svg and DIR/view.html. Called bare it plans across\n"
       "the bundled map. --model omni (the default for kinodynamic_astar) plans x, y and yaw within the\n"
       "robot file's body-frame limits (forward, backward, lateral, yaw rate and their accelerations),\n"
       "from the start yaw (default: along the start velocity, else 0) to the goal yaw (default: any);\n"
@@ -210,6 +212,7 @@ int run(const std::vector<std::string>& args) {
        {"teb-param", "KEY=VALUE", "with --optimize teb: a TEB parameter, e.g. no_inner_iterations=10 (repeatable)", true},
        {"out", "DIR", "write trajectory.csv, plan.json, plan.png and plan.svg into DIR"},
        {"json", "", "print the plan summary as JSON"},
+       {"no-html", "", "with --out: do not write DIR/view.html (the viewer page)"},
        {"verbose", "", "show OMPL's log"}});
   if (!cl.parse(args)) return kExitOk;
 
@@ -304,7 +307,19 @@ int run(const std::vector<std::string>& args) {
     report = via.empty() ? solveAndReport(setup, timeLimit, reportOptions)
                          : planThroughViaPoints(setup, start, goal, via, goalTolerance, timeLimit, reportOptions);
   }
-  if (!report.solved()) throw NoSolutionError(report.reason.empty() ? "no path found" : report.reason);
+  // The viewer page: the query and, when there is one, the solution (a failed query is shown as such).
+  const auto writeView = [&](const Trajectory& frontEnd, const std::string& summary) {
+    if (outDir.empty() || cl.has("no-html")) return;
+    ensureDirectory(outDir);
+    PlanViewInput view{costmap.get(), &robot, report.trajectory, frontEnd, start, goal, {}, "", report.solved() ? report.status : "no solution", report.reason, summary};
+    for (const ViaPoint& v : via) view.via.push_back({v.x, v.y, v.yaw ? *v.yaw : std::nan(""), v.dwell});
+    view.title = plannerName + " on " + std::filesystem::path(mapPath).filename().string() + " (" + view.status + ")";
+    writeViewerPage(outDir + "/view.html", planViewJson(view), view.title);
+  };
+  if (!report.solved()) {
+    writeView({}, "");
+    throw NoSolutionError(report.reason.empty() ? "no path found" : report.reason);
+  }
   const std::string modelName = geometric ? spaceName : toString(model);
   const double maxSpeed = robot.max_vel_x;
 
@@ -371,6 +386,7 @@ int run(const std::vector<std::string>& args) {
         std::filesystem::path(mapPath).filename().string() + " (" + report.status + ")";
     if (teb) drawTebPlan(outDir + "/plan", *costmap, robot, frontEnd, report.trajectory, start, goal, via, title, maxSpeed);
     else drawPlan(outDir + "/plan", *costmap, robot, report, start, goal, title, maxSpeed);
+    writeView(frontEnd, json.dump());
   }
   if (cl.has("json")) {
     nlohmann::json json = toJson(report, plannerName, modelName);
@@ -386,7 +402,8 @@ int run(const std::vector<std::string>& args) {
               << fixed(report.min_clearance_m, 3) << " m\n";
     if (teb) std::cout << "teb      " << tebReport.summary();
     if (!outDir.empty())
-      std::cout << "wrote    " << outDir << "/trajectory.csv, plan.json, plan.png, plan.svg\n";
+      std::cout << "wrote    " << outDir << "/trajectory.csv, plan.json, plan.png, plan.svg"
+                << (cl.has("no-html") ? "" : ", view.html") << "\n";
   }
   if (report.status != "exact")
     throw NoSolutionError(report.reason + "; approximate path ends " + fixed(report.goal_distance, 2) +

@@ -9,6 +9,8 @@
 #include "kinonav/common/InputError.h"
 #include "kinonav/navigation/BridgeRobotBackend.h"
 #include "kinonav/navigation/RunPictures.h"
+#include "kinonav/navigation/RunView.h"
+#include "kinonav/render/ViewerPage.h"
 #include "kinonav/navigation/ScenarioRunner.h"
 
 #include <nlohmann/json.hpp>
@@ -121,7 +123,7 @@ int runSimulate(const std::vector<std::string>& args) {
       "time with --realtime) or, with --bridge, for kinonav-simrobot over UDP through the driver bridge.\n"
       "A lidar reveals obstacles the map does not have and moving obstacles; collisions are refereed\n"
       "against the true world. Writes DIR/run.json, DIR/run.csv (executed states), DIR/run.png and .svg,\n"
-      "DIR/frames/frame_NNNN.png, DIR/run.gif and DIR/run_animation.svg. Bare, runs\n"
+      "DIR/frames/frame_NNNN.png, DIR/run.gif, DIR/run_animation.svg and DIR/view.html (the viewer). Bare, runs\n"
       "scenarios/default.yaml. Exit code 0 when every goal was reached without collision, 3 when not.",
       {{"out", "DIR", "output folder (default out/simulate)"},
        {"realtime", "", "pace the simulation to the wall clock"},
@@ -134,6 +136,7 @@ int runSimulate(const std::vector<std::string>& args) {
        {"seed", "N", "seed of the lidar and robot noise (overrides the scenario's)"},
        {"frame-period", "S", "animation frame spacing in seconds (default 0.5; 0 = no frames)"},
        {"json", "", "print run.json's summary fields to stdout instead of the text summary"},
+       {"no-html", "", "do not write DIR/view.html (the viewer page)"},
        {"verbose", "", "let OMPL's planners log what they do"}},
       "SCENARIO.yaml");
   if (!cl.parse(args)) return kExitOk;
@@ -233,6 +236,7 @@ int runSimulate(const std::vector<std::string>& args) {
   pictures.title = std::filesystem::path(scenarioPath).filename().string() + ": " + run.global_planner + " + " +
                    run.local_planner + (run.report.success ? "" : run.report.arrived ? " (collision)" : " (not arrived)");
   const std::size_t frames = writeRunPictures(pictures, out);
+  if (!cl.has("no-html")) writeViewerPage(out + "/view.html", runViewJson(run, pictures.title, j.dump()), pictures.title);
 
   const SimulationReport& r = run.report;
   if (cl.has("json")) {
@@ -254,7 +258,7 @@ int runSimulate(const std::vector<std::string>& args) {
               << " ms (period " << fixed(1e3 * r.cycle_period_s, 0) << " ms)\n";
     if (!r.error.empty()) std::cout << "last error   " << r.error << "\n";
     std::cout << "wrote        " << out << "/run.json, run.csv, run.png, run.svg, " << (frames > 0 ? "run.gif, " : "")
-              << "run_animation.svg, frames/ (" << frames << " frames)\n";
+              << "run_animation.svg, " << (cl.has("no-html") ? "" : "view.html, ") << "frames/ (" << frames << " frames)\n";
   }
   return r.success ? kExitOk : kExitNoSolution;
 }

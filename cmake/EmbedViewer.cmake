@@ -1,0 +1,18 @@
+# Build-time script (cmake -P): embeds the viewer's files (viewer/view.html, viewer.js, viewer.css)
+# into a C++ source as byte arrays, so that the page's HTML/JS/CSS stay real, lintable files.
+# -DOUTPUT=<file.cpp> -DINPUTS=<a;b;c> (the names become kinonav::viewer_asset::<stem>_<ext>).
+set(body "// Generated from the viewer/ folder by cmake/EmbedViewer.cmake; do not edit.\n#include <string>\n\nnamespace kinonav::viewer_asset {\n")
+foreach(input ${INPUTS})
+  get_filename_component(name "${input}" NAME)
+  string(MAKE_C_IDENTIFIER "${name}" id)
+  file(READ "${input}" hex HEX)
+  string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," bytes "${hex}")
+  string(LENGTH "${hex}" hexLength)
+  math(EXPR length "${hexLength} / 2")
+  string(APPEND body "static const unsigned char ${id}_bytes[] = {${bytes}0x00};\n")
+  string(APPEND body "extern const std::string ${id};\nconst std::string ${id}(reinterpret_cast<const char*>(${id}_bytes), ${length});\n")
+endforeach()
+string(APPEND body "}  // namespace kinonav::viewer_asset\n")
+file(WRITE "${OUTPUT}.tmp" "${body}")
+file(COPY_FILE "${OUTPUT}.tmp" "${OUTPUT}" ONLY_IF_DIFFERENT)
+file(REMOVE "${OUTPUT}.tmp")
