@@ -150,9 +150,8 @@
     this.layers = options.layers;
     this.draw = options.draw;           // function (ctx, view) drawing the overlays
     this.hoverText = options.hoverText; // function (x, y) -> extra text
-    this.zoom = 1;
-    this.cx = map.origin[0] + 0.5 * map.width * map.resolution;
-    this.cy = map.origin[1] + 0.5 * map.height * map.resolution;
+    this.focus = options.focus || null;  // [xmin, ymin, xmax, ymax] to show first (else the whole map)
+    this.home();
     this.rebuild();
     var self = this, drag = null;
     canvas.addEventListener("wheel", function (e) {
@@ -181,10 +180,23 @@
       showTooltip(text, e.clientX, e.clientY);
     });
     canvas.addEventListener("mouseleave", hideTooltip);
-    canvas.addEventListener("dblclick", function () { self.zoom = 1; self.cx = map.origin[0] + 0.5 * map.width * map.resolution;
-      self.cy = map.origin[1] + 0.5 * map.height * map.resolution; self.render(); });
+    canvas.addEventListener("dblclick", function () { self.home(); self.render(); });
     window.addEventListener("resize", function () { self.render(); });
   }
+  // The first view (double-click returns to it): the focus box with a margin, or the whole map.
+  MapView.prototype.home = function () {
+    var m = this.map, W = m.width * m.resolution, H = m.height * m.resolution;
+    this.zoom = 1;
+    this.cx = m.origin[0] + 0.5 * W;
+    this.cy = m.origin[1] + 0.5 * H;
+    var f = this.focus;
+    if (f && isFinite(f[0]) && isFinite(f[3])) {
+      var w = Math.max(f[2] - f[0], 2) * 1.3 + 2, h = Math.max(f[3] - f[1], 2) * 1.3 + 2;
+      this.zoom = clamp(Math.min(W / w, H / h), 1, 80);
+      this.cx = 0.5 * (f[0] + f[2]);
+      this.cy = 0.5 * (f[1] + f[3]);
+    }
+  };
   MapView.prototype.rebuild = function () { this.image = mapImage(this.map, this.cells, this.layers); };
   MapView.prototype.scale = function () {  // device pixels per metre
     var m = this.map, fit = Math.min(this.canvas.width / (m.width * m.resolution), this.canvas.height / (m.height * m.resolution));
@@ -336,6 +348,7 @@
     if (v1 <= v0) { v1 = v0 + 1; }
     var pad = 0.06 * (v1 - v0);
     this.t0 = t0; this.t1 = t1; this.v0 = v0 - pad; this.v1 = v1 + pad;
+    if (opts.floor !== undefined && v0 >= opts.floor) this.v0 = opts.floor;  // e.g. times: never below 0
     this.cursor = null;
     var self = this;
     this.canvas.addEventListener("mousemove", function (e) {
@@ -493,7 +506,6 @@
     var readout = el("div", { className: "kv-readout", id: "kv-readout" }, mapPanel);
 
     var step = isRun ? (data.period_s || 0.1) : 0.1;
-    var dwell = 0;
 
     function activePlan(t) {
       if (!isRun || !data.plans.length) return -1;
@@ -507,8 +519,18 @@
       return [s.x, s.y];
     }
 
+    var focus = [Infinity, Infinity, -Infinity, -Infinity];
+    function include(x, y) {
+      if (x === null || y === null || x === undefined || !isFinite(x) || !isFinite(y)) return;
+      focus = [Math.min(focus[0], x), Math.min(focus[1], y), Math.max(focus[2], x), Math.max(focus[3], y)];
+    }
+    if (hasTraj) for (var fi = 0; fi < traj.t.length; ++fi) include(traj.x[fi], traj.y[fi]);
+    if (data.start) include(data.start[0], data.start[1]);
+    (isRun ? data.goals.map(function (g) { return [g.x, g.y]; }) : [data.goal || []]).forEach(function (g) { include(g[0], g[1]); });
+    if (isRun) data.plans.forEach(function (p) { for (var i = 0; i < p.x.length; ++i) include(p.x[i], p.y[i]); });
     var view = new MapView(canvas, data.map, {
       layers: layers,
+      focus: focus,
       hoverText: function (x, y) {
         if (!hasTraj) return "";
         var best = -1, bd = Infinity, n = traj.t.length, stepN = Math.max(1, Math.floor(n / 4000));
@@ -578,9 +600,9 @@
         { name: "global", t: c.t, v: ms(c.global_s), color: "#e67e22", step: true },
         { name: "local", t: c.t, v: ms(c.local_s), color: "#2980b9", step: true },
         { name: "costmap", t: c.t, v: ms(c.costmap_s), color: "#7f8c8d", step: true }],
-        limits: [{ value: 1000 * data.period_s, label: "period" }] });
+        limits: [{ value: 1000 * data.period_s, label: "period" }], floor: 0 });
       addPlot({ title: "footprint clearance to the true world [m]", unit: "m", series: [
-        { name: "clearance", t: c.t, v: c.clearance_m, color: "#16a085", step: true }], limits: [{ value: 0, label: "contact" }] });
+        { name: "clearance", t: c.t, v: c.clearance_m, color: "#16a085", step: true }], limits: [{ value: 0, label: "contact" }], floor: 0 });
       var evPanel = el("div", { className: "kv-panel" }, side);
       el("div", { className: "kv-plot-title", text: "events" }, evPanel);
       var evList = el("div", { className: "kv-events", id: "kv-events" }, evPanel);
@@ -671,7 +693,6 @@
     }
     play.addEventListener("click", function () { setPlaying(!state.playing); });
     window.addEventListener("resize", renderAll);
-    void dwell;
     renderAll();
   }
 
