@@ -2,3 +2,7 @@
 if(TARGET test_render)
   target_link_libraries(test_render PRIVATE PkgConfig::Cairo)
 endif()
+# The viewer tests parse the page's JSON island back.
+if(TARGET test_render)
+  target_link_libraries(test_render PRIVATE nlohmann_json::nlohmann_json)
+endif()
