@@ -6,7 +6,7 @@
 KIND: plan (the bundled demo query), plan-approximate (a planner stopped by its time limit),
 run (a short closed loop with a box the map does not know and a walker), run-timeout (the same
 loop stopped by its time limit before arriving), bench (a small benchmark in which one planner
-never solves). Each makes its data with the kinonav program, then checks in the browser: no
+(Kinodynamic A* allowed one expansion and no analytic shot) never solves). Each makes its data with the kinonav program, then checks in the browser: no
 console errors, exceptions or network requests besides the page; the outcome is stated; the slider
 at t puts the robot at the trajectory's pose at t (read back through window.kinonavViewer and
 compared with trajectory.csv / run.csv); the layer toggles change the drawing (and restore it);
@@ -203,24 +203,27 @@ def main():
             f.write("name: viewer\nrobot: %s\nmaps:\n  - file: %s\n" % (os.path.join(SOURCE, "robots/jueying_mini.yaml"), os.path.join(SOURCE, "maps/polygon_world_20m.yaml")))
             f.write("queries:\n  - start: [2.0, 2.0]\n    goal: [8.0, 6.0]\n  - random: {count: 1, seed: 3, min_distance: 5, max_distance: 10, min_clearance: 0.5}\n"
                     "planners:\n  - planner: kinodynamic_astar\n  - planner: rrtstar\n    time_limit: 0.3\n"
-                    "  - name: sst_starved\n    planner: sst\n    time_limit: 0.002\nruns: 2\ntime_limit: 5.0\nseed: 1\n")
+                    "  - name: kastar_starved\n    planner: kinodynamic_astar\n    params: {max_expansions: 1, shot_distance: 0.0}\n"
+                    "runs: 2\ntime_limit: 5.0\nseed: 1\n")
         kinonav(a.kinonav, ["bench", bench, "--out", out, "--no-plots", "--quiet"], [0])
         page = os.path.join(out, "view.html")
         with Chromium() as b:
             open_page(b, page)
             check(b.evaluate("window.kinonavViewer.kind") == "benchmark", "kind is not benchmark")
             rows = b.evaluate("Array.from(document.querySelectorAll('#kv-bench-table tbody tr')).map(function (r) { return Array.from(r.cells).map(function (c) { return c.textContent; }); })")
-            check([r[0] for r in rows] == ["kinodynamic_astar", "rrtstar", "sst_starved"], "planner rows: %s" % rows)
-            check(rows[0][1] == "4" and rows[0][2] == "100 %", "kinodynamic_astar: 4 runs, all solved expected, got %s" % rows[0])
-            check(rows[2][2] == "0 %" and rows[2][5] == "never solved", "a planner that never solved is not shown as such: %s" % rows[2])
+            by_name = {r[0]: r for r in rows}
+            check(sorted(by_name) == ["kastar_starved", "kinodynamic_astar", "rrtstar"], "planner rows: %s" % rows)
+            kastar, starved = by_name.get("kinodynamic_astar", [""] * 7), by_name.get("kastar_starved", [""] * 7)
+            check(kastar[1] == "4" and kastar[2] == "100 %", "kinodynamic_astar: 4 runs, all solved expected, got %s" % kastar)
+            check(starved[2] == "0 %" and starved[5] == "never solved", "a planner that never solved is not shown as such: %s" % starved)
             boxes = b.evaluate("document.querySelectorAll('#kv-bench-side canvas.kv-plot').length")
             check(boxes >= 7, "expected 6 box plots and the progress plot, got %s canvases" % boxes)
             check("no progress" not in b.evaluate("document.getElementById('kv-bench-side').textContent"),
                   "rrtstar's progress (cost over time) is not drawn")
             first = b.evaluate("window.kinonavViewer.mapChecksum()")
             b.evaluate("window.kinonavViewer.selectProblem(1)")
-            rows1 = b.evaluate("document.querySelector('#kv-bench-table tbody tr').cells[1].textContent")
-            check(rows1 == "2", "problem 1 alone should have 2 runs of kinodynamic_astar, got %s" % rows1)
+            runs1 = b.evaluate("Array.from(document.querySelectorAll('#kv-bench-table tbody tr')).map(function (r) { return r.cells[1].textContent; })")
+            check(runs1 == ["2", "2", "2"], "problem 1 alone should have 2 runs of each planner, got %s" % runs1)
             check(b.evaluate("window.kinonavViewer.mapChecksum()") != first, "selecting a problem did not change its map's markers")
             common_checks(b, page, shot)
     if failures:
