@@ -12,9 +12,9 @@
 //           local_s, costmap_s, check_s, replanned, commanding, clearance_m}, period_s, world
 //           {added, removed}, moving [{name, body, t, x, y}], start, goals, collisions, events
 //   benchmark planners, maps, problems [{index, map_index, start, goal, runs {planner: [...]},
-//           progress {planner: [[[t, cost], ...], ...]}}]
+//           progress {planner: [[[t, cost], ...], ...]}, solutions {planner: [{x, y} | null, ...]}}]
 // Test hook: window.kinonavViewer (setTime, time, robotPose, setLayer, layers, mapChecksum,
-// selectProblem, errors, ready).
+// selectProblem, solutionCount, errors, ready).
 (function () {
   "use strict";
 
@@ -780,8 +780,15 @@
         fmt(p.goal[0], 1) + ", " + fmt(p.goal[1], 1) + ")" }, sel);
     });
     var canvas = el("canvas", { id: "kv-map" }, mapPanel);
-    var layers = { lethal: true, inscribed: true, inflated: true };
-    layerBoxes(mapPanel, layers, [["lethal", "lethal"], ["inscribed", "inscribed"], ["inflated", "inflated"]], function (n, on) { hook.setLayer(n, on); });
+    var layers = { lethal: true, inscribed: true, inflated: true, solutions: true };
+    layerBoxes(mapPanel, layers, [["lethal", "lethal"], ["inscribed", "inscribed"], ["inflated", "inflated"], ["solutions", "solutions"]],
+               function (n, on) { hook.setLayer(n, on); });
+    var legend = el("div", { className: "kv-legend" }, mapPanel);
+    planners.forEach(function (n, pi) {
+      var span = el("span", null, legend), i = el("i", null, span);
+      i.style.background = PALETTE[pi % PALETTE.length];
+      span.appendChild(document.createTextNode(n));
+    });
     el("div", { className: "kv-readout", text: "host " + (data.host || "?") + "  " + (data.version || "") + "  " + (data.date || "") }, mapPanel);
     var side = el("section", { className: "kv-side", id: "kv-bench-side" }, app);
     var views = [];
@@ -798,6 +805,11 @@
       if (!views[p.map_index]) views[p.map_index] = new MapView(canvas, data.maps[p.map_index], { layers: layers, draw: function (ctx, v) {
         problems.forEach(function (q, i) {
           if (q.map_index !== p.map_index || (current >= 0 && i !== current)) return;
+          if (layers.solutions) planners.forEach(function (n, pi) {
+            ((q.solutions || {})[n] || []).forEach(function (path) {
+              if (path) v.polyline(ctx, path.x, path.y, PALETTE[pi % PALETTE.length], 2);
+            });
+          });
           v.marker(ctx, q.start[0], q.start[1], null, "#2980b9", current >= 0 ? "start" : "#" + q.index);
           v.marker(ctx, q.goal[0], q.goal[1], null, "#27ae60", current >= 0 ? "goal" : null);
           v.polyline(ctx, [q.start[0], q.goal[0]], [q.start[1], q.goal[1]], "rgba(0,0,0,0.3)", 1, [3, 3]);
@@ -864,8 +876,17 @@
       layers[name] = !!on;
       var box = document.querySelector('input[data-layer="' + name + '"]');
       if (box) box.checked = !!on;
-      views.forEach(function (v) { if (v) v.rebuild(); });
+      if (name !== "solutions") views.forEach(function (v) { if (v) v.rebuild(); });
       if (view) view.render();
+    };
+    // Solutions drawn for the selected problem (all problems of its map when none is selected).
+    hook.solutionCount = function () {
+      var n = 0;
+      problems.forEach(function (q, i) {
+        if (current >= 0 && i !== current) return;
+        planners.forEach(function (p) { ((q.solutions || {})[p] || []).forEach(function (s) { if (s) ++n; }); });
+      });
+      return n;
     };
     hook.layers = function () { return Object.keys(layers); };
     hook.mapChecksum = function () { return checksum(canvas); };

@@ -10,12 +10,14 @@
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryMetrics.h"
 
+#include <nlohmann/json.hpp>
 #include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/config.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -237,6 +239,32 @@ ot::Benchmark::Request makeRequest(const BenchmarkExperiment& e, const PlannerGr
   return req;
 }
 
+/// The solutions of one log's runs, per planner label in run order (null: no exact solution), as
+/// x / y columns thinned to at most 300 points: the viewer draws them on the problem's map.
+class SolutionPaths {
+public:
+  void add(const std::string& planner, const Trajectory& timed) {
+    nlohmann::json& list = paths_[planner];
+    if (list.is_null()) list = nlohmann::json::array();
+    if (timed.empty()) {
+      list.push_back(nullptr);
+      return;
+    }
+    const auto& s = timed.samples();
+    const std::size_t step = std::max<std::size_t>(1, (s.size() + 299) / 300);
+    nlohmann::json x = nlohmann::json::array(), y = nlohmann::json::array();
+    for (std::size_t i = 0; i < s.size(); i += step) x.push_back(std::round(s[i].x * 1e3) / 1e3), y.push_back(std::round(s[i].y * 1e3) / 1e3);
+    x.push_back(std::round(s.back().x * 1e3) / 1e3), y.push_back(std::round(s.back().y * 1e3) / 1e3);
+    list.push_back({{"x", x}, {"y", y}});
+  }
+  std::string json(std::size_t problem) const {
+    return nlohmann::json{{"problem", problem}, {"paths", paths_.is_null() ? nlohmann::json::object() : paths_}}.dump();
+  }
+
+private:
+  nlohmann::json paths_;
+};
+
 /// Metrics of the solution of the run that just ended, or null.
 std::unique_ptr<TrajectoryMetrics> measureOrWarn(const std::function<Trajectory()>& timed, const Costmap& costmap,
                                                  const TrajectoryMetricsOptions& options, const std::string& where) {
@@ -249,6 +277,8 @@ std::unique_ptr<TrajectoryMetrics> measureOrWarn(const std::function<Trajectory(
 }
 
 }  // namespace
+
+std::string solutionPathsFile(const std::string& logPath) { return logPath + ".paths.json"; }
 
 std::vector<PlannerGroup> plannerGroups(const BenchmarkConfig& config) {
   std::vector<PlannerGroup> groups;
@@ -344,6 +374,7 @@ BenchmarkRunResult runBenchmark(const BenchmarkExperiment& e, const BenchmarkRun
       const std::string name = benchmarkLogName(c.name, problem.index, g.index);
       const std::string where = c.source + ": " + problem.field;
       std::ostringstream log;
+      SolutionPaths solutions;
       if (g.kind == PlannerKind::Control) {
         const ControlSetup setup = buildControlSetup(e, problem);
         oc::SimpleSetup& ss = *setup.simple;
@@ -358,12 +389,14 @@ BenchmarkRunResult runBenchmark(const BenchmarkExperiment& e, const BenchmarkRun
         ss.setPlanner(planners.front());  // else SimpleSetup::setup() allocates a default planner
         addProblemParameters(b, e, problem, g);
         b.setPreRunEvent([&](const ob::PlannerPtr& planner) { progress.runStarts(planner->getName()); });
-        b.setPostRunEvent([&](const ob::PlannerPtr&, ot::Benchmark::RunProperties& run) {
+        b.setPostRunEvent([&](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
           std::unique_ptr<TrajectoryMetrics> m;
+          Trajectory timed;
           if (ss.haveExactSolutionPath())
-            m = measureOrWarn([&] { return controlPathTrajectory(ss.getSolutionPath(), c.problem.metrics_dt, problem.start.yaw); },
+            m = measureOrWarn([&] { return timed = controlPathTrajectory(ss.getSolutionPath(), c.problem.metrics_dt, problem.start.yaw); },
                               costmap, mOptions, where);
           recordRunMetrics(run, m.get());
+          solutions.add(planner->getName(), timed);
           progress.runEnds();
         });
         b.benchmark(makeRequest(e, g));
@@ -382,12 +415,14 @@ BenchmarkRunResult runBenchmark(const BenchmarkExperiment& e, const BenchmarkRun
         ss.setPlanner(planners.front());
         addProblemParameters(b, e, problem, g);
         b.setPreRunEvent([&](const ob::PlannerPtr& planner) { progress.runStarts(planner->getName()); });
-        b.setPostRunEvent([&](const ob::PlannerPtr&, ot::Benchmark::RunProperties& run) {
+        b.setPostRunEvent([&](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
           std::unique_ptr<TrajectoryMetrics> m;
+          Trajectory timed;
           if (ss.haveExactSolutionPath())
-            m = measureOrWarn([&] { return geometricPathTrajectory(ss.getSolutionPath(), limits, tpOptions); }, costmap,
+            m = measureOrWarn([&] { return timed = geometricPathTrajectory(ss.getSolutionPath(), limits, tpOptions); }, costmap,
                               mOptions, where);
           recordRunMetrics(run, m.get());
+          solutions.add(planner->getName(), timed);
           progress.runEnds();
         });
         b.benchmark(makeRequest(e, g));
@@ -395,6 +430,7 @@ BenchmarkRunResult runBenchmark(const BenchmarkExperiment& e, const BenchmarkRun
       }
       const std::string path = (std::filesystem::path(options.log_dir) / name).string();
       writeFileAtomically(path, log.str());
+      writeFileAtomically(solutionPathsFile(path), solutions.json(problem.index));
       result.logs.push_back(path);
       for (std::size_t i : g.planners) result.runs += static_cast<std::size_t>(c.runsOf(c.planners[i]));
     }

@@ -5,8 +5,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
+#include <stdexcept>
 
 namespace kinonav {
 
@@ -16,7 +21,8 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 
 }  // namespace
 
-std::string benchmarkViewJson(const BenchmarkExperiment& experiment, const std::string& dbPath) {
+std::string benchmarkViewJson(const BenchmarkExperiment& experiment, const std::string& dbPath,
+                              const std::string& logDir) {
   const BenchmarkResults results = readBenchmarkDatabase(dbPath);
   const BenchmarkConfig& config = experiment.config();
   nlohmann::json j;
@@ -52,6 +58,7 @@ std::string benchmarkViewJson(const BenchmarkExperiment& experiment, const std::
     problem["straight_distance"] = number(p.straight_distance);
     problem["runs"] = nlohmann::json::object();
     problem["progress"] = nlohmann::json::object();
+    problem["solutions"] = nlohmann::json::object();
     for (const std::string& planner : results.planners) problem["runs"][planner] = nlohmann::json::array();
     problems[index] = std::move(problem);
   }
@@ -77,6 +84,29 @@ std::string benchmarkViewJson(const BenchmarkExperiment& experiment, const std::
     if (g.run != lastRun) series.push_back(nlohmann::json::array());
     lastRun = g.run;
     series.back().push_back({number(g.time), number(g.best_cost)});
+  }
+  // Solutions: the runner's paths files, in log-name order (the groups of a problem in turn).
+  std::vector<std::string> pathFiles;
+  std::error_code ec;
+  if (!logDir.empty() && std::filesystem::is_directory(logDir, ec))
+    for (const auto& entry : std::filesystem::directory_iterator(logDir)) {
+      const std::string name = entry.path().filename().string();
+      if (name.size() > 11 && name.compare(name.size() - 11, 11, ".paths.json") == 0) pathFiles.push_back(entry.path().string());
+    }
+  std::sort(pathFiles.begin(), pathFiles.end());
+  for (const std::string& file : pathFiles) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    const nlohmann::json paths = nlohmann::json::parse(text.str(), nullptr, false);
+    if (paths.is_discarded() || !paths.contains("problem") || !paths.contains("paths"))
+      throw std::runtime_error(file + ": not a benchmark paths file (expected {\"problem\", \"paths\"})");
+    auto it = problems.find(paths["problem"].get<long>());
+    if (it == problems.end()) continue;
+    for (const auto& [planner, runs] : paths["paths"].items()) {
+      nlohmann::json& list = it->second["solutions"][planner];
+      for (const auto& run : runs) list.push_back(run);
+    }
   }
   nlohmann::json list = nlohmann::json::array();
   for (auto& [index, problem] : problems) list.push_back(std::move(problem));

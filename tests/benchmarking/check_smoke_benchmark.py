@@ -84,7 +84,12 @@ def main():
     summary = open(os.path.join(whole, "summary.md")).read()
     for p in PLANNERS:
         check(("| %s |" % p) in summary, "summary.md lists " + p)
-    check(len(os.listdir(os.path.join(whole, "logs"))) == 8, "8 logs (2 problems x 4 groups)")
+    logs = sorted(f for f in os.listdir(os.path.join(whole, "logs")) if f.endswith(".log"))
+    check(len(logs) == 8, "8 logs (2 problems x 4 groups)")
+    # Beside each log the solutions the viewer draws (BenchmarkRunner.h, solutionPathsFile).
+    check(sorted(f for f in os.listdir(os.path.join(whole, "logs")) if f.endswith(".log.paths.json")) == [f + ".paths.json" for f in logs],
+          "a .paths.json beside every log")
+    check(os.path.isfile(os.path.join(whole, "view.html")), "the viewer page view.html")
 
     for shard in ("0/2", "1/2"):
         run([kinonav, "bench", smoke, "--out", sharded, "--shard", shard, "--no-plots"])

@@ -220,6 +220,12 @@ def main():
             check(boxes >= 7, "expected 6 box plots and the progress plot, got %s canvases" % boxes)
             check("no progress" not in b.evaluate("document.getElementById('kv-bench-side').textContent"),
                   "rrtstar's progress (cost over time) is not drawn")
+            # Solutions on the map: every solved run's path (2 problems x 2 runs x 2 solving planners).
+            check(b.evaluate("window.kinonavViewer.solutionCount()") == 8, "expected 8 solution paths, got %s" % b.evaluate("window.kinonavViewer.solutionCount()"))
+            with_paths = b.evaluate("window.kinonavViewer.mapChecksum()")
+            b.evaluate("window.kinonavViewer.setLayer('solutions', false)")
+            check(b.evaluate("window.kinonavViewer.mapChecksum()") != with_paths, "the solutions layer draws nothing")
+            b.evaluate("window.kinonavViewer.setLayer('solutions', true)")
             first = b.evaluate("window.kinonavViewer.mapChecksum()")
             b.evaluate("window.kinonavViewer.selectProblem(1)")
             runs1 = b.evaluate("Array.from(document.querySelectorAll('#kv-bench-table tbody tr')).map(function (r) { return r.cells[1].textContent; })")

@@ -30,6 +30,11 @@ std::vector<PlannerGroup> plannerGroups(const BenchmarkConfig& config);
 /// "<name>-p<problem, 4 digits>-g<group>.log"; also the log's experiment name without ".log".
 std::string benchmarkLogName(const std::string& experimentName, std::size_t problem, std::size_t group);
 
+/// Beside every log, "<log>.paths.json": {"problem": index, "paths": {planner: [{"x": [...], "y":
+/// [...]} or null (no exact solution), one per run]}} — the solutions the database does not keep,
+/// for the viewer (BenchmarkView).
+std::string solutionPathsFile(const std::string& logPath);
+
 /// Where the run is, for progress displays.
 struct BenchmarkProgress {
   std::size_t problem_position = 0;  ///< 1-based among the problems this run does

@@ -124,7 +124,7 @@ int runBench(const std::vector<std::string>& args) {
     std::fprintf(stderr, "kinonav bench: warning: %zu of %zu problems have no (complete) logs yet\n",
                  r.missing_problems.size(), experiment.problems().size());
   if (!cl.has("no-html"))
-    writeViewerPage(out + "/view.html", benchmarkViewJson(experiment, r.database), "benchmark " + c.name);
+    writeViewerPage(out + "/view.html", benchmarkViewJson(experiment, r.database, benchmarkLogDirectory(out)), "benchmark " + c.name);
   printPlannerTable(r.database, c);
   std::printf("database %s (%zu logs), summary %s", r.database.c_str(), r.logs.size(), r.summary_markdown.c_str());
   if (!r.plots.empty()) std::printf(", %zu plots", r.plots.size());

@@ -307,19 +307,7 @@ int run(const std::vector<std::string>& args) {
     report = via.empty() ? solveAndReport(setup, timeLimit, reportOptions)
                          : planThroughViaPoints(setup, start, goal, via, goalTolerance, timeLimit, reportOptions);
   }
-  // The viewer page: the query and, when there is one, the solution (a failed query is shown as such).
-  const auto writeView = [&](const Trajectory& frontEnd, const std::string& summary) {
-    if (outDir.empty() || cl.has("no-html")) return;
-    ensureDirectory(outDir);
-    PlanViewInput view{costmap.get(), &robot, report.trajectory, frontEnd, start, goal, {}, "", report.solved() ? report.status : "no solution", report.reason, summary};
-    for (const ViaPoint& v : via) view.via.push_back({v.x, v.y, v.yaw ? *v.yaw : std::nan(""), v.dwell});
-    view.title = plannerName + " on " + std::filesystem::path(mapPath).filename().string() + " (" + view.status + ")";
-    writeViewerPage(outDir + "/view.html", planViewJson(view), view.title);
-  };
-  if (!report.solved()) {
-    writeView({}, "");
-    throw NoSolutionError(report.reason.empty() ? "no path found" : report.reason);
-  }
+  if (!report.solved()) throw NoSolutionError(report.reason.empty() ? "no path found" : report.reason);
   const std::string modelName = geometric ? spaceName : toString(model);
   const double maxSpeed = robot.max_vel_x;
 
@@ -386,7 +374,12 @@ int run(const std::vector<std::string>& args) {
         std::filesystem::path(mapPath).filename().string() + " (" + report.status + ")";
     if (teb) drawTebPlan(outDir + "/plan", *costmap, robot, frontEnd, report.trajectory, start, goal, via, title, maxSpeed);
     else drawPlan(outDir + "/plan", *costmap, robot, report, start, goal, title, maxSpeed);
-    writeView(frontEnd, json.dump());
+    // The viewer page (an approximate solution is marked as such).
+    if (!cl.has("no-html")) {
+      PlanViewInput view{costmap.get(), &robot, report.trajectory, frontEnd, start, goal, {}, title, report.status, report.reason, json.dump()};
+      for (const ViaPoint& v : via) view.via.push_back({v.x, v.y, v.yaw ? *v.yaw : std::nan(""), v.dwell});
+      writeViewerPage(outDir + "/view.html", planViewJson(view), title);
+    }
   }
   if (cl.has("json")) {
     nlohmann::json json = toJson(report, plannerName, modelName);
