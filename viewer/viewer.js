@@ -322,6 +322,7 @@
     el("div", { className: "kv-plot-title", text: opts.title }, parent);
     var legend = el("div", { className: "kv-legend" }, parent);
     opts.series.forEach(function (s) {
+      if (!s.name) return;  // further runs of a planner already in the legend
       var span = el("span", null, legend);
       var i = el("i", null, span);
       i.style.background = s.color;
@@ -405,14 +406,14 @@
       ctx.strokeStyle = s.color;
       ctx.lineWidth = 1.4 * g.dpr;
       ctx.beginPath();
-      var pen = false, step = Math.max(1, Math.floor(s.t.length / 2000));
+      var pen = false, lastY = 0, step = Math.max(1, Math.floor(s.t.length / 2000));
       for (var i = 0; i < s.t.length; i += step) {
         if (s.v[i] === null || !isFinite(s.v[i])) { pen = false; continue; }
         var x = X(s.t[i]), y = Y(s.v[i]);
         if (!pen) { ctx.moveTo(x, y); pen = true; }
-        else if (s.step) { ctx.lineTo(x, ctx._lastY); ctx.lineTo(x, y); }
+        else if (s.step) { ctx.lineTo(x, lastY); ctx.lineTo(x, y); }  // held until the next cycle
         else ctx.lineTo(x, y);
-        ctx._lastY = y;
+        lastY = y;
       }
       ctx.stroke();
     });
@@ -844,20 +845,22 @@
         renders.push(boxPlot(side, c[1], planners, function (n) { return runsOf(n).filter(function (r) { return r.solved; }).map(function (r) { return r[c[0]]; }); }, c[2]));
       });
       // Cost over time of the anytime planners (the progress table), one line per run.
-      var series = [], k = 0;
+      var series = [];
       planners.forEach(function (n, pi) {
+        var first = true;
         problems.forEach(function (p, i) {
           if (current >= 0 && current !== i) return;
           ((p.progress || {})[n] || []).forEach(function (run) {
             if (!run.length) return;
-            series.push({ name: k++ === 0 || !series.some(function (s) { return s.planner === n; }) ? n : "", planner: n,
-              t: run.map(function (q) { return q[0]; }), v: run.map(function (q) { return q[1]; }), color: PALETTE[pi % PALETTE.length] });
+            series.push({ name: first ? n : "", t: run.map(function (q) { return q[0]; }), v: run.map(function (q) { return q[1]; }),
+                          color: PALETTE[pi % PALETTE.length] });
+            first = false;
           });
         });
       });
       var pp = el("div", { className: "kv-panel" }, side);
       if (series.length) {
-        var plot = new TimePlot(pp, { title: "best cost over time (progress)", series: series.filter(function (s) { return true; }), limits: [] });
+        var plot = new TimePlot(pp, { title: "best cost over time (progress)", series: series, limits: [] });
         renders.push(function () { plot.render(); });
       } else {
         el("div", { className: "kv-plot-title", text: "best cost over time (progress)" }, pp);

@@ -10,3 +10,7 @@ if(Python3_Interpreter_FOUND AND TARGET kinonav_cli)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(bench_smoke PROPERTIES LABELS bench TIMEOUT 120)
 endif()
+# BenchmarkViewTest parses the viewer's JSON.
+if(TARGET test_benchmarking)
+  target_link_libraries(test_benchmarking PRIVATE nlohmann_json::nlohmann_json)
+endif()
