@@ -7,3 +7,7 @@ if(TARGET test_navigation)
   set_tests_properties(navigation_long_scenarios PROPERTIES
     LABELS "navigation;long" ENVIRONMENT KINONAV_LONG_TESTS=1 TIMEOUT 1200)
 endif()
+# RunViewTest parses the viewer's JSON.
+if(TARGET test_navigation)
+  target_link_libraries(test_navigation PRIVATE nlohmann_json::nlohmann_json)
+endif()
