@@ -14,6 +14,8 @@
 #include "kinonav/planning/PlanReport.h"
 #include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/render/MapCanvas.h"
+#include "kinonav/render/PlanView.h"
+#include "kinonav/render/ViewerPage.h"
 #include "kinonav/robot/RobotModel.h"
 
 #include <ompl/util/Console.h>
@@ -71,7 +73,7 @@ int run(const std::vector<std::string>& args) {
       "Plans a trajectory from start to goal (at rest) with Kinodynamic A* (paper §III): constant-\n"
       "acceleration primitives with the OBVP heuristic, hard collision constraint on the costmap and\n"
       "soft collision cost. Prints a summary; with --out writes DIR/trajectory.csv (every 0.05 s:\n"
-      "t,x,y,yaw,vx,vy,wz,ax,ay), DIR/plan.json and DIR/plan.png + .svg. Called bare it plans across\n"
+      "t,x,y,yaw,vx,vy,wz,ax,ay), DIR/plan.json, DIR/plan.png + .svg and DIR/view.html. Called bare it plans across\n"
       "the bundled map. --model omni (the default for kinodynamic_astar) plans x, y and yaw within the\n"
       "robot file's body-frame limits (forward, backward, lateral, yaw rate and their accelerations),\n"
       "from the start yaw (default: along the start velocity, else 0) to the goal yaw (default: any);\n"
@@ -108,6 +110,7 @@ int run(const std::vector<std::string>& args) {
        {"teb-param", "KEY=VALUE", "with --optimize teb: a TEB parameter, e.g. no_inner_iterations=10 (repeatable)", true},
        {"out", "DIR", "write trajectory.csv, plan.json, plan.png and plan.svg into DIR"},
        {"json", "", "print the plan summary as JSON"},
+       {"no-html", "", "with --out: do not write DIR/view.html (the viewer page)"},
        {"verbose", "", "show OMPL's log"}});
   if (!cl.parse(args)) return kExitOk;
 
@@ -196,6 +199,12 @@ int run(const std::vector<std::string>& args) {
         std::filesystem::path(mapPath).filename().string() + " (" + report.status + ")";
     if (teb) drawTebPlan(outDir + "/plan", *costmap, robot, frontEnd, report.trajectory, start, goal, via, title, maxSpeed);
     else drawPlan(outDir + "/plan", *costmap, robot, report, start, goal, title, maxSpeed);
+    // The viewer page (an approximate solution is marked as such).
+    if (!cl.has("no-html")) {
+      PlanViewInput view{costmap.get(), &robot, report.trajectory, frontEnd, start, goal, {}, title, report.status, report.reason, planJson(outcome)};
+      for (const ViaPoint& v : via) view.via.push_back({v.x, v.y, v.yaw ? *v.yaw : std::nan(""), v.dwell});
+      writeViewerPage(outDir + "/view.html", planViewJson(view), title);
+    }
   }
   if (cl.has("json")) {
     std::cout << planJson(outcome) << "\n";
@@ -209,7 +218,8 @@ int run(const std::vector<std::string>& args) {
               << fixed(report.min_clearance_m, 3) << " m\n";
     if (teb) std::cout << "teb      " << tebReport.summary();
     if (!outDir.empty())
-      std::cout << "wrote    " << outDir << "/trajectory.csv, plan.json, plan.png, plan.svg\n";
+      std::cout << "wrote    " << outDir << "/trajectory.csv, plan.json, plan.png, plan.svg"
+                << (cl.has("no-html") ? "" : ", view.html") << "\n";
   }
   if (report.status != "exact")
     throw NoSolutionError(report.reason + "; approximate path ends " + fixed(report.goal_distance, 2) +
