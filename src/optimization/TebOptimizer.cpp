@@ -3,6 +3,7 @@
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/optimization/BandCheck.h"
+#include "kinonav/optimization/BandMerge.h"
 #include "kinonav/optimization/OmplPathConversion.h"
 #include "kinonav/optimization/residuals/AccelerationResidual.h"
 #include "kinonav/optimization/residuals/DiffDriveKinematicsResidual.h"
@@ -422,6 +423,16 @@ Trajectory TebOptimizer::optimizeOmplSamples(const OmplPathSamples& samples, con
   return run(std::move(seed), samples.timed ? samples.trajectory.duration() : 0.0, conversionTime + clock.seconds());
 }
 
+double TebOptimizer::mergeLengthFor(const TrajectorySample& robot, double offset,
+                                    const std::vector<Eigen::Vector2d>& path) const {
+  // The diff-drive model has no lateral limit: it merges by turning, at the forward one.
+  const double lateral = limits_.acc_lim_y > 0.0 ? limits_.acc_lim_y : limits_.acc_lim_x;
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return mergeLength(std::hypot(robot.vx, robot.vy), offset, lateral, std::min(kMinMergeLength, length),
+                     std::min(kMaxMergeLength, length));
+}
+
 Trajectory TebOptimizer::replan(const Trajectory& globalPlan, const TrajectorySample& robotState, const TebTask& task) {
   if (globalPlan.empty()) throw InputError("global plan", "", "the plan has no samples");
   const TrajectorySample& goal = globalPlan.back();
@@ -434,7 +445,8 @@ Trajectory TebOptimizer::replan(const Trajectory& globalPlan, const TrajectorySa
     lastWarm_ = moved <= config_.force_reinit_new_goal_dist && turned <= config_.force_reinit_new_goal_angular;
   }
   if (!lastWarm_) {
-    // Cold: the plan from its point nearest to the robot, starting at the robot.
+    // Cold: the plan from its point nearest to the robot, shifted to start at the robot and merged
+    // back into the plan (BandMerge): a walking robot need not brake for a kink at the join.
     std::size_t k = 0;
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < globalPlan.size(); ++i) {
@@ -442,15 +454,23 @@ Trajectory TebOptimizer::replan(const Trajectory& globalPlan, const TrajectorySa
       if (d < best) best = d, k = i;
     }
     Trajectory fromRobot;
-    TrajectorySample first = robotState;
-    first.t = globalPlan.samples()[k].t;
-    fromRobot.append(first);
-    for (std::size_t i = k + 1; i < globalPlan.size(); ++i) fromRobot.append(globalPlan.samples()[i]);
+    for (std::size_t i = k; i < globalPlan.size(); ++i) fromRobot.append(globalPlan.samples()[i]);
     if (fromRobot.size() == 1) {
       TrajectorySample end = goal;
-      end.t = first.t + config_.dt_ref;
+      end.t = fromRobot.front().t + config_.dt_ref;
       fromRobot.append(end);
     }
+    const Eigen::Vector2d offset(robotState.x - fromRobot.front().x, robotState.y - fromRobot.front().y);
+    std::vector<Eigen::Vector2d> path;
+    for (const auto& s : fromRobot.samples()) path.emplace_back(s.x, s.y);
+    const std::vector<double> w = mergeWeights(path, mergeLengthFor(robotState, offset.norm(), path));
+    for (std::size_t i = 1; i < w.size() && w[i] > 0.0; ++i) {
+      fromRobot.samples()[i].x += w[i] * offset.x();
+      fromRobot.samples()[i].y += w[i] * offset.y();
+    }
+    TrajectorySample first = robotState;
+    first.t = fromRobot.front().t;
+    fromRobot.samples().front() = first;
     return optimize(fromRobot, task);
   }
 
@@ -463,10 +483,11 @@ Trajectory TebOptimizer::replan(const Trajectory& globalPlan, const TrajectorySa
   std::size_t nearest = 0;
   double best = std::numeric_limits<double>::infinity(), along = 0.0;
   const Eigen::Vector2d robot(robotState.x, robotState.y);
+  Eigen::Vector2d onBand = robot;  // the band's point nearest to the robot
   for (std::size_t i = 0; i + 1 < band_.poseCount(); ++i) {
     if (band_.isDwell(i)) {  // a dwell's segment has no length to share: its poses only
       const double d = (Eigen::Vector2d(band_.pose(i)[0], band_.pose(i)[1]) - robot).norm();
-      if (d < best) best = d, nearest = i, along = 0.0;
+      if (d < best) best = d, nearest = i, along = 0.0, onBand = Eigen::Vector2d(band_.pose(i)[0], band_.pose(i)[1]);
       continue;
     }
     const Eigen::Vector2d a(band_.pose(i)[0], band_.pose(i)[1]), b(band_.pose(i + 1)[0], band_.pose(i + 1)[1]);
@@ -474,7 +495,7 @@ Trajectory TebOptimizer::replan(const Trajectory& globalPlan, const TrajectorySa
     const double len2 = ab.squaredNorm();
     const double u = len2 > 0.0 ? std::clamp((robot - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
     const double d = (a + u * ab - robot).norm();
-    if (d < best) best = d, nearest = i, along = u;
+    if (d < best) best = d, nearest = i, along = u, onBand = a + u * ab;
   }
   BandSeed seed;
   seed.band = band_;
@@ -490,7 +511,18 @@ Trajectory TebOptimizer::replan(const Trajectory& globalPlan, const TrajectorySa
       seed.band.dt(0) = std::max(rest, config_.dt_min);
     }
   }
+  // The band starts at the robot, merged into the kept band as a cold band is into the plan.
   auto& first = seed.band.pose(0);
+  const Eigen::Vector2d offset = robot - onBand;
+  {
+    std::vector<Eigen::Vector2d> path{onBand};
+    for (std::size_t i = 1; i < seed.band.poseCount(); ++i) path.emplace_back(seed.band.pose(i)[0], seed.band.pose(i)[1]);
+    const std::vector<double> w = mergeWeights(path, mergeLengthFor(robotState, offset.norm(), path));
+    for (std::size_t i = 1; i < w.size() && w[i] > 0.0 && seed.band.fix(i) == PoseFix::Free; ++i) {
+      seed.band.pose(i)[0] += w[i] * offset.x();
+      seed.band.pose(i)[1] += w[i] * offset.y();
+    }
+  }
   first = {robotState.x, robotState.y, first[2] + angleDifference(robotState.yaw, first[2])};
   seed.band.setFix(0, PoseFix::Pose);
   const std::size_t last = seed.band.poseCount() - 1;

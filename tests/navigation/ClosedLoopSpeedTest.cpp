@@ -62,7 +62,7 @@ TEST(ClosedLoopSpeed, SidewaysGoalOnAnEmptyMapKeepsItsPlansPromise) {
   // Issue 13: the goal 22 m to the robot's right, start and goal facing +y. The loop must turn, walk
   // forward at the limit and turn back within 1.2 x the duration of its own first global plan
   // (measured before the fixes: 47.3 s for a 30.5 s plan, the band stalling for about a second every
-  // few cycles; now 36.6 s).
+  // few cycles; 36.6 s after them, 35.9 s with the band merging into the plan, BandMerge).
   const ScenarioRun run = runBundled("scenarios/empty_sideways.yaml");
   ASSERT_TRUE(run.report.arrived) << run.report.error;
   EXPECT_EQ(run.report.collisions, 0u);
@@ -76,10 +76,11 @@ TEST(ClosedLoopSpeedLong, DemoScenarioAgainstThePhysicalBound) {
   // scenarios/default.yaml (40 m through the polygon world, a box the map does not know, a walker).
   // Issue 13's target is 1.3 x the bound, not met yet: with this lower bound of L (36.0 m, a bound
   // of 48.0 s) the run took 110.1 s = 2.29 x before the TEB warm-start fix and the band timed at
-  // the limits, 96.5 s = 2.01 x after them. This asserts that level, not the target.
+  // the limits, 96.5 s = 2.01 x after them, 73.7 s = 1.54 x with bands that merge into the path
+  // beside the walking robot instead of braking for a kink (BandMerge). This asserts that level.
   const ScenarioRun run = runBundled("scenarios/default.yaml");
   ASSERT_TRUE(run.report.arrived) << run.report.error;
   EXPECT_EQ(run.report.collisions, 0u);
   const double bound = physicalBound(run);
-  EXPECT_LE(run.report.total_time_s / bound, 2.1) << run.report.total_time_s << " s against " << bound << " s";
+  EXPECT_LE(run.report.total_time_s / bound, 1.6) << run.report.total_time_s << " s against " << bound << " s";
 }

@@ -110,6 +110,12 @@ private:
                                  double conversionTime);
   BandInitializer initializer() const;
   Weights weightsOfRound(int round) const;
+  /// BandMerge's length for \p robot starting \p offset [m] beside \p path, within the path.
+  double mergeLengthFor(const TrajectorySample& robot, double offset, const std::vector<Eigen::Vector2d>& path) const;
+  /// Bounds of the merge length [m]: a robot at rest still joins over a few poses, and a large
+  /// offset does not shift the band far ahead (the optimizer pulls it onto the path there).
+  static constexpr double kMinMergeLength = 0.3;
+  static constexpr double kMaxMergeLength = 2.0;
 
   RobotModel robot_;
   TebConfig config_;
