@@ -39,6 +39,8 @@ import sys
 
 import yaml
 
+import closed_loop_breakdown
+
 try:
     import numpy as np
     import matplotlib
@@ -351,7 +353,7 @@ def outcome(run):
     return "collision" if run["arrived"] else "timeout" if run["timeout"] else "stopped"
 
 
-def report(results, measures, spec, args, commit):
+def report(results, measures, breakdowns, spec, args, commit):
     lines = ["# Closed loop on real maps (issue 13 benchmark)", ""]
     lines.append("Command (from the repository root, build in `build/`):")
     lines.append("")
@@ -405,6 +407,23 @@ def report(results, measures, spec, args, commit):
     lines.append(f"- time / planned: median **{statistics.median(rp):.2f}** (target ≤ {TARGETS['planned_median']}: "
                  f"{verdict(statistics.median(rp), TARGETS['planned_median'])}), worst **{max(rp):.2f}**")
     lines.append("")
+    lines.append("Where the time goes (benchmarks/closed_loop_breakdown.py on each run): the time lost against "
+                 "walking the executed path at max_vel_x, dt * (1 - v / v_max) summed, charged per instant to the "
+                 "first cause that holds: *stopped* (< 0.05 m/s and < 0.05 rad/s), *turning* (|yaw rate| ≥ "
+                 "0.2 rad/s), *near* (footprint clearance to the true world < 0.4 m), *after replan* (within 2 s "
+                 "of an adopted replan), *ramps* (the first and last v_max / a_max + 1 s), *open* (anything else: "
+                 "slow walking in open space). *ideal* = executed length / v_max + v_max / a_max.")
+    lines.append("")
+    causes = list(breakdowns[0]["lost"].keys())
+    lines.append("| scenario | time [s] | ideal [s] | lost [s] | " + " | ".join(f"{k} [s]" for k in causes) + " |")
+    lines.append("|---|" + "---:|" * (3 + len(causes)))
+    for r, b in zip(results, breakdowns):
+        lines.append(f"| {r['entry']['name']} | {b['time']:.1f} | {b['ideal']:.1f} | {sum(b['lost'].values()):.1f} | " +
+                     " | ".join(f"{b['lost'][k]:.1f}" for k in causes) + " |")
+    total = {k: sum(b["lost"][k] for b in breakdowns) for k in causes}
+    lines.append(f"| all | {sum(b['time'] for b in breakdowns):.1f} | {sum(b['ideal'] for b in breakdowns):.1f} | "
+                 f"{sum(total.values()):.1f} | " + " | ".join(f"{total[k]:.1f}" for k in causes) + " |")
+    lines.append("")
     lines.append("Speed along the route (left: the executed route coloured by speed over the known map with the "
                  "boxes, the shortest route L dashed, walker tracks dotted; right: speed against the distance "
                  "walked, replans as grey lines):")
@@ -450,7 +469,8 @@ def main():
                             text=True).stdout.strip() or "unknown"
     dirty = subprocess.run(["git", "-C", root, "status", "--porcelain", "--untracked-files=no"], capture_output=True,
                            text=True).stdout.strip()
-    text = report(results, measures, spec, args, commit + (" (with uncommitted changes)" if dirty else ""))
+    breakdowns = [closed_loop_breakdown.breakdown(r["dir"]) for r in results]
+    text = report(results, measures, breakdowns, spec, args, commit + (" (with uncommitted changes)" if dirty else ""))
     with open(os.path.join(args.results, "closed_loop.md"), "w") as f:
         f.write(text)
     with open(os.path.join(args.out, "summary.json"), "w") as f:
