@@ -11,6 +11,8 @@
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/Obvp.h"
+#include "kinonav/planning/TrajectoryMetrics.h"
+#include "kinonav/trajectory/HeadingMetrics.h"
 
 #include <benchmark/benchmark.h>
 
@@ -172,7 +174,8 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
     }
   }
   setup.simple->setPlanner(planner);
-  std::vector<double> times, cpuTimes, expansions, durations, costs;
+  std::vector<double> times, cpuTimes, expansions, durations, costs, turnPerMetre, reversalsPer10m;
+  const bool verbose = std::getenv("KA_VERBOSE") != nullptr;
   int solved = 0, exhausted = 0;
   for (auto _ : state) {
     times.clear();
@@ -180,6 +183,8 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
     expansions.clear();
     durations.clear();
     costs.clear();
+    turnPerMetre.clear();
+    reversalsPer10m.clear();
     solved = 0;
     exhausted = 0;
     std::mt19937 yawRng(7);
@@ -203,7 +208,16 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
         ++solved;
         durations.push_back(setup.simple->getSolutionPath().length());
         costs.push_back(planner->lastStatistics().solutionCost);
+        // Straightness (omni: the planned yaw; isotropic: the direction of travel).
+        const kinonav::HeadingMetrics hm =
+            kinonav::measureHeading(kinonav::controlPathTrajectory(setup.simple->getSolutionPath(), 0.02, query.start_yaw));
+        turnPerMetre.push_back(hm.turnPerMetre());
+        reversalsPer10m.push_back(10.0 * hm.reversalsPerMetre());
       }
+      if (verbose)
+        std::fprintf(stderr, "%s pair %zu: status %s, %.1f ms cpu, %zu expansions, termination %s\n", f->name.c_str(),
+                     static_cast<std::size_t>(&p - f->pairs.data()), status.asString().c_str(), cpuTimes.back(),
+                     planner->lastStatistics().expansions, kinonav::toString(planner->lastTermination()));
     }
   }
   auto quantile = [](std::vector<double> v, double q) {
@@ -225,6 +239,9 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
   state.counters["median_duration_s"] = quantile(durations, 0.5);
   // g of the solution: effort + rho T + rho_c soft cost (eq. 8, 19), to compare solution quality.
   state.counters["median_cost"] = quantile(costs, 0.5);
+  // Snaking: turn travelled per metre and yaw-rate reversals (|wz| > 0.05 rad/s) per 10 m.
+  state.counters["median_turn_per_m"] = quantile(turnPerMetre, 0.5);
+  state.counters["median_reversals_per_10m"] = quantile(reversalsPer10m, 0.5);
   state.SetLabel(f->name + " lambda " + std::to_string(lambda).substr(0, 3) + " " + kinonav::toString(model));
 }
 

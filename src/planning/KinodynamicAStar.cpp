@@ -540,6 +540,10 @@ bool KinodynamicAStar::checkMotion(const double* from, const double* u, double d
 }
 
 void KinodynamicAStar::tryPrimitive(std::uint32_t parent, const double* u, double duration) {
+  if (omni_ != nullptr) {
+    omniTryPrimitive(parent, u, duration);
+    return;
+  }
   double from[2 * kMaxDim];
   std::copy(stateOf(parent), stateOf(parent) + 2 * n_, from);  // values_ may grow below
   double end[2 * kMaxDim];

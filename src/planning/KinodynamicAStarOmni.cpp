@@ -29,7 +29,7 @@ constexpr double kShotSlack = 1.05;
 /// Body forward velocity cell of the retry with velocity cells [m/s].
 constexpr double kRetryVelocityCell = 0.4;
 
-double planarSpeed(const double* x) { return std::hypot(x[3], x[4]); }
+double planarSpeed(const double* x) { return std::sqrt(x[3] * x[3] + x[4] * x[4]); }
 }  // namespace
 
 void KinodynamicAStar::prepareOmni() {
@@ -145,12 +145,28 @@ double KinodynamicAStar::omniHeuristic(const double* x, double tGeo, double time
   return lambda_ * std::max(best, timeAndSoft);
 }
 
+const OmniFrame& KinodynamicAStar::omniFrameOf(const double* x) {
+  // Every primitive of one expansion starts from the same state: one sincos for all of them.
+  if (!std::equal(x, x + 6, omniFrameState_)) {
+    std::copy(x, x + 6, omniFrameState_);
+    omniFrame_ = OmniFrame::of(x);
+  }
+  return omniFrame_;
+}
+
 bool KinodynamicAStar::omniCheckMotion(const double* from, const double* u, double duration, double* end,
                                        double& cost) {
-  if (!omni_->controlAllowed(u) || !omni_->velocityAllowed(from, u, duration)) return false;
-  OmniMotion::integrate(from, u, duration, end);
+  const OmniFrame& f = omniFrameOf(from);
+  if (!omni_->controlAllowed(u) || !omni_->velocityAllowed(from, f, u, duration)) return false;
+  OmniMotion::integrate(from, f, u, duration, end);
+  const double effortTime = OmniMotion::effort(from, f, u, duration) + effRho_ * duration;
+  return omniCheckIntegrated(from, u, duration, end, effortTime, cost);
+}
+
+bool KinodynamicAStar::omniCheckIntegrated(const double* from, const double* u, double duration, const double* end,
+                                           double effortTime, double& cost) {
   if (!positionInBounds(end)) return false;
-  cost = OmniMotion::effort(from, u, duration) + effRho_ * duration;  // eq. 8 with the world-frame effort
+  cost = effortTime;  // eq. 8 with the world-frame effort
   // |p(t) - p0| <= (largest planar speed) t, largest at an end (|v| = |v_b|, affine): the disc test
   // of the isotropic model holds as it is.
   const double vmax = std::max(planarSpeed(from), planarSpeed(end));
@@ -172,6 +188,34 @@ bool KinodynamicAStar::omniCheckMotion(const double* from, const double* u, doub
   // The soft cost only for motions that survive.
   if (objective_ != nullptr && objective_->hasSoftCost()) cost = objective_->omniPrimitiveCost(from, u, duration);
   return true;
+}
+
+void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, double duration) {
+  double from[6], end[6];
+  std::copy(stateOf(parent), stateOf(parent) + 6, from);  // values_ may grow below
+  const double g0 = nodes_[parent].g;
+  const OmniFrame& f = omniFrameOf(from);
+  // Cheap rejections before any validity check: limits, closed or cheaper cell.
+  if (!omni_->controlAllowed(u) || !omni_->velocityAllowed(from, f, u, duration)) return;
+  OmniMotion::integrate(from, f, u, duration, end);
+  std::uint64_t key = 0;
+  if (!cellKey(end, key)) return;
+  const std::uint32_t existing = cells_.find(key);
+  const double effortTime = OmniMotion::effort(from, f, u, duration) + effRho_ * duration;
+  if (existing != kNone_ && (nodes_[existing].closed || g0 + effortTime >= nodes_[existing].g)) return;
+  double cost = 0.0;
+  if (!omniCheckIntegrated(from, u, duration, end, effortTime, cost)) return;
+  const double g = g0 + cost;
+  if (existing != kNone_ && g >= nodes_[existing].g) return;
+  const double h = heuristic(end);
+  if (h == std::numeric_limits<double>::infinity()) return;  // no way to the goal from there
+  const std::uint32_t child = addNode(end, u, duration, parent, g, NodeKind::Primitive);
+  nodes_[child].cell = key;
+  nodes_[child].h = h;
+  cells_.set(key, child);
+  if (existing != kNone_) ++stats_.decreaseKeys;
+  pushOpen(child);
+  noteGenerated(child);
 }
 
 void KinodynamicAStar::omniTryShot(std::uint32_t node) {

@@ -64,7 +64,7 @@ double OmniHeuristic::headingMinDuration(double distance, double startOffset, do
 
 double OmniHeuristic::planarMinDuration(const double* x, const OmniTarget& g, double minPlanarDuration) const {
   const double dx = g.x - x[0], dy = g.y - x[1];
-  const double d = std::hypot(dx, dy);
+  const double d = std::sqrt(dx * dx + dy * dy);
   double t = std::max(minPlanarDuration, d / vPlanar_);
   if (d > 1e-9) {
     const double direction = std::atan2(dy, dx);

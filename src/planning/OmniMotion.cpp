@@ -26,7 +26,39 @@ void requireLimit(const RobotModel& robot, double value, const char* field, bool
                          numberText(value));
 }
 
+/// cos and sin of a turn |d| <= 0.8 rad by their Taylor series (last term d^14 / 14!, remainder
+/// below 0.8^15 / 15! < 3e-14); larger turns through libm.
+inline void turnSinCos(double d, double& c, double& s) {
+  if (std::fabs(d) > 0.8) {
+    c = std::cos(d);
+    s = std::sin(d);
+    return;
+  }
+  const double d2 = d * d;
+  c = 1.0 + d2 * (-1.0 / 2 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800 +
+      d2 * (1.0 / 479001600 + d2 * (-1.0 / 87178291200.0)))))));
+  s = d * (1.0 + d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880 + d2 * (-1.0 / 39916800 +
+      d2 * (1.0 / 6227020800.0)))))));
+}
+
+/// cos and sin of the frame's heading turned by \p turn.
+inline void rotatedHeading(const OmniFrame& f, double turn, double& c, double& s) {
+  double ct = 0.0, st = 0.0;
+  turnSinCos(turn, ct, st);
+  c = f.cos_yaw * ct - f.sin_yaw * st;
+  s = f.sin_yaw * ct + f.cos_yaw * st;
+}
+
 }  // namespace
+
+OmniFrame OmniFrame::of(const double* x) {
+  OmniFrame f;
+  f.cos_yaw = std::cos(x[2]);
+  f.sin_yaw = std::sin(x[2]);
+  f.vbx = f.cos_yaw * x[3] + f.sin_yaw * x[4];
+  f.vby = -f.sin_yaw * x[3] + f.cos_yaw * x[4];
+  return f;
+}
 
 OmniLimits OmniLimits::fromRobot(const RobotModel& robot) {
   requireLimit(robot, robot.max_vel_x, "max_vel_x", true);
@@ -63,8 +95,10 @@ void OmniMotion::bodyVelocity(const double* x, double& vbx, double& vby) {
 }
 
 void OmniMotion::integrate(const double* x, const double* u, double t, double* out) {
-  double vbx0 = 0.0, vby0 = 0.0;
-  bodyVelocity(x, vbx0, vby0);
+  integrate(x, OmniFrame::of(x), u, t, out);
+}
+
+void OmniMotion::integrate(const double* x, const OmniFrame& f, const double* u, double t, double* out) {
   const double yaw0 = x[2], w0 = x[5];
   const double w1 = w0 + u[2] * t;
   // |wz| is largest at an end (affine): the turn over the motion is at most max(|w0|, |w1|) t.
@@ -74,18 +108,19 @@ void OmniMotion::integrate(const double* x, const double* u, double t, double* o
   for (int k = 0; k < steps; ++k)
     for (int j = 0; j < 3; ++j) {
       const double s = (k + kNode[j]) * h;
-      const double yaw = yaw0 + w0 * s + 0.5 * u[2] * s * s;
-      const double vbx = vbx0 + u[0] * s, vby = vby0 + u[1] * s;
-      const double c = std::cos(yaw), sn = std::sin(yaw);
+      const double vbx = f.vbx + u[0] * s, vby = f.vby + u[1] * s;
+      double c = 0.0, sn = 0.0;
+      rotatedHeading(f, w0 * s + 0.5 * u[2] * s * s, c, sn);
       px += kWeight[j] * h * (c * vbx - sn * vby);
       py += kWeight[j] * h * (sn * vbx + c * vby);
     }
-  const double yaw1 = yaw0 + w0 * t + 0.5 * u[2] * t * t;
-  const double vbx1 = vbx0 + u[0] * t, vby1 = vby0 + u[1] * t;
-  const double c = std::cos(yaw1), sn = std::sin(yaw1);
+  const double turn = w0 * t + 0.5 * u[2] * t * t;
+  const double vbx1 = f.vbx + u[0] * t, vby1 = f.vby + u[1] * t;
+  double c = 0.0, sn = 0.0;
+  rotatedHeading(f, turn, c, sn);
   out[0] = px;
   out[1] = py;
-  out[2] = normalizeAngle(yaw1);
+  out[2] = normalizeAngle(yaw0 + turn);
   out[3] = c * vbx1 - sn * vby1;
   out[4] = sn * vbx1 + c * vby1;
   out[5] = w1;
@@ -114,16 +149,16 @@ void OmniMotion::worldAcceleration(const double* x, const double* u, double& ax,
   ay = s * bx + c * by;
 }
 
-double OmniMotion::effort(const double* x, const double* u, double t) {
+double OmniMotion::effort(const double* x, const double* u, double t) { return effort(x, OmniFrame::of(x), u, t); }
+
+double OmniMotion::effort(const double* x, const OmniFrame& f, const double* u, double t) {
   if (!(t > 0.0)) return 0.0;
-  double vbx0 = 0.0, vby0 = 0.0;
-  bodyVelocity(x, vbx0, vby0);
   // |a_w|^2 = (ux - wz v_by)^2 + (uy + wz v_bx)^2: degree 4 in s, so 3-point Gauss-Legendre is exact.
   double sum = 0.0;
   for (int j = 0; j < 3; ++j) {
     const double s = kNode[j] * t;
     const double w = x[5] + u[2] * s;
-    const double bx = u[0] - w * (vby0 + u[1] * s), by = u[1] + w * (vbx0 + u[0] * s);
+    const double bx = u[0] - w * (f.vby + u[1] * s), by = u[1] + w * (f.vbx + u[0] * s);
     sum += kWeight[j] * (bx * bx + by * by);
   }
   return sum * t + u[2] * u[2] * t;
@@ -141,7 +176,7 @@ OmniVelocityExcess OmniMotion::excess(double vbx, double vby, double wz) const {
   e.value[1] = std::max(0.0, -vbx - limits_.max_vel_x_backwards);
   e.value[2] = std::max(0.0, std::fabs(vby) - limits_.max_vel_y);
   e.value[3] = std::max(0.0, std::fabs(wz) - limits_.max_vel_theta);
-  if (limits_.max_vel_trans > 0.0) e.value[4] = std::max(0.0, std::hypot(vbx, vby) - limits_.max_vel_trans);
+  if (limits_.max_vel_trans > 0.0) e.value[4] = std::max(0.0, std::sqrt(vbx * vbx + vby * vby) - limits_.max_vel_trans);
   return e;
 }
 
@@ -154,12 +189,14 @@ bool excessAllowed(const OmniVelocityExcess& e, const OmniVelocityExcess& start)
 }  // namespace
 
 bool OmniMotion::velocityAllowed(const double* from, const double* u, double t) const {
-  double vbx = 0.0, vby = 0.0;
-  bodyVelocity(from, vbx, vby);
-  const OmniVelocityExcess e = excess(vbx + u[0] * t, vby + u[1] * t, from[5] + u[2] * t);
+  return velocityAllowed(from, OmniFrame::of(from), u, t);
+}
+
+bool OmniMotion::velocityAllowed(const double* from, const OmniFrame& f, const double* u, double t) const {
+  const OmniVelocityExcess e = excess(f.vbx + u[0] * t, f.vby + u[1] * t, from[5] + u[2] * t);
   bool anyOver = false;
   for (double v : e.value) anyOver = anyOver || v > kEps;
-  return !anyOver || excessAllowed(e, excess(vbx, vby, from[5]));
+  return !anyOver || excessAllowed(e, excess(f.vbx, f.vby, from[5]));
 }
 
 bool OmniMotion::velocityAllowed(const double* from, const double* end) const {

@@ -11,6 +11,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/control/SpaceInformation.h>
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -293,6 +294,12 @@ protected:
   bool omniCellKey(const double* x, std::uint64_t& key) const;
   double omniHeuristic(const double* x, double tGeo, double timeAndSoft);
   bool omniCheckMotion(const double* from, const double* u, double duration, double* end, double& cost);
+  /// omniCheckMotion's collision and soft-cost part for an end already integrated.
+  bool omniCheckIntegrated(const double* from, const double* u, double duration, const double* end,
+                           double effortTime, double& cost);
+  void omniTryPrimitive(std::uint32_t parent, const double* u, double duration);
+  /// OmniFrame of \p x, cached for the primitives of one expansion.
+  const OmniFrame& omniFrameOf(const double* x);
   void omniTryShot(std::uint32_t node);
   /// True (and velocity cells on for the next solve) when an omni search without velocity cells
   /// ran dry without a solution.
@@ -360,6 +367,8 @@ protected:
   std::vector<OmniTarget> omniTargets_;  ///< targets_ as the omni heuristic sees them
   double omniCell_[3] = {0.0, 0.0, 0.0};  ///< cell sizes of body vx, yaw rate, and yaw
   bool omniVelocityCells_ = false;        ///< this solve is the retry with velocity cells
+  OmniFrame omniFrame_;                   ///< omniFrameOf's cache
+  double omniFrameState_[6] = {NAN, NAN, NAN, NAN, NAN, NAN};
 
   // Search.
   std::vector<Node> nodes_;

@@ -47,6 +47,14 @@ struct OmniLimits {
   double maxPlanarSpeed() const;
 };
 
+/// What every primitive from one state shares: its heading's cosine and sine and its body
+/// velocity (one sincos per expanded node instead of one per primitive).
+struct OmniFrame {
+  double cos_yaw = 1.0, sin_yaw = 0.0;
+  double vbx = 0.0, vby = 0.0;
+  static OmniFrame of(const double* x);
+};
+
 /// Excess of a state over each velocity limit (0 = within), in the order forward, backward,
 /// lateral, yaw rate, planar speed.
 struct OmniVelocityExcess {
@@ -64,7 +72,11 @@ public:
   /// Body velocity (v_bx, v_by) of state \p x.
   static void bodyVelocity(const double* x, double& vbx, double& vby);
   /// The end of holding \p u for \p t >= 0 from \p x (see the file comment); \p out may alias \p x.
+  /// The heading along the motion is the start's rotated by the turn since the start, whose sine
+  /// and cosine come from their Taylor series for turns up to 0.8 rad (error below 1e-13).
   static void integrate(const double* x, const double* u, double t, double* out);
+  /// The same with the start's frame \p f (OmniFrame::of(x)) given.
+  static void integrate(const double* x, const OmniFrame& f, const double* u, double t, double* out);
   /// The state at time \p s of a primitive of duration \p t from \p x0 to \p x1 (its integrate()
   /// end) without trigonometry, for collision and soft-cost samples: yaw and yaw rate exact;
   /// position and world velocity from the cubic Hermite interpolation of the two ends (position
@@ -76,6 +88,8 @@ public:
   /// Effort of the primitive in the world frame, integral of |a_w|^2 + alpha^2 over [0, t]: the
   /// integrand is a polynomial of degree 4 in s (|a_w| = |u + wz S v_b|), integrated exactly.
   static double effort(const double* x, const double* u, double t);
+  /// The same with the start's frame \p f (OmniFrame::of(x)) given.
+  static double effort(const double* x, const OmniFrame& f, const double* u, double t);
 
   /// Velocity excess of state \p x.
   OmniVelocityExcess excess(const double* x) const;
@@ -88,6 +102,8 @@ public:
   /// The same test for holding \p u for \p t from \p from, without integrating the position
   /// (the end's body velocity is v_b0 + (ux, uy) t, its yaw rate wz0 + alpha t).
   bool velocityAllowed(const double* from, const double* u, double t) const;
+  /// The same with the start's frame \p f (OmniFrame::of(from)) given.
+  bool velocityAllowed(const double* from, const OmniFrame& f, const double* u, double t) const;
   /// The control box (acceleration limits), with a relative tolerance of 1e-9.
   bool controlAllowed(const double* u) const;
   /// \p u clamped into the control box.
