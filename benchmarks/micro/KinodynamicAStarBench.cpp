@@ -214,10 +214,13 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
         turnPerMetre.push_back(hm.turnPerMetre());
         reversalsPer10m.push_back(10.0 * hm.reversalsPerMetre());
       }
-      if (verbose)
-        std::fprintf(stderr, "%s pair %zu: status %s, %.1f ms cpu, %zu expansions, termination %s\n", f->name.c_str(),
-                     static_cast<std::size_t>(&p - f->pairs.data()), status.asString().c_str(), cpuTimes.back(),
-                     planner->lastStatistics().expansions, kinonav::toString(planner->lastTermination()));
+      if (verbose) {
+        const std::string statusText = status.asString();
+        std::fprintf(stderr, "%s pair %d (%.2f %.2f %.3f -> %.2f %.2f %.3f): %s, %.1f ms cpu, %d expansions, %s\n",
+                     f->name.c_str(), static_cast<int>(&p - f->pairs.data()), p[0], p[1], query.start_yaw, p[2], p[3],
+                     query.goal_yaw.value_or(0.0), statusText.c_str(), cpuTimes.back(),
+                     static_cast<int>(planner->lastStatistics().expansions), kinonav::toString(planner->lastTermination()));
+      }
     }
   }
   auto quantile = [](std::vector<double> v, double q) {

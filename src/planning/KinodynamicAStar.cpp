@@ -481,7 +481,7 @@ bool KinodynamicAStar::popOpen(std::uint32_t& node) {
     const Node& nd = nodes_[e.node];
     if (nd.closed) continue;
     // Lazy deletion: a node whose cell now belongs to a cheaper node is stale.
-    if (nd.kind != NodeKind::ShotEnd && cells_.find(nd.cell) != e.node) continue;
+    if (nd.kind != NodeKind::ShotEnd && nd.kind != NodeKind::InCellTurn && cells_.find(nd.cell) != e.node) continue;
     node = e.node;
     return true;
   }

@@ -26,6 +26,9 @@ constexpr std::uint32_t kNone_ = CellIndex::kNone;
 constexpr double kShotStretch[] = {1.0, 1.4, 2.0};
 /// Slack of the shot's cheap pre-check against the limits (its pieces are clamped and checked exactly).
 constexpr double kShotSlack = 1.05;
+/// Turns on the spot that may end in their parent's cell, in a row: from rest at acc_lim_theta 0.52
+/// rad/s^2 three primitives of 0.5 s turn 0.59 rad, out of a yaw cell of pi/8.
+constexpr int kMaxInCellTurns = 3;
 /// Body forward velocity cell of the retry with velocity cells [m/s].
 constexpr double kRetryVelocityCell = 0.4;
 
@@ -200,6 +203,24 @@ void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, d
   OmniMotion::integrate(from, f, u, duration, end);
   std::uint64_t key = 0;
   if (!cellKey(end, key)) return;
+  // A turn on the spot (pure yaw acceleration) from rest stays in its cell for several
+  // primitives: without these nodes the robot could not turn where it cannot walk.
+  if (key == nodes_[parent].cell && u[0] == 0.0 && u[1] == 0.0 && u[2] != 0.0) {
+    int depth = 0;
+    for (std::uint32_t i = parent; nodes_[i].kind == NodeKind::InCellTurn; i = nodes_[i].parent) ++depth;
+    if (depth >= kMaxInCellTurns) return;
+    double cost = 0.0;
+    const double effortTime = OmniMotion::effort(from, f, u, duration) + effRho_ * duration;
+    if (!omniCheckIntegrated(from, u, duration, end, effortTime, cost)) return;
+    const double h = heuristic(end);
+    if (h == std::numeric_limits<double>::infinity()) return;
+    const std::uint32_t child = addNode(end, u, duration, parent, g0 + cost, NodeKind::InCellTurn);
+    nodes_[child].cell = key;
+    nodes_[child].h = h;
+    pushOpen(child);
+    noteGenerated(child);
+    return;
+  }
   const std::uint32_t existing = cells_.find(key);
   const double effortTime = OmniMotion::effort(from, f, u, duration) + effRho_ * duration;
   if (existing != kNone_ && (nodes_[existing].closed || g0 + effortTime >= nodes_[existing].g)) return;

@@ -235,7 +235,8 @@ public:
   }
 
 protected:
-  enum class NodeKind : std::uint8_t { Root, Primitive, ShotPiece, ShotEnd };
+  /// InCellTurn: an omni turn on the spot that ends in its parent's (closed) cell; it owns no cell.
+  enum class NodeKind : std::uint8_t { Root, Primitive, ShotPiece, ShotEnd, InCellTurn };
 
   /// A search node; its state [p; v] and the control that led to it live in values_ at
   /// index * stride_ (2n state values, then n control values).
