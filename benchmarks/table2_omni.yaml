@@ -1,9 +1,10 @@
 # Table II with the robot-frame limits for both planners (the omni comparison): Kinodynamic A* plans
 # with its planner parameter model = omni, and the A* path is timed under the same robot-frame limits
 # (forward <= max_vel_x, tangential <= acc_lim_x, centripetal <= acc_lim_y, yaw rate <= max_vel_theta,
-# heading along the path). `kinonav bench` refuses it today (exit 2): the benchmark runner builds
-# only the isotropic control problem, so the omni comparison is open-loop through `kinonav plan --model omni`.
-# Otherwise as benchmarks/table2.yaml:
+# heading along the path). The runner gives the omni planner the omni control problem (start and goal
+# yaw of each query, at rest). Its "valid" column checks the isotropic model's world-axis
+# acceleration bound (acc_lim_x per axis), which the omni plans' centripetal accelerations exceed;
+# their robot-frame limits are checked by PlanLimitsTest. Otherwise as benchmarks/table2.yaml:
 # Paper Table II (§V.B.1): Kinodynamic A* against traditional A* (8-connected grid A* whose path is
 # then time-parameterised under the robot's limits) on the bundled 30 m x 30 m polygon world, four
 # start/goal groups. The groups are the ones of scenarios/table2_group{1..4}.yaml, so that these

@@ -216,7 +216,7 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
       }
       if (verbose) {
         const std::string statusText = status.asString();
-        std::fprintf(stderr, "%s pair %d (%.2f %.2f %.3f -> %.2f %.2f %.3f): %s, %.1f ms cpu, %d expansions, %s\n",
+        std::fprintf(stderr, "%s pair %d (%.3f,%.3f,%.3f -> %.3f,%.3f,%.3f): %s, %.1f ms cpu, %d expansions, %s\n",
                      f->name.c_str(), static_cast<int>(&p - f->pairs.data()), p[0], p[1], query.start_yaw, p[2], p[3],
                      query.goal_yaw.value_or(0.0), statusText.c_str(), cpuTimes.back(),
                      static_cast<int>(planner->lastStatistics().expansions), kinonav::toString(planner->lastTermination()));

@@ -45,10 +45,11 @@ std::string number(double v) {
   return buffer;
 }
 
-ControlSetup buildControlSetup(const BenchmarkExperiment& e, const BenchmarkProblem& p) {
+ControlSetup buildControlSetup(const BenchmarkExperiment& e, const BenchmarkProblem& p, PlanningModel model) {
   const BenchmarkProblemSettings& s = e.config().problem;
   const auto costmap = e.costmap(p.map_index);
   ControlSetupParams params;
+  params.model = model;
   params.rho = s.rho;
   params.rho_c = s.rho_c;
   params.cost_threshold = s.cost_threshold;
@@ -57,13 +58,29 @@ ControlSetup buildControlSetup(const BenchmarkExperiment& e, const BenchmarkProb
   params.min_control_steps = s.min_control_steps;
   params.max_control_steps = s.max_control_steps;
   ControlSetup setup = makeControlSetup(costmap, e.robot(), params);
-  // KPIECE and PDST discretise a projection: the position (x, y), not OMPL's random one of 4-D.
+  // KPIECE and PDST discretise a projection: the position (x, y), not OMPL's random one.
   const ob::StateSpacePtr& space = setup.simple->getStateSpace();
   space->registerDefaultProjection(
       std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(space.get(), std::vector<unsigned int>{0, 1}));
+  if (model == PlanningModel::Omni) {
+    // The omni problem plans the query's start and goal yaw (at rest).
+    ControlQuery query;
+    query.start_x = p.start.x, query.start_y = p.start.y, query.start_yaw = p.start.yaw;
+    query.goal_x = p.goal.x, query.goal_y = p.goal.y, query.goal_yaw = p.goal.yaw;
+    query.position_tolerance = s.goal_tolerance;
+    query.velocity_tolerance = s.goal_velocity_tolerance;
+    setup.setQuery(query, e.config().source + ": " + p.field);
+    return setup;
+  }
   setup.setStartAndGoal(p.start.x, p.start.y, 0.0, 0.0, p.goal.x, p.goal.y, s.goal_tolerance, s.goal_velocity_tolerance,
                         e.config().source + ": " + p.field);
   return setup;
+}
+
+/// The problem a control planner asks for with its parameter `model` (omni, else isotropic).
+PlanningModel controlModelOf(const BenchmarkPlanner& bp) {
+  const auto model = bp.params.find("model");
+  return model != bp.params.end() && model->second == "omni" ? PlanningModel::Omni : PlanningModel::Isotropic;
 }
 
 GeometricSetup buildGeometricSetup(const BenchmarkExperiment& e, const BenchmarkProblem& p) {
@@ -257,14 +274,16 @@ std::vector<PlannerGroup> plannerGroups(const BenchmarkConfig& config) {
     const PlannerKind kind = PlannerRegistry::instance().entry(p.planner).kind;
     const double limit = config.timeLimitOf(p);
     const int runs = config.runsOf(p);
+    const PlanningModel model = kind == PlannerKind::Control ? controlModelOf(p) : PlanningModel::Isotropic;
     PlannerGroup* group = nullptr;
     for (PlannerGroup& g : groups)
-      if (g.kind == kind && g.time_limit == limit && g.runs == runs) group = &g;
+      if (g.kind == kind && g.model == model && g.time_limit == limit && g.runs == runs) group = &g;
     if (group == nullptr) {
       groups.emplace_back();
       group = &groups.back();
       group->index = groups.size() - 1;
       group->kind = kind;
+      group->model = model;
       group->time_limit = limit;
       group->runs = runs;
     }
@@ -287,14 +306,8 @@ void validatePlanners(const BenchmarkExperiment& e) {
   for (const BenchmarkPlanner& bp : e.config().planners) {
     const PlannerEntry entry = PlannerRegistry::instance().entry(bp.planner);
     if (entry.kind == PlannerKind::Control) {
-      // The runner builds one isotropic control problem per query (buildControlSetup); a planner
-      // asked for the omni model would fail inside OMPL's benchmark thread. Refuse it here instead.
-      const auto model = bp.params.find("model");
-      if (model != bp.params.end() && model->second == "omni")
-        throw InputError(e.config().source, bp.field + ".params.model",
-                         "'omni' is not supported by kinonav bench yet (it builds the isotropic control problem); "
-                         "plan the omni model with kinonav plan --model omni");
-      if (!control) control = std::make_unique<ControlSetup>(buildControlSetup(e, p));
+      const PlanningModel model = controlModelOf(bp);
+      if (!control || control->model != model) control = std::make_unique<ControlSetup>(buildControlSetup(e, p, model));
       makePlanner(e, bp, control->simple->getSpaceInformation(), [&](ob::Planner& planner) {
         if (auto* kastar = dynamic_cast<KinodynamicAStar*>(&planner)) control->configure(*kastar);
         if (auto* refine = dynamic_cast<TebRefinePlanner*>(&planner)) refine->configureFor(*control);
@@ -345,7 +358,7 @@ BenchmarkRunResult runBenchmark(const BenchmarkExperiment& e, const BenchmarkRun
       const std::string where = c.source + ": " + problem.field;
       std::ostringstream log;
       if (g.kind == PlannerKind::Control) {
-        const ControlSetup setup = buildControlSetup(e, problem);
+        const ControlSetup setup = buildControlSetup(e, problem, g.model);
         oc::SimpleSetup& ss = *setup.simple;
         ot::Benchmark b(ss, name.substr(0, name.size() - 4));
         std::vector<ob::PlannerPtr> planners;

@@ -182,6 +182,38 @@ TEST(BenchmarkRunner, PlanThenRefineDecoratorsRunInTheHarness) {
   }
 }
 
+TEST(BenchmarkRunner, OmniModelPlannersGetTheOmniProblemInTheirOwnGroup) {
+  TempDir dir("runner-omni");
+  const BenchmarkExperiment e = load(
+      dir, "name: omni\nrobot: " + test::sourcePath("robots/jueying_mini.yaml") + "\nmaps:\n  - file: " +
+               test::sourcePath("maps/polygon_world_20m.yaml") +
+               "\nqueries:\n  - start: [2, 2, 0.0]\n    goal: [8, 6, 1.5708]\n"
+               "planners:\n  - planner: kinodynamic_astar\n    name: ka_omni\n    params: {model: omni}\n"
+               "  - planner: kinodynamic_astar\n    name: ka_iso\n"
+               "runs: 1\ntime_limit: 5\nseed: 3\n");
+  const std::vector<PlannerGroup> groups = plannerGroups(e.config());
+  ASSERT_EQ(groups.size(), 2u);
+  EXPECT_EQ(groups[0].model, PlanningModel::Omni);
+  EXPECT_EQ(groups[1].model, PlanningModel::Isotropic);
+  BenchmarkRunOptions options;
+  options.log_dir = benchmarkLogDirectory(dir.file("logs"));
+  const BenchmarkRunResult r = runBenchmark(e, options);
+  ASSERT_EQ(r.logs.size(), 2u);
+  BenchmarkReportOptions noPlots;
+  noPlots.plots = false;
+  const BenchmarkResults results = readBenchmarkDatabase(writeBenchmarkReport(e, dir.file("logs"), noPlots).database);
+  ASSERT_EQ(results.runs.size(), 2u);
+  for (const BenchmarkRun& run : results.runs) EXPECT_TRUE(run.solved) << run.planner;
+  // The omni problem's goal is the pose (yaw included): the omni plan turns 90 degrees and, being
+  // limited to 0.75 m/s forward and 0.2 m/s sideways, takes longer than the isotropic one.
+  const auto duration = [&](const std::string& name) {
+    for (const BenchmarkRun& run : results.runs)
+      if (run.planner.find(name) != std::string::npos) return run.duration;
+    return -1.0;
+  };
+  EXPECT_GT(duration("ka_omni"), duration("ka_iso"));
+}
+
 TEST(BenchmarkRunner, BadPlannerParametersFailBeforeAnyRun) {
   TempDir dir("runner");
   const BenchmarkExperiment e = load(dir, experimentYaml("    params: {tau: -1}\n"));

@@ -7,6 +7,7 @@
 
 #include "kinonav/benchmarking/BenchmarkExperiment.h"
 #include "kinonav/benchmarking/Shard.h"
+#include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/PlannerRegistry.h"
 
 #include <functional>
@@ -19,6 +20,9 @@ namespace kinonav {
 struct PlannerGroup {
   std::size_t index = 0;
   PlannerKind kind = PlannerKind::Control;
+  /// Control groups: the problem their planners solve (a planner with params.model = omni gets the
+  /// omni problem of makeControlSetup, the others the isotropic one).
+  PlanningModel model = PlanningModel::Isotropic;
   double time_limit = 0.0;
   int runs = 0;
   std::vector<std::size_t> planners;  ///< into BenchmarkConfig::planners, in file order
