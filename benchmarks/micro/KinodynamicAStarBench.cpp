@@ -5,7 +5,8 @@
 //   ./build/bench_micro --benchmark_filter=KinodynamicAStarMaps
 //   ./build/bench_micro --benchmark_filter=KinodynamicAStarOmniMaps   (the omni planning model)
 // The map runs use makeControlSetup (jueying_mini, default costmap) exactly as `kinonav plan` does;
-// KA_PARAMS="key=value,..." sets further planner parameters (e.g. KA_PARAMS=tau=0.6,shot_distance=5).
+// KA_PARAMS="key=value,..." sets further planner parameters (e.g. KA_PARAMS=tau=0.6,shot_distance=5);
+// KA_VERBOSE=1 prints one line per query (start, goal, status, CPU time, expansions, termination).
 #include "kinonav/map/Costmap.h"
 #include "kinonav/map/MapIO.h"
 #include "kinonav/planning/ControlSetup.h"

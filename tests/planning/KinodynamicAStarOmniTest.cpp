@@ -87,6 +87,24 @@ void expectWithinLimits(const Trajectory& t, const RobotModel& r) {
   }
 }
 
+TEST(KinodynamicAStarOmni, TurnsOnTheSpotWhenFacingAWallItCannotWalkTowards) {
+  // A wall 0.23 m ahead of the robot (inscribed radius 0.2 m): every forward primitive ends in
+  // the inscribed zone, backward ones exceed max_vel_x_backwards, lateral ones stay in the start's
+  // cell. Only turning on the spot, whose first primitives end in the start's own cell, gets out.
+  OccupancyGrid grid(200, 120, 0.05);
+  for (int cy = 0; cy < grid.height(); ++cy) grid.set(100, cy, CellState::Occupied);  // x in [5.0, 5.05)
+  const auto map = std::make_shared<Costmap>(grid, robot(), CostmapParams{});
+  ControlQuery q;
+  q.start_x = 4.77, q.start_y = 3.05, q.start_yaw = 0.0;
+  q.goal_x = 2.0, q.goal_y = 3.05, q.goal_yaw = M_PI;
+  const Planned p = plan(map, q, PlanningModel::Omni);
+  ASSERT_EQ(p.status, ompl::base::PlannerStatus::EXACT_SOLUTION) << toString(p.planner->lastTermination());
+  expectWithinLimits(p.trajectory, robot());
+  // It turns (about pi) and walks forward, not backward at 0.1 m/s: well under 27.7 s = 2.77 m / 0.1.
+  EXPECT_LT(p.duration, 20.0);
+  for (const TrajectorySample& s : p.trajectory.samples()) EXPECT_LT(s.x, 5.0 - 0.2 + 1e-6);
+}
+
 TEST(KinodynamicAStarOmni, GoalToTheRightTurnsAndWalksForwardInsteadOfCrabbing) {
   // Start and goal facing +y; the goal 22 m to the robot's right (-x is its left when facing +y).
   const auto map = emptyMap(30.0, 10.0);
