@@ -205,7 +205,9 @@ void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, d
   if (!cellKey(end, key)) return;
   // A turn on the spot (pure yaw acceleration) from rest stays in its cell for several
   // primitives: without these nodes the robot could not turn where it cannot walk.
-  if (key == nodes_[parent].cell && u[0] == 0.0 && u[1] == 0.0 && u[2] != 0.0) {
+  // Only in the retry of a search that ran dry: where the robot can walk, the first search finds
+  // better plans without them (the greedy search would otherwise spin at its start).
+  if (omniVelocityCells_ && key == nodes_[parent].cell && u[0] == 0.0 && u[1] == 0.0 && u[2] != 0.0) {
     int depth = 0;
     for (std::uint32_t i = parent; nodes_[i].kind == NodeKind::InCellTurn; i = nodes_[i].parent) ++depth;
     if (depth >= kMaxInCellTurns) return;

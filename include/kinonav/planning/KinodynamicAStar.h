@@ -136,9 +136,9 @@ struct SearchStatistics {
 /// `resolution` and yaw at `yaw_resolution`; with velocity_resolution > 0 also the body forward
 /// velocity at that size and the yaw rate in three cells: turning left, not turning, right; a
 /// search without velocity cells that runs dry is repeated once with cells of 0.4 m/s, since the
-/// first arrival in a narrow passage may be too fast to turn there; a turn on the spot, whose first
-/// primitives from rest end in the cell they start in, is kept as an InCellTurn node without a cell
-/// of its own, up to 3 in a row, so that the robot can turn where it cannot walk). "auto" (default) is omni on
+/// first arrival in a narrow passage may be too fast to turn there, and in that retry a turn on the
+/// spot, whose first primitives from rest end in the cell they start in, is kept as an InCellTurn
+/// node without a cell of its own, up to 3 in a row, so that the robot can turn where it cannot walk). "auto" (default) is omni on
 /// an OmniPropagator's problem and isotropic otherwise; naming a model the problem does not have
 /// is an error at solve().
 class KinodynamicAStar : public ompl::base::Planner {
