@@ -5,12 +5,15 @@
 //   ./build/bench_micro --benchmark_filter=KinodynamicAStarMaps
 //   ./build/bench_micro --benchmark_filter=KinodynamicAStarOmniMaps   (the omni planning model)
 // The map runs use makeControlSetup (jueying_mini, default costmap) exactly as `kinonav plan` does;
-// KA_PARAMS="key=value,..." sets further planner parameters (e.g. KA_PARAMS=tau=0.6,shot_distance=5).
+// KA_PARAMS="key=value,..." sets further planner parameters (e.g. KA_PARAMS=tau=0.6,shot_distance=5);
+// KA_VERBOSE=1 prints one line per query (start, goal, status, CPU time, expansions, termination).
 #include "kinonav/map/Costmap.h"
 #include "kinonav/map/MapIO.h"
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/Obvp.h"
+#include "kinonav/planning/TrajectoryMetrics.h"
+#include "kinonav/trajectory/HeadingMetrics.h"
 
 #include <benchmark/benchmark.h>
 
@@ -172,7 +175,8 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
     }
   }
   setup.simple->setPlanner(planner);
-  std::vector<double> times, cpuTimes, expansions, durations, costs;
+  std::vector<double> times, cpuTimes, expansions, durations, costs, turnPerMetre, reversalsPer10m;
+  const bool verbose = std::getenv("KA_VERBOSE") != nullptr;
   int solved = 0, exhausted = 0;
   for (auto _ : state) {
     times.clear();
@@ -180,6 +184,8 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
     expansions.clear();
     durations.clear();
     costs.clear();
+    turnPerMetre.clear();
+    reversalsPer10m.clear();
     solved = 0;
     exhausted = 0;
     std::mt19937 yawRng(7);
@@ -203,6 +209,18 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
         ++solved;
         durations.push_back(setup.simple->getSolutionPath().length());
         costs.push_back(planner->lastStatistics().solutionCost);
+        // Straightness (omni: the planned yaw; isotropic: the direction of travel).
+        const kinonav::HeadingMetrics hm =
+            kinonav::measureHeading(kinonav::controlPathTrajectory(setup.simple->getSolutionPath(), 0.02, query.start_yaw));
+        turnPerMetre.push_back(hm.turnPerMetre());
+        reversalsPer10m.push_back(10.0 * hm.reversalsPerMetre());
+      }
+      if (verbose) {
+        const std::string statusText = status.asString();
+        std::fprintf(stderr, "%s pair %d (%.3f,%.3f,%.3f -> %.3f,%.3f,%.3f): %s, %.1f ms cpu, %d expansions, %s\n",
+                     f->name.c_str(), static_cast<int>(&p - f->pairs.data()), p[0], p[1], query.start_yaw, p[2], p[3],
+                     query.goal_yaw.value_or(0.0), statusText.c_str(), cpuTimes.back(),
+                     static_cast<int>(planner->lastStatistics().expansions), kinonav::toString(planner->lastTermination()));
       }
     }
   }
@@ -225,6 +243,9 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
   state.counters["median_duration_s"] = quantile(durations, 0.5);
   // g of the solution: effort + rho T + rho_c soft cost (eq. 8, 19), to compare solution quality.
   state.counters["median_cost"] = quantile(costs, 0.5);
+  // Snaking: turn travelled per metre and yaw-rate reversals (|wz| > 0.05 rad/s) per 10 m.
+  state.counters["median_turn_per_m"] = quantile(turnPerMetre, 0.5);
+  state.counters["median_reversals_per_10m"] = quantile(reversalsPer10m, 0.5);
   state.SetLabel(f->name + " lambda " + std::to_string(lambda).substr(0, 3) + " " + kinonav::toString(model));
 }
 

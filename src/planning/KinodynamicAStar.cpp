@@ -481,7 +481,7 @@ bool KinodynamicAStar::popOpen(std::uint32_t& node) {
     const Node& nd = nodes_[e.node];
     if (nd.closed) continue;
     // Lazy deletion: a node whose cell now belongs to a cheaper node is stale.
-    if (nd.kind != NodeKind::ShotEnd && cells_.find(nd.cell) != e.node) continue;
+    if (nd.kind != NodeKind::ShotEnd && nd.kind != NodeKind::InCellTurn && cells_.find(nd.cell) != e.node) continue;
     node = e.node;
     return true;
   }
@@ -540,6 +540,10 @@ bool KinodynamicAStar::checkMotion(const double* from, const double* u, double d
 }
 
 void KinodynamicAStar::tryPrimitive(std::uint32_t parent, const double* u, double duration) {
+  if (omni_ != nullptr) {
+    omniTryPrimitive(parent, u, duration);
+    return;
+  }
   double from[2 * kMaxDim];
   std::copy(stateOf(parent), stateOf(parent) + 2 * n_, from);  // values_ may grow below
   double end[2 * kMaxDim];

@@ -26,10 +26,13 @@ constexpr std::uint32_t kNone_ = CellIndex::kNone;
 constexpr double kShotStretch[] = {1.0, 1.4, 2.0};
 /// Slack of the shot's cheap pre-check against the limits (its pieces are clamped and checked exactly).
 constexpr double kShotSlack = 1.05;
+/// Turns on the spot that may end in their parent's cell, in a row: from rest at acc_lim_theta 0.52
+/// rad/s^2 three primitives of 0.5 s turn 0.59 rad, out of a yaw cell of pi/8.
+constexpr int kMaxInCellTurns = 3;
 /// Body forward velocity cell of the retry with velocity cells [m/s].
 constexpr double kRetryVelocityCell = 0.4;
 
-double planarSpeed(const double* x) { return std::hypot(x[3], x[4]); }
+double planarSpeed(const double* x) { return std::sqrt(x[3] * x[3] + x[4] * x[4]); }
 }  // namespace
 
 void KinodynamicAStar::prepareOmni() {
@@ -145,12 +148,28 @@ double KinodynamicAStar::omniHeuristic(const double* x, double tGeo, double time
   return lambda_ * std::max(best, timeAndSoft);
 }
 
+const OmniFrame& KinodynamicAStar::omniFrameOf(const double* x) {
+  // Every primitive of one expansion starts from the same state: one sincos for all of them.
+  if (!std::equal(x, x + 6, omniFrameState_)) {
+    std::copy(x, x + 6, omniFrameState_);
+    omniFrame_ = OmniFrame::of(x);
+  }
+  return omniFrame_;
+}
+
 bool KinodynamicAStar::omniCheckMotion(const double* from, const double* u, double duration, double* end,
                                        double& cost) {
-  if (!omni_->controlAllowed(u) || !omni_->velocityAllowed(from, u, duration)) return false;
-  OmniMotion::integrate(from, u, duration, end);
+  const OmniFrame& f = omniFrameOf(from);
+  if (!omni_->controlAllowed(u) || !omni_->velocityAllowed(from, f, u, duration)) return false;
+  OmniMotion::integrate(from, f, u, duration, end);
+  const double effortTime = OmniMotion::effort(from, f, u, duration) + effRho_ * duration;
+  return omniCheckIntegrated(from, u, duration, end, effortTime, cost);
+}
+
+bool KinodynamicAStar::omniCheckIntegrated(const double* from, const double* u, double duration, const double* end,
+                                           double effortTime, double& cost) {
   if (!positionInBounds(end)) return false;
-  cost = OmniMotion::effort(from, u, duration) + effRho_ * duration;  // eq. 8 with the world-frame effort
+  cost = effortTime;  // eq. 8 with the world-frame effort
   // |p(t) - p0| <= (largest planar speed) t, largest at an end (|v| = |v_b|, affine): the disc test
   // of the isotropic model holds as it is.
   const double vmax = std::max(planarSpeed(from), planarSpeed(end));
@@ -172,6 +191,54 @@ bool KinodynamicAStar::omniCheckMotion(const double* from, const double* u, doub
   // The soft cost only for motions that survive.
   if (objective_ != nullptr && objective_->hasSoftCost()) cost = objective_->omniPrimitiveCost(from, u, duration);
   return true;
+}
+
+void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, double duration) {
+  double from[6], end[6];
+  std::copy(stateOf(parent), stateOf(parent) + 6, from);  // values_ may grow below
+  const double g0 = nodes_[parent].g;
+  const OmniFrame& f = omniFrameOf(from);
+  // Cheap rejections before any validity check: limits, closed or cheaper cell.
+  if (!omni_->controlAllowed(u) || !omni_->velocityAllowed(from, f, u, duration)) return;
+  OmniMotion::integrate(from, f, u, duration, end);
+  std::uint64_t key = 0;
+  if (!cellKey(end, key)) return;
+  // A turn on the spot (pure yaw acceleration) from rest stays in its cell for several
+  // primitives: without these nodes the robot could not turn where it cannot walk.
+  // Only in the retry of a search that ran dry: where the robot can walk, the first search finds
+  // better plans without them (the greedy search would otherwise spin at its start).
+  if (omniVelocityCells_ && key == nodes_[parent].cell && u[0] == 0.0 && u[1] == 0.0 && u[2] != 0.0) {
+    int depth = 0;
+    for (std::uint32_t i = parent; nodes_[i].kind == NodeKind::InCellTurn; i = nodes_[i].parent) ++depth;
+    if (depth >= kMaxInCellTurns) return;
+    double cost = 0.0;
+    const double effortTime = OmniMotion::effort(from, f, u, duration) + effRho_ * duration;
+    if (!omniCheckIntegrated(from, u, duration, end, effortTime, cost)) return;
+    const double h = heuristic(end);
+    if (h == std::numeric_limits<double>::infinity()) return;
+    const std::uint32_t child = addNode(end, u, duration, parent, g0 + cost, NodeKind::InCellTurn);
+    nodes_[child].cell = key;
+    nodes_[child].h = h;
+    pushOpen(child);
+    noteGenerated(child);
+    return;
+  }
+  const std::uint32_t existing = cells_.find(key);
+  const double effortTime = OmniMotion::effort(from, f, u, duration) + effRho_ * duration;
+  if (existing != kNone_ && (nodes_[existing].closed || g0 + effortTime >= nodes_[existing].g)) return;
+  double cost = 0.0;
+  if (!omniCheckIntegrated(from, u, duration, end, effortTime, cost)) return;
+  const double g = g0 + cost;
+  if (existing != kNone_ && g >= nodes_[existing].g) return;
+  const double h = heuristic(end);
+  if (h == std::numeric_limits<double>::infinity()) return;  // no way to the goal from there
+  const std::uint32_t child = addNode(end, u, duration, parent, g, NodeKind::Primitive);
+  nodes_[child].cell = key;
+  nodes_[child].h = h;
+  cells_.set(key, child);
+  if (existing != kNone_) ++stats_.decreaseKeys;
+  pushOpen(child);
+  noteGenerated(child);
 }
 
 void KinodynamicAStar::omniTryShot(std::uint32_t node) {

@@ -11,6 +11,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/control/SpaceInformation.h>
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -135,7 +136,9 @@ struct SearchStatistics {
 /// `resolution` and yaw at `yaw_resolution`; with velocity_resolution > 0 also the body forward
 /// velocity at that size and the yaw rate in three cells: turning left, not turning, right; a
 /// search without velocity cells that runs dry is repeated once with cells of 0.4 m/s, since the
-/// first arrival in a narrow passage may be too fast to turn there). "auto" (default) is omni on
+/// first arrival in a narrow passage may be too fast to turn there, and in that retry a turn on the
+/// spot, whose first primitives from rest end in the cell they start in, is kept as an InCellTurn
+/// node without a cell of its own, up to 3 in a row, so that the robot can turn where it cannot walk). "auto" (default) is omni on
 /// an OmniPropagator's problem and isotropic otherwise; naming a model the problem does not have
 /// is an error at solve().
 class KinodynamicAStar : public ompl::base::Planner {
@@ -234,7 +237,8 @@ public:
   }
 
 protected:
-  enum class NodeKind : std::uint8_t { Root, Primitive, ShotPiece, ShotEnd };
+  /// InCellTurn: an omni turn on the spot that ends in its parent's (closed) cell; it owns no cell.
+  enum class NodeKind : std::uint8_t { Root, Primitive, ShotPiece, ShotEnd, InCellTurn };
 
   /// A search node; its state [p; v] and the control that led to it live in values_ at
   /// index * stride_ (2n state values, then n control values).
@@ -293,6 +297,12 @@ protected:
   bool omniCellKey(const double* x, std::uint64_t& key) const;
   double omniHeuristic(const double* x, double tGeo, double timeAndSoft);
   bool omniCheckMotion(const double* from, const double* u, double duration, double* end, double& cost);
+  /// omniCheckMotion's collision and soft-cost part for an end already integrated.
+  bool omniCheckIntegrated(const double* from, const double* u, double duration, const double* end,
+                           double effortTime, double& cost);
+  void omniTryPrimitive(std::uint32_t parent, const double* u, double duration);
+  /// OmniFrame of \p x, cached for the primitives of one expansion.
+  const OmniFrame& omniFrameOf(const double* x);
   void omniTryShot(std::uint32_t node);
   /// True (and velocity cells on for the next solve) when an omni search without velocity cells
   /// ran dry without a solution.
@@ -360,6 +370,8 @@ protected:
   std::vector<OmniTarget> omniTargets_;  ///< targets_ as the omni heuristic sees them
   double omniCell_[3] = {0.0, 0.0, 0.0};  ///< cell sizes of body vx, yaw rate, and yaw
   bool omniVelocityCells_ = false;        ///< this solve is the retry with velocity cells
+  OmniFrame omniFrame_;                   ///< omniFrameOf's cache
+  double omniFrameState_[6] = {NAN, NAN, NAN, NAN, NAN, NAN};
 
   // Search.
   std::vector<Node> nodes_;
