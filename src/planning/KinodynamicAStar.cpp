@@ -114,8 +114,12 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
   declareParam<double>("yaw_resolution", this, &KinodynamicAStar::setYawResolution,
                        &KinodynamicAStar::getYawResolution, "0.05:0.05:3.14");
 
-  addPlannerProgressProperty("expansions INTEGER", [this] { return std::to_string(stats_.expansions); });
-  addPlannerProgressProperty("generated nodes INTEGER", [this] { return std::to_string(stats_.generated); });
+  // OMPL's benchmark reads progress properties from its own thread while solve() runs: they read
+  // the counters solve() publishes, never stats_ (a data race ThreadSanitizer reports).
+  addPlannerProgressProperty("expansions INTEGER",
+                             [this] { return std::to_string(publishedExpansions_.load(std::memory_order_relaxed)); });
+  addPlannerProgressProperty("generated nodes INTEGER",
+                             [this] { return std::to_string(publishedGenerated_.load(std::memory_order_relaxed)); });
 }
 
 KinodynamicAStar::~KinodynamicAStar() {
@@ -213,6 +217,8 @@ void KinodynamicAStar::clear() {
   freeMemory();
   termination_ = SearchTermination::NotRun;
   stats_ = SearchStatistics{};
+  publishedExpansions_.store(0, std::memory_order_relaxed);
+  publishedGenerated_.store(0, std::memory_order_relaxed);
   closest_ = bestShotEnd_ = solution_ = kNone;
 }
 
@@ -551,39 +557,31 @@ void KinodynamicAStar::tryPrimitive(std::uint32_t parent, const double* u, doubl
 
   std::uint32_t existing = kNone;
   std::uint64_t key = 0;
-  const bool exactEnd = closedForm_ || omni_ != nullptr;
-  if (exactEnd) {
+  if (closedForm_) {
     // Cheap rejections before any validity check: closed or cheaper cell.
-    if (omni_ != nullptr) {
-      if (!omni_->velocityAllowed(from, u, duration)) return;  // before any integration
-      OmniMotion::integrate(from, u, duration, end);
-    } else
-      DoubleIntegratorPropagator::integrate(from, u, duration, n_, end);
+    DoubleIntegratorPropagator::integrate(from, u, duration, n_, end);
     if (!cellKey(end, key)) return;
     existing = cells_.find(key);
     if (existing != kNone) {
       if (nodes_[existing].closed) return;
-      double effortTime = 0.0;
-      if (omni_ != nullptr) {
-        effortTime = OmniMotion::effort(from, u, duration) + effRho_ * duration;
-      } else {
-        double u2 = 0.0;
-        for (unsigned int i = 0; i < n_; ++i) u2 += u[i] * u[i];
-        effortTime = (u2 + effRho_) * duration;
-      }
-      if (g0 + effortTime >= nodes_[existing].g) return;  // soft cost only adds
+      double u2 = 0.0;
+      for (unsigned int i = 0; i < n_; ++i) u2 += u[i] * u[i];
+      if (g0 + (u2 + effRho_) * duration >= nodes_[existing].g) return;  // soft cost only adds
     }
   }
   double cost = 0.0;
   if (!checkMotion(from, u, duration, end, cost)) return;
-  if (!exactEnd) {
+  if (!closedForm_) {
     if (!cellKey(end, key)) return;
     existing = cells_.find(key);
     if (existing != kNone && nodes_[existing].closed) return;
   }
-  const double g = g0 + cost;
-  if (existing != kNone && g >= nodes_[existing].g) return;
+  admitPrimitive(parent, u, duration, end, g0 + cost, key, existing);
+}
 
+void KinodynamicAStar::admitPrimitive(std::uint32_t parent, const double* u, double duration, const double* end,
+                                      double g, std::uint64_t key, std::uint32_t existing) {
+  if (existing != kNone && g >= nodes_[existing].g) return;
   const double h = heuristic(end);
   if (h == std::numeric_limits<double>::infinity()) return;  // no way to the goal from there
   const std::uint32_t child = addNode(end, u, duration, parent, g, NodeKind::Primitive);
@@ -597,6 +595,7 @@ void KinodynamicAStar::tryPrimitive(std::uint32_t parent, const double* u, doubl
 
 void KinodynamicAStar::noteGenerated(std::uint32_t node) {
   ++stats_.generated;
+  publishedGenerated_.store(stats_.generated, std::memory_order_relaxed);
   bool satisfied = false;
   const double d = goalDistance(stateOf(node), satisfied);
   if (closest_ == kNone || d < closestDistance_) {
@@ -706,6 +705,8 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   closest_ = bestShotEnd_ = solution_ = kNone;
   closestDistance_ = std::numeric_limits<double>::infinity();
   stats_ = SearchStatistics{};
+  publishedExpansions_.store(0, std::memory_order_relaxed);
+  publishedGenerated_.store(0, std::memory_order_relaxed);
   termination_ = SearchTermination::NotRun;
 
   // Goal states given explicitly must be valid places; sampled ones that are not are dropped.
@@ -790,6 +791,7 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
     Node& nd = nodes_[node];
     nd.closed = true;
     ++stats_.expansions;
+    publishedExpansions_.store(stats_.expansions, std::memory_order_relaxed);
     if (expansionCallback_) expansionCallback_(stateOf(node), nd.g, nd.g + nd.h);
     bool satisfied = nd.kind == NodeKind::ShotEnd;
     if (!satisfied) goalDistance(stateOf(node), satisfied);

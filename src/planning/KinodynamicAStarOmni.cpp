@@ -228,17 +228,7 @@ void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, d
   if (existing != kNone_ && (nodes_[existing].closed || g0 + effortTime >= nodes_[existing].g)) return;
   double cost = 0.0;
   if (!omniCheckIntegrated(from, u, duration, end, effortTime, cost)) return;
-  const double g = g0 + cost;
-  if (existing != kNone_ && g >= nodes_[existing].g) return;
-  const double h = heuristic(end);
-  if (h == std::numeric_limits<double>::infinity()) return;  // no way to the goal from there
-  const std::uint32_t child = addNode(end, u, duration, parent, g, NodeKind::Primitive);
-  nodes_[child].cell = key;
-  nodes_[child].h = h;
-  cells_.set(key, child);
-  if (existing != kNone_) ++stats_.decreaseKeys;
-  pushOpen(child);
-  noteGenerated(child);
+  admitPrimitive(parent, u, duration, end, g0 + cost, key, existing);
 }
 
 void KinodynamicAStar::omniTryShot(std::uint32_t node) {

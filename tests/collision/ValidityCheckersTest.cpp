@@ -6,6 +6,8 @@
 
 #include "CollisionReference.h"
 
+#include "BoxRobot.h"
+
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -19,21 +21,6 @@ namespace kinonav {
 namespace {
 
 namespace ob = ompl::base;
-
-RobotModel boxRobot() {
-  RobotModel r;
-  r.name = "box";
-  r.source = "test robot";
-  r.max_vel_x = 1.0;
-  r.max_vel_x_backwards = 0.2;
-  r.max_vel_y = 0.3;
-  r.max_vel_theta = 1.0;
-  r.acc_lim_x = 1.0;
-  r.acc_lim_y = 0.5;
-  r.acc_lim_theta = 1.0;
-  r.footprint = {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}};
-  return r;
-}
 
 // 6 m x 5 m at 0.05 m with a few blocks.
 OccupancyGrid makeGrid() {
@@ -65,7 +52,7 @@ ob::SpaceInformationPtr doubleIntegratorSpace(const OccupancyGrid& g, double vma
 
 TEST(DoubleIntegratorValidityCheckerTest, MatchesItsDefinitionOnRandomStates) {
   const OccupancyGrid g = makeGrid();
-  auto costmap = std::make_shared<const Costmap>(g, boxRobot());
+  auto costmap = std::make_shared<const Costmap>(g, test::boxRobot());
   auto si = doubleIntegratorSpace(g, 0.75, 0.3);
   const DoubleIntegratorValidityChecker inscribed(si, costmap);
   const DoubleIntegratorValidityChecker lethal(si, costmap, {costs::kLethal, 0.0});
@@ -102,10 +89,10 @@ TEST(DoubleIntegratorValidityCheckerTest, EveryPointInsideTheClearRadiusIsValid)
   // threshold and lie in the map; the radius is not trivially 0 in open space; and it is 0 where
   // the checker cannot tell (threshold 200, unknown cells free).
   const OccupancyGrid g = makeGrid();
-  auto costmap = std::make_shared<const Costmap>(g, boxRobot());
+  auto costmap = std::make_shared<const Costmap>(g, test::boxRobot());
   CostmapParams unknownFree;
   unknownFree.unknown_is_obstacle = false;
-  auto costmapUnknownFree = std::make_shared<const Costmap>(g, boxRobot(), unknownFree);
+  auto costmapUnknownFree = std::make_shared<const Costmap>(g, test::boxRobot(), unknownFree);
   auto si = doubleIntegratorSpace(g, 0.75, 0.3);
   const DoubleIntegratorValidityChecker inscribed(si, costmap);
   const DoubleIntegratorValidityChecker lethal(si, costmap, {costs::kLethal, 0.0});
@@ -142,7 +129,7 @@ TEST(DoubleIntegratorValidityCheckerTest, EveryPointInsideTheClearRadiusIsValid)
 TEST(DoubleIntegratorValidityCheckerTest, InscribedCentresCollideAtEveryHeading) {
   // Why 253 is the default: a centre on an inscribed cell collides whatever the yaw.
   const OccupancyGrid g = makeGrid();
-  const RobotModel robot = boxRobot();
+  const RobotModel robot = test::boxRobot();
   const Costmap costmap(g, robot);
   const FootprintChecker footprint(costmap, robot);
   int checked = 0;
@@ -158,7 +145,7 @@ TEST(DoubleIntegratorValidityCheckerTest, InscribedCentresCollideAtEveryHeading)
 
 TEST(DoubleIntegratorValidityCheckerTest, RejectsWrongSpacesAndOptions) {
   const OccupancyGrid g = makeGrid();
-  auto costmap = std::make_shared<const Costmap>(g, boxRobot());
+  auto costmap = std::make_shared<const Costmap>(g, test::boxRobot());
   auto se2 = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::SE2StateSpace>());
   auto rv3 = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::RealVectorStateSpace>(3));
   auto si = doubleIntegratorSpace(g, 0.75, 0.3);
@@ -172,7 +159,7 @@ TEST(DoubleIntegratorValidityCheckerTest, RejectsWrongSpacesAndOptions) {
 
 TEST(SE2ValidityCheckerTest, AgreesWithTheFootprintCheckerAndBounds) {
   const OccupancyGrid g = makeGrid();
-  const RobotModel robot = boxRobot();
+  const RobotModel robot = test::boxRobot();
   const Costmap costmap(g, robot);
   auto footprint = std::make_shared<const FootprintChecker>(costmap, robot);
   auto space = std::make_shared<ob::SE2StateSpace>();
@@ -212,7 +199,7 @@ TEST(SE2ValidityCheckerTest, AgreesWithTheFootprintCheckerAndBounds) {
 
 TEST(ValidityCheckersTest, ConcurrentCallsMatchSerialOnes) {
   const OccupancyGrid g = makeGrid();
-  const RobotModel robot = boxRobot();
+  const RobotModel robot = test::boxRobot();
   auto costmap = std::make_shared<const Costmap>(g, robot);
   auto footprint = std::make_shared<const FootprintChecker>(*costmap, robot);
   auto se2Space = std::make_shared<ob::SE2StateSpace>();

@@ -7,6 +7,7 @@
 #include "kinonav/robot/RobotModel.h"
 #include "kinonav/trajectory/Trajectory.h"
 
+#include "BoxRobot.h"
 #include "TestSupport.h"
 
 #include <cairo.h>
@@ -98,20 +99,6 @@ OccupancyGrid makeGrid() {
   return g;
 }
 
-RobotModel makeRobot() {
-  RobotModel r;
-  r.name = "box";
-  r.max_vel_x = 1.0;
-  r.max_vel_x_backwards = 0.2;
-  r.max_vel_y = 0.3;
-  r.max_vel_theta = 1.0;
-  r.acc_lim_x = 1.0;
-  r.acc_lim_y = 0.5;
-  r.acc_lim_theta = 1.0;
-  r.footprint = {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}};
-  return r;
-}
-
 Trajectory makeTrajectory() {
   Trajectory t;
   for (int k = 0; k <= 40; ++k) {
@@ -179,7 +166,7 @@ TEST(MapCanvasTest, OccupancyPixelsSitWhereTheWorldSaysWithYUp) {
 TEST(MapCanvasTest, CostmapTrajectoryAndFootprintsInPngSvgAndPdf) {
   test::TempDir dir("render");
   const OccupancyGrid grid = makeGrid();
-  const RobotModel robot = makeRobot();
+  const RobotModel robot = test::boxRobot();
   CostmapParams params;
   params.inflation_radius = 0.9;
   params.unknown_is_obstacle = false;

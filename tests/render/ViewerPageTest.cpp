@@ -13,6 +13,7 @@
 #include "kinonav/robot/RobotModel.h"
 
 #include "ProgramRun.h"
+#include "BoxRobot.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
@@ -42,20 +43,6 @@ std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
   return n;
-}
-
-RobotModel boxRobot() {
-  RobotModel r;
-  r.name = "box";
-  r.max_vel_x = 1.0;
-  r.max_vel_x_backwards = 0.2;
-  r.max_vel_y = 0.3;
-  r.max_vel_theta = 1.0;
-  r.acc_lim_x = 1.0;
-  r.acc_lim_y = 0.5;
-  r.acc_lim_theta = 1.0;
-  r.footprint = {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}};
-  return r;
 }
 
 OccupancyGrid gridWithWall() {
@@ -133,7 +120,9 @@ TEST(ViewerMap, RunLengthEncodingDecodesToTheInputOnRandomData) {
     std::vector<std::uint8_t> decoded;
     for (std::size_t i = 0; i < rle.size(); i += 2) {
       ASSERT_GT(rle[i + 1], 0);
-      if (i > 0) EXPECT_NE(rle[i], rle[i - 2]) << "adjacent runs of the same value";
+      if (i > 0) {
+        EXPECT_NE(rle[i], rle[i - 2]) << "adjacent runs of the same value";
+      }
       decoded.insert(decoded.end(), static_cast<std::size_t>(rle[i + 1]), static_cast<std::uint8_t>(rle[i]));
     }
     EXPECT_EQ(decoded, values);
@@ -143,7 +132,7 @@ TEST(ViewerMap, RunLengthEncodingDecodesToTheInputOnRandomData) {
 TEST(ViewerMap, JsonDecodesToEveryCellsCostLevelBottomRowFirst) {
   CostmapParams params;
   params.unknown_is_obstacle = false;  // unknown cells keep Nav2's 255
-  const Costmap costmap(gridWithWall(), boxRobot(), params);
+  const Costmap costmap(gridWithWall(), test::boxRobot(), params);
   const nlohmann::json j = nlohmann::json::parse(viewerMapJson(costmap));
   EXPECT_EQ(j["width"], 40);
   EXPECT_EQ(j["height"], 30);
@@ -208,11 +197,11 @@ TEST(ViewerData, NonFiniteValuesBecomeNullNotInvalidJson) {
 }
 
 TEST(ViewerData, RobotCarriesFootprintAndTebLimitNames) {
-  const nlohmann::json j = nlohmann::json::parse(viewerRobotJson(boxRobot()));
+  const nlohmann::json j = nlohmann::json::parse(viewerRobotJson(test::boxRobot()));
   EXPECT_EQ(j["footprint"].size(), 4u);
   EXPECT_DOUBLE_EQ(j["limits"]["max_vel_x_backwards"].get<double>(), 0.2);
   EXPECT_DOUBLE_EQ(j["limits"]["acc_lim_y"].get<double>(), 0.5);
-  RobotModel disc = boxRobot();
+  RobotModel disc = test::boxRobot();
   disc.footprint.clear();
   disc.footprint_radius = 0.25;
   const nlohmann::json d = nlohmann::json::parse(viewerRobotJson(disc));
@@ -221,8 +210,8 @@ TEST(ViewerData, RobotCarriesFootprintAndTebLimitNames) {
 }
 
 TEST(PlanView, PlanWithoutSolutionIsMarkedAndStillHasTheQuery) {
-  const Costmap costmap(gridWithWall(), boxRobot());
-  const RobotModel robot = boxRobot();
+  const Costmap costmap(gridWithWall(), test::boxRobot());
+  const RobotModel robot = test::boxRobot();
   PlanViewInput input;
   input.costmap = &costmap;
   input.robot = &robot;

@@ -11,6 +11,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/control/SpaceInformation.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -287,6 +288,10 @@ protected:
   bool checkMotion(const double* from, const double* u, double duration, double* end, double& cost);
   void expand(std::uint32_t node);
   void tryPrimitive(std::uint32_t parent, const double* u, double duration);
+  /// The last step of both models' tryPrimitive: a motion that passed its checks with cost-to-come
+  /// \p g becomes a node of cell \p key unless the cell's \p existing node is cheaper.
+  void admitPrimitive(std::uint32_t parent, const double* u, double duration, const double* end, double g,
+                      std::uint64_t key, std::uint32_t existing);
   void tryShot(std::uint32_t node);
   void noteGenerated(std::uint32_t node);
   void buildSolution(std::uint32_t node, bool approximate, double distance);
@@ -384,6 +389,10 @@ protected:
   std::uint32_t solution_ = CellIndex::kNone;
   SearchTermination termination_ = SearchTermination::NotRun;
   SearchStatistics stats_;
+  /// stats_.expansions / stats_.generated as solve() goes, for the progress properties that OMPL's
+  /// benchmark reads from another thread.
+  std::atomic<std::size_t> publishedExpansions_{0};
+  std::atomic<std::size_t> publishedGenerated_{0};
   std::function<void(const double*, double, double)> expansionCallback_;
 
   // Scratch.
