@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <limits>
 #include <stdexcept>
 
@@ -23,14 +25,24 @@ constexpr double kSqrt2 = 1.4142135623730951;
 constexpr long long kMaxCells = 64LL * 1000 * 1000;
 /// ptc is polled every kPollMask + 1 expansions.
 constexpr std::uint64_t kPollMask = 255;
+/// state_ bytes: the search state in the low 2 bits, the entering move above them.
+constexpr std::uint8_t kUnvisited = 0, kOpen = 1, kClosed = 2, kStateMask = 3;
+/// The entering move of a start cell.
+constexpr std::uint8_t kNoParent = 8;
+constexpr std::uint8_t withMove(std::uint8_t state, int move) { return static_cast<std::uint8_t>(state | (move << 2)); }
+constexpr int moveOf(std::uint8_t state) { return state >> 2; }
+/// The 8 moves: orthogonal first (k < 4), then diagonal.
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
-/// Min-heap order on f; on equal f the larger g first (deeper nodes, fewer expansions).
-struct NodeWorse {
-  template <class N>
-  bool operator()(const N& a, const N& b) const {
-    return a.f > b.f || (a.f == b.f && a.g < b.g);
-  }
-};
+/// n zeroed elements from calloc: a large block comes zeroed from the system, so only the pages a
+/// search touches cost anything.
+template <class T>
+T* lazyZeroedArray(std::size_t n) {
+  void* p = std::calloc(n, sizeof(T));
+  if (!p) throw std::bad_alloc();
+  return static_cast<T*>(p);
+}
 
 const ob::RealVectorBounds& planarBounds(const ob::StateSpacePtr& space) {
   if (auto* se2 = dynamic_cast<ob::SE2StateSpace*>(space.get())) return se2->getBounds();
@@ -135,21 +147,22 @@ void GridAStar::configureGrid() {
   if (!scratch2_) scratch2_ = si_->allocState();
 }
 
-void GridAStar::allocateArrays() {
+void GridAStar::FreeDeleter::operator()(void* p) const { std::free(p); }
+
+void GridAStar::prepareSearchArrays() {
   const std::size_t n = static_cast<std::size_t>(width_) * height_;
-  if (g_.size() != n) {
-    g_.assign(n, 0.0);
-    parent_.assign(n, -1);
-    visited_.assign(n, 0);
-    closed_.assign(n, 0);
-    flags_.assign(n, kUnknown);
-    searchId_ = 0;
+  if (!g_ || cellCount_ != n) {
+    g_.reset();
+    state_.reset();
+    g_.reset(lazyZeroedArray<double>(n));
+    state_.reset(lazyZeroedArray<std::uint8_t>(n));  // all kUnvisited
+    touched_.clear();
+    touched_.reserve(1u << 16);
+    cellCount_ = n;
   }
-  if (++searchId_ == 0) {  // stamp wrapped around: reset once every 2^32 searches
-    std::fill(visited_.begin(), visited_.end(), 0);
-    std::fill(closed_.begin(), closed_.end(), 0);
-    searchId_ = 1;
-  }
+  for (const std::int32_t c : touched_) state_[static_cast<std::size_t>(c)] = kUnvisited;
+  touched_.clear();
+  if (!costmap_ && flags_.size() != n) flags_.assign(n, kUnknown);
 }
 
 void GridAStar::clear() {
@@ -200,25 +213,16 @@ ob::State* GridAStar::centreState(int cx, int cy) {
 }
 
 bool GridAStar::cellTraversable(std::int32_t cell) {
+  if (costmap_) {
+    const std::uint8_t c = costmap_->cells()[cell];
+    return c < costs::kInscribed || c == costs::kUnknown;
+  }
   std::uint8_t& flag = flags_[static_cast<std::size_t>(cell)];
   if (flag == kUnknown) {
-    const int cx = cell % width_, cy = cell / width_;
-    bool free;
-    if (costmap_) {
-      const std::uint8_t c = costmap_->cellCost(cx, cy);
-      free = c < costs::kInscribed || c == costs::kUnknown;
-    } else {
-      const ob::State* s = centreState(cx, cy);
-      free = si_->satisfiesBounds(s) && si_->isValid(s);
-    }
-    flag = free ? kFree : kBlocked;
+    const ob::State* s = centreState(cell % width_, cell / width_);
+    flag = si_->satisfiesBounds(s) && si_->isValid(s) ? kFree : kBlocked;
   }
   return flag == kFree;
-}
-
-bool GridAStar::traversable(std::int32_t cell) {
-  if (cellTraversable(cell)) return true;
-  return std::find(endpointCells_.begin(), endpointCells_.end(), cell) != endpointCells_.end();
 }
 
 double GridAStar::cellCostFactor(std::int32_t cell) const {
@@ -230,6 +234,10 @@ double GridAStar::cellCostFactor(std::int32_t cell) const {
 
 double GridAStar::heuristic(int cx, int cy) const {
   // Octile distance to the nearest goal cell; 0 for goals that are not enumerable (Dijkstra).
+  if (goalCells_.size() == 1) {
+    const int dx = std::abs(goalCells_.front().first - cx), dy = std::abs(goalCells_.front().second - cy);
+    return (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy)) * cellSize_;
+  }
   double best = goalCells_.empty() ? 0.0 : std::numeric_limits<double>::infinity();
   for (const auto& [gx, gy] : goalCells_) {
     const int dx = std::abs(gx - cx), dy = std::abs(gy - cy);
@@ -242,7 +250,7 @@ double GridAStar::heuristic(int cx, int cy) const {
 ob::PlannerStatus GridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
   configureGrid();
-  allocateArrays();
+  prepareSearchArrays();
   expansions_ = 0;
   lastPath_.reset();
 
@@ -301,20 +309,43 @@ ob::PlannerStatus GridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
   };
 
   open_.clear();
-  const std::uint32_t sid = searchId_;
+  std::uint8_t* const state = state_.get();
+  double* const g = g_.get();
   for (const auto& sc : startCells) {
     const std::int32_t c = sc.first;
-    if (visited_[c] == sid) continue;
-    visited_[c] = sid;
-    g_[c] = 0.0;
-    parent_[c] = -1;
-    open_.push_back({heuristic(c % width_, c / width_), 0.0, c});
-    std::push_heap(open_.begin(), open_.end(), NodeWorse{});
+    if (state[c] != kUnvisited) continue;
+    state[c] = withMove(kOpen, kNoParent);
+    g[c] = 0.0;
+    touched_.push_back(c);
+    open_.push(RadixHeap<Node>::keyOf(heuristic(c % width_, c / width_)), {c});
   }
 
-  static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  const int width = width_;
+  std::int32_t offset[8];
+  for (int k = 0; k < 8; ++k) offset[k] = kDy[k] * width + kDx[k];
   const double stepLength[2] = {cellSize_, kSqrt2 * cellSize_};
+  const bool weighted = costWeight_ != 0.0 && costmap_;
+  const std::uint8_t* const cellCosts = costmap_ ? costmap_->cells() : nullptr;
+  // Traversable: the costmap's cell below inscribed (or unknown), or the validity checker's verdict,
+  // or a start/goal cell.
+  const auto isEndpoint = [this](std::int32_t n) {
+    return std::find(endpointCells_.begin(), endpointCells_.end(), n) != endpointCells_.end();
+  };
+  const auto passable = [&](std::int32_t n) {
+    if (cellCosts) {
+      const std::uint8_t v = cellCosts[n];
+      return v < costs::kInscribed || v == costs::kUnknown || isEndpoint(n);
+    }
+    return cellTraversable(n) || isEndpoint(n);
+  };
+  // Octile distance to the goal cell when there is one (the common case), else heuristic().
+  const bool singleGoal = goalCells_.size() == 1;
+  const int goalX = singleGoal ? goalCells_.front().first : 0, goalY = singleGoal ? goalCells_.front().second : 0;
+  const auto h = [&](int x, int y) {
+    if (!singleGoal) return heuristic(x, y);
+    const int dx = std::abs(goalX - x), dy = std::abs(goalY - y);
+    return (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy)) * cellSize_;
+  };
 
   std::int32_t found = -1, nearest = startCells.front().first;
   double nearestDistance = std::numeric_limits<double>::infinity();
@@ -324,12 +355,9 @@ ob::PlannerStatus GridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
       timedOut = true;
       break;
     }
-    std::pop_heap(open_.begin(), open_.end(), NodeWorse{});
-    const Node node = open_.back();
-    open_.pop_back();
-    const std::int32_t c = node.cell;
-    if (closed_[c] == sid || node.g > g_[c]) continue;  // stale entry (lazy deletion)
-    closed_[c] = sid;
+    const std::int32_t c = open_.pop().value.cell;
+    if ((state[c] & kStateMask) == kClosed) continue;  // stale entry (lazy deletion)
+    state[c] = static_cast<std::uint8_t>((state[c] & ~kStateMask) | kClosed);
     ++expansions_;
 
     double distance = 0.0;
@@ -342,34 +370,42 @@ ob::PlannerStatus GridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
       nearest = c;
     }
 
-    const int cx = c % width_, cy = c / width_;
+    const double gc = g[c];
+    const int cx = c % width, cy = c / width;
+    const bool border = cx == 0 || cy == 0 || cx == width - 1 || cy == height_ - 1;
     for (int k = 0; k < 8; ++k) {
-      const int nx = cx + kDx[k], ny = cy + kDy[k];
-      if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
-      const std::int32_t n = ny * width_ + nx;
-      if (closed_[n] == sid || !traversable(n)) continue;
+      if (border) {
+        const int nx = cx + kDx[k], ny = cy + kDy[k];
+        if (nx < 0 || ny < 0 || nx >= width || ny >= height_) continue;
+      }
+      const std::int32_t n = c + offset[k];
+      const std::uint8_t nextState = state[n] & kStateMask;
+      if (nextState == kClosed || !passable(n)) continue;
       const bool diagonal = k >= 4;
       // No corner cutting: a diagonal step needs both orthogonal neighbours.
-      if (diagonal && (!traversable(cy * width_ + nx) || !traversable(ny * width_ + cx))) continue;
-      const double ng = node.g + stepLength[diagonal] * cellCostFactor(n);
-      if (visited_[n] == sid && ng >= g_[n]) continue;
+      if (diagonal && (!passable(c + kDx[k]) || !passable(c + kDy[k] * width))) continue;
+      const double ng = gc + stepLength[diagonal] * (weighted ? cellCostFactor(n) : 1.0);
+      if (nextState == kOpen && ng >= g[n]) continue;
       if (checkMotions_) {
         setCellCentre(scratch_, cx, cy);
-        setCellCentre(scratch2_, nx, ny);
+        setCellCentre(scratch2_, cx + kDx[k], cy + kDy[k]);
         if (!si_->checkMotion(scratch_, scratch2_)) continue;
       }
-      visited_[n] = sid;
-      g_[n] = ng;
-      parent_[n] = c;
-      open_.push_back({ng + heuristic(nx, ny), ng, n});
-      std::push_heap(open_.begin(), open_.end(), NodeWorse{});
+      if (nextState == kUnvisited) touched_.push_back(n);
+      g[n] = ng;
+      state[n] = withMove(kOpen, k);
+      // Rounding may put f an ulp below its parent's; the heap needs keys >= the last popped one.
+      open_.push(std::max(RadixHeap<Node>::keyOf(ng + h(cx + kDx[k], cy + kDy[k])), open_.lastKey()), {n});
     }
   }
 
   const bool exact = found >= 0;
   const std::int32_t last = exact ? found : nearest;
   std::vector<std::int32_t> cells;
-  for (std::int32_t c = last; c >= 0; c = parent_[c]) cells.push_back(c);
+  for (std::int32_t c = last;; c -= offset[moveOf(state[c])]) {
+    cells.push_back(c);
+    if (moveOf(state[c]) == kNoParent) break;
+  }
   std::reverse(cells.begin(), cells.end());
 
   const ob::State* startState = startCells.front().second;

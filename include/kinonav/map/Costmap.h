@@ -45,6 +45,8 @@ public:
   /// Nav2 value of cell (cx, cy): 254 lethal, 253 inscribed (distance <= l1), 252*exp(-lambda_c (l - l1))
   /// decaying to 0 at l2, 255 unknown when unknown is not an obstacle; outside the map 254.
   std::uint8_t cellCost(int cx, int cy) const;
+  /// All cell values, row-major (index cy * width + cx): for searches that read every cell they visit.
+  const std::uint8_t* cells() const { return cells_.data(); }
   /// Nav2 value at world point (x, y); out-of-map is lethal.
   std::uint8_t cost(double x, double y) const;
   /// Metres from (x, y) to the nearest obstacle (bilinear in the distance field); 0 outside.

@@ -3,6 +3,7 @@
 /// Traditional 8-connected grid A* as an OMPL geometric planner (the baseline the paper compares with).
 
 #include "kinonav/map/Costmap.h"
+#include "kinonav/planning/RadixHeap.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -37,11 +38,15 @@ namespace kinonav {
 ///   out when it equals the start/goal state or, for the start/goal cell, when it is not traversable).
 ///   Goals given as GoalState/GoalStates use the octile heuristic towards their cells; any other goal
 ///   is searched Dijkstra-style until a cell centre satisfies it.
-/// - **Search.** Binary heap with lazy deletion (an improved node is pushed again and stale entries
-///   are skipped when popped), dense arrays for g, parents and the closed set (stamped per search, so
-///   repeated solves do not clear 4M-cell arrays). Ties on f prefer the larger g. The termination
-///   condition is polled every 256 expansions; on timeout or when the goal is unreachable the path to
-///   the closed cell nearest the goal is reported as an approximate solution.
+/// - **Search.** A radix heap on f (RadixHeap.h: the octile heuristic is consistent, so popped f
+///   never decreases) with lazy deletion (an improved node is pushed again and stale entries are
+///   skipped when popped). One byte per cell holds open / closed and the move the cell was entered
+///   by (dense in cache, and only the cells a search touched are reset by the next one); g lives in
+///   an array allocated zeroed by the system, so only the pages a search touches cost anything.
+///   Neighbours are index offsets, with bounds checks only on the grid's border. Ties
+///   on f pop newest first. The termination condition is polled every 256 expansions; on timeout
+///   or when the goal is unreachable the path to the closed cell nearest the goal is reported as an
+///   approximate solution.
 ///
 /// Parameters (ParamSet): `cost_weight` (≥ 0, default 0), `resolution` (metres per cell when no costmap
 /// is set; 0 = the state space's longest valid segment length), `check_motions` (bool, default 0).
@@ -84,22 +89,19 @@ public:
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
 private:
-  /// Open-list entry; stale entries (g larger than the cell's best) are skipped when popped.
+  /// Open-list entry under key f. A cell's first pop carries its least g (its h is fixed, so the
+  /// least key is the least g); later entries of the cell find it closed and are skipped.
   struct Node {
-    double f;
-    double g;
     std::int32_t cell;
   };
   enum CellFlag : std::uint8_t { kUnknown = 0, kFree = 1, kBlocked = 2 };
 
   void configureGrid();
-  void allocateArrays();
+  void prepareSearchArrays();
   bool cellOf(const ompl::base::State* s, int& cx, int& cy) const;
   void setCellCentre(ompl::base::State* s, int cx, int cy) const;
-  /// The cell's own traversability (cached in flags_).
+  /// The cell's own traversability: the costmap's value, or the validity checker's (cached in flags_).
   bool cellTraversable(std::int32_t cell);
-  /// cellTraversable() or a start/goal cell.
-  bool traversable(std::int32_t cell);
   double cellCostFactor(std::int32_t cell) const;
   double heuristic(int cx, int cy) const;
   ompl::base::State* centreState(int cx, int cy);
@@ -118,14 +120,17 @@ private:
   double originY_ = 0.0;
   double checkYaw_ = 0.0;
 
-  // Dense per-cell arrays; g_/parent_ are valid where visited_ == searchId_.
-  std::vector<double> g_;
-  std::vector<std::int32_t> parent_;
-  std::vector<std::uint32_t> visited_;
-  std::vector<std::uint32_t> closed_;
+  /// Per-cell search state, one byte: kUnvisited / kOpen / kClosed in the low 2 bits, the move the
+  /// cell was entered by (index into the 8 moves, kNoParent for a start) above them.
+  struct FreeDeleter {
+    void operator()(void* p) const;
+  };
+  std::unique_ptr<std::uint8_t[], FreeDeleter> state_;
+  std::unique_ptr<double[], FreeDeleter> g_;  // valid where state_ is open or closed
+  std::size_t cellCount_ = 0;
+  std::vector<std::int32_t> touched_;  // cells whose state_ the last search set: reset by the next
   std::vector<std::uint8_t> flags_;  // CellFlag cache for the validity checker path
-  std::uint32_t searchId_ = 0;
-  std::vector<Node> open_;
+  RadixHeap<Node> open_;  // f never decreases along a pop sequence: the octile heuristic is consistent
   std::vector<std::pair<int, int>> goalCells_;  // enumerable goals' cells (heuristic targets)
   std::vector<std::int32_t> endpointCells_;      // start and goal cells: traversable by fiat
   std::vector<ompl::base::State*> starts_;       // copies: pis_ hands each start out only once
