@@ -37,7 +37,9 @@ test-tsan: deps
 	@cmake --build --preset tsan -j $(JOBS)
 	@ctest --preset tsan -j $(JOBS) --timeout 900
 
-demo: build
+# Builds only what the demo runs (the CLI), not the tests, fuzzers and benchmarks of `make build`.
+demo: configure
+	@cmake --build $(BUILD_DIR) --target kinonav_cli -j $(JOBS)
 	@bash scripts/demo.sh $(BUILD_DIR)
 
 bench: build
