@@ -36,6 +36,8 @@ void CommandStreamerParams::validate() const {
   require(std::isfinite(odometry_timeout), "odometry_timeout", odometry_timeout, "must be finite (<= 0 disables)");
   require(exit_zero_commands >= 1 && exit_zero_commands <= 100, "exit_zero_commands", exit_zero_commands,
           "must be in 1..100");
+  require(reenter_autonomous_repeats >= 0 && reenter_autonomous_repeats <= 100, "reenter_autonomous_repeats",
+          reenter_autonomous_repeats, "must be in 0..100");
 }
 
 CommandStreamer::CommandStreamer(Driver& driver, const RobotModel& robot, CommandStreamerParams params)
@@ -151,7 +153,14 @@ void CommandStreamer::sendCycle(std::int64_t now) {
       o_ns = odometry_count_ > 0 ? odometry_ns_ : 0;
     }
     const bool fresh = o_ns != 0 && now - o_ns <= odometry_timeout_ns_;
-    if (odometry_fresh_ && !fresh) odometry_trips_.fetch_add(1, std::memory_order_relaxed);
+    if (odometry_fresh_ && !fresh) {
+      odometry_trips_.fetch_add(1, std::memory_order_relaxed);
+      odometry_lost_ = true;
+    }
+    if (!odometry_fresh_ && fresh && odometry_lost_ && params_.reenter_autonomous_repeats > 0) {
+      mode_repeats_left_ = params_.reenter_autonomous_repeats;
+      reentries_.fetch_add(1, std::memory_order_relaxed);
+    }
     odometry_fresh_ = fresh;
     odometry_ok = fresh;
   }
@@ -168,6 +177,10 @@ void CommandStreamer::sendCycle(std::int64_t now) {
   const AxisSigns& s = robot_.driver_signs;
   driver_.sendVelocity(signed0(s.vx, vx), signed0(s.vy, vy), signed0(s.wz, wz));
   cycles_.fetch_add(1, std::memory_order_relaxed);
+  if (mode_repeats_left_ > 0) {  // repeated: the link that just came back may still lose some
+    driver_.setMode(DriverMode::kAutonomous);
+    --mode_repeats_left_;
+  }
 
   if (now >= next_heartbeat_ns_) {
     driver_.sendHeartbeat();
@@ -200,6 +213,7 @@ CommandStreamerStats CommandStreamer::stats() const {
   s.odometry_watchdog_trips = odometry_trips_.load(std::memory_order_relaxed);
   s.rejected_setpoints = rejected_.load(std::memory_order_relaxed);
   s.missed_deadlines = missed_.load(std::memory_order_relaxed);
+  s.autonomous_reentries = reentries_.load(std::memory_order_relaxed);
   s.max_lateness = static_cast<double>(max_lateness_ns_.load(std::memory_order_relaxed)) * 1e-9;
   s.driver = driver_.stats();
   return s;

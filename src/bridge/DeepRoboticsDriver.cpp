@@ -1,11 +1,18 @@
 #include "kinonav/bridge/DeepRoboticsDriver.h"
 
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
 namespace kinonav::bridge {
 
 using namespace deeprobotics;
 
 DeepRoboticsDriver::DeepRoboticsDriver(const DeepRoboticsDriverConfig& config)
     : config_(config), socket_(config.local) {
+  if (!std::isfinite(config.stale_window) || !(config.stale_window > 0.0))
+    throw std::invalid_argument("DeepRoboticsDriver: stale_window must be > 0, got " +
+                                std::to_string(config.stale_window));
   socket_.restrictSource(Ipv4Endpoint{config.robot.address, config.robot_state_port});
 }
 
@@ -63,6 +70,16 @@ int DeepRoboticsDriver::poll() {
       rejects_.add(p.error);
       continue;
     }
+    const double stamp = p.odometry.stamp;
+    if (have_stamp_ && stamp <= last_stamp_) {
+      if (stamp >= last_stamp_ - config_.stale_window) {  // a duplicate, or overtaken by a newer one
+        stale_.fetch_add(1, std::memory_order_relaxed);
+        continue;
+      }
+      clock_restarts_.fetch_add(1, std::memory_order_relaxed);
+    }
+    have_stamp_ = true;
+    last_stamp_ = stamp;
     odometry_.fetch_add(1, std::memory_order_relaxed);
     deliverOdometry(p.odometry);
     ++delivered;
@@ -77,6 +94,7 @@ DriverStats DeepRoboticsDriver::stats() const {
   s.odometry_received = odometry_.load(std::memory_order_relaxed);
   s.inbound_rejected = rejects_.total();
   s.inbound_foreign = socket_.droppedForeign();
+  s.inbound_stale = stale_.load(std::memory_order_relaxed);
   return s;
 }
 

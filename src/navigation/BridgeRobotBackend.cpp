@@ -26,6 +26,7 @@ BridgeRobotBackend::BridgeRobotBackend(const RobotModel& robot, const bridge::Ip
   driver_ = std::make_unique<bridge::DeepRoboticsDriver>(config);
   bridge::CommandStreamerParams sp;
   sp.rate_hz = params.stream_rate_hz;
+  sp.reenter_autonomous_repeats = params.mode_repeats;  // a restarted motion host boots in manual mode
   streamer_ = std::make_unique<bridge::CommandStreamer>(*driver_, robot, sp);
   streamer_->start();
   start_ = std::chrono::steady_clock::now();

@@ -24,6 +24,11 @@ struct CommandStreamerParams {
   bool enter_autonomous_on_start = true;  ///< send the autonomous-mode switch before streaming
   bool manual_on_exit = true;             ///< send the manual-mode switch after the final zeros
   int exit_zero_commands = 3;             ///< zero commands sent (one per period) when stopping
+  /// When odometry returns after the odometry watchdog tripped (the link or the robot was gone
+  /// for longer than odometry_timeout; a restarted motion host boots in manual mode), send the
+  /// autonomous-mode switch this many times, one per period. 0 = never (an operator's manual mode
+  /// is not overridden; a remote does not silence the robot's state, a lost link does).
+  int reenter_autonomous_repeats = 0;
   /// Stop when this flag becomes true (e.g. &SignalStop::flag()); nullptr = only stop().
   const std::atomic<bool>* stop_flag = nullptr;
   /// Throws std::invalid_argument naming the parameter.
@@ -38,6 +43,7 @@ struct CommandStreamerStats {
   std::uint64_t setpoint_watchdog_trips = 0;  ///< fresh -> stale transitions of the setpoint
   std::uint64_t odometry_watchdog_trips = 0;  ///< fresh -> stale transitions of odometry
   std::uint64_t rejected_setpoints = 0;       ///< non-finite setpoints ignored
+  std::uint64_t autonomous_reentries = 0;     ///< odometry returned after a trip: autonomous mode re-sent
   std::uint64_t missed_deadlines = 0;         ///< periods skipped because the loop was late
   double max_lateness = 0.0;                  ///< [s] worst wake-up delay after a deadline
   DriverStats driver;                         ///< packets sent, inbound dropped, odometry
@@ -105,11 +111,12 @@ private:
   bool started_ = false;
 
   // Thread-local watchdog states (loop thread only).
-  bool setpoint_fresh_ = false, odometry_fresh_ = false;
+  bool setpoint_fresh_ = false, odometry_fresh_ = false, odometry_lost_ = false;
+  int mode_repeats_left_ = 0;
   std::int64_t next_heartbeat_ns_ = 0;
 
   std::atomic<std::uint64_t> cycles_{0}, zero_cycles_{0}, clamped_cycles_{0}, heartbeats_{0}, setpoint_trips_{0},
-      odometry_trips_{0}, rejected_{0}, missed_{0};
+      odometry_trips_{0}, rejected_{0}, missed_{0}, reentries_{0};
   std::atomic<std::int64_t> max_lateness_ns_{0};
 };
 

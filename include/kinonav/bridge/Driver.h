@@ -25,7 +25,8 @@ struct DriverStats {
   std::uint64_t odometry_received = 0;  ///< valid odometry reports delivered
   std::uint64_t inbound_rejected = 0;   ///< from the robot's address but malformed (see the backend's reasons)
   std::uint64_t inbound_foreign = 0;    ///< from any other sender, dropped unread
-  std::uint64_t inboundDropped() const { return inbound_rejected + inbound_foreign; }
+  std::uint64_t inbound_stale = 0;      ///< valid but not newer than odometry already delivered
+  std::uint64_t inboundDropped() const { return inbound_rejected + inbound_foreign + inbound_stale; }
 };
 
 /// A robot connection. Commands are body-frame (x forward, y left, REP-103) and are sent as

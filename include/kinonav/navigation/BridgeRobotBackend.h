@@ -31,7 +31,9 @@ struct BridgeRobotBackendParams {
   double connect_timeout = 3.0;
   /// The streamer sends the autonomous-mode switch once; waitForOdometry() repeats it this many
   /// times, mode_repeat_period apart, so that one lost datagram does not leave the robot in manual
-  /// mode (ignoring every velocity command). Only at connection: later, a manual mode is the
+  /// mode (ignoring every velocity command). Later only when odometry returns after the streamer's
+  /// odometry watchdog tripped (a lost link or a restarted motion host, which boots in manual
+  /// mode; CommandStreamerParams::reenter_autonomous_repeats): otherwise a manual mode is the
   /// operator's and is not overridden.
   int mode_repeats = 5;
   double mode_repeat_period = 0.02;  ///< [s]
