@@ -139,6 +139,7 @@ void FaultyLink::deliverDue(std::int64_t now_ns) {
 
 void FaultyLink::run(const std::atomic<bool>& stop, double duration_s) {
   const std::int64_t start = monotonicNanoseconds();
+  start_ns_.store(start, std::memory_order_release);
   const std::int64_t end =
       duration_s > 0.0 ? start + toNanoseconds(duration_s) : std::numeric_limits<std::int64_t>::max();
   const std::int64_t max_wait = 1000000;  // 1 ms: re-check outages and the stop flag

@@ -397,3 +397,40 @@ TEST(CommandStreamer, RejectsNonFiniteSetpointsAndBadParameters) {
     EXPECT_THROW(CommandStreamer(*loop.driver, lite3(), p), std::invalid_argument);
   }
 }
+
+// A motion host that restarted (or an operator's remote, if it silenced the state) is in manual mode
+// when its state comes back: with reenter_autonomous_repeats the streamer switches it back after the
+// odometry watchdog tripped; without, it leaves the mode alone.
+TEST(CommandStreamer, ReentersAutonomousModeOnlyWhenOdometryReturnsAfterATrip) {
+  for (const int repeats : {0, 3}) {
+    Loopback loop(lite3());
+    CommandStreamerParams p;
+    p.odometry_timeout = 0.15;
+    p.reenter_autonomous_repeats = repeats;
+    CommandStreamer streamer(*loop.driver, lite3(), p);
+    streamer.start();
+    holdSetpoint(streamer, {0.3, 0.0, 0.0}, 0.3);
+    ASSERT_TRUE(loop.peer->autonomous());
+    // Manual mode while the state flows (an operator): never overridden.
+    UdpSocket remote(Ipv4Endpoint::loopback(0));
+    std::uint8_t manual[kSimpleCommandSize];
+    encodeSimpleCommand(kManualMode, 0, manual);
+    ASSERT_TRUE(remote.sendTo(loop.peer->localEndpoint(), manual, sizeof manual));
+    holdSetpoint(streamer, {0.3, 0.0, 0.0}, 0.3);
+    EXPECT_FALSE(loop.peer->autonomous()) << "repeats " << repeats;
+    EXPECT_EQ(streamer.stats().autonomous_reentries, 0u);
+    // The state stops for longer than the odometry timeout and comes back (a restart): re-entered.
+    loop.peer->setStateSending(false);
+    holdSetpoint(streamer, {0.3, 0.0, 0.0}, 0.4);
+    loop.peer->setStateSending(true);
+    holdSetpoint(streamer, {0.3, 0.0, 0.0}, 0.4);
+    EXPECT_EQ(loop.peer->autonomous(), repeats > 0) << "repeats " << repeats;
+    EXPECT_EQ(streamer.stats().autonomous_reentries, repeats > 0 ? 1u : 0u);
+    EXPECT_EQ(streamer.stats().odometry_watchdog_trips, 1u);
+    streamer.stop();
+    loop.shutdown();
+    int switches = 0;
+    for (const auto& e : loop.peer->events()) switches += e.code == kAutonomousMode;
+    EXPECT_EQ(switches, 1 + repeats);  // start(), then the repeats
+  }
+}

@@ -131,3 +131,37 @@ TEST(DeepRoboticsDriver, BindFailureNamesTheAddress) {
     EXPECT_NE(std::string(e.what()).find(c.local.toString()), std::string::npos) << e.what();
   }
 }
+
+// State packets carry the robot's stamp: a duplicate or one overtaken by a newer one must not move
+// odometry back in time; a stamp far in the past is a restarted robot clock and is followed.
+TEST(DeepRoboticsDriver, DropsDuplicatedAndReorderedStateButFollowsAClockRestart) {
+  FakeRobot robot;
+  DeepRoboticsDriverConfig c = configFor(robot);
+  c.stale_window = 1.0;
+  DeepRoboticsDriver driver(c);
+  std::vector<double> got;
+  driver.setOdometryCallback([&](const Odometry& o) { got.push_back(o.stamp); });
+  const std::vector<double> sent = {10.0, 10.02, 10.02, 10.06, 10.04, 10.08, 9.5, 10.1, 2.0, 2.02, 1.99, 2.06};
+  for (double stamp : sent) {
+    Odometry o;
+    o.stamp = stamp;
+    o.x = stamp;
+    std::uint8_t b[kStatePacketSize];
+    encodeState(o, b);
+    ASSERT_TRUE(robot.socket.sendTo(driver.localEndpoint(), b, sizeof b));
+  }
+  for (int tries = 0; tries < 200 && driver.stats().odometry_received + driver.stats().inbound_stale < sent.size();
+       ++tries) {
+    driver.poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  // 10.02 again: duplicate; 10.04 after 10.06 and 9.5 after 10.08: overtaken; 2.0: 8 s back, a
+  // restart; from then on the new clock's order counts (1.99 after 2.02: overtaken).
+  const std::vector<double> expected = {10.0, 10.02, 10.06, 10.08, 10.1, 2.0, 2.02, 2.06};
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(driver.stats().inbound_stale, 4u);  // 10.02, 10.04, 9.5, 1.99
+  EXPECT_EQ(driver.clockRestarts(), 1u);
+  EXPECT_EQ(driver.stats().inboundDropped(), 4u);
+  c.stale_window = 0.0;
+  EXPECT_THROW(DeepRoboticsDriver bad(c), std::invalid_argument);
+}

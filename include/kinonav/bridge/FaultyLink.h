@@ -79,6 +79,8 @@ public:
   void setDown(bool down) { forcedDown_.store(down, std::memory_order_relaxed); }
   /// True while the link is cut (a scheduled outage or setDown).
   bool down() const { return down_.load(std::memory_order_relaxed); }
+  /// CLOCK_MONOTONIC nanoseconds at which run() started (the outages' time origin); 0 before.
+  std::int64_t startNanoseconds() const { return start_ns_.load(std::memory_order_acquire); }
 
   LinkDirectionStats toRobotStats() const;
   LinkDirectionStats toBridgeStats() const;
@@ -107,6 +109,7 @@ private:
   bool deliveredAny_[2] = {false, false};
   std::uint64_t rng_;              // splitmix64 state
   std::atomic<bool> forcedDown_{false}, down_{false};
+  std::atomic<std::int64_t> start_ns_{0};
   mutable std::mutex statsMutex_;
   LinkDirectionStats stats_[2];
 };
