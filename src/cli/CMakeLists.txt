@@ -23,3 +23,16 @@ if(simrobot_sources)
     KINONAV_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/kinonav")
   install(TARGETS kinonav_simrobot RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
+
+# kinonav-faultylink: a relay with network faults between the bridge and a motion host.
+file(GLOB faultylink_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/faultylink/*.cpp")
+if(faultylink_sources)
+  add_executable(kinonav_faultylink ${faultylink_sources} "${CMAKE_CURRENT_SOURCE_DIR}/kinonav/CommandLine.cpp")
+  set_target_properties(kinonav_faultylink PROPERTIES OUTPUT_NAME kinonav-faultylink RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
+  target_link_libraries(kinonav_faultylink PRIVATE kinonav::kinonav)
+  target_compile_options(kinonav_faultylink PRIVATE ${KINONAV_WARNING_FLAGS})
+  target_compile_definitions(kinonav_faultylink PRIVATE
+    KINONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    KINONAV_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/kinonav")
+  install(TARGETS kinonav_faultylink RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
