@@ -200,7 +200,12 @@ void expectArrivedSafely(const FaultRun& r) {
   EXPECT_TRUE(r.autonomous_at_end);
 }
 
-double fraction(std::uint64_t part, std::uint64_t whole) { return whole ? double(part) / double(whole) : 0.0; }
+/// The fraction part / whole of \p whole Bernoulli(p) draws is within four standard deviations of p.
+void expectFraction(std::uint64_t part, std::uint64_t whole, double p) {
+  ASSERT_GT(whole, 0u);
+  const double sd = std::sqrt(p * (1.0 - p) / double(whole));
+  EXPECT_NEAR(double(part) / double(whole), p, 4.0 * sd) << part << " of " << whole;
+}
 
 }  // namespace
 
@@ -210,8 +215,8 @@ TEST(BridgeFaults, TenPercentLossBothWays) {
   fc.seed = 3;
   const FaultRun r = runThroughFaults(fc);
   expectArrivedSafely(r);
-  EXPECT_NEAR(fraction(r.to_robot.lost, r.to_robot.received), 0.1, 0.04);
-  EXPECT_NEAR(fraction(r.to_bridge.lost, r.to_bridge.received), 0.1, 0.04);
+  expectFraction(r.to_robot.lost, r.to_robot.received, 0.1);
+  expectFraction(r.to_bridge.lost, r.to_bridge.received, 0.1);
 }
 
 TEST(BridgeFaults, ThirtyPercentLossBothWays) {
@@ -223,8 +228,8 @@ TEST(BridgeFaults, ThirtyPercentLossBothWays) {
   const FaultRun r = runThroughFaults(fc);
   expectArrivedSafely(r);
   EXPECT_GT(r.to_robot.received, 200u);
-  EXPECT_NEAR(fraction(r.to_robot.lost, r.to_robot.received), 0.3, 0.06);
-  EXPECT_NEAR(fraction(r.to_bridge.lost, r.to_bridge.received), 0.3, 0.06);
+  expectFraction(r.to_robot.lost, r.to_robot.received, 0.3);
+  expectFraction(r.to_bridge.lost, r.to_bridge.received, 0.3);
 }
 
 TEST(BridgeFaults, DelayTwentyToHundredMillisecondsWithJitterBothWays) {
@@ -263,7 +268,7 @@ TEST(BridgeFaults, DuplicatedDatagramsBothWays) {
   fc.seed = 9;
   const FaultRun r = runThroughFaults(fc);
   expectArrivedSafely(r);
-  EXPECT_NEAR(fraction(r.to_bridge.duplicated, r.to_bridge.received), 0.25, 0.06);
+  expectFraction(r.to_bridge.duplicated, r.to_bridge.received, 0.25);
   // A copy is delivered after the original or after the next packet: never newer than what the
   // bridge has, so every copy (and every original its copy overtook) is dropped as stale, and the
   // odometry delivered is one report per packet the robot sent and the link did not lose.
