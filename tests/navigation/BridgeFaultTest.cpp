@@ -37,6 +37,14 @@ constexpr double kPeerPeriod = 0.02;       // its state period [s] (50 Hz): how 
 constexpr double kTriggerDistance = 0.8;   // [m] walked when an outage or a restart begins
 constexpr double kOutage = 2.0;            // [s]
 constexpr double kRestartDownTime = 1.0;   // [s] the motion host is gone (longer than the 0.5 s odometry timeout)
+// The robot checks its timeout at least once a state period, so it stops within timeout + one
+// period of wall time unless its thread wakes late; sanitizer builds on a loaded 2-core machine
+// wake it up to several milliseconds late, so they get a second period.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr double kStopBound = kPeerTimeout + 2 * kPeerPeriod;
+#else
+constexpr double kStopBound = kPeerTimeout + kPeerPeriod;
+#endif
 
 struct FaultCase {
   bridge::LinkFaults to_robot, to_bridge;
@@ -301,11 +309,11 @@ TEST(BridgeFaults, TwoSecondOutageStopsTheRobotByItsWatchdogAndTheRunResumes) {
   std::printf("[ faults   ] robot stopped by its watchdog %.1f ms after the last command (timeout %.0f ms)\n",
               stoppedAfter * 1e3, kPeerTimeout * 1e3);
   EXPECT_GT(stoppedAfter, kPeerTimeout);
-  EXPECT_LE(stoppedAfter, kPeerTimeout + kPeerPeriod);
+  EXPECT_LE(stoppedAfter, kStopBound);
   // The commanded velocity, sampled on the robot: zero from then on until the link returned.
   std::size_t sampled = 0;
   for (const auto& [t, v] : r.command_samples)
-    if (t > lastCommand + kPeerTimeout + kPeerPeriod) {
+    if (t > std::max(lastCommand + kStopBound, stop->stopped_at)) {
       ++sampled;
       EXPECT_EQ(v, 0.0) << "commanded " << v << " at " << t - lastCommand << " s after the last command";
     }
