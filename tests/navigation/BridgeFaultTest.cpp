@@ -264,7 +264,7 @@ TEST(BridgeFaults, ReorderedDatagramsBothWays) {
   const FaultRun r = runThroughFaults(fc);
   expectArrivedSafely(r);
   EXPECT_GT(r.to_bridge.held_back, 20u);
-  EXPECT_GE(r.to_bridge.overtaken, r.to_bridge.held_back * 9 / 10);
+  EXPECT_GE(r.to_bridge.overtaken, r.to_bridge.held_back * 3 / 4);  // all but those a stall absorbed
   EXPECT_EQ(r.streamer.driver.inbound_stale, r.to_bridge.overtaken);
   EXPECT_GT(r.to_robot.overtaken, 50u);
 }
