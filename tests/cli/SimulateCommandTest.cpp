@@ -109,6 +109,39 @@ TEST(SimulateCommand, BridgeDrivesSimrobotOverLoopback) {
   EXPECT_NE(robot.output().find("final pose (2.5"), std::string::npos) << robot.output();
 }
 
+#ifdef KINONAV_FAULTYLINK
+// The same through kinonav-faultylink: 20 % loss and 10-40 ms delay both ways, and a 1.5 s outage.
+TEST(SimulateCommand, BridgeThroughFaultyLinkArrivesAndTheRobotStopsInTheOutage) {
+  test::TempDir dir("simulate-faults");
+  const std::string robotPort = freePort(), linkPort = freePort(), linkStatePort = freePort(), statePort = freePort();
+  ChildProcess robot({KINONAV_SIMROBOT, "--listen", robotPort, "--state-to", linkStatePort, "--robot",
+                      test::sourcePath("robots/jueying_mini.yaml")},
+                     dir.file("simrobot.out"));
+  ASSERT_TRUE(robot.waitForOutput("listening on", 10.0)) << robot.output();
+  ChildProcess link({KINONAV_FAULTYLINK, "--listen", linkPort, "--robot", robotPort, "--state-listen", linkStatePort,
+                     "--loss", "0.2", "--delay-ms", "10:40", "--outage", "3:1.5", "--seed", "4"},
+                    dir.file("link.out"));
+  ASSERT_TRUE(link.waitForOutput("bridge side", 10.0)) << link.output();
+  const int code = runSimulate({shortScenario(dir), "--out", dir.file("out"), "--bridge", linkPort, "--bridge-local",
+                                statePort, "--frame-period", "1"},
+                               dir.file("stdout"), 90.0);
+  EXPECT_EQ(code, 0) << readFile(dir.file("stdout"));
+  expectRunFiles(dir.file("out"), false);
+  link.signal(SIGINT);
+  EXPECT_EQ(link.wait(10.0), 0);
+  robot.signal(SIGINT);
+  EXPECT_EQ(robot.wait(10.0), 0);
+  EXPECT_NE(link.output().find("dropped in outages"), std::string::npos) << link.output();
+  EXPECT_EQ(link.output().find(" 0 dropped in outages"), std::string::npos) << link.output();
+  // The robot's own watchdog stopped it in the outage (it had velocity commands, zeros at least,
+  // from the bridge's first period on), and it still walked the 2.5 m.
+  EXPECT_NE(robot.output().find("command timeout: stopped"), std::string::npos) << robot.output();
+  const std::size_t pose = robot.output().find("final pose (");
+  ASSERT_NE(pose, std::string::npos) << robot.output();
+  EXPECT_NEAR(std::stod(robot.output().substr(pose + 12)), 2.5, 0.2) << robot.output();
+}
+#endif
+
 TEST(SimulateCommand, BadInputExitsTwoNamingTheCulprit) {
   test::TempDir dir("simulate-bad");
   const std::string scenario = shortScenario(dir);

@@ -63,6 +63,7 @@ struct FaultRun {
   /// (time, |commanded velocity|) of the robot, sampled during the outage.
   std::vector<std::pair<double, double>> command_samples;
   double walked_x = 0.0, walked_y = 0.0;        // final pose in the robot's own odometry
+  double x_at_fault_end = 0.0;                  // the robot's odometry x when the fault ended
   bool autonomous_at_end = false;
 };
 
@@ -126,6 +127,7 @@ FaultRun runThroughFaults(const FaultCase& fc) {
       }
       link.setDown(false);
       out.fault_end = bridge::monotonicSeconds();
+      out.x_at_fault_end = peer->odometry().x;
     } else {
       stopPeer = true;
       peerThread.join();
@@ -311,17 +313,20 @@ TEST(BridgeFaults, TwoSecondOutageStopsTheRobotByItsWatchdogAndTheRunResumes) {
   EXPECT_GT(stoppedAfter, kPeerTimeout);
   EXPECT_LE(stoppedAfter, kStopBound);
   // The commanded velocity, sampled on the robot: zero from then on until the link returned.
-  std::size_t sampled = 0;
+  std::vector<double> sampled;
   for (const auto& [t, v] : r.command_samples)
     if (t > std::max(lastCommand + kStopBound, stop->stopped_at)) {
-      ++sampled;
+      sampled.push_back(t);
       EXPECT_EQ(v, 0.0) << "commanded " << v << " at " << t - lastCommand << " s after the last command";
     }
-  EXPECT_GT(sampled, 200u);
+  // The samples (every 5 ms, later under load) cover the rest of the outage without a gap.
+  ASSERT_GT(sampled.size(), 20u);
+  EXPECT_GT(sampled.back(), r.fault_end - 0.1);
+  for (std::size_t i = 1; i < sampled.size(); ++i) EXPECT_LT(sampled[i] - sampled[i - 1], 0.1) << i;
   // The bridge's own odometry watchdog tripped too, and the navigator resumed when the link came
-  // back: it arrived (above), about the outage later than an undisturbed run.
+  // back: the robot, stopped about a metre short, walked the rest to the goal (above).
   EXPECT_GE(r.streamer.odometry_watchdog_trips, 1u);
-  EXPECT_GT(r.report.total_time_s, kOutage + 3.0);
+  EXPECT_LT(r.x_at_fault_end, 1.5);
 }
 
 TEST(BridgeFaults, MotionHostRestartMidRunIsSwitchedBackToAutonomousMode) {
