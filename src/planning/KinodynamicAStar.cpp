@@ -95,6 +95,8 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
                              &KinodynamicAStar::getMaxExpansions, "1:1000:10000000");
   declareParam<double>("shot_distance", this, &KinodynamicAStar::setShotDistance,
                        &KinodynamicAStar::getShotDistance, "0.0:0.5:50.0");
+  declareParam<double>("line_shot_distance", this, &KinodynamicAStar::setLineShotDistance,
+                       &KinodynamicAStar::getLineShotDistance, "0.0:0.5:1000.0");
   declareParam<double>("goal_tolerance", this, &KinodynamicAStar::setGoalTolerance,
                        &KinodynamicAStar::getGoalTolerance, "0.0:0.05:5.0");
   declareParam<double>("collision_resolution", this, &KinodynamicAStar::setCollisionResolution,
@@ -148,6 +150,10 @@ void KinodynamicAStar::setMaxExpansions(unsigned int n) {
   maxExpansions_ = n;
 }
 void KinodynamicAStar::setShotDistance(double d) { requireNonNegative(d, "shot_distance"); shotDistance_ = d; }
+void KinodynamicAStar::setLineShotDistance(double d) {
+  requireNonNegative(d, "line_shot_distance");
+  lineShotDistance_ = d;
+}
 void KinodynamicAStar::setGoalTolerance(double t) { requireNonNegative(t, "goal_tolerance"); goalTolerance_ = t; }
 void KinodynamicAStar::setCollisionResolution(double r) {
   requireNonNegative(r, "collision_resolution");
@@ -672,6 +678,11 @@ void KinodynamicAStar::tryShot(std::uint32_t node) {
 
 void KinodynamicAStar::addShot(std::uint32_t node, const std::vector<double>& pieces, double pieceDuration,
                                double distance) {
+  addShot(node, pieces, std::vector<double>(pieces.size() / (stride_ + 1), pieceDuration), distance);
+}
+
+void KinodynamicAStar::addShot(std::uint32_t node, const std::vector<double>& pieces,
+                               const std::vector<double>& durations, double distance) {
   ++stats_.shotsValid;
   std::uint32_t parent = node;
   double gAcc = nodes_[node].g;
@@ -679,7 +690,7 @@ void KinodynamicAStar::addShot(std::uint32_t node, const std::vector<double>& pi
   for (std::size_t k = 0; k < count; ++k) {
     const double* rec = &pieces[k * (stride_ + 1)];
     gAcc += rec[stride_];
-    parent = addNode(rec, rec + 2 * n_, pieceDuration, parent, gAcc,
+    parent = addNode(rec, rec + 2 * n_, durations[k], parent, gAcc,
                      k + 1 == count ? NodeKind::ShotEnd : NodeKind::ShotPiece);
   }
   nodes_[parent].h = 0.0;
@@ -800,7 +811,7 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
       termination_ = SearchTermination::Solved;
       break;
     }
-    if (shotDistance_ > 0.0 && !targets_.empty()) tryShot(node);
+    if ((shotDistance_ > 0.0 || (omni_ != nullptr && lineShotDistance_ > 0.0)) && !targets_.empty()) tryShot(node);
     expand(node);
   }
   // The omni model's cells without velocity can close a passage to every arrival but the first

@@ -6,6 +6,7 @@
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
 #include "kinonav/planning/KinodynamicObjective.h"
 #include "kinonav/planning/OmniGoal.h"
+#include "kinonav/planning/OmniLineShot.h"
 #include "kinonav/planning/OmniMotion.h"
 #include "kinonav/planning/OmniPropagator.h"
 #include "kinonav/planning/OmniShot.h"
@@ -231,13 +232,77 @@ void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, d
   admitPrimitive(parent, u, duration, end, g0 + cost, key, existing);
 }
 
+bool KinodynamicAStar::omniLineOfSight(const double* from, double gx, double gy) {
+  // March along the segment: by the clear radius where the distance field vouches for a disc
+  // (sphere tracing), else by the collision resolution with a validity check at each point.
+  const double dx = gx - from[0], dy = gy - from[1];
+  const double length = std::hypot(dx, dy);
+  double x[6] = {from[0], from[1], from[2], 0.0, 0.0, 0.0};
+  for (double s = 0.0;;) {
+    x[0] = from[0] + dx * (s / std::max(length, kEps));
+    x[1] = from[1] + dy * (s / std::max(length, kEps));
+    double advance = 0.0;
+    if (clearanceChecker_ != nullptr && discInPositionBounds(x, 0.0)) advance = clearanceChecker_->clearRadius(x[0], x[1]);
+    if (!(advance > effCollisionResolution_)) {
+      if (!positionInBounds(x) || !isValidState(x)) return false;
+      advance = effCollisionResolution_;
+    }
+    if (s >= length) return true;
+    s = std::min(length, s + advance);
+  }
+}
+
+bool KinodynamicAStar::omniTryLineShot(std::uint32_t node, const OmniTarget& t) {
+  double from[6];
+  std::copy(stateOf(node), stateOf(node) + 6, from);
+  const OmniLineShot shot(*omni_, stepSize_ > 0.0 ? stepSize_ : 0.25 * effTau_);
+  std::vector<OmniPiece> plan;
+  std::vector<double> pieces, durations;  // per piece: end state (6), control (3), cost; its duration
+  const bool moving = planarSpeed(from) > kEps;
+  for (const bool keepSpeed : {true, false}) {
+    if (!keepSpeed && !moving) break;  // at rest both are the same
+    if (!shot.plan(from, t, keepSpeed, plan)) continue;
+    ++stats_.shotsTried;
+    pieces.clear();
+    durations.clear();
+    double cur[6], next[6];
+    std::copy(from, from + 6, cur);
+    bool ok = true;
+    for (const OmniPiece& p : plan) {
+      double cost = 0.0;
+      if (!checkMotion(cur, p.u, p.duration, next, cost)) {
+        ok = false;
+        break;
+      }
+      pieces.insert(pieces.end(), next, next + 6);
+      pieces.insert(pieces.end(), p.u, p.u + 3);
+      pieces.push_back(cost);
+      durations.push_back(p.duration);
+      std::copy(next, next + 6, cur);
+    }
+    if (!ok) continue;
+    bool satisfied = false;
+    const double dist = goalDistance(cur, satisfied);
+    if (!satisfied) continue;
+    addShot(node, pieces, durations, dist);
+    return true;
+  }
+  return false;
+}
+
 void KinodynamicAStar::omniTryShot(std::uint32_t node) {
   double from[6];
   std::copy(stateOf(node), stateOf(node) + 6, from);
   const OmniShot shot(*omni_);
   const double piece = wholeSteps(0.25 * effTau_);
+  // A node whose lower bound (h / lambda) already reaches the best shot's cost cannot improve it.
+  if (bestShotEnd_ != kNone_ && lambda_ > 0.0 &&
+      nodes_[node].g + nodes_[node].h / lambda_ >= nodes_[bestShotEnd_].g)
+    return;
   for (const OmniTarget& t : omniTargets_) {
-    if (std::hypot(t.x - from[0], t.y - from[1]) > shotDistance_) continue;
+    const double distance = std::hypot(t.x - from[0], t.y - from[1]);
+    if (distance <= lineShotDistance_ && omniLineOfSight(from, t.x, t.y)) omniTryLineShot(node, t);
+    if (distance > shotDistance_) continue;
     ++stats_.shotsTried;
     double goalYaw = 0.0;
     const ObvpResult r = omniHeuristic_->nearestObvp(from, t, 0.0, goalYaw);

@@ -3,12 +3,14 @@
 // velocity, turns rather than crabs, and its heuristic stays below the cost it finds.
 
 #include "kinonav/common/Angles.h"
+#include "kinonav/map/MapIO.h"
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/OmniHeuristic.h"
 #include "kinonav/planning/PlanReport.h"
 #include "kinonav/planning/TrajectoryConversion.h"
 #include "kinonav/robot/RobotModel.h"
+#include "kinonav/trajectory/HeadingMetrics.h"
 
 #include "TestSupport.h"
 
@@ -18,6 +20,7 @@
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <random>
 
@@ -40,7 +43,8 @@ struct Planned {
 };
 
 /// Plans with the setup's configuration (lambda 3 for omni) unless \p lambda > 0.
-Planned plan(const std::shared_ptr<const Costmap>& map, const ControlQuery& q, PlanningModel model, double lambda = 0.0) {
+Planned plan(const std::shared_ptr<const Costmap>& map, const ControlQuery& q, PlanningModel model, double lambda = 0.0,
+             const std::function<void(KinodynamicAStar&)>& tweak = {}) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   ControlSetupParams params;
   params.model = model;
@@ -50,6 +54,7 @@ Planned plan(const std::shared_ptr<const Costmap>& map, const ControlQuery& q, P
   p.planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
   setup.configure(*p.planner);
   if (lambda > 0.0) p.planner->setLambdaHeuristic(lambda);
+  if (tweak) tweak(*p.planner);
   setup.simple->setPlanner(p.planner);
   p.status = setup.simple->solve(5.0);
   if (setup.simple->haveSolutionPath()) {
@@ -168,6 +173,27 @@ TEST(KinodynamicAStarOmni, HeuristicAtTheStartStaysBelowTheCostFound) {
     expectWithinLimits(p.trajectory, robot());
   }
   EXPECT_GE(solved, 8);
+}
+
+TEST(KinodynamicAStarOmni, TurnWalkTurnShotPlansAnOpenQueryStraightAndCheaper) {
+  // The README's example: from (5, 5) facing +x to (5, 25) facing -x on the empty 30 m map. The
+  // straight plan turns pi / 2 left, walks 20 m, turns pi / 2 left: pi rad of yaw, no reversal.
+  const RobotModel r = robot();
+  const auto map = std::make_shared<const Costmap>(loadMap(test::sourcePath("maps/empty_30m.yaml")), r, CostmapParams{});
+  ControlQuery q;
+  q.start_x = 5.0, q.start_y = 5.0, q.start_yaw = 0.0;
+  q.goal_x = 5.0, q.goal_y = 25.0, q.goal_yaw = 3.1416;
+  const Planned line = plan(map, q, PlanningModel::Omni);
+  const Planned cubic = plan(map, q, PlanningModel::Omni, 0.0, [](KinodynamicAStar& a) { a.setLineShotDistance(0.0); });
+  ASSERT_EQ(line.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(cubic.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+  expectWithinLimits(line.trajectory, r);
+  const HeadingMetrics h = measureHeading(line.trajectory);
+  EXPECT_LE(h.turn_travelled, 3.3);
+  EXPECT_EQ(h.yaw_rate_reversals, 0u);
+  EXPECT_LE(line.cost, cubic.cost);
+  EXPECT_LT(line.duration, 36.0);  // 20 m at 0.75 m/s and two quarter turns: 34.6 s time-optimal
+  EXPECT_LT(std::hypot(line.trajectory.back().x - 5.0, line.trajectory.back().y - 25.0), 0.1 + 1e-9);
 }
 
 TEST(KinodynamicAStarOmni, ModelParameterMustMatchTheProblem) {

@@ -184,6 +184,10 @@ public:
   /// Try the analytic shot from nodes within this position distance of a goal state (0 = never).
   void setShotDistance(double d);
   double getShotDistance() const { return shotDistance_; }
+  /// Omni model: try the turn-walk-turn shot (OmniLineShot) from nodes within this distance of a
+  /// goal state that see it along a straight collision-free line (0 = never).
+  void setLineShotDistance(double d);
+  double getLineShotDistance() const { return lineShotDistance_; }
   /// Accept states whose GoalRegion distance is <= this (0 = the goal's own threshold / test).
   void setGoalTolerance(double tolerance);
   double getGoalTolerance() const { return goalTolerance_; }
@@ -309,11 +313,18 @@ protected:
   /// OmniFrame of \p x, cached for the primitives of one expansion.
   const OmniFrame& omniFrameOf(const double* x);
   void omniTryShot(std::uint32_t node);
+  /// The turn-walk-turn shot from \p node to \p target (OmniLineShot); true when one was added.
+  bool omniTryLineShot(std::uint32_t node, const OmniTarget& target);
+  /// Every point of the straight segment from \p from's position to (\p gx, \p gy) is valid.
+  bool omniLineOfSight(const double* from, double gx, double gy);
   /// True (and velocity cells on for the next solve) when an omni search without velocity cells
   /// ran dry without a solution.
   bool omniRetryWithVelocityCells(std::uint32_t solution);
   /// Adds the checked pieces of a valid shot as nodes and queues its end (both models).
   void addShot(std::uint32_t node, const std::vector<double>& pieces, double pieceDuration, double distance);
+  /// The same with one duration per piece.
+  void addShot(std::uint32_t node, const std::vector<double>& pieces, const std::vector<double>& durations,
+               double distance);
 
   const ompl::control::SpaceInformation* siC_;
 
@@ -327,6 +338,7 @@ protected:
   double velocityResolution_ = -1.0;
   unsigned int maxExpansions_ = 100000;
   double shotDistance_ = 3.0;
+  double lineShotDistance_ = 50.0;
   double goalTolerance_ = 0.0;
   double collisionResolution_ = 0.0;
   double maxSpeed_ = 0.0;

@@ -1,0 +1,79 @@
+// The 1-D move to rest in whole steps against its own kinematics (phases integrated in closed
+// form), its limits and the continuous time-optimal profile it rounds.
+
+#include "kinonav/planning/QuantizedRamp.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace kinonav {
+namespace {
+
+TEST(QuantizedRamp, CoversTheDistanceAndStopsWithinTheLimitsInWholeSteps) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> D(-25.0, 25.0), F(-1.0, 1.0), A(0.1, 2.0), V(0.1, 1.5);
+  const double steps[] = {0.05, 0.0667, 0.1};
+  int solved = 0, justCannot = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const double distance = k % 10 == 0 ? 0.01 * D(rng) : D(rng);
+    const double vMax = V(rng), aMax = A(rng), v0 = F(rng) * vMax, step = steps[k % 3];
+    std::vector<RampPhase> phases;
+    const bool ok = quantizedRamp(distance, v0, vMax, aMax, step, phases);
+    const double optimum = timeOptimalRampDuration(distance, v0, vMax, aMax);
+    // It fails when the robot cannot brake within the distance, and (whole steps) may fail when
+    // it can only just: braking takes more than the distance less two steps at v0.
+    const double braking = v0 * distance > 0.0 ? v0 * v0 / (2.0 * aMax) : 0.0;
+    const bool canStop = !(braking > std::fabs(distance) * (1.0 + 1e-9) + 1e-12);
+    if (!canStop) {
+      EXPECT_FALSE(ok) << k;
+    }
+    if (!ok) {
+      if (canStop) {
+        ++justCannot;
+        EXPECT_GT(braking, std::fabs(distance) - 2.0 * std::fabs(v0) * step)
+            << k << ": D " << distance << " v0 " << v0 << " vMax " << vMax << " aMax " << aMax << " step " << step;
+      } else {
+        EXPECT_TRUE(std::isinf(optimum));
+      }
+      continue;
+    }
+    ++solved;
+    double x = 0.0, v = v0, t = 0.0;
+    for (const RampPhase& p : phases) {
+      const double n = p.duration / step;
+      ASSERT_NEAR(n, std::round(n), 1e-9) << k;
+      ASSERT_GE(p.duration, step - 1e-12);
+      ASSERT_LE(std::fabs(p.acceleration), aMax * (1.0 + 1e-9)) << k;
+      // |v| is largest at a phase's ends (affine).
+      x += v * p.duration + 0.5 * p.acceleration * p.duration * p.duration;
+      v += p.acceleration * p.duration;
+      t += p.duration;
+      ASSERT_LE(std::fabs(v), vMax * (1.0 + 1e-9)) << k;
+    }
+    EXPECT_NEAR(x, distance, 1e-9 * (1.0 + std::fabs(distance))) << k;
+    EXPECT_NEAR(v, 0.0, 1e-9) << k;
+    // Never faster than the time-optimal profile; at most 7 steps slower (each of the three
+    // phases rounded up, plus the retries).
+    EXPECT_GE(t, optimum - 1e-9) << k;
+    EXPECT_LE(t, optimum + 7.0 * step) << k;
+  }
+  EXPECT_GT(solved, 3000);
+  EXPECT_LT(justCannot, 40);
+}
+
+TEST(QuantizedRamp, TimeOptimalDurationMatchesTheTrapezoidAndTheTriangle) {
+  // 20 m from rest at 0.75 m/s, 1 m/s^2: 0.75 s up, 0.75 s down, 25.9375 m... (20 - 0.5625) / 0.75 held.
+  EXPECT_NEAR(timeOptimalRampDuration(20.0, 0.0, 0.75, 1.0), 1.5 + (20.0 - 0.5625) / 0.75, 1e-12);
+  // pi / 2 of yaw at 0.7 rad/s, 0.52 rad/s^2: the triangle peaks at sqrt(0.52 pi / 2) = 0.904 > 0.7: trapezoid.
+  EXPECT_NEAR(timeOptimalRampDuration(M_PI / 2, 0.0, 0.7, 0.52), 2.0 * 0.7 / 0.52 + (M_PI / 2 - 0.7 * 0.7 / 0.52) / 0.7,
+              1e-12);
+  // 0.2 m from rest: triangle, 2 sqrt(D / a).
+  EXPECT_NEAR(timeOptimalRampDuration(0.2, 0.0, 0.75, 1.0), 2.0 * std::sqrt(0.2), 1e-12);
+  // Moving away from the goal first has to come back.
+  EXPECT_GT(timeOptimalRampDuration(1.0, -0.5, 0.75, 1.0), timeOptimalRampDuration(1.0, 0.0, 0.75, 1.0));
+}
+
+}  // namespace
+}  // namespace kinonav
