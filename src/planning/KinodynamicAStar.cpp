@@ -97,6 +97,8 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
                        &KinodynamicAStar::getShotDistance, "0.0:0.5:50.0");
   declareParam<double>("line_shot_distance", this, &KinodynamicAStar::setLineShotDistance,
                        &KinodynamicAStar::getLineShotDistance, "0.0:0.5:1000.0");
+  declareParam<double>("jump_distance", this, &KinodynamicAStar::setJumpDistance, &KinodynamicAStar::getJumpDistance,
+                       "0.0:0.5:100.0");
   declareParam<double>("goal_tolerance", this, &KinodynamicAStar::setGoalTolerance,
                        &KinodynamicAStar::getGoalTolerance, "0.0:0.05:5.0");
   declareParam<double>("collision_resolution", this, &KinodynamicAStar::setCollisionResolution,
@@ -153,6 +155,10 @@ void KinodynamicAStar::setShotDistance(double d) { requireNonNegative(d, "shot_d
 void KinodynamicAStar::setLineShotDistance(double d) {
   requireNonNegative(d, "line_shot_distance");
   lineShotDistance_ = d;
+}
+void KinodynamicAStar::setJumpDistance(double d) {
+  requireNonNegative(d, "jump_distance");
+  jumpDistance_ = d;
 }
 void KinodynamicAStar::setGoalTolerance(double t) { requireNonNegative(t, "goal_tolerance"); goalTolerance_ = t; }
 void KinodynamicAStar::setCollisionResolution(double r) {

@@ -40,6 +40,7 @@ void KinodynamicAStar::prepareOmni() {
   omni_ = nullptr;
   omniHeuristic_.reset();
   omniTargets_.clear();
+  omniJumpsTried_.clear();
   const OmniPropagator* propagator = omniPropagatorOf(*siC_);
   if (model_ == "omni" && propagator == nullptr)
     throw ompl::Exception("KinodynamicAStar: model 'omni' needs the omni problem (an OmniPropagator over x, y, yaw, "
@@ -299,9 +300,13 @@ void KinodynamicAStar::omniTryShot(std::uint32_t node) {
   if (bestShotEnd_ != kNone_ && lambda_ > 0.0 &&
       nodes_[node].g + nodes_[node].h / lambda_ >= nodes_[bestShotEnd_].g)
     return;
+  bool seen = false;
   for (const OmniTarget& t : omniTargets_) {
     const double distance = std::hypot(t.x - from[0], t.y - from[1]);
-    if (distance <= lineShotDistance_ && omniLineOfSight(from, t.x, t.y)) omniTryLineShot(node, t);
+    if (distance <= lineShotDistance_ && omniLineOfSight(from, t.x, t.y)) {
+      seen = true;
+      omniTryLineShot(node, t);
+    }
     if (distance > shotDistance_) continue;
     ++stats_.shotsTried;
     double goalYaw = 0.0;
@@ -371,6 +376,81 @@ void KinodynamicAStar::omniTryShot(std::uint32_t node) {
       break;
     }
   }
+  if (!seen && jumpDistance_ > 0.0) omniTryJump(node);
+}
+
+bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
+  if (!geodesic_ || omniTargets_.size() != 1) return false;
+  double from[6];
+  std::copy(stateOf(node), stateOf(node) + 6, from);
+  // One jump per coarse cell and yaw octant: its neighbours would jump to about the same place.
+  const double cell = geodesic_->cellSize();
+  const auto cx = static_cast<std::int64_t>(std::floor(from[0] / cell)) & 0xFFFFFF;
+  const auto cy = static_cast<std::int64_t>(std::floor(from[1] / cell)) & 0xFFFFFF;
+  const auto octant = static_cast<std::int64_t>(std::floor((from[2] + M_PI) / (M_PI / 4))) & 0x7;
+  if (!omniJumpsTried_.insert(static_cast<std::uint64_t>((cx << 27) | (cy << 3) | octant)).second) return false;
+  // Down the geodesic's distance field, one coarse cell at a time (the 8-neighbour nearest to the
+  // goal), while the cell centre stays in sight; the last one in sight is the waypoint.
+  const int most = static_cast<int>(std::ceil(jumpDistance_ / cell));
+  double px = from[0], py = from[1], wx = 0.0, wy = 0.0;
+  double here = geodesic_->distance(px, py);
+  bool found = false;
+  for (int k = 0; k < most; ++k) {
+    double bx = 0.0, by = 0.0, best = here;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) {
+        if (dx == 0 && dy == 0) continue;
+        const double d = geodesic_->distance(px + dx * cell, py + dy * cell);
+        if (d < best) best = d, bx = px + dx * cell, by = py + dy * cell;
+      }
+    if (!(best < here)) break;  // the goal's cell
+    px = bx, py = by, here = best;
+    if (k % 4 != 3 && k + 1 < most) continue;  // sight checked every fourth cell
+    if (!omniLineOfSight(from, px, py)) break;
+    wx = px, wy = py;
+    found = true;
+  }
+  if (!found || std::hypot(wx - from[0], wy - from[1]) < 4.0 * cell) return false;
+  OmniTarget waypoint;
+  waypoint.x = wx, waypoint.y = wy, waypoint.yaw_free = true;
+  const OmniLineShot shot(*omni_, stepSize_ > 0.0 ? stepSize_ : 0.25 * effTau_);
+  std::vector<OmniPiece> plan;
+  const bool moving = planarSpeed(from) > kEps;
+  for (const bool keepSpeed : {true, false}) {
+    if (!keepSpeed && !moving) break;
+    if (!shot.plan(from, waypoint, keepSpeed, plan)) continue;
+    // Check every piece first, then add them: the end must be a new or cheaper arrival in its cell.
+    std::vector<double> ends, costs;
+    double cur[6], next[6];
+    std::copy(from, from + 6, cur);
+    bool ok = true;
+    for (const OmniPiece& p : plan) {
+      double cost = 0.0;
+      if (!checkMotion(cur, p.u, p.duration, next, cost)) {
+        ok = false;
+        break;
+      }
+      ends.insert(ends.end(), next, next + 6);
+      costs.push_back(cost);
+      std::copy(next, next + 6, cur);
+    }
+    if (!ok) continue;
+    std::uint64_t key = 0;
+    if (!cellKey(cur, key)) continue;
+    double g = nodes_[node].g;
+    for (double c : costs) g += c;
+    const std::uint32_t existing = cells_.find(key);
+    if (existing != kNone_ && (nodes_[existing].closed || g >= nodes_[existing].g)) return false;
+    std::uint32_t parent = node;
+    double gAcc = nodes_[node].g;
+    for (std::size_t k = 0; k + 1 < plan.size(); ++k) {
+      gAcc += costs[k];
+      parent = addNode(&ends[6 * k], plan[k].u, plan[k].duration, parent, gAcc, NodeKind::ShotPiece);
+    }
+    admitPrimitive(parent, plan.back().u, plan.back().duration, cur, g, key, existing);
+    return true;
+  }
+  return false;
 }
 
 }  // namespace kinonav

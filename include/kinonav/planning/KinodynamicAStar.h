@@ -17,6 +17,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 namespace kinonav {
@@ -131,9 +132,16 @@ struct SearchStatistics {
 /// (OmniMotion::effort) and the soft cost sampled as eq. 17-19; the heuristic OmniHeuristic (the
 /// 3-axis OBVP lower bound with T_min from the largest planar speed, the turn and the geodesic
 /// bound, yaw wrap-around handled) with the same obstacle-aware and soft-cost bounds as above;
-/// the shot OmniShot (the cubic tracked by body-frame pieces of about tau / 4, each checked like a
+/// two shots: from every expanded node within line_shot_distance that sees the goal along a free
+/// straight line, the turn-walk-turn shot OmniLineShot (face the goal, walk forward to it at the
+/// limits, turn to the goal yaw at rest); within shot_distance the cubic OmniShot (the cubic
+/// tracked by body-frame pieces of about tau / 4, each checked like a
 /// primitive, tried for 1, 1.4 and 2 times the OBVP's duration, and when none reaches the goal, in
-/// two stages: to the goal position at rest, then a turn on the spot); closed-set cells of (x, y at
+/// two stages: to the goal position at rest, then a turn on the spot); a node whose g + h / lambda
+/// reaches the best shot's cost tries none. Guidance (jump_distance): a node that does not see the
+/// goal adds one turn-walk motion to rest at the farthest point in sight (up to jump_distance)
+/// along the geodesic bound's descent, as a node of its cell, once per coarse cell and yaw octant
+/// (a motion primitive of its own; the search still decides); closed-set cells of (x, y at
 /// `resolution` and yaw at `yaw_resolution`; with velocity_resolution > 0 also the body forward
 /// velocity at that size and the yaw rate in three cells: turning left, not turning, right; a
 /// search without velocity cells that runs dry is repeated once with cells of 0.4 m/s, since the
@@ -188,6 +196,10 @@ public:
   /// goal state that see it along a straight collision-free line (0 = never).
   void setLineShotDistance(double d);
   double getLineShotDistance() const { return lineShotDistance_; }
+  /// Omni model: length of the geodesic-guided jump (omniTryJump) from each expanded node that
+  /// does not see the goal (0 = none).
+  void setJumpDistance(double d);
+  double getJumpDistance() const { return jumpDistance_; }
   /// Accept states whose GoalRegion distance is <= this (0 = the goal's own threshold / test).
   void setGoalTolerance(double tolerance);
   double getGoalTolerance() const { return goalTolerance_; }
@@ -317,6 +329,10 @@ protected:
   bool omniTryLineShot(std::uint32_t node, const OmniTarget& target);
   /// Every point of the straight segment from \p from's position to (\p gx, \p gy) is valid.
   bool omniLineOfSight(const double* from, double gx, double gy);
+  /// Guidance from the geodesic: a turn-walk-turn motion to rest (any yaw) at the farthest point in
+  /// sight along the geodesic's descent from \p node, up to jump_distance, added as a node of its
+  /// cell (the pieces before it as ShotPiece nodes). true when one was added.
+  bool omniTryJump(std::uint32_t node);
   /// True (and velocity cells on for the next solve) when an omni search without velocity cells
   /// ran dry without a solution.
   bool omniRetryWithVelocityCells(std::uint32_t solution);
@@ -339,6 +355,7 @@ protected:
   unsigned int maxExpansions_ = 100000;
   double shotDistance_ = 3.0;
   double lineShotDistance_ = 50.0;
+  double jumpDistance_ = 8.0;
   double goalTolerance_ = 0.0;
   double collisionResolution_ = 0.0;
   double maxSpeed_ = 0.0;
@@ -385,6 +402,7 @@ protected:
   const OmniMotion* omni_ = nullptr;
   std::unique_ptr<OmniHeuristic> omniHeuristic_;
   std::vector<OmniTarget> omniTargets_;  ///< targets_ as the omni heuristic sees them
+  std::unordered_set<std::uint64_t> omniJumpsTried_;  ///< (coarse cell, yaw octant) of the jumps tried
   double omniCell_[3] = {0.0, 0.0, 0.0};  ///< cell sizes of body vx, yaw rate, and yaw
   bool omniVelocityCells_ = false;        ///< this solve is the retry with velocity cells
   OmniFrame omniFrame_;                   ///< omniFrameOf's cache
