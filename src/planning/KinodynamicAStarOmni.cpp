@@ -6,6 +6,7 @@
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
 #include "kinonav/planning/KinodynamicObjective.h"
 #include "kinonav/planning/OmniGoal.h"
+#include "kinonav/planning/OmniLineShot.h"
 #include "kinonav/planning/OmniMotion.h"
 #include "kinonav/planning/OmniPropagator.h"
 #include "kinonav/planning/OmniShot.h"
@@ -39,6 +40,7 @@ void KinodynamicAStar::prepareOmni() {
   omni_ = nullptr;
   omniHeuristic_.reset();
   omniTargets_.clear();
+  omniJumpsTried_.clear();
   const OmniPropagator* propagator = omniPropagatorOf(*siC_);
   if (model_ == "omni" && propagator == nullptr)
     throw ompl::Exception("KinodynamicAStar: model 'omni' needs the omni problem (an OmniPropagator over x, y, yaw, "
@@ -231,13 +233,81 @@ void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, d
   admitPrimitive(parent, u, duration, end, g0 + cost, key, existing);
 }
 
+bool KinodynamicAStar::omniLineOfSight(const double* from, double gx, double gy) {
+  // March along the segment: by the clear radius where the distance field vouches for a disc
+  // (sphere tracing), else by the collision resolution with a validity check at each point.
+  const double dx = gx - from[0], dy = gy - from[1];
+  const double length = std::hypot(dx, dy);
+  double x[6] = {from[0], from[1], from[2], 0.0, 0.0, 0.0};
+  for (double s = 0.0;;) {
+    x[0] = from[0] + dx * (s / std::max(length, kEps));
+    x[1] = from[1] + dy * (s / std::max(length, kEps));
+    double advance = 0.0;
+    if (clearanceChecker_ != nullptr && discInPositionBounds(x, 0.0)) advance = clearanceChecker_->clearRadius(x[0], x[1]);
+    if (!(advance > effCollisionResolution_)) {
+      if (!positionInBounds(x) || !isValidState(x)) return false;
+      advance = effCollisionResolution_;
+    }
+    if (s >= length) return true;
+    s = std::min(length, s + advance);
+  }
+}
+
+bool KinodynamicAStar::omniTryLineShot(std::uint32_t node, const OmniTarget& t) {
+  double from[6];
+  std::copy(stateOf(node), stateOf(node) + 6, from);
+  const OmniLineShot shot(*omni_, stepSize_ > 0.0 ? stepSize_ : 0.25 * effTau_);
+  std::vector<OmniPiece> plan;
+  std::vector<double> pieces, durations;  // per piece: end state (6), control (3), cost; its duration
+  const bool moving = planarSpeed(from) > kEps;
+  for (const bool keepSpeed : {true, false}) {
+    if (!keepSpeed && !moving) break;  // at rest both are the same
+    if (!shot.plan(from, t, keepSpeed, plan)) continue;
+    ++stats_.shotsTried;
+    pieces.clear();
+    durations.clear();
+    double cur[6], next[6];
+    std::copy(from, from + 6, cur);
+    bool ok = true;
+    for (const OmniPiece& p : plan) {
+      double cost = 0.0;
+      if (!checkMotion(cur, p.u, p.duration, next, cost)) {
+        ok = false;
+        break;
+      }
+      pieces.insert(pieces.end(), next, next + 6);
+      pieces.insert(pieces.end(), p.u, p.u + 3);
+      pieces.push_back(cost);
+      durations.push_back(p.duration);
+      std::copy(next, next + 6, cur);
+    }
+    if (!ok) continue;
+    bool satisfied = false;
+    const double dist = goalDistance(cur, satisfied);
+    if (!satisfied) continue;
+    addShot(node, pieces, durations, dist);
+    return true;
+  }
+  return false;
+}
+
 void KinodynamicAStar::omniTryShot(std::uint32_t node) {
   double from[6];
   std::copy(stateOf(node), stateOf(node) + 6, from);
   const OmniShot shot(*omni_);
   const double piece = wholeSteps(0.25 * effTau_);
+  // A node whose lower bound (h / lambda) already reaches the best shot's cost cannot improve it.
+  if (bestShotEnd_ != kNone_ && lambda_ > 0.0 &&
+      nodes_[node].g + nodes_[node].h / lambda_ >= nodes_[bestShotEnd_].g)
+    return;
+  bool seen = false;
   for (const OmniTarget& t : omniTargets_) {
-    if (std::hypot(t.x - from[0], t.y - from[1]) > shotDistance_) continue;
+    const double distance = std::hypot(t.x - from[0], t.y - from[1]);
+    if (distance <= lineShotDistance_ && omniLineOfSight(from, t.x, t.y)) {
+      seen = true;
+      omniTryLineShot(node, t);
+    }
+    if (distance > shotDistance_) continue;
     ++stats_.shotsTried;
     double goalYaw = 0.0;
     const ObvpResult r = omniHeuristic_->nearestObvp(from, t, 0.0, goalYaw);
@@ -306,6 +376,81 @@ void KinodynamicAStar::omniTryShot(std::uint32_t node) {
       break;
     }
   }
+  if (!seen && jumpDistance_ > 0.0) omniTryJump(node);
+}
+
+bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
+  if (!geodesic_ || omniTargets_.size() != 1) return false;
+  double from[6];
+  std::copy(stateOf(node), stateOf(node) + 6, from);
+  // One jump per coarse cell and yaw octant: its neighbours would jump to about the same place.
+  const double cell = geodesic_->cellSize();
+  const auto cx = static_cast<std::int64_t>(std::floor(from[0] / cell)) & 0xFFFFFF;
+  const auto cy = static_cast<std::int64_t>(std::floor(from[1] / cell)) & 0xFFFFFF;
+  const auto octant = static_cast<std::int64_t>(std::floor((from[2] + M_PI) / (M_PI / 4))) & 0x7;
+  if (!omniJumpsTried_.insert(static_cast<std::uint64_t>((cx << 27) | (cy << 3) | octant)).second) return false;
+  // Down the geodesic's distance field, one coarse cell at a time (the 8-neighbour nearest to the
+  // goal), while the cell centre stays in sight; the last one in sight is the waypoint.
+  const int most = static_cast<int>(std::ceil(jumpDistance_ / cell));
+  double px = from[0], py = from[1], wx = 0.0, wy = 0.0;
+  double here = geodesic_->distance(px, py);
+  bool found = false;
+  for (int k = 0; k < most; ++k) {
+    double bx = 0.0, by = 0.0, best = here;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) {
+        if (dx == 0 && dy == 0) continue;
+        const double d = geodesic_->distance(px + dx * cell, py + dy * cell);
+        if (d < best) best = d, bx = px + dx * cell, by = py + dy * cell;
+      }
+    if (!(best < here)) break;  // the goal's cell
+    px = bx, py = by, here = best;
+    if (k % 4 != 3 && k + 1 < most) continue;  // sight checked every fourth cell
+    if (!omniLineOfSight(from, px, py)) break;
+    wx = px, wy = py;
+    found = true;
+  }
+  if (!found || std::hypot(wx - from[0], wy - from[1]) < 4.0 * cell) return false;
+  OmniTarget waypoint;
+  waypoint.x = wx, waypoint.y = wy, waypoint.yaw_free = true;
+  const OmniLineShot shot(*omni_, stepSize_ > 0.0 ? stepSize_ : 0.25 * effTau_);
+  std::vector<OmniPiece> plan;
+  const bool moving = planarSpeed(from) > kEps;
+  for (const bool keepSpeed : {true, false}) {
+    if (!keepSpeed && !moving) break;
+    if (!shot.plan(from, waypoint, keepSpeed, plan)) continue;
+    // Check every piece first, then add them: the end must be a new or cheaper arrival in its cell.
+    std::vector<double> ends, costs;
+    double cur[6], next[6];
+    std::copy(from, from + 6, cur);
+    bool ok = true;
+    for (const OmniPiece& p : plan) {
+      double cost = 0.0;
+      if (!checkMotion(cur, p.u, p.duration, next, cost)) {
+        ok = false;
+        break;
+      }
+      ends.insert(ends.end(), next, next + 6);
+      costs.push_back(cost);
+      std::copy(next, next + 6, cur);
+    }
+    if (!ok) continue;
+    std::uint64_t key = 0;
+    if (!cellKey(cur, key)) continue;
+    double g = nodes_[node].g;
+    for (double c : costs) g += c;
+    const std::uint32_t existing = cells_.find(key);
+    if (existing != kNone_ && (nodes_[existing].closed || g >= nodes_[existing].g)) return false;
+    std::uint32_t parent = node;
+    double gAcc = nodes_[node].g;
+    for (std::size_t k = 0; k + 1 < plan.size(); ++k) {
+      gAcc += costs[k];
+      parent = addNode(&ends[6 * k], plan[k].u, plan[k].duration, parent, gAcc, NodeKind::ShotPiece);
+    }
+    admitPrimitive(parent, plan.back().u, plan.back().duration, cur, g, key, existing);
+    return true;
+  }
+  return false;
 }
 
 }  // namespace kinonav
