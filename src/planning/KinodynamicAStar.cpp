@@ -113,6 +113,9 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
                             "auto,isotropic,omni");
   declareParam<double>("yaw_resolution", this, &KinodynamicAStar::setYawResolution,
                        &KinodynamicAStar::getYawResolution, "0.05:0.05:3.14");
+  declareParam<bool>("anytime", this, &KinodynamicAStar::setAnytime, &KinodynamicAStar::getAnytime, "0,1");
+  declareParam<double>("anytime_lambda_step", this, &KinodynamicAStar::setAnytimeLambdaStep,
+                       &KinodynamicAStar::getAnytimeLambdaStep, "0.05:0.05:5.0");
 
   // OMPL's benchmark reads progress properties from its own thread while solve() runs: they read
   // the counters solve() publishes, never stats_ (a data race ThreadSanitizer reports).
@@ -120,6 +123,9 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
                              [this] { return std::to_string(publishedExpansions_.load(std::memory_order_relaxed)); });
   addPlannerProgressProperty("generated nodes INTEGER",
                              [this] { return std::to_string(publishedGenerated_.load(std::memory_order_relaxed)); });
+  // As OMPL's RRT* names it, so that the benchmark records (and Planner Arena plots) cost over time.
+  addPlannerProgressProperty("best cost REAL",
+                             [this] { return ompl::toString(publishedBestCost_.load(std::memory_order_relaxed)); });
 }
 
 KinodynamicAStar::~KinodynamicAStar() {
@@ -168,6 +174,10 @@ void KinodynamicAStar::setModel(const std::string& model) {
   model_ = model;
 }
 void KinodynamicAStar::setYawResolution(double r) { requirePositive(r, "yaw_resolution"); yawResolution_ = r; }
+void KinodynamicAStar::setAnytimeLambdaStep(double step) {
+  requirePositive(step, "anytime_lambda_step");
+  anytimeStep_ = step;
+}
 void KinodynamicAStar::setStartAcceleration(const std::vector<double>& a) {
   for (double x : a)
     if (!std::isfinite(x)) throw std::invalid_argument("KinodynamicAStar: start acceleration must be finite");
@@ -219,6 +229,9 @@ void KinodynamicAStar::clear() {
   stats_ = SearchStatistics{};
   publishedExpansions_.store(0, std::memory_order_relaxed);
   publishedGenerated_.store(0, std::memory_order_relaxed);
+  publishedBestCost_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
+  solutions_.clear();
+  incons_.clear();
   closest_ = bestShotEnd_ = solution_ = kNone;
 }
 
@@ -303,18 +316,10 @@ void KinodynamicAStar::prepareProblem() {
   keySpace_ = static_cast<std::uint64_t>(total);
 
   // Goal states for the heuristic and the shots.
-  targets_.clear();
-  if (const auto* sampleable = dynamic_cast<const ob::GoalSampleableRegion*>(pdef_->getGoal().get())) {
-    const auto* diGoal = dynamic_cast<const DoubleIntegratorGoal*>(sampleable);
-    const unsigned int count = std::min(sampleable->maxSampleCount(), kMaxTargets);
-    for (unsigned int k = 0; k < count; ++k) {
-      sampleable->sampleGoal(scratch_);
-      GoalTarget t;
-      t.state.assign(valuesOf(scratch_), valuesOf(scratch_) + 2 * n_);
-      t.freeVelocity = diGoal != nullptr && diGoal->velocityFree();
-      targets_.push_back(std::move(t));
-    }
-  }
+  goal_.reset(si_, pdef_->getGoal().get(), n_, goalTolerance_);
+  targets_ = goal_.sampleTargets(
+      scratch_, kMaxTargets, [this](const double* x) { return positionInBounds(x) && isValidState(x); }, velLow_,
+      velHigh_);
   prepareOmni();
 }
 
@@ -390,8 +395,13 @@ bool KinodynamicAStar::cellKey(const double* x, std::uint64_t& key) const {
   return true;
 }
 
+double KinodynamicAStar::regionHeuristic(const double* x) const {
+  if (!goal_.isRegion() || !(speedCapNorm_ > 0.0)) return 0.0;
+  return effRho_ * goal_.regionLowerBoundTime(x, speedCapNorm_);  // rho T <= the cost (eq. 5)
+}
+
 double KinodynamicAStar::heuristic(const double* x) {
-  if (targets_.empty()) return 0.0;
+  if (targets_.empty()) return regionHeuristic(x);
   // Obstacle-aware minimum travel time (one target only; see the class comment).
   double tGeo = 0.0;
   if (geodesic_) {
@@ -424,7 +434,7 @@ double KinodynamicAStar::heuristic(const double* x) {
                                         : obvp(x, x + n_, g, g + n_, n_, effRho_, tMin);
     best = std::min(best, r.cost);
   }
-  return lambda_ * std::max(best, timeAndSoft);
+  return std::max(best, timeAndSoft);
 }
 
 double KinodynamicAStar::goalDistance(const double* x, bool& satisfied) const {
@@ -470,7 +480,8 @@ std::uint32_t KinodynamicAStar::addNode(const double* state, const double* contr
 
 void KinodynamicAStar::pushOpen(std::uint32_t node) {
   const Node& nd = nodes_[node];
-  open_.push_back({nd.g + nd.h, nd.h, node});
+  const double weighted = weight_ * nd.h;
+  open_.push_back({nd.g + weighted, weighted, node});
   // Min-heap on f; on equal f prefer the smaller h (deeper node).
   std::push_heap(open_.begin(), open_.end(), [](const OpenEntry& a, const OpenEntry& b) {
     return a.f > b.f || (a.f == b.f && a.h > b.h);
@@ -563,7 +574,7 @@ void KinodynamicAStar::tryPrimitive(std::uint32_t parent, const double* u, doubl
     if (!cellKey(end, key)) return;
     existing = cells_.find(key);
     if (existing != kNone) {
-      if (nodes_[existing].closed) return;
+      if (nodes_[existing].closed && !anytime_) return;
       double u2 = 0.0;
       for (unsigned int i = 0; i < n_; ++i) u2 += u[i] * u[i];
       if (g0 + (u2 + effRho_) * duration >= nodes_[existing].g) return;  // soft cost only adds
@@ -574,7 +585,7 @@ void KinodynamicAStar::tryPrimitive(std::uint32_t parent, const double* u, doubl
   if (!closedForm_) {
     if (!cellKey(end, key)) return;
     existing = cells_.find(key);
-    if (existing != kNone && nodes_[existing].closed) return;
+    if (existing != kNone && nodes_[existing].closed && !anytime_) return;
   }
   admitPrimitive(parent, u, duration, end, g0 + cost, key, existing);
 }
@@ -589,7 +600,10 @@ void KinodynamicAStar::admitPrimitive(std::uint32_t parent, const double* u, dou
   nodes_[child].h = h;
   cells_.set(key, child);
   if (existing != kNone) ++stats_.decreaseKeys;  // the old entry stays in the heap, stale
-  pushOpen(child);
+  if (existing != kNone && nodes_[existing].closed)
+    noteInconsistent(child);  // anytime only: expanded in the next iteration
+  else
+    pushOpen(child);
   noteGenerated(child);
 }
 
@@ -647,27 +661,39 @@ void KinodynamicAStar::tryShot(std::uint32_t node) {
     double d2 = 0.0;
     for (unsigned int i = 0; i < n_; ++i) d2 += (g[i] - from[i]) * (g[i] - from[i]);
     if (std::sqrt(d2) > shotDistance_) continue;
-    ++stats_.shotsTried;
-    const DoubleIntegratorShotProblem problem{n_, effRho_, effTau_, stepSize_, uLow_.data(), uHigh_.data()};
-    std::vector<double> pieces;  // per piece: end state (2n), control (n), cost
-    double cur[2 * kMaxDim], piece = 0.0;
-    std::copy(from, from + 2 * n_, cur);
-    const bool ok = runDoubleIntegratorShot(problem, from, g, t.freeVelocity, piece,
-                                            [&](const double* u, double duration, double* next) {
-                                              double cost = 0.0;
-                                              if (!checkMotion(cur, u, duration, next, cost)) return false;
-                                              pieces.insert(pieces.end(), next, next + 2 * n_);
-                                              pieces.insert(pieces.end(), u, u + n_);
-                                              pieces.push_back(cost);
-                                              std::copy(next, next + 2 * n_, cur);
-                                              return true;
-                                            });
-    if (!ok) continue;
-    bool satisfied = false;
-    const double dist = goalDistance(cur, satisfied);
-    if (!satisfied) continue;  // e.g. a user's propagator that is not an exact double integrator
-    addShot(node, pieces, piece, dist);
+    shootAt(node, from, t);
   }
+  // A region without goal states: aim at its nearest state at rest (GoalAdapter::project).
+  if (targets_.empty() && goal_.isRegion() && goal_.distance(from) <= shotDistance_) {
+    GoalTarget t;
+    t.state.assign(2 * n_, 0.0);
+    if (goal_.project(from, t.state.data()) && positionInBounds(t.state.data()) && isValidState(t.state.data()))
+      shootAt(node, from, t);
+  }
+}
+
+void KinodynamicAStar::shootAt(std::uint32_t node, const double* from, const GoalTarget& t) {
+  const double* g = t.state.data();
+  ++stats_.shotsTried;
+  const DoubleIntegratorShotProblem problem{n_, effRho_, effTau_, stepSize_, uLow_.data(), uHigh_.data()};
+  std::vector<double> pieces;  // per piece: end state (2n), control (n), cost
+  double cur[2 * kMaxDim], piece = 0.0;
+  std::copy(from, from + 2 * n_, cur);
+  const bool ok = runDoubleIntegratorShot(problem, from, g, t.freeVelocity, piece,
+                                          [&](const double* u, double duration, double* next) {
+                                            double cost = 0.0;
+                                            if (!checkMotion(cur, u, duration, next, cost)) return false;
+                                            pieces.insert(pieces.end(), next, next + 2 * n_);
+                                            pieces.insert(pieces.end(), u, u + n_);
+                                            pieces.push_back(cost);
+                                            std::copy(next, next + 2 * n_, cur);
+                                            return true;
+                                          });
+  if (!ok) return;
+  bool satisfied = false;
+  const double dist = goalDistance(cur, satisfied);
+  if (!satisfied) return;  // e.g. a user's propagator that is not an exact double integrator
+  addShot(node, pieces, piece, dist);
 }
 
 void KinodynamicAStar::addShot(std::uint32_t node, const std::vector<double>& pieces, double pieceDuration,
@@ -707,13 +733,16 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   stats_ = SearchStatistics{};
   publishedExpansions_.store(0, std::memory_order_relaxed);
   publishedGenerated_.store(0, std::memory_order_relaxed);
+  publishedBestCost_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
   termination_ = SearchTermination::NotRun;
+  weight_ = lambda_;
+  stats_.finalLambda = lambda_;
+  incons_.clear();
+  solutions_.clear();
+  solveStart_ = std::chrono::steady_clock::now();
 
   // Goal states given explicitly must be valid places; sampled ones that are not are dropped.
-  const ob::Goal* goal = pdef_->getGoal().get();
-  const bool explicitGoal = goal->hasType(ob::GOAL_STATE) || goal->hasType(ob::GOAL_STATES) ||
-                            dynamic_cast<const DoubleIntegratorGoal*>(goal) != nullptr ||
-                            dynamic_cast<const OmniGoal*>(goal) != nullptr;
+  const bool explicitGoal = goal_.explicitStates();
   const bool hadTargets = !targets_.empty();
   {
     std::vector<GoalTarget> valid;
@@ -788,20 +817,11 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
       break;
     }
     if (!popOpen(node)) break;
-    Node& nd = nodes_[node];
-    nd.closed = true;
-    ++stats_.expansions;
-    publishedExpansions_.store(stats_.expansions, std::memory_order_relaxed);
-    if (expansionCallback_) expansionCallback_(stateOf(node), nd.g, nd.g + nd.h);
-    bool satisfied = nd.kind == NodeKind::ShotEnd;
-    if (!satisfied) goalDistance(stateOf(node), satisfied);
-    if (satisfied) {
+    if (visit(node)) {
       solution = node;
       termination_ = SearchTermination::Solved;
       break;
     }
-    if (shotDistance_ > 0.0 && !targets_.empty()) tryShot(node);
-    expand(node);
   }
   // The omni model's cells without velocity can close a passage to every arrival but the first
   // (too fast to turn there): a search that runs dry is repeated once with velocity cells.
@@ -818,12 +838,10 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
 
   solution_ = solution;
   if (solution != kNone) {
-    bool satisfied = false;
-    stats_.bestGoalDistance = goalDistance(stateOf(solution), satisfied);
-    stats_.solutionCost = nodes_[solution].g;
-    buildSolution(solution, false, 0.0);
+    reportSolution(solution);
     OMPL_INFORM("%s: solved after %zu expansions (%zu nodes), cost %g", getName().c_str(), stats_.expansions,
                 stats_.generated, stats_.solutionCost);
+    if (anytime_) improveSolution(ptc);
     return {true, false};
   }
   stats_.bestGoalDistance = closestDistance_;
@@ -832,6 +850,20 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   OMPL_INFORM("%s: %s after %zu expansions; approximate solution %g from the goal", getName().c_str(),
               toString(termination_), stats_.expansions, closestDistance_);
   return {true, true};
+}
+
+bool KinodynamicAStar::visit(std::uint32_t node) {
+  Node& nd = nodes_[node];
+  nd.closed = true;
+  ++stats_.expansions;
+  publishedExpansions_.store(stats_.expansions, std::memory_order_relaxed);
+  if (expansionCallback_) expansionCallback_(stateOf(node), nd.g, nd.g + weight_ * nd.h);
+  bool satisfied = nd.kind == NodeKind::ShotEnd;
+  if (!satisfied) goalDistance(stateOf(node), satisfied);
+  if (satisfied) return true;
+  if (shotDistance_ > 0.0 && (!targets_.empty() || goal_.isRegion())) tryShot(node);
+  expand(node);
+  return false;
 }
 
 void KinodynamicAStar::buildSolution(std::uint32_t node, bool approximate, double distance) {

@@ -145,7 +145,7 @@ bool KinodynamicAStar::omniCellKey(const double* x, std::uint64_t& key) const {
 double KinodynamicAStar::omniHeuristic(const double* x, double tGeo, double timeAndSoft) {
   double best = std::numeric_limits<double>::infinity();
   for (const OmniTarget& t : omniTargets_) best = std::min(best, omniHeuristic_->lowerBound(x, t, tGeo));
-  return lambda_ * std::max(best, timeAndSoft);
+  return std::max(best, timeAndSoft);
 }
 
 const OmniFrame& KinodynamicAStar::omniFrameOf(const double* x) {
@@ -225,7 +225,8 @@ void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, d
   }
   const std::uint32_t existing = cells_.find(key);
   const double effortTime = OmniMotion::effort(from, f, u, duration) + effRho_ * duration;
-  if (existing != kNone_ && (nodes_[existing].closed || g0 + effortTime >= nodes_[existing].g)) return;
+  if (existing != kNone_ && ((nodes_[existing].closed && !anytime_) || g0 + effortTime >= nodes_[existing].g))
+    return;
   double cost = 0.0;
   if (!omniCheckIntegrated(from, u, duration, end, effortTime, cost)) return;
   admitPrimitive(parent, u, duration, end, g0 + cost, key, existing);

@@ -6,15 +6,18 @@
 
 #include "kinonav/planning/CellIndex.h"
 #include "kinonav/planning/GeodesicDistance.h"
+#include "kinonav/planning/GoalAdapter.h"
 #include "kinonav/planning/OmniHeuristic.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/control/SpaceInformation.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,6 +51,16 @@ struct SearchStatistics {
   std::size_t validityChecks = 0;   ///< calls to the state validity checker
   double bestGoalDistance = 0.0;    ///< goal distance of the returned path's end
   double solutionCost = 0.0;        ///< g of the returned path's end
+  std::size_t improvements = 0;     ///< anytime: solutions reported after the first
+  double finalLambda = 0.0;         ///< lambda of the last search iteration (anytime: the last one begun)
+};
+
+/// One solution an anytime solve() reported (see KinodynamicAStar::setAnytime).
+struct AnytimeSolution {
+  double cost = 0.0;           ///< g of the path's end
+  double lambda = 0.0;         ///< heuristic weight of the iteration that found it
+  std::size_t expansions = 0;  ///< expansions so far (all iterations)
+  double seconds = 0.0;        ///< wall time since solve() began
 };
 
 /// Kinodynamic A* for an ompl::control::SpaceInformation whose state space is a
@@ -142,6 +155,21 @@ struct SearchStatistics {
 /// node without a cell of its own, up to 3 in a row, so that the robot can turn where it cannot walk). "auto" (default) is omni on
 /// an OmniPropagator's problem and isotropic otherwise; naming a model the problem does not have
 /// is an error at solve().
+///
+/// Anytime (parameter `anytime` = 1, ARA*-style, both models): the first solution is the one-shot
+/// search's (same expansions, same path), and while the termination condition allows, lambda is
+/// lowered by anytime_lambda_step (lambda -> max(1, lambda - step)) and the search goes on from
+/// where it stopped: g-values and nodes are kept, a cheaper arrival in a cell closed in this
+/// iteration replaces the cell's node and waits in an INCONS list (instead of being dropped), and
+/// each iteration starts from the open list plus INCONS with the keys f = g + lambda h of the new
+/// lambda; an iteration ends when the least f is no smaller than the best solution's cost. Each
+/// cheaper solution is added to the problem definition (as OMPL's anytime planners do) and
+/// published through the progress property "best cost REAL". max_expansions bounds all iterations
+/// together. With lambda = 1 the last iteration is optimal for the search graph it ends with;
+/// that graph (one node per cell, the cheapest arrival found so far) can differ from the one-shot
+/// lambda = 1 search's (whose node per cell is the first arrival closed), so the two costs agree
+/// exactly only where every cell holds one reachable lattice state (the tests' lattice-aligned
+/// problems) and are close otherwise.
 class KinodynamicAStar : public ompl::base::Planner {
 public:
   explicit KinodynamicAStar(const ompl::control::SpaceInformationPtr& si);
@@ -214,6 +242,16 @@ public:
   void setObstacleHeuristicResolution(double resolution);
   double getObstacleHeuristicResolution() const { return obstacleHeuristicResolution_; }
 
+  /// 0 (default) = one-shot search; 1 = anytime (see the class comment).
+  void setAnytime(bool on) { anytime_ = on; }
+  bool getAnytime() const { return anytime_; }
+  /// Decrease of lambda between anytime iterations (> 0).
+  void setAnytimeLambdaStep(double step);
+  double getAnytimeLambdaStep() const { return anytimeStep_; }
+  /// The solutions the last anytime solve() reported, in order (costs strictly decreasing); the
+  /// one-shot search's single solution otherwise.
+  const std::vector<AnytimeSolution>& lastSolutions() const { return solutions_; }
+
   /// Planning model: "auto" (default), "isotropic" or "omni" (see the class comment).
   void setModel(const std::string& model);
   const std::string& getModel() const { return model_; }
@@ -245,7 +283,7 @@ protected:
   /// index * stride_ (2n state values, then n control values).
   struct Node {
     double g = 0.0;
-    double h = 0.0;              ///< lambda-weighted heuristic
+    double h = 0.0;              ///< heuristic (unweighted: the open list's key is g + weight_ h)
     double duration = 0.0;       ///< duration of the control from the parent
     std::uint64_t cell = 0;
     std::uint32_t parent = CellIndex::kNone;
@@ -256,10 +294,6 @@ protected:
     double f;
     double h;
     std::uint32_t node;
-  };
-  struct GoalTarget {
-    std::vector<double> state;  ///< [p; v]
-    bool freeVelocity = false;
   };
 
   double* stateOf(std::uint32_t i) { return values_.data() + static_cast<std::size_t>(i) * stride_; }
@@ -287,14 +321,32 @@ protected:
   /// Checks a constant control from \p from over \p duration: fills \p end and the motion's cost.
   bool checkMotion(const double* from, const double* u, double duration, double* end, double& cost);
   void expand(std::uint32_t node);
+  /// Closes a node taken from the open list: true when it reaches the goal (then not expanded),
+  /// else tries the shot and expands it.
+  bool visit(std::uint32_t node);
   void tryPrimitive(std::uint32_t parent, const double* u, double duration);
   /// The last step of both models' tryPrimitive: a motion that passed its checks with cost-to-come
   /// \p g becomes a node of cell \p key unless the cell's \p existing node is cheaper.
   void admitPrimitive(std::uint32_t parent, const double* u, double duration, const double* end, double g,
                       std::uint64_t key, std::uint32_t existing);
   void tryShot(std::uint32_t node);
+  /// The isotropic model's shot from node \p node (state \p from) to \p target.
+  void shootAt(std::uint32_t node, const double* from, const GoalTarget& target);
+  /// The heuristic without goal states: the region's distance over the speed cap times rho
+  /// (GoalAdapter::regionLowerBoundTime), else 0.
+  double regionHeuristic(const double* x) const;
   void noteGenerated(std::uint32_t node);
   void buildSolution(std::uint32_t node, bool approximate, double distance);
+  /// Records and reports an exact solution (KinodynamicAStarAnytime.cpp).
+  void reportSolution(std::uint32_t node);
+
+  // The anytime iterations (KinodynamicAStarAnytime.cpp).
+  /// Lowers lambda and improves solution_ while \p ptc and the expansion budget allow.
+  void improveSolution(const ompl::base::PlannerTerminationCondition& ptc);
+  /// The next iteration's open list: open nodes and INCONS with keys of the current weight_.
+  void rebuildOpen();
+  /// A node of a cell closed in this iteration was replaced by a cheaper arrival (anytime).
+  void noteInconsistent(std::uint32_t node);
   void writeState(const double* x, ompl::base::State* s) const;
 
   // The omni model's glue (KinodynamicAStarOmni.cpp).
@@ -337,6 +389,8 @@ protected:
   std::vector<double> startAcceleration_;
   std::string model_ = "auto";
   double yawResolution_ = 0.3927;
+  bool anytime_ = false;
+  double anytimeStep_ = 0.25;
 
   // Problem, fixed by setup() / solve().
   unsigned int n_ = 0;
@@ -364,6 +418,7 @@ protected:
   std::vector<double> primitives_;  ///< (2 mu + 1)^n controls, n values each
   std::vector<std::uint64_t> radix_;  ///< cells per axis: positions, then velocities (1 when not hashed)
   std::uint64_t keySpace_ = 0;
+  GoalAdapter goal_;                 ///< the problem's goal as the search uses it
   std::vector<GoalTarget> targets_;
   std::unique_ptr<GeodesicDistance> geodesic_;  ///< obstacle-aware heuristic of this solve, if any
   double geodesicSpeed_ = 0.0;                  ///< speed bound converting its length to time
@@ -379,6 +434,13 @@ protected:
   double omniFrameState_[6] = {NAN, NAN, NAN, NAN, NAN, NAN};
 
   // Search.
+  /// lambda of the current iteration (lambda_ but in the anytime iterations after the first).
+  double weight_ = 2.0;
+  std::vector<std::uint32_t> incons_;  ///< anytime: nodes improved after their cell was closed
+  std::vector<AnytimeSolution> solutions_;
+  std::chrono::steady_clock::time_point solveStart_;  ///< for AnytimeSolution::seconds
+  /// Cost of the best solution so far for the progress property "best cost REAL" (inf before one).
+  std::atomic<double> publishedBestCost_{std::numeric_limits<double>::infinity()};
   std::vector<Node> nodes_;
   std::vector<double> values_;
   std::vector<OpenEntry> open_;

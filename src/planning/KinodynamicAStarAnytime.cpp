@@ -1,0 +1,99 @@
+// The anytime (ARA*-style) iterations of Kinodynamic A*: after the first solution, lower lambda
+// and go on with the same nodes, g-values and cells (see the class comment in KinodynamicAStar.h).
+
+#include "kinonav/planning/KinodynamicAStar.h"
+
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include <algorithm>
+
+namespace ob = ompl::base;
+
+namespace kinonav {
+
+namespace {
+constexpr std::uint32_t kNoNode = CellIndex::kNone;
+}  // namespace
+
+void KinodynamicAStar::noteInconsistent(std::uint32_t node) {
+  // Closed for the rest of this iteration (a cheaper arrival in its cell joins INCONS too), and
+  // expanded in the next one.
+  nodes_[node].closed = true;
+  incons_.push_back(node);
+}
+
+void KinodynamicAStar::reportSolution(std::uint32_t node) {
+  solution_ = node;
+  bool satisfied = false;
+  stats_.bestGoalDistance = goalDistance(stateOf(node), satisfied);
+  stats_.solutionCost = nodes_[node].g;
+  if (!solutions_.empty()) ++stats_.improvements;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart_).count();
+  solutions_.push_back({nodes_[node].g, weight_, stats_.expansions, seconds});
+  // With a KinodynamicObjective each solution carries its cost and the problem definition keeps
+  // the cheapest first; without one OMPL would order them by length, so the last (cheapest in g)
+  // replaces the earlier ones.
+  if (objective_ == nullptr && solutions_.size() > 1) pdef_->clearSolutionPaths();
+  buildSolution(node, false, 0.0);
+  if (const auto& callback = pdef_->getIntermediateSolutionCallback(); callback && solutions_.size() > 1) {
+    std::vector<const ob::State*> states;
+    for (std::uint32_t i = node; i != kNoNode; i = nodes_[i].parent) {
+      auto* s = si_->allocState();
+      writeState(stateOf(i), s);
+      states.push_back(s);
+    }
+    std::reverse(states.begin(), states.end());
+    callback(this, states, ob::Cost(nodes_[node].g));
+    for (const ob::State* s : states) si_->freeState(const_cast<ob::State*>(s));
+  }
+  publishedBestCost_.store(nodes_[node].g, std::memory_order_relaxed);
+}
+
+void KinodynamicAStar::rebuildOpen() {
+  // A node is current while it is still its cell's node (cell-less kinds always are).
+  const auto current = [this](std::uint32_t i) {
+    const Node& nd = nodes_[i];
+    return nd.kind == NodeKind::ShotEnd || nd.kind == NodeKind::InCellTurn || cells_.find(nd.cell) == i;
+  };
+  std::vector<std::uint32_t> next;
+  next.reserve(open_.size() + incons_.size());
+  for (const OpenEntry& e : open_)
+    if (!nodes_[e.node].closed && current(e.node)) next.push_back(e.node);
+  for (std::uint32_t i : incons_)
+    if (current(i)) next.push_back(i);
+  std::sort(next.begin(), next.end());
+  next.erase(std::unique(next.begin(), next.end()), next.end());
+  // A new iteration: no cell is closed in it yet (ARA*'s CLOSED = {}).
+  for (Node& nd : nodes_) nd.closed = false;
+  open_.clear();
+  incons_.clear();
+  for (std::uint32_t i : next) pushOpen(i);  // keys g + lambda h with the new lambda
+}
+
+void KinodynamicAStar::improveSolution(const ob::PlannerTerminationCondition& ptc) {
+  while (weight_ > 1.0) {
+    if (ptc() || stats_.expansions >= maxExpansions_) return;
+    weight_ = std::max(1.0, weight_ - anytimeStep_);
+    stats_.finalLambda = weight_;
+    rebuildOpen();
+    std::uint32_t node = kNoNode;
+    while (true) {
+      if (ptc() || stats_.expansions >= maxExpansions_) return;
+      if (!popOpen(node)) break;  // nothing left below the solution's cost at this lambda
+      const Node& nd = nodes_[node];
+      // The iteration is over when no open node can lead to a cheaper solution at this lambda.
+      if (nd.g + weight_ * nd.h >= nodes_[solution_].g) {
+        pushOpen(node);
+        break;
+      }
+      if (visit(node) && nodes_[node].g < nodes_[solution_].g) {
+        reportSolution(node);
+        OMPL_INFORM("%s: lambda %g: cost %g after %zu expansions", getName().c_str(), weight_, stats_.solutionCost,
+                    stats_.expansions);
+      }
+    }
+  }
+}
+
+}  // namespace kinonav
