@@ -1,0 +1,162 @@
+// The anytime (ARA*-style) iterations of Kinodynamic A*: the first solution is the one-shot
+// search's, the later ones are cheaper and valid, and the last one is the lambda = 1 optimum where
+// the search graph is exact (one lattice state per cell).
+
+#include "kinonav/planning/KinodynamicAStar.h"
+
+#include "KinodynamicTestSupport.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/util/Console.h>
+
+#include <array>
+#include <random>
+
+namespace kinonav::test {
+namespace {
+
+OccupancyGrid gridWithBlocks(double w, double h, const std::vector<std::array<double, 4>>& blocks) {
+  const double res = 0.05;
+  OccupancyGrid g(static_cast<int>(std::lround(w / res)), static_cast<int>(std::lround(h / res)), res);
+  for (const auto& b : blocks)
+    for (int cy = static_cast<int>(b[1] / res); cy < static_cast<int>(b[3] / res); ++cy)
+      for (int cx = static_cast<int>(b[0] / res); cx < static_cast<int>(b[2] / res); ++cx)
+        if (g.inside(cx, cy)) g.set(cx, cy, CellState::Occupied);
+  return g;
+}
+
+struct SolveRun {
+  ob::PlannerStatus status;
+  double cost = 0.0;
+  std::size_t expansions = 0;
+  std::vector<AnytimeSolution> solutions;
+};
+
+/// One solve of \p p with lambda, anytime and the cells of \p configure.
+template <typename Configure>
+SolveRun solveWith(Problem2D& p, double lambda, bool anytime, const Configure& configure, double seconds = 30.0) {
+  p.pdef->clearSolutionPaths();
+  KinodynamicAStar planner(p.si);
+  planner.setProblemDefinition(p.pdef);
+  planner.setCollisionResolution(p.map->resolution());
+  planner.setLambdaHeuristic(lambda);
+  planner.setAnytime(anytime);
+  planner.setMaxExpansions(2000000);
+  configure(planner);
+  planner.setup();
+  SolveRun r;
+  r.status = planner.solve(ob::timedPlannerTerminationCondition(seconds));
+  r.cost = planner.lastStatistics().solutionCost;
+  r.expansions = planner.lastStatistics().expansions;
+  r.solutions = planner.lastSolutions();
+  return r;
+}
+
+/// Every solution the problem definition holds is collision-free and within the limits.
+void expectEverySolutionValid(const Problem2D& p, std::size_t expected) {
+  const auto solutions = p.pdef->getSolutions();
+  ASSERT_EQ(solutions.size(), expected);
+  for (const auto& s : solutions) {
+    EXPECT_FALSE(s.approximate_);
+    const auto& path = *s.path_->as<oc::PathControl>();
+    const auto* checker = static_cast<const DiscValidityChecker*>(p.si->getStateValidityChecker().get());
+    expectPathFeasible(path, *p.si, p.limits, [checker](const double* x) { return checker->discClear(x[0], x[1]); });
+    EXPECT_TRUE(p.pdef->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
+  }
+}
+
+void expectStrictlyDecreasing(const std::vector<AnytimeSolution>& solutions) {
+  for (std::size_t k = 1; k < solutions.size(); ++k) {
+    EXPECT_LT(solutions[k].cost, solutions[k - 1].cost) << "solution " << k;
+    EXPECT_LE(solutions[k].lambda, solutions[k - 1].lambda);
+    EXPECT_GE(solutions[k].expansions, solutions[k - 1].expansions);
+  }
+}
+
+class KinodynamicAStarAnytimeTest : public ::testing::Test {
+protected:
+  void SetUp() override { ompl::msg::setLogLevel(std::getenv("KA_DEBUG") ? ompl::msg::LOG_DEBUG : ompl::msg::LOG_WARN); }
+};
+
+// Positions p0 + k tau^2 / 2 and velocities l tau (acceleration steps of 1, tau = 0.5): with cells
+// of exactly that size around the start, every cell holds one lattice state, so the search graph
+// does not depend on the order of arrivals and ARA* at lambda = 1 must end at the A* optimum.
+constexpr double kLatticeCell = 0.125;
+constexpr double kLatticeVelocityCell = 0.5;
+const auto latticeCells = [](KinodynamicAStar& planner) {
+  planner.setTau(0.5);
+  planner.setMu(1);
+  planner.setResolution(kLatticeCell);
+  planner.setVelocityResolution(kLatticeVelocityCell);
+};
+
+TEST_F(KinodynamicAStarAnytimeTest, OnAnExactLatticeTheLastSolutionIsTheLambdaOneOptimum) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> cellX(4, 58), cellY(4, 42);
+  const auto map = makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.3);
+  int compared = 0, improved = 0;
+  for (int query = 0; query < 12; ++query) {
+    Problem2D p = makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0);
+    const double sx = (cellX(rng) + 0.5) * kLatticeCell, sy = (cellY(rng) + 0.5) * kLatticeCell;
+    const double gx = (cellX(rng) + 0.5) * kLatticeCell, gy = (cellY(rng) + 0.5) * kLatticeCell;
+    const auto* checker = static_cast<const DiscValidityChecker*>(p.si->getStateValidityChecker().get());
+    if (!checker->clear(sx, sy) || !checker->clear(gx, gy) || std::hypot(gx - sx, gy - sy) < 2.0) continue;
+    setStartGoal(p, sx, sy, gx, gy, 0.1, 0.0, 0.0, 0.1);
+    const SolveRun optimum = solveWith(p, 1.0, false, latticeCells);
+    if (optimum.status != ob::PlannerStatus::EXACT_SOLUTION) continue;  // unreachable from the lattice
+    const SolveRun oneShot = solveWith(p, 3.0, false, latticeCells);
+    const SolveRun anytime = solveWith(p, 3.0, true, latticeCells);
+    ASSERT_EQ(anytime.status, ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_FALSE(anytime.solutions.empty());
+    // The first solution is the one-shot search's, found after as many expansions.
+    EXPECT_EQ(anytime.solutions.front().cost, oneShot.cost);
+    EXPECT_EQ(anytime.solutions.front().expansions, oneShot.expansions);
+    expectStrictlyDecreasing(anytime.solutions);
+    expectEverySolutionValid(p, anytime.solutions.size());
+    // The budget allowed every iteration: the last is the lambda = 1 optimum.
+    EXPECT_NEAR(anytime.cost, optimum.cost, 1e-9 * optimum.cost) << "query " << query;
+    EXPECT_EQ(anytime.solutions.back().cost, anytime.cost);
+    ++compared;
+    if (anytime.solutions.size() > 1) ++improved;
+  }
+  EXPECT_GE(compared, 5);
+  EXPECT_GE(improved, 3);  // lambda 3 is not already optimal on most of them
+}
+
+TEST_F(KinodynamicAStarAnytimeTest, WithTheDefaultCellsSolutionsImproveAndEndNearTheLambdaOneResult) {
+  // Default cells: a cell's node is the cheapest arrival found so far, not the first one closed,
+  // so the last solution can differ a little from the one-shot lambda = 1 search's (either way).
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> x(0.5, 7.5), y(0.5, 5.5);
+  const auto map = makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.6);
+  const auto defaults = [](KinodynamicAStar& planner) { planner.setMaxSpeed(1.0); };
+  int improved = 0, queries = 0;
+  double worst = 0.0;
+  while (queries < 8) {
+    Problem2D p = makeProblem2D(map, Limits{1.0, 1.0, 1.0}, 0.2, 1.0, 1.0);
+    const double sx = x(rng), sy = y(rng), gx = x(rng), gy = y(rng);
+    const auto* checker = static_cast<const DiscValidityChecker*>(p.si->getStateValidityChecker().get());
+    if (!checker->clear(sx, sy) || !checker->clear(gx, gy) || std::hypot(gx - sx, gy - sy) < 3.0) continue;
+    ++queries;
+    setStartGoal(p, sx, sy, gx, gy);
+    const SolveRun oneShot = solveWith(p, 2.0, false, defaults);
+    const SolveRun optimum = solveWith(p, 1.0, false, defaults);
+    const SolveRun anytime = solveWith(p, 2.0, true, defaults);
+    ASSERT_EQ(anytime.status, ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(optimum.status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(anytime.solutions.front().cost, oneShot.cost);
+    EXPECT_EQ(anytime.solutions.front().expansions, oneShot.expansions);
+    expectStrictlyDecreasing(anytime.solutions);
+    expectEverySolutionValid(p, anytime.solutions.size());
+    if (anytime.solutions.size() > 1) ++improved;
+    const double gap = std::fabs(anytime.cost - optimum.cost) / optimum.cost;
+    worst = std::max(worst, gap);
+    EXPECT_LT(gap, 0.02) << "one-shot lambda 2: " << oneShot.cost << ", lambda 1: " << optimum.cost
+                         << ", anytime last: " << anytime.cost;
+  }
+  EXPECT_GE(improved, 4);
+  RecordProperty("worst_gap_to_lambda_1", std::to_string(worst));
+}
+
+}  // namespace
+}  // namespace kinonav::test
