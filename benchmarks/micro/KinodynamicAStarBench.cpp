@@ -24,6 +24,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <limits>
 #include <cstdlib>
 #include <chrono>
 #include <cstdio>
@@ -261,6 +262,111 @@ BENCHMARK(BM_KinodynamicAStarMaps)
     ->ArgNames({"map", "lambda_x10"})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
+
+// ---- Anytime (isotropic, lambda 2 -> 1): first solution and cost over CPU time against the
+// lambda = 1 optimum (one-shot, max_expansions 3 M, 30 s CPU). Both budgets are this thread's CPU
+// time, so that a loaded machine does not cut the searches short. KA_PAIRS=N uses the first N pairs per map
+// (default 10); KA_VERBOSE=1 prints each query's solutions (CPU ms, cost). ----
+
+void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const MapFixture* f = mapFixture(static_cast<int>(state.range(0)));
+  if (f == nullptr) {
+    state.SkipWithError("../shared/maps not found");
+    return;
+  }
+  const std::size_t pairCount = std::min<std::size_t>(
+      f->pairs.size(), std::getenv("KA_PAIRS") != nullptr ? std::strtoul(std::getenv("KA_PAIRS"), nullptr, 10) : 10);
+  const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, {});
+  const bool verbose = std::getenv("KA_VERBOSE") != nullptr;
+  const double checkpoints[] = {100.0, 250.0, 1000.0};  // CPU ms
+  std::vector<double> first, ratio[3], within3[3];
+  int solved = 0, optimumFound = 0;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < pairCount; ++k) {
+      const auto& p = f->pairs[k];
+      setup.setStartAndGoal(p[0], p[1], 0.0, 0.0, p[2], p[3]);
+      const auto pdef = setup.simple->getProblemDefinition();
+      // The reference: lambda = 1 from scratch with the expansion limit raised.
+      auto reference = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
+      setup.configure(*reference);
+      reference->setLambdaHeuristic(1.0);
+      reference->setMaxExpansions(3000000);
+      reference->setProblemDefinition(pdef);
+      pdef->clearSolutionPaths();
+      const double r0 = threadCpuMs();
+      const bool refSolved =
+          reference->solve(ompl::base::PlannerTerminationCondition([&] { return threadCpuMs() - r0 > 30000.0; })) ==
+          ompl::base::PlannerStatus::EXACT_SOLUTION;
+      const double optimum = reference->lastStatistics().solutionCost;
+      const std::size_t refExpansions = reference->lastStatistics().expansions;
+      reference.reset();
+      // Anytime from the default lambda, 1 s CPU; each solution stamped with this thread's CPU time.
+      auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
+      setup.configure(*planner);
+      planner->setAnytime(true);
+      planner->setMaxExpansions(3000000);
+      planner->setProblemDefinition(pdef);
+      pdef->clearSolutionPaths();
+      std::vector<std::pair<double, double>> stamps;  // CPU ms, cost
+      const double c0 = threadCpuMs();
+      pdef->setIntermediateSolutionCallback(
+          [&](const ompl::base::Planner*, const std::vector<const ompl::base::State*>&, const ompl::base::Cost cost) {
+            stamps.emplace_back(threadCpuMs() - c0, cost.value());
+          });
+      const auto status =
+          planner->solve(ompl::base::PlannerTerminationCondition([&] { return threadCpuMs() - c0 > 1000.0; }));
+      pdef->setIntermediateSolutionCallback(nullptr);
+      if (status == ompl::base::PlannerStatus::EXACT_SOLUTION && !stamps.empty()) {
+        ++solved;
+        first.push_back(stamps.front().first);
+      } else {
+        first.push_back(std::numeric_limits<double>::infinity());
+      }
+      if (refSolved) ++optimumFound;
+      for (int c = 0; c < 3; ++c) {
+        double best = std::numeric_limits<double>::infinity();
+        for (const auto& [ms, cost] : stamps)
+          if (ms <= checkpoints[c]) best = std::min(best, cost);
+        if (refSolved) {
+          ratio[c].push_back(best / optimum);
+          within3[c].push_back(best <= 1.03 * optimum ? 1.0 : 0.0);
+        }
+      }
+      if (verbose) {
+        std::fprintf(stderr, "%s pair %zu: optimum %.3f (%s, %zu expansions); anytime %zu expansions, final lambda %.2f:",
+                     f->name.c_str(), k, optimum, refSolved ? "exact" : "not exact", refExpansions,
+                     planner->lastStatistics().expansions, planner->lastStatistics().finalLambda);
+        for (const auto& [ms, cost] : stamps) std::fprintf(stderr, " %.1f ms %.3f;", ms, cost);
+        std::fprintf(stderr, "\n");
+      }
+    }
+  }
+  auto quantile = [](std::vector<double> v, double q) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    const double pos = q * (v.size() - 1);
+    const std::size_t i = static_cast<std::size_t>(pos);
+    return i + 1 < v.size() ? v[i] + (pos - i) * (v[i + 1] - v[i]) : v[i];
+  };
+  auto mean = [](const std::vector<double>& v) {
+    double s = 0.0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / v.size();
+  };
+  state.counters["pairs"] = static_cast<double>(pairCount);
+  state.counters["success_%"] = 100.0 * solved / std::max<std::size_t>(1, pairCount);
+  state.counters["optimum_found"] = optimumFound;
+  state.counters["first_cpu_median_ms"] = quantile(first, 0.5);
+  state.counters["first_cpu_p95_ms"] = quantile(first, 0.95);
+  state.counters["ratio_0.1s_median"] = quantile(ratio[0], 0.5);
+  state.counters["ratio_0.25s_median"] = quantile(ratio[1], 0.5);
+  state.counters["ratio_1s_median"] = quantile(ratio[2], 0.5);
+  state.counters["within3%_0.25s_%"] = 100.0 * mean(within3[1]);
+  state.counters["within3%_1s_%"] = 100.0 * mean(within3[2]);
+  state.SetLabel(f->name + " anytime lambda 2 -> 1");
+}
+BENCHMARK(BM_KinodynamicAStarAnytimeMaps)->DenseRange(0, 2)->ArgName("map")->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // ---- One expansion's primitives (closed form, soft cost, validity) on willow, mid-corridor. ----
 

@@ -36,7 +36,7 @@ void KinodynamicAStar::reportSolution(std::uint32_t node) {
   // replaces the earlier ones.
   if (objective_ == nullptr && solutions_.size() > 1) pdef_->clearSolutionPaths();
   buildSolution(node, false, 0.0);
-  if (const auto& callback = pdef_->getIntermediateSolutionCallback(); callback && solutions_.size() > 1) {
+  if (const auto& callback = pdef_->getIntermediateSolutionCallback(); callback) {
     std::vector<const ob::State*> states;
     for (std::uint32_t i = node; i != kNoNode; i = nodes_[i].parent) {
       auto* s = si_->allocState();

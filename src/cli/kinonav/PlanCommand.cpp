@@ -67,7 +67,7 @@ int run(const std::vector<std::string>& args) {
   CommandLine cl(
       "plan",
       "kinonav plan [--map YAML] [--robot YAML] --start X,Y[,YAW[,VX,VY]] --goal X,Y[,YAW] [--planner NAME]\n"
-      "             [--model omni|isotropic] [--space plane|se2] [--time-limit S]\n"
+      "             [--model omni|isotropic] [--space plane|se2] [--time-limit S] [--anytime]\n"
       "             [--optimize teb [--teb-model omni|diff] [--via X,Y[,YAW[,DWELL]]]...]\n"
       "             [--out DIR] [--json]",
       "Plans a trajectory from start to goal (at rest) with Kinodynamic A* (paper §III): constant-\n"
@@ -98,6 +98,9 @@ int run(const std::vector<std::string>& args) {
        {"space", "NAME", "geometric planners: plane (default: the centre on the costmap) or se2 (the footprint at each pose)"},
        {"param", "KEY=VALUE", "planner parameter, e.g. lambda_heuristic=1.5 (repeatable)", true},
        {"time-limit", "S", "planning time limit [s] (default 5)"},
+       {"anytime", "",
+        "kinodynamic_astar: improve the first solution until the time limit (planner parameter anytime=1: lambda "
+        "lowered step by step down to 1, reusing the search)"},
        {"goal-tolerance", "M", "goal position tolerance [m] (default 0.1)"},
        {"rho", "R", "time weight rho of eq. 5 (default 1)"},
        {"rho-c", "R", "soft collision weight rho_c of eq. 13 (default 5)"},
@@ -129,6 +132,11 @@ int run(const std::vector<std::string>& args) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0) cl.fail("option '--param': expected KEY=VALUE, got '" + kv + "'");
     plannerParams[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  if (cl.has("anytime")) {
+    if (plannerName != kDefaultPlanner)
+      cl.fail("option '--anytime' is for kinodynamic_astar; '" + plannerName + "' does not have it");
+    plannerParams["anytime"] = "1";
   }
   const double timeLimit = cl.positiveNumber("time-limit", 5.0);
   const double goalTolerance = cl.positiveNumber("goal-tolerance", 0.1);
