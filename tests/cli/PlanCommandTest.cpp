@@ -102,6 +102,25 @@ TEST(PlanCommandTest, JsonGoesToStdout) {
   EXPECT_FALSE(j.contains("reason"));
 }
 
+TEST(PlanCommandTest, AnytimeImprovesOnTheOneShotPlan) {
+  test::TempDir dir("cli-plan-anytime");
+  const std::string map = roomMap(dir);
+  const std::string base = "plan --map " + map + " --robot " + robotFile() +
+                           " --start 1,1 --goal 3,6.5 --model isotropic --json --time-limit 1";
+  const test::ProgramResult once = test::runKinonav(base);
+  const test::ProgramResult anytime = test::runKinonav(base + " --anytime --param max_expansions=300000");
+  ASSERT_EQ(once.exitCode, 0) << once.err;
+  ASSERT_EQ(anytime.exitCode, 0) << anytime.err;
+  const auto a = nlohmann::json::parse(anytime.out), o = nlohmann::json::parse(once.out);
+  EXPECT_EQ(a["status"], "exact");
+  EXPECT_LE(a["cost"].get<double>(), o["cost"].get<double>() + 1e-9);
+  EXPECT_GE(a["expansions"].get<double>(), o["expansions"].get<double>());
+  // Only Kinodynamic A* has it.
+  const test::ProgramResult bad = test::runKinonav(base + " --anytime --planner sst");
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("--anytime"), std::string::npos) << bad.err;
+}
+
 TEST(PlanCommandTest, MovingStartWithYaw) {
   test::TempDir dir("cli-plan-moving");
   const std::string map = roomMap(dir);
