@@ -5,6 +5,10 @@
 #include "kinonav/planning/KinodynamicAStar.h"
 
 #include "KinodynamicTestSupport.h"
+#include "TestSupport.h"
+#include "kinonav/planning/ControlSetup.h"
+#include "kinonav/planning/TrajectoryConversion.h"
+#include "kinonav/robot/RobotModel.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
@@ -156,6 +160,64 @@ TEST_F(KinodynamicAStarAnytimeTest, WithTheDefaultCellsSolutionsImproveAndEndNea
   }
   EXPECT_GE(improved, 4);
   RecordProperty("worst_gap_to_lambda_1", std::to_string(worst));
+}
+
+TEST_F(KinodynamicAStarAnytimeTest, TheOmniModelImprovesToo) {
+  // The omni problem as kinonav plan builds it (body-frame limits of jueying_mini), lambda 3 -> 1.
+  const RobotModel robot = RobotModel::fromYaml(sourcePath("robots/jueying_mini.yaml"));
+  const auto map = std::make_shared<Costmap>(
+      gridWithBlocks(12.0, 8.0, {{{4.0, 0.0, 4.5, 5.0}}, {{7.5, 3.0, 8.0, 8.0}}}), robot, CostmapParams{});
+  ControlSetupParams params;
+  params.model = PlanningModel::Omni;
+  const ControlSetup setup = makeControlSetup(map, robot, params);
+  ControlQuery q;
+  q.start_x = 1.5, q.start_y = 1.5, q.start_yaw = 0.0;
+  q.goal_x = 10.5, q.goal_y = 6.5, q.goal_yaw = M_PI / 2;
+  setup.setQuery(q);
+  const auto pdef = setup.simple->getProblemDefinition();
+  std::vector<double> costs;
+  std::size_t firstExpansions[2] = {0, 0};
+  for (bool anytime : {false, true}) {
+    auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
+    setup.configure(*planner);
+    planner->setAnytime(anytime);
+    planner->setMaxExpansions(400000);
+    planner->setProblemDefinition(pdef);
+    pdef->clearSolutionPaths();
+    ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(20.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_TRUE(planner->omniModel());
+    const auto& solutions = planner->lastSolutions();
+    ASSERT_FALSE(solutions.empty());
+    firstExpansions[anytime] = solutions.front().expansions;
+    costs.push_back(solutions.front().cost);
+    if (!anytime) continue;
+    ASSERT_GE(solutions.size(), 2u);
+    expectStrictlyDecreasing(solutions);
+    // Every reported path ends in the goal, and its trajectory every 0.05 s is valid for the
+    // problem's checker and within the body-frame limits (1 %).
+    ASSERT_EQ(pdef->getSolutions().size(), solutions.size());
+    const auto si = setup.simple->getSpaceInformation();
+    ob::ScopedState<> state(si);
+    for (const auto& s : pdef->getSolutions()) {
+      const auto& path = *s.path_->as<oc::PathControl>();
+      EXPECT_TRUE(pdef->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
+      const Trajectory t = toTrajectory(path, 0.05);
+      for (const TrajectorySample& q : t.samples()) {
+        // The checker at rest: the planner owns the velocity limits (checked below, as in the omni tests).
+        const double values[6] = {q.x, q.y, q.yaw, 0.0, 0.0, 0.0};
+        for (int i = 0; i < 6; ++i) state[i] = values[i];
+        ASSERT_TRUE(si->isValid(state.get())) << "t " << q.t << " at " << q.x << ", " << q.y;
+        const double bx = std::cos(q.yaw) * q.vx + std::sin(q.yaw) * q.vy;
+        const double by = -std::sin(q.yaw) * q.vx + std::cos(q.yaw) * q.vy;
+        ASSERT_LE(bx, 1.01 * robot.max_vel_x) << "t " << q.t;
+        ASSERT_LE(-bx, 1.01 * robot.max_vel_x_backwards + 1e-6) << "t " << q.t;
+        ASSERT_LE(std::fabs(by), 1.01 * robot.max_vel_y) << "t " << q.t;
+        ASSERT_LE(std::fabs(q.wz), 1.01 * robot.max_vel_theta) << "t " << q.t;
+      }
+    }
+  }
+  EXPECT_EQ(costs[0], costs[1]);  // the first anytime solution is the one-shot's
+  EXPECT_EQ(firstExpansions[0], firstExpansions[1]);
 }
 
 }  // namespace
