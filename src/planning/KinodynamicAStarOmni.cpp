@@ -147,7 +147,7 @@ bool KinodynamicAStar::omniCellKey(const double* x, std::uint64_t& key) const {
 double KinodynamicAStar::omniHeuristic(const double* x, double tGeo, double timeAndSoft) {
   double best = std::numeric_limits<double>::infinity();
   for (const OmniTarget& t : omniTargets_) best = std::min(best, omniHeuristic_->lowerBound(x, t, tGeo));
-  return lambda_ * std::max(best, timeAndSoft);
+  return std::max(best, timeAndSoft);
 }
 
 const OmniFrame& KinodynamicAStar::omniFrameOf(const double* x) {
@@ -227,7 +227,8 @@ void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, d
   }
   const std::uint32_t existing = cells_.find(key);
   const double effortTime = OmniMotion::effort(from, f, u, duration) + effRho_ * duration;
-  if (existing != kNone_ && (nodes_[existing].closed || g0 + effortTime >= nodes_[existing].g)) return;
+  if (existing != kNone_ && ((nodes_[existing].closed && !anytime_) || g0 + effortTime >= nodes_[existing].g))
+    return;
   double cost = 0.0;
   if (!omniCheckIntegrated(from, u, duration, end, effortTime, cost)) return;
   admitPrimitive(parent, u, duration, end, g0 + cost, key, existing);
@@ -296,10 +297,8 @@ void KinodynamicAStar::omniTryShot(std::uint32_t node) {
   std::copy(stateOf(node), stateOf(node) + 6, from);
   const OmniShot shot(*omni_);
   const double piece = wholeSteps(0.25 * effTau_);
-  // A node whose lower bound (h / lambda) already reaches the best shot's cost cannot improve it.
-  if (bestShotEnd_ != kNone_ && lambda_ > 0.0 &&
-      nodes_[node].g + nodes_[node].h / lambda_ >= nodes_[bestShotEnd_].g)
-    return;
+  // A node whose lower bound (g + h, h unweighted) already reaches the best shot's cost cannot improve it.
+  if (bestShotEnd_ != kNone_ && nodes_[node].g + nodes_[node].h >= nodes_[bestShotEnd_].g) return;
   bool seen = false;
   for (const OmniTarget& t : omniTargets_) {
     const double distance = std::hypot(t.x - from[0], t.y - from[1]);
