@@ -59,9 +59,9 @@ Trajectory TebLocalPlanner::retimedBand(const TrajectorySample& start, bool ends
   std::vector<double> dwells(band.segmentCount(), 0.0);
   for (std::size_t i = 0; i < band.segmentCount(); ++i)
     if (band.isDwell(i)) dwells[i] = band.dt(i);  // a dwell's time is the task's, not the limits'
-  // The measured start velocity in the first pose's frame (the robot's own heading).
-  const double c = std::cos(poses.front()[2]), sn = std::sin(poses.front()[2]);
-  const BodyVelocity startVelocity{c * start.vx + sn * start.vy, -sn * start.vx + c * start.vy, start.wz};
+  // The band's start velocity in the first pose's frame (the robot's own heading): the measured
+  // one with the small mismatch the tracker absorbs taken out (absorbStartMismatch, TebOptimizer::startVelocity).
+  const BodyVelocity startVelocity = teb_->startVelocity();
   const std::optional<BodyVelocity> goal = endsAtRest ? std::optional<BodyVelocity>(BodyVelocity{}) : std::nullopt;
   // The band's own poses (not a finer subdivision): its accelerations are measured between
   // consecutive segments (eq. 23, velocities at mid-times), as the profile handed on moves.

@@ -293,4 +293,18 @@ int slowDownToLimits(TimedElasticBand& band, const BandLimits& limits, const Bod
   return stretched;
 }
 
+BodyVelocity absorbStartMismatch(const BodyVelocity& measured, const TimedElasticBand& band, const BandLimits& limits,
+                                 double tolerance) {
+  if (!(tolerance > 0.0) || band.segmentCount() == 0 || band.isDwell(0) || !(band.dt(0) > 0.0)) return measured;
+  const Vec3 d = bodyDisplacement(band.pose(0), band.pose(1));
+  const Vec3 acc{limits.acc_lim_x, limits.acc_lim_y, limits.acc_lim_theta};
+  Vec3 v{measured.vx, measured.vy, measured.wz};
+  for (int k = 0; k < 3; ++k) {
+    if (!(acc[k] > 0.0)) continue;
+    const double slack = std::sqrt(2.0 * acc[k] * tolerance);  // dv^2 / (2 a) <= tolerance
+    v[k] += std::clamp(d[k] / band.dt(0) - v[k], -slack, slack);
+  }
+  return {v[0], v[1], v[2]};
+}
+
 }  // namespace kinonav

@@ -294,6 +294,9 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
   };
   // The start to compare the result with: the seed at the optimizer's own discretisation.
   resize();
+  // A measured start velocity: the mismatch the tracker absorbs is taken out against the seed's
+  // first segment.
+  if (absorbStart_) startVelocity_ = absorbStartMismatch(startVelocity_, band_, limits_, kStartTrackingTolerance);
   TimedElasticBand feasibleStart = band_;
   // One round: resize, rebuild the problem with this round's weights, a few LM iterations.
   auto solveRound = [&](int round) {
@@ -435,6 +438,11 @@ double TebOptimizer::mergeLengthFor(const TrajectorySample& robot, double offset
 
 Trajectory TebOptimizer::replan(const Trajectory& globalPlan, const TrajectorySample& robotState, const TebTask& task) {
   if (globalPlan.empty()) throw InputError("global plan", "", "the plan has no samples");
+  struct AbsorbStart {  // only while this replan runs: optimize() takes its start velocity as given
+    bool& flag;
+    explicit AbsorbStart(bool& f) : flag(f) { flag = true; }
+    ~AbsorbStart() { flag = false; }
+  } absorb(absorbStart_);
   const TrajectorySample& goal = globalPlan.back();
   lastWarm_ = false;
   if (!band_.empty() && band_.poseCount() >= 2 && sameViaPoints(task.via_points, task_.via_points) &&

@@ -6,8 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <numeric>
+#include <random>
 
 namespace kinonav::test {
 namespace {
@@ -120,6 +123,66 @@ TEST(BandTiming, SlowDownToLimitsOnlyStretchesAndThenMeetsEveryLimit) {
     r.limits = checkLimits(BandProfile(band, start, goal), robot, TebModel::Omni);
     EXPECT_LE(r.worstRelativeExcess(), 1e-6) << r.summary();
   }
+}
+
+
+TimedElasticBand timedLine(const std::vector<TimedElasticBand::Pose>& poses, double dt) {
+  TimedElasticBand band;
+  band.start(poses.front());
+  for (std::size_t i = 1; i < poses.size(); ++i) band.append(poses[i], dt);
+  return band;
+}
+
+TEST(BandTiming, AbsorbStartMismatchMovesEachAxisByAtMostItsSlack) {
+  const BandLimits l = miniLimits();
+  const double tolerance = 0.02;
+  const double acc[3] = {l.acc_lim_x, l.acc_lim_y, l.acc_lim_theta};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int q = 0; q < 500; ++q) {
+    const TimedElasticBand::Pose a{u(rng), u(rng), 3.0 * u(rng)};
+    const TimedElasticBand::Pose b{a[0] + 0.3 * u(rng), a[1] + 0.3 * u(rng), a[2] + 0.3 * u(rng)};
+    const double dt = 0.1 + 0.5 * (u(rng) + 1.0);
+    const TimedElasticBand band = timedLine({a, b}, dt);
+    const BodyVelocity measured{u(rng), 0.3 * u(rng), u(rng)};
+    // The first segment's velocity in its mean-heading frame, computed here from the poses.
+    const double mid = 0.5 * (a[2] + b[2]);
+    const double segment[3] = {(std::cos(mid) * (b[0] - a[0]) + std::sin(mid) * (b[1] - a[1])) / dt,
+                               (-std::sin(mid) * (b[0] - a[0]) + std::cos(mid) * (b[1] - a[1])) / dt, (b[2] - a[2]) / dt};
+    const BodyVelocity got = absorbStartMismatch(measured, band, l, tolerance);
+    const double before[3] = {measured.vx, measured.vy, measured.wz}, after[3] = {got.vx, got.vy, got.wz};
+    for (int k = 0; k < 3; ++k) {
+      const double slack = std::sqrt(2.0 * acc[k] * tolerance);
+      const double gap = segment[k] - before[k];
+      // Towards the segment, never past it, by at most the slack: exactly onto it when within.
+      EXPECT_LE(std::fabs(after[k] - before[k]), slack + 1e-12) << q << " axis " << k;
+      EXPECT_NEAR(after[k], before[k] + std::clamp(gap, -slack, slack), 1e-12) << q << " axis " << k;
+      // The drift while the robot catches up, dv^2 / (2 a), is within the tolerance for what was absorbed.
+      EXPECT_LE(std::pow(after[k] - before[k], 2) / (2.0 * acc[k]), tolerance + 1e-12);
+    }
+    const BodyVelocity same = absorbStartMismatch(measured, band, l, 0.0);
+    EXPECT_EQ(same.vx, measured.vx);
+    EXPECT_EQ(same.vy, measured.vy);
+    EXPECT_EQ(same.wz, measured.wz);
+  }
+}
+
+TEST(BandTiming, AMeasuredYawRateNoLongerBrakesARobotWalkingStraight) {
+  // Walking 0.7 m/s along a straight band of constant heading, with a yaw rate of -0.1 rad/s
+  // measured (a tracker's correction): taken as it is, the start boundary of eq. 23 allows the yaw
+  // rate to change by acc_lim_theta * dT / 2 only, so the first interval stretches until the forward
+  // speed may drop as well - the band brakes. Absorbed, the band keeps walking.
+  const BandLimits l = miniLimits();
+  const TimedElasticBand straight = timedLine(line(1.0, 0.0, 0.0, 20), 0.05 / 0.7);
+  const BodyVelocity measured{0.7, 0.0, -0.1};
+  TimedElasticBand raw = straight;
+  slowDownToLimits(raw, l, measured, BodyVelocity{}, true);
+  EXPECT_GT(raw.dt(0), 1.0);  // 5 cm in over a second: the robot brakes
+  TimedElasticBand absorbed = straight;
+  const BodyVelocity start = absorbStartMismatch(measured, straight, l, 0.02);
+  EXPECT_NEAR(start.wz, 0.0, 1e-12);  // 0.1 rad/s is absorbed: 0.1^2 / (2 * 0.52) = 0.01 rad of drift
+  slowDownToLimits(absorbed, l, start, BodyVelocity{}, true);
+  for (std::size_t i = 0; i < absorbed.segmentCount(); ++i) EXPECT_NEAR(absorbed.dt(i), straight.dt(i), 1e-9) << i;
 }
 
 }  // namespace

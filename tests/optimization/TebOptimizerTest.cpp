@@ -255,6 +255,37 @@ TEST(TebOptimizer, WarmStartPrunesThePassedPart) {
   EXPECT_NEAR(teb.band().pose(teb.band().poseCount() - 1)[1], 4.0, 1e-9);
 }
 
+// A fresh band (cold replan) for a robot walking along the plan with a small measured yaw rate and
+// heading error (a tracker's corrections): the band must walk on, not brake. (The start boundary of
+// eq. 23 let the yaw rate change by only acc_lim_theta * dT / 2 over the first short segment, and
+// candidates that first turned on the spot looked fast to a timing that projects the start velocity
+// on the first segment: measured in the loop, bands whose first second moved 0.1 m for a robot
+// walking 0.7 m/s.)
+TEST(TebOptimizer, AFreshBandKeepsAWalkingRobotWalking) {
+  const RobotModel robot = jueyingMini();
+  const Trajectory plan = timeFeasibly(straightPoses(0, 0, 12, 0, 0), robot);
+  for (const double yawError : {0.0, 0.02, -0.04}) {
+    for (const double yawRate : {-0.12, 0.0, 0.08}) {
+      TebOptimizer teb(robot);
+      // Cruising along the plan (3 m in, 0.72 m/s; the plan's own samples carry no velocity).
+      TrajectorySample state = plan.sampleAt(plan.startTime() + 5.0);
+      ASSERT_GT(state.x, 2.0);
+      ASSERT_LT(state.x, 6.0);
+      state.vx = 0.72;
+      state.vy = 0.0;
+      state.yaw += yawError;
+      state.wz = yawRate;
+      const Trajectory band = teb.replan(plan, state);
+      SCOPED_TRACE(teb.report().summary());
+      EXPECT_FALSE(teb.lastReplanWasWarm());
+      const Trajectory dense = band.resampled(0.05);
+      const TrajectorySample later = dense.sampleAt(state.t + 1.0);
+      // Braking at acc_lim_x to rest would cover at most v^2 / (2 a) = 0.28 m in that second.
+      EXPECT_GT(later.x - state.x, 0.6) << "yaw error " << yawError << ", yaw rate " << yawRate;
+    }
+  }
+}
+
 // Warm start from a robot cruising along the band, at many points between its poses: the kept band
 // must go on at about the robot's speed. (The segment the robot stands on keeps only the remaining
 // part of its interval; with its whole interval that segment's velocity fell with the robot's

@@ -48,4 +48,15 @@ namespace kinonav {
 int slowDownToLimits(TimedElasticBand& band, const BandLimits& limits, const BodyVelocity& start, const BodyVelocity& goal,
                      bool goalFree = false);
 
+/// A measured start velocity as a band's boundary velocity: \p measured (body frame) moved towards
+/// the velocity of \p band's first segment (mean-heading frame, as eq. 22 is coded) by at most
+/// sqrt(2 a_k \p tolerance) on each axis k with acceleration limit a_k. A robot that differs from the
+/// band by dv on an axis matches it within dv / a seconds and drifts dv^2 / (2 a) from it meanwhile:
+/// within \p tolerance [m, rad] the tracker absorbs that. Without it a yaw rate of 0.1 rad/s measured
+/// on a robot walking straight along a band of constant heading stretches the first interval past
+/// a second (the discrete eq. 23 lets the yaw rate change by only acc_lim_theta * dT / 2 there, and
+/// a long dT then lets the forward speed drop): the robot brakes for the band.
+BodyVelocity absorbStartMismatch(const BodyVelocity& measured, const TimedElasticBand& band, const BandLimits& limits,
+                                 double tolerance);
+
 }  // namespace kinonav

@@ -84,6 +84,14 @@ public:
   Trajectory replan(const Trajectory& globalPlan, const TrajectorySample& robotState, const TebTask& task = {});
   /// Whether the last replan() kept the previous band.
   bool lastReplanWasWarm() const { return lastWarm_; }
+  /// The last run's start velocity (body frame of the start pose): the given one, or after a
+  /// replan() the measured one with the mismatch the tracker absorbs taken out
+  /// (absorbStartMismatch, kStartTrackingTolerance).
+  const BodyVelocity& startVelocity() const { return startVelocity_; }
+
+  /// Position / heading error [m, rad] the tracker may absorb at a replanned band's start
+  /// (absorbStartMismatch): replan() starts from a measured velocity.
+  static constexpr double kStartTrackingTolerance = 0.02;
 
   const TebReport& report() const { return report_; }
   const TimedElasticBand& band() const { return band_; }
@@ -137,6 +145,7 @@ private:
   double startTime_ = 0.0;
   TebTask task_;
   bool lastWarm_ = false;
+  bool absorbStart_ = false;  // set by replan(): the start velocity is a measurement
   TebReport report_;
 };
 
