@@ -23,10 +23,15 @@ set(KINONAV_FUZZ_SEED 1 CACHE STRING "libFuzzer -seed for the fuzz tests (0 = ra
 # Two CTest entries per target. <name> (label 'fuzz', in the default suite) runs a fixed number of
 # executions with the fixed seed, so every machine does exactly the same work and a pass or a
 # failure does not depend on the machine's speed or load. <name>_long (labels 'fuzz;long', not in
-# `make test`) runs for KINONAV_FUZZ_LONG_SECONDS of wall time, to find new inputs.
+# `make test`) runs for KINONAV_FUZZ_LONG_SECONDS of wall time, to find new inputs; <name>_million
+# (labels 'fuzz;long') runs KINONAV_FUZZ_MILLION_RUNS executions.
 set(KINONAV_FUZZ_RUNS 10000 CACHE STRING "Executions of each file-parser fuzz test in the default suite")
 set(KINONAV_FUZZ_RUNS_PACKETS 200000 CACHE STRING "Executions of the packet-parser fuzz test in the default suite")
 set(KINONAV_FUZZ_LONG_SECONDS 600 CACHE STRING "Seconds each 'long' fuzz test runs")
+# <name>_million (labels 'fuzz;long'): the recorded long run of docs/reliability.md, a fixed number
+# of executions (10^6) with the fixed seed; it grows the build tree's corpus, which
+# tests/fuzz/merge_corpus.sh minimises into the committed one.
+set(KINONAV_FUZZ_MILLION_RUNS 1000000 CACHE STRING "Executions of each '<target>_million' fuzz test")
 function(kinonav_add_fuzz_runs name bin dirs_fixture runs)
   set(env "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
   add_test(NAME ${name} COMMAND "${bin}" -seed=${KINONAV_FUZZ_SEED} -runs=${runs} -print_final_stats=1 ${ARGN})
@@ -34,6 +39,10 @@ function(kinonav_add_fuzz_runs name bin dirs_fixture runs)
   add_test(NAME ${name}_long
            COMMAND "${bin}" -seed=${KINONAV_FUZZ_SEED} -max_total_time=${KINONAV_FUZZ_LONG_SECONDS} -print_final_stats=1 ${ARGN})
   set_tests_properties(${name}_long PROPERTIES LABELS "fuzz;long" TIMEOUT 0 FIXTURES_REQUIRED ${dirs_fixture}
+                       ENVIRONMENT "${env}")
+  add_test(NAME ${name}_million
+           COMMAND "${bin}" -seed=${KINONAV_FUZZ_SEED} -runs=${KINONAV_FUZZ_MILLION_RUNS} -print_final_stats=1 ${ARGN})
+  set_tests_properties(${name}_million PROPERTIES LABELS "fuzz;long" TIMEOUT 0 FIXTURES_REQUIRED ${dirs_fixture}
                        ENVIRONMENT "${env}")
 endfunction()
 
