@@ -217,16 +217,35 @@ def outcome(run):
     return "timeout" if run["timeout"] else "stopped"
 
 
-def soakOne(kinonav, seed, outRoot, sizeMin, sizeMax):
+def soakOne(kinonav, seed, outRoot, sizeMin, sizeMax, reuse=False):
     worldDir = os.path.join(outRoot, "worlds", f"soak_{seed}")
-    scenario = makeWorld(kinonav, seed, worldDir, sizeMin, sizeMax)
     runDir = os.path.join(worldDir, "run")
-    cmd = [kinonav, "simulate", os.path.join(worldDir, "scenario.yaml"), "--out", runDir, "--frame-period", "0",
-           "--no-html"]
+    scenarioPath = os.path.join(worldDir, "scenario.yaml")
+    # --reuse keeps a finished run of an unchanged world (the world is a function of seed and options)
+    previous = None
+    if reuse and os.path.exists(os.path.join(runDir, "run.json")):
+        with open(scenarioPath) as f:
+            previous = f.read()
+    scenario = makeWorld(kinonav, seed, worldDir, sizeMin, sizeMax)
+    cmd = [kinonav, "simulate", scenarioPath, "--out", runDir, "--frame-period", "0", "--no-html"]
     wall = time.time()
-    done = subprocess.run(cmd, capture_output=True, text=True)
-    if done.returncode not in (0, 3):
-        raise RuntimeError(f"{' '.join(cmd)} failed ({done.returncode}):\n{done.stderr}")
+    costPath = os.path.join(runDir, "soak_cost.json")
+    with open(scenarioPath) as f:
+        unchanged = previous is not None and f.read() == previous and os.path.exists(costPath)
+    if not unchanged:
+        os.makedirs(runDir, exist_ok=True)
+        logPath = os.path.join(runDir, "simulate.log")
+        with open(logPath, "w") as log:
+            child = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+            _, status, usage = os.wait4(child.pid, 0)
+        code = os.waitstatus_to_exitcode(status)
+        if code not in (0, 3):
+            with open(logPath) as log:
+                raise RuntimeError(f"{' '.join(cmd)} failed ({code}):\n{log.read()}")
+        with open(costPath, "w") as f:
+            json.dump({"cpu_s": usage.ru_utime + usage.ru_stime, "wall_s": time.time() - wall}, f)
+    with open(costPath) as f:
+        cost = json.load(f)
     with open(os.path.join(runDir, "run.json")) as f:
         run = json.load(f)
     result = {"seed": seed, "outcome": outcome(run), "arrived": bool(run["arrived"]),
@@ -234,7 +253,7 @@ def soakOne(kinonav, seed, outRoot, sizeMin, sizeMax):
               "min_clearance_m": run["min_clearance_m"], "replans": run["replans"], "evasions": run["evasions"],
               "planner_failures": run["planner_failures"], "error": run.get("error", ""),
               "boxes": len(scenario["world"]["add"]), "walkers": len(scenario["moving_obstacles"]),
-              "wall_s": time.time() - wall, "dir": worldDir}
+              "wall_s": cost["wall_s"], "cpu_s": cost["cpu_s"], "dir": worldDir}
     if result["outcome"] != "success":
         failDir = os.path.join(outRoot, "failures", f"soak_{seed}")
         shutil.rmtree(failDir, ignore_errors=True)
@@ -244,6 +263,31 @@ def soakOne(kinonav, seed, outRoot, sizeMin, sizeMax):
           f"min clearance={result['min_clearance_m']:.3f} m ({result['boxes']} boxes, {result['walkers']} walkers, "
           f"{result['wall_s']:.0f} s wall)", file=sys.stderr, flush=True)
     return result
+
+
+def walkerAt(walker, t):
+    """Centre of a bouncing walker at time t (MovingObstacle::bouncing, two waypoints)."""
+    (ax, ay), (bx, by) = walker["waypoints"]
+    L = math.hypot(bx - ax, by - ay)
+    s = math.fmod(walker["speed"] * t, 2.0 * L)
+    u = (s if s <= L else 2.0 * L - s) / L
+    return ax + u * (bx - ax), ay + u * (by - ay)
+
+
+def closestWalkerApproach(worldDir):
+    """Least distance [m] from the robot's centre to a walker's edge over the executed run (run.csv)."""
+    with open(os.path.join(worldDir, "scenario.yaml")) as f:
+        walkers = yaml.safe_load(f)["moving_obstacles"]
+    rows = np.loadtxt(os.path.join(worldDir, "run", "run.csv"), delimiter=",", skiprows=1, ndmin=2)
+    best = math.inf
+    for w in walkers:
+        centres = np.array([walkerAt(w, t) for t in rows[:, 0]])
+        d = np.hypot(rows[:, 1] - centres[:, 0], rows[:, 2] - centres[:, 1]) - w["disc"]["radius"]
+        best = min(best, float(d.min()))
+    return best
+
+
+ENCOUNTER_DISTANCE = 1.0  # [m] robot centre to a walker's edge: the walker passed within ~0.6 m of the footprint
 
 
 def summary(results):
@@ -265,14 +309,15 @@ def report(results, args, elapsed, path):
         "",
         "Command (from the repository root, build in `build/`):",
         "",
-        f"    nice /usr/bin/python3 benchmarks/soak.py --build {args.build} --runs {args.runs} "
+        f"    nice -n 5 /usr/bin/python3 benchmarks/soak.py --build {args.build} --runs {args.runs} "
         f"--first-seed {args.first_seed} --jobs {args.jobs} --report benchmarks/results/soak.md",
         "",
         "(CTest: `ctest -R soak_sweep` in the build folder, label `long`; `soak_quick` runs 3 small worlds in `make test`.)",
         "",
         f"Code: commit `{commit}` (the script's own commit or its parent). Machine: {platform.node()}, "
-        f"{os.cpu_count()} cores (shared; the runs are in virtual time, so the results do not depend on the load); "
-        f"{elapsed / 60:.0f} min wall for the sweep with {args.jobs} job(s).",
+        f"{os.cpu_count()} cores (shared; the runs are in virtual time, so the results do not depend on the load). "
+        f"Cost: {sum(r['cpu_s'] for r in results) / 3600:.2f} CPU hours of `kinonav simulate` in all "
+        f"(median {sorted(r['cpu_s'] for r in results)[len(results) // 2]:.1f} CPU s a run).",
         "",
         "Set-up (benchmarks/soak.py's docstring has the details): world seeds "
         f"{args.first_seed}..{args.first_seed + args.runs - 1}; each a `kinonav make-map` world of "
@@ -298,6 +343,11 @@ def report(results, args, elapsed, path):
     if clear:
         lines.append(f"- least footprint clearance to the true world (walkers included): worst run "
                      f"{clear[0]:.3f} m, median {clear[len(clear) // 2]:.3f} m")
+    approach = sorted(closestWalkerApproach(r["dir"]) for r in results)
+    lines.append(f"- walker encounters (a walker's edge within {ENCOUNTER_DISTANCE:g} m of the robot's centre, i.e. "
+                 f"about {ENCOUNTER_DISTANCE - 0.36:.1f} m of the footprint): "
+                 f"**{sum(1 for a in approach if a < ENCOUNTER_DISTANCE)}** runs; closest approach of a walker's edge "
+                 f"to the robot's centre: {approach[0]:.2f} m (median over runs {approach[len(approach) // 2]:.2f} m)")
     failures = [r for r in results if r["outcome"] != "success"]
     lines += ["", "## Failures", ""]
     if not failures:
@@ -332,7 +382,14 @@ def main():
     ap.add_argument("--size-max", type=float, default=18.0)
     ap.add_argument("--report", help="write the Markdown result here")
     ap.add_argument("--check", action="store_true", help="exit 1 unless 0 collisions and >= 98 %% arrive")
+    ap.add_argument("--reuse", action="store_true", help="keep the finished runs of unchanged worlds in OUT")
+    ap.add_argument("--from-json", help="write --report from a finished sweep's OUT/soak.json instead of running")
     args = ap.parse_args()
+    if args.from_json:
+        with open(args.from_json) as f:
+            results = json.load(f)
+        report(results, args, float("nan"), args.report)
+        return
     kinonav = os.path.abspath(os.path.join(args.build, "kinonav"))
     if not os.access(kinonav, os.X_OK):
         sys.exit(f"{kinonav}: no kinonav executable (build it: cmake --build {args.build} --target kinonav_cli)")
@@ -342,7 +399,7 @@ def main():
     out = os.path.abspath(args.out)
     began = time.time()
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        results = list(pool.map(lambda s: soakOne(kinonav, s, out, args.size_min, args.size_max), seeds))
+        results = list(pool.map(lambda s: soakOne(kinonav, s, out, args.size_min, args.size_max, args.reuse), seeds))
     elapsed = time.time() - began
     with open(os.path.join(out, "soak.json"), "w") as f:
         json.dump(results, f, indent=1)
