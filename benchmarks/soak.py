@@ -2,7 +2,7 @@
 """Soak: a seeded sweep of closed-loop runs on random worlds (issue 18, item 2).
 
 usage: /usr/bin/python3 benchmarks/soak.py [--build build] [--out out/soak] [--runs 200] [--first-seed 1]
-                                           [--jobs 1] [--size-min 12] [--size-max 18] [--report FILE]
+                                           [--jobs 1] [--size-min 10] [--size-max 14] [--report FILE]
                                            [--check] [--seeds N ...]
 
 World seed s gives, always the same for the same s and options:
@@ -18,7 +18,8 @@ World seed s gives, always the same for the same s and options:
     not avoid the robot), their tracks 2-8 m long (1.5-3 m where no longer one fits) in open space: every point of
     a track is at least radius + 0.7 m from the true world's obstacles (room for the 0.40 m wide robot to
     step aside) and radius + 1.5 m from the start and the goal (a walker does not walk over the robot
-    at rest at either end); a third of the tracks cross the straight line from start to goal.
+    at rest at either end); two thirds of the tracks are centred near the straight line from start
+    to goal, so most walkers meet the robot.
 Each world is written to OUT/worlds/soak_<s>/ (map.yaml + map.pgm + scenario.yaml) and run with
 `kinonav simulate scenario.yaml --frame-period 0 --no-html` (virtual time) into
 OUT/worlds/soak_<s>/run/. A run that does not arrive without collision is a failure; its folder is
@@ -171,7 +172,7 @@ def makeWorld(kinonav, seed, outDir, sizeMin, sizeMax):
             speed = round(rng.uniform(0.2, 0.5), 2)
             length = rng.uniform(2.0, 8.0) if attempt < 10000 else rng.uniform(1.5, 3.0)
             heading = rng.uniform(-math.pi, math.pi)
-            if rng.random() < 1.0 / 3.0:
+            if rng.random() < 2.0 / 3.0:
                 mx, my = nearLine(rng, start, goal, 0.3)
             else:
                 mx, my = rng.uniform(0.0, width), rng.uniform(0.0, height)
@@ -287,6 +288,34 @@ def closestWalkerApproach(worldDir):
     return best
 
 
+def diagnose(worldDir):
+    """What the run's own records say about its first collision (or why it did not arrive)."""
+    with open(os.path.join(worldDir, "run", "run.json")) as f:
+        run = json.load(f)
+    if not run["collision_events"]:
+        return run.get("error") or outcome(run)
+    with open(os.path.join(worldDir, "scenario.yaml")) as f:
+        walkers = yaml.safe_load(f)["moving_obstacles"]
+    hit = run["collision_events"][0]
+    t = hit["t"]
+    gaps = {w["name"]: math.hypot(hit["x"] - walkerAt(w, t)[0], hit["y"] - walkerAt(w, t)[1]) - w["disc"]["radius"]
+            for w in walkers}
+    name = min(gaps, key=gaps.get) if gaps else None
+    rows = np.loadtxt(os.path.join(worldDir, "run", "run.csv"), delimiter=",", skiprows=1, ndmin=2)
+    before = rows[(rows[:, 0] >= t - 2.0) & (rows[:, 0] <= t)]
+    speed = float(np.hypot(before[:, 4], before[:, 5]).max()) if len(before) else math.nan
+    events = run.get("events", [])
+    blocked = sum(1 for e in events if e["kind"] == "blocked" and t - 3.0 <= e["t"] <= t)
+    tried = [e["t"] for e in events if "evasion" in e["detail"] and e["t"] <= t + 0.3]
+    if name is not None and gaps[name] < 0.45:
+        what = f"{name} walked into the robot (robot at most {speed:.2f} m/s over the 2 s before)"
+    else:
+        what = f"the footprint touched a static obstacle (robot at most {speed:.2f} m/s over the 2 s before)"
+    evasion = (f"first evasion attempt at t = {tried[0]:.1f} s" if tried else "no evasion attempted before")
+    return (f"t = {t:.1f} s: {what}; {blocked} blocked plans in the 3 s before, {evasion}; "
+            f"{run['collisions']} collision(s) in the run")
+
+
 ENCOUNTER_DISTANCE = 1.0  # [m] robot centre to a walker's edge: the walker passed within ~0.6 m of the footprint
 
 
@@ -356,18 +385,14 @@ def report(results, args, elapsed, path):
         lines += ["Each failed world is copied to `out/soak/failures/soak_<seed>/` (scenario.yaml, its map, the run); "
                   "replay with `kinonav simulate out/soak/failures/soak_<seed>/scenario.yaml`, or regenerate it with "
                   "`benchmarks/soak.py --seeds <seed>`.", "",
-                  "| seed | outcome | time [s] | collisions | min clear. [m] | replans | evasions | planner failures | cause |",
+                  "| seed | outcome | time [s] | collisions | min clear. [m] | replans | evasions | planner failures | first collision (from run.json and run.csv) |",
                   "|---:|---|---:|---:|---:|---:|---:|---:|---|"]
         for r in failures:
             lines.append(f"| {r['seed']} | {r['outcome']} | {r['time_s']:.1f} | {r['collisions']} | "
                          f"{r['min_clearance_m']:.3f} | {r['replans']} | {r['evasions']} | {r['planner_failures']} | "
-                         f"{CAUSES.get(r['seed'], 'not yet explained')} |")
+                         f"{diagnose(r['dir'])} |")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
-
-
-# Causes of the failures of the recorded sweep, found by replaying them (see benchmarks/results/soak.md).
-CAUSES = {}
 
 
 def main():
@@ -378,8 +403,8 @@ def main():
     ap.add_argument("--first-seed", type=int, default=1)
     ap.add_argument("--seeds", type=int, nargs="+", help="run these world seeds instead of --first-seed/--runs")
     ap.add_argument("--jobs", type=int, default=1)
-    ap.add_argument("--size-min", type=float, default=12.0)
-    ap.add_argument("--size-max", type=float, default=18.0)
+    ap.add_argument("--size-min", type=float, default=10.0)
+    ap.add_argument("--size-max", type=float, default=14.0)
     ap.add_argument("--report", help="write the Markdown result here")
     ap.add_argument("--check", action="store_true", help="exit 1 unless 0 collisions and >= 98 %% arrive")
     ap.add_argument("--reuse", action="store_true", help="keep the finished runs of unchanged worlds in OUT")

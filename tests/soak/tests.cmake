@@ -23,5 +23,5 @@ add_test(NAME soak_quick
 set_tests_properties(soak_quick PROPERTIES LABELS "navigation;python" TIMEOUT 300)
 add_test(NAME soak_sweep
          COMMAND "${Python3_EXECUTABLE}" "${_soak}" --build "${PROJECT_BINARY_DIR}" --out "${PROJECT_BINARY_DIR}/soak"
-                 --runs 200 --first-seed 1 --jobs 2 --check)
+                 --runs 200 --first-seed 1 --jobs 3 --check)
 set_tests_properties(soak_sweep PROPERTIES LABELS "navigation;python;long" TIMEOUT 0 RUN_SERIAL TRUE)
