@@ -382,8 +382,9 @@ def report(results, args, elapsed, path):
     if not failures:
         lines.append("None.")
     else:
-        lines += ["Each failed world is copied to `out/soak/failures/soak_<seed>/` (scenario.yaml, its map, the run); "
-                  "replay with `kinonav simulate out/soak/failures/soak_<seed>/scenario.yaml`, or regenerate it with "
+        lines += ["Each failed world is kept in `benchmarks/soak_failures/seed_<seed>/` (scenario.yaml and its map, `--keep-failures`; "
+                  "the whole run is in `out/soak/failures/soak_<seed>/`); "
+                  "replay with `kinonav simulate benchmarks/soak_failures/seed_<seed>/scenario.yaml`, or regenerate it with "
                   "`benchmarks/soak.py --seeds <seed>`.", "",
                   "| seed | outcome | time [s] | collisions | min clear. [m] | replans | evasions | planner failures | first collision (from run.json and run.csv) |",
                   "|---:|---|---:|---:|---:|---:|---:|---:|---|"]
@@ -391,8 +392,52 @@ def report(results, args, elapsed, path):
             lines.append(f"| {r['seed']} | {r['outcome']} | {r['time_s']:.1f} | {r['collisions']} | "
                          f"{r['min_clearance_m']:.3f} | {r['replans']} | {r['evasions']} | {r['planner_failures']} | "
                          f"{diagnose(r['dir'])} |")
+    if failures:
+        lines += ["", FINDINGS]
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
+
+
+# What replaying the recorded sweep's failures showed (their run.json events and run.csv states).
+FINDINGS = """## Why the robot was hit
+
+Every collision of the recorded sweep has the same course (the diagnosis column above, and the
+events of each run.json): a blind walker's track crosses the robot's route; as the walker comes
+near, the remaining plan is blocked by the walker's predicted marks in the costmap, the global
+planner replans every cycle or two and each new plan is blocked again within 0.1-0.3 s ("remaining
+plan collides in the costmap", 10-20 times in the 3 s before the hit). Meanwhile the robot does not
+get out of the way: it stands or creeps at <= 0.12 m/s (mostly backwards, at `max_vel_x_backwards`
+= 0.10 m/s, facing the walker) while the walker comes on at 0.3-0.4 m/s. The navigator's evasion
+(`EvasionPlanner`, navigation layer) is only tried when the navigator would stop (a failed
+global or local plan, or a dwell); here the replans keep succeeding, so the first evasion attempt
+comes 0.1 s before or after the contact, when the walker is already within ~0.3 m and every
+candidate pose "meets an obstacle on the way" (run.json events `stopped ... no evasion: of 577
+candidates ...`). The cause is therefore in the navigator's trigger for evasion, not in the
+world (each walker track keeps >= 0.7 m beside it free and stays clear of start and goal):
+`Navigator::cycleImpl` calls `stopOrEvade` only on a failed global or local plan. Checking
+`EvasionPlanner::threatened()` also while plans keep being blocked by a moving obstacle (before
+replanning into it again) would start the evasion while the walker is still 1-2 m away (not tried
+here: that code belongs to the local stage, branch `loop`); the worlds above are its reproducers."""
+
+
+def keepFailures(results, keepDir):
+    """Copies each failed world (scenario.yaml, map.yaml, map.pgm; not the run) to keepDir/seed_<s>/,
+    the robot path rewritten for its new place, so it can be replayed from the repository."""
+    for r in results:
+        if r["outcome"] == "success":
+            continue
+        dst = os.path.join(keepDir, f"seed_{r['seed']}")
+        os.makedirs(dst, exist_ok=True)
+        for name in ("map.yaml", "map.pgm"):
+            shutil.copy(os.path.join(r["dir"], name), dst)
+        with open(os.path.join(r["dir"], "scenario.yaml")) as f:
+            scenario = yaml.safe_load(f)
+        scenario["robot"] = os.path.relpath(ROBOT, dst)
+        with open(os.path.join(dst, "scenario.yaml"), "w") as f:
+            f.write(f"# Soak world {r['seed']} (benchmarks/soak.py --seeds {r['seed']}), kept because the run failed:\n"
+                    f"# {diagnose(r['dir'])}\n"
+                    f"# Replay from the repository root: kinonav simulate {os.path.relpath(dst, ROOT)}/scenario.yaml\n")
+            yaml.safe_dump(scenario, f, default_flow_style=None, sort_keys=False)
 
 
 def main():
@@ -407,13 +452,17 @@ def main():
     ap.add_argument("--size-max", type=float, default=14.0)
     ap.add_argument("--report", help="write the Markdown result here")
     ap.add_argument("--check", action="store_true", help="exit 1 unless 0 collisions and >= 98 %% arrive")
+    ap.add_argument("--keep-failures", help="copy each failed world (scenario and map) into this folder")
     ap.add_argument("--reuse", action="store_true", help="keep the finished runs of unchanged worlds in OUT")
     ap.add_argument("--from-json", help="write --report from a finished sweep's OUT/soak.json instead of running")
     args = ap.parse_args()
     if args.from_json:
         with open(args.from_json) as f:
             results = json.load(f)
-        report(results, args, float("nan"), args.report)
+        if args.report:
+            report(results, args, float("nan"), args.report)
+        if args.keep_failures:
+            keepFailures(results, args.keep_failures)
         return
     kinonav = os.path.abspath(os.path.join(args.build, "kinonav"))
     if not os.access(kinonav, os.X_OK):
@@ -437,6 +486,8 @@ def main():
                   f"{kinonav} simulate {r['failure_dir']}/scenario.yaml", flush=True)
     if args.report:
         report(results, args, elapsed, args.report)
+    if args.keep_failures:
+        keepFailures(results, args.keep_failures)
     if args.check and not s["ok"]:
         sys.exit(1)
 
