@@ -329,8 +329,8 @@ def summary(results):
 
 def report(results, args, elapsed, path):
     s = summary(results)
-    commit = subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True,
-                            text=True).stdout.strip()
+    commit = subprocess.run(["git", "-C", ROOT, "log", "-1", "--format=%h", "--", "src", "include"],
+                            capture_output=True, text=True).stdout.strip()
     times = sorted(r["time_s"] for r in results if r["outcome"] == "success")
     clear = sorted(r["min_clearance_m"] for r in results)
     lines = [
@@ -339,12 +339,13 @@ def report(results, args, elapsed, path):
         "Command (from the repository root, build in `build/`):",
         "",
         f"    nice -n 5 /usr/bin/python3 benchmarks/soak.py --build {args.build} --runs {args.runs} "
-        f"--first-seed {args.first_seed} --jobs {args.jobs} --report benchmarks/results/soak.md",
+        f"--first-seed {args.first_seed} --jobs {args.jobs} --report benchmarks/results/soak.md \\\n"
+        "        --keep-failures benchmarks/soak_failures",
         "",
         "(CTest: `ctest -R soak_sweep` in the build folder, label `long`; `soak_quick` runs 3 small worlds in `make test`.)",
         "",
-        f"Code: commit `{commit}` (the script's own commit or its parent). Machine: {platform.node()}, "
-        f"{os.cpu_count()} cores (shared; the runs are in virtual time, so the results do not depend on the load). "
+        f"Code: `kinonav` built from the sources of commit `{commit}` (the last change to src/ or include/). "
+        f"Machine: {platform.node()}, {os.cpu_count()} cores, shared (the runs are in virtual time). "
         f"Cost: {sum(r['cpu_s'] for r in results) / 3600:.2f} CPU hours of `kinonav simulate` in all "
         f"(median {sorted(r['cpu_s'] for r in results)[len(results) // 2]:.1f} CPU s a run).",
         "",
