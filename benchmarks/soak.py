@@ -406,13 +406,14 @@ Every collision of the recorded sweep has the same course (the diagnosis column 
 events of each run.json): a blind walker's track crosses the robot's route; as the walker comes
 near, the remaining plan is blocked by the walker's predicted marks in the costmap, the global
 planner replans every cycle or two and each new plan is blocked again within 0.1-0.3 s ("remaining
-plan collides in the costmap", 10-20 times in the 3 s before the hit). Meanwhile the robot does not
-get out of the way: it stands or creeps at <= 0.12 m/s (mostly backwards, at `max_vel_x_backwards`
-= 0.10 m/s, facing the walker) while the walker comes on at 0.3-0.4 m/s. The navigator's evasion
+plan collides in the costmap", 12-21 times in the 3 s before the hit). Meanwhile the robot does not
+get out of the way: it stands or creeps (at most 0.11-0.15 m/s over the last 2 s in seven of the
+eight runs, 0.28 m/s in one; mostly backwards at `max_vel_x_backwards` = 0.10 m/s, facing the
+walker) while the walker comes on at 0.2-0.5 m/s. The navigator's evasion
 (`EvasionPlanner`, navigation layer) is only tried when the navigator would stop (a failed
 global or local plan, or a dwell); here the replans keep succeeding, so the first evasion attempt
-comes 0.1 s before or after the contact, when the walker is already within ~0.3 m and every
-candidate pose "meets an obstacle on the way" (run.json events `stopped ... no evasion: of 577
+comes at most 0.8 s before the contact, or after it, or never, and then the walker is already
+within ~0.3-0.5 m and every candidate pose "meets an obstacle on the way" (run.json events `stopped ... no evasion: of 577
 candidates ...`). The cause is therefore in the navigator's trigger for evasion, not in the
 world (each walker track keeps >= 0.7 m beside it free and stays clear of start and goal):
 `Navigator::cycleImpl` calls `stopOrEvade` only on a failed global or local plan. Checking

@@ -1,9 +1,9 @@
 # Soak over random worlds (benchmarks/soak.py, issue 18 item 2): closed-loop runs in virtual time on
 # maps from `kinonav make-map`, with unknown boxes and blind walkers; the script exits 1 unless
 # every run is collision-free and >= 98 % arrive.
-#   soak_quick  3 small worlds (10-12 m), about half a minute; in `make test`.
-#   soak_sweep  the recorded 200-world sweep of benchmarks/results/soak.md (label long, about an
-#               hour on 2 cores; run it niced: it uses two jobs).
+#   soak_quick  3 small worlds (10-12 m), about 11 CPU seconds; in `make test`.
+#   soak_sweep  the recorded 200-world sweep of benchmarks/results/soak.md (label long, about
+#               0.25 CPU hours; it runs 3 jobs, so start it niced on a shared machine).
 # Both need Debian's python3 with numpy, scipy and PyYAML; the label 'python' keeps them out of the
 # asan preset (the runs are the plain kinonav executable, nothing there is instrumented).
 if(NOT TARGET kinonav_cli OR NOT Python3_EXECUTABLE)
