@@ -360,8 +360,7 @@ def report(results, measures, breakdowns, spec, args, commit):
     lines.append("    make bench-closed-loop        # = /usr/bin/python3 benchmarks/closed_loop.py --build build")
     lines.append("")
     lines.append(f"Code: commit `{commit}`. Machine: {platform.node()}, {os.cpu_count()} cores "
-                 f"(shared; the loop runs in virtual time, so the times below do not depend on the load), "
-                 f"{datetime.datetime.utcnow().strftime('%Y-%m-%d %H:%M')} UTC.")
+                 f"(shared; the loop runs in virtual time, so the times below do not depend on the load).")
     lines.append("")
     lines.append(spec.get("description", "").strip())
     lines.append("")
