@@ -27,7 +27,6 @@ Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib; scripts/i
 """
 import argparse
 import concurrent.futures
-import datetime
 import json
 import math
 import os
