@@ -254,6 +254,23 @@ bool KinodynamicAStar::omniLineOfSight(const double* from, double gx, double gy)
   }
 }
 
+bool KinodynamicAStar::omniCheckPieces(const double* from, const std::vector<OmniPiece>& plan,
+                                       std::vector<double>& ends, std::vector<double>& costs) {
+  ends.clear();
+  costs.clear();
+  if (plan.empty()) return false;
+  double cur[6], next[6];
+  std::copy(from, from + 6, cur);
+  for (const OmniPiece& p : plan) {
+    double cost = 0.0;
+    if (!checkMotion(cur, p.u, p.duration, next, cost)) return false;
+    ends.insert(ends.end(), next, next + 6);
+    costs.push_back(cost);
+    std::copy(next, next + 6, cur);
+  }
+  return true;
+}
+
 bool KinodynamicAStar::omniTryLineShot(std::uint32_t node, const OmniTarget& t) {
   double from[6];
   std::copy(stateOf(node), stateOf(node) + 6, from);
@@ -265,24 +282,17 @@ bool KinodynamicAStar::omniTryLineShot(std::uint32_t node, const OmniTarget& t) 
     if (!keepSpeed && !moving) break;  // at rest both are the same
     if (!shot.plan(from, t, keepSpeed, plan)) continue;
     ++stats_.shotsTried;
+    std::vector<double> ends, costs;
+    if (!omniCheckPieces(from, plan, ends, costs)) continue;
+    const double* cur = &ends[ends.size() - 6];
     pieces.clear();
     durations.clear();
-    double cur[6], next[6];
-    std::copy(from, from + 6, cur);
-    bool ok = true;
-    for (const OmniPiece& p : plan) {
-      double cost = 0.0;
-      if (!checkMotion(cur, p.u, p.duration, next, cost)) {
-        ok = false;
-        break;
-      }
-      pieces.insert(pieces.end(), next, next + 6);
-      pieces.insert(pieces.end(), p.u, p.u + 3);
-      pieces.push_back(cost);
-      durations.push_back(p.duration);
-      std::copy(next, next + 6, cur);
+    for (std::size_t k = 0; k < plan.size(); ++k) {
+      pieces.insert(pieces.end(), &ends[6 * k], &ends[6 * k] + 6);
+      pieces.insert(pieces.end(), plan[k].u, plan[k].u + 3);
+      pieces.push_back(costs[k]);
+      durations.push_back(plan[k].duration);
     }
-    if (!ok) continue;
     bool satisfied = false;
     const double dist = goalDistance(cur, satisfied);
     if (!satisfied) continue;
@@ -420,20 +430,8 @@ bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
     if (!shot.plan(from, waypoint, keepSpeed, plan)) continue;
     // Check every piece first, then add them: the end must be a new or cheaper arrival in its cell.
     std::vector<double> ends, costs;
-    double cur[6], next[6];
-    std::copy(from, from + 6, cur);
-    bool ok = true;
-    for (const OmniPiece& p : plan) {
-      double cost = 0.0;
-      if (!checkMotion(cur, p.u, p.duration, next, cost)) {
-        ok = false;
-        break;
-      }
-      ends.insert(ends.end(), next, next + 6);
-      costs.push_back(cost);
-      std::copy(next, next + 6, cur);
-    }
-    if (!ok) continue;
+    if (!omniCheckPieces(from, plan, ends, costs)) continue;
+    const double* cur = &ends[ends.size() - 6];
     std::uint64_t key = 0;
     if (!cellKey(cur, key)) continue;
     double g = nodes_[node].g;

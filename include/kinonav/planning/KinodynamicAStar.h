@@ -29,6 +29,7 @@ class DoubleIntegratorValidityChecker;
 
 class KinodynamicObjective;
 class OmniMotion;
+struct OmniPiece;
 
 /// Why the last solve() stopped.
 enum class SearchTermination {
@@ -379,6 +380,10 @@ protected:
   void omniTryShot(std::uint32_t node);
   /// The turn-walk-turn shot from \p node to \p target (OmniLineShot); true when one was added.
   bool omniTryLineShot(std::uint32_t node, const OmniTarget& target);
+  /// Checks \p plan's pieces in turn from \p from: each piece's end state (6 values) and cost; false at
+  /// the first piece that is not valid (or for an empty plan).
+  bool omniCheckPieces(const double* from, const std::vector<OmniPiece>& plan, std::vector<double>& ends,
+                       std::vector<double>& costs);
   /// Every point of the straight segment from \p from's position to (\p gx, \p gy) is valid.
   bool omniLineOfSight(const double* from, double gx, double gy);
   /// Guidance from the geodesic: a turn-walk-turn motion to rest (any yaw) at the farthest point in
