@@ -304,6 +304,7 @@ void Navigator::cycleImpl(const TrajectorySample& state, const std::shared_ptr<c
   const std::string reason = replanReason(state, *costmap);
   record.check_s = seconds(checkStart);
   if (reason == "blocked") event(state.t, NavigatorEvent::Kind::Blocked, "remaining plan collides in the costmap");
+  if (evadeEarly(state, *costmap, reason, record)) return;
   if (!reason.empty() && !replan(state, costmap, reason, record)) {
     // Keep following the previous plan only when it is still usable.
     if (needPlan_ || reason == "blocked") {
@@ -328,6 +329,28 @@ void Navigator::stopOrEvade(const TrajectorySample& state, const Costmap& costma
     return;
   }
   stop(state.t, note.empty() ? why : why + "; " + note);
+}
+
+bool Navigator::evadeEarly(const TrajectorySample& state, const Costmap& costmap, const std::string& reason,
+                           CycleRecord& record) {
+  // Replans into a walker's lane keep succeeding and keep being blocked again; waiting for one to
+  // fail leaves no room to step aside. Evade as soon as a predicted disc will sweep the robot
+  // (where it is or where braking ends) and the way it is following meets that disc too.
+  if (!evasionPlanner_ || obstacles_.empty()) return false;
+  const bool wayBlocked =
+      reason == "blocked" ||
+      (tracker_.hasBand() &&
+       !evasionPlanner_->clearOf(tracker_.band(), state.t, obstacles_, params_.evasion.path_margin, false));
+  if (!wayBlocked) return false;
+  std::string note;
+  try {
+    if (!evasionPlanner_->threatened(state, obstacles_)) return false;
+  } catch (const std::exception&) {
+    return false;
+  }
+  if (!tryEvade(state, costmap, "a moving obstacle will sweep the robot and its way", false, note)) return false;
+  record.commanding = true;
+  return true;
 }
 
 bool Navigator::tryEvade(const TrajectorySample& state, const Costmap& costmap, const std::string& why,

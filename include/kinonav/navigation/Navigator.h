@@ -134,6 +134,9 @@ private:
                 std::string& note);
   /// What the robot does instead of following a plan: evade when threatened, else stop.
   void stopOrEvade(const TrajectorySample& state, const Costmap& costmap, CycleRecord& record);
+  /// Starts an evasion before any plan fails: when a moving obstacle threatens the robot and the
+  /// remaining plan is blocked or the band meets its predicted disc. True when one was started.
+  bool evadeEarly(const TrajectorySample& state, const Costmap& costmap, const std::string& reason, CycleRecord& record);
   /// A cycle while evading: keep the manoeuvre safe, wait, replan and resume when the way is clear.
   void evasionCycle(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap, CycleRecord& record);
   bool optimizeLocal(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
