@@ -205,6 +205,22 @@ TEST(ScenarioRunner, RobotStepsOutOfABlindWalkersLaneInsteadOfStoppingInIt) {
   EXPECT_LT(run.report.total_time_s, 150.0);
 }
 
+TEST(ScenarioRunner, RobotStepsAsideWhileReplansKeepBeingBlockedByAWalker) {
+  // scenarios/soak_walker_crossing: soak world 39. A blind walker crosses the route; every replan
+  // succeeds and is blocked again by its predicted marks, so no plan ever fails. Evading only on a
+  // failed plan left the robot creeping backwards in the lane until it was hit; it must evade
+  // while the walker is still coming, and arrive untouched.
+  Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/soak_walker_crossing/scenario.yaml"));
+  ASSERT_FALSE(scenario.moving_obstacles.empty());
+  ScenarioRunOptions options;
+  options.frame_period = 0.0;
+  const ScenarioRun run = runScenario(scenario, options);
+  expectArrivedCleanly(run);
+  EXPECT_GE(run.report.evasions, 1u);
+  EXPECT_LT(closestApproach(run, 0), 1.5) << "walker1 should meet the robot";
+  EXPECT_LT(run.report.total_time_s, 60.0);
+}
+
 namespace {
 /// The robot at rest on the walker's line at (22, 22), the walker 3 m away walking at it (0.4 m/s,
 /// blind), and a goal inside an obstacle: every plan fails, so the navigator must stop or wait,

@@ -1,8 +1,8 @@
-# Soak world 39 (benchmarks/soak.py --seeds 39), kept because the run failed:
-# t = 13.9 s: walker1 walked into the robot (robot at most 0.12 m/s over the 2 s before); 20 blocked plans in the 3 s before, no evasion attempted before; 1 collision(s) in the run
-# Replay from the repository root: kinonav simulate benchmarks/soak_failures/seed_39/scenario.yaml
+# Soak world 39 (benchmarks/soak.py --seeds 39): a blind walker (0.36 m/s) crosses the route while
+# each replan is blocked again by its predicted marks. Stopping or creeping back there got the robot
+# hit; the navigator must step out of the lane early. Replay: kinonav simulate scenarios/soak_walker_crossing/scenario.yaml
 map: map.yaml
-robot: ../../../robots/jueying_mini.yaml
+robot: ../../robots/jueying_mini.yaml
 start: {x: 4.09, y: 1.46, yaw: 0.348}
 goal: {x: 8.84, y: 10.26, yaw: -2.704}
 world:
