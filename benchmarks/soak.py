@@ -402,24 +402,23 @@ def report(results, args, elapsed, path):
 # What replaying the recorded sweep's failures showed (their run.json events and run.csv states).
 FINDINGS = """## Why the robot was hit
 
-Every collision of the recorded sweep has the same course (the diagnosis column above, and the
-events of each run.json): a blind walker's track crosses the robot's route; as the walker comes
-near, the remaining plan is blocked by the walker's predicted marks in the costmap, the global
-planner replans every cycle or two and each new plan is blocked again within 0.1-0.3 s ("remaining
-plan collides in the costmap", 12-21 times in the 3 s before the hit). Meanwhile the robot does not
-get out of the way: it stands or creeps (at most 0.11-0.15 m/s over the last 2 s in seven of the
-eight runs, 0.28 m/s in one; mostly backwards at `max_vel_x_backwards` = 0.10 m/s, facing the
-walker) while the walker comes on at 0.2-0.5 m/s. The navigator's evasion
-(`EvasionPlanner`, navigation layer) is only tried when the navigator would stop (a failed
-global or local plan, or a dwell); here the replans keep succeeding, so the first evasion attempt
-comes at most 0.8 s before the contact, or after it, or never, and then the walker is already
-within ~0.3-0.5 m and every candidate pose "meets an obstacle on the way" (run.json events `stopped ... no evasion: of 577
-candidates ...`). The cause is therefore in the navigator's trigger for evasion, not in the
-world (each walker track keeps >= 0.7 m beside it free and stays clear of start and goal):
-`Navigator::cycleImpl` calls `stopOrEvade` only on a failed global or local plan. Checking
-`EvasionPlanner::threatened()` also while plans keep being blocked by a moving obstacle (before
-replanning into it again) would start the evasion while the walker is still 1-2 m away (not tried
-here: that code belongs to the local stage, branch `loop`); the worlds above are its reproducers."""
+The navigator evades a blind walker as soon as `EvasionPlanner::threatened()` holds and the way
+it follows is blocked (the remaining plan collides in the costmap, or the band meets a predicted
+disc; `Navigator::evadeEarly`), not only when a plan fails. Before that, every collision had the
+same course: each replan into the walker's lane succeeded and was blocked again within 0.1-0.3 s,
+the robot stood or crept backwards, and the first evasion came too late or never (soak world 39 is
+kept as the scenario test `ScenarioRunner.RobotStepsAsideWhileReplansKeepBeingBlockedByAWalker`,
+scenarios/soak_walker_crossing/).
+
+What is left (seed 22): the walker turns back at the end of its track (t = 6.6 s) just as the
+robot, walking forward at 0.7 m/s, reaches its lane. The evasion starts at t = 7.2 s from a
+prediction that still carries the walker's old heading and picks a shift onward across the lane;
+0.2 s later the new prediction no longer clears it, no other candidate does ("none better:
+carrying on"), and the walker walks into the robot's side at t = 8.5 s. A constant-velocity
+prediction cannot foresee the turn; predicted discs that grow with the prediction time (velocity
+uncertainty) in the evasion's path check are the next thing to try.
+
+![seed 22: the walker (orange, its track brown) turns back into the robot's lane; the red disc marks the contact](soak_seed22_collision.png)"""
 
 
 def keepFailures(results, keepDir):
