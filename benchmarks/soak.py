@@ -410,13 +410,21 @@ the robot stood or crept backwards, and the first evasion came too late or never
 kept as the scenario test `ScenarioRunner.RobotStepsAsideWhileReplansKeepBeingBlockedByAWalker`,
 scenarios/soak_walker_crossing/).
 
-What is left (seed 22): the walker turns back at the end of its track (t = 6.6 s) just as the
-robot, walking forward at 0.7 m/s, reaches its lane. The evasion starts at t = 7.2 s from a
-prediction that still carries the walker's old heading and picks a shift onward across the lane;
-0.2 s later the new prediction no longer clears it, no other candidate does ("none better:
-carrying on"), and the walker walks into the robot's side at t = 8.5 s. A constant-velocity
-prediction cannot foresee the turn; predicted discs that grow with the prediction time (velocity
-uncertainty) in the evasion's path check are the next thing to try.
+What is left: all three remaining collisions are at the end of a walker's track, where it turns
+back, which a constant-velocity prediction cannot foresee.
+- Seed 22: the walker turns back (t = 6.6 s) just as the robot, walking forward at 0.7 m/s,
+  reaches its lane. The evasion starts at t = 7.2 s from a prediction that still carries the old
+  heading and picks a shift onward across the lane; 0.2 s later the new prediction no longer
+  clears it and no other candidate does ("none better: carrying on"); the walker walks into the
+  robot at t = 8.5 s.
+- Seed 58 (a success before the early evasion): the robot evades at t = 13.0 s to a pose beside the
+  end of walker1's track, clear of its swept disc as predicted; the walker turns there and meets
+  the robot at t = 16.5 s, every later candidate "meets an obstacle on the way".
+- Seed 111 (a success before): walker1 turns at its track's end (t = 4.5 s) and comes back; the
+  evasion starts at t = 5.2 s from a prediction still lagging the turn, and the walker reaches the
+  robot's rear corner during the shift (t = 6.9 s); the robot arrives later (10 evasions in all).
+Next to try: predicted discs that grow with the prediction time (velocity uncertainty) in the
+evasion's checks, and evasion poses kept off the ends of observed tracks.
 
 ![seed 22: the walker (orange, its track brown) turns back into the robot's lane; the red disc marks the contact](soak_seed22_collision.png)"""
 

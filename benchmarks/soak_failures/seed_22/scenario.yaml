@@ -1,5 +1,5 @@
 # Soak world 22 (benchmarks/soak.py --seeds 22), kept because the run failed:
-# t = 10.2 s: walker1 walked into the robot (robot at most 0.11 m/s over the 2 s before); 13 blocked plans in the 3 s before, first evasion attempt at t = 10.3 s; 3 collision(s) in the run
+# t = 8.5 s: walker1 walked into the robot (robot at most 0.74 m/s over the 2 s before); 1 blocked plans in the 3 s before, first evasion attempt at t = 7.4 s; 1 collision(s) in the run
 # Replay from the repository root: kinonav simulate benchmarks/soak_failures/seed_22/scenario.yaml
 map: map.yaml
 robot: ../../../robots/jueying_mini.yaml
