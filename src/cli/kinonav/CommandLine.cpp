@@ -3,6 +3,7 @@
 #include "kinonav/common/YamlFields.h"
 
 #include "kinonav/common/FileSystem.h"
+#include "kinonav/common/InputError.h"
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -152,6 +153,24 @@ std::string dataPath(const std::string& relative) {
     if (pathExists(p)) return p.string();
   }
   return (fs::path(KINONAV_SOURCE_DIR) / relative).string();
+}
+
+int runWithExitCodes(const std::string& program, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const kinonav::InputError& e) {
+    std::cerr << program << ": " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const kinonav::NoSolutionError& e) {
+    std::cerr << program << ": no solution: " << e.what() << "\n";
+    return kExitNoSolution;
+  } catch (const std::exception& e) {
+    std::cerr << program << ": internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
 }
 
 }  // namespace kinonav::cli

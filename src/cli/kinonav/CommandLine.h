@@ -81,6 +81,11 @@ struct CommandRegistrar {
 /// Exit codes of the design: 0 ok, 1 internal error, 2 bad input or usage, 3 no solution.
 enum ExitCode : int { kExitOk = 0, kExitInternal = 1, kExitBadInput = 2, kExitNoSolution = 3 };
 
+/// Runs \p body and turns what it throws into the design's exit codes, with the message on stderr:
+/// UsageError as is (2); InputError (2), NoSolutionError (3) and any other exception (1, "internal
+/// error") after "\p program: ". The one error boundary of the kinonav programs' main().
+int runWithExitCodes(const std::string& program, const std::function<int()>& body);
+
 /// Default paths of bundled data, resolved relative to the source tree or the install prefix.
 std::string dataPath(const std::string& relative);
 

@@ -39,19 +39,5 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   args.erase(args.begin());
-  try {
-    return it->second.run(args);
-  } catch (const UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const kinonav::InputError& e) {
-    std::cerr << "kinonav " << it->first << ": " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const kinonav::NoSolutionError& e) {
-    std::cerr << "kinonav " << it->first << ": no solution: " << e.what() << "\n";
-    return kExitNoSolution;
-  } catch (const std::exception& e) {
-    std::cerr << "kinonav " << it->first << ": internal error: " << e.what() << "\n";
-    return kExitInternal;
-  }
+  return runWithExitCodes("kinonav " + it->first, [&] { return it->second.run(args); });
 }

@@ -122,16 +122,6 @@ int run(const std::vector<std::string>& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const UsageError& e) {
-    std::cerr << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const kinonav::InputError& e) {
-    std::cerr << "kinonav-simrobot: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "kinonav-simrobot: internal error: " << e.what() << "\n";
-    return kExitInternal;
-  }
+  return kinonav::cli::runWithExitCodes("kinonav-simrobot",
+                                        [&] { return run(std::vector<std::string>(argv + 1, argv + argc)); });
 }
