@@ -36,6 +36,15 @@
 
 namespace {
 
+/// The q-quantile of v, interpolated between order statistics (0 for an empty v).
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(pos);
+  return i + 1 < v.size() ? v[i] + (pos - i) * (v[i + 1] - v[i]) : v[i];
+}
+
 /// CPU time of this thread [ms]: on a shared machine wall time also counts other processes.
 double threadCpuMs() {
   timespec ts{};
@@ -225,13 +234,6 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
       }
     }
   }
-  auto quantile = [](std::vector<double> v, double q) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    const double pos = q * (v.size() - 1);
-    const std::size_t i = static_cast<std::size_t>(pos);
-    return i + 1 < v.size() ? v[i] + (pos - i) * (v[i + 1] - v[i]) : v[i];
-  };
   state.counters["pairs"] = static_cast<double>(f->pairs.size());
   state.counters["success_%"] = 100.0 * solved / std::max<std::size_t>(1, f->pairs.size());
   state.counters["exhausted"] = exhausted;  // searches that ran dry (not the time limit)
@@ -342,13 +344,6 @@ void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
       }
     }
   }
-  auto quantile = [](std::vector<double> v, double q) {
-    if (v.empty()) return 0.0;
-    std::sort(v.begin(), v.end());
-    const double pos = q * (v.size() - 1);
-    const std::size_t i = static_cast<std::size_t>(pos);
-    return i + 1 < v.size() ? v[i] + (pos - i) * (v[i + 1] - v[i]) : v[i];
-  };
   auto mean = [](const std::vector<double>& v) {
     double s = 0.0;
     for (double x : v) s += x;
