@@ -100,8 +100,8 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
   goalVelocityTolerance_ = takeNumber(params, "goal_velocity_tolerance", goalVelocityTolerance_, true, source, settings_.name);
   samplePeriod_ = takeNumber(params, "sample_period", samplePeriod_, true, source, settings_.name);
   // The planning model selects the control problem: "model: omni" plans within the robot's
-  // body-frame limits. The default stays isotropic until the omni model meets the closed loop's
-  // 1 s planning budget on the real maps (benchmarks/results/kinodynamic_astar.md).
+  // body-frame limits. The default stays isotropic: in the closed loop the omni model still misses
+  // the 1 s planning budget in some scenarios (benchmarks/results/kinodynamic_astar.md).
   if (control_) model_ = takePlanningModel(params, PlanningModel::Isotropic, source + ": planner.params");
   // A geometric planner's path is timed under `model`, the name Kinodynamic A* plans under.
   if (!control_ && params.count("model")) {

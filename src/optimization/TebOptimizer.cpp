@@ -315,8 +315,8 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
     // round rejecting Gauss-Newton steps that overshoot into the hinges.
     options.initial_trust_region_radius = 10.0;
     // Bound-constrained steps (dT >= dt_min) go through Ceres' projected Armijo line search: with
-    // bisection it needs only costs, not the Jacobians cubic interpolation evaluates (measured:
-    // 30 % less time and a better optimum at the same iteration count, benchmarks/results/teb.md).
+    // bisection it needs only costs, not the Jacobians cubic interpolation evaluates (less time and
+    // a better optimum at the same iteration count: benchmarks/results/teb.md).
     options.line_search_interpolation_type = ceres::BISECTION;
     if (budget > 0.0) options.max_solver_time_in_seconds = std::max(budget - elapsed(), 1e-4);
     ceres::Solver::Summary summary;

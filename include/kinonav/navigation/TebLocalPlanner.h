@@ -15,9 +15,9 @@
 /// headings) but is timed afresh by the time-optimal parameterisation under the robot's limits
 /// (fastestIntervals, the measured start velocity, at rest at the goal, free at a horizon's end)
 /// whenever that is faster. The optimizer's own timing is a compromise of a few iterations
-/// warm-started from the previous band and the global plan's (slower) timing: measured, its first
-/// second moved at a median 0.36 m/s on the demo, the robot creeping in open space. Timing does not
-/// move a pose, so the clearance the optimizer found is kept.
+/// warm-started from the previous band and the global plan's (slower) timing, so its first second
+/// is slower than the limits allow and the robot would creep in open space. Timing does not move a
+/// pose, so the clearance the optimizer found is kept.
 ///
 /// Safety check: a band whose footprint (FootprintChecker, exact) collides with the costmap's
 /// obstacles within `safety_horizon` seconds is a failure (the navigator then stops the robot and

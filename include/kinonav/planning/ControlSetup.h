@@ -35,8 +35,9 @@ PlanningModel takePlanningModel(std::map<std::string, std::string>& params, Plan
                                 const std::string& source);
 
 struct ControlSetupParams {
-  /// Isotropic is the paper's model and the default of this low-level builder; the CLI, the
-  /// navigation global planner and the benchmarks choose omni for a robot unless told otherwise.
+  /// Isotropic is the paper's model and the default of this low-level builder, of the navigation
+  /// global planner and of the benchmarks (a planner's `model: omni` selects omni there); the CLI
+  /// (`kinonav plan`) chooses omni for kinodynamic_astar unless told otherwise.
   PlanningModel model = PlanningModel::Isotropic;
   double rho = 1.0;    ///< time weight of eq. 5 (> 0)
   /// Soft collision weight of eq. 13 (>= 0; 0 = no soft cost). 5 with C_max = 1 keeps the footprint
