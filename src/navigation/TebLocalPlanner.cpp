@@ -75,6 +75,13 @@ Trajectory TebLocalPlanner::retimedBand(const TrajectorySample& start, bool ends
   return BandProfile(timed, startVelocity, BodyVelocity{}, start.t, !endsAtRest).resampled(samplePeriod_);
 }
 
+Trajectory TebLocalPlanner::drivenBand(const TrajectorySample& start, bool endsAtRest) const {
+  Trajectory band;
+  if (retime_) band = retimedBand(start, endsAtRest);
+  if (band.empty()) band = teb_->resampled(samplePeriod_);
+  return band;
+}
+
 std::string TebLocalPlanner::name() const { return std::string("teb_") + toString(teb_->model()); }
 
 void TebLocalPlanner::freshOptimizer() {
@@ -136,21 +143,23 @@ LocalPlanResult TebLocalPlanner::optimize(const LocalPlanRequest& r) {
     task.goal_yaw = r.goal.yaw;
   }
   teb_->replan(reference, r.start, task);
-  // A warm band that has grown far slower than the plan it follows is dropped for a fresh one:
-  // each warm start keeps the previous band's intervals, including those stretched to the limits
-  // around a slow start, and a slow band makes a slow robot (measured: bands of 200 s for a 25 s
-  // horizon, the robot crawling until the progress checker replanned).
+  out.band = drivenBand(r.start, r.ends_at_goal);
+  // A warm band that has grown far slower than the plan it follows is dropped for a fresh one: a
+  // slow band makes a slow robot (measured: bands of 200 s for a 25 s horizon, the robot crawling
+  // until the progress checker replanned). Slow is judged on the band handed on (retimed), not on
+  // the optimizer's own intervals: those are a compromise of a few iterations and run 1.5-2x the
+  // plan on bands the retiming drives at the plan's pace (measured on the demo: 208 of 757 cycles
+  // restarted for it, each fresh band braking the walking robot at its start).
   // A warm band that hesitates while the robot stands still (it first backs off the kept band's
   // next poses, measured) would hold the robot at rest cycle after cycle: start fresh as well.
   const double planned = reference.back().t - reference.front().t;
   if (teb_->lastReplanWasWarm() &&
-      (teb_->band().duration() > kSlowBandFactor * planned + kSlowBandSlack || hesitates(teb_->resampled(samplePeriod_), r.start))) {
+      (out.band.duration() > kSlowBandFactor * planned + kSlowBandSlack || hesitates(out.band, r.start))) {
     freshOptimizer();
     teb_->replan(reference, r.start, task);
+    out.band = drivenBand(r.start, r.ends_at_goal);
     ++coldRestarts_;
   }
-  if (retime_) out.band = retimedBand(r.start, r.ends_at_goal);
-  if (out.band.empty()) out.band = teb_->resampled(samplePeriod_);
   if (out.band.empty()) {
     out.message = "the optimizer returned no band";
     return out;

@@ -1,12 +1,16 @@
 // TebLocalPlanner's guard against warm bands that would hold the robot still: hesitates() against
 // hand-made bands; and on an open costmap, with the robot held at rest, every cycle's band (warm
-// or fresh) starts moving it, ends on the reference and is not much slower than the plan.
+// or fresh) starts moving it, ends on the reference and is not much slower than the plan; a walking
+// robot on the demo's first horizon keeps its warm band.
 
 #include "kinonav/navigation/TebLocalPlanner.h"
 
 #include "kinonav/map/Costmap.h"
+#include "kinonav/map/MapIO.h"
+#include "kinonav/navigation/ScenarioRunner.h"
 
 #include "StandInPlanners.h"
+#include "TestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -97,4 +101,61 @@ TEST(TebLocalPlanner, BandsFromRestStartMovingAndFollowThePlan) {
                                        TebLocalPlanner::kSlowBandSlack)
         << "cycle " << cycle;
   }
+}
+
+// The demo's first horizon (scenarios/default.yaml: its map, robot and Kinodynamic A* plan from its
+// start), walked by a robot that follows its bands with a tracker's small errors while the band's
+// end stays put: every cycle extends the warm band, none is dropped for a fresh one (whose start
+// would brake the walking robot). Warm bands are judged slow on the band handed on (retimed), not
+// on the optimizer's own intervals (see TebLocalPlanner::optimize).
+TEST(TebLocalPlanner, WalkingRobotKeepsItsWarmBandOnTheDemosFirstHorizon) {
+  const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/default.yaml"));
+  const RobotModel robot = RobotModel::fromYaml(scenario.robot_path);
+  auto costmap = std::make_shared<const Costmap>(loadMap(scenario.map_path), robot, scenario.costmap);
+  GlobalPlanRequest g;
+  g.costmap = costmap;
+  g.start.x = scenario.start.x, g.start.y = scenario.start.y, g.start.yaw = scenario.start.yaw;
+  g.goal = scenario.goals.back();
+  g.time_limit = 5.0;
+  const GlobalPlanResult global = makeGlobalPlanner(scenario, robot)->plan(g);
+  ASSERT_TRUE(global.solved) << global.message;
+  // The first 10 m of the plan (the navigator's horizon_distance), its end kept.
+  Trajectory plan;
+  double along = 0.0;
+  for (const auto& s : global.trajectory.samples()) {
+    if (!plan.empty()) along += std::hypot(s.x - plan.back().x, s.y - plan.back().y);
+    if (along > 10.0) break;
+    plan.append(s);
+  }
+  TebLocalPlanner planner(robot, tebConfigOf(scenario, false));
+  TrajectorySample robotState = plan.sampleAt(plan.front().t + 2.0);  // walking
+  double walked = 0.0;
+  const int cycles = 60;
+  for (int cycle = 0; cycle < cycles; ++cycle) {
+    LocalPlanRequest r;
+    r.costmap = costmap;
+    r.start = robotState;
+    r.goal = g.goal;
+    std::size_t nearest = 0;
+    for (std::size_t i = 0; i < plan.size(); ++i)
+      if (std::hypot(plan.samples()[i].x - robotState.x, plan.samples()[i].y - robotState.y) <
+          std::hypot(plan.samples()[nearest].x - robotState.x, plan.samples()[nearest].y - robotState.y))
+        nearest = i;
+    for (std::size_t i = nearest; i < plan.size(); ++i) {
+      TrajectorySample s = plan.samples()[i];
+      s.t += robotState.t - plan.samples()[nearest].t;
+      r.reference.append(s);
+    }
+    const LocalPlanResult out = planner.optimize(r);
+    ASSERT_TRUE(out.ok) << out.message;
+    const TrajectorySample next = out.band.sampleAt(robotState.t + 0.1);
+    walked += std::hypot(next.x - robotState.x, next.y - robotState.y);
+    robotState = next;
+    // The tracker's small errors: a few centimetres beside the band, a little yaw rate and slip.
+    const double sign = cycle % 2 == 0 ? 1.0 : -1.0;
+    robotState.x -= sign * 0.02 * std::sin(robotState.yaw), robotState.y += sign * 0.02 * std::cos(robotState.yaw);
+    robotState.wz += sign * 0.05;
+  }
+  EXPECT_EQ(planner.coldRestarts(), 0u);
+  EXPECT_GT(walked, 2.0);  // it walks on (6 s from 0.71 m/s along a plan that narrows through a gap)
 }

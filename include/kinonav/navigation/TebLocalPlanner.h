@@ -43,8 +43,8 @@ public:
   LocalPlanResult optimize(const LocalPlanRequest& request) override;
   void reset() override;
   const TebOptimizer& optimizer() const { return *teb_; }
-  /// How often a warm band was replaced by a fresh one: slower than kSlowBandFactor x the plan
-  /// (+ kSlowBandSlack), or hesitating (see hesitates()).
+  /// How often a warm band was replaced by a fresh one: the band handed on (drivenBand()) slower
+  /// than kSlowBandFactor x the plan (+ kSlowBandSlack), or hesitating (see hesitates()).
   std::size_t coldRestarts() const { return coldRestarts_; }
   /// Whether \p band, starting at \p start with the robot at rest (below kAtRestSpeed), gets less
   /// than a quarter of the way (distance and turn) that the acceleration limits allow from rest
@@ -59,6 +59,10 @@ public:
   /// The optimizer's last band timed at the limits (see the file comment), sampled every sample
   /// period from \p start; empty when the optimizer's own timing is as fast.
   Trajectory retimedBand(const TrajectorySample& start, bool endsAtRest) const;
+
+  /// The band handed on: retimedBand() when retiming is on and faster, else the optimizer's own
+  /// band, sampled every sample period.
+  Trajectory drivenBand(const TrajectorySample& start, bool endsAtRest) const;
 
 private:
   /// A new optimizer (no warm start) on the current obstacle grid.
