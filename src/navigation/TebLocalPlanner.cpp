@@ -147,9 +147,9 @@ LocalPlanResult TebLocalPlanner::optimize(const LocalPlanRequest& r) {
   // A warm band that has grown far slower than the plan it follows is dropped for a fresh one: a
   // slow band makes a slow robot (measured: bands of 200 s for a 25 s horizon, the robot crawling
   // until the progress checker replanned). Slow is judged on the band handed on (retimed), not on
-  // the optimizer's own intervals: those are a compromise of a few iterations and run 1.5-2x the
-  // plan on bands the retiming drives at the plan's pace (measured on the demo: 208 of 757 cycles
-  // restarted for it, each fresh band braking the walking robot at its start).
+  // the optimizer's own intervals: those are a compromise of a few iterations and grow on warm bands
+  // that fall back to their start (measured on the demo: 208 of 756 cycles restarted on them, each
+  // fresh band braking the walking robot at its start; 41 of 697 on the band handed on).
   // A warm band that hesitates while the robot stands still (it first backs off the kept band's
   // next poses, measured) would hold the robot at rest cycle after cycle: start fresh as well.
   const double planned = reference.back().t - reference.front().t;

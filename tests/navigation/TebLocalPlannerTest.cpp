@@ -103,22 +103,26 @@ TEST(TebLocalPlanner, BandsFromRestStartMovingAndFollowThePlan) {
   }
 }
 
-// The demo's first horizon (scenarios/default.yaml: its map, robot and Kinodynamic A* plan from its
-// start), walked by a robot that follows its bands with a tracker's small errors while the band's
-// end stays put: every cycle extends the warm band, none is dropped for a fresh one (whose start
-// would brake the walking robot). Warm bands are judged slow on the band handed on (retimed), not
-// on the optimizer's own intervals (see TebLocalPlanner::optimize).
-TEST(TebLocalPlanner, WalkingRobotKeepsItsWarmBandOnTheDemosFirstHorizon) {
+namespace {
+
+/// The demo's first horizon (scenarios/default.yaml: its map, robot and Kinodynamic A* plan from its
+/// start; with \p withBox the box the map does not know drawn in), walked from \p walkingFrom
+/// seconds into the plan by a robot that follows its bands with a tracker's small errors while the
+/// band's end stays put. Returns how many of the 60 cycles dropped their warm band for a fresh one;
+/// \p walked: the distance covered.
+std::size_t coldRestartsOnTheDemosFirstHorizon(bool withBox, double walkingFrom, double& walked) {
   const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/default.yaml"));
   const RobotModel robot = RobotModel::fromYaml(scenario.robot_path);
-  auto costmap = std::make_shared<const Costmap>(loadMap(scenario.map_path), robot, scenario.costmap);
+  const OccupancyGrid known = loadMap(scenario.map_path);
+  const OccupancyGrid grid = withBox ? scenario.buildWorld(known).trueGrid() : known;
+  auto costmap = std::make_shared<const Costmap>(grid, robot, scenario.costmap);
   GlobalPlanRequest g;
   g.costmap = costmap;
   g.start.x = scenario.start.x, g.start.y = scenario.start.y, g.start.yaw = scenario.start.yaw;
   g.goal = scenario.goals.back();
   g.time_limit = 5.0;
   const GlobalPlanResult global = makeGlobalPlanner(scenario, robot)->plan(g);
-  ASSERT_TRUE(global.solved) << global.message;
+  EXPECT_TRUE(global.solved) << global.message;
   // The first 10 m of the plan (the navigator's horizon_distance), its end kept.
   Trajectory plan;
   double along = 0.0;
@@ -128,10 +132,9 @@ TEST(TebLocalPlanner, WalkingRobotKeepsItsWarmBandOnTheDemosFirstHorizon) {
     plan.append(s);
   }
   TebLocalPlanner planner(robot, tebConfigOf(scenario, false));
-  TrajectorySample robotState = plan.sampleAt(plan.front().t + 2.0);  // walking
-  double walked = 0.0;
-  const int cycles = 60;
-  for (int cycle = 0; cycle < cycles; ++cycle) {
+  TrajectorySample robotState = plan.sampleAt(plan.front().t + walkingFrom);
+  walked = 0.0;
+  for (int cycle = 0; cycle < 60; ++cycle) {
     LocalPlanRequest r;
     r.costmap = costmap;
     r.start = robotState;
@@ -147,15 +150,32 @@ TEST(TebLocalPlanner, WalkingRobotKeepsItsWarmBandOnTheDemosFirstHorizon) {
       r.reference.append(s);
     }
     const LocalPlanResult out = planner.optimize(r);
-    ASSERT_TRUE(out.ok) << out.message;
+    EXPECT_TRUE(out.ok) << out.message;
+    if (!out.ok) break;
     const TrajectorySample next = out.band.sampleAt(robotState.t + 0.1);
     walked += std::hypot(next.x - robotState.x, next.y - robotState.y);
     robotState = next;
-    // The tracker's small errors: a few centimetres beside the band, a little yaw rate and slip.
+    // The tracker's small errors: a few centimetres beside the band, a little yaw rate.
     const double sign = cycle % 2 == 0 ? 1.0 : -1.0;
     robotState.x -= sign * 0.02 * std::sin(robotState.yaw), robotState.y += sign * 0.02 * std::cos(robotState.yaw);
     robotState.wz += sign * 0.05;
   }
-  EXPECT_EQ(planner.coldRestarts(), 0u);
+  return planner.coldRestarts();
+}
+
+}  // namespace
+
+// Warm bands are judged slow on the band handed on (retimed), not on the optimizer's own intervals,
+// which grow on warm bands that fall back to their start (see TebLocalPlanner::optimize): each
+// fresh band would brake the walking robot at its start. On the known map no warm band is dropped;
+// past the box, most are kept (fewer than half of the 60 dropped, walking from 2 s and 4 s into the
+// plan; judged on the optimizer's intervals 33 and 48 were dropped, measured).
+TEST(TebLocalPlanner, WalkingRobotKeepsItsWarmBandOnTheDemosFirstHorizon) {
+  double walked = 0.0;
+  EXPECT_EQ(coldRestartsOnTheDemosFirstHorizon(false, 2.0, walked), 0u);
   EXPECT_GT(walked, 2.0);  // it walks on (6 s from 0.71 m/s along a plan that narrows through a gap)
+  for (const double from : {2.0, 4.0}) {
+    EXPECT_LT(coldRestartsOnTheDemosFirstHorizon(true, from, walked), 30u) << "walking from " << from << " s";
+    EXPECT_GT(walked, 1.0) << "walking from " << from << " s";
+  }
 }
