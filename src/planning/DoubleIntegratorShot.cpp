@@ -24,7 +24,7 @@ bool runDoubleIntegratorShot(const DoubleIntegratorShotProblem& pr, const double
     piece = pr.step * std::max(1.0, std::round(piece / pr.step));
     K = std::max(1, static_cast<int>(std::lround(r.T / (2.0 * piece))));
   }
-  const double h = 2.0 * piece, T = K * h;
+  const double segment = 2.0 * piece, T = K * segment;
   const Eigen::Map<const Eigen::VectorXd> p0(from, n), v0(from + n, n), p1(g, n), v1(g + n, n);
   const ObvpCubic cubic = freeVelocity ? obvpFreeVelocityTrajectory(p0, v0, p1, T) : obvpTrajectory(p0, v0, p1, v1, T);
   const Eigen::VectorXd aStart = cubic.acceleration(0.0), aEnd = cubic.acceleration(T);
@@ -35,7 +35,7 @@ bool runDoubleIntegratorShot(const DoubleIntegratorShotProblem& pr, const double
   double next[2 * kMaxDim], u[kMaxDim];
   for (int k = 0; k < K; ++k)
     for (double frac : {1.0 / 6.0, 5.0 / 6.0}) {
-      const Eigen::VectorXd a = cubic.acceleration(k * h + frac * h);
+      const Eigen::VectorXd a = cubic.acceleration(k * segment + frac * segment);
       for (unsigned int i = 0; i < n; ++i) u[i] = std::clamp(a[i], pr.uLow[i], pr.uHigh[i]);
       if (!step(u, piece, next)) return false;
     }

@@ -10,6 +10,7 @@
 #include "kinonav/planning/OmniMotion.h"
 #include "kinonav/planning/OmniPropagator.h"
 #include "kinonav/planning/PrimitiveLattice.h"
+#include "kinonav/planning/SoftCostIntegral.h"
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -248,10 +249,18 @@ void KinodynamicAStar::clear() {
 }
 
 void KinodynamicAStar::prepareProblem() {
+  readBounds();
+  readProblemContext();
+  buildLattice();
+  buildCellKeys();
+  sampleGoalTargets();
+  prepareOmni();
+}
+
+void KinodynamicAStar::readBounds() {
   n_ = doubleIntegratorDimension(*siC_);
   stride_ = 3 * n_;
-  const auto* space = si_->getStateSpace()->as<ob::RealVectorStateSpace>();
-  const ob::RealVectorBounds& b = space->getBounds();
+  const ob::RealVectorBounds& b = si_->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
   posLow_.assign(b.low.begin(), b.low.begin() + n_);
   posHigh_.assign(b.high.begin(), b.high.begin() + n_);
   velLow_.assign(b.low.begin() + n_, b.low.end());
@@ -259,7 +268,9 @@ void KinodynamicAStar::prepareProblem() {
   const ob::RealVectorBounds& cb = siC_->getControlSpace()->as<oc::RealVectorControlSpace>()->getBounds();
   uLow_ = cb.low;
   uHigh_ = cb.high;
+}
 
+void KinodynamicAStar::readProblemContext() {
   closedForm_ = dynamic_cast<const DoubleIntegratorPropagator*>(siC_->getStatePropagator().get()) != nullptr;
   objective_ = nullptr;
   if (pdef_ && pdef_->hasOptimizationObjective())
@@ -270,20 +281,21 @@ void KinodynamicAStar::prepareProblem() {
   if (std::fabs(effTau_ - tau_) > 1e-9 * tau_)
     OMPL_INFORM("%s: tau %g s is searched as %g s, a whole number of propagation steps (%g s)", getName().c_str(), tau_,
                 effTau_, stepSize_);
+  // kinonav's own checker, looked up once: its costmap feeds the obstacle-aware heuristic, its speed
+  // bound the velocity rules; exactly that type (n = 2 or omni) also vouches for clear discs.
+  const ob::StateValidityChecker* checker = si_->getStateValidityChecker().get();
+  kinonavChecker_ = dynamic_cast<const DoubleIntegratorValidityChecker*>(checker);
   clearanceChecker_ = nullptr;
-  if (const auto* checker = si_->getStateValidityChecker().get();
-      checker != nullptr && (n_ == 2 || omniPropagatorOf(*siC_) != nullptr) &&
+  if (kinonavChecker_ != nullptr && (n_ == 2 || omniPropagatorOf(*siC_) != nullptr) &&
       typeid(*checker) == typeid(DoubleIntegratorValidityChecker))
-    clearanceChecker_ = static_cast<const DoubleIntegratorValidityChecker*>(checker);
+    clearanceChecker_ = kinonavChecker_;
   // The total speed bound: ours, else the one kinonav's validity checker enforces.
   effMaxSpeed_ = maxSpeed_;
-  if (effMaxSpeed_ == 0.0)
-    if (const auto* checker =
-            dynamic_cast<const DoubleIntegratorValidityChecker*>(si_->getStateValidityChecker().get()))
-      effMaxSpeed_ = checker->options().max_speed;
-  effCollisionResolution_ = collisionResolution_ > 0.0
-                                ? collisionResolution_
-                                : si_->getStateValidityCheckingResolution() * space->getMaximumExtent();
+  if (effMaxSpeed_ == 0.0 && kinonavChecker_ != nullptr) effMaxSpeed_ = kinonavChecker_->options().max_speed;
+  effCollisionResolution_ =
+      collisionResolution_ > 0.0
+          ? collisionResolution_
+          : si_->getStateValidityCheckingResolution() * si_->getStateSpace()->getMaximumExtent();
   if (!(effCollisionResolution_ > 0.0)) throw ompl::Exception("KinodynamicAStar: collision resolution must be > 0");
 
   // Speed caps for T_min of the heuristic and for the generic propagation step.
@@ -291,12 +303,11 @@ void KinodynamicAStar::prepareProblem() {
   for (unsigned int i = 0; i < n_; ++i) speedCap_[i] = std::max(std::fabs(velLow_[i]), std::fabs(velHigh_[i]));
   speedCapNorm_ = norm(speedCap_.data(), n_);
   if (effMaxSpeed_ > 0.0) speedCapNorm_ = std::min(speedCapNorm_, effMaxSpeed_);
+}
 
+void KinodynamicAStar::buildLattice() {
   // Acceleration lattice (eq. 6): mu steps on each side of 0 per axis.
-  std::vector<std::vector<double>> axis(n_);
-  latticeStep_.assign(n_, 0.0);
-  for (unsigned int i = 0; i < n_; ++i) axis[i] = latticeAxis(uLow_[i], uHigh_[i], mu_, latticeStep_[i]);
-  primitives_ = latticeProduct(axis);
+  primitives_ = boxLattice(uLow_, uHigh_, mu_, latticeStep_);
 
   // Velocity cells: by default one lattice step of velocity change (u_max / mu * tau), so that a
   // node at rest and one that has just accelerated do not compete for the same cell. Cells by
@@ -309,7 +320,9 @@ void KinodynamicAStar::prepareProblem() {
       if (latticeStep_[i] > 0.0) effVelocityResolution_ = std::min(effVelocityResolution_, latticeStep_[i] * effTau_);
     if (!std::isfinite(effVelocityResolution_)) effVelocityResolution_ = 0.0;
   }
+}
 
+void KinodynamicAStar::buildCellKeys() {
   // Cell keys: mixed radix, velocity cells as the lowest digits, then x, y, ... so that the
   // cells a node's primitives reach are close together in the key space.
   radix_.assign(2 * n_, 1);
@@ -326,13 +339,43 @@ void KinodynamicAStar::prepareProblem() {
   if (total > 9.0e18L)
     throw ompl::Exception("KinodynamicAStar: resolution too fine for the state bounds (more than 2^63 cells)");
   keySpace_ = static_cast<std::uint64_t>(total);
+}
 
+void KinodynamicAStar::sampleGoalTargets() {
   // Goal states for the heuristic and the shots.
   goal_.reset(si_, pdef_->getGoal().get(), n_, goalTolerance_);
   targets_ = goal_.sampleTargets(
       scratch_, kMaxTargets, [this](const double* x) { return positionInBounds(x) && isValidState(x); }, velLow_,
       velHigh_);
-  prepareOmni();
+}
+
+void KinodynamicAStar::buildHeuristic() {
+  HeuristicLimits limits;
+  limits.n = n_;
+  limits.rho = effRho_;
+  limits.speedCap = speedCap_;
+  limits.maxSpeed = effMaxSpeed_;
+  limits.speedCapNorm = speedCapNorm_;
+  heuristic_.reset(std::move(limits));
+  // Obstacle-aware bounds: lazily searched coarse grids from the goal towards the first start.
+  if (!obstacleHeuristic_ || !(n_ == 2 || omni_ != nullptr) || targets_.size() != 1 ||
+      pdef_->getStartStateCount() == 0 || kinonavChecker_ == nullptr)
+    return;
+  GeodesicProblem problem;
+  problem.costmap = &kinonavChecker_->costmap();
+  problem.costThreshold = kinonavChecker_->options().cost_threshold;
+  problem.cellSize = obstacleHeuristicResolution_;
+  problem.goalX = targets_[0].state[0];
+  problem.goalY = targets_[0].state[1];
+  const double* s0 = valuesOf(pdef_->getStartState(0));
+  problem.startX = s0[0];
+  problem.startY = s0[1];
+  problem.speed = effMaxSpeed_ > 0.0 ? effMaxSpeed_ : speedCapNorm_;
+  // The soft cost's own lower bound, when the objective's F is read from the checker's costmap.
+  if (softCostHeuristic_ && objective_ != nullptr && objective_->hasSoftCost() &&
+      objective_->costmap().get() == problem.costmap)
+    problem.rhoC = objective_->rhoC();
+  heuristic_.buildGeodesic(problem);
 }
 
 bool KinodynamicAStar::positionInBounds(const double* x) const {
@@ -407,46 +450,17 @@ bool KinodynamicAStar::cellKey(const double* x, std::uint64_t& key) const {
   return true;
 }
 
-double KinodynamicAStar::regionHeuristic(const double* x) const {
-  if (!goal_.isRegion() || !(speedCapNorm_ > 0.0)) return 0.0;
-  return effRho_ * goal_.regionLowerBoundTime(x, speedCapNorm_);  // rho T <= the cost (eq. 5)
-}
-
 double KinodynamicAStar::heuristic(const double* x) {
-  if (targets_.empty()) return regionHeuristic(x);
+  if (targets_.empty()) return heuristic_.regionBound(goal_, x);
   // Obstacle-aware minimum travel time (one target only; see the class comment).
-  double tGeo = 0.0;
-  if (geodesic_) {
-    const double d = geodesic_->lowerBound(x[0], x[1]);
-    if (d == GeodesicDistance::kUnreachable) return std::numeric_limits<double>::infinity();
-    tGeo = d / geodesicSpeed_;
-  }
+  const double tGeo = heuristic_.minimumTime(x[0], x[1]);
+  if (tGeo == KinodynamicHeuristic::kUnreachable) return tGeo;
   if (lambda_ == 0.0) return 0.0;
-  // Time plus soft cost along the cheapest grid path, rho T + rho_c integral F ds >= (rho / v_max)
-  // L + rho_c integral F ds (eq. 13, 18), with the same grid corrections as tGeo. Effort is >= 0,
-  // so this alone bounds the completion too.
-  double timeAndSoft = 0.0;
-  if (softGeodesic_) {
-    timeAndSoft = softGeodesic_->lowerBound(x[0], x[1]);
-    if (timeAndSoft == GeodesicDistance::kUnreachable) return std::numeric_limits<double>::infinity();
-  }
+  // Time plus soft cost along the cheapest grid path, with the same grid corrections as tGeo.
+  const double timeAndSoft = heuristic_.timeAndSoftCost(x[0], x[1]);
+  if (timeAndSoft == KinodynamicHeuristic::kUnreachable) return timeAndSoft;
   if (omni_ != nullptr) return omniHeuristic(x, tGeo, timeAndSoft);
-  double best = std::numeric_limits<double>::infinity();
-  for (const GoalTarget& t : targets_) {
-    const double* g = t.state.data();
-    // T_min: no feasible trajectory is faster than the velocity limits allow.
-    double tMin = tGeo, dp2 = 0.0;
-    for (unsigned int i = 0; i < n_; ++i) {
-      const double d = g[i] - x[i];
-      dp2 += d * d;
-      if (speedCap_[i] > 0.0) tMin = std::max(tMin, std::fabs(d) / speedCap_[i]);
-    }
-    if (effMaxSpeed_ > 0.0) tMin = std::max(tMin, std::sqrt(dp2) / effMaxSpeed_);
-    const ObvpResult r = t.freeVelocity ? obvpFreeVelocity(x, x + n_, g, n_, effRho_, tMin)
-                                        : obvp(x, x + n_, g, g + n_, n_, effRho_, tMin);
-    best = std::min(best, r.cost);
-  }
-  return std::max(best, timeAndSoft);
+  return std::max(heuristic_.obvpBound(x, targets_, tGeo), timeAndSoft);
 }
 
 double KinodynamicAStar::goalDistance(const double* x, bool& satisfied) const {
@@ -555,16 +569,26 @@ bool KinodynamicAStar::checkMotion(const double* from, const double* u, double d
   std::copy(u, u + n_, valuesOf(scratchControl_));
   writeState(from, scratch2_);
   const auto& propagator = siC_->getStatePropagator();
-  double softSum = soft ? 0.5 * objective_->softCostRate(from, from + n_) : 0.0;
+  const std::size_t dim = 2 * n_;
+  if (soft) samples_.assign(from, from + dim);  // the soft cost's samples: from, then each step's state
   for (int i = 1; i <= I; ++i) {
     propagator->propagate(scratch2_, scratchControl_, dt, scratch_);
     const double* x = valuesOf(scratch_);
     if (!positionInBounds(x) || !velocityAllowed(from + n_, x + n_) || !isValidState(x)) return false;
-    if (soft) softSum += (i == I ? 0.5 : 1.0) * objective_->softCostRate(x, x + n_);
+    if (soft) samples_.insert(samples_.end(), x, x + dim);
     std::swap(scratch_, scratch2_);
   }
-  std::copy(valuesOf(scratch2_), valuesOf(scratch2_) + 2 * n_, end);
-  if (soft) cost += objective_->rhoC() * softSum * dt;
+  std::copy(valuesOf(scratch2_), valuesOf(scratch2_) + dim, end);
+  if (soft) {
+    const double softSum = softCostSampleSum(*objective_->costmap(), I + 1, [&](int i, double& px, double& py,
+                                                                                double& speed) {
+      const double* x = &samples_[i * dim];
+      px = x[0];
+      py = x[1];
+      speed = std::sqrt(x[n_] * x[n_] + x[n_ + 1] * x[n_ + 1]);
+    });
+    cost += objective_->rhoC() * softSum * dt;  // eq. 19 over the propagated samples (eq. 18)
+  }
   return true;
 }
 
@@ -768,28 +792,7 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
     targets_ = std::move(valid);
   }
 
-  // Obstacle-aware heuristic: a lazily searched coarse grid from the goal towards the first start.
-  geodesic_.reset();
-  softGeodesic_.reset();
-  if (obstacleHeuristic_ && (n_ == 2 || omni_ != nullptr) && targets_.size() == 1 && pdef_->getStartStateCount() > 0)
-    if (const auto* checker =
-            dynamic_cast<const DoubleIntegratorValidityChecker*>(si_->getStateValidityChecker().get())) {
-      geodesicSpeed_ = effMaxSpeed_ > 0.0 ? effMaxSpeed_ : speedCapNorm_;
-      if (geodesicSpeed_ > 0.0) {
-        geodesic_ = std::make_unique<GeodesicDistance>(checker->costmap(), checker->options().cost_threshold,
-                                                       obstacleHeuristicResolution_);
-        const double* s0 = valuesOf(pdef_->getStartState(0));
-        if (!geodesic_->setGoal(targets_[0].state[0], targets_[0].state[1], s0[0], s0[1])) geodesic_.reset();
-        // The soft cost's own lower bound, when the objective's F is read from the checker's costmap.
-        if (geodesic_ && softCostHeuristic_ && objective_ != nullptr && objective_->hasSoftCost() &&
-            objective_->costmap().get() == &checker->costmap()) {
-          softGeodesic_ = std::make_unique<GeodesicDistance>(
-              checker->costmap(), checker->options().cost_threshold, obstacleHeuristicResolution_,
-              GeodesicCostRate{effRho_ / geodesicSpeed_, objective_->rhoC()});
-          softGeodesic_->setGoal(targets_[0].state[0], targets_[0].state[1], s0[0], s0[1]);
-        }
-      }
-    }
+  buildHeuristic();
 
   // Starts: read directly (PlannerInputStates would also drop a start whose velocity is slightly
   // above the limits, which the velocity rules handle); a start must be valid and inside the

@@ -389,11 +389,12 @@ void KinodynamicAStar::omniTryShot(std::uint32_t node) {
 }
 
 bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
-  if (!geodesic_ || omniTargets_.size() != 1) return false;
+  GeodesicDistance* const geodesic = heuristic_.geodesic();
+  if (geodesic == nullptr || omniTargets_.size() != 1) return false;
   double from[6];
   std::copy(stateOf(node), stateOf(node) + 6, from);
   // One jump per coarse cell and yaw octant: its neighbours would jump to about the same place.
-  const double cell = geodesic_->cellSize();
+  const double cell = geodesic->cellSize();
   const auto cx = static_cast<std::int64_t>(std::floor(from[0] / cell)) & 0xFFFFFF;
   const auto cy = static_cast<std::int64_t>(std::floor(from[1] / cell)) & 0xFFFFFF;
   const auto octant = static_cast<std::int64_t>(std::floor((from[2] + M_PI) / (M_PI / 4))) & 0x7;
@@ -402,14 +403,14 @@ bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
   // goal), while the cell centre stays in sight; the last one in sight is the waypoint.
   const int most = static_cast<int>(std::ceil(jumpDistance_ / cell));
   double px = from[0], py = from[1], wx = 0.0, wy = 0.0;
-  double here = geodesic_->distance(px, py);
+  double here = geodesic->distance(px, py);
   bool found = false;
   for (int k = 0; k < most; ++k) {
     double bx = 0.0, by = 0.0, best = here;
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy) {
         if (dx == 0 && dy == 0) continue;
-        const double d = geodesic_->distance(px + dx * cell, py + dy * cell);
+        const double d = geodesic->distance(px + dx * cell, py + dy * cell);
         if (d < best) best = d, bx = px + dx * cell, by = py + dy * cell;
       }
     if (!(best < here)) break;  // the goal's cell

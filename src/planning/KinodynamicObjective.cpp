@@ -3,6 +3,7 @@
 #include "kinonav/planning/OmniMotion.h"
 
 #include "kinonav/planning/Obvp.h"
+#include "kinonav/planning/SoftCostIntegral.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
@@ -65,17 +66,12 @@ double sampledSoftCost(const Costmap& costmap, const double* p0, double vmax, do
   if (costmap.grid().containsPoint(p0[0], p0[1]) &&
       costmap.distance(p0[0], p0[1]) > costmap.l2() + std::sqrt(2.0) * vmax * tau + 1e-3 * costmap.resolution())
     return 0.0;
-  // eq. 17: I_c = v_max tau / R samples (rounded up; both ends included).
-  const int Ic = std::max(2, static_cast<int>(std::ceil(vmax * tau / costmap.resolution())) + 1);
+  const int Ic = softCostSampleCount(costmap, vmax, tau);
   const double dt = tau / (Ic - 1);
-  double sum = 0.0;
-  for (int i = 0; i < Ic; ++i) {
-    double px = 0.0, py = 0.0, speed = 0.0;
-    at(i, Ic, i * dt, px, py, speed);
-    const double w = (i == 0 || i == Ic - 1) ? 0.5 : 1.0;
-    sum += w * costmap.softCost(px, py) * speed;  // eq. 18: F(p_i) |v_i| dt
-  }
-  return sum * dt;
+  return softCostSampleSum(costmap, Ic, [&](int i, double& px, double& py, double& speed) {
+           at(i, Ic, i * dt, px, py, speed);
+         }) *
+         dt;
 }
 
 }  // namespace
@@ -148,15 +144,15 @@ ompl::base::Cost KinodynamicObjective::motionCost(const ompl::base::State* s1, c
     const ObvpCubic cubic = obvpTrajectory(p0, v0, p1, v1, r.T);
     // Speed bound on the cubic for the sample count (spacing <= R as eq. 17).
     const double vmax = v0.norm() + cubic.a0.norm() * r.T + 0.5 * cubic.jerk.norm() * r.T * r.T;
-    const int I = std::max(2, static_cast<int>(std::ceil(vmax * r.T / costmap_->resolution())) + 1);
+    const int I = softCostSampleCount(*costmap_, vmax, r.T);
     const double dt = r.T / (I - 1);
-    double sum = 0.0;
-    for (int i = 0; i < I; ++i) {
+    const double sum = softCostSampleSum(*costmap_, I, [&](int i, double& px, double& py, double& speed) {
       const double t = i * dt;
       const Eigen::VectorXd p = cubic.position(t), v = cubic.velocity(t);
-      const double w = (i == 0 || i == I - 1) ? 0.5 : 1.0;
-      sum += w * costmap_->softCost(p[0], p[1]) * std::sqrt(v[0] * v[0] + v[1] * v[1]);
-    }
+      px = p[0];
+      py = p[1];
+      speed = std::sqrt(v[0] * v[0] + v[1] * v[1]);
+    });
     cost += rhoC_ * sum * dt;
   }
   return ompl::base::Cost(cost);

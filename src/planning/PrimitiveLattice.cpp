@@ -33,4 +33,12 @@ std::vector<double> latticeProduct(const std::vector<std::vector<double>>& axes)
   return out;
 }
 
+std::vector<double> boxLattice(const std::vector<double>& low, const std::vector<double>& high, unsigned int mu,
+                               std::vector<double>& step) {
+  std::vector<std::vector<double>> axes(low.size());
+  step.assign(low.size(), 0.0);
+  for (std::size_t i = 0; i < low.size(); ++i) axes[i] = latticeAxis(low[i], high[i], mu, step[i]);
+  return latticeProduct(axes);
+}
+
 }  // namespace kinonav

@@ -2,6 +2,7 @@
 
 #include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/common/Angles.h"
+#include "kinonav/planning/SoftCostIntegral.h"
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryConversion.h"
 
@@ -44,12 +45,13 @@ TrajectoryMetrics measureTrajectory(const Trajectory& trajectory, const Costmap&
   m.effort = trajectory.effort();  // eq. 4, trapezoid over the samples
 
   // J_c = integral F(p) |v| dt (eq. 18 in the continuum), trapezoid.
-  double previousRate = costmap.softCost(s.front().x, s.front().y) * speedOf(s.front());
-  for (std::size_t k = 1; k < s.size(); ++k) {
-    const double rate = costmap.softCost(s[k].x, s[k].y) * speedOf(s[k]);
-    m.soft_cost += 0.5 * (previousRate + rate) * (s[k].t - s[k - 1].t);
-    previousRate = rate;
-  }
+  m.soft_cost = softCostTrapezoid(costmap, static_cast<int>(s.size()),
+                                  [&](int k, double& t, double& px, double& py, double& speed) {
+                                    t = s[k].t;
+                                    px = s[k].x;
+                                    py = s[k].y;
+                                    speed = speedOf(s[k]);
+                                  });
   // J + rho T + rho_c J_c (eq. 5 with the soft term of eq. 13).
   m.kinodynamic_cost = m.effort + options.rho * m.duration + options.rho_c * m.soft_cost;
 

@@ -9,8 +9,8 @@
 /// duration nearest to T_h: rounding each piece up instead would stretch a 3 s shot to 4.8 s at a
 /// 0.1 s step). The cubic is the fixed-time OBVP solution for that T. Its acceleration is affine
 /// in t, so inside the (convex) control box at both ends means inside throughout. Each segment
-/// [t_k, t_k + h] becomes two pieces holding a(t_k + h/6) then a(t_k + 5h/6) for h/2 each, which
-/// end exactly on the cubic's position and velocity at t_k + h.
+/// [t_k, t_k + d] becomes two pieces holding a(t_k + d/6) then a(t_k + 5d/6) for d/2 each, which
+/// end exactly on the cubic's position and velocity at t_k + d.
 
 #include <functional>
 

@@ -7,6 +7,7 @@
 #include "kinonav/planning/CellIndex.h"
 #include "kinonav/planning/GeodesicDistance.h"
 #include "kinonav/planning/GoalAdapter.h"
+#include "kinonav/planning/KinodynamicHeuristic.h"
 #include "kinonav/planning/OmniHeuristic.h"
 
 #include <ompl/base/Planner.h>
@@ -120,7 +121,7 @@ struct AnytimeSolution {
 /// anywhere in the coarse cell, bounds rho T + rho_c integral F ds (eq. 13, 18) of every completion;
 /// h = lambda * max(J*, that bound corrected for the grid as above). Without it the soft cost of
 /// corridors and doors narrower than 2 l2 is invisible to h, and with rho_c = 5 the search spends
-/// most of its expansions rediscovering it (willow: 89 k instead of 1.8 k median expansions).
+/// most of its expansions rediscovering it.
 ///
 /// Search: one node per cell of (position cells of size `resolution`, velocity cells of size
 /// velocity_resolution unless that is 0); a cell is closed once expanded; a cheaper arrival in an open cell replaces
@@ -128,7 +129,7 @@ struct AnytimeSolution {
 /// the problem's goal (GoalRegion distance <= goal_tolerance when that parameter is > 0, else the
 /// goal's own isSatisfied). Within shot_distance of a goal state the OBVP cubic to it is tried; it
 /// is executed as constant-acceleration pieces (each cubic segment of at most tau/2 becomes two
-/// pieces holding a(t_k + h/6) and a(t_k + 5h/6), which end exactly on the cubic's state at the
+/// pieces holding a(t_k + d/6) and a(t_k + 5d/6) for a segment of duration d, which end exactly on the cubic's state at the
 /// segment's end) and those pieces are checked like primitives, and the shot's end is queued with
 /// f = g; a failed shot does not end the search. When the termination condition fires, the
 /// expansions run out or the open list empties, the path to the node closest to the goal is
@@ -202,9 +203,8 @@ public:
   /// applies a soft cost, with its own rho_c. Kept as a parameter for symmetry with the objective.
   void setRhoC(double rhoC);
   double getRhoC() const { return rhoC_; }
-  /// Heuristic weight lambda (>= 0; 1 = admissible, larger = greedier and faster). Default 2: on
-  /// the real indoor maps of benchmarks/results/kinodynamic_astar.md it plans ~30 m in about 13 ms
-  /// (CPU, median) where lambda 1.5 needs ~100 ms and misses some within 1 s.
+  /// Heuristic weight lambda (>= 0; 1 = admissible, larger = greedier and faster). Default 2 (see
+  /// benchmarks/results/kinodynamic_astar.md for its effect on the real maps).
   void setLambdaHeuristic(double lambda);
   double getLambdaHeuristic() const { return lambda_; }
   /// Position cell size of the closed set [position units] (> 0).
@@ -319,7 +319,20 @@ protected:
   const double* controlOf(std::uint32_t i) const { return stateOf(i) + 2 * n_; }
 
   void freeMemory();
+  /// Reads the problem for this solve, in named steps (readBounds ... prepareOmni).
   void prepareProblem();
+  /// Position, velocity and control bounds of the SpaceInformation.
+  void readBounds();
+  /// Propagator, objective, validity checker (looked up once), speed bound and collision resolution.
+  void readProblemContext();
+  /// The isotropic acceleration lattice (eq. 6) and the velocity cell size.
+  void buildLattice();
+  /// The closed set's mixed-radix cell keys.
+  void buildCellKeys();
+  /// Goal states for the heuristic and the shots.
+  void sampleGoalTargets();
+  /// The heuristic of this solve (after the goal states are validated), its grids built once.
+  void buildHeuristic();
   std::uint32_t addNode(const double* state, const double* control, double duration, std::uint32_t parent,
                         double g, NodeKind kind);
   void pushOpen(std::uint32_t node);
@@ -349,9 +362,6 @@ protected:
   void tryShot(std::uint32_t node);
   /// The isotropic model's shot from node \p node (state \p from) to \p target.
   void shootAt(std::uint32_t node, const double* from, const GoalTarget& target);
-  /// The heuristic without goal states: the region's distance over the speed cap times rho
-  /// (GoalAdapter::regionLowerBoundTime), else 0.
-  double regionHeuristic(const double* x) const;
   void noteGenerated(std::uint32_t node);
   void buildSolution(std::uint32_t node, bool approximate, double distance);
   /// Records and reports an exact solution (KinodynamicAStarAnytime.cpp).
@@ -433,6 +443,8 @@ protected:
   /// kinonav's own checker (exactly that type, n = 2): whole motions inside its clear radius are
   /// accepted with one look-up (the same answer as checking every sample).
   const DoubleIntegratorValidityChecker* clearanceChecker_ = nullptr;
+  /// kinonav's checker (that type or derived), else nullptr: costmap and speed bound of the problem.
+  const DoubleIntegratorValidityChecker* kinonavChecker_ = nullptr;
   const KinodynamicObjective* objective_ = nullptr;
   double effRho_ = 1.0;
   /// tau as searched: a whole number of the SpaceInformation's propagation steps (see wholeSteps()).
@@ -454,10 +466,7 @@ protected:
   std::uint64_t keySpace_ = 0;
   GoalAdapter goal_;                 ///< the problem's goal as the search uses it
   std::vector<GoalTarget> targets_;
-  std::unique_ptr<GeodesicDistance> geodesic_;  ///< obstacle-aware heuristic of this solve, if any
-  double geodesicSpeed_ = 0.0;                  ///< speed bound converting its length to time
-  /// Same grid, path cost rho / v_max + rho_c F per metre: bounds time plus soft cost (if rho_c > 0).
-  std::unique_ptr<GeodesicDistance> softGeodesic_;
+  KinodynamicHeuristic heuristic_;   ///< OBVP, T_min and the obstacle-aware bounds of this solve
   /// The omni model of this solve (the OmniPropagator's), else nullptr.
   const OmniMotion* omni_ = nullptr;
   std::unique_ptr<OmniHeuristic> omniHeuristic_;

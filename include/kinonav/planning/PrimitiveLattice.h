@@ -17,4 +17,9 @@ std::vector<double> latticeAxis(double lo, double hi, unsigned int mu, double& s
 /// fastest.
 std::vector<double> latticeProduct(const std::vector<std::vector<double>>& axes);
 
+/// The box lattice of the isotropic model: latticeAxis(low[i], high[i], mu) on every axis, their
+/// product; \p step receives each axis's spacing.
+std::vector<double> boxLattice(const std::vector<double>& low, const std::vector<double>& high, unsigned int mu,
+                               std::vector<double>& step);
+
 }  // namespace kinonav

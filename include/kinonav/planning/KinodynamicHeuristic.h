@@ -1,0 +1,81 @@
+#pragma once
+/// \file
+/// Kinodynamic A*'s heuristic (paper §III-B, eq. 9-12) as one piece, built once per solve: the OBVP
+/// cost to the goal state minimised over durations T >= T_min (the isotropic model's bound), T_min
+/// from the velocity limits, and the two obstacle-aware bounds both models share: the minimum travel
+/// time along a coarse grid (GeodesicDistance) and the time-plus-soft-cost bound of eq. 13, 18.
+/// The search weighs the value (lambda) and decides what an infinite value means (no way there).
+
+#include "kinonav/planning/GeodesicDistance.h"
+#include "kinonav/planning/GoalAdapter.h"
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+namespace kinonav {
+
+class Costmap;
+
+/// What the heuristic needs to know of the problem's limits (n position axes).
+struct HeuristicLimits {
+  unsigned int n = 0;
+  double rho = 1.0;                 ///< time weight of eq. 5
+  std::vector<double> speedCap;     ///< per-axis speed bound (0 = none on that axis)
+  double maxSpeed = 0.0;            ///< bound on |v| over the position axes (0 = none)
+  double speedCapNorm = 0.0;        ///< the speed bound of the region bound and the geodesic's default
+};
+
+/// The obstacle-aware bounds' grid: the checker's costmap and hard threshold, the goal and a start hint.
+struct GeodesicProblem {
+  const Costmap* costmap = nullptr;
+  std::uint8_t costThreshold = 0;
+  double cellSize = 0.25;           ///< obstacle_heuristic_resolution [m]
+  double goalX = 0.0, goalY = 0.0;
+  double startX = 0.0, startY = 0.0;
+  /// Speed converting the geodesic length to time (> 0).
+  double speed = 0.0;
+  /// rho_c of the soft-cost bound; negative = no soft-cost bound.
+  double rhoC = -1.0;
+};
+
+class KinodynamicHeuristic {
+public:
+  static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
+
+  /// Starts a solve: the limits, no obstacle-aware bounds.
+  void reset(HeuristicLimits limits);
+  /// Builds the obstacle-aware bounds (lazy grid searches from the goal towards the start); false
+  /// (and none) when the goal's coarse cell is not free.
+  bool buildGeodesic(const GeodesicProblem& problem);
+  bool hasGeodesic() const { return geodesic_ != nullptr; }
+  /// The minimum-time grid (omni guidance walks down it); nullptr without one.
+  GeodesicDistance* geodesic() { return geodesic_.get(); }
+
+  /// Obstacle-aware lower bound on the travel time from (x, y) [s]: 0 without the grid,
+  /// kUnreachable where no grid path leads to the goal.
+  double minimumTime(double x, double y);
+  /// Lower bound on rho T + rho_c integral F ds (eq. 13, 18) from (x, y): 0 without the soft-cost
+  /// grid, kUnreachable where no grid path leads to the goal. Effort is >= 0, so this alone bounds
+  /// the completion's cost too.
+  double timeAndSoftCost(double x, double y);
+
+  /// T_min to \p goal from state \p x ([p; v]): no feasible trajectory is faster than the velocity
+  /// limits allow, nor than \p minimumTime.
+  double minimumDuration(const double* x, const double* goal, double minimumTime) const;
+  /// J* of eq. 9-11: the least OBVP cost over the targets for T >= T_min (free end velocity where
+  /// the target allows it).
+  double obvpBound(const double* x, const std::vector<GoalTarget>& targets, double minimumTime) const;
+  /// A region without goal states: rho times its distance over the speed bound (eq. 5), else 0.
+  double regionBound(const GoalAdapter& goal, const double* x) const;
+
+private:
+  HeuristicLimits limits_;
+  std::unique_ptr<GeodesicDistance> geodesic_;
+  double geodesicSpeed_ = 0.0;
+  /// Same grid, path cost rho / v_max + rho_c F per metre.
+  std::unique_ptr<GeodesicDistance> softGeodesic_;
+};
+
+}  // namespace kinonav

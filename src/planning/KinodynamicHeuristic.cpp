@@ -1,0 +1,79 @@
+#include "kinonav/planning/KinodynamicHeuristic.h"
+
+#include "kinonav/planning/Obvp.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kinonav {
+
+void KinodynamicHeuristic::reset(HeuristicLimits limits) {
+  limits_ = std::move(limits);
+  geodesic_.reset();
+  softGeodesic_.reset();
+  geodesicSpeed_ = 0.0;
+}
+
+bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
+  geodesic_.reset();
+  softGeodesic_.reset();
+  if (p.costmap == nullptr || !(p.speed > 0.0)) return false;
+  geodesicSpeed_ = p.speed;
+  geodesic_ = std::make_unique<GeodesicDistance>(*p.costmap, p.costThreshold, p.cellSize);
+  if (!geodesic_->setGoal(p.goalX, p.goalY, p.startX, p.startY)) {
+    geodesic_.reset();
+    return false;
+  }
+  if (p.rhoC >= 0.0) {
+    softGeodesic_ = std::make_unique<GeodesicDistance>(*p.costmap, p.costThreshold, p.cellSize,
+                                                       GeodesicCostRate{limits_.rho / geodesicSpeed_, p.rhoC});
+    softGeodesic_->setGoal(p.goalX, p.goalY, p.startX, p.startY);
+  }
+  return true;
+}
+
+double KinodynamicHeuristic::minimumTime(double x, double y) {
+  if (!geodesic_) return 0.0;
+  const double d = geodesic_->lowerBound(x, y);
+  if (d == GeodesicDistance::kUnreachable) return kUnreachable;
+  return d / geodesicSpeed_;
+}
+
+double KinodynamicHeuristic::timeAndSoftCost(double x, double y) {
+  if (!softGeodesic_) return 0.0;
+  const double bound = softGeodesic_->lowerBound(x, y);
+  return bound == GeodesicDistance::kUnreachable ? kUnreachable : bound;
+}
+
+double KinodynamicHeuristic::minimumDuration(const double* x, const double* g, double minimumTime) const {
+  const unsigned int n = limits_.n;
+  double tMin = minimumTime, dp2 = 0.0;
+  for (unsigned int i = 0; i < n; ++i) {
+    const double d = g[i] - x[i];
+    dp2 += d * d;
+    if (limits_.speedCap[i] > 0.0) tMin = std::max(tMin, std::fabs(d) / limits_.speedCap[i]);
+  }
+  if (limits_.maxSpeed > 0.0) tMin = std::max(tMin, std::sqrt(dp2) / limits_.maxSpeed);
+  return tMin;
+}
+
+double KinodynamicHeuristic::obvpBound(const double* x, const std::vector<GoalTarget>& targets,
+                                       double minimumTime) const {
+  const unsigned int n = limits_.n;
+  double best = kUnreachable;
+  for (const GoalTarget& t : targets) {
+    const double* g = t.state.data();
+    const double tMin = minimumDuration(x, g, minimumTime);
+    const ObvpResult r = t.freeVelocity ? obvpFreeVelocity(x, x + n, g, n, limits_.rho, tMin)
+                                        : obvp(x, x + n, g, g + n, n, limits_.rho, tMin);
+    best = std::min(best, r.cost);
+  }
+  return best;
+}
+
+double KinodynamicHeuristic::regionBound(const GoalAdapter& goal, const double* x) const {
+  if (!goal.isRegion() || !(limits_.speedCapNorm > 0.0)) return 0.0;
+  return limits_.rho * goal.regionLowerBoundTime(x, limits_.speedCapNorm);  // rho T <= the cost (eq. 5)
+}
+
+}  // namespace kinonav
