@@ -168,7 +168,6 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
   params.model = model;
   const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, params);
   auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
-  setup.configure(*planner);
   planner->setLambdaHeuristic(lambda);
   // Extra planner parameters for experiments: KA_PARAMS="key=value,key=value".
   if (const char* extra = std::getenv("KA_PARAMS")) {
@@ -291,7 +290,6 @@ void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
       const auto pdef = setup.simple->getProblemDefinition();
       // The reference: lambda = 1 from scratch with the expansion limit raised.
       auto reference = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
-      setup.configure(*reference);
       reference->setLambdaHeuristic(1.0);
       reference->setMaxExpansions(3000000);
       reference->setProblemDefinition(pdef);
@@ -305,7 +303,6 @@ void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
       reference.reset();
       // Anytime from the default lambda, 1 s CPU; each solution stamped with this thread's CPU time.
       auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
-      setup.configure(*planner);
       planner->setAnytime(true);
       planner->setMaxExpansions(3000000);
       planner->setProblemDefinition(pdef);
@@ -374,7 +371,6 @@ void BM_KinodynamicAStarExpansion(benchmark::State& state) {
   }
   const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, {});
   auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
-  setup.configure(*planner);
   planner->setMaxExpansions(static_cast<unsigned int>(state.range(0)));
   planner->setShotDistance(0.0);
   setup.simple->setPlanner(planner);

@@ -108,7 +108,6 @@ const TebFixture* fixture(int index) {
   f->costmap = std::make_shared<kinonav::Costmap>(kinonav::loadMap(path), f->robot, kinonav::CostmapParams{});
   const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, {});
   auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
-  setup.configure(*planner);
   setup.simple->setPlanner(planner);
   const auto& g = f->costmap->grid();
   const kinonav::FootprintChecker checker(*f->costmap, f->robot);

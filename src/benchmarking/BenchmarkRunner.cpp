@@ -97,16 +97,13 @@ GeometricSetup buildGeometricSetup(const BenchmarkExperiment& e, const Benchmark
   return setup;
 }
 
-/// Allocates, configures for the problem, applies the file's parameters and names the planner.
-ob::PlannerPtr makePlanner(const BenchmarkExperiment& e, const BenchmarkPlanner& bp, const ob::SpaceInformationPtr& si,
-                           const std::function<void(ob::Planner&)>& configure) {
+/// Allocates the planner for the problem's setup (it configures itself from the problem; the
+/// file's parameters override that) and names it.
+template <typename Setup>
+ob::PlannerPtr makePlanner(const BenchmarkExperiment& e, const BenchmarkPlanner& bp, const Setup& setup) {
   ob::PlannerPtr planner;
   try {
-    planner = PlannerRegistry::instance().allocate(bp.planner, si);
-    // "Plan, then refine" refines for the experiment's robot (a `robot` parameter may override it).
-    if (auto* refine = dynamic_cast<TebRefinePlanner*>(planner.get())) refine->setRobot(e.robot());
-    configure(*planner);  // before the parameters, so that the file can override what it sets
-    PlannerRegistry::applyParameters(*planner, bp.params, bp.planner);
+    planner = setup.allocatePlanner(bp.planner, bp.params);
   } catch (const InputError& err) {
     throw InputError(e.config().source, bp.field, err.what());
   }
@@ -338,16 +335,10 @@ void validatePlanners(const BenchmarkExperiment& e) {
     if (entry.kind == PlannerKind::Control) {
       const PlanningModel model = controlModelOf(bp);
       if (!control || control->model != model) control = std::make_unique<ControlSetup>(buildControlSetup(e, p, model));
-      makePlanner(e, bp, control->simple->getSpaceInformation(), [&](ob::Planner& planner) {
-        if (auto* kastar = dynamic_cast<KinodynamicAStar*>(&planner)) control->configure(*kastar);
-        if (auto* refine = dynamic_cast<TebRefinePlanner*>(&planner)) refine->configureFor(*control);
-      });
+      makePlanner(e, bp, *control);
     } else {
       if (!geometric) geometric = std::make_unique<GeometricSetup>(buildGeometricSetup(e, p));
-      makePlanner(e, bp, geometric->simple->getSpaceInformation(), [&](ob::Planner& planner) {
-        if (auto* refine = dynamic_cast<TebRefinePlanner*>(&planner)) refine->configureFor(*geometric);
-        else geometric->configure(planner);
-      });
+      makePlanner(e, bp, *geometric);
     }
   }
   timeParameterizationLimits(e);
@@ -394,10 +385,7 @@ BenchmarkRunResult runBenchmark(const BenchmarkExperiment& e, const BenchmarkRun
         ot::Benchmark b(ss, name.substr(0, name.size() - 4));
         std::vector<ob::PlannerPtr> planners;
         for (std::size_t i : g.planners)
-          planners.push_back(makePlanner(e, c.planners[i], ss.getSpaceInformation(), [&](ob::Planner& planner) {
-            if (auto* kastar = dynamic_cast<KinodynamicAStar*>(&planner)) setup.configure(*kastar);
-            if (auto* refine = dynamic_cast<TebRefinePlanner*>(&planner)) refine->configureFor(setup);
-          }));
+          planners.push_back(makePlanner(e, c.planners[i], setup));
         for (const auto& planner : planners) b.addPlanner(planner);
         ss.setPlanner(planners.front());  // else SimpleSetup::setup() allocates a default planner
         addProblemParameters(b, e, problem, g);
@@ -420,10 +408,7 @@ BenchmarkRunResult runBenchmark(const BenchmarkExperiment& e, const BenchmarkRun
         ot::Benchmark b(ss, name.substr(0, name.size() - 4));
         std::vector<ob::PlannerPtr> planners;
         for (std::size_t i : g.planners)
-          planners.push_back(makePlanner(e, c.planners[i], ss.getSpaceInformation(), [&](ob::Planner& planner) {
-            if (auto* refine = dynamic_cast<TebRefinePlanner*>(&planner)) refine->configureFor(setup);
-            else setup.configure(planner);
-          }));
+          planners.push_back(makePlanner(e, c.planners[i], setup));
         for (const auto& planner : planners) b.addPlanner(planner);
         ss.setPlanner(planners.front());
         addProblemParameters(b, e, problem, g);

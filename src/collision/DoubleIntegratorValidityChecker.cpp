@@ -18,7 +18,8 @@ const double* values(const ompl::base::State* state) {
 DoubleIntegratorValidityChecker::DoubleIntegratorValidityChecker(const ompl::base::SpaceInformationPtr& si,
                                                                  std::shared_ptr<const Costmap> costmap,
                                                                  DoubleIntegratorValidityOptions options)
-    : ompl::base::StateValidityChecker(si), costmap_(std::move(costmap)), options_(options) {
+    : ompl::base::StateValidityChecker(si), ProblemContextCarrier({costmap, options.cost_threshold, true, {}}),
+      costmap_(std::move(costmap)), options_(options) {
   if (!si) throw std::invalid_argument("DoubleIntegratorValidityChecker: no space information");
   const auto* space = dynamic_cast<const ompl::base::RealVectorStateSpace*>(si->getStateSpace().get());
   if (!space || (space->getDimension() != 4 && space->getDimension() != 6))

@@ -15,7 +15,8 @@ const double* values(const ompl::base::State* state) {
 
 PointValidityChecker::PointValidityChecker(const ompl::base::SpaceInformationPtr& si,
                                            std::shared_ptr<const Costmap> costmap, std::uint8_t costThreshold)
-    : ompl::base::StateValidityChecker(si), costmap_(std::move(costmap)), threshold_(costThreshold) {
+    : ompl::base::StateValidityChecker(si), ProblemContextCarrier({costmap, costThreshold, true, {}}),
+      costmap_(std::move(costmap)), threshold_(costThreshold) {
   if (!si) throw std::invalid_argument("PointValidityChecker: no space information");
   const auto* space = dynamic_cast<const ompl::base::RealVectorStateSpace*>(si->getStateSpace().get());
   if (!space || space->getDimension() != 2)

@@ -13,12 +13,15 @@ const ompl::base::SE2StateSpace::StateType* se2(const ompl::base::State* state) 
 }  // namespace
 
 SE2ValidityChecker::SE2ValidityChecker(const ompl::base::SpaceInformationPtr& si,
-                                       std::shared_ptr<const FootprintChecker> checker)
-    : ompl::base::StateValidityChecker(si), checker_(std::move(checker)) {
+                                       std::shared_ptr<const FootprintChecker> checker,
+                                       std::shared_ptr<const Costmap> costmap)
+    : ompl::base::StateValidityChecker(si), ProblemContextCarrier({std::move(costmap), costs::kLethal, false, {}}),
+      checker_(std::move(checker)) {
   if (!si) throw std::invalid_argument("SE2ValidityChecker: no space information");
   if (!dynamic_cast<const ompl::base::SE2StateSpace*>(si->getStateSpace().get()))
     throw std::invalid_argument("SE2ValidityChecker: needs an SE2StateSpace, got '" + si->getStateSpace()->getName() + "'");
   if (!checker_) throw std::invalid_argument("SE2ValidityChecker: no footprint checker");
+  context_.robot = checker_->robot();
   specs_.clearanceComputationType = ompl::base::StateValidityCheckerSpecs::EXACT;
 }
 

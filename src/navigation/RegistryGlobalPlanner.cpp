@@ -1,10 +1,10 @@
 #include "kinonav/navigation/RegistryGlobalPlanner.h"
 
+#include "kinonav/collision/ProblemContext.h"
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/common/YamlFields.h"
 #include "kinonav/planning/ControlSetup.h"
-#include "kinonav/planning/GridAStar.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/planning/TimeParameterization.h"
@@ -48,11 +48,12 @@ std::shared_ptr<const Costmap> emptyCostmap(const RobotModel& robot) {
 /// The front end's hard constraint for SE(2) states (paper sec. III-C, as the double integrator's
 /// checker): inside the bounds and the centre's cell cost below the threshold, so that a geometric
 /// front end is held to exactly the constraint Kinodynamic A* is held to.
-class CentreCostValidityChecker : public ob::StateValidityChecker {
+class CentreCostValidityChecker : public ob::StateValidityChecker, public ProblemContextCarrier {
 public:
   CentreCostValidityChecker(const ob::SpaceInformationPtr& si, std::shared_ptr<const Costmap> costmap,
-                            std::uint8_t threshold)
-      : ob::StateValidityChecker(si), costmap_(std::move(costmap)), threshold_(threshold) {}
+                            std::uint8_t threshold, const RobotModel& robot)
+      : ob::StateValidityChecker(si), ProblemContextCarrier({costmap, threshold, true, robot}),
+        costmap_(std::move(costmap)), threshold_(threshold) {}
   bool isValid(const ob::State* state) const override {
     const auto* s = state->as<ob::SE2StateSpace::StateType>();
     return si_->satisfiesBounds(state) && costmap_->cost(s->getX(), s->getY()) < threshold_;
@@ -67,7 +68,8 @@ private:
   std::uint8_t threshold_;
 };
 
-ob::SpaceInformationPtr se2Space(const std::shared_ptr<const Costmap>& costmap, std::uint8_t threshold) {
+ob::SpaceInformationPtr se2Space(const std::shared_ptr<const Costmap>& costmap, std::uint8_t threshold,
+                                 const RobotModel& robot) {
   auto space = std::make_shared<ob::SE2StateSpace>();
   ob::RealVectorBounds bounds(2);
   const OccupancyGrid& g = costmap->grid();
@@ -77,7 +79,7 @@ ob::SpaceInformationPtr se2Space(const std::shared_ptr<const Costmap>& costmap, 
   bounds.setHigh(1, g.originY() + g.heightMeters());
   space->setBounds(bounds);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<CentreCostValidityChecker>(si, costmap, threshold));
+  si->setStateValidityChecker(std::make_shared<CentreCostValidityChecker>(si, costmap, threshold, robot));
   // Motions are checked every half cell.
   si->setStateValidityCheckingResolution(0.5 * costmap->resolution() / space->getMaximumExtent());
   si->setup();
@@ -122,7 +124,7 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
       const ControlSetup setup = makeControlSetup(emptyCostmap(robot_), robot_, csp);
       planner = registry.allocate(settings_.name, setup.simple->getSpaceInformation());
     } else {
-      planner = registry.allocate(settings_.name, se2Space(emptyCostmap(robot_), costs::kInscribed));
+      planner = registry.allocate(settings_.name, se2Space(emptyCostmap(robot_), costs::kInscribed, robot_));
     }
     for (const char* key : {"rho", "rho_c"})
       if (params.count(key) && !planner->params().hasParam(key)) params.erase(key);
@@ -136,7 +138,7 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
       const ControlSetup setup = makeControlSetup(emptyCostmap(robot_), robot_, csp);
       registry.allocate(settings_.name, setup.simple->getSpaceInformation(), plannerParams_);
     } else {
-      registry.allocate(settings_.name, se2Space(emptyCostmap(robot_), costs::kInscribed), plannerParams_);
+      registry.allocate(settings_.name, se2Space(emptyCostmap(robot_), costs::kInscribed, robot_), plannerParams_);
     }
   } catch (const InputError& e) {
     throw InputError(source, "planner", e.what());
@@ -193,12 +195,10 @@ GlobalPlanResult RegistryGlobalPlanner::planControl(const GlobalPlanRequest& r, 
   query.position_tolerance = goalTolerance_;
   query.velocity_tolerance = goalVelocityTolerance_;
   setup.setQuery(query, "navigation state");
-  // As `kinonav plan` does: the setup configures Kinodynamic A* first (speed bound, collision
-  // resolution), then the scenario's parameters may override it.
-  const ob::PlannerPtr planner = PlannerRegistry::instance().allocate(settings_.name, setup.simple->getSpaceInformation());
+  // As `kinonav plan` does: the planner takes the problem's settings in setup() (speed bound,
+  // collision resolution, robot), the scenario's parameters override them.
+  const ob::PlannerPtr planner = setup.allocatePlanner(settings_.name, plannerParams_);
   auto* kastar = dynamic_cast<KinodynamicAStar*>(planner.get());
-  if (kastar) setup.configure(*kastar);
-  PlannerRegistry::applyParameters(*planner, plannerParams_, settings_.name);
   // Join the executed motion without an acceleration jump: the world-frame acceleration, or for the
   // omni model its body-frame form u = R^T a - wz S v_b (OmniMotion; yaw acceleration 0).
   if (kastar && model_ == PlanningModel::Isotropic) kastar->setStartAcceleration({r.start.ax, r.start.ay});
@@ -222,7 +222,7 @@ GlobalPlanResult RegistryGlobalPlanner::planControl(const GlobalPlanRequest& r, 
 
 GlobalPlanResult RegistryGlobalPlanner::planGeometric(const GlobalPlanRequest& r, std::uint8_t threshold) {
   GlobalPlanResult out;
-  const ob::SpaceInformationPtr si = se2Space(r.costmap, threshold);
+  const ob::SpaceInformationPtr si = se2Space(r.costmap, threshold, robot_);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<ob::SE2StateSpace> start(si), goal(si);
   start->setXY(r.start.x, r.start.y);
@@ -234,11 +234,9 @@ GlobalPlanResult RegistryGlobalPlanner::planGeometric(const GlobalPlanRequest& r
   goalState->setState(goal);
   goalState->setThreshold(goalTolerance_);
   pdef->setGoal(goalState);
+  // Grid A* takes cells of the costmap's resolution from the problem context (each checked once by
+  // the hard constraint above).
   const ob::PlannerPtr planner = PlannerRegistry::instance().allocate(settings_.name, si, plannerParams_);
-  // Grid A* on the costmap's own cells (same size and origin), each checked once by the hard
-  // constraint above (its costmap fast path is fixed at the inscribed cost).
-  if (auto* grid = dynamic_cast<GridAStar*>(planner.get()))
-    if (!plannerParams_.count("resolution")) grid->setResolution(r.costmap->resolution());
   planner->setProblemDefinition(pdef);
   planner->setup();
   const ob::PlannerStatus status = planner->solve(r.time_limit);

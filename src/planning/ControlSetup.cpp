@@ -5,9 +5,9 @@
 #include "kinonav/common/InputError.h"
 #include "kinonav/planning/DoubleIntegratorGoal.h"
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
-#include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/OmniGoal.h"
 #include "kinonav/planning/OmniPropagator.h"
+#include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/planning/QueryCheck.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -75,6 +75,7 @@ ControlSetup makeControlSetup(std::shared_ptr<const Costmap> costmap, const Robo
   ControlSetup setup;
   setup.model = params.model;
   setup.costmap = costmap;
+  setup.robot = robot;
   setup.max_speed = maxSpeed;
   setup.max_acceleration = robot.acc_lim_x;
   setup.simple = std::make_shared<oc::SimpleSetup>(controls);
@@ -86,7 +87,9 @@ ControlSetup makeControlSetup(std::shared_ptr<const Costmap> costmap, const Robo
   DoubleIntegratorValidityOptions validity;
   validity.cost_threshold = params.cost_threshold;
   validity.max_speed = maxSpeed;
-  si->setStateValidityChecker(std::make_shared<DoubleIntegratorValidityChecker>(si, costmap, validity));
+  auto checker = std::make_shared<DoubleIntegratorValidityChecker>(si, costmap, validity);
+  checker->setRobot(robot);  // for planners that need the robot (the TEB refinement)
+  si->setStateValidityChecker(checker);
   // OMPL's longest unchecked segment (resolution x maximum extent) = one costmap cell.
   si->setStateValidityCheckingResolution(costmap->resolution() / space->getMaximumExtent());
   si->setPropagationStepSize(params.propagation_step);
@@ -180,13 +183,9 @@ PlanningModel takePlanningModel(std::map<std::string, std::string>& params, Plan
   return model;
 }
 
-void ControlSetup::configure(KinodynamicAStar& planner) const {
-  planner.setMaxSpeed(max_speed);
-  planner.setCollisionResolution(costmap->resolution());
-  // The omni model's heuristic is looser (it knows the heading only at the two ends): lambda 3
-  // solves more of the real-map queries of bench_micro within 1 s than 2 (see
-  // benchmarks/results/kinodynamic_astar.md).
-  if (model == PlanningModel::Omni) planner.setLambdaHeuristic(3.0);
+ompl::base::PlannerPtr ControlSetup::allocatePlanner(const std::string& name,
+                                                     const std::map<std::string, std::string>& params) const {
+  return PlannerRegistry::instance().allocate(name, simple->getSpaceInformation(), params);
 }
 
 }  // namespace kinonav

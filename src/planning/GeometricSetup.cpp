@@ -4,7 +4,7 @@
 #include "kinonav/collision/PointValidityChecker.h"
 #include "kinonav/collision/SE2ValidityChecker.h"
 #include "kinonav/common/InputError.h"
-#include "kinonav/planning/GridAStar.h"
+#include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/planning/QueryCheck.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -31,6 +31,7 @@ GeometricSetup makeGeometricSetup(std::shared_ptr<const Costmap> costmap, const 
 
   GeometricSetup setup;
   setup.costmap = costmap;
+  setup.robot = robot;
   setup.space = params.space;
   setup.cost_threshold = params.cost_threshold;
   ob::StateSpacePtr space;
@@ -47,9 +48,11 @@ GeometricSetup makeGeometricSetup(std::shared_ptr<const Costmap> costmap, const 
   const ob::SpaceInformationPtr& si = setup.simple->getSpaceInformation();
   if (params.space == GeometricSpace::SE2) {
     setup.footprint = params.footprint ? params.footprint : std::make_shared<FootprintChecker>(*costmap, robot);
-    si->setStateValidityChecker(std::make_shared<SE2ValidityChecker>(si, setup.footprint));
+    si->setStateValidityChecker(std::make_shared<SE2ValidityChecker>(si, setup.footprint, costmap));
   } else {
-    si->setStateValidityChecker(std::make_shared<PointValidityChecker>(si, costmap, params.cost_threshold));
+    auto checker = std::make_shared<PointValidityChecker>(si, costmap, params.cost_threshold);
+    checker->setRobot(robot);  // for planners that need the robot (the TEB refinement)
+    si->setStateValidityChecker(checker);
     si->setMotionValidator(std::make_shared<GridMotionValidator>(si));  // every cell a segment crosses
   }
   // OMPL's longest unchecked segment (resolution x maximum extent) = one costmap cell.
@@ -81,15 +84,9 @@ void GeometricSetup::setStartAndGoal(double sx, double sy, double syaw, double g
   simple->setStartAndGoalStates(start, goal, goalTolerance);
 }
 
-void GeometricSetup::configure(ob::Planner& planner) const {
-  if (auto* grid = dynamic_cast<GridAStar*>(&planner)) {
-    if (space == GeometricSpace::Plane && cost_threshold == costs::kInscribed) {
-      grid->setCostmap(costmap);
-    } else {
-      grid->setCostmap(nullptr);
-      grid->setResolution(costmap->resolution());
-    }
-  }
+ob::PlannerPtr GeometricSetup::allocatePlanner(const std::string& name,
+                                               const std::map<std::string, std::string>& params) const {
+  return PlannerRegistry::instance().allocate(name, simple->getSpaceInformation(), params);
 }
 
 }  // namespace kinonav

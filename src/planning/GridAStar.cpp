@@ -1,5 +1,7 @@
 #include "kinonav/planning/GridAStar.h"
 
+#include "kinonav/collision/ProblemContext.h"
+
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
@@ -84,7 +86,31 @@ bool GridAStar::supports(const ob::SpaceInformationPtr& si, std::string* why) {
 
 void GridAStar::setCostmap(std::shared_ptr<const Costmap> costmap) {
   costmap_ = std::move(costmap);
+  costmapChosen_ = true;
   std::fill(flags_.begin(), flags_.end(), kUnknown);
+}
+
+std::shared_ptr<const Costmap> GridAStar::contextGrid(double& resolution) const {
+  resolution = 0.0;
+  const ProblemContext* context = problemContextOf(*si_);
+  if (context == nullptr || !context->costmap) return nullptr;
+  const bool se2 = dynamic_cast<const ob::SE2StateSpace*>(si_->getStateSpace().get()) != nullptr;
+  if (context->centre_on_costmap && !se2 && context->cost_threshold == costs::kInscribed) return context->costmap;
+  resolution = context->costmap->resolution();
+  return nullptr;
+}
+
+std::shared_ptr<const Costmap> GridAStar::getCostmap() const {
+  if (costmapChosen_) return costmap_;
+  double unused = 0.0;
+  return contextGrid(unused);
+}
+
+double GridAStar::getResolution() const {
+  if (resolution_ > 0.0 || costmapChosen_) return resolution_;
+  double resolution = 0.0;
+  contextGrid(resolution);
+  return resolution;
 }
 
 void GridAStar::setCostWeight(double w) {
@@ -110,6 +136,11 @@ void GridAStar::configureGrid() {
   std::string why;
   if (!supports(si_, &why)) throw ompl::Exception(getName(), why);
   isSE2_ = dynamic_cast<ob::SE2StateSpace*>(si_->getStateSpace().get()) != nullptr;
+  // On a kinonav problem its context decides the grid unless setCostmap() chose one: the costmap's
+  // own cells for the robot centre in the plane at GridAStar's threshold (253, the fast path), else
+  // cells of the costmap's resolution checked by the validity checker.
+  double contextResolution = 0.0;
+  if (!costmapChosen_) costmap_ = contextGrid(contextResolution);
   int width = 0, height = 0;
   double cell = 0.0, ox = 0.0, oy = 0.0;
   if (costmap_) {
@@ -121,7 +152,9 @@ void GridAStar::configureGrid() {
     oy = grid.originY();
   } else {
     const ob::RealVectorBounds& b = planarBounds(si_->getStateSpace());
-    cell = resolution_ > 0.0 ? resolution_ : si_->getStateSpace()->getLongestValidSegmentLength();
+    cell = resolution_ > 0.0         ? resolution_
+           : contextResolution > 0.0 ? contextResolution
+                                     : si_->getStateSpace()->getLongestValidSegmentLength();
     if (!(cell > 0.0) || !std::isfinite(cell)) throw ompl::Exception(getName(), "grid resolution must be > 0");
     const double ex = b.high[0] - b.low[0], ey = b.high[1] - b.low[1];
     const double cellsX = std::ceil(ex / cell - 1e-9), cellsY = std::ceil(ey / cell - 1e-9);

@@ -1,6 +1,7 @@
 #include "kinonav/planning/KinodynamicAStar.h"
 
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
+#include "kinonav/collision/ProblemContext.h"
 #include "kinonav/planning/DoubleIntegratorGoal.h"
 #include "kinonav/planning/DoubleIntegratorShot.h"
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
@@ -37,6 +38,9 @@ constexpr std::uint32_t kNone = CellIndex::kNone;
 constexpr unsigned int kMaxDim = 16;
 /// Durations of the keep-the-start-acceleration primitives, in units of tau.
 constexpr double kKeepDurations[] = {0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0};
+/// lambda_heuristic of the omni model unless set: it solves more of the real-map queries of
+/// bench_micro within 1 s than 2 (see benchmarks/results/kinodynamic_astar.md).
+constexpr double kOmniDefaultLambda = 3.0;
 /// Goal states sampled from a GoalSampleableRegion for the heuristic and shots.
 constexpr unsigned int kMaxTargets = 8;
 
@@ -148,7 +152,16 @@ void KinodynamicAStar::setMu(unsigned int mu) {
 }
 void KinodynamicAStar::setRho(double rho) { requirePositive(rho, "rho"); rho_ = rho; }
 void KinodynamicAStar::setRhoC(double rhoC) { requireNonNegative(rhoC, "rho_c"); rhoC_ = rhoC; }
-void KinodynamicAStar::setLambdaHeuristic(double lambda) { requireNonNegative(lambda, "lambda_heuristic"); lambda_ = lambda; }
+void KinodynamicAStar::setLambdaHeuristic(double lambda) {
+  requireNonNegative(lambda, "lambda_heuristic");
+  lambda_ = lambda;
+  lambdaSet_ = true;
+}
+double KinodynamicAStar::getLambdaHeuristic() const {
+  if (lambdaSet_) return lambda_;
+  const bool omni = model_ == "omni" || (model_ == "auto" && omniPropagatorOf(*siC_) != nullptr);
+  return omni ? kOmniDefaultLambda : lambda_;
+}
 void KinodynamicAStar::setResolution(double r) { requirePositive(r, "resolution"); resolution_ = r; }
 void KinodynamicAStar::setVelocityResolution(double r) {
   if (!std::isfinite(r)) throw std::invalid_argument("KinodynamicAStar: velocity_resolution must be finite");
@@ -173,6 +186,18 @@ void KinodynamicAStar::setCollisionResolution(double r) {
   collisionResolution_ = r;
 }
 void KinodynamicAStar::setMaxSpeed(double s) { requireNonNegative(s, "max_speed"); maxSpeed_ = s; }
+double KinodynamicAStar::getMaxSpeed() const {
+  // Ours, else the total speed bound kinonav's validity checker enforces.
+  if (maxSpeed_ > 0.0) return maxSpeed_;
+  const auto* checker = dynamic_cast<const DoubleIntegratorValidityChecker*>(si_->getStateValidityChecker().get());
+  return checker != nullptr ? checker->options().max_speed : 0.0;
+}
+double KinodynamicAStar::getCollisionResolution() const {
+  // Ours, else no farther apart than a costmap cell on kinonav's problems (the condition after eq. 14).
+  if (collisionResolution_ > 0.0) return collisionResolution_;
+  const ProblemContext* context = problemContextOf(*si_);
+  return context != nullptr && context->costmap ? context->costmap->resolution() : 0.0;
+}
 void KinodynamicAStar::setMaxStartAccelerationJump(double j) {
   if (!std::isfinite(j)) throw std::invalid_argument("KinodynamicAStar: max_start_acceleration_jump must be finite");
   maxStartJump_ = j;
@@ -276,6 +301,7 @@ void KinodynamicAStar::readProblemContext() {
   if (pdef_ && pdef_->hasOptimizationObjective())
     objective_ = dynamic_cast<const KinodynamicObjective*>(pdef_->getOptimizationObjective().get());
   effRho_ = objective_ != nullptr ? objective_->rho() : rho_;
+  effLambda_ = getLambdaHeuristic();
   stepSize_ = siC_->getPropagationStepSize();
   effTau_ = wholeSteps(tau_);
   if (std::fabs(effTau_ - tau_) > 1e-9 * tau_)
@@ -289,13 +315,10 @@ void KinodynamicAStar::readProblemContext() {
   if (kinonavChecker_ != nullptr && (n_ == 2 || omniPropagatorOf(*siC_) != nullptr) &&
       typeid(*checker) == typeid(DoubleIntegratorValidityChecker))
     clearanceChecker_ = kinonavChecker_;
-  // The total speed bound: ours, else the one kinonav's validity checker enforces.
-  effMaxSpeed_ = maxSpeed_;
-  if (effMaxSpeed_ == 0.0 && kinonavChecker_ != nullptr) effMaxSpeed_ = kinonavChecker_->options().max_speed;
-  effCollisionResolution_ =
-      collisionResolution_ > 0.0
-          ? collisionResolution_
-          : si_->getStateValidityCheckingResolution() * si_->getStateSpace()->getMaximumExtent();
+  effMaxSpeed_ = getMaxSpeed();
+  effCollisionResolution_ = getCollisionResolution();
+  if (effCollisionResolution_ == 0.0)
+    effCollisionResolution_ = si_->getStateValidityCheckingResolution() * si_->getStateSpace()->getMaximumExtent();
   if (!(effCollisionResolution_ > 0.0)) throw ompl::Exception("KinodynamicAStar: collision resolution must be > 0");
 
   // Speed caps for T_min of the heuristic and for the generic propagation step.
@@ -455,7 +478,7 @@ double KinodynamicAStar::heuristic(const double* x) {
   // Obstacle-aware minimum travel time (one target only; see the class comment).
   const double tGeo = heuristic_.minimumTime(x[0], x[1]);
   if (tGeo == KinodynamicHeuristic::kUnreachable) return tGeo;
-  if (lambda_ == 0.0) return 0.0;
+  if (effLambda_ == 0.0) return 0.0;
   // Time plus soft cost along the cheapest grid path, with the same grid corrections as tGeo.
   const double timeAndSoft = heuristic_.timeAndSoftCost(x[0], x[1]);
   if (timeAndSoft == KinodynamicHeuristic::kUnreachable) return timeAndSoft;
@@ -776,8 +799,8 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   publishedGenerated_.store(0, std::memory_order_relaxed);
   publishedBestCost_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
   termination_ = SearchTermination::NotRun;
-  weight_ = lambda_;
-  stats_.finalLambda = lambda_;
+  weight_ = effLambda_;
+  stats_.finalLambda = effLambda_;
   incons_.clear();
   solutions_.clear();
   solveStart_ = std::chrono::steady_clock::now();

@@ -26,34 +26,6 @@ std::string numbers(const std::vector<double>& v) {
   return s;
 }
 
-/// The planner by name from the registry; Kinodynamic A* first takes what the setup knows (speed
-/// bound, collision resolution), then the user's "key=value" parameters (which may override it).
-ompl::base::PlannerPtr allocatePlanner(const std::string& name, const ControlSetup& setup, const RobotModel& robot,
-                                       const std::map<std::string, std::string>& params) {
-  ompl::base::PlannerPtr planner = PlannerRegistry::instance().allocate(name, setup.simple->getSpaceInformation());
-  if (auto* kastar = dynamic_cast<KinodynamicAStar*>(planner.get())) setup.configure(*kastar);
-  if (auto* refine = dynamic_cast<TebRefinePlanner*>(planner.get())) {
-    refine->setRobot(robot);
-    refine->configureFor(setup);
-  }
-  PlannerRegistry::applyParameters(*planner, params, name);
-  return planner;
-}
-
-/// A geometric planner by name; the setup configures it (GridAStar's cells) before the user's parameters.
-ompl::base::PlannerPtr allocatePlanner(const std::string& name, const GeometricSetup& setup, const RobotModel& robot,
-                                       const std::map<std::string, std::string>& params) {
-  ompl::base::PlannerPtr planner = PlannerRegistry::instance().allocate(name, setup.simple->getSpaceInformation());
-  if (auto* refine = dynamic_cast<TebRefinePlanner*>(planner.get())) {
-    refine->setRobot(robot);
-    refine->configureFor(setup);
-  } else {
-    setup.configure(*planner);
-  }
-  PlannerRegistry::applyParameters(*planner, params, name);
-  return planner;
-}
-
 /// The front end from the start through each via point (reached at rest) to the goal: one plan
 /// per leg, joined into one trajectory (times continued, the legs' search trees together).
 PlanReport planThroughViaPoints(const ControlSetup& setup, const std::vector<double>& start,
@@ -191,7 +163,7 @@ PlanOutcome planQuery(const std::shared_ptr<const Costmap>& costmap, const Robot
     const GeometricSetup setup = makeGeometricSetup(costmap, robot, geometricParams);
     setup.setStartAndGoal(start[0], start[1], start.size() >= 3 ? start[2] : 0.0, goal[0], goal[1],
                           goal.size() >= 3 ? goal[2] : 0.0, q.goal_tolerance, q.source);
-    planner = allocatePlanner(q.planner, setup, robot, q.params);
+    planner = setup.allocatePlanner(q.planner, q.params);
     setup.simple->setPlanner(planner);
     const SpeedLimits limits = SpeedLimits::fromRobot(robot, true);
     limits.validate(robot.source);
@@ -205,7 +177,7 @@ PlanOutcome planQuery(const std::shared_ptr<const Costmap>& costmap, const Robot
     if (goal.size() >= 3) query.goal_yaw = goal[2];
     query.position_tolerance = q.goal_tolerance;
     setup.setQuery(query, q.source);
-    planner = allocatePlanner(q.planner, setup, robot, q.params);
+    planner = setup.allocatePlanner(q.planner, q.params);
     setup.simple->setPlanner(planner);
     report = q.via.empty() ? solveAndReport(setup, q.time_limit, reportOptions)
                            : planThroughViaPoints(setup, start, goal, q.via, q.goal_tolerance, q.time_limit,

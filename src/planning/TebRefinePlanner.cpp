@@ -1,12 +1,9 @@
 #include "kinonav/planning/TebRefinePlanner.h"
 
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
-#include "kinonav/collision/PointValidityChecker.h"
-#include "kinonav/collision/SE2ValidityChecker.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/optimization/TebOptimizer.h"
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
-#include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/planning/QueryCheck.h"
 
@@ -146,16 +143,6 @@ void TebRefinePlanner::setRobotFile(const std::string& path) {
 
 void TebRefinePlanner::setCostmap(std::shared_ptr<const Costmap> costmap) { costmap_ = std::move(costmap); }
 
-void TebRefinePlanner::configureFor(const ControlSetup& setup) {
-  costmap_ = setup.costmap;
-  if (auto* kastar = dynamic_cast<KinodynamicAStar*>(inner_.get())) setup.configure(*kastar);
-}
-
-void TebRefinePlanner::configureFor(const GeometricSetup& setup) {
-  costmap_ = setup.costmap;
-  setup.configure(*inner_);
-}
-
 void TebRefinePlanner::setLimitTolerance(double tolerance) {
   if (!(tolerance >= 0.0) || !std::isfinite(tolerance))
     throw InputError("planner '" + getName() + "'", "limit_tolerance", "must be >= 0, got " + numberText(tolerance));
@@ -197,8 +184,8 @@ void TebRefinePlanner::setup() {
 
 RobotModel TebRefinePlanner::resolveRobot() const {
   if (robot_) return *robot_;
-  if (const auto* se2 = dynamic_cast<const SE2ValidityChecker*>(si_->getStateValidityChecker().get()))
-    return se2->footprintChecker().robot();
+  if (const ProblemContext* context = problemContextOf(*si_); context != nullptr && context->robot)
+    return *context->robot;
   if (control_) {
     // A point robot with the SI's own limits: the speed bound of the velocity axes and the
     // acceleration bound of the controls, split over two body axes so that any heading keeps each
@@ -256,10 +243,10 @@ ob::PlannerStatus TebRefinePlanner::solve(const ob::PlannerTerminationCondition&
 ob::PathPtr TebRefinePlanner::refine(const ob::PathPtr& innerPath) {
   const RobotModel robot = resolveRobot();
   TebOptimizer optimizer(robot, config_);
-  const ob::StateValidityChecker* checker = si_->getStateValidityChecker().get();
-  if (costmap_) optimizer.setCostmap(*costmap_);
-  else if (const auto* di = dynamic_cast<const DoubleIntegratorValidityChecker*>(checker)) optimizer.setCostmap(di->costmap());
-  else if (const auto* pt = dynamic_cast<const PointValidityChecker*>(checker)) optimizer.setCostmap(pt->costmap());
+  if (costmap_)
+    optimizer.setCostmap(*costmap_);
+  else if (const ProblemContext* context = problemContextOf(*si_); context != nullptr && context->costmap)
+    optimizer.setCostmap(*context->costmap);
 
   const ob::State* start = pdef_->getStartState(0);
   TebTask task;

@@ -3,6 +3,7 @@
 #include "KinodynamicTestSupport.h"
 #include "TestSupport.h"
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
+#include "kinonav/collision/ProblemContext.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/OmniGoal.h"
@@ -100,7 +101,7 @@ TEST(ControlSetup, KinodynamicAStarPlansOnItWithoutExtraConfiguration) {
   setup.setStartAndGoal(2.0, 2.0, 0.0, 0.0, 8.0, 2.0);
   auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
   planner->setLambdaHeuristic(2.0);
-  setup.simple->setPlanner(planner);  // no configure(): speed bound and resolution come from the setup
+  setup.simple->setPlanner(planner);  // speed bound and resolution come from the problem (ProblemContext)
   ASSERT_EQ(setup.simple->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
   const auto& path = setup.simple->getSolutionPath();
   const auto* checker =
@@ -116,7 +117,6 @@ TEST(ControlSetup, AStartAboveTheSpeedLimitIsNotRejectedByTheChecker) {
   setup.setStartAndGoal(2.0, 6.0, 0.0, -0.8, 8.0, 2.0);  // 0.8 m/s > 0.75 m/s, heading down
   auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
   planner->setLambdaHeuristic(2.0);
-  setup.configure(*planner);
   setup.simple->setPlanner(planner);
   ASSERT_EQ(setup.simple->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
   const auto& path = setup.simple->getSolutionPath();
@@ -168,7 +168,6 @@ TEST(ControlSetup, SoftCostBoundInTheHeuristicKeepsTheOptimumAndSavesExpansions)
     auto setup = makeControlSetup(map, jueying(), {});
     setup.setStartAndGoal(1.0, 6.0, 0.0, 0.0, 9.0, 6.0);
     auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
-    setup.configure(*planner);
     planner->setLambdaHeuristic(1.0);
     planner->setSoftCostHeuristic(withBound == 1);
     planner->setMaxExpansions(1000000);
@@ -205,7 +204,6 @@ TEST(ControlSetup, ClearRadiusShortcutGivesTheSameSearch) {
       }
       setup.setStartAndGoal(q[0], q[1], 0.0, 0.0, q[2], q[3]);
       auto planner = std::make_shared<KinodynamicAStar>(si);
-      setup.configure(*planner);
       setup.simple->setPlanner(planner);
       ASSERT_EQ(setup.simple->solve(ompl::base::timedPlannerTerminationCondition(30.0)),
                 ompl::base::PlannerStatus::EXACT_SOLUTION);
@@ -215,6 +213,51 @@ TEST(ControlSetup, ClearRadiusShortcutGivesTheSameSearch) {
     EXPECT_EQ(stats[1].generated, stats[0].generated);
     EXPECT_DOUBLE_EQ(stats[1].solutionCost, stats[0].solutionCost);
     EXPECT_LT(stats[1].validityChecks, stats[0].validityChecks / 2);
+  }
+}
+
+TEST(ControlSetup, PlannersByNameAreReadyToSolveBothModels) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  for (const PlanningModel model : {PlanningModel::Isotropic, PlanningModel::Omni}) {
+    ControlSetupParams params;
+    params.model = model;
+    RobotModel robot = jueying();
+    robot.max_vel_theta = 0.7;
+    robot.acc_lim_theta = 0.5;
+    const ControlSetup setup = makeControlSetup(roomCostmap(), robot, params);
+    // The problem tells its planners the costmap and the robot.
+    const ProblemContext* context = problemContextOf(*setup.simple->getSpaceInformation());
+    ASSERT_NE(context, nullptr);
+    EXPECT_EQ(context->costmap, setup.costmap);
+    ASSERT_TRUE(context->robot.has_value());
+    EXPECT_EQ(context->robot->name, "test");
+    // Allocated by name, with the model's default lambda; a parameter overrides it.
+    const auto byName = setup.allocatePlanner("kinodynamic_astar");
+    auto* kastar = dynamic_cast<KinodynamicAStar*>(byName.get());
+    ASSERT_NE(kastar, nullptr);
+    EXPECT_DOUBLE_EQ(kastar->getLambdaHeuristic(), model == PlanningModel::Omni ? 3.0 : 2.0);
+    EXPECT_DOUBLE_EQ(dynamic_cast<KinodynamicAStar&>(*setup.allocatePlanner("kinodynamic_astar", {{"lambda_heuristic", "1.5"}}))
+                         .getLambdaHeuristic(),
+                     1.5);
+    // The same search as a planner given the speed bound, the costmap resolution and lambda by hand.
+    auto byHand = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
+    byHand->setMaxSpeed(setup.max_speed);
+    byHand->setCollisionResolution(setup.costmap->resolution());
+    byHand->setLambdaHeuristic(model == PlanningModel::Omni ? 3.0 : 2.0);
+    double costs[2] = {0.0, 0.0};
+    std::size_t expansions[2] = {0, 0};
+    int k = 0;
+    for (const ompl::base::PlannerPtr& planner : {byName, std::static_pointer_cast<ompl::base::Planner>(byHand)}) {
+      setup.setStartAndGoal(2.0, 2.0, 0.0, 0.0, 8.0, 2.0);
+      setup.simple->setPlanner(planner);
+      ASSERT_EQ(setup.simple->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << toString(model);
+      const auto& stats = dynamic_cast<KinodynamicAStar&>(*planner).lastStatistics();
+      costs[k] = stats.solutionCost;
+      expansions[k++] = stats.expansions;
+      setup.simple->clear();
+    }
+    EXPECT_EQ(expansions[0], expansions[1]) << toString(model);
+    EXPECT_EQ(costs[0], costs[1]) << toString(model);
   }
 }
 

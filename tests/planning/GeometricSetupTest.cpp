@@ -1,6 +1,7 @@
 #include "kinonav/planning/GeometricSetup.h"
 
 #include "kinonav/collision/PointValidityChecker.h"
+#include "kinonav/collision/ProblemContext.h"
 #include "kinonav/collision/SE2ValidityChecker.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/planning/GridAStar.h"
@@ -50,7 +51,6 @@ TEST(GeometricSetup, PlaneProblemWithThePointChecker) {
   setup.setStartAndGoal(2.0, 2.0, 0.0, 8.0, 2.0, 0.0, 0.1);
 
   auto grid = std::make_shared<GridAStar>(si);
-  setup.configure(*grid);
   EXPECT_EQ(grid->getCostmap(), costmap);
   setup.simple->setPlanner(grid);
   ASSERT_EQ(setup.simple->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
@@ -73,7 +73,6 @@ TEST(GeometricSetup, SE2ProblemWithTheFootprint) {
   ASSERT_NE(setup.footprint, nullptr);
   setup.setStartAndGoal(2.0, 2.0, 0.0, 8.0, 2.0, 1.0, 0.2);
   auto grid = std::make_shared<GridAStar>(si);
-  setup.configure(*grid);
   EXPECT_EQ(grid->getCostmap(), nullptr);  // cells checked with the footprint
   EXPECT_DOUBLE_EQ(grid->getResolution(), 0.05);
   setup.simple->setPlanner(grid);
@@ -90,7 +89,6 @@ TEST(GeometricSetup, ThresholdOtherThanInscribedUsesTheChecker) {
   params.cost_threshold = 200;
   GeometricSetup setup = makeGeometricSetup(room(), robot(), params);
   auto grid = std::make_shared<GridAStar>(setup.simple->getSpaceInformation());
-  setup.configure(*grid);
   EXPECT_EQ(grid->getCostmap(), nullptr);
   EXPECT_DOUBLE_EQ(grid->getResolution(), 0.05);
 }
@@ -105,6 +103,41 @@ TEST(GeometricSetup, StartOutsideTheMapNamesTheSource) {
     EXPECT_NE(std::string(e.what()).find("12.5"), std::string::npos) << e.what();
   }
   EXPECT_THROW(setup.setStartAndGoal(2.0, 2.0, 0.0, 8.0, 2.0, 0.0, 0.0), InputError);
+}
+
+TEST(GeometricSetup, GridAStarByNameTakesItsGridFromTheProblem) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const auto costmap = room();
+  for (const GeometricSpace space : {GeometricSpace::Plane, GeometricSpace::SE2}) {
+    GeometricSetupParams params;
+    params.space = space;
+    const GeometricSetup setup = makeGeometricSetup(costmap, robot(), params);
+    const ProblemContext* context = problemContextOf(*setup.simple->getSpaceInformation());
+    ASSERT_NE(context, nullptr);
+    EXPECT_EQ(context->costmap, costmap);
+    ASSERT_TRUE(context->robot.has_value());
+    EXPECT_EQ(context->robot->name, "rect");
+    const auto planner = setup.allocatePlanner("grid_astar");
+    setup.setStartAndGoal(2.0, 2.0, 0.0, 8.0, 2.0, 0.0, 0.1);
+    setup.simple->setPlanner(planner);
+    ASSERT_EQ(setup.simple->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const auto* grid = dynamic_cast<const GridAStar*>(planner.get());
+    ASSERT_NE(grid, nullptr);
+    // The plane at threshold 253 plans on the costmap's own cells; SE(2) on cells of its resolution.
+    EXPECT_EQ(grid->getCostmap(), space == GeometricSpace::Plane ? costmap : nullptr);
+    const double length = setup.simple->getSolutionPath().length();
+    // The same as a GridAStar given that grid by hand.
+    auto byHand = std::make_shared<GridAStar>(setup.simple->getSpaceInformation());
+    if (space == GeometricSpace::Plane)
+      byHand->setCostmap(costmap);
+    else
+      byHand->setResolution(costmap->resolution());
+    setup.simple->clear();
+    setup.simple->setPlanner(byHand);
+    ASSERT_EQ(setup.simple->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_EQ(setup.simple->getSolutionPath().length(), length);
+    expectPathValid(setup.simple->getSolutionPath(), setup);
+  }
 }
 
 }  // namespace

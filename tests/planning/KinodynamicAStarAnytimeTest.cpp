@@ -179,7 +179,6 @@ TEST_F(KinodynamicAStarAnytimeTest, TheOmniModelImprovesToo) {
   std::size_t firstExpansions[2] = {0, 0};
   for (bool anytime : {false, true}) {
     auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
-    setup.configure(*planner);
     planner->setAnytime(anytime);
     planner->setMaxExpansions(400000);
     planner->setProblemDefinition(pdef);

@@ -52,7 +52,6 @@ Planned plan(const std::shared_ptr<const Costmap>& map, const ControlQuery& q, P
   setup.setQuery(q);
   Planned p;
   p.planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
-  setup.configure(*p.planner);
   if (lambda > 0.0) p.planner->setLambdaHeuristic(lambda);
   if (tweak) tweak(*p.planner);
   setup.simple->setPlanner(p.planner);
@@ -206,7 +205,6 @@ TEST(KinodynamicAStarOmni, ModelParameterMustMatchTheProblem) {
     const ControlSetup setup = makeControlSetup(map, robot(), params);
     setup.setQuery(q);
     auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
-    setup.configure(*planner);
     ASSERT_TRUE(planner->params().setParam("model", problem == PlanningModel::Omni ? "isotropic" : "omni"));
     setup.simple->setPlanner(planner);
     EXPECT_THROW(setup.simple->solve(1.0), ompl::Exception);

@@ -36,7 +36,6 @@ PlanReport planGrid(const std::shared_ptr<const Costmap>& costmap, double sx, do
   const GeometricSetup setup = makeGeometricSetup(costmap, pointRobot());
   setup.setStartAndGoal(sx, sy, 0.0, gx, gy, 0.0, 0.05);
   auto planner = std::make_shared<GridAStar>(setup.simple->getSpaceInformation());
-  setup.configure(*planner);
   setup.simple->setPlanner(planner);
   return solveAndReport(setup, 5.0, SpeedLimits::fromRobot(pointRobot()));
 }

@@ -317,7 +317,6 @@ Outcome planControl(const RealMap& m, const Query& q, const std::string& planner
   const ControlSetup setup = makeControlSetup(m.costmap, robot(), params);
   setup.setStartAndGoal(q.sx, q.sy, 0.0, 0.0, q.gx, q.gy, kGoalTolerance, kVelocityTolerance);
   ob::PlannerPtr p = PlannerRegistry::instance().allocate(planner, setup.simple->getSpaceInformation());
-  if (auto* kastar = dynamic_cast<KinodynamicAStar*>(p.get())) setup.configure(*kastar);
   setup.simple->setPlanner(p);
   Outcome o;
   const auto t0 = Clock::now();
@@ -333,7 +332,6 @@ Outcome planGeometric(const RealMap& m, const Query& q, const std::string& plann
   const GeometricSetup setup = makeGeometricSetup(m.costmap, robot());
   setup.setStartAndGoal(q.sx, q.sy, 0.0, q.gx, q.gy, 0.0, kGoalTolerance);
   ob::PlannerPtr p = PlannerRegistry::instance().allocate(planner, setup.simple->getSpaceInformation());
-  setup.configure(*p);
   setup.simple->setPlanner(p);
   Outcome o;
   const auto t0 = Clock::now();
@@ -409,7 +407,7 @@ protected:
 };
 
 TEST_F(PlannerProperties, KinodynamicAStarTrajectoriesAreValidAndDeterministic) {
-  Expectations e;  // collision checks every costmap cell of travel (ControlSetup::configure)
+  Expectations e;  // collision checks every costmap cell of travel (the problem's collision resolution)
   // Checks at most one cell apart (the condition after eq. 14) do not stop the chord between two
   // of them from clipping an inscribed cell's corner; the exact disc check covers that travel.
   e.centreConstraint = false;

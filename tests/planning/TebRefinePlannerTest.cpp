@@ -139,7 +139,6 @@ TEST_F(TebRefinePlannerTest, GeometricVariantRefinesGridAStarOnSe2) {
   const ob::PlannerPtr planner = PlannerRegistry::instance().allocate("geometric_teb_refine", si, {{"model", "omni"}});
   auto* refine = dynamic_cast<TebRefinePlanner*>(planner.get());
   ASSERT_NE(refine, nullptr);
-  refine->configureFor(setup);  // the costmap for the band's obstacle term, GridAStar's cells
   setup.simple->setPlanner(planner);
   ASSERT_EQ(setup.simple->solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
   const TebRefineOutcome& outcome = refine->lastOutcome();

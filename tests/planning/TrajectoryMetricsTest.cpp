@@ -220,7 +220,6 @@ TEST(TrajectoryMetrics, KinodynamicAStarPathCostEqualsItsObjective) {
   setup.setStartAndGoal(2.0, 2.0, 0.0, 0.0, 8.0, 2.0);
   auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
   planner->setLambdaHeuristic(2.0);
-  setup.configure(*planner);
   setup.simple->setPlanner(planner);
   ASSERT_EQ(setup.simple->solve(20.0), ob::PlannerStatus::EXACT_SOLUTION);
   const oc::PathControl& path = setup.simple->getSolutionPath();

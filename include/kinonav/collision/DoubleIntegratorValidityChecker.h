@@ -5,6 +5,7 @@
 /// (x, y, yaw, vx, vy, wz). The robot is reduced to its centre on the
 /// inflated costmap, as the paper's hard collision constraint does.
 
+#include "kinonav/collision/ProblemContext.h"
 #include "kinonav/map/Costmap.h"
 
 #include <ompl/base/SpaceInformation.h>
@@ -28,7 +29,7 @@ struct DoubleIntegratorValidityOptions {
 /// cost threshold, and within the total speed bound. clearance() is the costmap's distance to the
 /// nearest obstacle at the position (bilinear in the distance field) — approximate, as OMPL's
 /// specs say. Thread-safe for concurrent calls (read-only).
-class DoubleIntegratorValidityChecker : public ompl::base::StateValidityChecker {
+class DoubleIntegratorValidityChecker : public ompl::base::StateValidityChecker, public ProblemContextCarrier {
 public:
   /// Throws std::invalid_argument unless the space is a 4-D or 6-D RealVectorStateSpace, \p costmap is
   /// set, the threshold is in [1, 255] and max_speed is finite and >= 0.

@@ -4,6 +4,7 @@
 /// reduced to its centre on the inflated costmap, the same hard constraint as the front end's
 /// DoubleIntegratorValidityChecker without the velocity part.
 
+#include "kinonav/collision/ProblemContext.h"
 #include "kinonav/map/Costmap.h"
 
 #include <ompl/base/SpaceInformation.h>
@@ -17,7 +18,7 @@ namespace kinonav {
 /// Valid = inside the state space bounds and the centre's cell cost below the threshold (default
 /// 253, inscribed). clearance() is the costmap's distance to the nearest obstacle (approximate, as
 /// OMPL's specs say). Thread-safe for concurrent calls (read-only).
-class PointValidityChecker : public ompl::base::StateValidityChecker {
+class PointValidityChecker : public ompl::base::StateValidityChecker, public ProblemContextCarrier {
 public:
   /// Throws std::invalid_argument unless the space is a 2-D RealVectorStateSpace, \p costmap is set
   /// and the threshold is in [1, 255].

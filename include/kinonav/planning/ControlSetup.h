@@ -22,8 +22,6 @@
 
 namespace kinonav {
 
-class KinodynamicAStar;
-
 /// Kinodynamic A*'s planning model (see KinodynamicAStar's class comment).
 enum class PlanningModel { Isotropic, Omni };
 const char* toString(PlanningModel model);
@@ -65,11 +63,14 @@ struct ControlQuery {
   double yaw_tolerance = 0.1;              ///< omni [rad]
 };
 
-/// A SimpleSetup and the pieces callers need to see.
+/// A SimpleSetup and the pieces callers need to see. The same interface as GeometricSetup: the
+/// problem (simple, costmap, robot), its start and goal, and planners by name that are ready to
+/// solve it (each takes what it needs from the problem in setup(), see ProblemContext).
 struct ControlSetup {
   PlanningModel model = PlanningModel::Isotropic;
   ompl::control::SimpleSetupPtr simple;
   std::shared_ptr<const Costmap> costmap;
+  RobotModel robot;  ///< the robot the problem is for (also in the validity checker's ProblemContext)
   std::shared_ptr<KinodynamicObjective> objective;
   double max_speed = 0.0;         ///< total speed bound: max_vel_x (isotropic), the limit box's largest (omni) [m/s]
   double max_acceleration = 0.0;  ///< per-axis acceleration bound = acc_lim_x [m/s^2]
@@ -85,10 +86,10 @@ struct ControlSetup {
   void setStartAndGoal(double sx, double sy, double svx, double svy, double gx, double gy,
                        double positionTolerance = 0.1, double velocityTolerance = 0.1,
                        const std::string& source = "start/goal") const;
-  /// Sets on \p planner what it cannot read from the SpaceInformation: the total speed bound and
-  /// the collision resolution (the costmap resolution, the condition after eq. 14); for the omni
-  /// model also lambda_heuristic 3.
-  void configure(KinodynamicAStar& planner) const;
+  /// Planner \p name from PlannerRegistry::instance() for this problem with \p params applied
+  /// (InputErrors as PlannerRegistry::allocate). Not set on `simple`.
+  ompl::base::PlannerPtr allocatePlanner(const std::string& name,
+                                         const std::map<std::string, std::string>& params = {}) const;
 };
 
 /// Builds the problem of params.model. Isotropic: state space bounds = the map's extent and +-max_vel_x per velocity axis,

@@ -13,6 +13,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -31,10 +32,13 @@ struct GeometricSetupParams {
   std::shared_ptr<const FootprintChecker> footprint;
 };
 
-/// A SimpleSetup and the pieces callers need to see.
+/// A SimpleSetup and the pieces callers need to see. The same interface as ControlSetup: the
+/// problem (simple, costmap, robot), its start and goal, and planners by name that are ready to
+/// solve it (each takes what it needs from the problem in setup(), see ProblemContext).
 struct GeometricSetup {
   ompl::geometric::SimpleSetupPtr simple;
   std::shared_ptr<const Costmap> costmap;
+  RobotModel robot;  ///< the robot the problem is for (also in the validity checker's ProblemContext)
   std::shared_ptr<const FootprintChecker> footprint;  ///< SE2 only
   GeometricSpace space = GeometricSpace::Plane;
   std::uint8_t cost_threshold = costs::kInscribed;
@@ -44,11 +48,12 @@ struct GeometricSetup {
   /// the map are InputErrors naming \p source.
   void setStartAndGoal(double sx, double sy, double syaw, double gx, double gy, double gyaw, double goalTolerance = 0.1,
                        const std::string& source = "start/goal") const;
-  /// What a planner cannot read from the SpaceInformation: a GridAStar plans on the costmap's cells
-  /// in the plane (its fast path, when the threshold is GridAStar's own 253), else on cells of the
-  /// costmap's resolution checked by the validity checker (the footprint on SE(2)). Other planners
-  /// are left as they are.
-  void configure(ompl::base::Planner& planner) const;
+  /// Planner \p name from PlannerRegistry::instance() for this problem with \p params applied
+  /// (InputErrors as PlannerRegistry::allocate). Not set on `simple`. A GridAStar, for one, takes
+  /// its grid from the problem: the costmap's cells in the plane at threshold 253, else cells of
+  /// the costmap's resolution checked by the validity checker (the footprint on SE(2)).
+  ompl::base::PlannerPtr allocatePlanner(const std::string& name,
+                                         const std::map<std::string, std::string>& params = {}) const;
 };
 
 /// Builds the problem: bounds = the map's extent, the validity checker of \p params.space and a

@@ -49,7 +49,7 @@ namespace kinonav {
 ///   approximate solution.
 ///
 /// Parameters (ParamSet): `cost_weight` (≥ 0, default 0), `resolution` (metres per cell when no costmap
-/// is set; 0 = the state space's longest valid segment length), `check_motions` (bool, default 0).
+/// is set; 0 = the problem context's costmap resolution, else the state space's longest valid segment length), `check_motions` (bool, default 0).
 /// Planner data: the solution path's states and edges, property `expansions INTEGER`.
 class GridAStar : public ompl::base::Planner {
 public:
@@ -61,16 +61,21 @@ public:
   static bool supports(const ompl::base::SpaceInformationPtr& si, std::string* why = nullptr);
 
   /// Plans on this costmap's cells (the fast path: no validity checker calls for cells). nullptr =
-  /// use the validity checker over the state space's bounds.
+  /// use the validity checker over the state space's bounds. Unless called, setup() takes the grid
+  /// from a kinonav problem's context (ProblemContext): the costmap's cells for the robot centre in
+  /// the plane at cost threshold 253, else cells of the costmap's resolution (unless `resolution` is set).
   void setCostmap(std::shared_ptr<const Costmap> costmap);
-  const std::shared_ptr<const Costmap>& getCostmap() const { return costmap_; }
+  /// The costmap set, else the one the problem context gives (see setCostmap()).
+  std::shared_ptr<const Costmap> getCostmap() const;
 
   /// Weight w of the cell cost: step cost × (1 + w·cost/252). Throws std::invalid_argument when w < 0.
   void setCostWeight(double w);
   double getCostWeight() const { return costWeight_; }
   /// Cell side [m] used without a costmap; 0 = longest valid segment length. Throws when < 0.
   void setResolution(double r);
-  double getResolution() const { return resolution_; }
+  /// The resolution set, else the problem context's when it plans on cells checked by the validity
+  /// checker, else 0.
+  double getResolution() const;
   /// Also check every move with the motion validator (slower; default off).
   void setCheckMotions(bool check) { checkMotions_ = check; }
   bool getCheckMotions() const { return checkMotions_; }
@@ -102,11 +107,15 @@ private:
   void setCellCentre(ompl::base::State* s, int cx, int cy) const;
   /// The cell's own traversability: the costmap's value, or the validity checker's (cached in flags_).
   bool cellTraversable(std::int32_t cell);
+  /// The grid a kinonav problem's context gives: its costmap for the fast path (then \p resolution
+  /// 0), else nullptr and the costmap's resolution in \p resolution (0 without a context).
+  std::shared_ptr<const Costmap> contextGrid(double& resolution) const;
   double cellCostFactor(std::int32_t cell) const;
   double heuristic(int cx, int cy) const;
   ompl::base::State* centreState(int cx, int cy);
 
   std::shared_ptr<const Costmap> costmap_;
+  bool costmapChosen_ = false;  ///< setCostmap() was called: the problem context does not decide the grid
   double costWeight_ = 0.0;
   double resolution_ = 0.0;
   bool checkMotions_ = false;

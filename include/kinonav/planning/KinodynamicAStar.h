@@ -203,10 +203,13 @@ public:
   /// applies a soft cost, with its own rho_c. Kept as a parameter for symmetry with the objective.
   void setRhoC(double rhoC);
   double getRhoC() const { return rhoC_; }
-  /// Heuristic weight lambda (>= 0; 1 = admissible, larger = greedier and faster). Default 2 (see
-  /// benchmarks/results/kinodynamic_astar.md for its effect on the real maps).
+  /// Heuristic weight lambda (>= 0; 1 = admissible, larger = greedier and faster). Default 2 for
+  /// the isotropic model and 3 for the omni model, whose heuristic is looser (it knows the heading
+  /// only at the two ends); see benchmarks/results/kinodynamic_astar.md for the effect on the real
+  /// maps. Once set, the value holds for both models.
   void setLambdaHeuristic(double lambda);
-  double getLambdaHeuristic() const { return lambda_; }
+  /// The set value, else the default of the model this problem plans with.
+  double getLambdaHeuristic() const;
   /// Position cell size of the closed set [position units] (> 0).
   void setResolution(double resolution);
   double getResolution() const { return resolution_; }
@@ -232,17 +235,20 @@ public:
   /// Accept states whose GoalRegion distance is <= this (0 = the goal's own threshold / test).
   void setGoalTolerance(double tolerance);
   double getGoalTolerance() const { return goalTolerance_; }
-  /// Largest distance between validity checks along a motion, in position units (0 = the
-  /// SpaceInformation's state validity checking resolution times the state space's maximum extent,
-  /// OMPL's own notion of the longest unchecked segment; note that the extent includes the velocity
-  /// axes). Set it to the costmap resolution for the paper's condition after eq. 14.
+  /// Largest distance between validity checks along a motion, in position units (0 = on a kinonav
+  /// problem (its checker carries a ProblemContext) the costmap resolution, the paper's condition
+  /// after eq. 14; else the SpaceInformation's state validity checking resolution times the state
+  /// space's maximum extent, OMPL's own notion of the longest unchecked segment; note that the
+  /// extent includes the velocity axes).
   void setCollisionResolution(double resolution);
-  double getCollisionResolution() const { return collisionResolution_; }
+  /// The resolution set, else the problem context's costmap resolution, else 0.
+  double getCollisionResolution() const;
   /// Bound on |v| over the position axes (0 = the max_speed of kinonav's
   /// DoubleIntegratorValidityChecker when that is the validity checker, else none beyond the
   /// per-axis bounds of the state space).
   void setMaxSpeed(double speed);
-  double getMaxSpeed() const { return maxSpeed_; }
+  /// The bound set, else the one of kinonav's validity checker, else 0.
+  double getMaxSpeed() const;
   /// Largest per-axis change of acceleration at t = 0 from the start acceleration (negative = one
   /// lattice step, the smallest value that always leaves lattice neighbours).
   void setMaxStartAccelerationJump(double jump);
@@ -417,6 +423,7 @@ protected:
   double rho_ = 1.0;
   double rhoC_ = 0.0;
   double lambda_ = 2.0;
+  bool lambdaSet_ = false;  ///< setLambdaHeuristic() was called: no model default
   double resolution_ = 0.1;
   double velocityResolution_ = -1.0;
   unsigned int maxExpansions_ = 100000;
@@ -447,6 +454,7 @@ protected:
   const DoubleIntegratorValidityChecker* kinonavChecker_ = nullptr;
   const KinodynamicObjective* objective_ = nullptr;
   double effRho_ = 1.0;
+  double effLambda_ = 2.0;  ///< lambda_heuristic of this solve (getLambdaHeuristic())
   /// tau as searched: a whole number of the SpaceInformation's propagation steps (see wholeSteps()).
   double effTau_ = 0.5;
   double stepSize_ = 0.0;

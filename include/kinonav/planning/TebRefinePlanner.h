@@ -65,12 +65,13 @@ TebRefineVariant tebRefineVariant(PlannerKind kind);
 /// `teb_refined BOOLEAN` = 0 (benchmarks record it).
 ///
 /// The robot (limits, footprint): setRobot() or parameter `robot` (a robot YAML file); else the
-/// SE(2) validity checker's robot (kinonav::SE2ValidityChecker); else, on the double integrator, a
-/// point robot with the SI's limits (speed = the velocity bounds, accelerations = control bound
-/// / sqrt 2 per body axis so that every world axis stays within its bound, yaw rate pi rad/s).
-/// Obstacles for the TEB's clearance term: setCostmap(), else the costmap of kinonav's validity
-/// checkers (DoubleIntegratorValidityChecker, PointValidityChecker); without one the band ignores
-/// obstacles and only the final check guards the map.
+/// robot of the problem's context (ProblemContext: kinonav's setups and the SE(2) validity
+/// checker's footprint know it); else, on the double integrator, a point robot with the SI's
+/// limits (speed = the velocity bounds, accelerations = control bound / sqrt 2 per body axis so
+/// that every world axis stays within its bound, yaw rate pi rad/s). Obstacles for the TEB's
+/// clearance term: setCostmap(), else the problem context's costmap; without one the band
+/// ignores obstacles and only the final check guards the map. The inner planner configures
+/// itself from the same SpaceInformation in its setup().
 ///
 /// Parameters (ParamSet): `inner` (registry name; the inner planner's own parameters follow as
 /// `inner.NAME` once it is chosen), `robot`, `limit_tolerance`, `segment_duration` and
@@ -95,10 +96,6 @@ public:
   /// Reads the robot from a YAML file (InputError naming the file and field).
   void setRobotFile(const std::string& path);
   void setCostmap(std::shared_ptr<const Costmap> costmap);
-  /// For kinonav's own problems: the setup's costmap for the band and the setup's configuration of
-  /// the inner planner (ControlSetup::configure for Kinodynamic A*, GeometricSetup::configure).
-  void configureFor(const ControlSetup& setup);
-  void configureFor(const GeometricSetup& setup);
   TebConfig& tebConfig() { return config_; }
   const TebConfig& tebConfig() const { return config_; }
   void setLimitTolerance(double tolerance);
