@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace kinonav {
 
@@ -50,24 +51,59 @@ void squaredDistance1D(const double* f, int n, double* d, int* v, double* z) {
 }  // namespace
 
 DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options)
-    : width_(grid.width()),
+    : options_(options),
+      width_(grid.width()),
       height_(grid.height()),
       resolution_(grid.resolution()),
       originX_(grid.originX()),
       originY_(grid.originY()) {
-  // Work on a grid padded by one cell so the out-of-map ring can act as an obstacle.
-  const int pad = options.border_is_obstacle ? 1 : 0;
-  const int W = width_ + 2 * pad, H = height_ + 2 * pad;
+  if (!(options_.max_distance > 0.0)) throw std::invalid_argument("DistanceField: max_distance must be > 0");
+  dist_.resize(static_cast<std::size_t>(width_) * height_);
+  const CellBox all{0, 0, width_ - 1, height_ - 1};
+  if (!all.empty()) transform(grid, all, all);
+}
+
+int DistanceField::reachCells() const {
+  return static_cast<int>(std::ceil(options_.max_distance / resolution_)) + 1;
+}
+
+CellBox DistanceField::affectedBy(const CellBox& changed) const {
+  if (!std::isfinite(options_.max_distance))
+    throw std::invalid_argument("DistanceField: an unbounded field (max_distance infinite) has no local updates");
+  return changed.grown(reachCells()).clipped(width_, height_);
+}
+
+void DistanceField::update(const OccupancyGrid& grid, const std::vector<CellBox>& changed) {
+  if (grid.width() != width_ || grid.height() != height_ || grid.resolution() != resolution_ ||
+      grid.originX() != originX_ || grid.originY() != originY_)
+    throw std::invalid_argument("DistanceField::update: the grid's geometry differs from the field's");
+  for (const CellBox& box : changed) {
+    const CellBox target = affectedBy(box);
+    if (target.empty()) continue;
+    // The obstacles within max_distance of the target: a target value is either the distance to
+    // one of them (exact) or beyond max_distance (stored as max_distance) in both computations.
+    transform(grid, box.grown(2 * reachCells()).clipped(width_, height_), target);
+  }
+}
+
+void DistanceField::transform(const OccupancyGrid& grid, const CellBox& window, const CellBox& target) {
+  // Padded by one cell on the sides where the window reaches the grid's edge, so the out-of-map
+  // ring can act as an obstacle there.
+  const bool border = options_.border_is_obstacle;
+  const int padLeft = border && window.x0 == 0 ? 1 : 0, padRight = border && window.x1 == width_ - 1 ? 1 : 0;
+  const int padBottom = border && window.y0 == 0 ? 1 : 0, padTop = border && window.y1 == height_ - 1 ? 1 : 0;
+  const int W = window.x1 - window.x0 + 1 + padLeft + padRight;
+  const int H = window.y1 - window.y0 + 1 + padBottom + padTop;
   std::vector<double> f(static_cast<std::size_t>(W) * H, kInf);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
-      const int gx = x - pad, gy = y - pad;
+      const int gx = window.x0 + x - padLeft, gy = window.y0 + y - padBottom;
       bool obstacle;
       if (!grid.inside(gx, gy)) {
         obstacle = true;  // only reached when padding: the border ring
       } else {
         const CellState s = grid.at(gx, gy);
-        obstacle = s == CellState::Occupied || (s == CellState::Unknown && options.unknown_is_obstacle);
+        obstacle = s == CellState::Occupied || (s == CellState::Unknown && options_.unknown_is_obstacle);
       }
       if (obstacle) f[static_cast<std::size_t>(y) * W + x] = 0.0;
     }
@@ -87,12 +123,13 @@ DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions opt
     std::copy(out.begin(), out.begin() + W, row);
   }
 
-  dist_.resize(static_cast<std::size_t>(width_) * height_);
   const float far = std::numeric_limits<float>::max();
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) {
-      const double sq = f[static_cast<std::size_t>(y + pad) * W + (x + pad)];
-      dist_[static_cast<std::size_t>(y) * width_ + x] = sq >= kInf ? far : static_cast<float>(std::sqrt(sq) * resolution_);
+  const float cap = std::isfinite(options_.max_distance) ? static_cast<float>(options_.max_distance) : far;
+  for (int cy = target.y0; cy <= target.y1; ++cy)
+    for (int cx = target.x0; cx <= target.x1; ++cx) {
+      const double sq = f[static_cast<std::size_t>(cy - window.y0 + padBottom) * W + (cx - window.x0 + padLeft)];
+      const float d = sq >= kInf ? far : static_cast<float>(std::sqrt(sq) * resolution_);
+      dist_[static_cast<std::size_t>(cy) * width_ + cx] = std::min(d, cap);
     }
 }
 

@@ -14,6 +14,9 @@ CostmapUpdater::CostmapUpdater(OccupancyGrid known, RobotModel robot, CostmapUpd
   const double half = 0.5 * persistent_.resolution();
   if (!(params_.clear_margin >= 0.0)) params_.clear_margin = half;
   if (!(params_.mark_depth >= 0.0)) params_.mark_depth = half;
+  if (params_.distance_horizon < 0.0)
+    params_.distance_horizon = params_.costmap.inflation_radius + CostmapUpdaterParams::kHorizonBeyondInflation;
+  params_.costmap.distance_horizon = params_.distance_horizon;
   costmap();  // validates the costmap parameters now, not at the first scan
 }
 
@@ -246,7 +249,15 @@ OccupancyGrid CostmapUpdater::belief() const {
 std::shared_ptr<const Costmap> CostmapUpdater::costmap() {
   if (stale_) {
     const auto t0 = std::chrono::steady_clock::now();
-    costmap_ = std::make_shared<const Costmap>(belief(), robot_, params_.costmap);
+    OccupancyGrid next = belief();
+    if (costmap_ && std::isfinite(params_.costmap.distance_horizon)) {
+      // Boxes closer than the two recompute margins are cheaper as one.
+      const int reach = costmap_->distanceField().reachCells();
+      std::vector<CellBox> changed = changedCellBoxes(costmap_->grid(), next, 2 * reach);
+      costmap_ = std::make_shared<const Costmap>(*costmap_, std::move(next), std::move(changed));
+    } else {
+      costmap_ = std::make_shared<const Costmap>(next, robot_, params_.costmap);
+    }
     lastRebuildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++rebuilds_;
     stale_ = false;

@@ -10,23 +10,40 @@
 namespace kinonav {
 
 namespace {
-/// The part of \p costmap's grid inside [lo, hi] (cell-aligned), as a costmap of its own.
-std::shared_ptr<const Costmap> crop(const Costmap& costmap, const RobotModel& robot, const Eigen::Vector2d& lo,
-                                    const Eigen::Vector2d& hi) {
+/// The cells of \p costmap's grid inside [lo, hi] (cell-aligned, clipped to the grid).
+CellBox windowCells(const Costmap& costmap, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
   const OccupancyGrid& g = costmap.grid();
   int x0, y0, x1, y1;
   g.worldToCell(lo.x(), lo.y(), x0, y0);
   g.worldToCell(hi.x(), hi.y(), x1, y1);
-  x0 = std::clamp(x0, 0, g.width() - 1);
-  x1 = std::clamp(x1, 0, g.width() - 1);
-  y0 = std::clamp(y0, 0, g.height() - 1);
-  y1 = std::clamp(y1, 0, g.height() - 1);
-  OccupancyGrid sub(x1 - x0 + 1, y1 - y0 + 1, g.resolution(), g.originX() + x0 * g.resolution(),
-                    g.originY() + y0 * g.resolution());
-  for (int cy = y0; cy <= y1; ++cy)
-    for (int cx = x0; cx <= x1; ++cx) sub.set(cx - x0, cy - y0, g.at(cx, cy));
+  return {std::clamp(x0, 0, g.width() - 1), std::clamp(y0, 0, g.height() - 1), std::clamp(x1, 0, g.width() - 1),
+          std::clamp(y1, 0, g.height() - 1)};
+}
+
+OccupancyGrid cellsOf(const OccupancyGrid& g, const CellBox& box) {
+  OccupancyGrid sub(box.x1 - box.x0 + 1, box.y1 - box.y0 + 1, g.resolution(), g.originX() + box.x0 * g.resolution(),
+                    g.originY() + box.y0 * g.resolution());
+  for (int cy = box.y0; cy <= box.y1; ++cy)
+    for (int cx = box.x0; cx <= box.x1; ++cx) sub.set(cx - box.x0, cy - box.y0, g.at(cx, cy));
   sub.source = g.source;
-  return std::make_shared<const Costmap>(sub, robot, costmap.params());
+  return sub;
+}
+
+/// The part \p box of \p costmap's grid, as a costmap of its own.
+std::shared_ptr<const Costmap> crop(const Costmap& costmap, const RobotModel& robot, const CellBox& box) {
+  return std::make_shared<const Costmap>(cellsOf(costmap.grid(), box), robot, costmap.params());
+}
+
+/// The same window \p box of \p costmap, computed from \p window (cut from costmap's base) around
+/// what changed since the base.
+std::shared_ptr<const Costmap> followChanges(const Costmap& window, const Costmap& costmap, const CellBox& box) {
+  std::vector<CellBox> changed;
+  for (const CellBox& c : costmap.changedSinceBase()) {
+    const CellBox inWindow{std::max(c.x0, box.x0) - box.x0, std::max(c.y0, box.y0) - box.y0,
+                           std::min(c.x1, box.x1) - box.x0, std::min(c.y1, box.y1) - box.y0};
+    if (!inWindow.empty()) changed.push_back(inWindow);
+  }
+  return std::make_shared<const Costmap>(window, cellsOf(costmap.grid(), box), std::move(changed));
 }
 }  // namespace
 
@@ -85,7 +102,7 @@ void TebLocalPlanner::freshOptimizer() {
 void TebLocalPlanner::reset() {
   window_.reset();
   freshOptimizer();
-  source_ = nullptr;
+  sourceId_ = 0;
   window_.reset();
   haveEnd_ = false;
 }
@@ -104,13 +121,19 @@ LocalPlanResult TebLocalPlanner::optimize(const LocalPlanRequest& r) {
   }
   const Eigen::Vector2d need(windowMargin_, windowMargin_);
   const bool inside = window_ && (lo - need).cwiseMax(windowLo_) == lo - need && (hi + need).cwiseMin(windowHi_) == hi + need;
-  if (r.costmap.get() != source_ || !inside) {
-    // A new window, half as large again as needed, so that it lasts several cycles.
-    windowLo_ = lo - 1.5 * need;
-    windowHi_ = hi + 1.5 * need;
-    window_ = crop(*r.costmap, robot_, windowLo_, windowHi_);
+  if (r.costmap->id() != sourceId_ || !inside) {
+    if (inside && r.costmap->baseId() == sourceId_ && std::isfinite(r.costmap->params().distance_horizon)) {
+      // The same window of a costmap computed from the last one: follow what changed in it.
+      window_ = followChanges(*window_, *r.costmap, windowCells_);
+    } else {
+      // A new window, half as large again as needed, so that it lasts several cycles.
+      windowLo_ = lo - 1.5 * need;
+      windowHi_ = hi + 1.5 * need;
+      windowCells_ = windowCells(*r.costmap, windowLo_, windowHi_);
+      window_ = crop(*r.costmap, robot_, windowCells_);
+    }
     teb_->setCostmap(*window_);
-    source_ = r.costmap.get();
+    sourceId_ = r.costmap->id();
   }
   // Warm start only while the band's end stays where it was (the navigator keeps the local goal
   // for several cycles); a moved end starts a fresh band from the reference.

@@ -107,7 +107,12 @@ void TebOptimizer::setCostmap(const Costmap& costmap) {
   for (const auto& c : circles_) reach = std::max(reach, c.radius);
   // Clearances beyond what any term looks at are not needed.
   const double cap = config_.inflation_dist + config_.obstacle_search_dist + reach + 1.0;
-  grid_ = std::make_shared<ObstacleGrid>(costmap, cap);
+  // A costmap computed from the previous one (the navigation loop's, scan by scan) changes in a few
+  // places: the clearance grid follows it there instead of being rebuilt.
+  if (grid_ && grid_->cap() == cap && grid_->canUpdateTo(costmap))
+    grid_ = std::make_shared<ObstacleGrid>(*grid_, costmap);
+  else
+    grid_ = std::make_shared<ObstacleGrid>(costmap, cap);
   checker_ = std::make_shared<FootprintChecker>(costmap, robot_);
 }
 

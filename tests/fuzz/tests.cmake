@@ -125,6 +125,7 @@ set(_map_sources ${_raster_sources} "${_src}/map/RosMapLoader.cpp" "${_src}/map/
 file(GLOB _navigation_scenario_sources CONFIGURE_DEPENDS
      "${_src}/navigation/Scenario.cpp" "${_src}/navigation/Shape.cpp" "${_src}/navigation/MovingObstacle.cpp"
      "${_src}/navigation/SimWorld.cpp" "${_src}/map/Costmap.cpp" "${_src}/map/DistanceField.cpp"
+     "${_src}/map/GridChange.cpp"
      "${_src}/robot/RobotModel.cpp" "${_src}/robot/VelocityLimits.cpp" "${_src}/optimization/TebConfig.cpp")
 file(GLOB_RECURSE _fuzz_all_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/kinonav/*.h"
      "${_src}/map/*.h" "${PROJECT_SOURCE_DIR}/tests/fuzz/*.h")

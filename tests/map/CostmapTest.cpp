@@ -200,3 +200,53 @@ TEST(Costmap, RejectsBadParameters) {
   p.inscribed_radius = INFINITY;
   expectError(p, "inscribed_radius");
 }
+
+TEST(Costmap, BuiltFromItsPredecessorEqualsAFreshBuild) {
+  // Property test: cell values and distances of a costmap computed from the previous one around
+  // the changed cells equal a fresh build of the changed grid, bit for bit, over random grids,
+  // changes and parameters; several steps in a row.
+  for (unsigned seed = 1; seed <= 60; ++seed) {
+    std::mt19937 rng(seed);
+    const int W = 5 + static_cast<int>(rng() % 80), H = 5 + static_cast<int>(rng() % 80);
+    OccupancyGrid g(W, H, 0.05, 1.0, -0.5);
+    for (int cy = 0; cy < H; ++cy)
+      for (int cx = 0; cx < W; ++cx)
+        if (rng() % 40 == 0) g.set(cx, cy, rng() % 4 == 0 ? CellState::Unknown : CellState::Occupied);
+    CostmapParams params;
+    params.inflation_radius = std::vector<double>{0.3, 0.8}[seed % 2];
+    params.cost_scaling_factor = 3.0 + seed % 3;
+    params.unknown_is_obstacle = (seed / 2) % 2 == 0;
+    params.distance_horizon = params.inflation_radius + std::vector<double>{0.05, 0.5, 2.0}[seed % 3];
+    const RobotModel robot = boxRobot(0.12, 0.08);
+    auto costmap = std::make_shared<const Costmap>(g, robot, params);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    for (int step = 0; step < 3; ++step) {
+      const OccupancyGrid before = g;
+      const int x = static_cast<int>(rng() % W), y = static_cast<int>(rng() % H), r = static_cast<int>(rng() % 4);
+      const CellState s = static_cast<CellState>(rng() % 3);
+      for (int cy = std::max(0, y - r); cy <= std::min(H - 1, y + r); ++cy)
+        for (int cx = std::max(0, x - r); cx <= std::min(W - 1, x + r); ++cx) g.set(cx, cy, s);
+      const auto updated = std::make_shared<const Costmap>(*costmap, g, changedCellBoxes(before, g, 4));
+      EXPECT_EQ(updated->baseId(), costmap->id());
+      const Costmap fresh(g, robot, params);
+      for (int cy = 0; cy < H; ++cy)
+        for (int cx = 0; cx < W; ++cx) {
+          ASSERT_EQ(updated->cellCost(cx, cy), fresh.cellCost(cx, cy)) << cx << "," << cy;
+          ASSERT_EQ(updated->distanceField().cellDistance(cx, cy), fresh.distanceField().cellDistance(cx, cy));
+        }
+      costmap = updated;
+    }
+  }
+}
+
+TEST(Costmap, DistanceHorizonMustExceedTheInflationRadius) {
+  OccupancyGrid g(10, 10, 0.1);
+  CostmapParams p;
+  p.inflation_radius = 0.8;
+  p.distance_horizon = 0.8;
+  EXPECT_THROW(Costmap(g, boxRobot(0.1, 0.1), p), InputError);
+  p.distance_horizon = std::nan("");
+  EXPECT_THROW(Costmap(g, boxRobot(0.1, 0.1), p), InputError);
+  p.distance_horizon = 1.0;
+  EXPECT_NO_THROW(Costmap(g, boxRobot(0.1, 0.1), p));
+}

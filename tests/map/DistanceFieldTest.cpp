@@ -205,3 +205,83 @@ TEST(DistanceField, GradientMatchesFiniteDifferences) {
   f.interpolate(2.03, 2.98, &grad);
   EXPECT_EQ(grad.y(), 0.0);
 }
+
+namespace {
+OccupancyGrid randomGrid(std::mt19937& rng, int W, int H, double density) {
+  OccupancyGrid g(W, H, std::vector<double>{0.05, 0.1, 0.25}[rng() % 3], -1.5, 2.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int cy = 0; cy < H; ++cy)
+    for (int cx = 0; cx < W; ++cx) {
+      const double r = u(rng);
+      if (r < density) g.set(cx, cy, CellState::Occupied);
+      else if (r < 1.3 * density) g.set(cx, cy, CellState::Unknown);
+    }
+  return g;
+}
+
+/// A few clusters of changed cells (a moved disc, a cleared patch, an edge cell).
+void changeSomeCells(OccupancyGrid& g, std::mt19937& rng) {
+  const int clusters = 1 + static_cast<int>(rng() % 3);
+  for (int k = 0; k < clusters; ++k) {
+    const int x = static_cast<int>(rng() % g.width()), y = static_cast<int>(rng() % g.height());
+    const int r = static_cast<int>(rng() % 4);
+    const auto state = static_cast<CellState>(rng() % 3);
+    for (int cy = std::max(0, y - r); cy <= std::min(g.height() - 1, y + r); ++cy)
+      for (int cx = std::max(0, x - r); cx <= std::min(g.width() - 1, x + r); ++cx) g.set(cx, cy, state);
+  }
+  if (rng() % 2 == 0) g.set(0, static_cast<int>(rng() % g.height()), CellState::Occupied);  // at the edge
+}
+
+void expectSameField(const DistanceField& a, const DistanceField& b) {
+  ASSERT_EQ(a.width(), b.width());
+  ASSERT_EQ(a.height(), b.height());
+  for (int cy = 0; cy < a.height(); ++cy)
+    for (int cx = 0; cx < a.width(); ++cx)
+      ASSERT_EQ(a.cellDistance(cx, cy), b.cellDistance(cx, cy)) << "cell " << cx << "," << cy;  // bit for bit
+}
+}  // namespace
+
+TEST(DistanceField, BoundedFieldIsTheExactFieldCappedAtTheHorizon) {
+  for (unsigned seed = 1; seed <= 100; ++seed) {
+    std::mt19937 rng(seed);
+    const OccupancyGrid g = randomGrid(rng, 1 + static_cast<int>(rng() % 50), 1 + static_cast<int>(rng() % 50),
+                                       std::vector<double>{0.0, 0.003, 0.02, 0.2}[seed % 4]);
+    DistanceFieldOptions exact{seed % 2 == 0, (seed / 2) % 2 == 0};
+    DistanceFieldOptions bounded = exact;
+    bounded.max_distance = std::vector<double>{0.3, 1.0, 2.5}[seed % 3];
+    const DistanceField e(g, exact), b(g, bounded);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    for (int cy = 0; cy < g.height(); ++cy)
+      for (int cx = 0; cx < g.width(); ++cx)
+        ASSERT_EQ(b.cellDistance(cx, cy), std::min(e.cellDistance(cx, cy), static_cast<double>(static_cast<float>(bounded.max_distance))));
+  }
+}
+
+TEST(DistanceField, LocalUpdateEqualsAFreshTransform) {
+  // Property test: a bounded field updated around the changed cells is bit for bit the field a
+  // fresh transform of the changed grid gives, over random grids, changes (edges included),
+  // horizons and options; several updates in a row.
+  for (unsigned seed = 1; seed <= 150; ++seed) {
+    std::mt19937 rng(seed);
+    OccupancyGrid g = randomGrid(rng, 1 + static_cast<int>(rng() % 70), 1 + static_cast<int>(rng() % 70),
+                                 std::vector<double>{0.0, 0.005, 0.03, 0.3}[seed % 4]);
+    DistanceFieldOptions options{seed % 2 == 0, (seed / 2) % 2 == 0, std::vector<double>{0.2, 0.8, 3.0}[seed % 3]};
+    DistanceField field(g, options);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    for (int step = 0; step < 3; ++step) {
+      const OccupancyGrid before = g;
+      changeSomeCells(g, rng);
+      field.update(g, changedCellBoxes(before, g, static_cast<int>(rng() % 10)));
+      expectSameField(field, DistanceField(g, options));
+    }
+  }
+}
+
+TEST(DistanceField, LocalUpdateNeedsABoundAndTheSameGeometry) {
+  OccupancyGrid g(10, 10, 0.1);
+  DistanceField unbounded(g);
+  EXPECT_THROW(unbounded.update(g, {CellBox{1, 1, 1, 1}}), std::invalid_argument);
+  DistanceField bounded(g, DistanceFieldOptions{true, true, 0.5});
+  EXPECT_THROW(bounded.update(OccupancyGrid(10, 11, 0.1), {}), std::invalid_argument);
+  EXPECT_THROW(DistanceField(g, DistanceFieldOptions{true, true, 0.0}), std::invalid_argument);
+}

@@ -115,6 +115,47 @@ TEST(CostmapUpdater, ScansMatchBruteForceBelief) {
   }
 }
 
+TEST(CostmapUpdater, EachRebuildEqualsAFreshCostmapOfTheBelief) {
+  // The updater computes every costmap from the previous one around the cells the scans changed:
+  // each must equal a costmap built from scratch from the same belief.
+  std::mt19937 rng(17);
+  const OccupancyGrid known = randomGrid(rng);
+  SimWorld world(known, UnknownTruth::Free);
+  world.addObstacle(Shape::box({3.0, 0.0}, 0.6, 0.4, 0.3));
+  world.removeRegion(Shape::box({5.0, 1.5}, 1.0, 1.0));
+  world.addMovingObstacle(MovingObstacle::constantVelocity("m", Shape::disc({0, 0}, 0.25), {2.0, 1.5}, {0.3, 0}));
+  LidarParams lp;
+  lp.beams = 180;
+  lp.range_max = 4.0;
+  LidarSensor lidar(lp);
+  CostmapUpdaterParams params;
+  params.distance_horizon = 1.5;
+  CostmapUpdater updater(known, smallRobot(), params);
+  CostmapParams fresh = params.costmap;
+  fresh.distance_horizon = params.distance_horizon;
+  std::uniform_real_distribution<double> ux(1.2, 6.8), uy(-1.8, 2.8);
+  std::uint64_t previous = updater.costmap()->id();
+  for (int scanIndex = 0; scanIndex < 12; ++scanIndex) {
+    Eigen::Vector2d o;
+    int cx, cy;
+    do {
+      o = {ux(rng), uy(rng)};
+      world.trueGrid().worldToCell(o.x(), o.y(), cx, cy);
+    } while (world.trueGrid().at(cx, cy) != CellState::Free);
+    updater.integrate(lidar.scan(world, o.x(), o.y(), 0.1 * scanIndex, scanIndex * 0.2));
+    const auto costmap = updater.costmap();
+    if (costmap->id() == previous) continue;  // nothing changed
+    EXPECT_EQ(costmap->baseId(), previous);
+    previous = costmap->id();
+    const Costmap expected(updater.belief(), smallRobot(), fresh);
+    for (int y = 0; y < known.height(); ++y)
+      for (int x = 0; x < known.width(); ++x) {
+        ASSERT_EQ(costmap->cellCost(x, y), expected.cellCost(x, y)) << "scan " << scanIndex << " cell " << x << "," << y;
+        ASSERT_EQ(costmap->distanceField().cellDistance(x, y), expected.distanceField().cellDistance(x, y));
+      }
+  }
+}
+
 namespace {
 /// True when \p grid has an occupied cell within one cell of \p p.
 bool occupiedNear(const OccupancyGrid& grid, const Eigen::Vector2d& p) {

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <memory>
+#include <random>
 
 namespace kinonav::test {
 namespace {
@@ -95,6 +97,52 @@ TEST(ObstacleGrid, ClearanceIsCapped) {
   const OccupancyGrid grid = freeGrid(20.0, 20.0, 0.1);
   const ObstacleGrid obstacles(grid, true, 2.0);
   EXPECT_NEAR(obstacles.clearance(10.0, 10.0, nullptr), 2.0, 1e-12);
+}
+
+
+TEST(ObstacleGrid, FollowsACostmapBuiltFromItsPredecessorAsAFreshBuildWould) {
+  // Property test: a grid updated along a chain of costmaps (each computed from the previous one
+  // around the cells that changed) gives the same clearances and gradients as one built afresh.
+  RobotModel robot;
+  robot.name = "disc";
+  robot.max_vel_x = robot.acc_lim_x = 1.0;
+  robot.footprint_radius = 0.15;
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    std::mt19937 rng(seed);
+    OccupancyGrid g = freeGrid(2.0 + 0.1 * (seed % 7), 1.5 + 0.1 * (seed % 5), 0.05);
+    for (int cy = 0; cy < g.height(); ++cy)
+      for (int cx = 0; cx < g.width(); ++cx)
+        if (rng() % 30 == 0) g.set(cx, cy, rng() % 3 == 0 ? CellState::Unknown : CellState::Occupied);
+    CostmapParams params;
+    params.inflation_radius = 0.4;
+    params.unknown_is_obstacle = seed % 2 == 0;
+    params.distance_horizon = 1.0;
+    const double cap = std::vector<double>{0.3, 0.9, 2.5}[seed % 3];
+    auto costmap = std::make_shared<const Costmap>(g, robot, params);
+    auto grid = std::make_shared<ObstacleGrid>(*costmap, cap);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    for (int step = 0; step < 3; ++step) {
+      const OccupancyGrid before = g;
+      const int x = static_cast<int>(rng() % g.width()), y = static_cast<int>(rng() % g.height());
+      const int r = static_cast<int>(rng() % 5);
+      const CellState s = static_cast<CellState>(rng() % 3);
+      for (int cy = std::max(0, y - r); cy <= std::min(g.height() - 1, y + r); ++cy)
+        for (int cx = std::max(0, x - r); cx <= std::min(g.width() - 1, x + r); ++cx) g.set(cx, cy, s);
+      costmap = std::make_shared<const Costmap>(*costmap, g, changedCellBoxes(before, g, 3));
+      ASSERT_TRUE(grid->canUpdateTo(*costmap));
+      grid = std::make_shared<ObstacleGrid>(*grid, *costmap);
+      const ObstacleGrid fresh(*costmap, cap);
+      std::uniform_real_distribution<double> ux(-0.1, g.widthMeters() + 0.1), uy(-0.1, g.heightMeters() + 0.1);
+      for (int k = 0; k < 400; ++k) {
+        const double px = ux(rng), py = uy(rng);
+        Eigen::Vector2d ga, gb;
+        ASSERT_EQ(grid->clearance(px, py, &ga), fresh.clearance(px, py, &gb)) << px << "," << py;
+        ASSERT_EQ(ga, gb);
+      }
+    }
+    // A costmap that was not computed from this grid's costmap cannot be followed.
+    EXPECT_FALSE(grid->canUpdateTo(Costmap(g, robot, params)));
+  }
 }
 
 }  // namespace

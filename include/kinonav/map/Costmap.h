@@ -7,6 +7,7 @@
 #include "kinonav/robot/RobotModel.h"
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace kinonav {
@@ -27,6 +28,9 @@ struct CostmapParams {
   /// l1 [m]; negative = the robot's inscribed radius.
   double inscribed_radius = -1.0;
   bool unknown_is_obstacle = true;   ///< unknown cells are lethal for planning (else free)
+  /// [m] distance() reads at most this (the field stores min(l, horizon)); must exceed l2. Finite,
+  /// it lets a costmap built from its predecessor recompute only the cells near what changed.
+  double distance_horizon = std::numeric_limits<double>::infinity();
 };
 
 class Costmap {
@@ -34,6 +38,16 @@ public:
   Costmap() = default;
   /// Builds the distance field and the cell costs. l1 comes from \p robot unless params override it.
   Costmap(const OccupancyGrid& grid, const RobotModel& robot, CostmapParams params = {});
+  /// The costmap of \p grid, computed from \p previous (same geometry and parameters, a finite
+  /// distance_horizon) whose grid differs from \p grid only inside \p changed: only the cells within
+  /// the horizon of a change are recomputed, and every value equals a fresh build's.
+  Costmap(const Costmap& previous, OccupancyGrid grid, std::vector<CellBox> changed);
+
+  /// Identity of this costmap, and of the one it was computed from with changedSinceBase() (0 when
+  /// built from scratch): lets a consumer that holds data for the base update it the same way.
+  std::uint64_t id() const { return id_; }
+  std::uint64_t baseId() const { return baseId_; }
+  const std::vector<CellBox>& changedSinceBase() const { return changed_; }
 
   const OccupancyGrid& grid() const { return grid_; }
   const DistanceField& distanceField() const { return field_; }
@@ -60,6 +74,13 @@ public:
   bool isTraversable(double x, double y) const { return cost(x, y) < costs::kLethal; }
 
 private:
+  /// Nav2 value of one cell from its state and its distance to the nearest obstacle.
+  std::uint8_t cellValue(CellState state, double storedDistance) const;
+  void computeCells(const CellBox& box);
+
+  std::uint64_t id_ = 0;
+  std::uint64_t baseId_ = 0;
+  std::vector<CellBox> changed_;
   OccupancyGrid grid_;
   DistanceField field_;
   CostmapParams params_;

@@ -1,11 +1,14 @@
 #pragma once
 /// \file
-/// Exact Euclidean distance transform of an occupancy grid (Felzenszwalb-Huttenlocher, O(cells)).
+/// Exact Euclidean distance transform of an occupancy grid (Felzenszwalb-Huttenlocher, O(cells)),
+/// optionally bounded at a horizon so that a change of a few cells is recomputed near them only.
 
+#include "kinonav/map/GridChange.h"
 #include "kinonav/map/OccupancyGrid.h"
 
 #include <Eigen/Core>
 
+#include <limits>
 #include <vector>
 
 namespace kinonav {
@@ -13,14 +16,30 @@ namespace kinonav {
 struct DistanceFieldOptions {
   bool unknown_is_obstacle = true;  ///< unknown cells count as obstacles (planning default)
   bool border_is_obstacle = true;   ///< the ring of cells just outside the grid counts as obstacle
+  /// [m] distances beyond it are stored as it. Finite, it bounds how far a change of one cell can
+  /// reach, which is what lets update() recompute only the cells near a change.
+  double max_distance = std::numeric_limits<double>::infinity();
 };
 
 /// Distance in metres from each cell centre to the centre of the nearest obstacle cell
-/// (0 in obstacle cells). Out-of-map queries return 0.
+/// (0 in obstacle cells), at most options.max_distance. Out-of-map queries return 0.
 class DistanceField {
 public:
   DistanceField() = default;
   explicit DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options = {});
+
+  /// Brings the field up to date with \p grid (same geometry as the field's), whose cells differ
+  /// from the grid the field was computed from only inside \p changed. Recomputes affectedBy(box)
+  /// for each box, from the obstacles within max_distance of it: every value equals what the
+  /// constructor computes from \p grid. Throws std::invalid_argument when max_distance is infinite
+  /// (a change could then reach every cell) or the geometry differs.
+  void update(const OccupancyGrid& grid, const std::vector<CellBox>& changed);
+  /// The cells whose values a change inside \p changed can alter: those within max_distance of it,
+  /// clipped to the grid. Needs a finite max_distance.
+  CellBox affectedBy(const CellBox& changed) const;
+  /// How many cells a change reaches: max_distance in cells, plus one.
+  int reachCells() const;
+  const DistanceFieldOptions& options() const { return options_; }
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -36,6 +55,10 @@ public:
   double interpolate(double x, double y, Eigen::Vector2d* gradient = nullptr) const;
 
 private:
+  /// The exact transform over the cells of \p window (clipped to the grid), from the obstacles in
+  /// it and, where it reaches the grid's edge, the border ring; written (capped) into \p target.
+  void transform(const OccupancyGrid& grid, const CellBox& window, const CellBox& target);
+  DistanceFieldOptions options_;
   int width_ = 0;
   int height_ = 0;
   double resolution_ = 1.0;

@@ -43,6 +43,12 @@ struct CostmapUpdaterParams {
   /// Moving obstacles are marked along their estimated velocity this far ahead [s]; 0 = only where
   /// they are now.
   double prediction_time = 1.0;
+  /// [m] the costmaps' distance horizon (CostmapParams::distance_horizon; > inflation_radius): each
+  /// rebuild recomputes only the cells within it of what the scans changed. Negative = inflation
+  /// radius + kHorizonBeyondInflation. The loop's decisions read distances only up to l2 (costs) or
+  /// as lower bounds (fast collision paths); TEB's clearance grid keeps its own, longer horizon.
+  double distance_horizon = -1.0;
+  static constexpr double kHorizonBeyondInflation = 0.7;  ///< [m]
 };
 
 class CostmapUpdater {
@@ -70,8 +76,9 @@ public:
   std::vector<PredictedObstacle> predictedObstacles() const;
   /// Persistent layer with the moving cells marked occupied: what the costmap is built from.
   OccupancyGrid belief() const;
-  /// The costmap of the current belief; rebuilt only when the belief changed since the last call.
-  /// Each rebuild is a new object, so a planner may keep the one it planned on.
+  /// The costmap of the current belief; rebuilt only when the belief changed since the last call,
+  /// and then from the previous costmap around the cells that changed. Each rebuild is a new object,
+  /// so a planner may keep the one it planned on.
   std::shared_ptr<const Costmap> costmap();
   /// Wall time of the last costmap rebuild [s] and the number of rebuilds so far.
   double lastRebuildSeconds() const { return lastRebuildSeconds_; }

@@ -71,8 +71,9 @@ private:
   double windowMargin_;
   bool retime_;
   std::unique_ptr<TebOptimizer> teb_;
-  const Costmap* source_ = nullptr;                 ///< the costmap the window was cut from
+  std::uint64_t sourceId_ = 0;                      ///< Costmap::id() of the costmap the window was cut from
   std::shared_ptr<const Costmap> window_;           ///< the local window the optimizer sees
+  CellBox windowCells_;                             ///< the window's cells in the source costmap's grid
   Eigen::Vector2d windowLo_ = Eigen::Vector2d::Zero(), windowHi_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d lastEnd_ = Eigen::Vector2d::Zero();
   bool haveEnd_ = false;

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -23,13 +24,21 @@ public:
   explicit ObstacleGrid(const OccupancyGrid& grid, bool unknownIsObstacle = true, double cap = 5.0);
   /// Uses the costmap's grid and its unknown-cell policy.
   explicit ObstacleGrid(const Costmap& costmap, double cap = 5.0);
+  /// The grid of \p costmap computed from \p previous, which was built from costmap's base
+  /// (canUpdateTo): only the cells within reach of costmap.changedSinceBase() are recomputed, with
+  /// the same values a fresh build gives.
+  ObstacleGrid(const ObstacleGrid& previous, const Costmap& costmap);
+  /// Whether \p costmap was computed from the costmap this grid was built from (or updated to), with
+  /// the same unknown-cell policy and geometry.
+  bool canUpdateTo(const Costmap& costmap) const;
   ObstacleGrid(const ObstacleGrid&) = delete;
   ObstacleGrid& operator=(const ObstacleGrid&) = delete;
 
   double resolution() const { return resolution_; }
   double cap() const { return cap_; }
   const OccupancyGrid& grid() const { return grid_; }
-  /// Exact distances from cell centres to obstacle cell centres (the map edge counts as obstacle).
+  /// Distances from cell centres to obstacle cell centres (the map edge counts as obstacle), exact up
+  /// to cap + resolution and stored as that beyond.
   const DistanceField& field() const { return outside_; }
   bool unknownIsObstacle() const { return unknownIsObstacle_; }
   /// Whether cell (cx, cy) is an obstacle (outside the map is).
@@ -57,9 +66,16 @@ private:
   using Grid = ceres::Grid2D<double, 1>;
   using Interpolator = ceres::BiCubicInterpolator<Grid>;
 
+  /// Signed clearances of the grid cells in \p box (grid cell indices) from the two fields.
+  void computeValues(const CellBox& box);
+  void makeInterpolator();
+
   OccupancyGrid grid_;
   bool unknownIsObstacle_ = true;
+  std::uint64_t costmapId_ = 0;  ///< the costmap this grid is up to date with (0: built from a bare grid)
   DistanceField outside_;
+  OccupancyGrid inverted_;  ///< free cells as obstacles: the inside field's grid
+  DistanceField inside_;    ///< distances from obstacle cells to free cells
   double resolution_ = 1.0, inverseResolution_ = 1.0, originX_ = 0.0, originY_ = 0.0, cap_ = 5.0;
   std::vector<double> values_;  // (height + 2 pad) rows x (width + 2 pad) columns
   std::unique_ptr<Grid> table_;
