@@ -9,6 +9,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <limits>
+#include <vector>
+
 namespace {
 
 struct Fixture {
@@ -54,5 +57,29 @@ void BM_NavigationIntegrateAndRebuild(benchmark::State& state) {
   state.counters["rebuild_ms"] = 1e3 * updater.lastRebuildSeconds();
 }
 BENCHMARK(BM_NavigationIntegrateAndRebuild)->Unit(benchmark::kMillisecond);
+
+// One loop cycle's sensing with a walker crossing in front of the robot (10 Hz scans, the walker
+// 0.5 m/s): fold the scan in and bring the costmap up to date. Arg 0: every costmap built from
+// scratch (distance_horizon infinite); Arg 1: from the previous one around what changed (default).
+void BM_NavigationWalkerCycle(benchmark::State& state) {
+  const Fixture& f = fixture();
+  kinonav::SimWorld world = f.world;
+  world.addMovingObstacle(kinonav::MovingObstacle::constantVelocity("walker", kinonav::Shape::disc({0, 0}, 0.3),
+                                                                    {8.0, 6.0}, {0.0, 0.5}));
+  kinonav::LidarSensor lidar;
+  std::vector<kinonav::LaserScan> scans;
+  for (int k = 0; k < 100; ++k) scans.push_back(lidar.scan(world, 6.0, 9.0, 0.0, 0.1 * k));
+  kinonav::CostmapUpdaterParams params;
+  if (state.range(0) == 0) params.distance_horizon = std::numeric_limits<double>::infinity();
+  kinonav::CostmapUpdater updater(f.known, f.robot, params);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    updater.integrate(scans[k]);
+    benchmark::DoNotOptimize(updater.costmap());
+    k = (k + 1) % scans.size();
+  }
+  state.counters["rebuilds"] = static_cast<double>(updater.rebuilds());
+}
+BENCHMARK(BM_NavigationWalkerCycle)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
