@@ -9,6 +9,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -78,7 +79,9 @@ void BM_NavigationWalkerCycle(benchmark::State& state) {
     benchmark::DoNotOptimize(updater.costmap());
     k = (k + 1) % scans.size();
   }
-  state.counters["rebuilds"] = static_cast<double>(updater.rebuilds());
+  // Cycles whose scan changed the belief (the walker was seen to move): the ones that rebuild.
+  state.counters["rebuilt_share"] =
+      static_cast<double>(updater.rebuilds() - 1) / static_cast<double>(std::max<benchmark::IterationCount>(1, state.iterations()));
 }
 BENCHMARK(BM_NavigationWalkerCycle)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
