@@ -32,16 +32,22 @@ set(KINONAV_FUZZ_LONG_SECONDS 600 CACHE STRING "Seconds each 'long' fuzz test ru
 # of executions (10^6) with the fixed seed; it grows the build tree's corpus, which
 # tests/fuzz/merge_corpus.sh minimises into the committed one.
 set(KINONAV_FUZZ_MILLION_RUNS 1000000 CACHE STRING "Executions of each '<target>_million' fuzz test")
+# Per-input timeout of the long runs (libFuzzer -timeout, wall clock; the last one given wins): an
+# input runs in milliseconds, but a run of hours at low priority on a shared machine is sometimes
+# starved for more than the default suite's 10 s, which is not a slow input.
+set(KINONAV_FUZZ_LONG_UNIT_TIMEOUT 120 CACHE STRING "Seconds one input may take in the 'long' fuzz tests")
 function(kinonav_add_fuzz_runs name bin dirs_fixture runs)
   set(env "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
   add_test(NAME ${name} COMMAND "${bin}" -seed=${KINONAV_FUZZ_SEED} -runs=${runs} -print_final_stats=1 ${ARGN})
   set_tests_properties(${name} PROPERTIES LABELS fuzz TIMEOUT 900 FIXTURES_REQUIRED ${dirs_fixture} ENVIRONMENT "${env}")
   add_test(NAME ${name}_long
-           COMMAND "${bin}" -seed=${KINONAV_FUZZ_SEED} -max_total_time=${KINONAV_FUZZ_LONG_SECONDS} -print_final_stats=1 ${ARGN})
+           COMMAND "${bin}" -seed=${KINONAV_FUZZ_SEED} -max_total_time=${KINONAV_FUZZ_LONG_SECONDS} -print_final_stats=1 ${ARGN}
+                   -timeout=${KINONAV_FUZZ_LONG_UNIT_TIMEOUT})
   set_tests_properties(${name}_long PROPERTIES LABELS "fuzz;long" TIMEOUT 0 FIXTURES_REQUIRED ${dirs_fixture}
                        ENVIRONMENT "${env}")
   add_test(NAME ${name}_million
-           COMMAND "${bin}" -seed=${KINONAV_FUZZ_SEED} -runs=${KINONAV_FUZZ_MILLION_RUNS} -print_final_stats=1 ${ARGN})
+           COMMAND "${bin}" -seed=${KINONAV_FUZZ_SEED} -runs=${KINONAV_FUZZ_MILLION_RUNS} -print_final_stats=1 ${ARGN}
+                   -timeout=${KINONAV_FUZZ_LONG_UNIT_TIMEOUT})
   set_tests_properties(${name}_million PROPERTIES LABELS "fuzz;long" TIMEOUT 0 FIXTURES_REQUIRED ${dirs_fixture}
                        ENVIRONMENT "${env}")
 endfunction()
