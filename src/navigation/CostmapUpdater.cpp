@@ -1,5 +1,8 @@
 #include "kinonav/navigation/CostmapUpdater.h"
 
+#include "kinonav/common/InputError.h"
+#include "kinonav/navigation/Shape.h"
+
 #include <Eigen/QR>
 
 #include <algorithm>
@@ -14,6 +17,10 @@ CostmapUpdater::CostmapUpdater(OccupancyGrid known, RobotModel robot, CostmapUpd
   const double half = 0.5 * persistent_.resolution();
   if (!(params_.clear_margin >= 0.0)) params_.clear_margin = half;
   if (!(params_.mark_depth >= 0.0)) params_.mark_depth = half;
+  for (const auto& [field, value] : {std::pair<const char*, double>{"trail_time", params_.trail_time},
+                                     std::pair<const char*, double>{"trail_tolerance", params_.trail_tolerance}})
+    if (!(value >= 0.0) || !std::isfinite(value))
+      throw InputError("costmap_updater", field, "must be >= 0, got " + std::to_string(value));
   costmap();  // validates the costmap parameters now, not at the first scan
 }
 
@@ -179,6 +186,16 @@ void CostmapUpdater::integrate(const LaserScan& scan) {
     }
   }
   tracks_ = std::move(tracks);
+  // Trails: every centre seen within trail_time, kept while the mover is out of sight.
+  for (const auto& [id, track] : tracks_)
+    if (params_.trail_time > 0.0) trails_[id].emplace_back(track.stamp, track.centre);
+  for (auto it = trails_.begin(); it != trails_.end();) {
+    auto& points = it->second;
+    points.erase(points.begin(), std::find_if(points.begin(), points.end(), [&](const auto& p) {
+                   return scan.stamp - p.first <= params_.trail_time + 1e-9;
+                 }));
+    it = points.empty() ? trails_.erase(it) : std::next(it);
+  }
   std::sort(moving.begin(), moving.end());
   moving.erase(std::unique(moving.begin(), moving.end()), moving.end());
   const bool changed = moving != moving_ || g.cells() != before;
@@ -222,6 +239,45 @@ bool CostmapUpdater::movingVelocity(int id, Eigen::Vector2d& velocity) const {
   return true;
 }
 
+namespace {
+/// Douglas-Peucker: the points of \p in (indices first..last) that keep the polyline within
+/// \p tolerance of every point dropped.
+void simplify(const std::vector<std::pair<double, Eigen::Vector2d>>& in, std::size_t first, std::size_t last,
+              double tolerance, std::vector<Eigen::Vector2d>& out) {
+  double worst = -1.0;
+  std::size_t worstIndex = first;
+  for (std::size_t i = first + 1; i < last; ++i) {
+    const double d = geometry::pointSegmentDistance(in[i].second, in[first].second, in[last].second);
+    if (d > worst) {
+      worst = d;
+      worstIndex = i;
+    }
+  }
+  if (worst > tolerance) {
+    simplify(in, first, worstIndex, tolerance, out);
+    simplify(in, worstIndex, last, tolerance, out);
+  } else {
+    out.push_back(in[last].second);
+  }
+}
+
+/// Highest speed along \p points: displacement over at least \p baseline seconds (shorter
+/// spans would be the disc fit's noise), or over the whole trail when it is shorter.
+double peakSpeed(const std::vector<std::pair<double, Eigen::Vector2d>>& points, double baseline) {
+  if (points.size() < 2) return 0.0;
+  const double span = points.back().first - points.front().first;
+  if (span < baseline) return span > 0.0 ? (points.back().second - points.front().second).norm() / span : 0.0;
+  double best = 0.0;
+  std::size_t j = 0;  // the latest point at least baseline before point i
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    while (j + 1 < i && points[i].first - points[j + 1].first >= baseline) ++j;
+    const double dt = points[i].first - points[j].first;
+    if (dt >= baseline) best = std::max(best, (points[i].second - points[j].second).norm() / dt);
+  }
+  return best;
+}
+}  // namespace
+
 std::vector<PredictedObstacle> CostmapUpdater::predictedObstacles() const {
   std::vector<PredictedObstacle> out;
   for (const auto& [id, track] : tracks_) {
@@ -232,6 +288,14 @@ std::vector<PredictedObstacle> CostmapUpdater::predictedObstacles() const {
                                        : (track.hasVelocity ? track.velocity : Eigen::Vector2d::Zero());
     o.radius = track.radius;
     o.stamp = track.stamp;
+    const auto trail = trails_.find(id);
+    if (trail != trails_.end() && trail->second.size() >= 2) {
+      const auto& points = trail->second;
+      o.trail.push_back(points.front().second);
+      simplify(points, 0, points.size() - 1, params_.trail_tolerance, o.trail);
+      o.trail_tolerance = params_.trail_tolerance;
+      o.trail_speed = std::max(peakSpeed(points, kTrailSpeedBaseline), o.velocity.norm());
+    }
     out.push_back(o);
   }
   return out;

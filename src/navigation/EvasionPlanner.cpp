@@ -155,18 +155,28 @@ double discDistance(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vecto
   return d - r;
 }
 
-/// Least distance from the footprint at sample \p s to the predicted discs at s.t.
-double nearestDisc(const RobotModel& robot, const TrajectorySample& s, const std::vector<PredictedObstacle>& obstacles) {
+/// Least distance from the footprint at sample \p s to the predicted discs at s.t (\p trails:
+/// and to where each may be on its trail then).
+double nearestDisc(const RobotModel& robot, const TrajectorySample& s, const std::vector<PredictedObstacle>& obstacles,
+                   bool trails) {
   const auto footprint = bodyAt(robot, s.x, s.y, s.yaw);
   double d = kInf;
-  for (const auto& o : obstacles) d = std::min(d, discDistance(footprint, o.positionAt(s.t), o.radius));
+  for (const auto& o : obstacles) {
+    d = std::min(d, discDistance(footprint, o.positionAt(s.t), o.radius));
+    if (trails) d = std::min(d, EvasionPlanner::trailDistance(footprint, o, s.t));
+  }
   return d;
 }
 
+/// Least distance from \p footprint to the discs swept over [t0, t1] (\p trails: and to where
+/// each may be on its trail by t1).
 double nearestSweep(const std::vector<Eigen::Vector2d>& footprint, const std::vector<PredictedObstacle>& obstacles,
-                    double t0, double t1) {
+                    double t0, double t1, bool trails) {
   double d = kInf;
-  for (const auto& o : obstacles) d = std::min(d, EvasionPlanner::sweptDistance(footprint, o, t0, t1));
+  for (const auto& o : obstacles) {
+    d = std::min(d, EvasionPlanner::sweptDistance(footprint, o, t0, t1));
+    if (trails) d = std::min(d, EvasionPlanner::trailDistance(footprint, o, t1));
+  }
   return d;
 }
 
@@ -215,6 +225,36 @@ double EvasionPlanner::sweptDistance(const std::vector<Eigen::Vector2d>& footpri
   return d - o.radius;
 }
 
+double EvasionPlanner::trailDistance(const std::vector<Eigen::Vector2d>& footprint, const PredictedObstacle& o,
+                                     double t) {
+  if (footprint.empty() || o.trail.empty()) return kInf;
+  const double reach = o.reachableOnTrail(t);
+  const double rr = reach * reach;
+  double d = kInf;
+  for (std::size_t k = 0; k < o.trail.size(); ++k) {
+    // The part of the segment within reach of the position: |a + u (b - a) - p| <= reach.
+    const Eigen::Vector2d a = o.trail[k], b = o.trail[k + 1 < o.trail.size() ? k + 1 : k];
+    const Eigen::Vector2d ab = b - a, pa = a - o.position;
+    const double qa = ab.squaredNorm(), qb = 2.0 * ab.dot(pa), qc = pa.squaredNorm() - rr;
+    double u0 = 0.0, u1 = 1.0;
+    if (qa > kEps * kEps) {
+      const double disc = qb * qb - 4.0 * qa * qc;
+      if (disc < 0.0) continue;
+      const double root = std::sqrt(disc);
+      u0 = std::max(0.0, (-qb - root) / (2.0 * qa));
+      u1 = std::min(1.0, (-qb + root) / (2.0 * qa));
+      if (u0 > u1) continue;
+    } else if (qc > 0.0) {
+      continue;  // a point out of reach
+    }
+    const Eigen::Vector2d c = a + u0 * ab, e = a + u1 * ab;
+    if (geometry::polygonContains(footprint, c)) return -o.radius - o.trail_tolerance;
+    for (std::size_t i = 0; i < footprint.size(); ++i)
+      d = std::min(d, geometry::segmentSegmentDistance(footprint[i], footprint[(i + 1) % footprint.size()], c, e));
+  }
+  return d - o.radius - o.trail_tolerance;
+}
+
 Trajectory EvasionPlanner::brakingTrajectory(const TrajectorySample& start) const {
   const Eigen::Vector2d v0(start.vx, start.vy);
   const double speed = v0.norm();
@@ -259,12 +299,14 @@ bool EvasionPlanner::threatened(const TrajectorySample& state, const std::vector
   const double t1 = state.t + params_.horizon;
   const Trajectory braking = brakingTrajectory(state);
   for (const auto& s : braking.samples())
-    if (nearestSweep(bodyAt(robot_, s.x, s.y, s.yaw), obstacles, state.t, t1) < params_.margin) return true;
+    if (nearestSweep(bodyAt(robot_, s.x, s.y, s.yaw), obstacles, state.t, t1, params_.trails) < params_.margin)
+      return true;
   return false;
 }
 
 bool EvasionPlanner::clearOf(const Trajectory& trajectory, double from, const std::vector<PredictedObstacle>& obstacles,
-                             double margin, bool holdEnd) const {
+                             double margin, bool holdEnd, bool withTrails) const {
+  const bool trails = withTrails && params_.trails;
   if (obstacles.empty() || trajectory.empty()) return true;
   const double until = from + params_.horizon;
   // Checked at the trajectory's samples and every time_step in between.
@@ -273,7 +315,7 @@ bool EvasionPlanner::clearOf(const Trajectory& trajectory, double from, const st
   double threshold = margin;
   bool first = true;
   for (double t = t0; t <= t1 + kEps; t += params_.time_step) {
-    const double d = nearestDisc(robot_, trajectory.sampleAt(std::min(t, t1)), obstacles);
+    const double d = nearestDisc(robot_, trajectory.sampleAt(std::min(t, t1)), obstacles, trails);
     if (first) threshold = std::min(margin, d);  // already closer: may not get any closer
     first = false;
     if (!(d > 0.0) || d < threshold - kEps) return false;
@@ -281,7 +323,7 @@ bool EvasionPlanner::clearOf(const Trajectory& trajectory, double from, const st
   if (!holdEnd || trajectory.endTime() >= until) return true;
   const TrajectorySample& end = trajectory.back();
   const double sweep = nearestSweep(bodyAt(robot_, end.x, end.y, end.yaw), obstacles,
-                                    std::max(from, trajectory.endTime()), until);
+                                    std::max(from, trajectory.endTime()), until, trails);
   return sweep > 0.0 && sweep >= (first ? margin : threshold) - kEps;
 }
 
@@ -328,13 +370,14 @@ EvasionResult EvasionPlanner::plan(const Costmap& costmap, const EvasionRequest&
   const Trajectory braking = brakingTrajectory(start);
   const TrajectorySample rest = braking.back();
   const Eigen::Vector2d restPoint(rest.x, rest.y), startPoint(start.x, start.y);
-  const double startDisc = nearestDisc(robot_, start, obstacles);
+  const bool trails = params_.trails;
+  const double startDisc = nearestDisc(robot_, start, obstacles, trails);
   const double pathThreshold = std::min(params_.path_margin, startDisc);  // already closer: no closer
   bool staticHit = false;
   const auto pathSampleOk = [&](const TrajectorySample& s) {
     staticHit = checker.inCollision(s.x, s.y, s.yaw);
     if (staticHit) return false;
-    const double d = nearestDisc(robot_, s, obstacles);
+    const double d = nearestDisc(robot_, s, obstacles, trails);
     return d > 0.0 && d >= pathThreshold - kEps;
   };
   // The braking (the start of the turning manoeuvres), checked once.
@@ -414,7 +457,7 @@ EvasionResult EvasionPlanner::plan(const Costmap& costmap, const EvasionRequest&
       return;
     }
     const double sweep =
-        nearestSweep(bodyAt(robot_, target.x(), target.y(), finalYaw), obstacles, t0, t0 + params_.pose_horizon);
+        nearestSweep(bodyAt(robot_, target.x(), target.y(), finalYaw), obstacles, t0, t0 + params_.pose_horizon, trails);
     if (sweep < params_.margin) {
       ++result.rejected_sweep;
       return;

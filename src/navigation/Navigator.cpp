@@ -335,12 +335,14 @@ bool Navigator::evadeEarly(const TrajectorySample& state, const Costmap& costmap
                            CycleRecord& record) {
   // Replans into a walker's lane keep succeeding and keep being blocked again; waiting for one to
   // fail leaves no room to step aside. Evade as soon as a predicted disc will sweep the robot
-  // (where it is or where braking ends) and the way it is following meets that disc too.
+  // (where it is or where braking ends) and the way it is following meets that disc too; both
+  // with the obstacles' trails, so that a walker which may come back along its track (it turns
+  // at its end) is stepped away from before the robot stands in its lane.
   if (!evasionPlanner_ || obstacles_.empty()) return false;
   const bool wayBlocked =
       reason == "blocked" ||
       (tracker_.hasBand() &&
-       !evasionPlanner_->clearOf(tracker_.band(), state.t, obstacles_, params_.evasion.path_margin, false));
+       !evasionPlanner_->clearOf(tracker_.band(), state.t, obstacles_, params_.evasion.path_margin, false, true));
   if (!wayBlocked) return false;
   std::string note;
   try {
@@ -385,7 +387,7 @@ void Navigator::evasionCycle(const TrajectorySample& state, const std::shared_pt
                              CycleRecord& record) {
   const EvasionParams& p = params_.evasion;
   // The manoeuvre, and the wait at its end, must stay clear of the latest predictions.
-  if (!evasionPlanner_->clearOf(evasion_.trajectory, state.t, obstacles_, p.path_margin, true)) {
+  if (!evasionPlanner_->clearOf(evasion_.trajectory, state.t, obstacles_, p.path_margin, true, true)) {
     std::string note;
     if (tryEvade(state, *costmap, "the evasion is no longer clear", false, note)) {
       record.commanding = true;

@@ -383,7 +383,7 @@ Scenario Scenario::fromYaml(const std::string& path) {
       const YamlFields e = n.child("evasion");
       e.rejectUnknownKeys({"enabled", "horizon", "pose_horizon", "search_radius", "ring_step", "angle_step_deg", "margin", "path_margin",
                            "static_margin", "time_step", "progress_weight", "clearance_weight", "clearance_cap",
-                           "retry_period"});
+                           "retry_period", "trails"});
       EvasionParams& v = p.evasion;
       v.enabled = e.optionalBool("enabled", v.enabled);
       v.horizon = optionalPositive(e, "horizon", v.horizon);
@@ -401,6 +401,7 @@ Scenario Scenario::fromYaml(const std::string& path) {
       v.clearance_weight = optionalNonNegative(e, "clearance_weight", v.clearance_weight);
       v.clearance_cap = optionalNonNegative(e, "clearance_cap", v.clearance_cap);
       v.retry_period = optionalNonNegative(e, "retry_period", v.retry_period);
+      v.trails = e.optionalBool("trails", v.trails);
     }
   }
 

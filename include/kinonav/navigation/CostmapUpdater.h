@@ -43,6 +43,10 @@ struct CostmapUpdaterParams {
   /// Moving obstacles are marked along their estimated velocity this far ahead [s]; 0 = only where
   /// they are now.
   double prediction_time = 1.0;
+  /// Each mover's observed disc centres are kept this long [s] as its trail
+  /// (PredictedObstacle::trail: where it may walk again); 0 = no trails.
+  double trail_time = 20.0;
+  double trail_tolerance = 0.05;  ///< the trail is simplified to within this distance [m]
 };
 
 class CostmapUpdater {
@@ -66,7 +70,10 @@ public:
   /// evasion planner: a least-squares circle through a round body's returns, else (a flat face)
   /// the returns' centroid with twice their spread as radius (see fitDisc in the source); the
   /// velocity is the least-squares slope of that centre over the last second (the returns'
-  /// centroid, which the marks use, wanders as the robot's viewpoint moves).
+  /// centroid, which the marks use, wanders as the robot's viewpoint moves). Each carries its
+  /// trail over the last trail_time seconds (Douglas-Peucker to trail_tolerance) and the highest
+  /// speed seen along it (displacement over at least kTrailSpeedBaseline, which averages the fit's
+  /// noise).
   std::vector<PredictedObstacle> predictedObstacles() const;
   /// Persistent layer with the moving cells marked occupied: what the costmap is built from.
   OccupancyGrid belief() const;
@@ -102,6 +109,10 @@ private:
     bool hasDiscVelocity = false;
   };
   std::map<int, Track> tracks_;
+  /// Per mover: (stamp, disc centre) of every scan that saw it within trail_time, oldest first;
+  /// kept while it is out of sight.
+  std::map<int, std::vector<std::pair<double, Eigen::Vector2d>>> trails_;
+  static constexpr double kTrailSpeedBaseline = 1.0;  ///< [s]
   void fitDisc(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& origin, Track& track) const;
   static void discVelocity(Track& track);
   static constexpr double kDiscVelocityWindow = 1.0;  ///< [s]

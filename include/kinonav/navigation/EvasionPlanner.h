@@ -7,7 +7,9 @@
 ///   - collision-free in the costmap's grid (exact footprint check, with a margin; the obstacles'
 ///     own marks, cells within their discs swept over marks_horizon, are left to the next check),
 ///   - clear of every obstacle's swept disc over pose_horizon (>= the horizon; the capsule from its
-///     position now to its predicted position then, by margin),
+///     position now to its predicted position then, by margin), and of its trail (where it was
+///     seen walking, within the distance it covers at its observed speed until then): a walker
+///     turns back at the end of its track, which its velocity cannot foresee,
 /// and a manoeuvre to it that the robot can drive within its limits, ending at rest within the
 /// horizon. Two kinds, both braking the yaw rate first:
 ///   - "shift": from the current velocity, time-optimal per body axis (of the final heading) with
@@ -15,8 +17,9 @@
 ///     limit shared), so a robot already walking the right way keeps its speed;
 ///   - "turn_and_walk": brake to rest, turn in place towards the pose, walk forward to it;
 /// plus "brake" (stay where braking ends). Each manoeuvre is checked in space-time: every sample's
-/// footprint against every obstacle's predicted disc at that sample's time (at least path_margin,
-/// or no closer than at the start) and against the grid. Candidates lie on rings around where
+/// footprint against every obstacle's predicted disc at that sample's time, and against the part of
+/// its trail it may have gone back along by then (at least path_margin, or no closer than at the
+/// start), and against the grid. Candidates lie on rings around where
 /// braking ends; the cheapest safe one wins (arrival time, plus lost progress towards a
 /// preferred point, minus sweep clearance).
 ///
@@ -75,16 +78,18 @@ public:
   /// the grid; throws InputError for a non-finite start or obstacle.
   EvasionResult plan(const Costmap& costmap, const EvasionRequest& request) const;
 
-  /// True when an obstacle's swept disc over [state.t, state.t + horizon] comes within margin of
-  /// the robot's footprint where it is or where it comes to rest when braking now.
+  /// True when an obstacle's swept disc over [state.t, state.t + horizon] (or, with params().trails,
+  /// where it may have gone back along its trail by then) comes within margin of the robot's
+  /// footprint where it is or where it comes to rest when braking now.
   bool threatened(const TrajectorySample& state, const std::vector<PredictedObstacle>& obstacles) const;
 
   /// True when \p trajectory from time \p from up to from + horizon (checked every time_step) keeps
   /// its footprint at least \p margin from every obstacle's predicted disc at the same time (when
   /// it is already closer at \p from: never closer than that, never touching), and, when
   /// \p holdEnd, its final pose stays as clear of every swept disc until from + horizon.
+  /// \p withTrails (and params().trails): also of where each obstacle may be on its trail.
   bool clearOf(const Trajectory& trajectory, double from, const std::vector<PredictedObstacle>& obstacles,
-               double margin, bool holdEnd) const;
+               double margin, bool holdEnd, bool withTrails = false) const;
 
   /// Braking from \p start to rest (yaw rate too) within the acceleration limits, every time_step;
   /// the first sample is the start itself.
@@ -95,6 +100,11 @@ public:
   /// vertex is a point (a point robot); no vertex: infinity.
   static double sweptDistance(const std::vector<Eigen::Vector2d>& footprint, const PredictedObstacle& obstacle,
                               double t0, double t1);
+  /// Distance from the \p footprint polygon to where \p obstacle may be at time \p t on its trail
+  /// (the trail's points within reachableOnTrail(t) of its position, by its radius plus the
+  /// trail's tolerance); negative when they overlap; infinity without a trail or vertices.
+  static double trailDistance(const std::vector<Eigen::Vector2d>& footprint, const PredictedObstacle& obstacle,
+                              double t);
 
 private:
   RobotModel robot_;

@@ -93,6 +93,9 @@ struct EvasionParams {
   double clearance_weight = 1.0;
   double clearance_cap = 1.0;    ///< [m]
   double retry_period = 0.5;     ///< while waiting at the pose, replan at most this often [s]
+  /// The evasion (pose and manoeuvre) also keeps clear of each obstacle's observed trail, where it
+  /// may walk back at its observed speed (PredictedObstacle::reachableOnTrail).
+  bool trails = true;
 };
 
 struct NavigatorParams {
