@@ -1,5 +1,7 @@
 #include "kinonav/navigation/CostmapUpdater.h"
 
+#include "kinonav/common/InputError.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -245,4 +247,52 @@ TEST(CostmapUpdater, MovingObstaclesAreMarkedWhereTheyAreGoing) {
   for (const auto& [cx, cy] : updater.movingCells()) ahead += known.cellCenter(cx, cy).x() > 3.2 + 0.55;
   EXPECT_GT(ahead, 0);
   for (const auto& [cx, cy] : updater.movingCells()) EXPECT_LT(known.cellCenter(cx, cy).x(), 3.2 + 0.25 + 0.5 + 0.15);
+}
+
+TEST(CostmapUpdater, MoversCarryTheTrailTheyWereSeenWalking) {
+  // A walker bouncing between (2, 3) and (6, 3) at 0.4 m/s (10 s a leg), seen from (4, 1) every
+  // 0.1 s for 14 s: out to x = 6 and back to x = 4.4. Its trail must cover what it walked (within
+  // the tolerance and the disc fit's noise), no more, with its speed; it is kept trail_time only.
+  OccupancyGrid known(200, 100, 0.05);
+  SimWorld world(known);
+  world.addMovingObstacle(MovingObstacle::bouncing("w", Shape::disc({0, 0}, 0.3), {{2.0, 3.0}, {6.0, 3.0}}, 0.4));
+  LidarSensor lidar;
+  CostmapUpdaterParams params;
+  params.trail_time = 20.0;
+  CostmapUpdater updater(known, smallRobot(), params);
+  for (int k = 0; k <= 140; ++k) updater.integrate(lidar.scan(world, 4.0, 1.0, 0.0, 0.1 * k));
+  const auto obstacles = updater.predictedObstacles();
+  ASSERT_EQ(obstacles.size(), 1u);
+  const PredictedObstacle& o = obstacles.front();
+  ASSERT_GE(o.trail.size(), 2u);
+  EXPECT_LT(o.trail.size(), 20u) << "a straight walk should simplify to a few points";
+  EXPECT_EQ(o.trail.back(), o.position);
+  EXPECT_DOUBLE_EQ(o.trail_tolerance, params.trail_tolerance);
+  EXPECT_NEAR(o.trail_speed, 0.4, 0.06);
+  double xMin = 1e9, xMax = -1e9;
+  for (const auto& p : o.trail) {
+    xMin = std::min(xMin, p.x());
+    xMax = std::max(xMax, p.x());
+    EXPECT_NEAR(p.y(), 3.0, 0.1);
+  }
+  EXPECT_NEAR(xMin, 2.0, 0.1);  // where it was first seen (t = 0)
+  EXPECT_NEAR(xMax, 6.0, 0.1);  // the turn at its track's end is kept
+  EXPECT_NEAR(o.position.x(), 6.0 - 0.4 * 4.0, 0.1);
+  // 20 s later (still walking) the first leg has left the window: the trail starts after t = 14 s.
+  for (int k = 141; k <= 340; ++k) updater.integrate(lidar.scan(world, 4.0, 1.0, 0.0, 0.1 * k));
+  const PredictedObstacle later = updater.predictedObstacles().front();
+  const Eigen::Vector2d at14 = world.movingObstacles().front().positionAt(14.0);
+  EXPECT_NEAR(later.trail.front().x(), at14.x(), 0.15);
+  // No trails when trail_time is 0; bad values are refused naming the field.
+  params.trail_time = 0.0;
+  CostmapUpdater none(known, smallRobot(), params);
+  for (int k = 0; k <= 20; ++k) none.integrate(lidar.scan(world, 4.0, 1.0, 0.0, 0.1 * k));
+  EXPECT_TRUE(none.predictedObstacles().front().trail.empty());
+  params.trail_time = -1.0;
+  try {
+    CostmapUpdater bad(known, smallRobot(), params);
+    FAIL() << "accepted trail_time = -1";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("trail_time"), std::string::npos) << e.what();
+  }
 }

@@ -435,3 +435,102 @@ TEST(EvasionPlanner, APointRobotIsItsCentre) {
   for (const auto& s : r.trajectory.samples())
     EXPECT_GE((Eigen::Vector2d(s.x, s.y) - o.positionAt(s.t)).norm() - o.radius, planner.params().path_margin - 1e-9);
 }
+
+namespace {
+/// Brute force: the footprint's distance to the obstacle's disc placed every 1 mm along its trail
+/// where that point is within reachableOnTrail(t) of its position (radius plus the tolerance).
+double sampledTrail(const std::vector<Eigen::Vector2d>& footprint, const PredictedObstacle& o, double t) {
+  double d = 1e9;
+  const double reach = o.reachableOnTrail(t);
+  for (std::size_t k = 0; k + 1 < o.trail.size(); ++k) {
+    const Eigen::Vector2d a = o.trail[k], b = o.trail[k + 1];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 1e-3)));
+    for (int i = 0; i <= n; ++i) {
+      const Eigen::Vector2d q = a + (b - a) * (static_cast<double>(i) / n);
+      if ((q - o.position).norm() > reach) continue;
+      d = std::min(d, Shape::disc(q, o.radius + o.trail_tolerance).distanceTo(footprint));
+    }
+  }
+  return d;
+}
+
+/// Where a walker that goes back along its trail at trail_speed from its position is at \p t.
+Eigen::Vector2d retraced(const PredictedObstacle& o, double t) {
+  double left = o.trail_speed * (t - o.stamp);
+  for (std::size_t k = o.trail.size() - 1; k > 0; --k) {
+    const Eigen::Vector2d a = o.trail[k], b = o.trail[k - 1];
+    const double length = (b - a).norm();
+    if (left <= length) return a + (b - a) * (left / length);
+    left -= length;
+  }
+  return o.trail.front();
+}
+}  // namespace
+
+TEST(EvasionPlanner, TrailDistanceMatchesSampledTrail) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> pos(-3.0, 3.0), rad(0.0, 0.5), ang(-M_PI, M_PI), t(0.0, 8.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const auto footprint = kRobot.footprintAt(pos(rng) / 3, pos(rng) / 3, ang(rng));
+    PredictedObstacle o = walker({0.0, 0.0}, {0.0, 0.0}, rad(rng), trial, 0.5);
+    const int points = 2 + trial % 5;
+    for (int k = 0; k < points; ++k) o.trail.emplace_back(pos(rng), pos(rng));
+    o.position = o.trail.back();
+    o.trail_tolerance = 0.05 * (trial % 3);
+    o.trail_speed = 0.1 + 0.1 * (trial % 6);
+    const double at = 0.5 + t(rng);
+    const double exact = EvasionPlanner::trailDistance(footprint, o, at);
+    const double sampled = sampledTrail(footprint, o, at);
+    if (sampled > 1e-3 && sampled < 1e8) {
+      EXPECT_NEAR(exact, sampled, 1e-3) << "trial " << trial;
+    } else if (sampled <= 1e-3) {
+      EXPECT_LE(exact, 1e-3) << "trial " << trial;
+    }
+  }
+  PredictedObstacle none = walker({0.0, 0.0}, {0.0, 0.0});
+  EXPECT_TRUE(std::isinf(EvasionPlanner::trailDistance(kRobot.footprintAt(1, 1, 0), none, 5.0)));
+}
+
+TEST(EvasionPlanner, KeepsClearOfAWalkerThatMayComeBackAlongItsTrail) {
+  // The walker has walked up x = 5.6 from y = 2 to y = 6.5 and stands at its end (it is turning:
+  // the velocity estimate is zero). The robot at rest at (5.2, 4.0) facing +y reaches 0.1 m into
+  // the lane the walker's disc swept. By its velocity the walker stays where it is, so staying here
+  // would do; a walker that comes back down its trail at its speed walks into the robot. The manoeuvre and
+  // the pose must keep clear of it; without trails they do not.
+  const OccupancyGrid g = openGrid();
+  PredictedObstacle o = walker({5.6, 6.5}, {0.0, 0.0}, 0.3, 0, 0.0);
+  o.trail = {{5.6, 2.0}, {5.6, 6.5}};
+  o.trail_speed = 0.45;
+  EvasionRequest request;
+  request.start = atRest(5.2, 4.0, M_PI / 2);
+  request.obstacles = {o};
+  ASSERT_NEAR(EvasionPlanner::trailDistance(kRobot.footprintAt(5.2, 4.0, M_PI / 2), o, 100.0), -0.1, 1e-9);
+  ASSERT_GT(EvasionPlanner::trailDistance(kRobot.footprintAt(5.2, 4.0, M_PI / 2), o, 0.0), 1.5);  // reach 0: where it is
+  const auto closestRetrace = [&](const EvasionResult& r) {
+    double d = 1e9;
+    for (double t = 0.0; t <= 6.0 + 1e-9; t += 0.01) {
+      const TrajectorySample s = r.trajectory.sampleAt(std::min(t, r.trajectory.endTime()));
+      d = std::min(d, Shape::disc(retraced(o, t), o.radius).distanceTo(kRobot.footprintAt(s.x, s.y, s.yaw)));
+    }
+    return d;
+  };
+  EvasionParams withoutTrails;
+  withoutTrails.trails = false;
+  const EvasionPlanner blind(kRobot, withoutTrails);
+  EXPECT_FALSE(blind.threatened(request.start, request.obstacles));
+  const EvasionResult old = blind.plan(costmapOf(g), request);
+  ASSERT_TRUE(old.found) << old.message;
+  EXPECT_LE(closestRetrace(old), 0.0) << "without trails the evasion should stay in the walker's way";
+
+  const EvasionPlanner planner(kRobot);
+  EXPECT_TRUE(planner.threatened(request.start, request.obstacles));
+  const EvasionResult r = planner.plan(costmapOf(g), request);
+  ASSERT_TRUE(r.found) << r.message;
+  EXPECT_GE(closestRetrace(r), planner.params().path_margin - 1e-6);
+  // The pose is off the whole trail by margin (the walker may go anywhere on it within 20 s).
+  const auto pose = kRobot.footprintAt(r.x, r.y, r.yaw);
+  double offTrail = 1e9;
+  for (double y = 2.0; y <= 6.5; y += 0.001) offTrail = std::min(offTrail, Shape::disc({5.6, y}, o.radius).distanceTo(pose));
+  EXPECT_GE(offTrail, planner.params().margin - 1e-3);
+  EXPECT_TRUE(planner.clearOf(r.trajectory, 0.0, request.obstacles, planner.params().path_margin, true, true));
+}
