@@ -21,122 +21,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = 1e-9;
 constexpr const char* kSource = "navigation.evasion";
 
-/// Rest-to-rest trapezoidal profile over a distance (or angle) L with speed v and acceleration a.
-struct Trapezoid {
-  double length = 0.0, speed = 0.0, accel = 0.0;
-  double ta = 0.0, tc = 0.0, peak = 0.0;
-  double total() const { return 2.0 * ta + tc; }
-
-  Trapezoid(double l, double v, double a) : length(l), speed(v), accel(a) {
-    if (!(l > 0.0)) return;
-    if (l >= v * v / a) {  // reaches v: accelerate, cruise, decelerate
-      ta = v / a;
-      tc = (l - v * v / a) / v;
-      peak = v;
-    } else {  // triangular
-      ta = std::sqrt(l / a);
-      peak = a * ta;
-    }
-  }
-  /// Position s, speed sd, acceleration sdd at time t in [0, total()].
-  void at(double t, double& s, double& sd, double& sdd) const {
-    t = std::clamp(t, 0.0, total());
-    if (t < ta) {
-      s = 0.5 * accel * t * t;
-      sd = accel * t;
-      sdd = accel;
-    } else if (t < ta + tc) {
-      s = 0.5 * accel * ta * ta + peak * (t - ta);
-      sd = peak;
-      sdd = 0.0;
-    } else {
-      const double td = t - ta - tc;
-      s = 0.5 * accel * ta * ta + peak * tc + peak * td - 0.5 * accel * td * td;
-      sd = std::max(0.0, peak - accel * td);
-      sdd = td < ta ? -accel : 0.0;
-      if (t >= total()) s = length;
-    }
-  }
-};
-
-/// Time-optimal 1-D motion from velocity v0 at 0 to rest at D with speeds in [-vNeg, vPos] and
-/// |a| <= A: accelerate (or decelerate) towards the peak speed, cruise, decelerate to rest. The
-/// direction sigma is that of D beyond the stopping point v0 |v0| / (2 A): moving away, the first
-/// phase passes through zero speed.
-struct Profile1D {
-  bool ok = true;
-  double sigma = 1.0, w0 = 0.0, wp = 0.0, accel = 0.0, a1 = 0.0;
-  double t1 = 0.0, t2 = 0.0, t3 = 0.0, d1 = 0.0, d2 = 0.0;
-  double total() const { return t1 + t2 + t3; }
-
-  Profile1D(double D, double v0, double vPos, double vNeg, double A) : accel(A) {
-    if (!(A > 0.0)) {
-      ok = std::fabs(D) < kEps && std::fabs(v0) < kEps;
-      return;
-    }
-    const double stop = v0 * std::fabs(v0) / (2.0 * A);
-    sigma = D - stop >= 0.0 ? 1.0 : -1.0;
-    w0 = sigma * v0;
-    const double du = sigma * D;  // > w0 |w0| / (2 A)
-    const double limit = sigma > 0.0 ? vPos : vNeg;
-    if (!(limit > 0.0) && du - w0 * std::fabs(w0) / (2.0 * A) > kEps) {
-      ok = false;  // it would have to move a way it cannot
-      return;
-    }
-    wp = std::max(0.0, limit);
-    if (w0 <= wp && (wp * wp - w0 * w0) / (2.0 * A) + wp * wp / (2.0 * A) > du)
-      wp = std::sqrt(std::max(0.0, (2.0 * A * du + w0 * w0) / 2.0));  // triangular
-    a1 = wp >= w0 ? A : -A;
-    t1 = std::fabs(wp - w0) / A;
-    d1 = 0.5 * (wp + w0) * t1;
-    t3 = wp / A;
-    d2 = std::max(0.0, du - d1 - 0.5 * wp * t3);
-    t2 = wp > kEps ? d2 / wp : 0.0;
-  }
-  void at(double t, double& x, double& v, double& a) const {
-    double u, w, acc;
-    if (t < t1) {
-      w = w0 + a1 * t;
-      u = w0 * t + 0.5 * a1 * t * t;
-      acc = a1;
-    } else if (t < t1 + t2) {
-      w = wp;
-      u = d1 + wp * (t - t1);
-      acc = 0.0;
-    } else {
-      const double tau = std::clamp(t - t1 - t2, 0.0, t3);
-      w = std::max(0.0, wp - accel * tau);
-      u = d1 + d2 + wp * tau - 0.5 * accel * tau * tau;
-      acc = tau < t3 ? -accel : 0.0;
-    }
-    x = sigma * u;
-    v = sigma * w;
-    a = sigma * acc;
-  }
-};
-
-/// Largest speed along the body-frame unit direction \p u within the per-axis limits (and the
-/// total planar speed limit); 0 when the robot cannot move that way.
-double speedLimitAlong(const RobotModel& r, const Eigen::Vector2d& u) {
-  double v = kInf;
-  if (u.x() > kEps) v = std::min(v, r.max_vel_x / u.x());
-  if (u.x() < -kEps) v = std::min(v, r.max_vel_x_backwards / -u.x());
-  if (std::fabs(u.y()) > kEps) v = std::min(v, r.max_vel_y / std::fabs(u.y()));
-  if (r.max_vel_trans > 0.0) v = std::min(v, r.max_vel_trans);
-  return std::isfinite(v) ? v : 0.0;
-}
-
 /// Largest acceleration along the body-frame unit direction \p u within the per-axis limits.
 double accelLimitAlong(const RobotModel& r, const Eigen::Vector2d& u) {
   double a = kInf;
   if (std::fabs(u.x()) > kEps) a = std::min(a, r.acc_lim_x / std::fabs(u.x()));
   if (std::fabs(u.y()) > kEps) a = std::min(a, r.acc_lim_y / std::fabs(u.y()));
   return std::isfinite(a) ? a : 0.0;
-}
-
-Eigen::Vector2d toBody(const Eigen::Vector2d& world, double yaw) {
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  return {c * world.x() + s * world.y(), -s * world.x() + c * world.y()};
 }
 
 /// The footprint at a pose; a point robot is its centre.
@@ -261,7 +151,7 @@ Trajectory EvasionPlanner::brakingTrajectory(const TrajectorySample& start) cons
   const Eigen::Vector2d dir = speed > kEps ? Eigen::Vector2d(v0 / speed) : Eigen::Vector2d::Zero();
   // Decelerate along the velocity at the largest rate its body direction allows (the yaw changes
   // little while braking; the base clamps to its limits anyway).
-  double decel = speed > kEps ? accelLimitAlong(robot_, toBody(dir, start.yaw)) : 0.0;
+  double decel = speed > kEps ? accelLimitAlong(robot_, worldToBody(dir, start.yaw)) : 0.0;
   if (!(decel > 0.0)) decel = robot_.acc_lim_x;
   const double tv = speed > kEps ? speed / decel : 0.0;
   const double alpha = robot_.acc_lim_theta;
@@ -327,6 +217,164 @@ bool EvasionPlanner::clearOf(const Trajectory& trajectory, double from, const st
   return sweep > 0.0 && sweep >= (first ? margin : threshold) - kEps;
 }
 
+namespace {
+
+/// The costmap without the obstacles' own marks (grid cells within their discs swept over
+/// \p marksHorizon), which the space-time check covers exactly; empty when none was marked.
+std::optional<Costmap> withoutObstacleMarks(const Costmap& costmap, const RobotModel& robot,
+                                            const std::vector<PredictedObstacle>& obstacles, double marksHorizon) {
+  OccupancyGrid grid = costmap.grid();
+  const double res = grid.resolution(), reach = res * std::sqrt(2.0);
+  bool cleared = false;
+  for (const auto& o : obstacles) {
+    const Eigen::Vector2d a = o.positionAt(o.stamp), b = o.positionAt(o.stamp + marksHorizon);
+    const Eigen::Vector2d lo = a.cwiseMin(b).array() - (o.radius + reach), hi = a.cwiseMax(b).array() + (o.radius + reach);
+    int x0, y0, x1, y1;
+    grid.worldToCell(lo.x(), lo.y(), x0, y0);
+    grid.worldToCell(hi.x(), hi.y(), x1, y1);
+    for (int cy = std::max(0, y0); cy <= std::min(grid.height() - 1, y1); ++cy)
+      for (int cx = std::max(0, x0); cx <= std::min(grid.width() - 1, x1); ++cx) {
+        if (grid.at(cx, cy) != CellState::Occupied) continue;
+        const Eigen::Vector2d c(grid.originX() + (cx + 0.5) * res, grid.originY() + (cy + 0.5) * res);
+        if (geometry::pointSegmentDistance(c, a, b) <= o.radius + reach) {
+          grid.set(cx, cy, CellState::Free);
+          cleared = true;
+        }
+      }
+  }
+  if (!cleared) return std::nullopt;
+  return Costmap(grid, robot, costmap.params());
+}
+
+/// One plan() call's candidates: each pose and manoeuvre through the checks, cheapest rejections
+/// first, the cheapest safe one kept in the result.
+class CandidateSearch {
+public:
+  CandidateSearch(const EvasionPlanner& planner, const FootprintChecker& checker, const EvasionRequest& request,
+                  const Trajectory& braking, EvasionResult& result)
+      : robot_(planner.robot()),
+        params_(planner.params()),
+        checker_(checker),
+        request_(request),
+        braking_(braking),
+        result_(result),
+        trails_(params_.trails),
+        pathThreshold_(std::min(params_.path_margin, nearestDisc(robot_, request.start, request.obstacles, trails_))) {
+    // The braking (the start of the turning manoeuvres), checked once.
+    for (const auto& s : braking_.samples()) {
+      if (s.t == request_.start.t) continue;  // the robot is where it is
+      if (!pathSampleOk(s)) {
+        brakingOk_ = false;
+        brakingStatic_ = staticHit_;
+        break;
+      }
+    }
+  }
+
+  void consider(const Eigen::Vector2d& target, const EvasionManoeuvre& manoeuvre) {
+    ++result_.candidates;
+    if (manoeuvre.startsWithBraking() && !brakingOk_) {
+      ++(brakingStatic_ ? result_.rejected_static : result_.rejected_path);
+      return;
+    }
+    // Timing (closed form) first: the cheap rejections come before the sample-by-sample checks.
+    if (!manoeuvre.drivable()) {
+      ++result_.rejected_slow;  // not a way this robot can move
+      return;
+    }
+    const TrajectorySample& start = request_.start;
+    const double t0 = start.t, arrival = manoeuvre.arrival(), finalYaw = manoeuvre.finalYaw();
+    if (arrival > t0 + params_.horizon + kEps) {
+      ++result_.rejected_slow;
+      return;
+    }
+    // The pose: clear of the grid and of every swept disc over the whole horizon.
+    const double staticClearance = checker_.clearance(target.x(), target.y(), finalYaw, 1.0);
+    if (checker_.inCollision(target.x(), target.y(), finalYaw) || staticClearance < params_.static_margin) {
+      ++result_.rejected_static;
+      return;
+    }
+    const double sweep = nearestSweep(bodyAt(robot_, target.x(), target.y(), finalYaw), request_.obstacles, t0,
+                                      t0 + params_.pose_horizon, trails_);
+    if (sweep < params_.margin) {
+      ++result_.rejected_sweep;
+      return;
+    }
+    const double cost = costOf(target, arrival, sweep);
+    if (!(cost < bestCost_)) return;  // a cheaper one is already safe: no need to check this one's path
+    Trajectory trajectory;
+    if (!drive(target, manoeuvre, trajectory)) return;
+    bestCost_ = cost;
+    result_.found = true;
+    result_.trajectory = std::move(trajectory);
+    result_.x = target.x();
+    result_.y = target.y();
+    result_.yaw = finalYaw;
+    result_.arrival = result_.trajectory.endTime();
+    result_.sweep_clearance = sweep;
+    result_.static_clearance = staticClearance;
+    result_.manoeuvre = manoeuvre.kind();
+  }
+
+private:
+  /// Arrival time, plus lost progress towards the preferred point, minus sweep clearance.
+  double costOf(const Eigen::Vector2d& target, double arrival, double sweep) const {
+    const double progressScale = 1.0 / robot_.max_vel_x;
+    const Eigen::Vector2d startPoint(request_.start.x, request_.start.y);
+    double progress = 0.0;
+    if (request_.preferred) progress = (target - *request_.preferred).norm() - (startPoint - *request_.preferred).norm();
+    return (arrival - request_.start.t) + params_.progress_weight * progress * progressScale -
+           params_.clearance_weight * std::min(sweep, params_.clearance_cap) * progressScale;
+  }
+
+  /// The manoeuvre sampled every time_step and checked sample by sample; false (counted) when a
+  /// sample collides.
+  bool drive(const Eigen::Vector2d& target, const EvasionManoeuvre& manoeuvre, Trajectory& trajectory) {
+    if (manoeuvre.startsWithBraking()) trajectory = braking_;
+    else trajectory.append(request_.start);
+    const double from = trajectory.back().t, arrival = manoeuvre.arrival();
+    for (long k = 1;; ++k) {
+      const double t = std::min(arrival, from + k * params_.time_step);
+      TrajectorySample s = manoeuvre.sampleAt(t);
+      if (t >= arrival) {  // exactly the pose, at rest
+        s.x = target.x();
+        s.y = target.y();
+        s.yaw = manoeuvre.finalYaw();
+        s.vx = s.vy = s.wz = s.ax = s.ay = 0.0;
+      }
+      if (s.t > trajectory.back().t + kEps) {
+        if (!pathSampleOk(s)) {
+          ++(staticHit_ ? result_.rejected_static : result_.rejected_path);
+          return false;
+        }
+        trajectory.append(s);
+      }
+      if (t >= arrival) return true;
+    }
+  }
+
+  bool pathSampleOk(const TrajectorySample& s) {
+    staticHit_ = checker_.inCollision(s.x, s.y, s.yaw);
+    if (staticHit_) return false;
+    const double d = nearestDisc(robot_, s, request_.obstacles, trails_);
+    return d > 0.0 && d >= pathThreshold_ - kEps;
+  }
+
+  const RobotModel& robot_;
+  const EvasionParams& params_;
+  const FootprintChecker& checker_;
+  const EvasionRequest& request_;
+  const Trajectory& braking_;
+  EvasionResult& result_;
+  const bool trails_;
+  const double pathThreshold_;  ///< already closer than path_margin at the start: no closer
+  bool staticHit_ = false;      ///< the last failed sample hit the grid (else a predicted disc)
+  bool brakingOk_ = true, brakingStatic_ = false;
+  double bestCost_ = kInf;
+};
+
+}  // namespace
+
 EvasionResult EvasionPlanner::plan(const Costmap& costmap, const EvasionRequest& request) const {
   const TrajectorySample& start = request.start;
   for (double v : {start.t, start.x, start.y, start.yaw, start.vx, start.vy, start.wz})
@@ -337,220 +385,31 @@ EvasionResult EvasionPlanner::plan(const Costmap& costmap, const EvasionRequest&
       throw InputError(kSource, "obstacles", "obstacle " + std::to_string(o.id) + " is not finite or has a negative radius");
 
   EvasionResult result;
-  const auto& obstacles = request.obstacles;
-  // The static check: the costmap's grid without the obstacles' own marks (cells within their
-  // discs swept over marks_horizon), which the space-time check covers exactly.
-  std::optional<Costmap> unmarked;
-  {
-    OccupancyGrid grid = costmap.grid();
-    const double res = grid.resolution(), reach = res * std::sqrt(2.0);
-    bool cleared = false;
-    for (const auto& o : obstacles) {
-      const Eigen::Vector2d a = o.positionAt(o.stamp), b = o.positionAt(o.stamp + params_.marks_horizon);
-      const Eigen::Vector2d lo = a.cwiseMin(b).array() - (o.radius + reach), hi = a.cwiseMax(b).array() + (o.radius + reach);
-      int x0, y0, x1, y1;
-      grid.worldToCell(lo.x(), lo.y(), x0, y0);
-      grid.worldToCell(hi.x(), hi.y(), x1, y1);
-      for (int cy = std::max(0, y0); cy <= std::min(grid.height() - 1, y1); ++cy)
-        for (int cx = std::max(0, x0); cx <= std::min(grid.width() - 1, x1); ++cx) {
-          if (grid.at(cx, cy) != CellState::Occupied) continue;
-          const Eigen::Vector2d c(grid.originX() + (cx + 0.5) * res, grid.originY() + (cy + 0.5) * res);
-          if (geometry::pointSegmentDistance(c, a, b) <= o.radius + reach) {
-            grid.set(cx, cy, CellState::Free);
-            cleared = true;
-          }
-        }
-    }
-    if (cleared) unmarked.emplace(grid, robot_, costmap.params());
-  }
+  const std::optional<Costmap> unmarked = withoutObstacleMarks(costmap, robot_, request.obstacles, params_.marks_horizon);
   const FootprintChecker checker(unmarked ? *unmarked : costmap, robot_);
-  const double t0 = start.t, until = start.t + params_.horizon;
-  const double dt = params_.time_step;
-
   const Trajectory braking = brakingTrajectory(start);
-  const TrajectorySample rest = braking.back();
-  const Eigen::Vector2d restPoint(rest.x, rest.y), startPoint(start.x, start.y);
-  const bool trails = params_.trails;
-  const double startDisc = nearestDisc(robot_, start, obstacles, trails);
-  const double pathThreshold = std::min(params_.path_margin, startDisc);  // already closer: no closer
-  bool staticHit = false;
-  const auto pathSampleOk = [&](const TrajectorySample& s) {
-    staticHit = checker.inCollision(s.x, s.y, s.yaw);
-    if (staticHit) return false;
-    const double d = nearestDisc(robot_, s, obstacles, trails);
-    return d > 0.0 && d >= pathThreshold - kEps;
-  };
-  // The braking (the start of the turning manoeuvres), checked once.
-  bool brakingOk = true;
-  bool brakingStatic = false;
-  for (const auto& s : braking.samples()) {
-    if (s.t == start.t) continue;  // the robot is where it is
-    if (!pathSampleOk(s)) {
-      brakingOk = false;
-      brakingStatic = staticHit;
-      break;
-    }
-  }
-  // The yaw rate is braked in every manoeuvre; a shift moves in the body frame of the final yaw.
-  const double alpha = robot_.acc_lim_theta;
-  const double tw = std::fabs(start.wz) / alpha, sw = start.wz >= 0.0 ? 1.0 : -1.0;
-  const double shiftYaw = normalizeAngle(start.yaw + start.wz * tw - 0.5 * sw * alpha * tw * tw);
-  const auto yawAt = [&](double t) {
-    const double tau = std::min(t - start.t, tw);
-    return std::pair<double, double>(normalizeAngle(start.yaw + start.wz * tau - 0.5 * sw * alpha * tau * tau),
-                                     tau < tw ? start.wz - sw * alpha * tau : 0.0);
-  };
-  const Eigen::Vector2d v0Body = toBody(Eigen::Vector2d(start.vx, start.vy), shiftYaw);
-  const double cs = std::cos(shiftYaw), sn = std::sin(shiftYaw);
+  const ManoeuvreStart from(robot_, start, braking.back());
+  CandidateSearch search(*this, checker, request, braking, result);
 
-  const double progressScale = 1.0 / robot_.max_vel_x;
-  double bestCost = kInf;
-  enum class Kind { Brake, Shift, TurnAndWalk };
-  const auto consider = [&](const Eigen::Vector2d& target, Kind kind) {
-    ++result.candidates;
-    if (kind != Kind::Shift && !brakingOk) {
-      ++(brakingStatic ? result.rejected_static : result.rejected_path);
-      return;
-    }
-    // Timing (closed form) first: the cheap rejections come before the sample-by-sample checks.
-    double finalYaw = rest.yaw, turn = 0.0, arrival = rest.t;
-    std::optional<Profile1D> px, py;
-    std::optional<Trapezoid> rotation, walk;
-    Eigen::Vector2d dir = Eigen::Vector2d::Zero();
-    if (kind == Kind::Shift) {
-      const Eigen::Vector2d d = toBody(target - startPoint, shiftYaw);
-      const bool lateral = std::fabs(d.y()) > kEps || std::fabs(v0Body.y()) > kEps;
-      double forward = robot_.max_vel_x, backward = robot_.max_vel_x_backwards, side = robot_.max_vel_y;
-      if (robot_.max_vel_trans > 0.0) {  // both axes at their limits stay within the planar limit
-        const double cap = lateral ? std::sqrt(std::max(0.0, robot_.max_vel_trans * robot_.max_vel_trans - side * side))
-                                   : robot_.max_vel_trans;
-        forward = std::min(forward, cap);
-        backward = std::min(backward, cap);
-        side = std::min(side, robot_.max_vel_trans);
-      }
-      px.emplace(d.x(), v0Body.x(), forward, backward, robot_.acc_lim_x);
-      py.emplace(d.y(), v0Body.y(), side, side, robot_.acc_lim_y);
-      if (!px->ok || !py->ok) {
-        ++result.rejected_slow;  // not a way this robot can move
-        return;
-      }
-      finalYaw = shiftYaw;
-      arrival = start.t + std::max({px->total(), py->total(), tw});
-    } else if (kind == Kind::TurnAndWalk) {
-      const Eigen::Vector2d d = target - restPoint;
-      const double length = d.norm();
-      dir = d / length;
-      finalYaw = std::atan2(dir.y(), dir.x());
-      turn = angleDifference(finalYaw, rest.yaw);
-      rotation.emplace(std::fabs(turn), robot_.max_vel_theta, robot_.acc_lim_theta);
-      walk.emplace(length, speedLimitAlong(robot_, Eigen::Vector2d(1.0, 0.0)), robot_.acc_lim_x);
-      arrival = rest.t + rotation->total() + walk->total();
-    }
-    if (arrival > until + kEps) {
-      ++result.rejected_slow;
-      return;
-    }
-    // The pose: clear of the grid and of every swept disc over the whole horizon.
-    const double staticClearance = checker.clearance(target.x(), target.y(), finalYaw, 1.0);
-    if (checker.inCollision(target.x(), target.y(), finalYaw) || staticClearance < params_.static_margin) {
-      ++result.rejected_static;
-      return;
-    }
-    const double sweep =
-        nearestSweep(bodyAt(robot_, target.x(), target.y(), finalYaw), obstacles, t0, t0 + params_.pose_horizon, trails);
-    if (sweep < params_.margin) {
-      ++result.rejected_sweep;
-      return;
-    }
-    double progress = 0.0;
-    if (request.preferred) progress = (target - *request.preferred).norm() - (startPoint - *request.preferred).norm();
-    const double cost = (arrival - t0) + params_.progress_weight * progress * progressScale -
-                        params_.clearance_weight * std::min(sweep, params_.clearance_cap) * progressScale;
-    if (!(cost < bestCost)) return;  // a cheaper one is already safe: no need to check this one's path
-    // The manoeuvre, sample by sample.
-    Trajectory trajectory;
-    if (kind != Kind::Shift) trajectory = braking;
-    else trajectory.append(start);
-    const double from = trajectory.back().t;
-    const double tr = rotation ? rest.t + rotation->total() : rest.t;
-    const double sign = turn >= 0.0 ? 1.0 : -1.0;
-    for (long k = 1;; ++k) {
-      const double t = std::min(arrival, from + k * dt);
-      TrajectorySample s;
-      s.t = t;
-      s.x = rest.x;
-      s.y = rest.y;
-      s.yaw = rest.yaw;
-      if (kind == Kind::Shift) {
-        double bx, bvx, bax, by, bvy, bay;
-        px->at(t - start.t, bx, bvx, bax);
-        py->at(t - start.t, by, bvy, bay);
-        s.x = start.x + cs * bx - sn * by;
-        s.y = start.y + sn * bx + cs * by;
-        s.vx = cs * bvx - sn * bvy;
-        s.vy = sn * bvx + cs * bvy;
-        s.ax = cs * bax - sn * bay;
-        s.ay = sn * bax + cs * bay;
-        std::tie(s.yaw, s.wz) = yawAt(t);
-      } else if (kind == Kind::TurnAndWalk && t < tr) {
-        double a = 0.0, w = 0.0, dw = 0.0;
-        rotation->at(t - rest.t, a, w, dw);
-        s.yaw = normalizeAngle(rest.yaw + sign * a);
-        s.wz = sign * w;
-      } else if (kind == Kind::TurnAndWalk) {
-        double along = 0.0, v = 0.0, acc = 0.0;
-        walk->at(t - tr, along, v, acc);
-        s.yaw = finalYaw;
-        s.x = rest.x + dir.x() * along;
-        s.y = rest.y + dir.y() * along;
-        s.vx = dir.x() * v;
-        s.vy = dir.y() * v;
-        s.ax = dir.x() * acc;
-        s.ay = dir.y() * acc;
-      }
-      if (t >= arrival) {  // exactly the pose, at rest
-        s.x = target.x();
-        s.y = target.y();
-        s.yaw = finalYaw;
-        s.vx = s.vy = s.wz = s.ax = s.ay = 0.0;
-      }
-      if (s.t > trajectory.back().t + kEps) {
-        if (!pathSampleOk(s)) {
-          ++(staticHit ? result.rejected_static : result.rejected_path);
-          return;
-        }
-        trajectory.append(s);
-      }
-      if (t >= arrival) break;
-    }
-    bestCost = cost;
-    result.found = true;
-    result.trajectory = std::move(trajectory);
-    result.x = target.x();
-    result.y = target.y();
-    result.yaw = finalYaw;
-    result.arrival = result.trajectory.endTime();
-    result.sweep_clearance = sweep;
-    result.static_clearance = staticClearance;
-    result.manoeuvre = kind == Kind::Brake ? "brake" : (kind == Kind::Shift ? "shift" : "turn_and_walk");
-  };
-
-  consider(restPoint, Kind::Brake);
+  // Candidates on rings around where braking ends.
+  const Eigen::Vector2d restPoint(from.rest.x, from.rest.y);
+  search.consider(restPoint, BrakeManoeuvre(from));
   const int rings = static_cast<int>(std::floor(params_.search_radius / params_.ring_step + 1e-9));
   const int spokes = std::max(1, static_cast<int>(std::lround(360.0 / params_.angle_step_deg)));
   for (int i = 1; i <= rings; ++i)
     for (int j = 0; j < spokes; ++j) {
       const double angle = 2.0 * M_PI * j / spokes;
       const Eigen::Vector2d target = restPoint + i * params_.ring_step * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-      consider(target, Kind::Shift);
+      search.consider(target, ShiftManoeuvre(robot_, from, target));
       // Turning first only differs when the heading changes.
-      if (std::fabs(angleDifference(angle, rest.yaw)) > 1e-3) consider(target, Kind::TurnAndWalk);
+      if (std::fabs(angleDifference(angle, from.rest.yaw)) > 1e-3)
+        search.consider(target, TurnAndWalkManoeuvre(robot_, from, target));
     }
 
   std::ostringstream m;
   if (result.found) {
-    m << result.manoeuvre << " to (" << result.x << ", " << result.y << ", " << result.yaw << ") by t = " << result.arrival
-      << " s, sweep clearance " << result.sweep_clearance << " m";
+    m << toString(result.manoeuvre) << " to (" << result.x << ", " << result.y << ", " << result.yaw << ") by t = "
+      << result.arrival << " s, sweep clearance " << result.sweep_clearance << " m";
   } else {
     m << "no evasion: of " << result.candidates << " candidates " << result.rejected_static << " hit the map, "
       << result.rejected_sweep << " lie in a swept disc, " << result.rejected_path << " meet an obstacle on the way, "

@@ -258,7 +258,7 @@ TEST(EvasionPlanner, NoObstacleNoThreatAndStayingPutIsBest) {
   EXPECT_FALSE(planner.threatened(request.start, {}));
   const EvasionResult r = planner.plan(costmapOf(g), request);
   verifyManoeuvre(planner, g, request, r, "no obstacle");
-  EXPECT_EQ(r.manoeuvre, "brake");
+  EXPECT_EQ(r.manoeuvre, Manoeuvre::Brake);
   EXPECT_NEAR(r.x, 5.0, 1e-12);
   // A walker going away from the robot does not threaten it either.
   request.obstacles = {walker({5.0, 6.5}, {0.0, 0.4})};
@@ -368,7 +368,7 @@ TEST(EvasionPlanner, RandomConfigurationsGiveSafeManoeuvresOrReportNone) {
     const EvasionResult r = planner.plan(costmapOf(g), request);
     if (r.found) {
       ++found;
-      evaded += threat && r.manoeuvre != "brake";
+      evaded += threat && r.manoeuvre != Manoeuvre::Brake;
       verifyManoeuvre(planner, g, request, r, label);
     } else {
       ++none;

@@ -11,16 +11,11 @@
 ///     seen walking, within the distance it covers at its observed speed until then): a walker
 ///     turns back at the end of its track, which its velocity cannot foresee,
 /// and a manoeuvre to it that the robot can drive within its limits, ending at rest within the
-/// horizon. Two kinds, both braking the yaw rate first:
-///   - "shift": from the current velocity, time-optimal per body axis (of the final heading) with
-///     the per-axis velocity and acceleration limits (forward, backward, lateral; the planar
-///     limit shared), so a robot already walking the right way keeps its speed;
-///   - "turn_and_walk": brake to rest, turn in place towards the pose, walk forward to it;
-/// plus "brake" (stay where braking ends). Each manoeuvre is checked in space-time: every sample's
-/// footprint against every obstacle's predicted disc at that sample's time, and against the part of
-/// its trail it may have gone back along by then (at least path_margin, or no closer than at the
-/// start), and against the grid. Candidates lie on rings around where
-/// braking ends; the cheapest safe one wins (arrival time, plus lost progress towards a
+/// horizon (EvasionManoeuvre.h: shift, turn and walk, or brake). Each manoeuvre is checked in
+/// space-time: every sample's footprint against every obstacle's predicted disc at that sample's
+/// time and against the part of its trail it may have gone back along by then (at least
+/// path_margin, or no closer than at the start), and against the grid. Candidates lie on rings
+/// around where braking ends; the cheapest safe one wins (arrival time, plus lost progress towards a
 /// preferred point, minus sweep clearance).
 ///
 /// It either returns such a manoeuvre or reports that no evasion exists (with counts of why the
@@ -28,6 +23,7 @@
 /// decides when to evade, this decides where and how.
 
 #include "kinonav/map/Costmap.h"
+#include "kinonav/navigation/EvasionManoeuvre.h"
 #include "kinonav/navigation/NavigatorParams.h"
 #include "kinonav/navigation/PredictedObstacle.h"
 #include "kinonav/robot/RobotModel.h"
@@ -57,7 +53,7 @@ struct EvasionResult {
   double arrival = 0.0;                ///< when the robot is at rest there (absolute) [s]
   double sweep_clearance = 0.0;        ///< the pose's footprint to the nearest swept disc [m]
   double static_clearance = 0.0;       ///< the pose's footprint to the grid's obstacles (capped at 1 m) [m]
-  std::string manoeuvre;               ///< "brake", "shift" or "turn_and_walk"
+  Manoeuvre manoeuvre = Manoeuvre::Brake;
   std::size_t candidates = 0;          ///< poses x manoeuvres considered
   std::size_t rejected_static = 0;     ///< pose or manoeuvre collides with the grid (or leaves it)
   std::size_t rejected_sweep = 0;      ///< pose inside a swept disc
