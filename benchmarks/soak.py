@@ -393,40 +393,34 @@ def report(results, args, elapsed, path):
             lines.append(f"| {r['seed']} | {r['outcome']} | {r['time_s']:.1f} | {r['collisions']} | "
                          f"{r['min_clearance_m']:.3f} | {r['replans']} | {r['evasions']} | {r['planner_failures']} | "
                          f"{diagnose(r['dir'])} |")
-    if failures:
-        lines += ["", FINDINGS]
+    lines += ["", WALKERS]
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
 
 
-# What replaying the recorded sweep's failures showed (their run.json events and run.csv states).
-FINDINGS = """## Why the robot was hit
+# How the navigator keeps clear of the blind walkers (what the failures of earlier sweeps taught).
+WALKERS = """## How the robot keeps clear of blind walkers
 
-The navigator evades a blind walker as soon as `EvasionPlanner::threatened()` holds and the way
-it follows is blocked (the remaining plan collides in the costmap, or the band meets a predicted
-disc; `Navigator::evadeEarly`), not only when a plan fails. Before that, every collision had the
-same course: each replan into the walker's lane succeeded and was blocked again within 0.1-0.3 s,
-the robot stood or crept backwards, and the first evasion came too late or never (soak world 39 is
-kept as the scenario test `ScenarioRunner.RobotStepsAsideWhileReplansKeepBeingBlockedByAWalker`,
-scenarios/soak_walker_crossing/).
+The navigator evades as soon as `EvasionPlanner::threatened()` holds and the way it follows is
+blocked (the remaining plan collides in the costmap, or the band meets a walker's predicted disc;
+`Navigator::evadeEarly`), not only when a plan fails: replans into a walker's lane keep succeeding
+and keep being blocked again (soak world 39, the scenario test
+`ScenarioRunner.RobotStepsAsideWhileReplansKeepBeingBlockedByAWalker`, scenarios/soak_walker_crossing/).
 
-What is left: all three remaining collisions are at the end of a walker's track, where it turns
-back, which a constant-velocity prediction cannot foresee.
-- Seed 22: the walker turns back (t = 6.6 s) just as the robot, walking forward at 0.7 m/s,
-  reaches its lane. The evasion starts at t = 7.2 s from a prediction that still carries the old
-  heading and picks a shift onward across the lane; 0.2 s later the new prediction no longer
-  clears it and no other candidate does ("none better: carrying on"); the walker walks into the
-  robot at t = 8.5 s.
-- Seed 58 (a success before the early evasion): the robot evades at t = 13.0 s to a pose beside the
-  end of walker1's track, clear of its swept disc as predicted; the walker turns there and meets
-  the robot at t = 16.5 s, every later candidate "meets an obstacle on the way".
-- Seed 111 (a success before): walker1 turns at its track's end (t = 4.5 s) and comes back; the
-  evasion starts at t = 5.2 s from a prediction still lagging the turn, and the walker reaches the
-  robot's rear corner during the shift (t = 6.9 s); the robot arrives later (10 evasions in all).
-Next to try: predicted discs that grow with the prediction time (velocity uncertainty) in the
-evasion's checks, and evasion poses kept off the ends of observed tracks.
+A walker turns back at the end of its track, which a constant-velocity prediction cannot foresee
+(its velocity estimate lags each turn by about a second). The costmap updater therefore keeps each
+walker's trail, the disc centres the lidar saw over the last 20 s, with the highest speed seen
+along it (`PredictedObstacle::trail`, `trail_speed`). The evasion's pose keeps clear of the whole
+trail, its manoeuvre of the trail's points the walker can reach from where it is at that speed by
+each sample's time, and `threatened()` and the early evasion's band check count the trail too
+(`EvasionParams::trails`); only the check for resuming after an evasion uses the velocity alone, so
+the robot crosses behind a walker walking away. Worlds 22, 58 and 111, where the robot met a
+walker turning back at its track's end, arrive without collision (`kinonav simulate` on each);
+world 22 is the scenario test
+`ScenarioRunner.RobotKeepsOutOfTheLaneOfAWalkerThatMayTurnBack` (scenarios/soak_walker_turning/;
+without trails the same world is a collision: `ScenarioRunner.WithoutTrailsTheRobotCrossesTheLaneOfAWalkerThatTurnsBackAndIsHit`).
 
-![seed 22: the walker (orange, its track brown) turns back into the robot's lane; the red disc marks the contact](soak_seed22_collision.png)"""
+![soak world 22: the robot steps out of the lane (brown) of the walker (orange) as it nears the track's end, waits there, and crosses behind it once it walks away](soak_seed22_evasion.png)"""
 
 
 def keepFailures(results, keepDir):
