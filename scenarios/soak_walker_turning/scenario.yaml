@@ -1,8 +1,9 @@
-# Soak world 22 (benchmarks/soak.py --seeds 22), kept because the run failed:
-# t = 8.5 s: walker1 walked into the robot (robot at most 0.74 m/s over the 2 s before); 1 blocked plans in the 3 s before, first evasion attempt at t = 7.4 s; 1 collision(s) in the run
-# Replay from the repository root: kinonav simulate benchmarks/soak_failures/seed_22/scenario.yaml
+# Soak world 22 (benchmarks/soak.py --seeds 22): the robot crosses the lane of a blind walker
+# (0.41 m/s) just as it turns back at its track's end (t = 6.6 s), which a constant-velocity
+# prediction cannot foresee; the robot must keep out of the lane the walker has been seen walking.
+# Replay: kinonav simulate scenarios/soak_walker_turning/scenario.yaml
 map: map.yaml
-robot: ../../../robots/jueying_mini.yaml
+robot: ../../robots/jueying_mini.yaml
 start: {x: 12.75, y: 7.51, yaw: -1.777}
 goal: {x: 2.62, y: 9.01, yaw: -2.633}
 world:
