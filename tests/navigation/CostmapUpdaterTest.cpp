@@ -31,6 +31,22 @@ OccupancyGrid randomGrid(std::mt19937& rng) {
   return g;
 }
 
+/// The truth differs from the known map: one box added, one region removed, a mover.
+SimWorld worldUnlikeItsMap(const OccupancyGrid& known) {
+  SimWorld world(known, UnknownTruth::Free);
+  world.addObstacle(Shape::box({3.0, 0.0}, 0.6, 0.4, 0.3));
+  world.removeRegion(Shape::box({5.0, 1.5}, 1.0, 1.0));
+  world.addMovingObstacle(MovingObstacle::constantVelocity("m", Shape::disc({0, 0}, 0.25), {2.0, 1.5}, {0.3, 0}));
+  return world;
+}
+
+LidarParams shortLidar() {
+  LidarParams lp;
+  lp.beams = 180;
+  lp.range_max = 4.0;
+  return lp;
+}
+
 /// Brute force: every cell whose square the segment crosses with positive length.
 std::set<std::pair<int, int>> cellsOnSegment(const OccupancyGrid& g, const Eigen::Vector2d& a,
                                              const Eigen::Vector2d& b) {
@@ -66,15 +82,8 @@ TEST(CostmapUpdater, ScansMatchBruteForceBelief) {
   std::mt19937 rng(9);
   for (int trial = 0; trial < 6; ++trial) {
     const OccupancyGrid known = randomGrid(rng);
-    // The truth differs from the known map: one box added, one region removed.
-    SimWorld world(known, UnknownTruth::Free);
-    world.addObstacle(Shape::box({3.0, 0.0}, 0.6, 0.4, 0.3));
-    world.removeRegion(Shape::box({5.0, 1.5}, 1.0, 1.0));
-    world.addMovingObstacle(MovingObstacle::constantVelocity("m", Shape::disc({0, 0}, 0.25), {2.0, 1.5}, {0.3, 0}));
-    LidarParams lp;
-    lp.beams = 180;
-    lp.range_max = 4.0;
-    LidarSensor lidar(lp);
+    SimWorld world = worldUnlikeItsMap(known);
+    LidarSensor lidar(shortLidar());
     CostmapUpdaterParams params;
     params.prediction_time = 0.0;  // the brute force below marks where movers are, not where they go
     CostmapUpdater updater(known, smallRobot(), params);
@@ -122,14 +131,8 @@ TEST(CostmapUpdater, EachRebuildEqualsAFreshCostmapOfTheBelief) {
   // each must equal a costmap built from scratch from the same belief.
   std::mt19937 rng(17);
   const OccupancyGrid known = randomGrid(rng);
-  SimWorld world(known, UnknownTruth::Free);
-  world.addObstacle(Shape::box({3.0, 0.0}, 0.6, 0.4, 0.3));
-  world.removeRegion(Shape::box({5.0, 1.5}, 1.0, 1.0));
-  world.addMovingObstacle(MovingObstacle::constantVelocity("m", Shape::disc({0, 0}, 0.25), {2.0, 1.5}, {0.3, 0}));
-  LidarParams lp;
-  lp.beams = 180;
-  lp.range_max = 4.0;
-  LidarSensor lidar(lp);
+  SimWorld world = worldUnlikeItsMap(known);
+  LidarSensor lidar(shortLidar());
   CostmapUpdaterParams params;
   params.distance_horizon = 1.5;
   CostmapUpdater updater(known, smallRobot(), params);
