@@ -48,9 +48,11 @@ bench: build
 
 # Closed loop on the real maps of ../shared/maps/ros (benchmarks/closed_loop.yaml, about 10-20 min):
 # writes benchmarks/results/closed_loop.md and its pictures; runs go to out/closed_loop/.
+# PLANNER_PARAMS="model=isotropic" (KEY=VALUE, space separated) is handed to every run's global planner.
+PLANNER_PARAMS ?=
 bench-closed-loop: configure
 	@cmake --build $(BUILD_DIR) --target kinonav_cli -j $(JOBS)
-	@$(PYTHON) benchmarks/closed_loop.py --build $(BUILD_DIR)
+	@$(PYTHON) benchmarks/closed_loop.py --build $(BUILD_DIR) $(foreach p,$(PLANNER_PARAMS),--planner-param $(p))
 
 clean:
 	@rm -rf $(BUILD_DIR) build-asan build-tsan

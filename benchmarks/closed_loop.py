@@ -6,6 +6,11 @@ route per scenario.
 
 usage: python3 benchmarks/closed_loop.py [--build build] [--out out/closed_loop] [--spec FILE]
                                          [--results DIR] [--only NAME ...] [--jobs N] [--reuse]
+                                         [--planner-param KEY=VALUE ...]
+
+--planner-param is handed to every `kinonav simulate` run (e.g. model=isotropic: the paper's
+front end instead of the scenarios' own planner parameters); the Makefile's
+`make bench-closed-loop PLANNER_PARAMS="model=isotropic"` does the same.
 
 The bound of a scenario is L / v_max + v_max / a_max: L is the shortest route for the robot's
 inscribed circle on the known map plus the boxes the map does not know (the scenario's
@@ -249,7 +254,7 @@ def readRunCsv(path):
     return {name: a[:, k] for k, name in enumerate(header)}
 
 
-def runOne(kinonav, root, entry, outRoot, framePeriod, reuse=False):
+def runOne(kinonav, root, entry, outRoot, framePeriod, reuse=False, plannerParams=()):
     name = entry["name"]
     scenarioPath = os.path.join(root, entry["scenario"])
     with open(scenarioPath) as f:
@@ -260,6 +265,8 @@ def runOne(kinonav, root, entry, outRoot, framePeriod, reuse=False):
     print(f"running {name} ({entry['scenario']})", file=sys.stderr, flush=True)
     lGrid, lTaut, taut, rosMap = shortestRoute(kinonav, scenario, scenarioPath, robot, os.path.join(out, "bound"))
     cmd = [kinonav, "simulate", scenarioPath, "--out", out, "--frame-period", str(framePeriod)]
+    for kv in plannerParams:
+        cmd += ["--planner-param", kv]
     if not (reuse and os.path.exists(os.path.join(out, "run.json"))):
         done = subprocess.run(cmd, capture_output=True, text=True)
         if done.returncode not in (0, 3):
@@ -356,7 +363,9 @@ def report(results, measures, breakdowns, spec, args, commit):
     lines = ["# Closed loop on real maps (issue 13 benchmark)", ""]
     lines.append("Command (from the repository root, build in `build/`):")
     lines.append("")
-    lines.append("    make bench-closed-loop        # = /usr/bin/python3 benchmarks/closed_loop.py --build build")
+    extra = "".join(f" --planner-param {kv}" for kv in args.planner_param)
+    makeVar = f' PLANNER_PARAMS="{" ".join(args.planner_param)}"' if args.planner_param else ""
+    lines.append(f"    make bench-closed-loop{makeVar}        # = /usr/bin/python3 benchmarks/closed_loop.py --build build{extra}")
     lines.append("")
     lines.append(f"Code: commit `{commit}`. Machine: {platform.node()}, {os.cpu_count()} cores "
                  f"(shared; the loop runs in virtual time, so the times below do not depend on the load).")
@@ -376,8 +385,8 @@ def report(results, measures, breakdowns, spec, args, commit):
     lines.append("")
     lines.append("| scenario | map | walker | result | time [s] | L_grid [m] | L [m] | bound [s] | time / bound | "
                  "planned [s] | time / planned | first plan [m] | executed [m] | collisions | min clear. [m] | "
-                 "replans | < 0.05 m/s [s] | < 0.3 m/s [s] | ≥ 0.7 m/s [s] |")
-    lines.append("|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+                 "replans | planner failures | < 0.05 m/s [s] | < 0.3 m/s [s] | ≥ 0.7 m/s [s] |")
+    lines.append("|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for r, m in zip(results, measures):
         run = r["run"]
         walker = "yes" if r["scenario"].get("moving_obstacles") else "no"
@@ -385,7 +394,7 @@ def report(results, measures, breakdowns, spec, args, commit):
         lines.append(f"| {r['entry']['name']} | {mapName} | {walker} | {outcome(run)} | {m['time']:.1f} | "
                      f"{r['L_grid']:.2f} | {r['L']:.2f} | {m['bound']:.1f} | **{m['ratio_bound']:.2f}** | "
                      f"{m['planned']:.1f} | **{m['ratio_planned']:.2f}** | {m['first_plan_length']:.1f} | "
-                     f"{run['length_m']:.1f} | {run['collisions']} | {run['min_clearance_m']:.3f} | {run['replans']} | "
+                     f"{run['length_m']:.1f} | {run['collisions']} | {run['min_clearance_m']:.3f} | {run['replans']} | {run.get('planner_failures', 0)} | "
                      f"{m['standing_s']:.1f} | {m['slow_s']:.1f} | {m['fast_s']:.1f} |")
     lines.append("")
     rb = [m["ratio_bound"] for m in measures]
@@ -398,7 +407,9 @@ def report(results, measures, breakdowns, spec, args, commit):
 
     lines.append("Summary (all scenarios; a run that did not arrive counts with its time at the end of the run):")
     lines.append("")
-    lines.append(f"- arrived without collision: {ok} of {len(results)}; collisions in all runs: {coll} (target 0)")
+    failures = sum(r["run"].get("planner_failures", 0) for r in results)
+    lines.append(f"- arrived without collision: {ok} of {len(results)}; collisions in all runs: {coll} (target 0); "
+                 f"global planner failures in all runs: {failures}")
     lines.append(f"- time / bound: median **{statistics.median(rb):.2f}** (target ≤ {TARGETS['bound_median']}: "
                  f"{verdict(statistics.median(rb), TARGETS['bound_median'])}), worst **{max(rb):.2f}** "
                  f"(target ≤ {TARGETS['bound_worst']}: {verdict(max(rb), TARGETS['bound_worst'])})")
@@ -445,7 +456,12 @@ def main():
     ap.add_argument("--jobs", type=int, default=1, help="scenarios run in parallel (virtual time: same results)")
     ap.add_argument("--reuse", action="store_true",
                     help="keep the runs already in OUT (run.json present): only the bounds, table and pictures")
+    ap.add_argument("--planner-param", action="append", default=[], metavar="KEY=VALUE",
+                    help="global planner parameter for every run (repeatable), e.g. model=isotropic")
     args = ap.parse_args()
+    for kv in args.planner_param:
+        if "=" not in kv or kv.startswith("="):
+            ap.error(f"--planner-param: expected KEY=VALUE, got '{kv}'")
     with open(args.spec) as f:
         spec = yaml.safe_load(f)
     kinonav = os.path.join(args.build, "kinonav")
@@ -457,7 +473,8 @@ def main():
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         futures = []
         for e in entries:
-            futures.append(pool.submit(runOne, kinonav, root, e, args.out, spec.get("frame_period", 0), args.reuse))
+            futures.append(pool.submit(runOne, kinonav, root, e, args.out, spec.get("frame_period", 0), args.reuse,
+                                       args.planner_param))
         results = [f.result() for f in futures]
     measures = [measure(r) for r in results]
     os.makedirs(args.results, exist_ok=True)

@@ -159,6 +159,10 @@ TEST(SimulateCommand, BadInputExitsTwoNamingTheCulprit) {
       {{scenario, "--time-limit", "0"}, "--time-limit"},
       {{scenario, "--robot", dir.file("nobody.yaml")}, "nobody.yaml"},
       {{scenario, "--warp"}, "--warp"},
+      // --planner-param reaches the planner's own validation (an unknown model, an unknown key).
+      {{scenario, "--planner-param", "model"}, "--planner-param"},
+      {{scenario, "--planner-param", "model=crab"}, "crab"},
+      {{scenario, "--planner-param", "warp_factor=9"}, "warp_factor"},
       {{dir.write("bad.yaml", "map: x\n")}, "bad.yaml"},
   };
   for (const Case& c : cases) {

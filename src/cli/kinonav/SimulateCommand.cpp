@@ -45,7 +45,8 @@ std::string fixed(double v, int digits) {
 int runSimulate(const std::vector<std::string>& args) {
   CommandLine cl(
       "simulate",
-      "kinonav simulate [SCENARIO.yaml] [--out DIR] [--realtime] [--bridge HOST:PORT] [--planner NAME] [--robot FILE]",
+      "kinonav simulate [SCENARIO.yaml] [--out DIR] [--realtime] [--bridge HOST:PORT] [--planner NAME]\n"
+      "                [--planner-param KEY=VALUE]... [--robot FILE]",
       "Runs a closed-loop navigation scenario: the global planner plans from the robot's state (with its\n"
       "velocity) to each goal and replans when the path is blocked, the robot deviates or the period\n"
       "elapses; the local planner re-optimises a TEB band over a horizon of the plan at the local rate;\n"
@@ -60,6 +61,8 @@ int runSimulate(const std::vector<std::string>& args) {
        {"bridge", "HOST:PORT", "drive kinonav-simrobot at HOST:PORT through the bridge (real time)"},
        {"bridge-local", "HOST:PORT", "where the robot's state packets arrive (default 127.0.0.1:43897)"},
        {"planner", "NAME", "global planner from the registry (overrides the scenario's)"},
+       {"planner-param", "KEY=VALUE",
+        "global planner parameter, e.g. model=isotropic (overrides the scenario's planner.params)", true},
        {"local-planner", "KIND", "teb or none (follow the global plan as is; overrides the scenario's)"},
        {"robot", "FILE", "robot file (overrides the scenario's)"},
        {"time-limit", "S", "simulated seconds before the run is a timeout (overrides the scenario's)"},
@@ -81,6 +84,11 @@ int runSimulate(const std::vector<std::string>& args) {
   if (!cl.has("verbose")) ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   Scenario scenario = Scenario::fromYaml(scenarioPath);
   if (cl.has("planner")) scenario.planner.name = cl.value("planner");
+  for (const std::string& kv : cl.values("planner-param")) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) cl.fail("option '--planner-param': expected KEY=VALUE, got '" + kv + "'");
+    scenario.planner.params[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
   if (cl.has("local-planner")) {
     scenario.local.kind = cl.value("local-planner");
     if (scenario.local.kind != "teb" && scenario.local.kind != "none")
