@@ -168,10 +168,15 @@ void CostmapUpdater::integrate(const LaserScan& scan) {
     discVelocity(track);
     tracks.emplace(id, track);
     if (!track.hasVelocity || !(params_.prediction_time > 0.0)) continue;
-    const double sweep = track.velocity.norm() * params_.prediction_time;
+    // Swept along the disc centre's velocity over the window once it has one: the centroid of the
+    // two to four returns of a mover 9-10 m away jitters by centimetres from scan to scan, so
+    // the two-scan estimate points up to 60 degrees off (measured: 0.23, -0.39 m/s for a walker
+    // at 0.4, 0 m/s), and its sweep closed a 2.1 m corridor to the planner (willow_corridor_walker).
+    const Eigen::Vector2d v = track.hasDiscVelocity ? track.discVelocity : track.velocity;
+    const double sweep = v.norm() * params_.prediction_time;
     const int steps = static_cast<int>(std::ceil(sweep / (0.5 * g.resolution())));
     for (int k = 1; k <= steps; ++k) {
-      const Eigen::Vector2d shift = track.velocity * (params_.prediction_time * k / steps);
+      const Eigen::Vector2d shift = v * (params_.prediction_time * k / steps);
       for (const auto& p : points) {
         int cx = 0, cy = 0;
         if (g.worldToCell(p.x() + shift.x(), p.y() + shift.y(), cx, cy)) moving.emplace_back(cx, cy);

@@ -246,3 +246,37 @@ TEST(CostmapUpdater, MovingObstaclesAreMarkedWhereTheyAreGoing) {
   EXPECT_GT(ahead, 0);
   for (const auto& [cx, cy] : updater.movingCells()) EXPECT_LT(known.cellCenter(cx, cy).x(), 3.2 + 0.25 + 0.5 + 0.15);
 }
+
+// willow_corridor_walker's failed replans: a walker 9-10 m away gives the lidar two to four
+// returns whose centroid jitters by centimetres from scan to scan; swept along the two-scan
+// velocity (up to 60 degrees off), its marks crossed the corridor. Swept along the disc centre's
+// velocity over the window they stay on the walker's lane.
+TEST(CostmapUpdater, DistantWalkersMarksStayOnItsLane) {
+  const double lane = 2.4, radius = 0.25, speed = 0.4;
+  int worst = 0;
+  double worstOffset = 0.0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    OccupancyGrid known(320, 80, 0.05);  // 16 m x 4 m, empty
+    SimWorld world(known);
+    world.addMovingObstacle(
+        MovingObstacle::constantVelocity("walker", Shape::disc({0, 0}, radius), {2.0, lane}, {speed, 0.0}));
+    LidarParams lp;
+    lp.noise_std = 0.01;
+    LidarSensor lidar(lp, seed);
+    CostmapUpdater updater(known, smallRobot(), CostmapUpdaterParams{});
+    // The robot walks towards the walker at 0.74 m/s, 0.2 m beside its lane (as in the scenario):
+    // 3 s at 10 Hz, from 10.5 m to 7.1 m apart.
+    for (int k = 0; k <= 30; ++k) {
+      const double t = 0.1 * k;
+      updater.integrate(lidar.scan(world, 12.5 - 0.74 * t, 2.2, M_PI + 0.05, t));
+      if (t < 1.0) continue;  // the window's velocity needs a second of sightings
+      for (const auto& [cx, cy] : updater.movingCells()) {
+        const double offset = std::fabs(known.cellCenter(cx, cy).y() - lane);
+        if (offset > worstOffset) worstOffset = offset, worst = k;
+      }
+    }
+  }
+  // The disc's own half-width, the mark depth and a cell: 0.25 + 0.025 + 0.05, plus 0.1 m of
+  // sideways sweep (0.1 m/s of velocity error over the 1 s prediction).
+  EXPECT_LE(worstOffset, radius + 0.075 + 0.1) << "scan " << worst;
+}

@@ -9,10 +9,11 @@
 ///   unexpected obstacles appear and removed ones disappear;
 /// - moving: the cells of the latest scan's returns from moving obstacles, replaced by every scan
 ///   (so they clear as soon as they are no longer seen) and never written into the persistent layer.
-///   Each mover's velocity is estimated from the centroid of its returns in consecutive scans, and
-///   its returns are also marked where they will be over the next prediction_time seconds (swept
-///   along the velocity), so that the planners keep clear of where a mover is going, not only of
-///   where it is.
+///   Each mover's velocity is estimated from the centroid of its returns in consecutive scans and,
+///   once a second of sightings is at hand, from the fitted disc centre over that window; its
+///   returns are also marked where they will be over the next prediction_time seconds (swept
+///   along the window's velocity, else the two-scan one), so that the planners keep clear of
+///   where a mover is going, not only of where it is.
 /// Within one scan all clearing happens before all marking (marks win), as in Nav2. Footprint
 /// clearing (Nav2's footprint_clearing_enabled): the cells the robot's body covers are cleared in
 /// both layers, since nothing but the robot can be there unless it is in collision (which the
