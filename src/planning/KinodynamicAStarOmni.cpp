@@ -425,19 +425,37 @@ bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
   const OmniLineShot shot(*omni_, stepSize_ > 0.0 ? stepSize_ : 0.25 * effTau_);
   std::vector<OmniPiece> plan;
   const bool moving = planarSpeed(from) > kEps;
-  for (const bool keepSpeed : {true, false}) {
-    if (!keepSpeed && !moving) break;
-    if (!shot.plan(from, waypoint, keepSpeed, plan)) continue;
+  // Each jump adds two ends: walking towards the waypoint (the jump without its final braking,
+  // which ends the braking distance short of the waypoint, for the next jump or shot to go on
+  // from at speed) and at rest at the waypoint. With ends at rest only, a plan stops at every
+  // waypoint: a stop costs v / acc_lim_x plus the turn on the spot (on the demo's route six
+  // stops and a 79 s closed loop, with both ends 67 s). The rest end stays for the waypoints
+  // from which walking on at speed is no way on (a turn the arc at speed cannot make).
+  const OmniLimits& limits = omni_->limits();
+  const double cruise = limits.max_vel_trans > 0.0 ? std::min(limits.max_vel_x, limits.max_vel_trans) : limits.max_vel_x;
+  enum class Jump { Added, Taken, Failed };  // Taken: its cell already has a cheaper or closed arrival
+  const auto tryJump = [&](bool keepSpeed, bool endMoving) {
+    if (!shot.plan(from, waypoint, keepSpeed, plan)) return Jump::Failed;
+    if (endMoving) {
+      // The walk stage's braking pieces are its trailing pieces of pure forward deceleration.
+      std::size_t keep = plan.size();
+      while (keep > 0 && plan[keep - 1].u[0] < 0.0 && plan[keep - 1].u[1] == 0.0 && plan[keep - 1].u[2] == 0.0) --keep;
+      if (keep == 0 || keep == plan.size()) return Jump::Failed;
+      plan.resize(keep);
+      double end[6];
+      OmniLineShot::endOf(from, plan, end);
+      if (planarSpeed(end) < 0.5 * cruise) return Jump::Failed;  // a short jump: little speed to keep
+    }
     // Check every piece first, then add them: the end must be a new or cheaper arrival in its cell.
     std::vector<double> ends, costs;
-    if (!omniCheckPieces(from, plan, ends, costs)) continue;
+    if (!omniCheckPieces(from, plan, ends, costs)) return Jump::Failed;
     const double* cur = &ends[ends.size() - 6];
     std::uint64_t key = 0;
-    if (!cellKey(cur, key)) continue;
+    if (!cellKey(cur, key)) return Jump::Failed;
     double g = nodes_[node].g;
     for (double c : costs) g += c;
     const std::uint32_t existing = cells_.find(key);
-    if (existing != kNone_ && (nodes_[existing].closed || g >= nodes_[existing].g)) return false;
+    if (existing != kNone_ && (nodes_[existing].closed || g >= nodes_[existing].g)) return Jump::Taken;
     std::uint32_t parent = node;
     double gAcc = nodes_[node].g;
     for (std::size_t k = 0; k + 1 < plan.size(); ++k) {
@@ -445,7 +463,16 @@ bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
       parent = addNode(&ends[6 * k], plan[k].u, plan[k].duration, parent, gAcc, NodeKind::ShotPiece);
     }
     admitPrimitive(parent, plan.back().u, plan.back().duration, cur, g, key, existing);
-    return true;
+    return Jump::Added;
+  };
+  bool added = false;
+  for (const bool keepSpeed : {true, false}) {
+    if (!keepSpeed && !moving) break;
+    added = tryJump(keepSpeed, true) == Jump::Added || added;
+    const Jump atRest = tryJump(keepSpeed, false);
+    if (atRest == Jump::Taken) return added;
+    added = atRest == Jump::Added || added;
+    if (added) return true;
   }
   return false;
 }

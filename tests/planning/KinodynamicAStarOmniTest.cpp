@@ -196,6 +196,29 @@ TEST(KinodynamicAStarOmni, TurnWalkTurnShotPlansAnOpenQueryStraightAndCheaper) {
   EXPECT_LT(std::hypot(line.trajectory.back().x - 5.0, line.trajectory.back().y - 25.0), 0.1 + 1e-9);
 }
 
+TEST(KinodynamicAStarOmni, GuidedPlanWalksOnThroughItsWaypointsInsteadOfStoppingAtEach) {
+  // The demo's route across the bundled polygon world: the geodesic guidance jumps from waypoint
+  // to waypoint. With jumps that end at rest only, the plan stopped five times before its final
+  // stop (at t = 2.8, 9.2, 23.8, 42.4 and 58.1 s of 64.7 s); a jump also ends walking on.
+  const RobotModel r = robot();
+  const auto map =
+      std::make_shared<const Costmap>(loadMap(test::sourcePath("maps/polygon_world_30m.yaml")), r, CostmapParams{});
+  ControlQuery q;
+  q.start_x = 2.0, q.start_y = 2.0, q.start_yaw = 0.785;
+  q.goal_x = 28.0, q.goal_y = 28.0, q.goal_yaw = 0.785;
+  const Planned p = plan(map, q, PlanningModel::Omni);
+  ASSERT_EQ(p.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+  expectWithinLimits(p.trajectory, r);
+  int stops = 0;  // from walking (> 0.3 m/s) to standing (< 0.05 m/s), the final stop excluded
+  bool walking = false;
+  for (const TrajectorySample& s : p.trajectory.samples()) {
+    const double v = std::hypot(s.vx, s.vy);
+    if (v > 0.3) walking = true;
+    if (walking && v < 0.05) ++stops, walking = false;
+  }
+  EXPECT_LE(stops - 1, 2) << "duration " << p.duration;
+}
+
 TEST(KinodynamicAStarOmni, ModelParameterMustMatchTheProblem) {
   const auto map = emptyMap(10.0, 10.0);
   ControlQuery q;
