@@ -428,8 +428,8 @@ bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
   // Each jump adds two ends: walking towards the waypoint (the jump without its final braking,
   // which ends the braking distance short of the waypoint, for the next jump or shot to go on
   // from at speed) and at rest at the waypoint. With ends at rest only, a plan stops at every
-  // waypoint: a stop costs v / acc_lim_x plus the turn on the spot (on the demo's route six
-  // stops and a 79 s closed loop, with both ends 67 s). The rest end stays for the waypoints
+  // waypoint: a stop costs v / acc_lim_x plus the turn on the spot (the demo's plan stopped six
+  // times, its closed loop took 79.4 s; with both ends 68.9 s). The rest end stays for the waypoints
   // from which walking on at speed is no way on (a turn the arc at speed cannot make).
   const OmniLimits& limits = omni_->limits();
   const double cruise = limits.max_vel_trans > 0.0 ? std::min(limits.max_vel_x, limits.max_vel_trans) : limits.max_vel_x;

@@ -48,5 +48,26 @@ TEST(RegistryGlobalPlannerOmni, OmniModelPlansTheGoalPoseWithinTheBodyFrameLimit
   EXPECT_THROW(RegistryGlobalPlanner(robot, settings, "test scenario"), InputError);
 }
 
+TEST(RegistryGlobalPlannerOmni, KinodynamicAStarPlansWithTheOmniModelByDefaultAndIsotropicByName) {
+  // A goal 4 m ahead along +x to be reached facing +y: the omni model turns to the goal yaw; the
+  // isotropic model (the paper's) plans position only, its yaw follows the direction of travel.
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const RobotModel robot = RobotModel::fromYaml(test::sourcePath("robots/jueying_mini.yaml"));
+  GlobalPlanRequest request;
+  request.costmap = std::make_shared<Costmap>(OccupancyGrid(200, 200, 0.05), robot, CostmapParams{});
+  request.start.x = 3.0, request.start.y = 5.0, request.start.yaw = 0.0;
+  request.goal.x = 7.0, request.goal.y = 5.0, request.goal.yaw = M_PI / 2;
+  request.time_limit = 5.0;
+  GlobalPlannerSettings settings;
+  settings.hard_constraint = "inscribed";
+  const GlobalPlanResult byDefault = RegistryGlobalPlanner(robot, settings, "test scenario").plan(request);
+  settings.params = {{"model", "isotropic"}};
+  const GlobalPlanResult isotropic = RegistryGlobalPlanner(robot, settings, "test scenario").plan(request);
+  ASSERT_TRUE(byDefault.solved) << byDefault.message;
+  ASSERT_TRUE(isotropic.solved) << isotropic.message;
+  EXPECT_LT(std::fabs(angleDifference(byDefault.trajectory.back().yaw, M_PI / 2)), 0.1 + 1e-9);
+  EXPECT_GT(std::fabs(angleDifference(isotropic.trajectory.back().yaw, M_PI / 2)), 1.0);
+}
+
 }  // namespace
 }  // namespace kinonav

@@ -1,5 +1,5 @@
 // RegistryGlobalPlanner with a geometric front end: its path is timed under the limit model named
-// by the planner parameter `model` (isotropic by default, as Kinodynamic A*), checked on the
+// by the planner parameter `model` (isotropic by default, the paper's model), checked on the
 // returned trajectory's own samples.
 #include "kinonav/navigation/RegistryGlobalPlanner.h"
 
