@@ -100,11 +100,9 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
   goalVelocityTolerance_ = takeNumber(params, "goal_velocity_tolerance", goalVelocityTolerance_, true, source, settings_.name);
   samplePeriod_ = takeNumber(params, "sample_period", samplePeriod_, true, source, settings_.name);
   // The planning model selects the control problem: "model: omni" plans within the robot's
-  // body-frame limits, the default of Kinodynamic A* (it wins the closed loop: see
-  // benchmarks/results/closed_loop_breakdown.md); "model: isotropic" is the paper's baseline and
-  // the default of the other control planners.
-  const PlanningModel fallback = settings_.name == "kinodynamic_astar" ? PlanningModel::Omni : PlanningModel::Isotropic;
-  if (control_) model_ = takePlanningModel(params, fallback, source + ": planner.params");
+  // body-frame limits. The default stays the paper's isotropic model: the omni model wins the
+  // ten closed-loop scenarios but not yet the demo (benchmarks/results/closed_loop_breakdown.md).
+  if (control_) model_ = takePlanningModel(params, PlanningModel::Isotropic, source + ": planner.params");
   // A geometric planner's path is timed under `model`, the name Kinodynamic A* plans under.
   if (!control_ && params.count("model")) {
     timingModel_ = parseTimingModel(params.at("model"), source, "planner.params.model");

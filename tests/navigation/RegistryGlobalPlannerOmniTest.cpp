@@ -48,9 +48,10 @@ TEST(RegistryGlobalPlannerOmni, OmniModelPlansTheGoalPoseWithinTheBodyFrameLimit
   EXPECT_THROW(RegistryGlobalPlanner(robot, settings, "test scenario"), InputError);
 }
 
-TEST(RegistryGlobalPlannerOmni, KinodynamicAStarPlansWithTheOmniModelByDefaultAndIsotropicByName) {
+TEST(RegistryGlobalPlannerOmni, KinodynamicAStarPlansIsotropicByDefaultAndOmniByName) {
   // A goal 4 m ahead along +x to be reached facing +y: the omni model turns to the goal yaw; the
-  // isotropic model (the paper's) plans position only, its yaw follows the direction of travel.
+  // isotropic model (the paper's, the loop's default) plans position only, its yaw follows the
+  // direction of travel.
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const RobotModel robot = RobotModel::fromYaml(test::sourcePath("robots/jueying_mini.yaml"));
   GlobalPlanRequest request;
@@ -61,12 +62,12 @@ TEST(RegistryGlobalPlannerOmni, KinodynamicAStarPlansWithTheOmniModelByDefaultAn
   GlobalPlannerSettings settings;
   settings.hard_constraint = "inscribed";
   const GlobalPlanResult byDefault = RegistryGlobalPlanner(robot, settings, "test scenario").plan(request);
-  settings.params = {{"model", "isotropic"}};
-  const GlobalPlanResult isotropic = RegistryGlobalPlanner(robot, settings, "test scenario").plan(request);
+  settings.params = {{"model", "omni"}};
+  const GlobalPlanResult omni = RegistryGlobalPlanner(robot, settings, "test scenario").plan(request);
   ASSERT_TRUE(byDefault.solved) << byDefault.message;
-  ASSERT_TRUE(isotropic.solved) << isotropic.message;
-  EXPECT_LT(std::fabs(angleDifference(byDefault.trajectory.back().yaw, M_PI / 2)), 0.1 + 1e-9);
-  EXPECT_GT(std::fabs(angleDifference(isotropic.trajectory.back().yaw, M_PI / 2)), 1.0);
+  ASSERT_TRUE(omni.solved) << omni.message;
+  EXPECT_GT(std::fabs(angleDifference(byDefault.trajectory.back().yaw, M_PI / 2)), 1.0);
+  EXPECT_LT(std::fabs(angleDifference(omni.trajectory.back().yaw, M_PI / 2)), 0.1 + 1e-9);
 }
 
 }  // namespace
