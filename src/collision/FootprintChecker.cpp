@@ -2,6 +2,7 @@
 
 #include "kinonav/collision/OccupiedRectangles.h"
 #include "kinonav/collision/PolygonDecomposition.h"
+#include "kinonav/common/PlaneRotation.h"
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/broadphase/default_broadphase_callbacks.h>
@@ -100,10 +101,10 @@ struct FootprintChecker::Impl {
   bool leavesMap(double x, double y, double yaw) const {
     if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(yaw)) return true;
     if (!bodyVertices.empty()) {
-      const double c = std::cos(yaw), s = std::sin(yaw);
+      const PlaneRotation frame(yaw);
       for (const auto& v : bodyVertices) {
-        const double wx = x + c * v.x() - s * v.y(), wy = y + s * v.x() + c * v.y();
-        if (!(wx >= minX && wx <= maxX && wy >= minY && wy <= maxY)) return true;
+        const Eigen::Vector2d w = frame.placeAt(x, y, v.x(), v.y());
+        if (!(w.x() >= minX && w.x() <= maxX && w.y() >= minY && w.y() <= maxY)) return true;
       }
       return false;
     }
@@ -114,9 +115,12 @@ struct FootprintChecker::Impl {
   double borderDistance(double x, double y, double yaw) const {
     auto slack = [&](double wx, double wy) { return std::min({wx - minX, maxX - wx, wy - minY, maxY - wy}); };
     if (!bodyVertices.empty()) {
-      const double c = std::cos(yaw), s = std::sin(yaw);
+      const PlaneRotation frame(yaw);
       double d = std::numeric_limits<double>::infinity();
-      for (const auto& v : bodyVertices) d = std::min(d, slack(x + c * v.x() - s * v.y(), y + s * v.x() + c * v.y()));
+      for (const auto& v : bodyVertices) {
+        const Eigen::Vector2d w = frame.placeAt(x, y, v.x(), v.y());
+        d = std::min(d, slack(w.x(), w.y()));
+      }
       return d;
     }
     return slack(x, y) - bodyRadius;

@@ -50,14 +50,11 @@ void squaredDistance1D(const double* f, int n, double* d, int* v, double* z) {
 }  // namespace
 
 DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options)
-    : width_(grid.width()),
-      height_(grid.height()),
-      resolution_(grid.resolution()),
-      originX_(grid.originX()),
-      originY_(grid.originY()) {
+    : geometry_(grid.geometry()) {
+  const int width = geometry_.width, height = geometry_.height;
   // Work on a grid padded by one cell so the out-of-map ring can act as an obstacle.
   const int pad = options.border_is_obstacle ? 1 : 0;
-  const int W = width_ + 2 * pad, H = height_ + 2 * pad;
+  const int W = width + 2 * pad, H = height + 2 * pad;
   std::vector<double> f(static_cast<std::size_t>(W) * H, kInf);
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -87,40 +84,43 @@ DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions opt
     std::copy(out.begin(), out.begin() + W, row);
   }
 
-  dist_.resize(static_cast<std::size_t>(width_) * height_);
+  dist_.resize(static_cast<std::size_t>(width) * height);
   const float far = std::numeric_limits<float>::max();
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) {
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
       const double sq = f[static_cast<std::size_t>(y + pad) * W + (x + pad)];
-      dist_[static_cast<std::size_t>(y) * width_ + x] = sq >= kInf ? far : static_cast<float>(std::sqrt(sq) * resolution_);
+      dist_[static_cast<std::size_t>(y) * width + x] = sq >= kInf ? far : static_cast<float>(std::sqrt(sq) * geometry_.resolution);
     }
 }
 
 double DistanceField::distance(double x, double y) const {
-  const double fx = std::floor((x - originX_) / resolution_);
-  const double fy = std::floor((y - originY_) / resolution_);
-  if (!(fx >= 0 && fy >= 0 && fx < width_ && fy < height_)) return 0.0;
+  const GridGeometry& g = geometry_;
+  const double fx = std::floor(g.gridX(x));
+  const double fy = std::floor(g.gridY(y));
+  if (!(fx >= 0 && fy >= 0 && fx < g.width && fy < g.height)) return 0.0;
   return cellDistance(static_cast<int>(fx), static_cast<int>(fy));
 }
 
 double DistanceField::interpolate(double x, double y, Eigen::Vector2d* gradient) const {
   if (gradient) gradient->setZero();
-  const double gx = (x - originX_) / resolution_, gy = (y - originY_) / resolution_;
-  if (!(gx >= 0 && gy >= 0 && gx < width_ && gy < height_)) return 0.0;
+  const int width = geometry_.width, height = geometry_.height;
+  const double resolution = geometry_.resolution;
+  const double gx = geometry_.gridX(x), gy = geometry_.gridY(y);
+  if (!(gx >= 0 && gy >= 0 && gx < width && gy < height)) return 0.0;
   // Between the centres of the four surrounding cells, clamped at the grid's edge.
-  const double u = std::clamp(gx - 0.5, 0.0, width_ - 1.0), w = std::clamp(gy - 0.5, 0.0, height_ - 1.0);
-  const int x0 = std::min(static_cast<int>(u), width_ - 1), y0 = std::min(static_cast<int>(w), height_ - 1);
-  const int x1 = std::min(x0 + 1, width_ - 1), y1 = std::min(y0 + 1, height_ - 1);
+  const double u = std::clamp(gx - 0.5, 0.0, width - 1.0), w = std::clamp(gy - 0.5, 0.0, height - 1.0);
+  const int x0 = std::min(static_cast<int>(u), width - 1), y0 = std::min(static_cast<int>(w), height - 1);
+  const int x1 = std::min(x0 + 1, width - 1), y1 = std::min(y0 + 1, height - 1);
   const double tx = u - x0, ty = w - y0;
   const double d00 = cellDistance(x0, y0), d10 = cellDistance(x1, y0);
   const double d01 = cellDistance(x0, y1), d11 = cellDistance(x1, y1);
   const double d0 = d00 + tx * (d10 - d00), d1 = d01 + tx * (d11 - d01);
   if (gradient) {
     // Where the coordinate is clamped (outer half cell) the value does not change along it.
-    const bool flatX = x1 == x0 || gx - 0.5 < 0.0 || gx - 0.5 > width_ - 1.0;
-    const bool flatY = y1 == y0 || gy - 0.5 < 0.0 || gy - 0.5 > height_ - 1.0;
-    const double ddx = ((d10 - d00) * (1 - ty) + (d11 - d01) * ty) / resolution_;
-    const double ddy = (d1 - d0) / resolution_;
+    const bool flatX = x1 == x0 || gx - 0.5 < 0.0 || gx - 0.5 > width - 1.0;
+    const bool flatY = y1 == y0 || gy - 0.5 < 0.0 || gy - 0.5 > height - 1.0;
+    const double ddx = ((d10 - d00) * (1 - ty) + (d11 - d01) * ty) / resolution;
+    const double ddy = (d1 - d0) / resolution;
     *gradient = Eigen::Vector2d(flatX ? 0.0 : ddx, flatY ? 0.0 : ddy);
   }
   return d0 + ty * (d1 - d0);

@@ -9,7 +9,7 @@
 namespace kinonav {
 
 OccupancyGrid::OccupancyGrid(int width, int height, double resolution, double originX, double originY, CellState fill)
-    : width_(width), height_(height), resolution_(resolution), originX_(originX), originY_(originY) {
+    : geometry_{width, height, resolution, originX, originY} {
   // Loaders report these as InputErrors first; here they keep every grid safe by construction.
   if (const auto problem = checkGridGeometry(width, height, resolution, originX, originY))
     throw std::invalid_argument("OccupancyGrid: " + problem->field + ": " + problem->message);
@@ -17,16 +17,17 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution, double or
 }
 
 bool OccupancyGrid::worldToCell(double x, double y, int& cx, int& cy) const {
-  const double fx = std::floor((x - originX_) / resolution_);
-  const double fy = std::floor((y - originY_) / resolution_);
+  const double fx = std::floor(geometry_.gridX(x));
+  const double fy = std::floor(geometry_.gridY(y));
   // Clamp before converting so far-away points cannot overflow int.
-  cx = static_cast<int>(std::clamp(fx, -1.0, static_cast<double>(width_)));
-  cy = static_cast<int>(std::clamp(fy, -1.0, static_cast<double>(height_)));
+  cx = static_cast<int>(std::clamp(fx, -1.0, static_cast<double>(geometry_.width)));
+  cy = static_cast<int>(std::clamp(fy, -1.0, static_cast<double>(geometry_.height)));
   return std::isfinite(fx) && std::isfinite(fy) && inside(cx, cy);
 }
 
 Eigen::Vector2d OccupancyGrid::cellCenter(int cx, int cy) const {
-  return {originX_ + (cx + 0.5) * resolution_, originY_ + (cy + 0.5) * resolution_};
+  const GridGeometry& g = geometry_;
+  return {g.originX + (cx + 0.5) * g.resolution, g.originY + (cy + 0.5) * g.resolution};
 }
 
 bool OccupancyGrid::containsPoint(double x, double y) const {

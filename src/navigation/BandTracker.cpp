@@ -2,6 +2,7 @@
 
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/PlaneRotation.h"
 #include "kinonav/robot/VelocityLimits.h"
 
 #include <algorithm>
@@ -24,9 +25,8 @@ BodyVelocity BandTracker::command(const TrajectorySample& state) const {
     const double vxWorld = (carrot.x - state.x) / T;
     const double vyWorld = (carrot.y - state.y) / T;
     double wz = angleDifference(carrot.yaw, state.yaw) / T;
-    const double c = std::cos(state.yaw), s = std::sin(state.yaw);
-    double vx = c * vxWorld + s * vyWorld;  // world -> body (eq. 22)
-    double vy = -s * vxWorld + c * vyWorld;
+    const Eigen::Vector2d body = PlaneRotation(state.yaw).toBody(vxWorld, vyWorld);  // eq. 22
+    double vx = body.x(), vy = body.y();
     clampToVelocityLimits(robot_, vx, vy, wz);
     return {vx, vy, wz};
   }
@@ -39,9 +39,8 @@ BodyVelocity BandTracker::command(const TrajectorySample& state) const {
   const double vxWorld = ahead.vx + settings_.k_position * (now.x - state.x);
   const double vyWorld = ahead.vy + settings_.k_position * (now.y - state.y);
   double wz = ahead.wz + settings_.k_yaw * angleDifference(now.yaw, state.yaw);
-  const double c = std::cos(state.yaw), s = std::sin(state.yaw);
-  double vx = c * vxWorld + s * vyWorld;  // world -> body (eq. 22)
-  double vy = -s * vxWorld + c * vyWorld;
+  const Eigen::Vector2d body = PlaneRotation(state.yaw).toBody(vxWorld, vyWorld);  // eq. 22
+  double vx = body.x(), vy = body.y();
   clampToVelocityLimits(robot_, vx, vy, wz);
   return {vx, vy, wz};
 }

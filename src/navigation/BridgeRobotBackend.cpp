@@ -2,6 +2,7 @@
 
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/PlaneRotation.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -72,14 +73,15 @@ Odometry BridgeRobotBackend::odometry() const {
   streamer_->latestOdometry(o);
   // map <- odom: rotate by (start yaw - first odometry yaw) about the first odometry position.
   const double dYaw = mapStart_.yaw - odomYaw0_;
-  const double c = std::cos(dYaw), s = std::sin(dYaw);
-  const double dx = o.x - odomX0_, dy = o.y - odomY0_;
+  const PlaneRotation odomToMap(dYaw);
+  const Eigen::Vector2d position = odomToMap.placeAt(mapStart_.x, mapStart_.y, o.x - odomX0_, o.y - odomY0_);
   Odometry m = o;
-  m.x = mapStart_.x + c * dx - s * dy;
-  m.y = mapStart_.y + s * dx + c * dy;
+  m.x = position.x();
+  m.y = position.y();
   m.yaw = normalizeAngle(o.yaw + dYaw);
-  m.vx_world = c * o.vx_world - s * o.vy_world;
-  m.vy_world = s * o.vx_world + c * o.vy_world;
+  const Eigen::Vector2d velocity = odomToMap.toWorld(o.vx_world, o.vy_world);
+  m.vx_world = velocity.x();
+  m.vy_world = velocity.y();
   m.stamp = now();
   return m;
 }

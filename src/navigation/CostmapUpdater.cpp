@@ -1,5 +1,7 @@
 #include "kinonav/navigation/CostmapUpdater.h"
 
+#include "kinonav/map/GridRay.h"
+
 #include <Eigen/QR>
 
 #include <algorithm>
@@ -19,32 +21,14 @@ CostmapUpdater::CostmapUpdater(OccupancyGrid known, RobotModel robot, CostmapUpd
 
 void CostmapUpdater::forEachCellOnSegment(const OccupancyGrid& grid, const Eigen::Vector2d& a,
                                           const Eigen::Vector2d& b, const std::function<void(int, int)>& visit) {
-  const double res = grid.resolution();
-  const double gx = (a.x() - grid.originX()) / res, gy = (a.y() - grid.originY()) / res;
-  int cx = static_cast<int>(std::floor(gx)), cy = static_cast<int>(std::floor(gy));
-  visit(cx, cy);
   const Eigen::Vector2d d = b - a;
   const double length = d.norm();
+  GridRay ray(grid.geometry(), a, length > 0.0 ? Eigen::Vector2d(d / length) : Eigen::Vector2d::Zero());
+  visit(ray.cx(), ray.cy());
   if (!(length > 0.0)) return;
-  const Eigen::Vector2d dir = d / length;
-  const double inf = std::numeric_limits<double>::infinity();
-  const int stepX = dir.x() > 0.0 ? 1 : (dir.x() < 0.0 ? -1 : 0);
-  const int stepY = dir.y() > 0.0 ? 1 : (dir.y() < 0.0 ? -1 : 0);
-  double tMaxX = stepX > 0 ? (cx + 1 - gx) * res / dir.x() : (stepX < 0 ? (gx - cx) * res / -dir.x() : inf);
-  double tMaxY = stepY > 0 ? (cy + 1 - gy) * res / dir.y() : (stepY < 0 ? (gy - cy) * res / -dir.y() : inf);
-  const double tDeltaX = stepX != 0 ? res / std::fabs(dir.x()) : inf;
-  const double tDeltaY = stepY != 0 ? res / std::fabs(dir.y()) : inf;
-  while (true) {
-    if (tMaxX < tMaxY) {
-      if (tMaxX >= length) return;
-      cx += stepX;
-      tMaxX += tDeltaX;
-    } else {
-      if (tMaxY >= length) return;
-      cy += stepY;
-      tMaxY += tDeltaY;
-    }
-    visit(cx, cy);
+  while (ray.nextBoundary() < length) {
+    ray.step();
+    visit(ray.cx(), ray.cy());
   }
 }
 

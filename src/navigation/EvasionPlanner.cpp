@@ -3,6 +3,7 @@
 #include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/PlaneRotation.h"
 #include "kinonav/navigation/Shape.h"
 
 #include <algorithm>
@@ -134,11 +135,6 @@ double accelLimitAlong(const RobotModel& r, const Eigen::Vector2d& u) {
   return std::isfinite(a) ? a : 0.0;
 }
 
-Eigen::Vector2d toBody(const Eigen::Vector2d& world, double yaw) {
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  return {c * world.x() + s * world.y(), -s * world.x() + c * world.y()};
-}
-
 /// The footprint at a pose; a point robot is its centre.
 std::vector<Eigen::Vector2d> bodyAt(const RobotModel& robot, double x, double y, double yaw) {
   std::vector<Eigen::Vector2d> body = robot.footprintAt(x, y, yaw);
@@ -221,7 +217,7 @@ Trajectory EvasionPlanner::brakingTrajectory(const TrajectorySample& start) cons
   const Eigen::Vector2d dir = speed > kEps ? Eigen::Vector2d(v0 / speed) : Eigen::Vector2d::Zero();
   // Decelerate along the velocity at the largest rate its body direction allows (the yaw changes
   // little while braking; the base clamps to its limits anyway).
-  double decel = speed > kEps ? accelLimitAlong(robot_, toBody(dir, start.yaw)) : 0.0;
+  double decel = speed > kEps ? accelLimitAlong(robot_, PlaneRotation(start.yaw).toBody(dir)) : 0.0;
   if (!(decel > 0.0)) decel = robot_.acc_lim_x;
   const double tv = speed > kEps ? speed / decel : 0.0;
   const double alpha = robot_.acc_lim_theta;
@@ -357,8 +353,8 @@ EvasionResult EvasionPlanner::plan(const Costmap& costmap, const EvasionRequest&
     return std::pair<double, double>(normalizeAngle(start.yaw + start.wz * tau - 0.5 * sw * alpha * tau * tau),
                                      tau < tw ? start.wz - sw * alpha * tau : 0.0);
   };
-  const Eigen::Vector2d v0Body = toBody(Eigen::Vector2d(start.vx, start.vy), shiftYaw);
-  const double cs = std::cos(shiftYaw), sn = std::sin(shiftYaw);
+  const PlaneRotation shiftFrame(shiftYaw);
+  const Eigen::Vector2d v0Body = shiftFrame.toBody(start.vx, start.vy);
 
   const double progressScale = 1.0 / robot_.max_vel_x;
   double bestCost = kInf;
@@ -375,7 +371,7 @@ EvasionResult EvasionPlanner::plan(const Costmap& costmap, const EvasionRequest&
     std::optional<Trapezoid> rotation, walk;
     Eigen::Vector2d dir = Eigen::Vector2d::Zero();
     if (kind == Kind::Shift) {
-      const Eigen::Vector2d d = toBody(target - startPoint, shiftYaw);
+      const Eigen::Vector2d d = shiftFrame.toBody(target - startPoint);
       const bool lateral = std::fabs(d.y()) > kEps || std::fabs(v0Body.y()) > kEps;
       double forward = robot_.max_vel_x, backward = robot_.max_vel_x_backwards, side = robot_.max_vel_y;
       if (robot_.max_vel_trans > 0.0) {  // both axes at their limits stay within the planar limit
@@ -442,12 +438,15 @@ EvasionResult EvasionPlanner::plan(const Costmap& costmap, const EvasionRequest&
         double bx, bvx, bax, by, bvy, bay;
         px->at(t - start.t, bx, bvx, bax);
         py->at(t - start.t, by, bvy, bay);
-        s.x = start.x + cs * bx - sn * by;
-        s.y = start.y + sn * bx + cs * by;
-        s.vx = cs * bvx - sn * bvy;
-        s.vy = sn * bvx + cs * bvy;
-        s.ax = cs * bax - sn * bay;
-        s.ay = sn * bax + cs * bay;
+        const Eigen::Vector2d position = shiftFrame.placeAt(start.x, start.y, bx, by);
+        const Eigen::Vector2d velocity = shiftFrame.toWorld(bvx, bvy);
+        const Eigen::Vector2d acceleration = shiftFrame.toWorld(bax, bay);
+        s.x = position.x();
+        s.y = position.y();
+        s.vx = velocity.x();
+        s.vy = velocity.y();
+        s.ax = acceleration.x();
+        s.ay = acceleration.y();
         std::tie(s.yaw, s.wz) = yawAt(t);
       } else if (kind == Kind::TurnAndWalk && t < tr) {
         double a = 0.0, w = 0.0, dw = 0.0;

@@ -1,6 +1,7 @@
 #include "kinonav/navigation/LidarSensor.h"
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/map/GridRay.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,33 +30,12 @@ LidarSensor::LidarSensor(LidarParams params, std::uint64_t seed) : params_(param
 
 double LidarSensor::castGrid(const OccupancyGrid& grid, const Eigen::Vector2d& origin, const Eigen::Vector2d& dir,
                              double maxRange) {
-  const double res = grid.resolution();
-  const double gx = (origin.x() - grid.originX()) / res;  // origin in cell units
-  const double gy = (origin.y() - grid.originY()) / res;
-  int cx = static_cast<int>(std::floor(gx));
-  int cy = static_cast<int>(std::floor(gy));
-  if (grid.at(cx, cy) == CellState::Occupied) return 0.0;
-  const double inf = std::numeric_limits<double>::infinity();
-  const int stepX = dir.x() > 0.0 ? 1 : (dir.x() < 0.0 ? -1 : 0);
-  const int stepY = dir.y() > 0.0 ? 1 : (dir.y() < 0.0 ? -1 : 0);
-  // Ray parameter (metres) at the next vertical / horizontal cell boundary, and per cell.
-  double tMaxX = stepX > 0 ? (cx + 1 - gx) * res / dir.x() : (stepX < 0 ? (gx - cx) * res / -dir.x() : inf);
-  double tMaxY = stepY > 0 ? (cy + 1 - gy) * res / dir.y() : (stepY < 0 ? (gy - cy) * res / -dir.y() : inf);
-  const double tDeltaX = stepX != 0 ? res / std::fabs(dir.x()) : inf;
-  const double tDeltaY = stepY != 0 ? res / std::fabs(dir.y()) : inf;
+  GridRay ray(grid.geometry(), origin, dir);
+  if (grid.at(ray.cx(), ray.cy()) == CellState::Occupied) return 0.0;
   while (true) {
-    double t;
-    if (tMaxX < tMaxY) {
-      t = tMaxX;
-      cx += stepX;
-      tMaxX += tDeltaX;
-    } else {
-      t = tMaxY;
-      cy += stepY;
-      tMaxY += tDeltaY;
-    }
-    if (t > maxRange) return inf;
-    if (grid.at(cx, cy) == CellState::Occupied) return t;
+    const double t = ray.step();
+    if (t > maxRange) return std::numeric_limits<double>::infinity();
+    if (grid.at(ray.cx(), ray.cy()) == CellState::Occupied) return t;
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/PlaneRotation.h"
 #include "kinonav/common/YamlFields.h"
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/GridAStar.h"
@@ -203,10 +204,10 @@ GlobalPlanResult RegistryGlobalPlanner::planControl(const GlobalPlanRequest& r, 
   // omni model its body-frame form u = R^T a - wz S v_b (OmniMotion; yaw acceleration 0).
   if (kastar && model_ == PlanningModel::Isotropic) kastar->setStartAcceleration({r.start.ax, r.start.ay});
   if (kastar && model_ == PlanningModel::Omni) {
-    const double c = std::cos(r.start.yaw), s = std::sin(r.start.yaw);
-    const double vbx = c * r.start.vx + s * r.start.vy, vby = -s * r.start.vx + c * r.start.vy;
-    const double abx = c * r.start.ax + s * r.start.ay, aby = -s * r.start.ax + c * r.start.ay;
-    kastar->setStartAcceleration({abx + r.start.wz * vby, aby - r.start.wz * vbx, 0.0});
+    const PlaneRotation startFrame(r.start.yaw);
+    const Eigen::Vector2d vb = startFrame.toBody(r.start.vx, r.start.vy);
+    const Eigen::Vector2d ab = startFrame.toBody(r.start.ax, r.start.ay);
+    kastar->setStartAcceleration({ab.x() + r.start.wz * vb.y(), ab.y() - r.start.wz * vb.x(), 0.0});
   }
   setup.simple->setPlanner(planner);
   const ob::PlannerStatus status = setup.simple->solve(r.time_limit);

@@ -1,6 +1,7 @@
 #include "kinonav/navigation/Shape.h"
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/PlaneRotation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -144,11 +145,10 @@ Shape Shape::polygon(std::vector<Eigen::Vector2d> vertices) {
 Shape Shape::box(const Eigen::Vector2d& centre, double length, double width, double yaw) {
   if (!std::isfinite(length) || !std::isfinite(width) || !(length > 0.0) || !(width > 0.0))
     throw InputError("box size must be finite and > 0, got " + std::to_string(length) + " x " + std::to_string(width));
-  const double c = std::cos(yaw), s = std::sin(yaw);
+  const PlaneRotation frame(yaw);
   std::vector<Eigen::Vector2d> v;
   for (const auto& [u, w] : {std::pair{0.5, 0.5}, {-0.5, 0.5}, {-0.5, -0.5}, {0.5, -0.5}}) {
-    const double bx = u * length, by = w * width;
-    v.emplace_back(centre.x() + c * bx - s * by, centre.y() + s * bx + c * by);
+    v.push_back(frame.placeAt(centre.x(), centre.y(), u * length, w * width));
   }
   return polygon(std::move(v));
 }

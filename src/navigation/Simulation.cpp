@@ -1,6 +1,7 @@
 #include "kinonav/navigation/Simulation.h"
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/PlaneRotation.h"
 
 #include <algorithm>
 #include <chrono>
@@ -38,9 +39,9 @@ TrajectorySample toSample(const Odometry& o) {
   s.vx = o.vx_world;
   s.vy = o.vy_world;
   s.wz = o.yaw_rate;
-  const double c = std::cos(o.yaw), sn = std::sin(o.yaw);
-  s.ax = c * o.ax - sn * o.ay;
-  s.ay = sn * o.ax + c * o.ay;
+  const Eigen::Vector2d acceleration = PlaneRotation(o.yaw).toWorld(o.ax, o.ay);
+  s.ax = acceleration.x();
+  s.ay = acceleration.y();
   return s;
 }
 

@@ -2,6 +2,7 @@
 
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/PlaneRotation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -44,8 +45,8 @@ constexpr double kTurnBlends[] = {0.5, 1.5};
 double unwrapNear(double angle, double reference) { return reference + normalizeAngle(angle - reference); }
 
 BodyVelocity worldToBody(double vx, double vy, double wz, double yaw) {
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  return {c * vx + s * vy, -s * vx + c * vy, wz};
+  const Eigen::Vector2d v = PlaneRotation(yaw).toBody(vx, vy);
+  return {v.x(), v.y(), wz};
 }
 
 std::string describe(const std::string& source, std::size_t index) {

@@ -1,7 +1,8 @@
 #include "kinonav/optimization/BandProfile.h"
 
 #include "kinonav/common/Angles.h"
-#include "kinonav/optimization/residuals/Penalties.h"
+#include "kinonav/common/PlaneRotation.h"
+#include "kinonav/optimization/residuals/SegmentVelocity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -67,14 +68,15 @@ TrajectorySample BandProfile::at(double t) const {
   }
   BodyVelocity slope;
   const BodyVelocity v = bodyVelocity(s.t, &slope);
-  const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
-  s.vx = c * v.vx - sn * v.vy;
-  s.vy = sn * v.vx + c * v.vy;
+  const PlaneRotation frame(s.yaw);
+  const Eigen::Vector2d velocity = frame.toWorld(v.vx, v.vy);
+  s.vx = velocity.x();
+  s.vy = velocity.y();
   s.wz = v.wz;
   // d/dt (R v_body) = R (dv_body/dt + omega x v_body), omega the rate R turns at.
-  const double bx = slope.vx - yawRate * v.vy, by = slope.vy + yawRate * v.vx;
-  s.ax = c * bx - sn * by;
-  s.ay = sn * bx + c * by;
+  const Eigen::Vector2d acceleration = frame.toWorld(slope.vx - yawRate * v.vy, slope.vy + yawRate * v.vx);
+  s.ax = acceleration.x();
+  s.ay = acceleration.y();
   s.yaw = normalizeAngle(s.yaw);
   return s;
 }

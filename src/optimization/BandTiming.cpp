@@ -1,5 +1,7 @@
 #include "kinonav/optimization/BandTiming.h"
 
+#include "kinonav/optimization/residuals/SegmentVelocity.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,11 +19,10 @@ constexpr double kRotationScale = TimedElasticBand::kRotationScale;  // [m] per 
 
 using Vec3 = std::array<double, 3>;
 
-// Body-frame displacement (dx, dy, dtheta) in the segment's mean-heading frame (as eq. 22 is coded).
+// Body-frame displacement (dx, dy, dtheta) in the segment's mean-heading frame, as the residuals see it.
 Vec3 bodyDisplacement(const TimedElasticBand::Pose& a, const TimedElasticBand::Pose& b) {
-  const double dx = b[0] - a[0], dy = b[1] - a[1], mid = 0.5 * (a[2] + b[2]);
-  const double c = std::cos(mid), s = std::sin(mid);
-  return {c * dx + s * dy, -s * dx + c * dy, b[2] - a[2]};
+  const residuals::SegmentDisplacement<double> d = residuals::segmentDisplacement(a.data(), b.data());
+  return {d.dx, d.dy, d.dtheta};
 }
 
 // Largest rate sigma = 1/dT of a segment with displacement d the velocity limits allow.

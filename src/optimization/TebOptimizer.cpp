@@ -2,6 +2,7 @@
 
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/PlaneRotation.h"
 #include "kinonav/optimization/BandCheck.h"
 #include "kinonav/optimization/BandMerge.h"
 #include "kinonav/optimization/OmplPathConversion.h"
@@ -36,11 +37,6 @@ public:
 private:
   std::chrono::steady_clock::time_point began_ = std::chrono::steady_clock::now();
 };
-
-BodyVelocity worldToBody(const TrajectorySample& s) {
-  const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
-  return {c * s.vx + sn * s.vy, -sn * s.vx + c * s.vy, s.wz};
-}
 
 // Nearest point to p on the polyline, searching segments from `from` on; updates `from`.
 Eigen::Vector2d nearestOnPath(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p, std::size_t& from) {
@@ -119,9 +115,8 @@ void TebOptimizer::clearObstacles() {
 BodyVelocity TebOptimizer::goalVelocityOf(const TimedElasticBand& band) const {
   if (band.empty()) return {};
   const double yaw = band.pose(band.poseCount() - 1)[2];
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  return {c * goalVelocityWorld_.vx + s * goalVelocityWorld_.vy, -s * goalVelocityWorld_.vx + c * goalVelocityWorld_.vy,
-          goalVelocityWorld_.wz};
+  const Eigen::Vector2d v = PlaneRotation(yaw).toBody(goalVelocityWorld_.vx, goalVelocityWorld_.vy);
+  return {v.x(), v.y(), goalVelocityWorld_.wz};
 }
 
 BandInitializer TebOptimizer::initializer() const {
@@ -241,11 +236,10 @@ void TebOptimizer::buildProblem(ceres::Problem& problem, TimedElasticBand& band,
     }
     std::vector<ObstacleResidual> near;
     if (grid_) {
-      const double cs = std::cos(p[2]), sn = std::sin(p[2]);
+      const PlaneRotation frame(p[2]);
       for (const FootprintCircle& circle : circles_) {
-        const double x = p[0] + cs * circle.centre.x() - sn * circle.centre.y();
-        const double y = p[1] + sn * circle.centre.x() + cs * circle.centre.y();
-        if (grid_->clearance(x, y, nullptr) - circle.radius <= attention)
+        const Eigen::Vector2d centre = frame.placeAt(p[0], p[1], circle.centre.x(), circle.centre.y());
+        if (grid_->clearance(centre.x(), centre.y(), nullptr) - circle.radius <= attention)
           near.emplace_back(grid_.get(), circle.centre.x(), circle.centre.y(), circle.radius, ot);
       }
     }
@@ -538,10 +532,10 @@ Trajectory TebOptimizer::replan(const Trajectory& globalPlan, const TrajectorySa
   end[0] = goal.x;
   end[1] = goal.y;
   if (task.goal_yaw) end[2] += angleDifference(*task.goal_yaw, end[2]);
-  seed.start_velocity = worldToBody(robotState);
+  seed.start_velocity = toBodyFrame(robotState);
   TrajectorySample goalSample = goal;
   goalSample.yaw = end[2];
-  seed.goal_velocity = worldToBody(goalSample);
+  seed.goal_velocity = toBodyFrame(goalSample);
   seed.goal_velocity_world = {goal.vx, goal.vy, goal.wz};
   seed.goal_velocity_free = task.free_goal_velocity;
   seed.start_time = robotState.t;

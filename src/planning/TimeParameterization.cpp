@@ -1,6 +1,7 @@
 #include "kinonav/planning/TimeParameterization.h"
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/NumberChecks.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -21,11 +22,6 @@ constexpr double kLengthEps = 1e-12;
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 Eigen::Vector2d leftNormal(const Eigen::Vector2d& d) { return {-d.y(), d.x()}; }
-
-void requirePositive(double v, const std::string& source, const char* field) {
-  if (!std::isfinite(v) || !(v > 0.0))
-    throw InputError(source, field, "must be a finite number > 0, got " + std::to_string(v));
-}
 
 /// max(|cos psi|, |sin psi|): the largest world-axis component of a unit vector at angle psi.
 double unitAxisNorm(double psi) { return std::max(std::abs(std::cos(psi)), std::abs(std::sin(psi))); }
@@ -74,9 +70,9 @@ SpeedLimits SpeedLimits::forModel(const RobotModel& robot, TimingModel model) {
 }
 
 void SpeedLimits::validate(const std::string& source) const {
-  requirePositive(max_speed, source, "max_speed");
-  requirePositive(max_acceleration, source, "max_acceleration");
-  requirePositive(max_lateral_acceleration, source, "max_lateral_acceleration");
+  requirePositiveField(max_speed, source, "max_speed");
+  requirePositiveField(max_acceleration, source, "max_acceleration");
+  requirePositiveField(max_lateral_acceleration, source, "max_lateral_acceleration");
   if (!std::isfinite(max_yaw_rate) || max_yaw_rate < 0.0)
     throw InputError(source, "max_yaw_rate", "must be a finite number >= 0 (0 = no limit), got " +
                                                  std::to_string(max_yaw_rate));
@@ -93,7 +89,7 @@ TimeParameterization::TimeParameterization(std::vector<Eigen::Vector2d> polyline
   if (!std::isfinite(options_.max_corner_deviation) || options_.max_corner_deviation < 0.0)
     throw InputError(source, "max_corner_deviation",
                      "must be a finite number >= 0, got " + std::to_string(options_.max_corner_deviation));
-  requirePositive(options_.sample_period, source, "sample_period");
+  requirePositiveField(options_.sample_period, source, "sample_period");
   if (polyline.empty()) throw InputError(source, "path", "has no points");
   std::vector<Eigen::Vector2d> points;
   for (std::size_t i = 0; i < polyline.size(); ++i) {

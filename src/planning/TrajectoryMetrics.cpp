@@ -2,6 +2,7 @@
 
 #include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/common/Angles.h"
+#include "kinonav/common/NumberChecks.h"
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryConversion.h"
 
@@ -17,12 +18,6 @@ namespace kinonav {
 
 namespace {
 
-void requireNonNegative(double v, const char* name) {
-  if (!(v >= 0.0) || !std::isfinite(v))
-    throw std::invalid_argument(std::string("measureTrajectory: ") + name + " must be finite and >= 0, got " +
-                                std::to_string(v));
-}
-
 double speedOf(const TrajectorySample& s) { return std::hypot(s.vx, s.vy); }
 
 }  // namespace
@@ -30,12 +25,12 @@ double speedOf(const TrajectorySample& s) { return std::hypot(s.vx, s.vy); }
 TrajectoryMetrics measureTrajectory(const Trajectory& trajectory, const Costmap& costmap,
                                     const TrajectoryMetricsOptions& options) {
   if (trajectory.empty()) throw std::invalid_argument("measureTrajectory: empty trajectory");
-  requireNonNegative(options.rho, "rho");
-  requireNonNegative(options.rho_c, "rho_c");
-  requireNonNegative(options.max_speed, "max_speed");
-  requireNonNegative(options.max_acceleration, "max_acceleration");
-  requireNonNegative(options.check_spacing, "check_spacing");
-  requireNonNegative(options.max_clearance, "max_clearance");
+  requireNonNegative(options.rho, "measureTrajectory", "rho");
+  requireNonNegative(options.rho_c, "measureTrajectory", "rho_c");
+  requireNonNegative(options.max_speed, "measureTrajectory", "max_speed");
+  requireNonNegative(options.max_acceleration, "measureTrajectory", "max_acceleration");
+  requireNonNegative(options.check_spacing, "measureTrajectory", "check_spacing");
+  requireNonNegative(options.max_clearance, "measureTrajectory", "max_clearance");
 
   const std::vector<TrajectorySample>& s = trajectory.samples();
   TrajectoryMetrics m;

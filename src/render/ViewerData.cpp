@@ -1,5 +1,7 @@
 #include "kinonav/render/ViewerData.h"
 
+#include "kinonav/common/PlaneRotation.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -43,9 +45,8 @@ std::string viewerTrajectoryJson(const Trajectory& trajectory) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     const TrajectorySample& p = s[i];
     const BodyVelocity body = toBodyFrame(p);
-    // World acceleration rotated into the body frame by -yaw.
-    const double c = std::cos(p.yaw), sn = std::sin(p.yaw);
-    const double baxi = c * p.ax + sn * p.ay, bayi = -sn * p.ax + c * p.ay;
+    const Eigen::Vector2d bodyAcceleration = PlaneRotation(p.yaw).toBody(p.ax, p.ay);
+    const double baxi = bodyAcceleration.x(), bayi = bodyAcceleration.y();
     const std::size_t lo = i == 0 ? 0 : i - 1, hi = i + 1 < s.size() ? i + 1 : i;
     const double span = s[hi].t - s[lo].t;
     t.push_back(rounded(p.t));

@@ -1,6 +1,7 @@
 #include "kinonav/robot/RobotModel.h"
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/PlaneRotation.h"
 #include "kinonav/common/YamlFields.h"
 
 #include <algorithm>
@@ -146,10 +147,10 @@ std::vector<Eigen::Vector2d> RobotModel::footprintAt(double x, double y, double 
   if (body.empty() && footprint_radius > 0.0)
     for (int k = 0; k < 16; ++k)
       body.emplace_back(footprint_radius * std::cos(k * M_PI / 8), footprint_radius * std::sin(k * M_PI / 8));
-  const double c = std::cos(yaw), s = std::sin(yaw);
+  const PlaneRotation frame(yaw);
   std::vector<Eigen::Vector2d> world;
   world.reserve(body.size());
-  for (const auto& p : body) world.emplace_back(x + c * p.x() - s * p.y(), y + s * p.x() + c * p.y());
+  for (const auto& p : body) world.push_back(frame.placeAt(x, y, p.x(), p.y()));
   return world;
 }
 

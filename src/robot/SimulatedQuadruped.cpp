@@ -1,6 +1,8 @@
 #include "kinonav/robot/SimulatedQuadruped.h"
 
 #include "kinonav/common/Angles.h"
+#include "kinonav/common/NumberChecks.h"
+#include "kinonav/common/PlaneRotation.h"
 #include "kinonav/robot/VelocityLimits.h"
 
 #include <algorithm>
@@ -10,21 +12,11 @@
 
 namespace kinonav {
 
-namespace {
-
-void requireNonNegative(const char* name, double v) {
-  if (!std::isfinite(v) || v < 0.0)
-    throw std::invalid_argument(std::string("SimulatedQuadruped: ") + name + " must be finite and >= 0, got " +
-                                std::to_string(v));
-}
-
-}  // namespace
-
 SimulatedQuadruped::SimulatedQuadruped(RobotModel robot, SimulatedQuadrupedParams params, PlanarPose start)
     : robot_(std::move(robot)), params_(params), pose_(start), rng_(params.seed) {
-  requireNonNegative("time_constant", params_.time_constant);
-  requireNonNegative("linear_noise", params_.linear_noise);
-  requireNonNegative("angular_noise", params_.angular_noise);
+  requireNonNegative(params_.time_constant, "SimulatedQuadruped", "time_constant");
+  requireNonNegative(params_.linear_noise, "SimulatedQuadruped", "linear_noise");
+  requireNonNegative(params_.angular_noise, "SimulatedQuadruped", "angular_noise");
   if (!std::isfinite(params_.max_substep) || !(params_.max_substep > 0.0))
     throw std::invalid_argument("SimulatedQuadruped: max_substep must be > 0");
   pose_.yaw = normalizeAngle(pose_.yaw);
@@ -109,9 +101,9 @@ void SimulatedQuadruped::substep(double h) {
   }
   const double dxb = a * vx - b * vy;
   const double dyb = b * vx + a * vy;
-  const double c = std::cos(pose_.yaw), sn = std::sin(pose_.yaw);
-  pose_.x += c * dxb - sn * dyb;
-  pose_.y += sn * dxb + c * dyb;
+  const Eigen::Vector2d step = PlaneRotation(pose_.yaw).toWorld(dxb, dyb);
+  pose_.x += step.x();
+  pose_.y += step.y();
   pose_.yaw = normalizeAngle(pose_.yaw + th);
 }
 
@@ -124,9 +116,9 @@ Odometry SimulatedQuadruped::odometry() const {
   o.yaw_rate = vel_[2];
   o.vx_body = vel_[0];
   o.vy_body = vel_[1];
-  const double c = std::cos(pose_.yaw), s = std::sin(pose_.yaw);
-  o.vx_world = c * vel_[0] - s * vel_[1];
-  o.vy_world = s * vel_[0] + c * vel_[1];
+  const Eigen::Vector2d velocityWorld = PlaneRotation(pose_.yaw).toWorld(vel_[0], vel_[1]);
+  o.vx_world = velocityWorld.x();
+  o.vy_world = velocityWorld.y();
   double rate[3];
   trackingRate(rate);
   // Body-frame acceleration of a rotating frame: dv_b/dt + w x v_b.

@@ -4,6 +4,7 @@
 #include "kinonav/common/AtomicFile.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/common/InputLimits.h"
+#include "kinonav/common/PlaneRotation.h"
 #include "kinonav/common/YamlFields.h"
 
 #include <algorithm>
@@ -15,9 +16,8 @@
 namespace kinonav {
 
 BodyVelocity toBodyFrame(const TrajectorySample& s) {
-  const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
-  // eq. 22: rotate the world-frame velocity into the body frame.
-  return {c * s.vx + sn * s.vy, -sn * s.vx + c * s.vy, s.wz};
+  const Eigen::Vector2d v = PlaneRotation(s.yaw).toBody(s.vx, s.vy);  // eq. 22
+  return {v.x(), v.y(), s.wz};
 }
 
 Trajectory::Trajectory(std::vector<TrajectorySample> samples) : samples_(std::move(samples)) {}

@@ -58,3 +58,21 @@ TEST(GridGeometry, OccupancyGridRefusesToBeBuiltOutsideTheLimits) {
   const OccupancyGrid ok(12, 9, 0.05, -1.5, 2.0);
   EXPECT_TRUE(std::isfinite(ok.widthMeters()));
 }
+
+TEST(GridGeometry, CellCoordinatesIndexAndInsideAgreeWithTheGrid) {
+  const OccupancyGrid grid(12, 9, 0.25, -1.5, 2.0);
+  const GridGeometry& g = grid.geometry();
+  EXPECT_EQ(g.width, 12);
+  EXPECT_EQ(g.height, 9);
+  EXPECT_DOUBLE_EQ(g.gridX(-1.5), 0.0);
+  EXPECT_DOUBLE_EQ(g.gridY(2.0 + 0.25 * 3.5), 3.5);
+  EXPECT_EQ(g.index(3, 2), 2u * 12u + 3u);
+  for (int cy = -1; cy <= 9; ++cy)
+    for (int cx = -1; cx <= 12; ++cx) {
+      EXPECT_EQ(g.inside(cx, cy), cx >= 0 && cy >= 0 && cx < 12 && cy < 9);
+      if (!g.inside(cx, cy)) continue;
+      const Eigen::Vector2d centre = grid.cellCenter(cx, cy);
+      EXPECT_EQ(static_cast<int>(std::floor(g.gridX(centre.x()))), cx);
+      EXPECT_EQ(static_cast<int>(std::floor(g.gridY(centre.y()))), cy);
+    }
+}

@@ -2,7 +2,7 @@
 
 #include "kinonav/optimization/BandCheck.h"
 #include "kinonav/optimization/BandProfile.h"
-#include "kinonav/optimization/residuals/Penalties.h"
+#include "kinonav/optimization/residuals/SegmentVelocity.h"
 
 #include <gtest/gtest.h>
 

@@ -10,6 +10,7 @@
 #include "kinonav/optimization/residuals/ObstacleResidual.h"
 #include "kinonav/optimization/residuals/PathAttractionResidual.h"
 #include "kinonav/optimization/residuals/Penalties.h"
+#include "kinonav/optimization/residuals/SegmentVelocity.h"
 #include "kinonav/optimization/residuals/TimeResidual.h"
 #include "kinonav/optimization/residuals/VelocityResidual.h"
 #include "kinonav/optimization/residuals/YawChangeResidual.h"

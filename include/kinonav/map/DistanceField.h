@@ -22,25 +22,19 @@ public:
   DistanceField() = default;
   explicit DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options = {});
 
-  int width() const { return width_; }
-  int height() const { return height_; }
-  double resolution() const { return resolution_; }
+  const GridGeometry& geometry() const { return geometry_; }
+  int width() const { return geometry_.width; }
+  int height() const { return geometry_.height; }
+  double resolution() const { return geometry_.resolution; }
   /// Distance at cell (cx, cy) [m]; 0 outside.
-  double cellDistance(int cx, int cy) const {
-    return (cx >= 0 && cy >= 0 && cx < width_ && cy < height_) ? dist_[static_cast<std::size_t>(cy) * width_ + cx]
-                                                                : 0.0;
-  }
+  double cellDistance(int cx, int cy) const { return geometry_.inside(cx, cy) ? dist_[geometry_.index(cx, cy)] : 0.0; }
   /// Distance of the cell containing world point (x, y) [m]; 0 outside the map.
   double distance(double x, double y) const;
   /// Bilinear interpolation between cell centres, with its gradient (d/dx, d/dy) if requested; 0 outside.
   double interpolate(double x, double y, Eigen::Vector2d* gradient = nullptr) const;
 
 private:
-  int width_ = 0;
-  int height_ = 0;
-  double resolution_ = 1.0;
-  double originX_ = 0.0;
-  double originY_ = 0.0;
+  GridGeometry geometry_;
   std::vector<float> dist_;
 };
 

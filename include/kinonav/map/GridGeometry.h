@@ -6,10 +6,29 @@
 /// coordinates to cells, sizes to cell counts and extents to state-space bounds without
 /// overflowing (a 12 x 9 map at 5e307 m per cell has an infinite width in metres).
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
 namespace kinonav {
+
+/// Size and placement of a grid: width x height cells of `resolution` metres, the lower-left corner
+/// of cell (0, 0) at (originX, originY); cy grows with world y. OccupancyGrid and DistanceField
+/// share it.
+struct GridGeometry {
+  int width = 0;
+  int height = 0;
+  double resolution = 1.0;  ///< [m/cell]
+  double originX = 0.0;     ///< [m]
+  double originY = 0.0;     ///< [m]
+
+  bool inside(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < width && cy < height; }
+  /// Row-major index of cell (cx, cy) inside the grid.
+  std::size_t index(int cx, int cy) const { return static_cast<std::size_t>(cy) * width + cx; }
+  /// World x, y in cell units from the origin: cell cx spans [cx, cx + 1).
+  double gridX(double x) const { return (x - originX) / resolution; }
+  double gridY(double y) const { return (y - originY) / resolution; }
+};
 
 struct GridGeometryLimits {
   static constexpr double kMinResolution = 1e-3;  ///< [m/cell] 1 mm

@@ -3,6 +3,8 @@
 /// A 2-D occupancy grid in the world frame, ROS-style: cell (0, 0) is the bottom-left cell, whose
 /// lower-left corner is at the origin; cy grows with world y (image row 0 is the top row).
 
+#include "kinonav/map/GridGeometry.h"
+
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -20,20 +22,19 @@ public:
   OccupancyGrid(int width, int height, double resolution, double originX = 0.0, double originY = 0.0,
                 CellState fill = CellState::Free);
 
-  int width() const { return width_; }
-  int height() const { return height_; }
-  double resolution() const { return resolution_; }
-  double originX() const { return originX_; }
-  double originY() const { return originY_; }
-  double widthMeters() const { return width_ * resolution_; }
-  double heightMeters() const { return height_ * resolution_; }
+  const GridGeometry& geometry() const { return geometry_; }
+  int width() const { return geometry_.width; }
+  int height() const { return geometry_.height; }
+  double resolution() const { return geometry_.resolution; }
+  double originX() const { return geometry_.originX; }
+  double originY() const { return geometry_.originY; }
+  double widthMeters() const { return geometry_.width * geometry_.resolution; }
+  double heightMeters() const { return geometry_.height * geometry_.resolution; }
 
-  bool inside(int cx, int cy) const { return cx >= 0 && cy >= 0 && cx < width_ && cy < height_; }
+  bool inside(int cx, int cy) const { return geometry_.inside(cx, cy); }
   /// Cell state; outside the grid is Occupied.
-  CellState at(int cx, int cy) const {
-    return inside(cx, cy) ? cells_[static_cast<std::size_t>(cy) * width_ + cx] : CellState::Occupied;
-  }
-  void set(int cx, int cy, CellState s) { cells_[static_cast<std::size_t>(cy) * width_ + cx] = s; }
+  CellState at(int cx, int cy) const { return inside(cx, cy) ? cells_[geometry_.index(cx, cy)] : CellState::Occupied; }
+  void set(int cx, int cy, CellState s) { cells_[geometry_.index(cx, cy)] = s; }
   const std::vector<CellState>& cells() const { return cells_; }
 
   /// Cell containing world point (x, y); returns false (and still sets the indices) when outside.
@@ -49,11 +50,7 @@ public:
   std::string source;
 
 private:
-  int width_ = 0;
-  int height_ = 0;
-  double resolution_ = 1.0;
-  double originX_ = 0.0;
-  double originY_ = 0.0;
+  GridGeometry geometry_;
   std::vector<CellState> cells_;
 };
 

@@ -10,6 +10,7 @@
 #include "kinonav/bridge/SignalStop.h"
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/PlaneRotation.h"
 #include "kinonav/robot/RobotModel.h"
 #include "kinonav/trajectory/Trajectory.h"
 
@@ -33,12 +34,12 @@ constexpr double kSetpointRate = 25.0;  // planner-side update rate; the streame
 struct Pose2 {
   double x = 0.0, y = 0.0, yaw = 0.0;
   Pose2 compose(const Pose2& b) const {
-    const double c = std::cos(yaw), s = std::sin(yaw);
-    return {x + c * b.x - s * b.y, y + s * b.x + c * b.y, normalizeAngle(yaw + b.yaw)};
+    const Eigen::Vector2d p = PlaneRotation(yaw).placeAt(x, y, b.x, b.y);
+    return {p.x(), p.y(), normalizeAngle(yaw + b.yaw)};
   }
   Pose2 inverse() const {
-    const double c = std::cos(yaw), s = std::sin(yaw);
-    return {-(c * x + s * y), -(-s * x + c * y), normalizeAngle(-yaw)};
+    const Eigen::Vector2d p = PlaneRotation(yaw).toBody(x, y);
+    return {-p.x(), -p.y(), normalizeAngle(-yaw)};
   }
 };
 
@@ -197,9 +198,8 @@ int run(const std::vector<std::string>& args) {
   auto measured = [&](double* age) -> std::optional<Measured> {
     Odometry o;
     if (!odomToPlan || !streamer.latestOdometry(o, age)) return std::nullopt;
-    const double c = std::cos(odomToPlan->yaw), sn = std::sin(odomToPlan->yaw);
-    return Measured{odomToPlan->compose(poseOf(o)), c * o.vx_world - sn * o.vy_world, sn * o.vx_world + c * o.vy_world,
-                    o.yaw_rate};
+    const Eigen::Vector2d v = PlaneRotation(odomToPlan->yaw).toWorld(o.vx_world, o.vy_world);
+    return Measured{odomToPlan->compose(poseOf(o)), v.x(), v.y(), o.yaw_rate};
   };
 
   FeedbackLaw law;

@@ -11,6 +11,7 @@
 /// step accelerate twice as hard).
 
 #include "kinonav/optimization/residuals/Penalties.h"
+#include "kinonav/optimization/residuals/SegmentVelocity.h"
 
 namespace kinonav::residuals {
 

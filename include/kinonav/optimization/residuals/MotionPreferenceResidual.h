@@ -6,7 +6,7 @@
 /// while the time term still lets it side-step when that is faster. The weights stay below
 /// 1 / v_max^2 times the time weight in the defaults, so the term never makes slowing down pay.
 
-#include "kinonav/optimization/residuals/Penalties.h"
+#include "kinonav/optimization/residuals/SegmentVelocity.h"
 
 #include <cmath>
 

@@ -7,7 +7,7 @@
 /// one block per segment instead of four.
 
 #include "kinonav/optimization/residuals/MotionPreferenceResidual.h"
-#include "kinonav/optimization/residuals/Penalties.h"
+#include "kinonav/optimization/residuals/SegmentVelocity.h"
 #include "kinonav/optimization/residuals/TimeResidual.h"
 #include "kinonav/optimization/residuals/VelocityResidual.h"
 #include "kinonav/optimization/residuals/YawChangeResidual.h"

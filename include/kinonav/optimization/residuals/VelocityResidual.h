@@ -3,6 +3,7 @@
 /// Velocity limits of one band segment in the robot frame (eq. 21-23), plus the total-speed bound.
 
 #include "kinonav/optimization/residuals/Penalties.h"
+#include "kinonav/optimization/residuals/SegmentVelocity.h"
 
 #include <cmath>
 
