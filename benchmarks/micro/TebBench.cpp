@@ -133,7 +133,7 @@ const TebFixture* fixture(int index) {
       const auto& s1 = report.trajectory.back();
       bool goalFits = false;  // the goal heading is free: some heading must fit
       for (int k = 0; k < 36 && !goalFits; ++k) goalFits = !checker.inCollision(s1.x, s1.y, k * M_PI / 18);
-      if (report.status == "exact" && goalFits && !checker.inCollision(s0.x, s0.y, s0.yaw)) {
+      if (report.status == kinonav::PlanStatus::Exact && goalFits && !checker.inCollision(s0.x, s0.y, s0.yaw)) {
         f->plans.push_back(report.trajectory);
         f->horizons.push_back(firstMetres(report.trajectory, 10.0));
       }

@@ -46,6 +46,21 @@ const char* toString(NavigatorStatus status) {
   return "?";
 }
 
+const char* toString(ReplanReason reason) {
+  switch (reason) {
+    case ReplanReason::None: return "";
+    case ReplanReason::Initial: return "initial";
+    case ReplanReason::NewGoal: return "new goal";
+    case ReplanReason::NoProgress: return "no progress";
+    case ReplanReason::Blocked: return "blocked";
+    case ReplanReason::ConstraintRestored: return "constraint restored";
+    case ReplanReason::Deviation: return "deviation";
+    case ReplanReason::Period: return "period";
+    case ReplanReason::AfterEvasion: return "after evasion";
+  }
+  return "?";
+}
+
 Navigator::Navigator(RobotModel robot, NavigatorParams params, LocalPlannerSettings local,
                      GlobalPlannerSettings global, std::unique_ptr<GlobalPlanner> globalPlanner,
                      std::unique_ptr<LocalPlanner> localPlanner, std::vector<NavigationGoal> goals)
@@ -116,8 +131,8 @@ bool Navigator::planBlocked(const Costmap& costmap) const {
   return false;
 }
 
-std::string Navigator::replanReason(const TrajectorySample& state, const Costmap& costmap) {
-  if (needPlan_ || plan_.empty()) return replans_ == 0 ? "initial" : "new goal";
+ReplanReason Navigator::replanReason(const TrajectorySample& state, const Costmap& costmap) {
+  if (needPlan_ || plan_.empty()) return replans_ == 0 ? ReplanReason::Initial : ReplanReason::NewGoal;
   // Progress checker: moved far enough since the last mark, or stalled for too long?
   if (progressT_ < 0.0 || std::hypot(state.x - progressX_, state.y - progressY_) >= params_.progress_distance) {
     progressX_ = state.x;
@@ -128,22 +143,22 @@ std::string Navigator::replanReason(const TrajectorySample& state, const Costmap
     event(state.t, NavigatorEvent::Kind::NoProgress,
           "moved less than " + std::to_string(params_.progress_distance) + " m in " +
               std::to_string(params_.progress_timeout) + " s");
-    return "no progress";
+    return ReplanReason::NoProgress;
   }
   updateProgress(state);
-  if (planBlocked(costmap)) return "blocked";
+  if (planBlocked(costmap)) return ReplanReason::Blocked;
   // A plan made with a relaxed constraint (the robot stood too close to something) is replaced by
   // a strict one as soon as the robot is clear.
   if (params_.blocked_cost == 0 && planThreshold_ > globalPlanner_->hardCostThreshold(costmap) &&
       costmap.cost(state.x, state.y) < globalPlanner_->hardCostThreshold(costmap))
-    return "constraint restored";
-  if (deviation_ > params_.deviation_tolerance) return "deviation";
-  if (params_.replan_period > 0.0 && state.t - planTime_ >= params_.replan_period) return "period";
-  return "";
+    return ReplanReason::ConstraintRestored;
+  if (deviation_ > params_.deviation_tolerance) return ReplanReason::Deviation;
+  if (params_.replan_period > 0.0 && state.t - planTime_ >= params_.replan_period) return ReplanReason::Period;
+  return ReplanReason::None;
 }
 
 bool Navigator::replan(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
-                       const std::string& reason, CycleRecord& record) {
+                       ReplanReason reason, CycleRecord& record) {
   GlobalPlanResult result;
   if (!planGlobal(state, costmap, reason, record, result)) return false;
   adoptPlan(state, *costmap, std::move(result), reason);
@@ -151,8 +166,9 @@ bool Navigator::replan(const TrajectorySample& state, const std::shared_ptr<cons
 }
 
 bool Navigator::planGlobal(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
-                           const std::string& reason, CycleRecord& record, GlobalPlanResult& result) {
+                           ReplanReason reason, CycleRecord& record, GlobalPlanResult& result) {
   record.replanned = true;
+  const std::string why = toString(reason);
   const auto t0 = std::chrono::steady_clock::now();
   std::string error;
   try {
@@ -162,12 +178,12 @@ bool Navigator::planGlobal(const TrajectorySample& state, const std::shared_ptr<
     request.goal = goals_[goalIndex_];
     request.time_limit = global_.time_limit;
     result = globalPlanner_->plan(request);
-    if (!result.solved) error = "global planner failed (" + reason + "): " + result.message;
-    else if (result.trajectory.empty()) error = "global planner returned an empty trajectory (" + reason + ")";
+    if (!result.solved) error = "global planner failed (" + why + "): " + result.message;
+    else if (result.trajectory.empty()) error = "global planner returned an empty trajectory (" + why + ")";
   } catch (const std::exception& e) {
-    error = "global planner threw (" + reason + "): " + e.what();
+    error = "global planner threw (" + why + "): " + e.what();
   } catch (...) {
-    error = "global planner threw a non-standard exception (" + reason + ")";
+    error = "global planner threw a non-standard exception (" + why + ")";
   }
   record.global_s += seconds(t0);
   if (!error.empty()) {
@@ -180,7 +196,7 @@ bool Navigator::planGlobal(const TrajectorySample& state, const std::shared_ptr<
 }
 
 void Navigator::adoptPlan(const TrajectorySample& state, const Costmap& costmap, GlobalPlanResult result,
-                          const std::string& reason) {
+                          ReplanReason reason) {
   // Adopt the plan in absolute time.
   Trajectory plan = std::move(result.trajectory);
   const double shift = state.t - plan.front().t;
@@ -198,7 +214,7 @@ void Navigator::adoptPlan(const TrajectorySample& state, const Costmap& costmap,
   ++replans_;
   planHistory_.push_back(plan_);
   localPlanner_->reset();
-  event(state.t, NavigatorEvent::Kind::Replan, reason);
+  event(state.t, NavigatorEvent::Kind::Replan, toString(reason));
 }
 
 bool Navigator::optimizeLocal(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
@@ -301,18 +317,18 @@ void Navigator::cycleImpl(const TrajectorySample& state, const std::shared_ptr<c
     return;
   }
   const auto checkStart = std::chrono::steady_clock::now();
-  const std::string reason = replanReason(state, *costmap);
+  const ReplanReason reason = replanReason(state, *costmap);
   record.check_s = seconds(checkStart);
-  if (reason == "blocked") event(state.t, NavigatorEvent::Kind::Blocked, "remaining plan collides in the costmap");
+  if (reason == ReplanReason::Blocked) event(state.t, NavigatorEvent::Kind::Blocked, "remaining plan collides in the costmap");
   if (evadeEarly(state, *costmap, reason, record)) return;
-  if (!reason.empty() && !replan(state, costmap, reason, record)) {
+  if (reason != ReplanReason::None && !replan(state, costmap, reason, record)) {
     // Keep following the previous plan only when it is still usable.
-    if (needPlan_ || reason == "blocked") {
+    if (needPlan_ || reason == ReplanReason::Blocked) {
       stopOrEvade(state, *costmap, record);
       return;
     }
   }
-  if (!reason.empty()) updateProgress(state);
+  if (reason != ReplanReason::None) updateProgress(state);
   if (!optimizeLocal(state, costmap, record)) {
     stopOrEvade(state, *costmap, record);
     return;
@@ -331,14 +347,14 @@ void Navigator::stopOrEvade(const TrajectorySample& state, const Costmap& costma
   stop(state.t, note.empty() ? why : why + "; " + note);
 }
 
-bool Navigator::evadeEarly(const TrajectorySample& state, const Costmap& costmap, const std::string& reason,
+bool Navigator::evadeEarly(const TrajectorySample& state, const Costmap& costmap, ReplanReason reason,
                            CycleRecord& record) {
   // Replans into a walker's lane keep succeeding and keep being blocked again; waiting for one to
   // fail leaves no room to step aside. Evade as soon as a predicted disc will sweep the robot
   // (where it is or where braking ends) and the way it is following meets that disc too.
   if (!evasionPlanner_ || obstacles_.empty()) return false;
   const bool wayBlocked =
-      reason == "blocked" ||
+      reason == ReplanReason::Blocked ||
       (tracker_.hasBand() &&
        !evasionPlanner_->clearOf(tracker_.band(), state.t, obstacles_, params_.evasion.path_margin, false));
   if (!wayBlocked) return false;
@@ -400,13 +416,13 @@ void Navigator::evasionCycle(const TrajectorySample& state, const std::shared_pt
   if (state.t + 1e-9 < nextEvasionRetry_) return;
   nextEvasionRetry_ = state.t + p.retry_period;
   GlobalPlanResult result;
-  if (!planGlobal(state, costmap, "after evasion", record, result)) return;
+  if (!planGlobal(state, costmap, ReplanReason::AfterEvasion, record, result)) return;
   Trajectory shifted = result.trajectory;
   const double shift = state.t - shifted.front().t;
   for (auto& s : shifted.samples()) s.t += shift;
   // Held at its end too: the plan ends at rest at the goal (or a via point to dwell at).
   if (!evasionPlanner_->clearOf(shifted, state.t, obstacles_, p.margin, true)) return;
-  adoptPlan(state, *costmap, std::move(result), "after evasion");
+  adoptPlan(state, *costmap, std::move(result), ReplanReason::AfterEvasion);
   status_ = NavigatorStatus::Navigating;
   updateProgress(state);
   if (!optimizeLocal(state, costmap, record)) {

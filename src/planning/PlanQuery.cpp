@@ -77,7 +77,7 @@ PlanReport planThroughViaPoints(const ControlSetup& setup, const std::vector<dou
     setup.simple->getProblemDefinition()->clearSolutionPaths();
     setup.simple->getPlanner()->clear();
     PlanReport part = solveAndReport(setup, timeLimit, options);
-    if (!part.solved() || part.status != "exact")
+    if (!part.solved() || part.status != PlanStatus::Exact)
       throw NoSolutionError("no path to " + leg + (part.reason.empty() ? "" : ": " + part.reason));
     const double offset = joined.trajectory.empty() ? 0.0 : joined.trajectory.endTime() - part.trajectory.startTime();
     for (std::size_t i = joined.trajectory.empty() ? 0 : 1; i < part.trajectory.size(); ++i) {
@@ -263,7 +263,7 @@ PlanOutcome planQuery(const std::shared_ptr<const Costmap>& costmap, const Robot
 std::string planJson(const PlanOutcome& o) {
   const PlanReport& r = o.report;
   nlohmann::json j;
-  j["status"] = r.status;
+  j["status"] = toString(r.status);
   j["planner"] = o.planner;
   j["model"] = o.model;
   j["planning_time_s"] = r.planning_time_s;

@@ -55,9 +55,10 @@ void setStatus(PlanReport& r, ob::PlannerStatus status, bool haveSolutionPath, c
   r.planner = planner ? planner->getName() : "";
   const bool haveSolution = haveSolutionPath && (status == ob::PlannerStatus::EXACT_SOLUTION ||
                                                  status == ob::PlannerStatus::APPROXIMATE_SOLUTION);
-  r.status = !haveSolution ? "none" : (status == ob::PlannerStatus::EXACT_SOLUTION ? "exact" : "approximate");
+  r.status = !haveSolution ? PlanStatus::None
+                            : (status == ob::PlannerStatus::EXACT_SOLUTION ? PlanStatus::Exact : PlanStatus::Approximate);
   r.reason = reasonFor(status, planner.get());
-  if (haveSolution && r.status == "exact") r.reason.clear();
+  if (haveSolution && r.status == PlanStatus::Exact) r.reason.clear();
 }
 
 /// The size of the planner's graph, its "expansions INTEGER" property when it has one.
@@ -87,6 +88,15 @@ double minClearance(const Trajectory& samples, const Costmap& costmap, const Foo
 }
 
 }  // namespace
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::None: return "none";
+    case PlanStatus::Approximate: return "approximate";
+    case PlanStatus::Exact: return "exact";
+  }
+  return "?";
+}
 
 PlanReport makePlanReport(const ControlSetup& setup, ob::PlannerStatus status, double planningTime,
                           const PlanReportOptions& options) {

@@ -104,7 +104,7 @@ TEST(ConcurrentPlanning, EveryThreadGetsTheTrajectoryItGetsAlone) {
       // return one, in every thread.
       EXPECT_FALSE(got.report.trajectory.empty()) << what;
       if (!all[j].deterministic) continue;
-      ASSERT_EQ(alone[j].report.status, "exact") << all[j].name;
+      ASSERT_EQ(alone[j].report.status, PlanStatus::Exact) << all[j].name;
       EXPECT_LE(std::hypot(got.report.trajectory.back().x - all[j].query.goal[0],
                            got.report.trajectory.back().y - all[j].query.goal[1]),
                 0.15)

@@ -98,7 +98,7 @@ TEST_F(PlanQueryTest, ThePlanningModelFollowsThePlannerAndItsParameters) {
 TEST_F(PlanQueryTest, ReachesTheGoalFromTheStartAtRest) {
   for (const char* planner : {"kinodynamic_astar", "grid_astar"}) {
     const PlanOutcome o = plan(query(planner));
-    ASSERT_EQ(o.report.status, "exact") << planner;
+    ASSERT_EQ(o.report.status, PlanStatus::Exact) << planner;
     const Trajectory& t = o.report.trajectory;
     EXPECT_DOUBLE_EQ(t.front().x, 2.0);
     EXPECT_DOUBLE_EQ(t.front().y, 2.0);

@@ -46,7 +46,7 @@ TEST(PlanReport, GeometricStraightLineHasTheTrapezoidsClosedForm) {
   // 3 m along y at x = 1.05 (a column of cell centres): accelerate at 0.5 m/s^2 to 1 m/s over
   // 1 m (2 s), cruise 1 m (1 s), brake 1 m (2 s). Effort J = a^2 (2 + 2) = 1.
   const PlanReport r = planGrid(wallMap(), 1.05, 1.05, 1.05, 4.05);
-  ASSERT_EQ(r.status, "exact") << r.reason;
+  ASSERT_EQ(r.status, PlanStatus::Exact) << r.reason;
   EXPECT_TRUE(r.reason.empty());
   EXPECT_NEAR(r.length_m, 3.0, 1e-9);
   EXPECT_NEAR(r.trajectory_length_m, 3.0, 1e-6);
@@ -66,7 +66,7 @@ TEST(PlanReport, GeometricPathAroundAWallKeepsTheGridLength) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   const auto costmap = wallMap();
   const PlanReport r = planGrid(costmap, 2.05, 2.05, 8.05, 2.05);
-  ASSERT_EQ(r.status, "exact") << r.reason;
+  ASSERT_EQ(r.status, PlanStatus::Exact) << r.reason;
   // Over the wall's top (y >= 8): the octile length through the cell centres is at least the
   // Euclidean detour via the wall's top corners, and the blended trajectory is a little shorter.
   const double detour = std::hypot(4.0 - 2.05, 8.0 - 2.05) + 2.0 + std::hypot(8.05 - 6.0, 8.0 - 2.05);
@@ -87,7 +87,7 @@ TEST(PlanReport, UnreachableGoalIsAnApproximatePathWithItsReason) {
   for (int y = 0; y < 50; ++y) g.set(25, y, CellState::Occupied);  // a closed wall
   const auto costmap = std::make_shared<Costmap>(g, pointRobot(), CostmapParams{});
   const PlanReport r = planGrid(costmap, 1.05, 1.05, 4.05, 1.05);
-  ASSERT_EQ(r.status, "approximate");
+  ASSERT_EQ(r.status, PlanStatus::Approximate);
   EXPECT_NE(r.reason.find("unreachable"), std::string::npos) << r.reason;
   // The path ends in the cell nearest the goal, next to the wall at x = 2.5.
   EXPECT_NEAR(r.trajectory.back().x, 2.45, 1e-9);

@@ -74,6 +74,13 @@ struct CycleRecord {
 enum class NavigatorStatus { Navigating, Dwelling, Stopped, Arrived, Evading };
 const char* toString(NavigatorStatus status);
 
+/// Why the navigator replans: this cycle's check (the policy above; None: keep the plan), or the
+/// retry after an evasive manoeuvre.
+enum class ReplanReason { None, Initial, NewGoal, NoProgress, Blocked, ConstraintRestored, Deviation, Period, AfterEvasion };
+/// "initial", "new goal", "no progress", "blocked", "constraint restored", "deviation", "period",
+/// "after evasion"; "" for None (the replan events' detail and the planner-failure messages).
+const char* toString(ReplanReason reason);
+
 class Navigator {
 public:
   /// \p goals: at least one. Throws InputError for an empty goal list or bad rates.
@@ -113,20 +120,20 @@ public:
   std::string globalPlannerName() const;
   std::string localPlannerName() const;
 
-  /// The reason to replan now, or "" to keep the plan (exposed for tests).
-  std::string replanReason(const TrajectorySample& state, const Costmap& costmap);
+  /// The reason to replan now, or ReplanReason::None to keep the plan (exposed for tests).
+  ReplanReason replanReason(const TrajectorySample& state, const Costmap& costmap);
 
 private:
   bool goalReached(const TrajectorySample& state, const NavigationGoal& goal) const;
   /// Index of the plan sample nearest to the robot, searched forward from the last progress.
   void updateProgress(const TrajectorySample& state);
   bool planBlocked(const Costmap& costmap) const;
-  bool replan(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap, const std::string& reason,
+  bool replan(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap, ReplanReason reason,
               CycleRecord& record);
   /// The global planner's attempt alone (events and failure counts included); false on failure.
   bool planGlobal(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,
-                  const std::string& reason, CycleRecord& record, GlobalPlanResult& result);
-  void adoptPlan(const TrajectorySample& state, const Costmap& costmap, GlobalPlanResult result, const std::string& reason);
+                  ReplanReason reason, CycleRecord& record, GlobalPlanResult& result);
+  void adoptPlan(const TrajectorySample& state, const Costmap& costmap, GlobalPlanResult result, ReplanReason reason);
   /// Starts an evasive manoeuvre (when \p onlyWhenThreatened: only if a moving obstacle threatens
   /// the robot; \p why: what would have stopped it); false, with \p note saying why when an
   /// evasion was sought and none exists.
@@ -136,7 +143,7 @@ private:
   void stopOrEvade(const TrajectorySample& state, const Costmap& costmap, CycleRecord& record);
   /// Starts an evasion before any plan fails: when a moving obstacle threatens the robot and the
   /// remaining plan is blocked or the band meets its predicted disc. True when one was started.
-  bool evadeEarly(const TrajectorySample& state, const Costmap& costmap, const std::string& reason, CycleRecord& record);
+  bool evadeEarly(const TrajectorySample& state, const Costmap& costmap, ReplanReason reason, CycleRecord& record);
   /// A cycle while evading: keep the manoeuvre safe, wait, replan and resume when the way is clear.
   void evasionCycle(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap, CycleRecord& record);
   bool optimizeLocal(const TrajectorySample& state, const std::shared_ptr<const Costmap>& costmap,

@@ -31,8 +31,13 @@ struct PlanReportOptions {
   std::size_t max_tree_edges = 200000;  ///< edges of the search tree kept for pictures
 };
 
+/// How far a planning query got: the goal reached, a path that ends short of it, or no path.
+enum class PlanStatus { None, Approximate, Exact };
+/// "none", "approximate" or "exact" (plan.json, the CLI's summary, pictures).
+const char* toString(PlanStatus status);
+
 struct PlanReport {
-  std::string status;          ///< "exact", "approximate" or "none"
+  PlanStatus status = PlanStatus::None;
   std::string planner;         ///< the planner's name
   std::string reason;          ///< why the plan is not exact ("time limit", "goal unreachable", ...); empty if exact
   double planning_time_s = 0.0;
@@ -51,7 +56,7 @@ struct PlanReport {
   Trajectory trajectory;       ///< sampled every sample_dt, end included
   std::vector<std::vector<Eigen::Vector2d>> tree;  ///< search-tree edges as polylines (x, y)
 
-  bool solved() const { return status == "exact" || status == "approximate"; }
+  bool solved() const { return status != PlanStatus::None; }
 };
 
 /// Runs setup.simple->solve(timeLimit) with its planner and builds the report.

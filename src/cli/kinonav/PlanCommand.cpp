@@ -204,12 +204,12 @@ int run(const std::vector<std::string>& args) {
     writeFileAtomically(outDir + "/plan.json", planJson(outcome) + "\n");
     const std::string title =
         plannerName + (teb ? " + TEB (" + std::string(toString(tebReport.model)) + ")" : std::string()) + " on " +
-        std::filesystem::path(mapPath).filename().string() + " (" + report.status + ")";
+        std::filesystem::path(mapPath).filename().string() + " (" + toString(report.status) + ")";
     if (teb) drawTebPlan(outDir + "/plan", *costmap, robot, frontEnd, report.trajectory, start, goal, via, title, maxSpeed);
     else drawPlan(outDir + "/plan", *costmap, robot, report, start, goal, title, maxSpeed);
     // The viewer page (an approximate solution is marked as such).
     if (!cl.has("no-html")) {
-      PlanViewInput view{costmap.get(), &robot, report.trajectory, frontEnd, start, goal, {}, title, report.status, report.reason, planJson(outcome)};
+      PlanViewInput view{costmap.get(), &robot, report.trajectory, frontEnd, start, goal, {}, title, toString(report.status), report.reason, planJson(outcome)};
       for (const ViaPoint& v : via) view.via.push_back({v.x, v.y, v.yaw ? *v.yaw : std::nan(""), v.dwell});
       writeViewerPage(outDir + "/view.html", planViewJson(view), title);
     }
@@ -217,7 +217,7 @@ int run(const std::vector<std::string>& args) {
   if (cl.has("json")) {
     std::cout << planJson(outcome) << "\n";
   } else {
-    std::cout << "plan     " << plannerName << " on " << mapPath << " for " << robot.name << ": " << report.status
+    std::cout << "plan     " << plannerName << " on " << mapPath << " for " << robot.name << ": " << toString(report.status)
               << (report.reason.empty() ? "" : " (" + report.reason + ")") << " in "
               << fixed(report.planning_time_s * 1e3, 1) << " ms, " << report.expansions << " expansions, "
               << report.samples << " states\n"
@@ -229,7 +229,7 @@ int run(const std::vector<std::string>& args) {
       std::cout << "wrote    " << outDir << "/trajectory.csv, plan.json, plan.png, plan.svg"
                 << (cl.has("no-html") ? "" : ", view.html") << "\n";
   }
-  if (report.status != "exact")
+  if (report.status != PlanStatus::Exact)
     throw NoSolutionError(report.reason + "; approximate path ends " + fixed(report.goal_distance, 2) +
                           " from the goal" + (outDir.empty() ? "" : " (outputs written)"));
   return kExitOk;
