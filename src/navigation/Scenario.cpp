@@ -187,28 +187,20 @@ std::string scalarString(const YamlFields& f, const std::string& key) {
   return n.Scalar();
 }
 
-}  // namespace
+/// start: pose and velocity.
+void readStart(const YamlFields& top, Scenario& s) {
+  const YamlFields st = top.child("start");
+  st.rejectUnknownKeys({"x", "y", "yaw", "vx", "vy", "wz"});
+  s.start.x = st.requireDouble("x");
+  s.start.y = st.requireDouble("y");
+  s.start.yaw = st.optionalDouble("yaw", 0.0);
+  s.start.vx = st.optionalDouble("vx", 0.0);
+  s.start.vy = st.optionalDouble("vy", 0.0);
+  s.start.wz = st.optionalDouble("wz", 0.0);
+}
 
-Scenario Scenario::fromYaml(const std::string& path) {
-  const YamlFields top(loadYamlFile(path), path);
-  top.rejectUnknownKeys({"map", "robot", "start", "goal", "via_points", "world", "moving_obstacles", "planner", "teb",
-                         "local_planner", "lidar", "costmap", "robot_sim", "navigation", "time_limit", "seed"});
-  Scenario s;
-  s.source = path;
-  s.map_path = requireFile(top, "map");
-  s.robot_path = requireFile(top, "robot");
-
-  {
-    const YamlFields st = top.child("start");
-    st.rejectUnknownKeys({"x", "y", "yaw", "vx", "vy", "wz"});
-    s.start.x = st.requireDouble("x");
-    s.start.y = st.requireDouble("y");
-    s.start.yaw = st.optionalDouble("yaw", 0.0);
-    s.start.vx = st.optionalDouble("vx", 0.0);
-    s.start.vy = st.optionalDouble("vy", 0.0);
-    s.start.wz = st.optionalDouble("wz", 0.0);
-  }
-
+/// goal, or via_points: exactly one of them.
+void readGoals(const YamlFields& top, const std::string& path, Scenario& s) {
   if (top.has("goal") == top.has("via_points"))
     throw InputError(path, "goal", "give exactly one of 'goal' or 'via_points'");
   if (top.has("goal")) {
@@ -219,7 +211,10 @@ Scenario Scenario::fromYaml(const std::string& path) {
     });
     if (s.goals.empty()) top.fail("via_points", "expected at least one via point, got an empty list");
   }
+}
 
+/// world: what the true world adds to and removes from the map.
+void readWorld(const YamlFields& top, const std::string& path, Scenario& s) {
   if (top.has("world")) {
     const YamlFields w = top.child("world");
     w.rejectUnknownKeys({"unknown_cells", "add", "remove"});
@@ -236,12 +231,18 @@ Scenario Scenario::fromYaml(const std::string& path) {
         s.edits.push_back({true, parsePlacedShape(n, path, field)});
       });
   }
+}
 
+/// moving_obstacles.
+void readMovingObstacles(const YamlFields& top, const std::string& path, Scenario& s) {
   if (top.has("moving_obstacles"))
     forEachElement(top, "moving_obstacles", [&](const YAML::Node& n, const std::string& field) {
       s.moving_obstacles.push_back(parseMovingObstacle(n, path, field, s.moving_obstacles.size()));
     });
+}
 
+/// planner: the global planner.
+void readPlanner(const YamlFields& top, const std::string& path, Scenario& s) {
   if (top.has("planner")) {
     const YamlFields p = top.child("planner");
     p.rejectUnknownKeys({"name", "time_limit", "hard_constraint", "hard_margin", "params"});
@@ -262,7 +263,10 @@ Scenario Scenario::fromYaml(const std::string& path) {
       }
     }
   }
+}
 
+/// teb: TEB parameters, checked by TebConfig and reported as 'teb.<name>'.
+void readTeb(const YamlFields& top, const std::string& path, Scenario& s) {
   if (top.has("teb")) {
     const YamlFields t = top.child("teb");
     TebConfig config;
@@ -290,7 +294,24 @@ Scenario Scenario::fromYaml(const std::string& path) {
       throw asTebField(e);
     }
   }
+}
 
+/// local_planner.controller: the band tracker's law and gains.
+void readController(const YamlFields& l, LocalPlannerSettings& local) {
+  if (l.has("controller")) {
+    const YamlFields c = l.child("controller");
+    c.rejectUnknownKeys({"law", "lookahead", "k_position", "k_yaw"});
+    local.controller.law = c.optionalString("law", local.controller.law);
+    if (local.controller.law != "carrot" && local.controller.law != "feedforward")
+      c.fail("law", "expected 'carrot' or 'feedforward', got '" + local.controller.law + "'");
+    local.controller.lookahead = optionalNonNegative(c, "lookahead", local.controller.lookahead);
+    local.controller.k_position = optionalNonNegative(c, "k_position", local.controller.k_position);
+    local.controller.k_yaw = optionalNonNegative(c, "k_yaw", local.controller.k_yaw);
+  }
+}
+
+/// local_planner: horizon, budget and controller.
+void readLocalPlanner(const YamlFields& top, Scenario& s) {
   if (top.has("local_planner")) {
     const YamlFields l = top.child("local_planner");
     l.rejectUnknownKeys({"kind", "horizon_distance", "horizon_time", "horizon_step", "time_budget", "retime", "controller"});
@@ -305,18 +326,12 @@ Scenario Scenario::fromYaml(const std::string& path) {
                                  "), got " + shortestDecimal(s.local.horizon_step));
     s.local.time_budget = optionalPositive(l, "time_budget", s.local.time_budget);
     s.local.retime = l.optionalBool("retime", s.local.retime);
-    if (l.has("controller")) {
-      const YamlFields c = l.child("controller");
-      c.rejectUnknownKeys({"law", "lookahead", "k_position", "k_yaw"});
-      s.local.controller.law = c.optionalString("law", s.local.controller.law);
-      if (s.local.controller.law != "carrot" && s.local.controller.law != "feedforward")
-        c.fail("law", "expected 'carrot' or 'feedforward', got '" + s.local.controller.law + "'");
-      s.local.controller.lookahead = optionalNonNegative(c, "lookahead", s.local.controller.lookahead);
-      s.local.controller.k_position = optionalNonNegative(c, "k_position", s.local.controller.k_position);
-      s.local.controller.k_yaw = optionalNonNegative(c, "k_yaw", s.local.controller.k_yaw);
-    }
+    readController(l, s.local);
   }
+}
 
+/// lidar.
+void readLidar(const YamlFields& top, Scenario& s) {
   if (top.has("lidar")) {
     const YamlFields l = top.child("lidar");
     l.rejectUnknownKeys({"range_max", "fov_deg", "beams", "noise_std"});
@@ -336,7 +351,10 @@ Scenario Scenario::fromYaml(const std::string& path) {
                           std::to_string(s.lidar.beams));
     s.lidar.noise_std = optionalNonNegative(l, "noise_std", s.lidar.noise_std);
   }
+}
 
+/// costmap.
+void readCostmap(const YamlFields& top, Scenario& s) {
   if (top.has("costmap")) {
     const YamlFields c = top.child("costmap");
     c.rejectUnknownKeys({"inflation_radius", "cost_scaling_factor", "c_max", "inscribed_radius", "unknown_is_obstacle"});
@@ -346,7 +364,10 @@ Scenario Scenario::fromYaml(const std::string& path) {
     s.costmap.inscribed_radius = c.optionalDouble("inscribed_radius", s.costmap.inscribed_radius);
     s.costmap.unknown_is_obstacle = c.optionalBool("unknown_is_obstacle", s.costmap.unknown_is_obstacle);
   }
+}
 
+/// robot_sim: the simulated robot's response and noise.
+void readRobotSim(const YamlFields& top, Scenario& s) {
   if (top.has("robot_sim")) {
     const YamlFields r = top.child("robot_sim");
     r.rejectUnknownKeys({"time_constant", "linear_noise", "angular_noise"});
@@ -354,7 +375,37 @@ Scenario Scenario::fromYaml(const std::string& path) {
     s.robot_sim.linear_noise = optionalNonNegative(r, "linear_noise", s.robot_sim.linear_noise);
     s.robot_sim.angular_noise = optionalNonNegative(r, "angular_noise", s.robot_sim.angular_noise);
   }
+}
 
+/// navigation.evasion: the EvasionPlanner's parameters.
+void readEvasion(const YamlFields& n, NavigatorParams& p) {
+  if (n.has("evasion")) {
+    const YamlFields e = n.child("evasion");
+    e.rejectUnknownKeys({"enabled", "horizon", "pose_horizon", "search_radius", "ring_step", "angle_step_deg", "margin", "path_margin",
+                         "static_margin", "time_step", "progress_weight", "clearance_weight", "clearance_cap",
+                         "retry_period"});
+    EvasionParams& v = p.evasion;
+    v.enabled = e.optionalBool("enabled", v.enabled);
+    v.horizon = optionalPositive(e, "horizon", v.horizon);
+    v.pose_horizon = optionalPositive(e, "pose_horizon", v.pose_horizon);
+    if (v.pose_horizon < v.horizon)
+      e.fail("pose_horizon", "must be >= horizon (" + shortestDecimal(v.horizon) + "), got " + shortestDecimal(v.pose_horizon));
+    v.search_radius = optionalPositive(e, "search_radius", v.search_radius);
+    v.ring_step = optionalPositive(e, "ring_step", v.ring_step);
+    v.angle_step_deg = optionalPositive(e, "angle_step_deg", v.angle_step_deg);
+    v.margin = optionalNonNegative(e, "margin", v.margin);
+    v.path_margin = optionalNonNegative(e, "path_margin", v.path_margin);
+    v.static_margin = optionalNonNegative(e, "static_margin", v.static_margin);
+    v.time_step = optionalPositive(e, "time_step", v.time_step);
+    v.progress_weight = optionalNonNegative(e, "progress_weight", v.progress_weight);
+    v.clearance_weight = optionalNonNegative(e, "clearance_weight", v.clearance_weight);
+    v.clearance_cap = optionalNonNegative(e, "clearance_cap", v.clearance_cap);
+    v.retry_period = optionalNonNegative(e, "retry_period", v.retry_period);
+  }
+}
+
+/// navigation: the navigator's rates, tolerances and evasion.
+void readNavigation(const YamlFields& top, Scenario& s) {
   if (top.has("navigation")) {
     const YamlFields n = top.child("navigation");
     n.rejectUnknownKeys({"local_rate", "command_rate", "replan_period", "deviation_tolerance", "blocked_check_distance",
@@ -379,37 +430,43 @@ Scenario Scenario::fromYaml(const std::string& path) {
     p.goal_tolerance_xy = optionalPositive(n, "goal_tolerance_xy", p.goal_tolerance_xy);
     p.goal_tolerance_yaw = optionalPositive(n, "goal_tolerance_yaw", p.goal_tolerance_yaw);
     p.goal_tolerance_speed = optionalPositive(n, "goal_tolerance_speed", p.goal_tolerance_speed);
-    if (n.has("evasion")) {
-      const YamlFields e = n.child("evasion");
-      e.rejectUnknownKeys({"enabled", "horizon", "pose_horizon", "search_radius", "ring_step", "angle_step_deg", "margin", "path_margin",
-                           "static_margin", "time_step", "progress_weight", "clearance_weight", "clearance_cap",
-                           "retry_period"});
-      EvasionParams& v = p.evasion;
-      v.enabled = e.optionalBool("enabled", v.enabled);
-      v.horizon = optionalPositive(e, "horizon", v.horizon);
-      v.pose_horizon = optionalPositive(e, "pose_horizon", v.pose_horizon);
-      if (v.pose_horizon < v.horizon)
-        e.fail("pose_horizon", "must be >= horizon (" + shortestDecimal(v.horizon) + "), got " + shortestDecimal(v.pose_horizon));
-      v.search_radius = optionalPositive(e, "search_radius", v.search_radius);
-      v.ring_step = optionalPositive(e, "ring_step", v.ring_step);
-      v.angle_step_deg = optionalPositive(e, "angle_step_deg", v.angle_step_deg);
-      v.margin = optionalNonNegative(e, "margin", v.margin);
-      v.path_margin = optionalNonNegative(e, "path_margin", v.path_margin);
-      v.static_margin = optionalNonNegative(e, "static_margin", v.static_margin);
-      v.time_step = optionalPositive(e, "time_step", v.time_step);
-      v.progress_weight = optionalNonNegative(e, "progress_weight", v.progress_weight);
-      v.clearance_weight = optionalNonNegative(e, "clearance_weight", v.clearance_weight);
-      v.clearance_cap = optionalNonNegative(e, "clearance_cap", v.clearance_cap);
-      v.retry_period = optionalNonNegative(e, "retry_period", v.retry_period);
-    }
+    readEvasion(n, p);
   }
+}
 
+/// time_limit and seed.
+void readTimeLimitAndSeed(const YamlFields& top, Scenario& s) {
   s.time_limit = top.has("time_limit") ? top.requirePositive("time_limit") : s.time_limit;
   if (top.has("seed")) {
     const int seed = top.requireInt("seed");
     if (seed < 0) top.fail("seed", "must be >= 0, got " + std::to_string(seed));
     s.seed = static_cast<std::uint64_t>(seed);
   }
+}
+
+}  // namespace
+
+Scenario Scenario::fromYaml(const std::string& path) {
+  const YamlFields top(loadYamlFile(path), path);
+  top.rejectUnknownKeys({"map", "robot", "start", "goal", "via_points", "world", "moving_obstacles", "planner", "teb",
+                         "local_planner", "lidar", "costmap", "robot_sim", "navigation", "time_limit", "seed"});
+  Scenario s;
+  s.source = path;
+  s.map_path = requireFile(top, "map");
+  s.robot_path = requireFile(top, "robot");
+
+  readStart(top, s);
+  readGoals(top, path, s);
+  readWorld(top, path, s);
+  readMovingObstacles(top, path, s);
+  readPlanner(top, path, s);
+  readTeb(top, path, s);
+  readLocalPlanner(top, s);
+  readLidar(top, s);
+  readCostmap(top, s);
+  readRobotSim(top, s);
+  readNavigation(top, s);
+  readTimeLimitAndSeed(top, s);
   return s;
 }
 

@@ -127,130 +127,172 @@ TebOptimizer::Weights TebOptimizer::weightsOfRound(int round) const {
   return {config_.weight_obstacle * std::pow(config_.weight_adapt_factor, round)};
 }
 
-void TebOptimizer::buildProblem(ceres::Problem& problem, TimedElasticBand& band, const Weights& weights) const {
-  using namespace residuals;
-  using ceres::AutoDiffCostFunction;
-  const TebConfig& c = config_;
-  const double eps = c.penalty_epsilon;
-  const bool diff = model_ == TebModel::Diff;
-  const std::size_t poses = band.poseCount(), segments = band.segmentCount();
+namespace {
 
-  // Parameter blocks (eq. 20): poses s_i = (x, y, theta) and intervals dT_i > 0 (dwells held).
-  for (std::size_t i = 0; i < poses; ++i) {
+using namespace residuals;
+
+// Parameter blocks (eq. 20): poses s_i = (x, y, theta) and intervals dT_i > 0 (dwells held).
+void addParameterBlocks(ceres::Problem& problem, TimedElasticBand& band, double dtMin) {
+  for (std::size_t i = 0; i < band.poseCount(); ++i) {
     problem.AddParameterBlock(band.pose(i).data(), 3);
     if (band.fix(i) == PoseFix::Pose) problem.SetParameterBlockConstant(band.pose(i).data());
     if (band.fix(i) == PoseFix::Position) problem.SetManifold(band.pose(i).data(), new ceres::SubsetManifold(3, {0, 1}));
   }
-  for (std::size_t i = 0; i < segments; ++i) {
+  for (std::size_t i = 0; i < band.segmentCount(); ++i) {
     problem.AddParameterBlock(&band.dt(i), 1);
     if (band.isDwell(i)) problem.SetParameterBlockConstant(&band.dt(i));  // held exactly as long as asked
-    else problem.SetParameterLowerBound(&band.dt(i), 0, c.dt_min);
+    else problem.SetParameterLowerBound(&band.dt(i), 0, dtMin);
   }
+}
 
-  // Velocity (eq. 21-23): vx in [-max_vel_x_backwards, max_vel_x], |vy| <= max_vel_y,
-  // |omega| <= max_vel_theta, |v| <= max_vel_trans. The diff model bounds vy by its kinematics instead.
+// Velocity (eq. 21-23): vx in [-max_vel_x_backwards, max_vel_x], |vy| <= max_vel_y,
+// |omega| <= max_vel_theta, |v| <= max_vel_trans. The diff model bounds vy by its kinematics instead.
+VelocityBounds velocityBounds(const RobotModel& robot, const TebConfig& c, bool diff) {
   VelocityBounds vb;
-  vb.max_vel_x = robot_.max_vel_x;
-  vb.max_vel_x_backwards = robot_.max_vel_x_backwards;
-  vb.max_vel_y = diff ? 0.0 : robot_.max_vel_y;
-  vb.max_vel_theta = robot_.max_vel_theta;
-  vb.max_vel_trans = robot_.max_vel_trans;
-  vb.epsilon = eps;
+  vb.max_vel_x = robot.max_vel_x;
+  vb.max_vel_x_backwards = robot.max_vel_x_backwards;
+  vb.max_vel_y = diff ? 0.0 : robot.max_vel_y;
+  vb.max_vel_theta = robot.max_vel_theta;
+  vb.max_vel_trans = robot.max_vel_trans;
+  vb.epsilon = c.penalty_epsilon;
   vb.sqrt_weight_x = std::sqrt(c.weight_max_vel_x);
   vb.sqrt_weight_y = diff ? 0.0 : std::sqrt(c.weight_max_vel_y);
   vb.sqrt_weight_theta = std::sqrt(c.weight_max_vel_theta);
   vb.sqrt_weight_trans = std::sqrt(c.weight_max_vel_trans);
-  // Acceleration (eq. 23), including the measured start velocity and the goal velocity.
+  return vb;
+}
+
+// Acceleration (eq. 23), including the measured start velocity and the goal velocity.
+AccelerationBounds accelerationBounds(const RobotModel& robot, const TebConfig& c, bool diff) {
   AccelerationBounds ab;
-  ab.acc_lim_x = robot_.acc_lim_x;
-  ab.acc_lim_y = diff ? 0.0 : robot_.acc_lim_y;
-  ab.acc_lim_theta = robot_.acc_lim_theta;
-  ab.epsilon = eps;
+  ab.acc_lim_x = robot.acc_lim_x;
+  ab.acc_lim_y = diff ? 0.0 : robot.acc_lim_y;
+  ab.acc_lim_theta = robot.acc_lim_theta;
+  ab.epsilon = c.penalty_epsilon;
   ab.sqrt_weight_x = std::sqrt(c.weight_acc_lim_x);
   ab.sqrt_weight_y = diff ? 0.0 : std::sqrt(c.weight_acc_lim_y);
   ab.sqrt_weight_theta = std::sqrt(c.weight_acc_lim_theta);
-  const BoundaryVelocity start{startVelocity_.vx, startVelocity_.vy, startVelocity_.wz};
-  const BodyVelocity goalBody = goalVelocityOf(band);
-  const BoundaryVelocity goal{goalBody.vx, goalBody.vy, goalBody.wz};
-  const BoundaryVelocity rest{};
+  return ab;
+}
 
-  const TimeResidual time(c.weight_optimaltime);
-  const VelocityResidual velocity(vb);
-  const MotionPreferenceResidual motion(c.weight_forward_motion, diff ? 0.0 : c.weight_lateral_motion);
-  const YawChangeResidual yaw(c.weight_yaw_change);
+// The per-segment terms of one band, built once per problem.
+struct SegmentTerms {
+  TimeResidual time;
+  VelocityResidual velocity;
+  MotionPreferenceResidual motion;
+  YawChangeResidual yaw;
+};
 
-  for (std::size_t i = 0; i < segments; ++i) {
-    double* a = band.pose(i).data();
-    double* b = band.pose(i + 1).data();
-    double* dt = &band.dt(i);
-    if (band.isDwell(i)) {  // both poses held: only its time counts (a constant)
-      problem.AddResidualBlock(new AutoDiffCostFunction<TimeResidual, 1, 1>(new TimeResidual(time)), nullptr, dt);
-      continue;
-    }
-    // Minimum time (gamma_t dT), velocity limits (eq. 21-23), forward/lateral weighting
-    // (gamma_x vx^2 dT + gamma_y vy^2 dT, sec. V.C.2) and the yaw-change energy (omega^2 dT, sec. IV).
-    problem.AddResidualBlock(new AutoDiffCostFunction<SegmentTermsResidual, SegmentTermsResidual::kResiduals, 3, 3, 1>(
-                                 new SegmentTermsResidual(time, velocity, motion, yaw)),
-                             nullptr, a, b, dt);
-    // Acceleration (eq. 23): between consecutive segments; from the start / a dwell's stop; into the
-    // goal / a dwell.
-    const bool firstOfRun = i == 0 || band.isDwell(i - 1);
-    const bool lastOfRun = i + 1 == segments || band.isDwell(i + 1);
-    if (firstOfRun)
-      problem.AddResidualBlock(new AutoDiffCostFunction<AccelerationStartResidual, 3, 3, 3, 1>(
-                                   new AccelerationStartResidual(ab, i == 0 ? start : rest)),
-                               nullptr, a, b, dt);
-    if (lastOfRun) {
-      if (i + 1 < segments || !goalVelocityFree_)  // a horizon's end moves on freely
-        problem.AddResidualBlock(new AutoDiffCostFunction<AccelerationGoalResidual, 3, 3, 3, 1>(
-                                     new AccelerationGoalResidual(ab, i + 1 == segments ? goal : rest)),
-                                 nullptr, a, b, dt);
-    } else
+SegmentTerms segmentTerms(const RobotModel& robot, const TebConfig& c, bool diff) {
+  return {TimeResidual(c.weight_optimaltime), VelocityResidual(velocityBounds(robot, c, diff)),
+          MotionPreferenceResidual(c.weight_forward_motion, diff ? 0.0 : c.weight_lateral_motion),
+          YawChangeResidual(c.weight_yaw_change)};
+}
+
+// The acceleration terms' bounds and the velocities at the band's ends and at dwells.
+struct AccelerationTerms {
+  AccelerationBounds bounds;
+  BoundaryVelocity start, goal, rest;
+  bool goalFree = false;  // a horizon's end moves on freely
+};
+
+// A dwell (both poses held): only its time counts (a constant).
+void addDwellTime(ceres::Problem& problem, TimedElasticBand& band, std::size_t i, const TebConfig& c) {
+  problem.AddResidualBlock(TimeResidual::Create(c.weight_optimaltime), nullptr, &band.dt(i));
+}
+
+// Minimum time (gamma_t dT), velocity limits (eq. 21-23), forward/lateral weighting
+// (gamma_x vx^2 dT + gamma_y vy^2 dT, sec. V.C.2) and the yaw-change energy (omega^2 dT, sec. IV).
+void addSegmentTerms(ceres::Problem& problem, TimedElasticBand& band, std::size_t i, const SegmentTerms& terms) {
+  problem.AddResidualBlock(SegmentTermsResidual::Create(terms.time, terms.velocity, terms.motion, terms.yaw), nullptr,
+                           band.pose(i).data(), band.pose(i + 1).data(), &band.dt(i));
+}
+
+// Acceleration (eq. 23): between consecutive segments; from the start / a dwell's stop; into the
+// goal / a dwell.
+void addAccelerationTerms(ceres::Problem& problem, TimedElasticBand& band, std::size_t i, const AccelerationTerms& terms) {
+  const std::size_t segments = band.segmentCount();
+  double* a = band.pose(i).data();
+  double* b = band.pose(i + 1).data();
+  double* dt = &band.dt(i);
+  const bool firstOfRun = i == 0 || band.isDwell(i - 1);
+  const bool lastOfRun = i + 1 == segments || band.isDwell(i + 1);
+  if (firstOfRun)
+    problem.AddResidualBlock(AccelerationStartResidual::Create(terms.bounds, i == 0 ? terms.start : terms.rest), nullptr,
+                             a, b, dt);
+  if (lastOfRun) {
+    if (i + 1 < segments || !terms.goalFree)
       problem.AddResidualBlock(
-          new AutoDiffCostFunction<AccelerationResidual, 3, 3, 3, 3, 1, 1>(new AccelerationResidual(ab)), nullptr, a, b,
-          band.pose(i + 2).data(), dt, &band.dt(i + 1));
-    // Diff-drive comparison model only: the original TEB non-holonomic constraint and forward drive.
-    if (diff)
-      problem.AddResidualBlock(new AutoDiffCostFunction<DiffDriveKinematicsResidual, 2, 3, 3>(new DiffDriveKinematicsResidual(
-                                   std::sqrt(c.weight_kinematics_nh), std::sqrt(c.weight_kinematics_forward_drive))),
-                               nullptr, a, b);
-  }
+          AccelerationGoalResidual::Create(terms.bounds, i + 1 == segments ? terms.goal : terms.rest), nullptr, a, b, dt);
+  } else
+    problem.AddResidualBlock(AccelerationResidual::Create(terms.bounds), nullptr, a, b, band.pose(i + 2).data(), dt,
+                             &band.dt(i + 1));
+}
 
-  // Per pose: attraction to the initial path, and obstacle clearance of each footprint circle near
-  // an obstacle (poses far from everything get no obstacle residual).
+// Diff-drive comparison model only: the original TEB non-holonomic constraint and forward drive.
+void addDiffDriveTerms(ceres::Problem& problem, TimedElasticBand& band, std::size_t i, const TebConfig& c) {
+  problem.AddResidualBlock(DiffDriveKinematicsResidual::Create(std::sqrt(c.weight_kinematics_nh),
+                                                               std::sqrt(c.weight_kinematics_forward_drive)),
+                           nullptr, band.pose(i).data(), band.pose(i + 1).data());
+}
+
+// Per pose: attraction to the initial path, and obstacle clearance of each footprint circle near
+// an obstacle (poses far from everything get no obstacle residual).
+void addPoseTerms(ceres::Problem& problem, TimedElasticBand& band, const TebConfig& c, double obstacleWeight,
+                  const std::vector<Eigen::Vector2d>& reference, const ObstacleGrid* grid,
+                  const std::vector<FootprintCircle>& circles) {
   ObstacleTerm ot;
   ot.min_obstacle_dist = c.min_obstacle_dist;
   ot.inflation_dist = c.inflation_dist;
-  ot.epsilon = eps;
-  ot.sqrt_weight_obstacle = std::sqrt(weights.obstacle);
+  ot.epsilon = c.penalty_epsilon;
+  ot.sqrt_weight_obstacle = std::sqrt(obstacleWeight);
   ot.sqrt_weight_inflation = std::sqrt(c.weight_inflation);
   const double attention = c.inflation_dist + c.obstacle_search_dist;
   std::size_t pathFrom = 0;
-  for (std::size_t i = 0; i < poses; ++i) {
+  for (std::size_t i = 0; i < band.poseCount(); ++i) {
     double* p = band.pose(i).data();
     if (band.fix(i) == PoseFix::Pose) continue;
     std::optional<PathAttractionResidual> attraction;
-    if (band.fix(i) == PoseFix::Free && c.weight_global_path > 0.0 && !reference_.empty()) {
-      const Eigen::Vector2d q = nearestOnPath(reference_, Eigen::Vector2d(p[0], p[1]), pathFrom);
+    if (band.fix(i) == PoseFix::Free && c.weight_global_path > 0.0 && !reference.empty()) {
+      const Eigen::Vector2d q = nearestOnPath(reference, Eigen::Vector2d(p[0], p[1]), pathFrom);
       attraction.emplace(q.x(), q.y(), std::sqrt(c.weight_global_path));
     }
     std::vector<ObstacleResidual> near;
-    if (grid_) {
+    if (grid) {
       const PlaneRotation frame(p[2]);
-      for (const FootprintCircle& circle : circles_) {
+      for (const FootprintCircle& circle : circles) {
         const Eigen::Vector2d centre = frame.placeAt(p[0], p[1], circle.centre.x(), circle.centre.y());
-        if (grid_->clearance(centre.x(), centre.y(), nullptr) - circle.radius <= attention)
-          near.emplace_back(grid_.get(), circle.centre.x(), circle.centre.y(), circle.radius, ot);
+        if (grid->clearance(centre.x(), centre.y(), nullptr) - circle.radius <= attention)
+          near.emplace_back(grid, circle.centre.x(), circle.centre.y(), circle.radius, ot);
       }
     }
-    auto* terms = new PoseTermsResidual(std::move(attraction), std::move(near));
-    const int count = terms->residualCount();
-    if (count == 0) {
-      delete terms;
+    if (ceres::CostFunction* terms = PoseTermsResidual::Create(std::move(attraction), std::move(near)))
+      problem.AddResidualBlock(terms, nullptr, p);
+  }
+}
+
+}  // namespace
+
+void TebOptimizer::buildProblem(ceres::Problem& problem, TimedElasticBand& band, const Weights& weights) const {
+  const bool diff = model_ == TebModel::Diff;
+  addParameterBlocks(problem, band, config_.dt_min);
+  const SegmentTerms segment = segmentTerms(robot_, config_, diff);
+  const BodyVelocity goalBody = goalVelocityOf(band);
+  AccelerationTerms acceleration;
+  acceleration.bounds = accelerationBounds(robot_, config_, diff);
+  acceleration.start = {startVelocity_.vx, startVelocity_.vy, startVelocity_.wz};
+  acceleration.goal = {goalBody.vx, goalBody.vy, goalBody.wz};
+  acceleration.goalFree = goalVelocityFree_;
+  for (std::size_t i = 0; i < band.segmentCount(); ++i) {
+    if (band.isDwell(i)) {
+      addDwellTime(problem, band, i, config_);
       continue;
     }
-    problem.AddResidualBlock(new AutoDiffCostFunction<PoseTermsResidual, ceres::DYNAMIC, 3>(terms, count), nullptr, p);
+    addSegmentTerms(problem, band, i, segment);
+    addAccelerationTerms(problem, band, i, acceleration);
+    if (diff) addDiffDriveTerms(problem, band, i, config_);
   }
+  addPoseTerms(problem, band, config_, weights.obstacle, reference_, grid_.get(), circles_);
 }
 
 double TebOptimizer::objective(const TimedElasticBand& band, int round) const {

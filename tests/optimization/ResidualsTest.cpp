@@ -9,6 +9,8 @@
 #include "kinonav/optimization/residuals/MotionPreferenceResidual.h"
 #include "kinonav/optimization/residuals/ObstacleResidual.h"
 #include "kinonav/optimization/residuals/PathAttractionResidual.h"
+#include "kinonav/optimization/residuals/PoseTermsResidual.h"
+#include "kinonav/optimization/residuals/SegmentTermsResidual.h"
 #include "kinonav/optimization/residuals/Penalties.h"
 #include "kinonav/optimization/residuals/SegmentVelocity.h"
 #include "kinonav/optimization/residuals/TimeResidual.h"
@@ -203,6 +205,52 @@ TEST(Residuals, ObstacleClearanceOfAFootprintCircle) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> x(0.6, 1.6), y(0.8, 3.2), th(-3, 3);
   for (int k = 0; k < 50; ++k) EXPECT_LT((jacobianError<2, 3>(f, {{x(rng), y(rng), th(rng)}})), 1e-4);
+}
+
+// Each Create() gives Ceres the functor's residual count and parameter block sizes (the sizes the
+// problem's AddResidualBlock calls pass blocks of), and evaluates to the functor's own residuals.
+TEST(Residuals, CreateOwnsTheCostFunctionSizes) {
+  auto sizes = [](const std::unique_ptr<ceres::CostFunction>& f) { return f->parameter_block_sizes(); };
+  const std::vector<int32_t> segment{3, 3, 1}, pose{3};
+  VelocityBounds vb;
+  AccelerationBounds ab;
+  const TimeResidual time(2.0);
+  const VelocityResidual velocity(vb);
+  const MotionPreferenceResidual motion(1.0, 2.0);
+  const YawChangeResidual yaw(0.5);
+  const std::unique_ptr<ceres::CostFunction> t(TimeResidual::Create(2.0));
+  EXPECT_EQ(t->num_residuals(), TimeResidual::kResiduals);
+  EXPECT_EQ(sizes(t), std::vector<int32_t>{1});
+  for (ceres::CostFunction* raw : {YawChangeResidual::Create(0.5), MotionPreferenceResidual::Create(1.0, 2.0),
+                                   VelocityResidual::Create(vb), SegmentTermsResidual::Create(time, velocity, motion, yaw),
+                                   AccelerationStartResidual::Create(ab, {}), AccelerationGoalResidual::Create(ab, {})}) {
+    const std::unique_ptr<ceres::CostFunction> f(raw);
+    EXPECT_EQ(sizes(f), segment);
+  }
+  const std::unique_ptr<ceres::CostFunction> segmentTerms(SegmentTermsResidual::Create(time, velocity, motion, yaw));
+  EXPECT_EQ(segmentTerms->num_residuals(), SegmentTermsResidual::kResiduals);
+  const std::unique_ptr<ceres::CostFunction> acceleration(AccelerationResidual::Create(ab));
+  EXPECT_EQ(acceleration->num_residuals(), AccelerationResidual::kResiduals);
+  EXPECT_EQ(sizes(acceleration), (std::vector<int32_t>{3, 3, 3, 1, 1}));
+  const std::unique_ptr<ceres::CostFunction> diff(DiffDriveKinematicsResidual::Create(1.0, 1.0));
+  EXPECT_EQ(diff->num_residuals(), DiffDriveKinematicsResidual::kResiduals);
+  EXPECT_EQ(sizes(diff), (std::vector<int32_t>{3, 3}));
+  const std::unique_ptr<ceres::CostFunction> attraction(PathAttractionResidual::Create(1.0, 2.0, 3.0));
+  EXPECT_EQ(sizes(attraction), pose);
+
+  // The per-pose block: its residual count follows its terms, none at all gives no cost function.
+  EXPECT_EQ(PoseTermsResidual::Create(std::nullopt, {}), nullptr);
+  const std::unique_ptr<ceres::CostFunction> poseTerms(PoseTermsResidual::Create(PathAttractionResidual(1.0, 2.0, 3.0), {}));
+  ASSERT_NE(poseTerms, nullptr);
+  EXPECT_EQ(poseTerms->num_residuals(), 2);
+  EXPECT_EQ(sizes(poseTerms), pose);
+  const std::vector<double> p{0.5, -1.0, 0.2};
+  const double* blocks[] = {p.data()};
+  double viaCreate[2], direct[2];
+  ASSERT_TRUE(poseTerms->Evaluate(blocks, viaCreate, nullptr));
+  PathAttractionResidual(1.0, 2.0, 3.0)(p.data(), direct);
+  EXPECT_EQ(viaCreate[0], direct[0]);
+  EXPECT_EQ(viaCreate[1], direct[1]);
 }
 
 }  // namespace

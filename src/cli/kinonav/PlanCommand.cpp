@@ -63,8 +63,30 @@ void drawPlan(const std::string& base, const Costmap& costmap, const RobotModel&
   canvas.save(base + ".svg");
 }
 
-int run(const std::vector<std::string>& args) {
-  CommandLine cl(
+/// What the command line asks for, checked (the planner's kind and model aside: PlannerChoice).
+struct PlanOptions {
+  std::string mapPath, robotPath;
+  std::vector<double> start, goal;
+  std::string plannerName;
+  std::map<std::string, std::string> plannerParams;
+  double timeLimit = 0.0, goalTolerance = 0.0;
+  ControlSetupParams setupParams;
+  bool teb = false;  ///< --optimize teb
+  std::vector<ViaPoint> via;
+  TebConfig tebConfig;
+  std::string outDir;
+};
+
+/// The planner's kind, space and planning model, from the options and the registry.
+struct PlannerChoice {
+  bool geometric = false;
+  std::string spaceName;
+  PlanningModel model = PlanningModel::Isotropic;
+};
+
+/// The command's usage, description and options.
+CommandLine planCommandLine() {
+  return CommandLine(
       "plan",
       "kinonav plan [--map YAML] [--robot YAML] --start X,Y[,YAW[,VX,VY]] --goal X,Y[,YAW] [--planner NAME]\n"
       "             [--model omni|isotropic] [--space plane|se2] [--time-limit S] [--anytime]\n"
@@ -115,47 +137,52 @@ int run(const std::vector<std::string>& args) {
        {"json", "", "print the plan summary as JSON"},
        {"no-html", "", "with --out: do not write DIR/view.html (the viewer page)"},
        {"verbose", "", "show OMPL's log"}});
-  if (!cl.parse(args)) return kExitOk;
+}
 
-  const std::string mapPath = cl.has("map") ? cl.value("map") : dataPath(kDefaultMap);
-  const std::string robotPath = cl.has("robot") ? cl.value("robot") : dataPath(kDefaultRobot);
+/// The options, checked, with their defaults.
+PlanOptions readOptions(const CommandLine& cl) {
+  PlanOptions o;
+  o.mapPath = cl.has("map") ? cl.value("map") : dataPath(kDefaultMap);
+  o.robotPath = cl.has("robot") ? cl.value("robot") : dataPath(kDefaultRobot);
   const bool bare = !cl.has("start") && !cl.has("goal");
   if (!bare && (!cl.has("start") || !cl.has("goal"))) cl.fail("give both --start and --goal (or neither for the demo)");
-  const std::vector<double> start = cl.has("start") ? cl.numberList("start", cl.value("start"), 2, 5, "X,Y[,YAW[,VX,VY]]")
-                                                    : std::vector<double>{kDefaultStart[0], kDefaultStart[1]};
-  if (start.size() == 4) cl.fail("option '--start': give X,Y, X,Y,YAW or X,Y,YAW,VX,VY, got '" + cl.value("start") + "'");
-  const std::vector<double> goal = cl.has("goal") ? cl.numberList("goal", cl.value("goal"), 2, 3, "X,Y[,YAW]")
-                                                  : std::vector<double>{kDefaultGoal[0], kDefaultGoal[1]};
-  const std::string plannerName = cl.valueOr("planner", kDefaultPlanner);
-  std::map<std::string, std::string> plannerParams;
+  o.start = cl.has("start") ? cl.numberList("start", cl.value("start"), 2, 5, "X,Y[,YAW[,VX,VY]]")
+                            : std::vector<double>{kDefaultStart[0], kDefaultStart[1]};
+  if (o.start.size() == 4) cl.fail("option '--start': give X,Y, X,Y,YAW or X,Y,YAW,VX,VY, got '" + cl.value("start") + "'");
+  o.goal = cl.has("goal") ? cl.numberList("goal", cl.value("goal"), 2, 3, "X,Y[,YAW]")
+                          : std::vector<double>{kDefaultGoal[0], kDefaultGoal[1]};
+  o.plannerName = cl.valueOr("planner", kDefaultPlanner);
   for (const std::string& kv : cl.values("param")) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0) cl.fail("option '--param': expected KEY=VALUE, got '" + kv + "'");
-    plannerParams[kv.substr(0, eq)] = kv.substr(eq + 1);
+    o.plannerParams[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
   if (cl.has("anytime")) {
-    if (plannerName != kDefaultPlanner)
-      cl.fail("option '--anytime' is for kinodynamic_astar; '" + plannerName + "' does not have it");
-    plannerParams["anytime"] = "1";
+    if (o.plannerName != kDefaultPlanner)
+      cl.fail("option '--anytime' is for kinodynamic_astar; '" + o.plannerName + "' does not have it");
+    o.plannerParams["anytime"] = "1";
   }
-  const double timeLimit = cl.positiveNumber("time-limit", 5.0);
-  const double goalTolerance = cl.positiveNumber("goal-tolerance", 0.1);
-  ControlSetupParams setupParams;
-  setupParams.rho = cl.positiveNumber("rho", setupParams.rho);
-  setupParams.rho_c = cl.number("rho-c", setupParams.rho_c);
-  if (setupParams.rho_c < 0.0) cl.fail("option '--rho-c': must be >= 0, got '" + cl.value("rho-c") + "'");
+  o.timeLimit = cl.positiveNumber("time-limit", 5.0);
+  o.goalTolerance = cl.positiveNumber("goal-tolerance", 0.1);
+  o.setupParams.rho = cl.positiveNumber("rho", o.setupParams.rho);
+  o.setupParams.rho_c = cl.number("rho-c", o.setupParams.rho_c);
+  if (o.setupParams.rho_c < 0.0) cl.fail("option '--rho-c': must be >= 0, got '" + cl.value("rho-c") + "'");
   const std::string optimizer = cl.valueOr("optimize", "none");
   if (optimizer != "none" && optimizer != "teb")
     cl.fail("option '--optimize': unknown back end '" + optimizer + "' (available: none, teb)");
-  const bool teb = optimizer == "teb";
-  if (!teb && (cl.has("teb-model") || cl.has("via") || cl.has("teb-param")))
+  o.teb = optimizer == "teb";
+  if (!o.teb && (cl.has("teb-model") || cl.has("via") || cl.has("teb-param")))
     cl.fail("options '--teb-model', '--via' and '--teb-param' need --optimize teb");
-  std::vector<ViaPoint> via;
-  for (const std::string& text : cl.values("via")) via.push_back(TebTask::parseViaPoint(text, "option '--via'"));
-  const TebConfig tebConfig = teb ? tebConfigFromOptions(cl.valueOr("teb-model", "auto"), cl.values("teb-param")) : TebConfig{};
-  const std::string outDir = cl.valueOr("out", "");
-  if (!cl.has("verbose")) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  for (const std::string& text : cl.values("via")) o.via.push_back(TebTask::parseViaPoint(text, "option '--via'"));
+  o.tebConfig = o.teb ? tebConfigFromOptions(cl.valueOr("teb-model", "auto"), cl.values("teb-param")) : TebConfig{};
+  o.outDir = cl.valueOr("out", "");
+  return o;
+}
 
+/// The planner's configuration: its kind from the registry, the space and the planning model
+/// (which takes the planner parameter "model" out of \p plannerParams).
+PlannerChoice choosePlanner(const CommandLine& cl, const std::string& plannerName, const std::vector<double>& start,
+                            const std::vector<ViaPoint>& via, std::map<std::string, std::string>& plannerParams) {
   const PlannerKind kind = PlannerRegistry::instance().entry(plannerName).kind;
   const bool geometric = kind == PlannerKind::Geometric;
   const std::string spaceName = cl.valueOr("space", "plane");
@@ -174,64 +201,90 @@ int run(const std::vector<std::string>& args) {
   if (geometric && !via.empty())
     cl.fail("option '--via' needs a control planner (the front end plans through the via points); '" + plannerName +
             "' is geometric");
+  return {geometric, spaceName, model};
+}
 
-  const OccupancyGrid grid = loadMap(mapPath);
-  const RobotModel robot = RobotModel::fromYaml(robotPath);
-  const auto costmap = std::make_shared<Costmap>(grid, robot, CostmapParams{});
+/// The planning query the options describe.
+PlanQuery makeQuery(const PlanOptions& o, const PlannerChoice& choice) {
   PlanQuery query;
-  query.start = start;
-  query.goal = goal;
-  query.planner = plannerName;
-  query.params = plannerParams;
-  query.time_limit = timeLimit;
-  query.goal_tolerance = goalTolerance;
-  query.rho = setupParams.rho;
-  query.rho_c = setupParams.rho_c;
-  if (!geometric) query.model = model;
-  query.space = spaceName == "se2" ? GeometricSpace::SE2 : GeometricSpace::Plane;
-  query.via = via;
-  if (teb) query.teb = tebConfig;
+  query.start = o.start;
+  query.goal = o.goal;
+  query.planner = o.plannerName;
+  query.params = o.plannerParams;
+  query.time_limit = o.timeLimit;
+  query.goal_tolerance = o.goalTolerance;
+  query.rho = o.setupParams.rho;
+  query.rho_c = o.setupParams.rho_c;
+  if (!choice.geometric) query.model = choice.model;
+  query.space = choice.spaceName == "se2" ? GeometricSpace::SE2 : GeometricSpace::Plane;
+  query.via = o.via;
+  if (o.teb) query.teb = o.tebConfig;
   query.source = "command line";
-  const PlanOutcome outcome = planQuery(costmap, robot, query);
+  return query;
+}
+
+/// DIR/trajectory.csv, plan.json, plan.png and .svg, and (unless --no-html) view.html.
+void writeOutputs(const PlanOptions& o, const PlanOutcome& outcome, const Costmap& costmap, const RobotModel& robot,
+                  bool writeHtml) {
   const PlanReport& report = outcome.report;
   const TebReport& tebReport = outcome.teb_report;
   const Trajectory& frontEnd = outcome.front_end;
   const double maxSpeed = robot.max_vel_x;
-
-  if (!outDir.empty()) {
-    ensureDirectory(outDir);
-    report.trajectory.writeCsv(outDir + "/trajectory.csv");
-    writeFileAtomically(outDir + "/plan.json", planJson(outcome) + "\n");
-    const std::string title =
-        plannerName + (teb ? " + TEB (" + std::string(toString(tebReport.model)) + ")" : std::string()) + " on " +
-        std::filesystem::path(mapPath).filename().string() + " (" + toString(report.status) + ")";
-    if (teb) drawTebPlan(outDir + "/plan", *costmap, robot, frontEnd, report.trajectory, start, goal, via, title, maxSpeed);
-    else drawPlan(outDir + "/plan", *costmap, robot, report, start, goal, title, maxSpeed);
-    // The viewer page (an approximate solution is marked as such).
-    if (!cl.has("no-html")) {
-      PlanViewInput view{costmap.get(), &robot, report.trajectory, frontEnd, start, goal, {}, title, toString(report.status), report.reason, planJson(outcome)};
-      for (const ViaPoint& v : via) view.via.push_back({v.x, v.y, v.yaw ? *v.yaw : std::nan(""), v.dwell});
-      writeViewerPage(outDir + "/view.html", planViewJson(view), title);
-    }
+  ensureDirectory(o.outDir);
+  report.trajectory.writeCsv(o.outDir + "/trajectory.csv");
+  writeFileAtomically(o.outDir + "/plan.json", planJson(outcome) + "\n");
+  const std::string title =
+      o.plannerName + (o.teb ? " + TEB (" + std::string(toString(tebReport.model)) + ")" : std::string()) + " on " +
+      std::filesystem::path(o.mapPath).filename().string() + " (" + toString(report.status) + ")";
+  if (o.teb) drawTebPlan(o.outDir + "/plan", costmap, robot, frontEnd, report.trajectory, o.start, o.goal, o.via, title, maxSpeed);
+  else drawPlan(o.outDir + "/plan", costmap, robot, report, o.start, o.goal, title, maxSpeed);
+  // The viewer page (an approximate solution is marked as such).
+  if (writeHtml) {
+    PlanViewInput view{&costmap, &robot, report.trajectory, frontEnd, o.start, o.goal, {}, title,
+                       toString(report.status), report.reason, planJson(outcome)};
+    for (const ViaPoint& v : o.via) view.via.push_back({v.x, v.y, v.yaw ? *v.yaw : std::nan(""), v.dwell});
+    writeViewerPage(o.outDir + "/view.html", planViewJson(view), title);
   }
+}
+
+/// The summary on stdout: plan.json's text with --json, else a few lines.
+void printSummary(const CommandLine& cl, const PlanOptions& o, const PlanOutcome& outcome, const RobotModel& robot) {
+  const PlanReport& report = outcome.report;
+  const TebReport& tebReport = outcome.teb_report;
   if (cl.has("json")) {
     std::cout << planJson(outcome) << "\n";
   } else {
-    std::cout << "plan     " << plannerName << " on " << mapPath << " for " << robot.name << ": " << toString(report.status)
+    std::cout << "plan     " << o.plannerName << " on " << o.mapPath << " for " << robot.name << ": " << toString(report.status)
               << (report.reason.empty() ? "" : " (" + report.reason + ")") << " in "
               << fixed(report.planning_time_s * 1e3, 1) << " ms, " << report.expansions << " expansions, "
               << report.samples << " states\n"
               << "path     " << fixed(report.duration_s, 2) << " s, " << fixed(report.length_m, 2) << " m, effort "
               << fixed(report.effort, 3) << ", cost " << fixed(report.cost, 3) << ", min clearance "
               << fixed(report.min_clearance_m, 3) << " m\n";
-    if (teb) std::cout << "teb      " << tebReport.summary();
-    if (!outDir.empty())
-      std::cout << "wrote    " << outDir << "/trajectory.csv, plan.json, plan.png, plan.svg"
+    if (o.teb) std::cout << "teb      " << tebReport.summary();
+    if (!o.outDir.empty())
+      std::cout << "wrote    " << o.outDir << "/trajectory.csv, plan.json, plan.png, plan.svg"
                 << (cl.has("no-html") ? "" : ", view.html") << "\n";
   }
+}
+
+int run(const std::vector<std::string>& args) {
+  CommandLine cl = planCommandLine();
+  if (!cl.parse(args)) return kExitOk;
+  PlanOptions o = readOptions(cl);
+  if (!cl.has("verbose")) ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const PlannerChoice choice = choosePlanner(cl, o.plannerName, o.start, o.via, o.plannerParams);
+
+  const OccupancyGrid grid = loadMap(o.mapPath);
+  const RobotModel robot = RobotModel::fromYaml(o.robotPath);
+  const auto costmap = std::make_shared<Costmap>(grid, robot, CostmapParams{});
+  const PlanOutcome outcome = planQuery(costmap, robot, makeQuery(o, choice));
+  const PlanReport& report = outcome.report;
+  if (!o.outDir.empty()) writeOutputs(o, outcome, *costmap, robot, !cl.has("no-html"));
+  printSummary(cl, o, outcome, robot);
   if (report.status != PlanStatus::Exact)
     throw NoSolutionError(report.reason + "; approximate path ends " + fixed(report.goal_distance, 2) +
-                          " from the goal" + (outDir.empty() ? "" : " (outputs written)"));
+                          " from the goal" + (o.outDir.empty() ? "" : " (outputs written)"));
   return kExitOk;
 }
 

@@ -13,6 +13,8 @@
 #include "kinonav/optimization/residuals/Penalties.h"
 #include "kinonav/optimization/residuals/SegmentVelocity.h"
 
+#include <ceres/autodiff_cost_function.h>
+
 namespace kinonav::residuals {
 
 struct AccelerationBounds {
@@ -42,6 +44,10 @@ void accelerationHinges(const AccelerationBounds& b, const T& ax, const T& ay, c
 struct AccelerationResidual {
   static constexpr int kResiduals = 3;
   explicit AccelerationResidual(const AccelerationBounds& bounds) : b_(bounds) {}
+  /// The cost function of this residual; Ceres owns what it returns.
+  static ceres::CostFunction* Create(const AccelerationBounds& bounds) {
+    return new ceres::AutoDiffCostFunction<AccelerationResidual, kResiduals, 3, 3, 3, 1, 1>(new AccelerationResidual(bounds));
+  }
 
   template <typename T>
   bool operator()(const T* p0, const T* p1, const T* p2, const T* dt0, const T* dt1, T* residual) const {
@@ -63,6 +69,11 @@ struct AccelerationStartResidual {
   static constexpr int kResiduals = 3;
   AccelerationStartResidual(const AccelerationBounds& bounds, const BoundaryVelocity& start)
       : b_(bounds), start_(start) {}
+  /// The cost function of this residual; Ceres owns what it returns.
+  static ceres::CostFunction* Create(const AccelerationBounds& bounds, const BoundaryVelocity& start) {
+    return new ceres::AutoDiffCostFunction<AccelerationStartResidual, kResiduals, 3, 3, 1>(
+        new AccelerationStartResidual(bounds, start));
+  }
 
   template <typename T>
   bool operator()(const T* p0, const T* p1, const T* dt, T* residual) const {
@@ -83,6 +94,11 @@ private:
 struct AccelerationGoalResidual {
   static constexpr int kResiduals = 3;
   AccelerationGoalResidual(const AccelerationBounds& bounds, const BoundaryVelocity& goal) : b_(bounds), goal_(goal) {}
+  /// The cost function of this residual; Ceres owns what it returns.
+  static ceres::CostFunction* Create(const AccelerationBounds& bounds, const BoundaryVelocity& goal) {
+    return new ceres::AutoDiffCostFunction<AccelerationGoalResidual, kResiduals, 3, 3, 1>(
+        new AccelerationGoalResidual(bounds, goal));
+  }
 
   template <typename T>
   bool operator()(const T* p0, const T* p1, const T* dt, T* residual) const {

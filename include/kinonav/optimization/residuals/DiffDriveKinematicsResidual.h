@@ -7,6 +7,8 @@
 
 #include "kinonav/optimization/residuals/Penalties.h"
 
+#include <ceres/autodiff_cost_function.h>
+
 #include <cmath>
 
 namespace kinonav::residuals {
@@ -16,6 +18,10 @@ struct DiffDriveKinematicsResidual {
   static constexpr int kResiduals = 2;
   DiffDriveKinematicsResidual(double sqrtWeightNonHolonomic, double sqrtWeightForwardDrive)
       : sqrtWeightNh_(sqrtWeightNonHolonomic), sqrtWeightForward_(sqrtWeightForwardDrive) {}
+  /// The cost function of this residual; Ceres owns what it returns.
+  static ceres::CostFunction* Create(double sqrtWeightNonHolonomic, double sqrtWeightForwardDrive) {
+    return new ceres::AutoDiffCostFunction<DiffDriveKinematicsResidual, kResiduals, 3, 3>(new DiffDriveKinematicsResidual(sqrtWeightNonHolonomic, sqrtWeightForwardDrive));
+  }
 
   template <typename T>
   bool operator()(const T* a, const T* b, T* residual) const {

@@ -8,6 +8,8 @@
 
 #include "kinonav/optimization/residuals/SegmentVelocity.h"
 
+#include <ceres/autodiff_cost_function.h>
+
 #include <cmath>
 
 namespace kinonav::residuals {
@@ -17,6 +19,10 @@ struct MotionPreferenceResidual {
   static constexpr int kResiduals = 2;
   MotionPreferenceResidual(double weightForward, double weightLateral)
       : weightForward_(weightForward), weightLateral_(weightLateral) {}
+  /// The cost function of this residual; Ceres owns what it returns.
+  static ceres::CostFunction* Create(double weightForward, double weightLateral) {
+    return new ceres::AutoDiffCostFunction<MotionPreferenceResidual, kResiduals, 3, 3, 1>(new MotionPreferenceResidual(weightForward, weightLateral));
+  }
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* residual) const {

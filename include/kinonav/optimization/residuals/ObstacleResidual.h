@@ -6,6 +6,8 @@
 #include "kinonav/optimization/ObstacleGrid.h"
 #include "kinonav/optimization/residuals/Penalties.h"
 
+#include <ceres/autodiff_cost_function.h>
+
 #include <cmath>
 
 namespace kinonav::residuals {
@@ -24,6 +26,10 @@ struct ObstacleResidual {
   static constexpr int kResiduals = 2;
   ObstacleResidual(const ObstacleGrid* grid, double cx, double cy, double radius, const ObstacleTerm& term)
       : grid_(grid), cx_(cx), cy_(cy), radius_(radius), term_(term) {}
+  /// The cost function of this residual; Ceres owns what it returns.
+  static ceres::CostFunction* Create(const ObstacleGrid* grid, double cx, double cy, double radius, const ObstacleTerm& term) {
+    return new ceres::AutoDiffCostFunction<ObstacleResidual, kResiduals, 3>(new ObstacleResidual(grid, cx, cy, radius, term));
+  }
 
   template <typename T>
   bool operator()(const T* pose, T* residual) const {

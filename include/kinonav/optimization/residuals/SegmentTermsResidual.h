@@ -12,6 +12,8 @@
 #include "kinonav/optimization/residuals/VelocityResidual.h"
 #include "kinonav/optimization/residuals/YawChangeResidual.h"
 
+#include <ceres/autodiff_cost_function.h>
+
 namespace kinonav::residuals {
 
 /// Residuals: [time (1), velocity (4), forward/lateral (2), yaw change (1)].
@@ -21,6 +23,11 @@ struct SegmentTermsResidual {
   SegmentTermsResidual(const TimeResidual& time, const VelocityResidual& velocity, const MotionPreferenceResidual& motion,
                        const YawChangeResidual& yaw)
       : time_(time), velocity_(velocity), motion_(motion), yaw_(yaw) {}
+  /// The cost function of this residual; Ceres owns what it returns.
+  static ceres::CostFunction* Create(const TimeResidual& time, const VelocityResidual& velocity,
+                                      const MotionPreferenceResidual& motion, const YawChangeResidual& yaw) {
+    return new ceres::AutoDiffCostFunction<SegmentTermsResidual, kResiduals, 3, 3, 1>(new SegmentTermsResidual(time, velocity, motion, yaw));
+  }
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* residual) const {

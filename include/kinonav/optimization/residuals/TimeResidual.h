@@ -4,6 +4,8 @@
 /// duration (the reference squares dT itself, which also prefers equal intervals; the linear form
 /// makes the objective bound the duration: gamma_t * T <= R(B)).
 
+#include <ceres/autodiff_cost_function.h>
+
 #include <cmath>
 
 namespace kinonav::residuals {
@@ -12,6 +14,10 @@ namespace kinonav::residuals {
 struct TimeResidual {
   static constexpr int kResiduals = 1;
   explicit TimeResidual(double weight) : weight_(weight) {}
+  /// The cost function of this residual; Ceres owns what it returns.
+  static ceres::CostFunction* Create(double weight) {
+    return new ceres::AutoDiffCostFunction<TimeResidual, kResiduals, 1>(new TimeResidual(weight));
+  }
 
   template <typename T>
   bool operator()(const T* dt, T* residual) const {

@@ -5,6 +5,8 @@
 #include "kinonav/optimization/residuals/Penalties.h"
 #include "kinonav/optimization/residuals/SegmentVelocity.h"
 
+#include <ceres/autodiff_cost_function.h>
+
 #include <cmath>
 
 namespace kinonav::residuals {
@@ -27,6 +29,10 @@ struct VelocityBounds {
 struct VelocityResidual {
   static constexpr int kResiduals = 4;
   explicit VelocityResidual(const VelocityBounds& bounds) : b_(bounds) {}
+  /// The cost function of this residual; Ceres owns what it returns.
+  static ceres::CostFunction* Create(const VelocityBounds& bounds) {
+    return new ceres::AutoDiffCostFunction<VelocityResidual, kResiduals, 3, 3, 1>(new VelocityResidual(bounds));
+  }
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* residual) const {

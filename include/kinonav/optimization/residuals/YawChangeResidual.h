@@ -4,6 +4,8 @@
 /// dtheta^2 / dT = omega^2 dT, so the term sums to the integral of omega^2 over time: it does not
 /// depend on how finely the band is discretised (sum dtheta_i^2 alone would shrink with every split).
 
+#include <ceres/autodiff_cost_function.h>
+
 #include <cmath>
 
 namespace kinonav::residuals {
@@ -12,6 +14,10 @@ namespace kinonav::residuals {
 struct YawChangeResidual {
   static constexpr int kResiduals = 1;
   explicit YawChangeResidual(double weight) : weight_(weight) {}
+  /// The cost function of this residual; Ceres owns what it returns.
+  static ceres::CostFunction* Create(double weight) {
+    return new ceres::AutoDiffCostFunction<YawChangeResidual, kResiduals, 3, 3, 1>(new YawChangeResidual(weight));
+  }
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* residual) const {
