@@ -6,6 +6,7 @@
 #include "kinonav/common/InputError.h"
 #include "kinonav/map/MapIO.h"
 
+#include "BoxRobot.h"
 #include "CollisionReference.h"
 #include "TestSupport.h"
 
@@ -46,7 +47,7 @@ RobotModel polygonRobot(const std::string& name, std::vector<Eigen::Vector2d> po
 // Every footprint kind the checker handles differently.
 std::vector<RobotModel> robots() {
   std::vector<RobotModel> rs;
-  rs.push_back(polygonRobot("box", {{0.30, 0.20}, {-0.30, 0.20}, {-0.30, -0.20}, {0.30, -0.20}}));
+  rs.push_back(polygonRobot("box", test::boxFootprint()));
   rs.push_back(polygonRobot("offset_box_cw", {{0.40, -0.15}, {-0.20, -0.15}, {-0.20, 0.25}, {0.40, 0.25}}));
   rs.push_back(polygonRobot("hexagon", {{0.35, 0.0}, {0.18, 0.25}, {-0.2, 0.25}, {-0.3, 0.0}, {-0.2, -0.22}, {0.15, -0.25}}));
   rs.push_back(polygonRobot("rotated_square", {{0.25, 0.0}, {0.0, 0.25}, {-0.25, 0.0}, {0.0, -0.25}}));
@@ -213,7 +214,7 @@ TEST(FootprintCheckerTest, KnownGeometry) {
   // One obstacle cell [1.0, 1.1] x [1.0, 1.1] in an empty 4 m x 4 m map at 0.1 m.
   OccupancyGrid g(40, 40, 0.1);
   g.set(10, 10, CellState::Occupied);
-  const RobotModel box = polygonRobot("box", {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}});
+  const RobotModel box = polygonRobot("box", test::boxFootprint());
   const Costmap cm(g, box);
   const FootprintChecker c(cm, box);
   // Facing +x, front edge at x = 0.5 + 0.3: 0.2 m short of the cell.
@@ -281,7 +282,7 @@ TEST(FootprintCheckerTest, MergedBoxesAreFewOnBlockyMaps) {
     for (int cx = 40; cx < 45; ++cx) g.set(cx, cy, CellState::Occupied);  // a wall: one box
   for (int cy = 10; cy < 30; ++cy)
     for (int cx = 60; cx < 80; ++cx) g.set(cx, cy, CellState::Occupied);  // a block: one box
-  const RobotModel box = polygonRobot("box", {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}});
+  const RobotModel box = polygonRobot("box", test::boxFootprint());
   const FootprintChecker c(Costmap(g, box), box);
   EXPECT_EQ(c.obstacleBoxCount(), 2u);
 }

@@ -15,6 +15,7 @@
 #include "kinonav/navigation/Simulation.h"
 #include "kinonav/navigation/TebLocalPlanner.h"
 
+#include "NavigationLoop.h"
 #include "StandInPlanners.h"
 
 #include <gtest/gtest.h>
@@ -150,20 +151,14 @@ FaultRun runThroughFaults(const FaultCase& fc) {
   // A wall beside the route, 2 m to go.
   OccupancyGrid known(100, 80, 0.05);
   for (int cx = 20; cx < 80; ++cx) known.set(cx, 55, CellState::Occupied);  // y = 2.75 m
-  SimWorld world(known);
   LidarParams lidarParams;
   lidarParams.beams = 90;
-  LidarSensor lidar(lidarParams);
-  CostmapUpdater updater(known, robot);
   const NavigationGoal goal{3.0, 2.0, 0.0, 0.0};
-  Navigator navigator(robot, NavigatorParams{}, LocalPlannerSettings{}, GlobalPlannerSettings{},
-                      std::make_unique<StraightLinePlanner>(), std::make_unique<TebLocalPlanner>(robot, TebConfig{}),
-                      {goal});
-  SimulationSettings settings;
-  settings.time_limit = 25.0;
-  settings.frame_period = 0.0;
-  Simulation sim(world, robot, lidar, updater, navigator, backend, settings);
-  out.report = sim.run();
+  NavigationLoop loop(robot, known, SimWorld(known), std::make_unique<StraightLinePlanner>(),
+                      std::make_unique<TebLocalPlanner>(robot, TebConfig{}), {goal}, NavigatorParams{}, lidarParams);
+  loop.settings.time_limit = 25.0;
+  loop.settings.frame_period = 0.0;
+  out.report = loop.run(backend);
   stopControl = true;
   control.join();
   // Link first, so that the link's counts and the bridge's are of the same datagrams; then let

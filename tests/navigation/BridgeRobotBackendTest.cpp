@@ -9,6 +9,7 @@
 #include "kinonav/navigation/Simulation.h"
 #include "kinonav/navigation/TebLocalPlanner.h"
 
+#include "NavigationLoop.h"
 #include "StandInPlanners.h"
 
 #include <gtest/gtest.h>
@@ -61,19 +62,14 @@ TEST(BridgeRobotBackend, LoopDrivesSimulatedRobotOverUdp) {
   EXPECT_NEAR(first.yaw, 0.5, 1e-9);
 
   OccupancyGrid known(100, 80, 0.05);
-  SimWorld world(known);
   LidarParams lp;
   lp.beams = 90;
-  LidarSensor lidar(lp);
-  CostmapUpdater updater(known, robot);
   const NavigationGoal goal{1.0 + 1.5 * std::cos(0.5), 1.0 + 1.5 * std::sin(0.5), 0.5, 0.0};
-  Navigator navigator(robot, NavigatorParams{}, LocalPlannerSettings{}, GlobalPlannerSettings{},
-                      std::make_unique<StraightLinePlanner>(), std::make_unique<CopyBand>(), {goal});
-  SimulationSettings settings;
-  settings.time_limit = 15.0;
-  settings.frame_period = 0.0;
-  Simulation sim(world, robot, lidar, updater, navigator, backend, settings);
-  const SimulationReport r = sim.run();
+  NavigationLoop loop(robot, known, SimWorld(known), std::make_unique<StraightLinePlanner>(), std::make_unique<CopyBand>(),
+                      {goal}, NavigatorParams{}, lp);
+  loop.settings.time_limit = 15.0;
+  loop.settings.frame_period = 0.0;
+  const SimulationReport r = loop.run(backend);
   stop = true;
   peerThread.join();
 

@@ -1,5 +1,7 @@
 #include "kinonav/navigation/CostmapUpdater.h"
 
+#include "BoxRobot.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -199,7 +201,7 @@ TEST(CostmapUpdater, FootprintClearingFreesExactlyTheCoveredCellsAndTheStart) {
     const Eigen::Vector2d c(ux(rng), uy(rng));
     const auto fp = Shape::box(c, 0.6, 0.4, ua(rng)).vertices();
     RobotModel robot = smallRobot();
-    robot.footprint = {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}};
+    robot.footprint = test::boxFootprint();
     robot.footprint_radius = 0.0;
     CostmapUpdater updater(known, robot);
     updater.clearFootprint(fp);

@@ -8,6 +8,7 @@
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
 
+#include "NavigationLoop.h"
 #include "StandInPlanners.h"
 
 #include <gtest/gtest.h>
@@ -21,31 +22,20 @@ using namespace kinonav::test;
 
 namespace {
 
-struct Loop {
-  RobotModel robot = testRobot();
-  SimWorld world;
-  LidarSensor lidar;
-  std::unique_ptr<CostmapUpdater> updater;
-  std::unique_ptr<Navigator> navigator;
+// The test robot on the shared loop with the band-copying local planner, simulated from a start pose.
+struct Loop : NavigationLoop {
   std::unique_ptr<SimulatedRobotBackend> backend;
-  SimulationSettings settings;
 
   Loop(OccupancyGrid known, SimWorld truth, std::unique_ptr<GlobalPlanner> global, std::vector<NavigationGoal> goals,
        PlanarPose start, NavigatorParams params = {})
-      : world(std::move(truth)) {
-    updater = std::make_unique<CostmapUpdater>(known, robot);
-    LocalPlannerSettings local;
-    navigator = std::make_unique<Navigator>(robot, params, local, GlobalPlannerSettings{}, std::move(global),
-                                            std::make_unique<CopyBand>(), std::move(goals));
+      : NavigationLoop(testRobot(), known, std::move(truth), std::move(global), std::make_unique<CopyBand>(),
+                       std::move(goals), params) {
     backend = std::make_unique<SimulatedRobotBackend>(robot, SimulatedQuadrupedParams{}, start, BodyVelocity{});
     settings.time_limit = 60.0;
     settings.local_rate = params.local_rate;
     settings.command_rate = params.command_rate;
   }
-  SimulationReport run() {
-    Simulation sim(world, robot, lidar, *updater, *navigator, *backend, settings);
-    return sim.run();
-  }
+  SimulationReport run() { return NavigationLoop::run(*backend); }
 };
 
 }  // namespace

@@ -79,6 +79,7 @@ TEST(SimWorld, MovingObstaclesCollideAtTheirCurrentPosition) {
 #include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/map/MapIO.h"
 
+#include "BoxRobot.h"
 #include "TestSupport.h"
 
 TEST(SimWorld, RefereeAgreesWithTheCollisionLayer) {
@@ -89,7 +90,7 @@ TEST(SimWorld, RefereeAgreesWithTheCollisionLayer) {
   RobotModel robot;
   robot.name = "r";
   robot.max_vel_x = robot.acc_lim_x = robot.max_vel_theta = robot.acc_lim_theta = 1.0;
-  robot.footprint = {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}};
+  robot.footprint = test::boxFootprint();
   const Costmap truthCostmap(world.trueGrid(), robot);
   const FootprintChecker checker(truthCostmap, robot, {std::nullopt, false});
   std::mt19937 rng(4);

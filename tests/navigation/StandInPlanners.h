@@ -7,6 +7,8 @@
 #include "kinonav/navigation/LocalPlanner.h"
 #include "kinonav/robot/RobotModel.h"
 
+#include "BoxRobot.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -25,7 +27,7 @@ inline RobotModel testRobot() {
   r.acc_lim_x = 1.0;
   r.acc_lim_y = 0.17;
   r.acc_lim_theta = 0.52;
-  r.footprint = {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}};
+  r.footprint = boxFootprint();
   return r;
 }
 

@@ -1,5 +1,6 @@
 #include "kinonav/planning/ControlSetup.h"
 
+#include "BoxRobot.h"
 #include "KinodynamicTestSupport.h"
 #include "TestSupport.h"
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
@@ -18,16 +19,7 @@
 namespace kinonav::test {
 namespace {
 
-RobotModel jueying() {
-  RobotModel r;
-  r.name = "test";
-  r.max_vel_x = 0.75;
-  r.max_vel_y = 0.2;
-  r.acc_lim_x = 1.0;
-  r.acc_lim_y = 0.17;
-  r.footprint = {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}};
-  return r;
-}
+RobotModel jueying() { return jueyingBox("test"); }
 
 std::shared_ptr<const Costmap> roomCostmap() {
   OccupancyGrid g(200, 160, 0.05);  // 10 m x 8 m

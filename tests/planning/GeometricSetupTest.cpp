@@ -5,6 +5,8 @@
 #include "kinonav/common/InputError.h"
 #include "kinonav/planning/GridAStar.h"
 
+#include "BoxRobot.h"
+
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
@@ -21,7 +23,7 @@ RobotModel robot() {
   r.name = "rect";
   r.max_vel_x = 0.75;
   r.acc_lim_x = 1.0;
-  r.footprint = {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}};
+  r.footprint = test::boxFootprint();
   return r;
 }
 

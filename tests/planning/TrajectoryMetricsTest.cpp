@@ -7,6 +7,8 @@
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryConversion.h"
 
+#include "BoxRobot.h"
+
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
@@ -23,16 +25,7 @@ namespace og = ompl::geometric;
 namespace kinonav {
 namespace {
 
-RobotModel rectangleRobot() {
-  RobotModel r;
-  r.name = "rect";
-  r.max_vel_x = 0.75;
-  r.max_vel_y = 0.2;
-  r.acc_lim_x = 1.0;
-  r.acc_lim_y = 0.17;
-  r.footprint = {{0.3, 0.2}, {-0.3, 0.2}, {-0.3, -0.2}, {0.3, -0.2}};
-  return r;
-}
+RobotModel rectangleRobot() { return test::jueyingBox("rect"); }
 
 /// 20 m x 10 m, free, with a wall along y in [7, 10) when \p wall.
 Costmap roomCostmap(bool wall) {
