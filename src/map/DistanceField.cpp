@@ -51,38 +51,34 @@ void squaredDistance1D(const double* f, int n, double* d, int* v, double* z) {
 }  // namespace
 
 DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options)
-    : options_(options),
-      width_(grid.width()),
-      height_(grid.height()),
-      resolution_(grid.resolution()),
-      originX_(grid.originX()),
-      originY_(grid.originY()) {
+    : options_(options), geometry_(grid.geometry()) {
   if (!(options_.max_distance > 0.0)) throw std::invalid_argument("DistanceField: max_distance must be > 0");
-  dist_.resize(static_cast<std::size_t>(width_) * height_);
-  const CellBox all{0, 0, width_ - 1, height_ - 1};
+  dist_.resize(static_cast<std::size_t>(geometry_.width) * geometry_.height);
+  const CellBox all{0, 0, geometry_.width - 1, geometry_.height - 1};
   if (!all.empty()) transform(grid, all, all);
 }
 
 int DistanceField::reachCells() const {
-  return static_cast<int>(std::ceil(options_.max_distance / resolution_)) + 1;
+  return static_cast<int>(std::ceil(options_.max_distance / geometry_.resolution)) + 1;
 }
 
 CellBox DistanceField::affectedBy(const CellBox& changed) const {
   if (!std::isfinite(options_.max_distance))
     throw std::invalid_argument("DistanceField: an unbounded field (max_distance infinite) has no local updates");
-  return changed.grown(reachCells()).clipped(width_, height_);
+  return changed.grown(reachCells()).clipped(geometry_.width, geometry_.height);
 }
 
 void DistanceField::update(const OccupancyGrid& grid, const std::vector<CellBox>& changed) {
-  if (grid.width() != width_ || grid.height() != height_ || grid.resolution() != resolution_ ||
-      grid.originX() != originX_ || grid.originY() != originY_)
+  const GridGeometry& g = grid.geometry();
+  if (g.width != geometry_.width || g.height != geometry_.height || g.resolution != geometry_.resolution ||
+      g.originX != geometry_.originX || g.originY != geometry_.originY)
     throw std::invalid_argument("DistanceField::update: the grid's geometry differs from the field's");
   for (const CellBox& box : changed) {
     const CellBox target = affectedBy(box);
     if (target.empty()) continue;
     // The obstacles within max_distance of the target: a target value is either the distance to
     // one of them (exact) or beyond max_distance (stored as max_distance) in both computations.
-    transform(grid, box.grown(2 * reachCells()).clipped(width_, height_), target);
+    transform(grid, box.grown(2 * reachCells()).clipped(geometry_.width, geometry_.height), target);
   }
 }
 
@@ -90,8 +86,8 @@ void DistanceField::transform(const OccupancyGrid& grid, const CellBox& window, 
   // Padded by one cell on the sides where the window reaches the grid's edge, so the out-of-map
   // ring can act as an obstacle there.
   const bool border = options_.border_is_obstacle;
-  const int padLeft = border && window.x0 == 0 ? 1 : 0, padRight = border && window.x1 == width_ - 1 ? 1 : 0;
-  const int padBottom = border && window.y0 == 0 ? 1 : 0, padTop = border && window.y1 == height_ - 1 ? 1 : 0;
+  const int padLeft = border && window.x0 == 0 ? 1 : 0, padRight = border && window.x1 == geometry_.width - 1 ? 1 : 0;
+  const int padBottom = border && window.y0 == 0 ? 1 : 0, padTop = border && window.y1 == geometry_.height - 1 ? 1 : 0;
   const int W = window.x1 - window.x0 + 1 + padLeft + padRight;
   const int H = window.y1 - window.y0 + 1 + padBottom + padTop;
   std::vector<double> f(static_cast<std::size_t>(W) * H, kInf);
@@ -128,36 +124,39 @@ void DistanceField::transform(const OccupancyGrid& grid, const CellBox& window, 
   for (int cy = target.y0; cy <= target.y1; ++cy)
     for (int cx = target.x0; cx <= target.x1; ++cx) {
       const double sq = f[static_cast<std::size_t>(cy - window.y0 + padBottom) * W + (cx - window.x0 + padLeft)];
-      const float d = sq >= kInf ? far : static_cast<float>(std::sqrt(sq) * resolution_);
-      dist_[static_cast<std::size_t>(cy) * width_ + cx] = std::min(d, cap);
+      const float d = sq >= kInf ? far : static_cast<float>(std::sqrt(sq) * geometry_.resolution);
+      dist_[geometry_.index(cx, cy)] = std::min(d, cap);
     }
 }
 
 double DistanceField::distance(double x, double y) const {
-  const double fx = std::floor((x - originX_) / resolution_);
-  const double fy = std::floor((y - originY_) / resolution_);
-  if (!(fx >= 0 && fy >= 0 && fx < width_ && fy < height_)) return 0.0;
+  const GridGeometry& g = geometry_;
+  const double fx = std::floor(g.gridX(x));
+  const double fy = std::floor(g.gridY(y));
+  if (!(fx >= 0 && fy >= 0 && fx < g.width && fy < g.height)) return 0.0;
   return cellDistance(static_cast<int>(fx), static_cast<int>(fy));
 }
 
 double DistanceField::interpolate(double x, double y, Eigen::Vector2d* gradient) const {
   if (gradient) gradient->setZero();
-  const double gx = (x - originX_) / resolution_, gy = (y - originY_) / resolution_;
-  if (!(gx >= 0 && gy >= 0 && gx < width_ && gy < height_)) return 0.0;
+  const int width = geometry_.width, height = geometry_.height;
+  const double resolution = geometry_.resolution;
+  const double gx = geometry_.gridX(x), gy = geometry_.gridY(y);
+  if (!(gx >= 0 && gy >= 0 && gx < width && gy < height)) return 0.0;
   // Between the centres of the four surrounding cells, clamped at the grid's edge.
-  const double u = std::clamp(gx - 0.5, 0.0, width_ - 1.0), w = std::clamp(gy - 0.5, 0.0, height_ - 1.0);
-  const int x0 = std::min(static_cast<int>(u), width_ - 1), y0 = std::min(static_cast<int>(w), height_ - 1);
-  const int x1 = std::min(x0 + 1, width_ - 1), y1 = std::min(y0 + 1, height_ - 1);
+  const double u = std::clamp(gx - 0.5, 0.0, width - 1.0), w = std::clamp(gy - 0.5, 0.0, height - 1.0);
+  const int x0 = std::min(static_cast<int>(u), width - 1), y0 = std::min(static_cast<int>(w), height - 1);
+  const int x1 = std::min(x0 + 1, width - 1), y1 = std::min(y0 + 1, height - 1);
   const double tx = u - x0, ty = w - y0;
   const double d00 = cellDistance(x0, y0), d10 = cellDistance(x1, y0);
   const double d01 = cellDistance(x0, y1), d11 = cellDistance(x1, y1);
   const double d0 = d00 + tx * (d10 - d00), d1 = d01 + tx * (d11 - d01);
   if (gradient) {
     // Where the coordinate is clamped (outer half cell) the value does not change along it.
-    const bool flatX = x1 == x0 || gx - 0.5 < 0.0 || gx - 0.5 > width_ - 1.0;
-    const bool flatY = y1 == y0 || gy - 0.5 < 0.0 || gy - 0.5 > height_ - 1.0;
-    const double ddx = ((d10 - d00) * (1 - ty) + (d11 - d01) * ty) / resolution_;
-    const double ddy = (d1 - d0) / resolution_;
+    const bool flatX = x1 == x0 || gx - 0.5 < 0.0 || gx - 0.5 > width - 1.0;
+    const bool flatY = y1 == y0 || gy - 0.5 < 0.0 || gy - 0.5 > height - 1.0;
+    const double ddx = ((d10 - d00) * (1 - ty) + (d11 - d01) * ty) / resolution;
+    const double ddy = (d1 - d0) / resolution;
     *gradient = Eigen::Vector2d(flatX ? 0.0 : ddx, flatY ? 0.0 : ddy);
   }
   return d0 + ty * (d1 - d0);

@@ -3,6 +3,7 @@
 #include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/PlaneRotation.h"
 #include "kinonav/navigation/Shape.h"
 
 #include <algorithm>

@@ -6,7 +6,9 @@
 /// while the time term still lets it side-step when that is faster. The weights stay below
 /// 1 / v_max^2 times the time weight in the defaults, so the term never makes slowing down pay.
 
-#include "kinonav/optimization/residuals/Penalties.h"
+#include "kinonav/optimization/residuals/SegmentVelocity.h"
+
+#include <ceres/autodiff_cost_function.h>
 
 #include <cmath>
 
@@ -17,6 +19,10 @@ struct MotionPreferenceResidual {
   static constexpr int kResiduals = 2;
   MotionPreferenceResidual(double weightForward, double weightLateral)
       : weightForward_(weightForward), weightLateral_(weightLateral) {}
+  /// The cost function of this residual; Ceres owns what it returns.
+  static ceres::CostFunction* Create(double weightForward, double weightLateral) {
+    return new ceres::AutoDiffCostFunction<MotionPreferenceResidual, kResiduals, 3, 3, 1>(new MotionPreferenceResidual(weightForward, weightLateral));
+  }
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* residual) const {

@@ -7,10 +7,12 @@
 /// one block per segment instead of four.
 
 #include "kinonav/optimization/residuals/MotionPreferenceResidual.h"
-#include "kinonav/optimization/residuals/Penalties.h"
+#include "kinonav/optimization/residuals/SegmentVelocity.h"
 #include "kinonav/optimization/residuals/TimeResidual.h"
 #include "kinonav/optimization/residuals/VelocityResidual.h"
 #include "kinonav/optimization/residuals/YawChangeResidual.h"
+
+#include <ceres/autodiff_cost_function.h>
 
 namespace kinonav::residuals {
 
@@ -21,6 +23,11 @@ struct SegmentTermsResidual {
   SegmentTermsResidual(const TimeResidual& time, const VelocityResidual& velocity, const MotionPreferenceResidual& motion,
                        const YawChangeResidual& yaw)
       : time_(time), velocity_(velocity), motion_(motion), yaw_(yaw) {}
+  /// The cost function of this residual; Ceres owns what it returns.
+  static ceres::CostFunction* Create(const TimeResidual& time, const VelocityResidual& velocity,
+                                      const MotionPreferenceResidual& motion, const YawChangeResidual& yaw) {
+    return new ceres::AutoDiffCostFunction<SegmentTermsResidual, kResiduals, 3, 3, 1>(new SegmentTermsResidual(time, velocity, motion, yaw));
+  }
 
   template <typename T>
   bool operator()(const T* a, const T* b, const T* dt, T* residual) const {
