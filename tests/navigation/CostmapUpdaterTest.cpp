@@ -340,6 +340,7 @@ TEST(CostmapUpdater, MoversCarryTheTrailTheyWereSeenWalking) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("trail_time"), std::string::npos) << e.what();
   }
+}
 
 // willow_corridor_walker's failed replans: a walker 9-10 m away gives the lidar two to four
 // returns whose centroid jitters by centimetres from scan to scan; swept along the two-scan

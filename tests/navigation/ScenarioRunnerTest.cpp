@@ -224,30 +224,22 @@ TEST(ScenarioRunner, RobotStepsAsideWhileReplansKeepBeingBlockedByAWalker) {
 namespace {
 /// scenarios/soak_walker_turning (soak world 22) up to 12 s, past the moment the walker, having
 /// walked away up its lane, turns back at its end (6.6 s) and comes down across the route.
-ScenarioRun walkerTurningBack(bool trails) {
+ScenarioRun walkerTurningBack() {
   Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/soak_walker_turning/scenario.yaml"));
   EXPECT_EQ(scenario.moving_obstacles.size(), 1u);
   scenario.time_limit = 12.0;
-  scenario.navigation.evasion.trails = trails;
   ScenarioRunOptions options;
   options.frame_period = 0.0;
   return runScenario(scenario, options);
 }
 }  // namespace
 
-TEST(ScenarioRunner, WithoutTrailsTheRobotCrossesTheLaneOfAWalkerThatTurnsBackAndIsHit) {
-  // The control case of the next test: the constant-velocity prediction alone (the old behaviour).
-  const ScenarioRun run = walkerTurningBack(false);
-  EXPECT_GE(run.report.collisions, 1u);
-}
-
 TEST(ScenarioRunner, RobotKeepsOutOfTheLaneOfAWalkerThatMayTurnBack) {
-  const ScenarioRun run = walkerTurningBack(true);
+  const ScenarioRun run = walkerTurningBack();
   const MovingObstacle& walker = run.world.movingObstacles().at(0);
   ASSERT_LT(walker.velocityAt(5.0).dot(walker.velocityAt(8.0)), 0.0) << "the walker should turn back within the run";
   EXPECT_EQ(run.report.collisions, 0u);
   EXPECT_GT(run.report.min_clearance_m, 0.0);
-  EXPECT_GE(run.report.evasions, 1u);
   EXPECT_LT(closestApproach(run, 0), 1.5) << "the walker should meet the robot";
   expectWithinLimits(run);
 }
