@@ -105,8 +105,13 @@ TEST(SimulateCommand, BridgeDrivesSimrobotOverLoopback) {
   expectRunFiles(dir.file("out"), false);
   robot.signal(SIGINT);
   EXPECT_EQ(robot.wait(10.0), 0);
-  // The simulated robot walked the 2.5 m in its own odometry frame (it booted at the origin).
-  EXPECT_NE(robot.output().find("final pose (2.5"), std::string::npos) << robot.output();
+  // The simulated robot walked the 2.5 m in its own odometry frame (it booted at the origin), to
+  // within the goal tolerance: where within it depends on the timing of the last commands.
+  const std::string out = robot.output();
+  const std::size_t at = out.find("final pose (");
+  ASSERT_NE(at, std::string::npos) << out;
+  const double finalX = std::stod(out.substr(at + std::string("final pose (").size()));
+  EXPECT_NEAR(finalX, 2.5, 0.05) << out;
 }
 
 #ifdef KINONAV_FAULTYLINK
