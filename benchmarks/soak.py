@@ -417,8 +417,7 @@ each sample's time, and `threatened()` and the early evasion's band check count 
 the robot crosses behind a walker walking away. Worlds 22, 58 and 111, where the robot met a
 walker turning back at its track's end, arrive without collision (`kinonav simulate` on each);
 world 22 is the scenario test
-`ScenarioRunner.RobotKeepsOutOfTheLaneOfAWalkerThatMayTurnBack` (scenarios/soak_walker_turning/;
-without trails the same world is a collision: `ScenarioRunner.WithoutTrailsTheRobotCrossesTheLaneOfAWalkerThatTurnsBackAndIsHit`).
+`ScenarioRunner.RobotKeepsOutOfTheLaneOfAWalkerThatMayTurnBack` (scenarios/soak_walker_turning/).
 
 ![soak world 22: the robot steps out of the lane (brown) of the walker (orange) as it nears the track's end, waits there, and crosses behind it once it walks away](soak_seed22_evasion.png)"""
 
