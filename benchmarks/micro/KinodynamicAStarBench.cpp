@@ -15,6 +15,8 @@
 #include "kinonav/planning/TrajectoryMetrics.h"
 #include "kinonav/trajectory/HeadingMetrics.h"
 
+#include "Quantile.h"
+
 #include <benchmark/benchmark.h>
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -36,14 +38,7 @@
 
 namespace {
 
-/// The q-quantile of v, interpolated between order statistics (0 for an empty v).
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(pos);
-  return i + 1 < v.size() ? v[i] + (pos - i) * (v[i + 1] - v[i]) : v[i];
-}
+using kinonav::bench::quantile;
 
 /// CPU time of this thread [ms]: on a shared machine wall time also counts other processes.
 double threadCpuMs() {

@@ -17,6 +17,8 @@
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlanReport.h"
 
+#include "Quantile.h"
+
 #include <benchmark/benchmark.h>
 
 #include <ompl/util/Console.h>
@@ -43,13 +45,7 @@ double threadCpuMs() {
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(pos);
-  return i + 1 < v.size() ? v[i] + (pos - i) * (v[i + 1] - v[i]) : v[i];
-}
+using kinonav::bench::quantile;
 
 struct TebFixture {
   std::string name;
