@@ -41,6 +41,18 @@ SimWorld worldUnlikeItsMap(const OccupancyGrid& known) {
   return world;
 }
 
+/// A random sensor position on a free cell of the true world (inside the 6 m x 5 m random grid).
+Eigen::Vector2d freeScanOrigin(const SimWorld& world, std::mt19937& rng) {
+  std::uniform_real_distribution<double> ux(1.2, 6.8), uy(-1.8, 2.8);
+  Eigen::Vector2d o;
+  int cx, cy;
+  do {
+    o = {ux(rng), uy(rng)};
+    world.trueGrid().worldToCell(o.x(), o.y(), cx, cy);
+  } while (world.trueGrid().at(cx, cy) != CellState::Free);
+  return o;
+}
+
 LidarParams shortLidar() {
   LidarParams lp;
   lp.beams = 180;
@@ -89,14 +101,8 @@ TEST(CostmapUpdater, ScansMatchBruteForceBelief) {
     params.prediction_time = 0.0;  // the brute force below marks where movers are, not where they go
     CostmapUpdater updater(known, smallRobot(), params);
     OccupancyGrid expected = known;
-    std::uniform_real_distribution<double> ux(1.2, 6.8), uy(-1.8, 2.8);
     for (int scanIndex = 0; scanIndex < 4; ++scanIndex) {
-      Eigen::Vector2d o;
-      int cx, cy;
-      do {
-        o = {ux(rng), uy(rng)};
-        world.trueGrid().worldToCell(o.x(), o.y(), cx, cy);
-      } while (world.trueGrid().at(cx, cy) != CellState::Free);
+      const Eigen::Vector2d o = freeScanOrigin(world, rng);
       const LaserScan scan = lidar.scan(world, o.x(), o.y(), 0.1 * scanIndex, scanIndex * 0.5);
       updater.integrate(scan);
       // Brute force of the same rule: clear crossed cells up to half a cell before each return
@@ -112,6 +118,7 @@ TEST(CostmapUpdater, ScansMatchBruteForceBelief) {
       for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
         if (scan.source[i] == LaserScan::kNoReturn) continue;
         const Eigen::Vector2d p = o + (scan.ranges[i] + half) * scan.beamDirection(i);
+        int cx, cy;
         if (!known.worldToCell(p.x(), p.y(), cx, cy)) continue;
         if (scan.source[i] == LaserScan::kStatic) expected.set(cx, cy, CellState::Occupied);
         else movingExpected.insert({cx, cy});
@@ -139,15 +146,9 @@ TEST(CostmapUpdater, EachRebuildEqualsAFreshCostmapOfTheBelief) {
   CostmapUpdater updater(known, smallRobot(), params);
   CostmapParams fresh = params.costmap;
   fresh.distance_horizon = params.distance_horizon;
-  std::uniform_real_distribution<double> ux(1.2, 6.8), uy(-1.8, 2.8);
   std::uint64_t previous = updater.costmap()->id();
   for (int scanIndex = 0; scanIndex < 12; ++scanIndex) {
-    Eigen::Vector2d o;
-    int cx, cy;
-    do {
-      o = {ux(rng), uy(rng)};
-      world.trueGrid().worldToCell(o.x(), o.y(), cx, cy);
-    } while (world.trueGrid().at(cx, cy) != CellState::Free);
+    const Eigen::Vector2d o = freeScanOrigin(world, rng);
     updater.integrate(lidar.scan(world, o.x(), o.y(), 0.1 * scanIndex, scanIndex * 0.2));
     const auto costmap = updater.costmap();
     if (costmap->id() == previous) continue;  // nothing changed
