@@ -3,7 +3,6 @@
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
 #include "kinonav/collision/ProblemContext.h"
 #include "kinonav/planning/DoubleIntegratorGoal.h"
-#include "kinonav/planning/DoubleIntegratorShot.h"
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
 #include "kinonav/planning/KinodynamicObjective.h"
 #include "kinonav/planning/Obvp.h"
@@ -708,75 +707,57 @@ void KinodynamicAStar::expand(std::uint32_t node) {
   for (std::size_t p = 0; p < primitives_.size(); p += n_) tryPrimitive(node, &primitives_[p], effTau_);
 }
 
+void KinodynamicAStar::prepareShots() {
+  ShotChecker checker;
+  checker.motion = [this](const double* from, const double* u, double duration, double* end, double& cost) {
+    return checkMotion(from, u, duration, end, cost);
+  };
+  checker.goalDistance = [this](const double* x, bool& satisfied) { return goalDistance(x, satisfied); };
+  checker.validState = [this](const double* x) { return positionInBounds(x) && isValidState(x); };
+  checker.lineOfSight = [this](const double* from, double x, double y) { return omniLineOfSight(from, x, y); };
+  ShotLimits limits;
+  limits.n = n_;
+  limits.rho = effRho_;
+  limits.tau = effTau_;
+  limits.stepSize = stepSize_;
+  limits.uLow = uLow_;
+  limits.uHigh = uHigh_;
+  limits.shotDistance = shotDistance_;
+  limits.lineShotDistance = lineShotDistance_;
+  limits.omniPiece = wholeSteps(0.25 * effTau_);
+  if (omni_ != nullptr)
+    analytic_.resetOmni(std::move(checker), std::move(limits), *omni_, *omniHeuristic_, omniTargets_);
+  else
+    analytic_.reset(std::move(checker), std::move(limits), goal_, targets_);
+}
+
 void KinodynamicAStar::tryShot(std::uint32_t node) {
-  if (omni_ != nullptr) {
-    omniTryShot(node);
-    return;
-  }
+  // Omni: a node whose lower bound (g + h, h unweighted) already reaches the best shot's cost cannot improve it.
+  if (omni_ != nullptr && bestShotEnd_ != kNone && nodes_[node].g + nodes_[node].h >= nodes_[bestShotEnd_].g) return;
   double from[2 * kMaxDim];
-  std::copy(stateOf(node), stateOf(node) + 2 * n_, from);
-  for (const GoalTarget& t : targets_) {
-    const double* g = t.state.data();
-    double d2 = 0.0;
-    for (unsigned int i = 0; i < n_; ++i) d2 += (g[i] - from[i]) * (g[i] - from[i]);
-    if (std::sqrt(d2) > shotDistance_) continue;
-    shootAt(node, from, t);
-  }
-  // A region without goal states: aim at its nearest state at rest (GoalAdapter::project).
-  if (targets_.empty() && goal_.isRegion() && goal_.distance(from) <= shotDistance_) {
-    GoalTarget t;
-    t.state.assign(2 * n_, 0.0);
-    if (goal_.project(from, t.state.data()) && positionInBounds(t.state.data()) && isValidState(t.state.data()))
-      shootAt(node, from, t);
-  }
+  std::copy(stateOf(node), stateOf(node) + 2 * n_, from);  // values_ grows below
+  const ShotResult shots = analytic_.shoot(from);
+  stats_.shotsTried += shots.tried;
+  for (const ShotSegment& shot : shots.segments) addShot(node, shot);
+  if (omni_ != nullptr && !shots.goalInSight && jumpDistance_ > 0.0) omniTryJump(node);
 }
 
-void KinodynamicAStar::shootAt(std::uint32_t node, const double* from, const GoalTarget& t) {
-  const double* g = t.state.data();
-  ++stats_.shotsTried;
-  const DoubleIntegratorShotProblem problem{n_, effRho_, effTau_, stepSize_, uLow_.data(), uHigh_.data()};
-  std::vector<double> pieces;  // per piece: end state (2n), control (n), cost
-  double cur[2 * kMaxDim], piece = 0.0;
-  std::copy(from, from + 2 * n_, cur);
-  const bool ok = runDoubleIntegratorShot(problem, from, g, t.freeVelocity, piece,
-                                          [&](const double* u, double duration, double* next) {
-                                            double cost = 0.0;
-                                            if (!checkMotion(cur, u, duration, next, cost)) return false;
-                                            pieces.insert(pieces.end(), next, next + 2 * n_);
-                                            pieces.insert(pieces.end(), u, u + n_);
-                                            pieces.push_back(cost);
-                                            std::copy(next, next + 2 * n_, cur);
-                                            return true;
-                                          });
-  if (!ok) return;
-  bool satisfied = false;
-  const double dist = goalDistance(cur, satisfied);
-  if (!satisfied) return;  // e.g. a user's propagator that is not an exact double integrator
-  addShot(node, pieces, piece, dist);
-}
-
-void KinodynamicAStar::addShot(std::uint32_t node, const std::vector<double>& pieces, double pieceDuration,
-                               double distance) {
-  addShot(node, pieces, std::vector<double>(pieces.size() / (stride_ + 1), pieceDuration), distance);
-}
-
-void KinodynamicAStar::addShot(std::uint32_t node, const std::vector<double>& pieces,
-                               const std::vector<double>& durations, double distance) {
+void KinodynamicAStar::addShot(std::uint32_t node, const ShotSegment& shot) {
   ++stats_.shotsValid;
   std::uint32_t parent = node;
   double gAcc = nodes_[node].g;
-  const std::size_t count = pieces.size() / (stride_ + 1);
+  const std::size_t count = shot.pieces.size() / (stride_ + 1);
   for (std::size_t k = 0; k < count; ++k) {
-    const double* rec = &pieces[k * (stride_ + 1)];
+    const double* rec = &shot.pieces[k * (stride_ + 1)];
     gAcc += rec[stride_];
-    parent = addNode(rec, rec + 2 * n_, durations[k], parent, gAcc,
+    parent = addNode(rec, rec + 2 * n_, shot.durations[k], parent, gAcc,
                      k + 1 == count ? NodeKind::ShotEnd : NodeKind::ShotPiece);
   }
   nodes_[parent].h = 0.0;
   pushOpen(parent);
-  if (closest_ == kNone || distance < closestDistance_) {
+  if (closest_ == kNone || shot.goalDistance < closestDistance_) {
     closest_ = parent;
-    closestDistance_ = distance;
+    closestDistance_ = shot.goalDistance;
   }
   if (bestShotEnd_ == kNone || gAcc < nodes_[bestShotEnd_].g) bestShotEnd_ = parent;
 }
@@ -814,6 +795,7 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
       if (positionInBounds(t.state.data()) && isValidState(t.state.data())) valid.push_back(t);
     targets_ = std::move(valid);
   }
+  prepareShots();
 
   buildHeuristic();
 

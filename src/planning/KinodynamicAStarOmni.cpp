@@ -1,5 +1,6 @@
 // Kinodynamic A*'s omni planning model: how the search uses OmniMotion (primitives and their
-// exact limit check), OmniHeuristic and OmniShot. The search itself is KinodynamicAStar.cpp.
+// exact limit check), OmniHeuristic and the guidance jump; its shots are AnalyticExpansion's. The
+// search itself is KinodynamicAStar.cpp.
 
 #include "kinonav/planning/KinodynamicAStar.h"
 
@@ -9,7 +10,6 @@
 #include "kinonav/planning/OmniLineShot.h"
 #include "kinonav/planning/OmniMotion.h"
 #include "kinonav/planning/OmniPropagator.h"
-#include "kinonav/planning/OmniShot.h"
 #include "kinonav/planning/PrimitiveLattice.h"
 
 #include <ompl/util/Exception.h>
@@ -23,10 +23,6 @@ namespace kinonav {
 namespace {
 constexpr double kEps = 1e-9;
 constexpr std::uint32_t kNone_ = CellIndex::kNone;
-/// The omni shot is tried for these multiples of the OBVP's duration (the first that works).
-constexpr double kShotStretch[] = {1.0, 1.4, 2.0};
-/// Slack of the shot's cheap pre-check against the limits (its pieces are clamped and checked exactly).
-constexpr double kShotSlack = 1.05;
 /// Turns on the spot that may end in their parent's cell, in a row: from rest at acc_lim_theta 0.52
 /// rad/s^2 three primitives of 0.5 s turn 0.59 rad, out of a yaw cell of pi/8.
 constexpr int kMaxInCellTurns = 3;
@@ -254,140 +250,6 @@ bool KinodynamicAStar::omniLineOfSight(const double* from, double gx, double gy)
   }
 }
 
-bool KinodynamicAStar::omniCheckPieces(const double* from, const std::vector<OmniPiece>& plan,
-                                       std::vector<double>& ends, std::vector<double>& costs) {
-  ends.clear();
-  costs.clear();
-  if (plan.empty()) return false;
-  double cur[6], next[6];
-  std::copy(from, from + 6, cur);
-  for (const OmniPiece& p : plan) {
-    double cost = 0.0;
-    if (!checkMotion(cur, p.u, p.duration, next, cost)) return false;
-    ends.insert(ends.end(), next, next + 6);
-    costs.push_back(cost);
-    std::copy(next, next + 6, cur);
-  }
-  return true;
-}
-
-bool KinodynamicAStar::omniTryLineShot(std::uint32_t node, const OmniTarget& t) {
-  double from[6];
-  std::copy(stateOf(node), stateOf(node) + 6, from);
-  const OmniLineShot shot(*omni_, stepSize_ > 0.0 ? stepSize_ : 0.25 * effTau_);
-  std::vector<OmniPiece> plan;
-  std::vector<double> pieces, durations;  // per piece: end state (6), control (3), cost; its duration
-  const bool moving = planarSpeed(from) > kEps;
-  for (const bool keepSpeed : {true, false}) {
-    if (!keepSpeed && !moving) break;  // at rest both are the same
-    if (!shot.plan(from, t, keepSpeed, plan)) continue;
-    ++stats_.shotsTried;
-    std::vector<double> ends, costs;
-    if (!omniCheckPieces(from, plan, ends, costs)) continue;
-    const double* cur = &ends[ends.size() - 6];
-    pieces.clear();
-    durations.clear();
-    for (std::size_t k = 0; k < plan.size(); ++k) {
-      pieces.insert(pieces.end(), &ends[6 * k], &ends[6 * k] + 6);
-      pieces.insert(pieces.end(), plan[k].u, plan[k].u + 3);
-      pieces.push_back(costs[k]);
-      durations.push_back(plan[k].duration);
-    }
-    bool satisfied = false;
-    const double dist = goalDistance(cur, satisfied);
-    if (!satisfied) continue;
-    addShot(node, pieces, durations, dist);
-    return true;
-  }
-  return false;
-}
-
-void KinodynamicAStar::omniTryShot(std::uint32_t node) {
-  double from[6];
-  std::copy(stateOf(node), stateOf(node) + 6, from);
-  const OmniShot shot(*omni_);
-  const double piece = wholeSteps(0.25 * effTau_);
-  // A node whose lower bound (g + h, h unweighted) already reaches the best shot's cost cannot improve it.
-  if (bestShotEnd_ != kNone_ && nodes_[node].g + nodes_[node].h >= nodes_[bestShotEnd_].g) return;
-  bool seen = false;
-  for (const OmniTarget& t : omniTargets_) {
-    const double distance = std::hypot(t.x - from[0], t.y - from[1]);
-    if (distance <= lineShotDistance_ && omniLineOfSight(from, t.x, t.y)) {
-      seen = true;
-      omniTryLineShot(node, t);
-    }
-    if (distance > shotDistance_) continue;
-    ++stats_.shotsTried;
-    double goalYaw = 0.0;
-    const ObvpResult r = omniHeuristic_->nearestObvp(from, t, 0.0, goalYaw);
-    if (!(r.T > kEps)) continue;  // already there: the goal test of the node decides
-    // The shot's pieces, checked like primitives and recorded as nodes' values.
-    std::vector<double> pieces;  // per piece: end state (6), control (3), cost
-    double cur[6];
-    const OmniShot::Step step = [&](const double* u, double duration, double* next) {
-      double cost = 0.0;
-      if (!checkMotion(cur, u, duration, next, cost)) return false;
-      pieces.insert(pieces.end(), next, next + 6);
-      pieces.insert(pieces.end(), u, u + 3);
-      pieces.push_back(cost);
-      std::copy(next, next + 6, cur);
-      return true;
-    };
-    bool done = false;
-    for (double stretch : kShotStretch) {
-      const double T = piece * std::max(1.0, std::round(stretch * r.T / piece));
-      if (!shot.plausible(from, t, goalYaw, T, kShotSlack)) continue;
-      pieces.clear();
-      std::copy(from, from + 6, cur);
-      const bool ok = shot.run(from, t, goalYaw, T, piece, step);
-      if (!ok) continue;
-      bool satisfied = false;
-      const double dist = goalDistance(cur, satisfied);
-      if (!satisfied) continue;
-      addShot(node, pieces, piece, dist);
-      done = true;
-      break;
-    }
-    if (done || t.yaw_free) continue;
-    // Two stages: to the goal position at rest with any heading, then turn on the spot (the centre
-    // stays on the valid goal). Slower than one cubic, but it reaches goals whose heading the
-    // approach cannot bring along (next to walls, against the direction of travel).
-    OmniTarget anyYaw = t;
-    anyYaw.yaw_free = true;
-    double unused = 0.0;
-    const ObvpResult ra = omniHeuristic_->nearestObvp(from, anyYaw, 0.0, unused);
-    for (double stretch : kShotStretch) {
-      const double Ta = piece * std::max(1.0, std::round(stretch * ra.T / piece));
-      if (!(ra.T > kEps) || !shot.plausible(from, anyYaw, from[2], Ta, kShotSlack)) continue;
-      pieces.clear();
-      std::copy(from, from + 6, cur);
-      if (!shot.run(from, anyYaw, from[2], Ta, piece, step)) continue;
-      double yawGoalB = 0.0;
-      const ObvpResult rb = omniHeuristic_->nearestObvp(cur, t, 0.0, yawGoalB);
-      double mid[6];
-      std::copy(cur, cur + 6, mid);
-      bool ok = false;
-      for (double stretchB : kShotStretch) {
-        const double Tb = piece * std::max(1.0, std::round(stretchB * rb.T / piece));
-        const std::size_t keep = pieces.size();
-        std::copy(mid, mid + 6, cur);
-        if (shot.plausible(mid, t, yawGoalB, Tb, kShotSlack) && shot.run(mid, t, yawGoalB, Tb, piece, step)) {
-          ok = true;
-          break;
-        }
-        pieces.resize(keep);
-      }
-      if (!ok) continue;
-      bool satisfied = false;
-      const double dist = goalDistance(cur, satisfied);
-      if (!satisfied) continue;
-      addShot(node, pieces, piece, dist);
-      break;
-    }
-  }
-  if (!seen && jumpDistance_ > 0.0) omniTryJump(node);
-}
-
 bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
   GeodesicDistance* const geodesic = heuristic_.geodesic();
   if (geodesic == nullptr || omniTargets_.size() != 1) return false;
@@ -423,7 +285,7 @@ bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
   if (!found || std::hypot(wx - from[0], wy - from[1]) < 4.0 * cell) return false;
   OmniTarget waypoint;
   waypoint.x = wx, waypoint.y = wy, waypoint.yaw_free = true;
-  const OmniLineShot shot(*omni_, stepSize_ > 0.0 ? stepSize_ : 0.25 * effTau_);
+  const OmniLineShot shot(*omni_, analytic_.lineShotStep());
   std::vector<OmniPiece> plan;
   const bool moving = planarSpeed(from) > kEps;
   // Each jump adds two ends: walking towards the waypoint (the jump without its final braking,
@@ -449,7 +311,7 @@ bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
     }
     // Check every piece first, then add them: the end must be a new or cheaper arrival in its cell.
     std::vector<double> ends, costs;
-    if (!omniCheckPieces(from, plan, ends, costs)) return Jump::Failed;
+    if (!analytic_.checkPieces(from, plan, ends, costs)) return Jump::Failed;
     const double* cur = &ends[ends.size() - 6];
     std::uint64_t key = 0;
     if (!cellKey(cur, key)) return Jump::Failed;

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Analytic expansion ("shot", Nav2 Smac's AnalyticExpansion) of Kinodynamic A*'s isotropic model:
+/// The cubic shot of the analytic expansion (AnalyticExpansion) of Kinodynamic A*'s isotropic model:
 /// the OBVP cubic (eq. 9-11) from a state to a goal state of the n-D double integrator, executed
 /// as constant-acceleration pieces that end exactly on the cubic.
 ///

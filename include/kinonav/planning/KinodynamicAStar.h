@@ -4,6 +4,7 @@
 /// primitives of a double integrator with the OBVP heuristic (eq. 9-12), hard collision checks and
 /// the soft collision cost of eq. 13-19, closing with an analytic OBVP "shot" to the goal.
 
+#include "kinonav/planning/AnalyticExpansion.h"
 #include "kinonav/planning/CellIndex.h"
 #include "kinonav/planning/GeodesicDistance.h"
 #include "kinonav/planning/GoalAdapter.h"
@@ -30,7 +31,6 @@ class DoubleIntegratorValidityChecker;
 
 class KinodynamicObjective;
 class OmniMotion;
-struct OmniPiece;
 
 /// Why the last solve() stopped.
 enum class SearchTermination {
@@ -365,9 +365,10 @@ protected:
   /// \p g becomes a node of cell \p key unless the cell's \p existing node is cheaper.
   void admitPrimitive(std::uint32_t parent, const double* u, double duration, const double* end, double g,
                       std::uint64_t key, std::uint32_t existing);
+  /// The analytic expansion's shots from \p node become nodes (AnalyticExpansion); omni: then the jump.
   void tryShot(std::uint32_t node);
-  /// The isotropic model's shot from node \p node (state \p from) to \p target.
-  void shootAt(std::uint32_t node, const double* from, const GoalTarget& target);
+  /// The analytic expansion of this solve: this search's motion check and goal test, its limits.
+  void prepareShots();
   void noteGenerated(std::uint32_t node);
   void buildSolution(std::uint32_t node, bool approximate, double distance);
   /// Records and reports an exact solution (KinodynamicAStarAnytime.cpp).
@@ -393,13 +394,6 @@ protected:
   void omniTryPrimitive(std::uint32_t parent, const double* u, double duration);
   /// OmniFrame of \p x, cached for the primitives of one expansion.
   const OmniFrame& omniFrameOf(const double* x);
-  void omniTryShot(std::uint32_t node);
-  /// The turn-walk-turn shot from \p node to \p target (OmniLineShot); true when one was added.
-  bool omniTryLineShot(std::uint32_t node, const OmniTarget& target);
-  /// Checks \p plan's pieces in turn from \p from: each piece's end state (6 values) and cost; false at
-  /// the first piece that is not valid (or for an empty plan).
-  bool omniCheckPieces(const double* from, const std::vector<OmniPiece>& plan, std::vector<double>& ends,
-                       std::vector<double>& costs);
   /// Every point of the straight segment from \p from's position to (\p gx, \p gy) is valid.
   bool omniLineOfSight(const double* from, double gx, double gy);
   /// Guidance from the geodesic: a turn-walk-turn motion to rest (any yaw) at the farthest point in
@@ -410,10 +404,7 @@ protected:
   /// ran dry without a solution.
   bool omniRetryWithVelocityCells(std::uint32_t solution);
   /// Adds the checked pieces of a valid shot as nodes and queues its end (both models).
-  void addShot(std::uint32_t node, const std::vector<double>& pieces, double pieceDuration, double distance);
-  /// The same with one duration per piece.
-  void addShot(std::uint32_t node, const std::vector<double>& pieces, const std::vector<double>& durations,
-               double distance);
+  void addShot(std::uint32_t node, const ShotSegment& shot);
 
   const ompl::control::SpaceInformation* siC_;
 
@@ -475,6 +466,7 @@ protected:
   GoalAdapter goal_;                 ///< the problem's goal as the search uses it
   std::vector<GoalTarget> targets_;
   KinodynamicHeuristic heuristic_;   ///< OBVP, T_min and the obstacle-aware bounds of this solve
+  AnalyticExpansion analytic_;       ///< the shots of this solve
   /// The omni model of this solve (the OmniPropagator's), else nullptr.
   const OmniMotion* omni_ = nullptr;
   std::unique_ptr<OmniHeuristic> omniHeuristic_;

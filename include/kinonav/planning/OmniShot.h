@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Analytic expansion ("shot", Nav2 Smac's AnalyticExpansion) of Kinodynamic A*'s omni model: the
+/// The cubic shot of the analytic expansion (AnalyticExpansion) of Kinodynamic A*'s omni model: the
 /// OBVP cubic (eq. 9) over (x, y, yaw) to the goal, executed as constant body-frame controls so
 /// that every piece is an exact OmniMotion primitive (limits exact, no sampling).
 ///
