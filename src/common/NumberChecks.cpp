@@ -24,4 +24,9 @@ void requirePositiveField(double value, const std::string& source, const char* f
     throw InputError(source, field, "must be a finite number > 0, got " + std::to_string(value));
 }
 
+void requireNonNegativeField(double value, const std::string& source, const char* field) {
+  if (!std::isfinite(value) || value < 0.0)
+    throw InputError(source, field, "must be a finite number >= 0, got " + std::to_string(value));
+}
+
 }  // namespace kinonav

@@ -3,6 +3,7 @@
 #include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/NumberChecks.h"
 #include "kinonav/common/PlaneRotation.h"
 #include "kinonav/navigation/Shape.h"
 
@@ -71,33 +72,27 @@ double nearestSweep(const std::vector<Eigen::Vector2d>& footprint, const std::ve
   return d;
 }
 
-void requirePositive(double value, const char* field, bool allowZero = false) {
-  if (std::isfinite(value) && (value > 0.0 || (allowZero && value == 0.0))) return;
-  std::ostringstream m;
-  m << "must be " << (allowZero ? ">= 0" : "> 0") << ", got " << value;
-  throw InputError(kSource, field, m.str());
-}
 
 }  // namespace
 
 EvasionPlanner::EvasionPlanner(RobotModel robot, EvasionParams params) : robot_(std::move(robot)), params_(params) {
-  requirePositive(params_.horizon, "horizon");
-  requirePositive(params_.search_radius, "search_radius");
-  requirePositive(params_.ring_step, "ring_step");
-  requirePositive(params_.angle_step_deg, "angle_step_deg");
-  requirePositive(params_.margin, "margin", true);
-  requirePositive(params_.path_margin, "path_margin", true);
-  requirePositive(params_.static_margin, "static_margin", true);
-  requirePositive(params_.time_step, "time_step");
-  requirePositive(params_.marks_horizon, "marks_horizon", true);
-  requirePositive(params_.pose_horizon, "pose_horizon");
+  requirePositiveField(params_.horizon, kSource, "horizon");
+  requirePositiveField(params_.search_radius, kSource, "search_radius");
+  requirePositiveField(params_.ring_step, kSource, "ring_step");
+  requirePositiveField(params_.angle_step_deg, kSource, "angle_step_deg");
+  requireNonNegativeField(params_.margin, kSource, "margin");
+  requireNonNegativeField(params_.path_margin, kSource, "path_margin");
+  requireNonNegativeField(params_.static_margin, kSource, "static_margin");
+  requirePositiveField(params_.time_step, kSource, "time_step");
+  requireNonNegativeField(params_.marks_horizon, kSource, "marks_horizon");
+  requirePositiveField(params_.pose_horizon, kSource, "pose_horizon");
   if (params_.pose_horizon < params_.horizon)
     throw InputError(kSource, "pose_horizon", "must be >= horizon (" + std::to_string(params_.horizon) + "), got " +
                                                   std::to_string(params_.pose_horizon));
-  requirePositive(params_.progress_weight, "progress_weight", true);
-  requirePositive(params_.clearance_weight, "clearance_weight", true);
-  requirePositive(params_.clearance_cap, "clearance_cap", true);
-  requirePositive(params_.retry_period, "retry_period", true);
+  requireNonNegativeField(params_.progress_weight, kSource, "progress_weight");
+  requireNonNegativeField(params_.clearance_weight, kSource, "clearance_weight");
+  requireNonNegativeField(params_.clearance_cap, kSource, "clearance_cap");
+  requireNonNegativeField(params_.retry_period, kSource, "retry_period");
   const std::string robotSource = robot_.source.empty() ? "robot" : robot_.source;
   if (!(robot_.max_vel_x > 0.0) || !(robot_.acc_lim_x > 0.0) || !(robot_.max_vel_theta > 0.0) ||
       !(robot_.acc_lim_theta > 0.0))

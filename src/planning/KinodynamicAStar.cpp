@@ -2,6 +2,7 @@
 
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
 #include "kinonav/collision/ProblemContext.h"
+#include "kinonav/common/NumberChecks.h"
 #include "kinonav/planning/DoubleIntegratorGoal.h"
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
 #include "kinonav/planning/KinodynamicObjective.h"
@@ -52,16 +53,8 @@ double norm(const double* v, unsigned int n) {
   return std::sqrt(s);
 }
 
-void requirePositive(double value, const char* name) {
-  if (!std::isfinite(value) || !(value > 0.0))
-    throw std::invalid_argument(std::string("KinodynamicAStar: ") + name + " must be finite and > 0, got " +
-                                std::to_string(value));
-}
-void requireNonNegative(double value, const char* name) {
-  if (!std::isfinite(value) || value < 0.0)
-    throw std::invalid_argument(std::string("KinodynamicAStar: ") + name + " must be finite and >= 0, got " +
-                                std::to_string(value));
-}
+/// The owner named in setters' errors (common/NumberChecks).
+constexpr const char* kOwner = "KinodynamicAStar";
 
 }  // namespace
 
@@ -144,15 +137,15 @@ KinodynamicAStar::~KinodynamicAStar() {
   if (scratchControl_ != nullptr) siC_->freeControl(scratchControl_);
 }
 
-void KinodynamicAStar::setTau(double tau) { requirePositive(tau, "tau"); tau_ = tau; }
+void KinodynamicAStar::setTau(double tau) { requirePositive(tau, kOwner, "tau"); tau_ = tau; }
 void KinodynamicAStar::setMu(unsigned int mu) {
   if (mu < 1) throw std::invalid_argument("KinodynamicAStar: mu must be >= 1");
   mu_ = mu;
 }
-void KinodynamicAStar::setRho(double rho) { requirePositive(rho, "rho"); rho_ = rho; }
-void KinodynamicAStar::setRhoC(double rhoC) { requireNonNegative(rhoC, "rho_c"); rhoC_ = rhoC; }
+void KinodynamicAStar::setRho(double rho) { requirePositive(rho, kOwner, "rho"); rho_ = rho; }
+void KinodynamicAStar::setRhoC(double rhoC) { requireNonNegative(rhoC, kOwner, "rho_c"); rhoC_ = rhoC; }
 void KinodynamicAStar::setLambdaHeuristic(double lambda) {
-  requireNonNegative(lambda, "lambda_heuristic");
+  requireNonNegative(lambda, kOwner, "lambda_heuristic");
   lambda_ = lambda;
   lambdaSet_ = true;
 }
@@ -161,7 +154,7 @@ double KinodynamicAStar::getLambdaHeuristic() const {
   const bool omni = model_ == "omni" || (model_ == "auto" && omniPropagatorOf(*siC_) != nullptr);
   return omni ? kOmniDefaultLambda : lambda_;
 }
-void KinodynamicAStar::setResolution(double r) { requirePositive(r, "resolution"); resolution_ = r; }
+void KinodynamicAStar::setResolution(double r) { requirePositive(r, kOwner, "resolution"); resolution_ = r; }
 void KinodynamicAStar::setVelocityResolution(double r) {
   if (!std::isfinite(r)) throw std::invalid_argument("KinodynamicAStar: velocity_resolution must be finite");
   velocityResolution_ = r;
@@ -170,21 +163,21 @@ void KinodynamicAStar::setMaxExpansions(unsigned int n) {
   if (n < 1) throw std::invalid_argument("KinodynamicAStar: max_expansions must be >= 1");
   maxExpansions_ = n;
 }
-void KinodynamicAStar::setShotDistance(double d) { requireNonNegative(d, "shot_distance"); shotDistance_ = d; }
+void KinodynamicAStar::setShotDistance(double d) { requireNonNegative(d, kOwner, "shot_distance"); shotDistance_ = d; }
 void KinodynamicAStar::setLineShotDistance(double d) {
-  requireNonNegative(d, "line_shot_distance");
+  requireNonNegative(d, kOwner, "line_shot_distance");
   lineShotDistance_ = d;
 }
 void KinodynamicAStar::setJumpDistance(double d) {
-  requireNonNegative(d, "jump_distance");
+  requireNonNegative(d, kOwner, "jump_distance");
   jumpDistance_ = d;
 }
-void KinodynamicAStar::setGoalTolerance(double t) { requireNonNegative(t, "goal_tolerance"); goalTolerance_ = t; }
+void KinodynamicAStar::setGoalTolerance(double t) { requireNonNegative(t, kOwner, "goal_tolerance"); goalTolerance_ = t; }
 void KinodynamicAStar::setCollisionResolution(double r) {
-  requireNonNegative(r, "collision_resolution");
+  requireNonNegative(r, kOwner, "collision_resolution");
   collisionResolution_ = r;
 }
-void KinodynamicAStar::setMaxSpeed(double s) { requireNonNegative(s, "max_speed"); maxSpeed_ = s; }
+void KinodynamicAStar::setMaxSpeed(double s) { requireNonNegative(s, kOwner, "max_speed"); maxSpeed_ = s; }
 double KinodynamicAStar::getMaxSpeed() const {
   // Ours, else the total speed bound kinonav's validity checker enforces.
   if (maxSpeed_ > 0.0) return maxSpeed_;
@@ -202,7 +195,7 @@ void KinodynamicAStar::setMaxStartAccelerationJump(double j) {
   maxStartJump_ = j;
 }
 void KinodynamicAStar::setObstacleHeuristicResolution(double r) {
-  requirePositive(r, "obstacle_heuristic_resolution");
+  requirePositive(r, kOwner, "obstacle_heuristic_resolution");
   obstacleHeuristicResolution_ = r;
 }
 void KinodynamicAStar::setModel(const std::string& model) {
@@ -210,9 +203,9 @@ void KinodynamicAStar::setModel(const std::string& model) {
     throw std::invalid_argument("KinodynamicAStar: model must be auto, isotropic or omni, got '" + model + "'");
   model_ = model;
 }
-void KinodynamicAStar::setYawResolution(double r) { requirePositive(r, "yaw_resolution"); yawResolution_ = r; }
+void KinodynamicAStar::setYawResolution(double r) { requirePositive(r, kOwner, "yaw_resolution"); yawResolution_ = r; }
 void KinodynamicAStar::setAnytimeLambdaStep(double step) {
-  requirePositive(step, "anytime_lambda_step");
+  requirePositive(step, kOwner, "anytime_lambda_step");
   anytimeStep_ = step;
 }
 void KinodynamicAStar::setStartAcceleration(const std::vector<double>& a) {

@@ -14,5 +14,7 @@ void requireNonNegative(double value, const char* owner, const char* name);
 /// Throws InputError(source, field, "must be a finite number > 0, got <value>") unless \p value is
 /// finite and > 0 (bad input: a field of a file).
 void requirePositiveField(double value, const std::string& source, const char* field);
+/// The same for finite and >= 0 ("must be a finite number >= 0, got <value>").
+void requireNonNegativeField(double value, const std::string& source, const char* field);
 
 }  // namespace kinonav
