@@ -1,5 +1,6 @@
 #include "kinonav/benchmarking/BenchmarkRunner.h"
 
+#include "kinonav/benchmarking/DeadlinePlanner.h"
 #include "kinonav/benchmarking/RunMetrics.h"
 #include "kinonav/common/AtomicFile.h"
 #include "kinonav/common/InputError.h"
@@ -98,7 +99,8 @@ GeometricSetup buildGeometricSetup(const BenchmarkExperiment& e, const Benchmark
 }
 
 /// Allocates the planner for the problem's setup (it configures itself from the problem; the
-/// file's parameters override that) and names it.
+/// file's parameters override that), names it and gives it the run's time limit as a deadline of
+/// its own (DeadlinePlanner: OMPL's benchmark checks its limit only every 0.1 s, from a thread).
 template <typename Setup>
 ob::PlannerPtr makePlanner(const BenchmarkExperiment& e, const BenchmarkPlanner& bp, const Setup& setup) {
   ob::PlannerPtr planner;
@@ -107,8 +109,9 @@ ob::PlannerPtr makePlanner(const BenchmarkExperiment& e, const BenchmarkPlanner&
   } catch (const InputError& err) {
     throw InputError(e.config().source, bp.field, err.what());
   }
-  planner->setName(bp.name);
-  return planner;
+  auto timed = std::make_shared<DeadlinePlanner>(planner, e.config().timeLimitOf(bp));
+  timed->rename(bp.name);
+  return timed;
 }
 
 SpeedLimits timeParameterizationLimits(const BenchmarkExperiment& e) {
