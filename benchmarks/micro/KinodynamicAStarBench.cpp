@@ -6,7 +6,9 @@
 //   ./build/bench_micro --benchmark_filter=KinodynamicAStarOmniMaps   (the omni planning model)
 // The map runs use makeControlSetup (jueying_mini, default costmap) exactly as `kinonav plan` does;
 // KA_PARAMS="key=value,..." sets further planner parameters (e.g. KA_PARAMS=tau=0.6,shot_distance=5);
-// KA_VERBOSE=1 prints one line per query (start, goal, status, CPU time, expansions, termination).
+// KA_VERBOSE=1 prints one line per query (start, goal, status, CPU time, expansions, termination);
+// KA_FIRST_ONLY=1 stops an anytime search at its first solution; KA_CPU_LIMIT=1 makes the 1 s limit
+// CPU time.
 #include "kinonav/map/Costmap.h"
 #include "kinonav/map/MapIO.h"
 #include "kinonav/planning/ControlSetup.h"
@@ -146,6 +148,25 @@ const MapFixture* mapFixture(int index) {
   return f.get();
 }
 
+/// Extra planner parameters for experiments: KA_PARAMS="key=value,key=value". false (and the
+/// benchmark skipped with an error naming the entry) for one the planner does not take.
+bool applyExtraParams(kinonav::KinodynamicAStar& planner, benchmark::State& state) {
+  const char* extra = std::getenv("KA_PARAMS");
+  if (extra == nullptr) return true;
+  const std::string list = extra;
+  for (std::size_t pos = 0; pos < list.size();) {
+    const std::size_t end = std::min(list.find(',', pos), list.size());
+    const std::string kv = list.substr(pos, end - pos);
+    const std::size_t eq = kv.find('=');
+    if (eq == std::string::npos || !planner.params().setParam(kv.substr(0, eq), kv.substr(eq + 1))) {
+      state.SkipWithError(("bad KA_PARAMS entry '" + kv + "'").c_str());
+      return false;
+    }
+    pos = end + 1;
+  }
+  return true;
+}
+
 // ---- Planning time on real maps: each benchmark iteration plans all pairs. ----
 
 /// Plans every pair of a map with the given planning model; omni queries get seeded random start
@@ -164,27 +185,25 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
   const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, params);
   auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
   planner->setLambdaHeuristic(lambda);
-  // Extra planner parameters for experiments: KA_PARAMS="key=value,key=value".
-  if (const char* extra = std::getenv("KA_PARAMS")) {
-    std::string list = extra;
-    for (std::size_t pos = 0; pos < list.size();) {
-      const std::size_t end = std::min(list.find(',', pos), list.size());
-      const std::string kv = list.substr(pos, end - pos);
-      const std::size_t eq = kv.find('=');
-      if (eq == std::string::npos || !planner->params().setParam(kv.substr(0, eq), kv.substr(eq + 1))) {
-        state.SkipWithError(("bad KA_PARAMS entry '" + kv + "'").c_str());
-        return;
-      }
-      pos = end + 1;
-    }
-  }
+  if (!applyExtraParams(*planner, state)) return;
   setup.simple->setPlanner(planner);
-  std::vector<double> times, cpuTimes, expansions, durations, costs, turnPerMetre, reversalsPer10m;
+  std::vector<double> times, cpuTimes, firstCpuTimes, expansions, durations, costs, turnPerMetre, reversalsPer10m;
   const bool verbose = std::getenv("KA_VERBOSE") != nullptr;
+  // KA_FIRST_ONLY=1: an anytime search stops at its first solution (its time to a first solution).
+  const bool firstOnly = std::getenv("KA_FIRST_ONLY") != nullptr;
+  // KA_CPU_LIMIT=1: the 1 s limit is this thread's CPU time, not wall time (a loaded machine).
+  const bool cpuLimit = std::getenv("KA_CPU_LIMIT") != nullptr;
+  const auto pdef = setup.simple->getProblemDefinition();
+  double c0 = 0.0, firstCpu = std::numeric_limits<double>::infinity();
+  pdef->setIntermediateSolutionCallback(
+      [&](const ompl::base::Planner*, const std::vector<const ompl::base::State*>&, const ompl::base::Cost) {
+        if (!std::isfinite(firstCpu)) firstCpu = threadCpuMs() - c0;
+      });
   int solved = 0, exhausted = 0;
   for (auto _ : state) {
     times.clear();
     cpuTimes.clear();
+    firstCpuTimes.clear();
     expansions.clear();
     durations.clear();
     costs.clear();
@@ -203,9 +222,15 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
       setup.simple->getProblemDefinition()->clearSolutionPaths();
       planner->clear();
       const auto t0 = std::chrono::steady_clock::now();
-      const double c0 = threadCpuMs();
-      const auto status = setup.simple->solve(timeLimit);
+      c0 = threadCpuMs();
+      firstCpu = std::numeric_limits<double>::infinity();
+      const auto deadline = t0 + std::chrono::duration<double>(timeLimit);
+      const auto status = setup.simple->solve(ompl::base::PlannerTerminationCondition([&] {
+        const bool late = cpuLimit ? threadCpuMs() - c0 >= 1e3 * timeLimit : std::chrono::steady_clock::now() >= deadline;
+        return late || (firstOnly && std::isfinite(firstCpu));
+      }));
       cpuTimes.push_back(threadCpuMs() - c0);
+      firstCpuTimes.push_back(firstCpu);  // inf: no exact solution
       times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3);
       expansions.push_back(static_cast<double>(planner->lastStatistics().expansions));
       if (planner->lastTermination() == kinonav::SearchTermination::OpenListExhausted) ++exhausted;
@@ -236,6 +261,9 @@ void planMaps(benchmark::State& state, kinonav::PlanningModel model) {
   state.counters["max_ms"] = quantile(times, 1.0);
   state.counters["cpu_median_ms"] = quantile(cpuTimes, 0.5);
   state.counters["cpu_p95_ms"] = quantile(cpuTimes, 0.95);
+  // CPU time to the first exact solution (the whole solve for a one-shot search), over all pairs.
+  state.counters["first_cpu_median_ms"] = quantile(firstCpuTimes, 0.5);
+  state.counters["first_cpu_p95_ms"] = quantile(firstCpuTimes, 0.95);
   state.counters["median_expansions"] = quantile(expansions, 0.5);
   state.counters["median_duration_s"] = quantile(durations, 0.5);
   // g of the solution: effort + rho T + rho_c soft cost (eq. 8, 19), to compare solution quality.
@@ -259,10 +287,12 @@ BENCHMARK(BM_KinodynamicAStarMaps)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 
-// ---- Anytime (isotropic, lambda 2 -> 1): first solution and cost over CPU time against the
-// lambda = 1 optimum (one-shot, max_expansions 3 M, 30 s CPU). Both budgets are this thread's CPU
-// time, so that a loaded machine does not cut the searches short. KA_PAIRS=N uses the first N pairs per map
-// (default 10); KA_VERBOSE=1 prints each query's solutions (CPU ms, cost). ----
+// ---- Anytime (lambda_heuristic, or anytime_initial_lambda, lowered to 1): first solution and cost
+// over CPU time against the lambda = 1 optimum (one-shot, max_expansions 3 M, 30 s CPU). Both budgets
+// are this thread's CPU time, so that a loaded machine does not cut the searches short. Arguments:
+// map, model (0 isotropic, 1 omni, with the planMaps yaws). KA_PAIRS=N uses the first N pairs per
+// map (default 10); KA_PARAMS as above (the anytime planner only); KA_VERBOSE=1 prints each query's
+// solutions (CPU ms, cost). ----
 
 void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
@@ -273,15 +303,24 @@ void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
   }
   const std::size_t pairCount = std::min<std::size_t>(
       f->pairs.size(), std::getenv("KA_PAIRS") != nullptr ? std::strtoul(std::getenv("KA_PAIRS"), nullptr, 10) : 10);
-  const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, {});
+  const bool omni = state.range(1) != 0;
+  kinonav::ControlSetupParams params;
+  params.model = omni ? kinonav::PlanningModel::Omni : kinonav::PlanningModel::Isotropic;
+  const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, params);
   const bool verbose = std::getenv("KA_VERBOSE") != nullptr;
   const double checkpoints[] = {100.0, 250.0, 1000.0};  // CPU ms
   std::vector<double> first, ratio[3], within3[3];
   int solved = 0, optimumFound = 0;
   for (auto _ : state) {
+    std::mt19937 yawRng(7);
+    std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
     for (std::size_t k = 0; k < pairCount; ++k) {
       const auto& p = f->pairs[k];
-      setup.setStartAndGoal(p[0], p[1], 0.0, 0.0, p[2], p[3]);
+      kinonav::ControlQuery query;
+      query.start_x = p[0], query.start_y = p[1], query.goal_x = p[2], query.goal_y = p[3];
+      query.start_yaw = yaw(yawRng);
+      query.goal_yaw = yaw(yawRng);
+      setup.setQuery(query);
       const auto pdef = setup.simple->getProblemDefinition();
       // The reference: lambda = 1 from scratch with the expansion limit raised.
       auto reference = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
@@ -300,6 +339,7 @@ void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
       auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
       planner->setAnytime(true);
       planner->setMaxExpansions(3000000);
+      if (!applyExtraParams(*planner, state)) return;
       planner->setProblemDefinition(pdef);
       pdef->clearSolutionPaths();
       std::vector<std::pair<double, double>> stamps;  // CPU ms, cost
@@ -351,9 +391,13 @@ void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
   state.counters["ratio_1s_median"] = quantile(ratio[2], 0.5);
   state.counters["within3%_0.25s_%"] = 100.0 * mean(within3[1]);
   state.counters["within3%_1s_%"] = 100.0 * mean(within3[2]);
-  state.SetLabel(f->name + " anytime lambda 2 -> 1");
+  state.SetLabel(f->name + (omni ? " omni" : " isotropic") + " anytime");
 }
-BENCHMARK(BM_KinodynamicAStarAnytimeMaps)->DenseRange(0, 2)->ArgName("map")->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KinodynamicAStarAnytimeMaps)
+    ->ArgsProduct({{0, 1, 2}, {0, 1}})
+    ->ArgNames({"map", "omni"})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
 
 // ---- One expansion's primitives (closed form, soft cost, validity) on willow, mid-corridor. ----
 

@@ -125,6 +125,8 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
   declareParam<bool>("anytime", this, &KinodynamicAStar::setAnytime, &KinodynamicAStar::getAnytime, "0,1");
   declareParam<double>("anytime_lambda_step", this, &KinodynamicAStar::setAnytimeLambdaStep,
                        &KinodynamicAStar::getAnytimeLambdaStep, "0.05:0.05:5.0");
+  declareParam<double>("anytime_initial_lambda", this, &KinodynamicAStar::setAnytimeInitialLambda,
+                       &KinodynamicAStar::getAnytimeInitialLambda, "0.0:0.25:20.0");
 
   // OMPL's benchmark reads progress properties from its own thread while solve() runs: they read
   // the counters solve() publishes, never stats_ (a data race ThreadSanitizer reports).
@@ -215,6 +217,10 @@ void KinodynamicAStar::setYawResolution(double r) { requirePositive(r, "yaw_reso
 void KinodynamicAStar::setAnytimeLambdaStep(double step) {
   requirePositive(step, "anytime_lambda_step");
   anytimeStep_ = step;
+}
+void KinodynamicAStar::setAnytimeInitialLambda(double lambda) {
+  requireNonNegative(lambda, "anytime_initial_lambda");
+  anytimeInitialLambda_ = lambda;
 }
 void KinodynamicAStar::setStartAcceleration(const std::vector<double>& a) {
   for (double x : a)
@@ -799,8 +805,9 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   publishedGenerated_.store(0, std::memory_order_relaxed);
   publishedBestCost_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
   termination_ = SearchTermination::NotRun;
-  weight_ = effLambda_;
-  stats_.finalLambda = effLambda_;
+  // The anytime search's first iteration may run at its own, larger lambda (a first solution sooner).
+  weight_ = anytime_ && anytimeInitialLambda_ > 0.0 ? anytimeInitialLambda_ : effLambda_;
+  stats_.finalLambda = weight_;
   incons_.clear();
   solutions_.clear();
   solveStart_ = std::chrono::steady_clock::now();

@@ -167,7 +167,8 @@ struct AnytimeSolution {
 /// is an error at solve().
 ///
 /// Anytime (parameter `anytime` = 1, ARA*-style, both models): the first solution is the one-shot
-/// search's (same expansions, same path), and while the termination condition allows, lambda is
+/// search's (same expansions, same path) at lambda_heuristic, or at anytime_initial_lambda when that
+/// is > 0 (a larger one finds a first solution sooner), and while the termination condition allows, lambda is
 /// lowered by anytime_lambda_step (lambda -> max(1, lambda - step)) and the search goes on from
 /// where it stopped: g-values and nodes are kept, a cheaper arrival in a cell closed in this
 /// iteration replaces the cell's node and waits in an INCONS list (instead of being dropped), and
@@ -271,6 +272,10 @@ public:
   /// Decrease of lambda between anytime iterations (> 0).
   void setAnytimeLambdaStep(double step);
   double getAnytimeLambdaStep() const { return anytimeStep_; }
+  /// lambda of the anytime search's first iteration (0: lambda_heuristic); the next iterations
+  /// lower it by anytime_lambda_step down to 1.
+  void setAnytimeInitialLambda(double lambda);
+  double getAnytimeInitialLambda() const { return anytimeInitialLambda_; }
   /// The solutions the last anytime solve() reported, in order (costs strictly decreasing); the
   /// one-shot search's single solution otherwise.
   const std::vector<AnytimeSolution>& lastSolutions() const { return solutions_; }
@@ -442,6 +447,7 @@ protected:
   double yawResolution_ = 0.3927;
   bool anytime_ = false;
   double anytimeStep_ = 0.25;
+  double anytimeInitialLambda_ = 0.0;
 
   // Problem, fixed by setup() / solve().
   unsigned int n_ = 0;
