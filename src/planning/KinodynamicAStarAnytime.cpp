@@ -74,7 +74,9 @@ void KinodynamicAStar::rebuildOpen() {
 void KinodynamicAStar::improveSolution(const ob::PlannerTerminationCondition& ptc) {
   while (weight_ > 1.0) {
     if (ptc() || stats_.expansions >= maxExpansions_) return;
-    weight_ = std::max(1.0, weight_ - anytimeStep_);
+    // From a first iteration at anytime_initial_lambda straight down to lambda_heuristic, then in
+    // steps (the rounds in between would each cost a rebuild for little gain).
+    weight_ = std::max(1.0, std::min(weight_ - anytimeStep_, effLambda_));
     stats_.finalLambda = weight_;
     rebuildOpen();
     std::uint32_t node = kNoNode;
