@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 namespace ob = ompl::base;
@@ -15,7 +16,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-/// Plans until its termination condition fires; remembers how long that took.
+/// Plans until its termination condition fires; counts the calls before that.
 class SpinPlanner : public ob::Planner {
 public:
   explicit SpinPlanner(const ob::SpaceInformationPtr& si) : ob::Planner(si, "spin") {
@@ -23,13 +24,10 @@ public:
     addPlannerProgressProperty("spins INTEGER", [this] { return std::to_string(spins); });
   }
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
-    const auto t0 = Clock::now();
     spins = 0;
     while (!ptc()) ++spins;
-    seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     return ob::PlannerStatus::TIMEOUT;
   }
-  double seconds = -1.0;
   long spins = 0;
   double width_ = 1.0;
 };
@@ -43,28 +41,32 @@ ob::SpaceInformationPtr plane() {
   return si;
 }
 
+/// \p inner wrapped with \p limit, given a problem and set up.
+std::unique_ptr<kinonav::DeadlinePlanner> readyDeadlinePlanner(const std::shared_ptr<SpinPlanner>& inner, double limit) {
+  auto timed = std::make_unique<kinonav::DeadlinePlanner>(inner, limit);
+  timed->setProblemDefinition(std::make_shared<ob::ProblemDefinition>(inner->getSpaceInformation()));
+  timed->setup();
+  return timed;
+}
+
 TEST(DeadlinePlanner, StopsAtItsDeadlineWhenTheOuterConditionNeverFires) {
-  const auto si = plane();
-  auto inner = std::make_shared<SpinPlanner>(si);
-  kinonav::DeadlinePlanner timed(inner, 0.05);
-  timed.setProblemDefinition(std::make_shared<ob::ProblemDefinition>(si));
-  timed.setup();
+  auto inner = std::make_shared<SpinPlanner>(plane());
+  const auto timed = readyDeadlinePlanner(inner, 0.05);
   // As OMPL's Benchmark calls it: a condition evaluated by a helper thread every 0.1 s; this one never fires.
-  const ob::PlannerStatus status = timed.ob::Planner::solve([] { return false; }, 0.1);
+  const auto t0 = Clock::now();
+  const ob::PlannerStatus status = timed->ob::Planner::solve([] { return false; }, 0.1);
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   EXPECT_EQ(status, ob::PlannerStatus::TIMEOUT);
-  EXPECT_GE(inner->seconds, 0.05);
-  EXPECT_LT(inner->seconds, 30.0);  // without the deadline it never returns
+  EXPECT_GE(seconds, 0.05);
+  EXPECT_LT(seconds, 30.0);  // without the deadline it never returns
   EXPECT_GT(inner->spins, 0);
 }
 
 TEST(DeadlinePlanner, TheOuterConditionStillEndsTheRun) {
-  const auto si = plane();
-  auto inner = std::make_shared<SpinPlanner>(si);
-  kinonav::DeadlinePlanner timed(inner, 1e6);
-  timed.setProblemDefinition(std::make_shared<ob::ProblemDefinition>(si));
-  timed.setup();
+  auto inner = std::make_shared<SpinPlanner>(plane());
+  const auto timed = readyDeadlinePlanner(inner, 1e6);
   long calls = 0;
-  timed.solve(ob::PlannerTerminationCondition([&calls] { return ++calls > 1000; }));
+  timed->solve(ob::PlannerTerminationCondition([&calls] { return ++calls > 1000; }));
   EXPECT_EQ(inner->spins, 1000);
 }
 

@@ -94,18 +94,25 @@ const auto latticeCells = [](KinodynamicAStar& planner) {
   planner.setVelocityResolution(kLatticeVelocityCell);
 };
 
+/// A random start and goal at lattice cell centres of the 8 m x 6 m map, both clear and at least
+/// 2 m apart, set on \p p (at rest, goal within 0.1 m and 0.1 m/s); false when the draw is not.
+bool setLatticeQuery(Problem2D& p, std::mt19937& rng) {
+  std::uniform_int_distribution<int> cellX(4, 58), cellY(4, 42);
+  const double sx = (cellX(rng) + 0.5) * kLatticeCell, sy = (cellY(rng) + 0.5) * kLatticeCell;
+  const double gx = (cellX(rng) + 0.5) * kLatticeCell, gy = (cellY(rng) + 0.5) * kLatticeCell;
+  const auto* checker = static_cast<const DiscValidityChecker*>(p.si->getStateValidityChecker().get());
+  if (!checker->clear(sx, sy) || !checker->clear(gx, gy) || std::hypot(gx - sx, gy - sy) < 2.0) return false;
+  setStartGoal(p, sx, sy, gx, gy, 0.1, 0.0, 0.0, 0.1);
+  return true;
+}
+
 TEST_F(KinodynamicAStarAnytimeTest, OnAnExactLatticeTheLastSolutionIsTheLambdaOneOptimum) {
   std::mt19937 rng(5);
-  std::uniform_int_distribution<int> cellX(4, 58), cellY(4, 42);
   const auto map = makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.3);
   int compared = 0, improved = 0;
   for (int query = 0; query < 12; ++query) {
     Problem2D p = makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0);
-    const double sx = (cellX(rng) + 0.5) * kLatticeCell, sy = (cellY(rng) + 0.5) * kLatticeCell;
-    const double gx = (cellX(rng) + 0.5) * kLatticeCell, gy = (cellY(rng) + 0.5) * kLatticeCell;
-    const auto* checker = static_cast<const DiscValidityChecker*>(p.si->getStateValidityChecker().get());
-    if (!checker->clear(sx, sy) || !checker->clear(gx, gy) || std::hypot(gx - sx, gy - sy) < 2.0) continue;
-    setStartGoal(p, sx, sy, gx, gy, 0.1, 0.0, 0.0, 0.1);
+    if (!setLatticeQuery(p, rng)) continue;
     const SolveRun optimum = solveWith(p, 1.0, false, latticeCells);
     if (optimum.status != ob::PlannerStatus::EXACT_SOLUTION) continue;  // unreachable from the lattice
     const SolveRun oneShot = solveWith(p, 3.0, false, latticeCells);
@@ -125,6 +132,45 @@ TEST_F(KinodynamicAStarAnytimeTest, OnAnExactLatticeTheLastSolutionIsTheLambdaOn
   }
   EXPECT_GE(compared, 5);
   EXPECT_GE(improved, 3);  // lambda 3 is not already optimal on most of them
+}
+
+TEST_F(KinodynamicAStarAnytimeTest, AnInitialLambdaStartsWithThatOneShotSolutionAndStillEndsAtTheOptimum) {
+  // anytime_initial_lambda = 6: the first iteration is the one-shot lambda = 6 search (on some
+  // queries fewer expansions than lambda 3's), then lambda_heuristic = 3, 2.75, ... 1 on the same nodes
+  // (on these small problems the iterations above 3 of a plain step schedule find nothing, so the
+  // jump to lambda_heuristic is not visible here; the benchmark measures it).
+  std::mt19937 rng(9);
+  const auto map = makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.3);
+  const auto startHigh = [](KinodynamicAStar& planner) {
+    latticeCells(planner);
+    planner.setAnytimeInitialLambda(6.0);
+  };
+  int compared = 0, fewer = 0;
+  for (int query = 0; query < 12; ++query) {
+    Problem2D p = makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0);
+    if (!setLatticeQuery(p, rng)) continue;
+    const SolveRun optimum = solveWith(p, 1.0, false, latticeCells);
+    if (optimum.status != ob::PlannerStatus::EXACT_SOLUTION) continue;
+    const SolveRun oneShot6 = solveWith(p, 6.0, false, latticeCells);
+    const SolveRun oneShot3 = solveWith(p, 3.0, false, latticeCells);
+    // The initial lambda applies to the anytime search only.
+    const SolveRun ignored = solveWith(p, 3.0, false, startHigh);
+    EXPECT_EQ(ignored.expansions, oneShot3.expansions);
+    EXPECT_EQ(ignored.cost, oneShot3.cost);
+    const SolveRun anytime = solveWith(p, 3.0, true, startHigh);
+    ASSERT_EQ(anytime.status, ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_FALSE(anytime.solutions.empty());
+    EXPECT_EQ(anytime.solutions.front().lambda, 6.0);
+    EXPECT_EQ(anytime.solutions.front().cost, oneShot6.cost);
+    EXPECT_EQ(anytime.solutions.front().expansions, oneShot6.expansions);
+    expectStrictlyDecreasing(anytime.solutions);
+    expectEverySolutionValid(p, anytime.solutions.size());
+    EXPECT_NEAR(anytime.cost, optimum.cost, 1e-9 * optimum.cost) << "query " << query;
+    ++compared;
+    if (oneShot6.expansions < oneShot3.expansions) ++fewer;
+  }
+  EXPECT_GE(compared, 5);
+  EXPECT_GE(fewer, 1);
 }
 
 TEST_F(KinodynamicAStarAnytimeTest, WithTheDefaultCellsSolutionsImproveAndEndNearTheLambdaOneResult) {
