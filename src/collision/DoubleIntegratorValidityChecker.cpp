@@ -38,7 +38,7 @@ DoubleIntegratorValidityChecker::DoubleIntegratorValidityChecker(const ompl::bas
 
 bool DoubleIntegratorValidityChecker::positionAndSpeedValid(double x, double y, double vx, double vy) const {
   if (options_.max_speed > 0.0 && !(vx * vx + vy * vy <= options_.max_speed * options_.max_speed)) return false;
-  return costmap_->cost(x, y) < options_.cost_threshold;
+  return costmap_->cost(x, y) < options_.escape.thresholdAt(x, y, options_.cost_threshold);
 }
 
 double DoubleIntegratorValidityChecker::clearRadius(double x, double y) const {

@@ -52,12 +52,13 @@ std::shared_ptr<const Costmap> emptyCostmap(const RobotModel& robot) {
 class CentreCostValidityChecker : public ob::StateValidityChecker, public ProblemContextCarrier {
 public:
   CentreCostValidityChecker(const ob::SpaceInformationPtr& si, std::shared_ptr<const Costmap> costmap,
-                            std::uint8_t threshold, const RobotModel& robot)
+                            std::uint8_t threshold, const RobotModel& robot, const StartEscape& escape)
       : ob::StateValidityChecker(si), ProblemContextCarrier({costmap, threshold, true, robot}),
-        costmap_(std::move(costmap)), threshold_(threshold) {}
+        costmap_(std::move(costmap)), threshold_(threshold), escape_(escape) {}
   bool isValid(const ob::State* state) const override {
     const auto* s = state->as<ob::SE2StateSpace::StateType>();
-    return si_->satisfiesBounds(state) && costmap_->cost(s->getX(), s->getY()) < threshold_;
+    return si_->satisfiesBounds(state) &&
+           costmap_->cost(s->getX(), s->getY()) < escape_.thresholdAt(s->getX(), s->getY(), threshold_);
   }
   double clearance(const ob::State* state) const override {
     const auto* s = state->as<ob::SE2StateSpace::StateType>();
@@ -67,10 +68,11 @@ public:
 private:
   std::shared_ptr<const Costmap> costmap_;
   std::uint8_t threshold_;
+  StartEscape escape_;
 };
 
 ob::SpaceInformationPtr se2Space(const std::shared_ptr<const Costmap>& costmap, std::uint8_t threshold,
-                                 const RobotModel& robot) {
+                                 const RobotModel& robot, const StartEscape& escape = {}) {
   auto space = std::make_shared<ob::SE2StateSpace>();
   ob::RealVectorBounds bounds(2);
   const OccupancyGrid& g = costmap->grid();
@@ -80,11 +82,31 @@ ob::SpaceInformationPtr se2Space(const std::shared_ptr<const Costmap>& costmap, 
   bounds.setHigh(1, g.originY() + g.heightMeters());
   space->setBounds(bounds);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(std::make_shared<CentreCostValidityChecker>(si, costmap, threshold, robot));
+  si->setStateValidityChecker(std::make_shared<CentreCostValidityChecker>(si, costmap, threshold, robot, escape));
   // Motions are checked every half cell.
   si->setStateValidityCheckingResolution(0.5 * costmap->resolution() / space->getMaximumExtent());
   si->setup();
   return si;
+}
+
+/// Where a start inside the strict constraint may go at the inscribed one: the disc in which braking
+/// at the robot's limits can end (body-frame forward and lateral stopping distances added, an upper
+/// bound of the distance travelled), widened by what the start speed carries the robot over
+/// kEscapeDrift (a search brakes in coarse steps: Kinodynamic A*'s primitives last tau = 0.5 s and
+/// may not walk backwards faster than max_vel_x_backwards) and by a cell diagonal.
+constexpr double kEscapeDrift = 1.0;  // [s]
+
+StartEscape startEscape(const TrajectorySample& start, const Costmap& costmap, const RobotModel& robot) {
+  const Eigen::Vector2d vb = PlaneRotation(start.yaw).toBody(start.vx, start.vy);
+  const double ax = robot.acc_lim_x > 0.0 ? robot.acc_lim_x : 1.0;
+  const double ay = robot.acc_lim_y > 0.0 ? robot.acc_lim_y : ax;
+  StartEscape escape;
+  escape.x = start.x;
+  escape.y = start.y;
+  escape.radius = vb.x() * vb.x() / (2.0 * ax) + vb.y() * vb.y() / (2.0 * ay) + vb.norm() * kEscapeDrift +
+                  std::sqrt(2.0) * costmap.resolution();
+  escape.cost_threshold = costs::kInscribed;
+  return escape;
 }
 
 }  // namespace
@@ -171,25 +193,38 @@ GlobalPlanResult RegistryGlobalPlanner::plan(const GlobalPlanRequest& request) {
   if (!request.costmap) throw std::invalid_argument("RegistryGlobalPlanner: no costmap");
   // A robot standing where the strict constraint forbids (an obstacle came close, or it was
   // pushed there) plans with the constraint relaxed just enough for its own cell ("never closer
-  // than now"), at most to the inscribed one, so that it can leave.
+  // than now"), at most to the inscribed one, so that it can leave; and near the start, where its
+  // braking can end, to the inscribed one (StartEscape: it may still be drifting, and no search
+  // stops it to the centimetre).
   const std::uint8_t strict = hardCostThreshold(*request.costmap);
   const std::uint8_t here = request.costmap->cost(request.start.x, request.start.y);
-  const std::uint8_t threshold =
-      here >= strict ? static_cast<std::uint8_t>(std::min<int>(here + 1, costs::kInscribed)) : strict;
-  GlobalPlanResult result = control_ ? planControl(request, threshold) : planGeometric(request, threshold);
+  const bool inside = here >= strict;
+  const std::uint8_t threshold = inside ? static_cast<std::uint8_t>(std::min<int>(here + 1, costs::kInscribed)) : strict;
+  const StartEscape escape = inside ? startEscape(request.start, *request.costmap, robot_) : StartEscape{};
+  GlobalPlanResult result =
+      control_ ? planControl(request, threshold, escape) : planGeometric(request, threshold, escape);
+  // The threshold the plan keeps to (what the navigator's blocked check holds it to): the relaxed
+  // one, raised where the plan leaves through the escape disc.
   result.cost_threshold = threshold;
-  if (threshold != strict)
-    result.message += " (start inside the strict constraint: relaxed to " + std::to_string(threshold) + ")";
+  for (const TrajectorySample& s : result.trajectory.samples())
+    if (escape.thresholdAt(s.x, s.y, threshold) != threshold)
+      result.cost_threshold =
+          std::max(result.cost_threshold, std::min<int>(request.costmap->cost(s.x, s.y) + 1, costs::kInscribed));
+  if (inside)
+    result.message += " (start inside the strict constraint: relaxed to " + std::to_string(threshold) + ", " +
+                      std::to_string(escape.cost_threshold) + " within " + std::to_string(escape.radius) + " m)";
   return result;
 }
 
-GlobalPlanResult RegistryGlobalPlanner::planControl(const GlobalPlanRequest& r, std::uint8_t threshold) {
+GlobalPlanResult RegistryGlobalPlanner::planControl(const GlobalPlanRequest& r, std::uint8_t threshold,
+                                                   const StartEscape& escape) {
   GlobalPlanResult out;
   ControlSetupParams csp;
   csp.model = model_;
   csp.rho = rho_;
   csp.rho_c = rhoC_;
   csp.cost_threshold = threshold;
+  csp.escape = escape;
   const ControlSetup setup = makeControlSetup(r.costmap, robot_, csp);
   ControlQuery query;
   query.start_x = r.start.x, query.start_y = r.start.y, query.start_yaw = r.start.yaw;
@@ -223,9 +258,10 @@ GlobalPlanResult RegistryGlobalPlanner::planControl(const GlobalPlanRequest& r, 
   return out;
 }
 
-GlobalPlanResult RegistryGlobalPlanner::planGeometric(const GlobalPlanRequest& r, std::uint8_t threshold) {
+GlobalPlanResult RegistryGlobalPlanner::planGeometric(const GlobalPlanRequest& r, std::uint8_t threshold,
+                                                     const StartEscape& escape) {
   GlobalPlanResult out;
-  const ob::SpaceInformationPtr si = se2Space(r.costmap, threshold, robot_);
+  const ob::SpaceInformationPtr si = se2Space(r.costmap, threshold, robot_, escape);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<ob::SE2StateSpace> start(si), goal(si);
   start->setXY(r.start.x, r.start.y);

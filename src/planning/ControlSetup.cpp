@@ -87,6 +87,7 @@ ControlSetup makeControlSetup(std::shared_ptr<const Costmap> costmap, const Robo
   DoubleIntegratorValidityOptions validity;
   validity.cost_threshold = params.cost_threshold;
   validity.max_speed = maxSpeed;
+  validity.escape = params.escape;
   auto checker = std::make_shared<DoubleIntegratorValidityChecker>(si, costmap, validity);
   checker->setRobot(robot);  // for planners that need the robot (the TEB refinement)
   si->setStateValidityChecker(checker);

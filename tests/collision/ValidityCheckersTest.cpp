@@ -35,6 +35,14 @@ OccupancyGrid makeGrid() {
   return g;
 }
 
+DoubleIntegratorValidityOptions validityOptions(std::uint8_t threshold, double maxSpeed, StartEscape escape = {}) {
+  DoubleIntegratorValidityOptions o;
+  o.cost_threshold = threshold;
+  o.max_speed = maxSpeed;
+  o.escape = escape;
+  return o;
+}
+
 ob::SpaceInformationPtr doubleIntegratorSpace(const OccupancyGrid& g, double vmaxX, double vmaxY) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(4);
   ob::RealVectorBounds b(4);
@@ -55,8 +63,13 @@ TEST(DoubleIntegratorValidityCheckerTest, MatchesItsDefinitionOnRandomStates) {
   auto costmap = std::make_shared<const Costmap>(g, test::boxRobot());
   auto si = doubleIntegratorSpace(g, 0.75, 0.3);
   const DoubleIntegratorValidityChecker inscribed(si, costmap);
-  const DoubleIntegratorValidityChecker lethal(si, costmap, {costs::kLethal, 0.0});
-  const DoubleIntegratorValidityChecker speed(si, costmap, {costs::kInscribed, 0.5});
+  const DoubleIntegratorValidityChecker lethal(si, costmap, validityOptions(costs::kLethal, 0.0));
+  const DoubleIntegratorValidityChecker speed(si, costmap, validityOptions(costs::kInscribed, 0.5));
+  // A start's escape (StartEscape): below 253 within 0.8 m of (2, 1.5), below 100 elsewhere.
+  StartEscape escape;
+  escape.x = 2.0, escape.y = 1.5, escape.radius = 0.8, escape.cost_threshold = costs::kInscribed;
+  const DoubleIntegratorValidityChecker escaping(si, costmap, validityOptions(100, 0.0, escape));
+  int escapedOnly = 0;
   EXPECT_EQ(inscribed.getSpecs().clearanceComputationType, ob::StateValidityCheckerSpecs::APPROXIMATE);
 
   std::mt19937 rng(17);
@@ -72,6 +85,9 @@ TEST(DoubleIntegratorValidityCheckerTest, MatchesItsDefinitionOnRandomStates) {
     ASSERT_EQ(inscribed.isValid(s.get()), inBounds && cost < 253) << x << " " << y << " cost " << int(cost);
     ASSERT_EQ(lethal.isValid(s.get()), inBounds && cost < 254);
     ASSERT_EQ(speed.isValid(s.get()), inBounds && cost < 253 && std::hypot(vx, vy) <= 0.5);
+    const bool near = std::hypot(x - 2.0, y - 1.5) <= 0.8;
+    ASSERT_EQ(escaping.isValid(s.get()), inBounds && cost < (near ? 253 : 100)) << x << " " << y;
+    escapedOnly += inBounds && near && cost >= 100 && cost < 253;
     double dist = -1.0;
     ASSERT_EQ(inscribed.isValid(s.get(), dist), inscribed.isValid(s.get()));
     ASSERT_DOUBLE_EQ(dist, costmap->distance(x, y));
@@ -82,6 +98,7 @@ TEST(DoubleIntegratorValidityCheckerTest, MatchesItsDefinitionOnRandomStates) {
   EXPECT_GT(valid, 2000);          // both answers occur
   EXPECT_LT(valid, 18000);
   EXPECT_GT(inscribedOnly, 100);   // the threshold matters on this map
+  EXPECT_GT(escapedOnly, 50);      // and so does the escape
 }
 
 TEST(DoubleIntegratorValidityCheckerTest, EveryPointInsideTheClearRadiusIsValid) {
@@ -95,8 +112,8 @@ TEST(DoubleIntegratorValidityCheckerTest, EveryPointInsideTheClearRadiusIsValid)
   auto costmapUnknownFree = std::make_shared<const Costmap>(g, test::boxRobot(), unknownFree);
   auto si = doubleIntegratorSpace(g, 0.75, 0.3);
   const DoubleIntegratorValidityChecker inscribed(si, costmap);
-  const DoubleIntegratorValidityChecker lethal(si, costmap, {costs::kLethal, 0.0});
-  const DoubleIntegratorValidityChecker other(si, costmap, {200, 0.0});
+  const DoubleIntegratorValidityChecker lethal(si, costmap, validityOptions(costs::kLethal, 0.0));
+  const DoubleIntegratorValidityChecker other(si, costmap, validityOptions(200, 0.0));
   const DoubleIntegratorValidityChecker unknownIsFree(si, costmapUnknownFree);
   std::mt19937 rng(23);
   std::uniform_real_distribution<double> ux(-1.2, 5.2), uy(-1.2, 4.2), angle(0.0, 2.0 * M_PI), unit(0.0, 1.0);
@@ -152,9 +169,9 @@ TEST(DoubleIntegratorValidityCheckerTest, RejectsWrongSpacesAndOptions) {
   EXPECT_THROW(DoubleIntegratorValidityChecker(se2, costmap), std::invalid_argument);
   EXPECT_THROW(DoubleIntegratorValidityChecker(rv3, costmap), std::invalid_argument);
   EXPECT_THROW(DoubleIntegratorValidityChecker(si, nullptr), std::invalid_argument);
-  EXPECT_THROW(DoubleIntegratorValidityChecker(si, costmap, {0, 0.0}), std::invalid_argument);
-  EXPECT_THROW(DoubleIntegratorValidityChecker(si, costmap, {253, -1.0}), std::invalid_argument);
-  EXPECT_THROW(DoubleIntegratorValidityChecker(si, costmap, {253, std::nan("")}), std::invalid_argument);
+  EXPECT_THROW(DoubleIntegratorValidityChecker(si, costmap, validityOptions(0, 0.0)), std::invalid_argument);
+  EXPECT_THROW(DoubleIntegratorValidityChecker(si, costmap, validityOptions(253, -1.0)), std::invalid_argument);
+  EXPECT_THROW(DoubleIntegratorValidityChecker(si, costmap, validityOptions(253, std::nan(""))), std::invalid_argument);
 }
 
 TEST(SE2ValidityCheckerTest, AgreesWithTheFootprintCheckerAndBounds) {

@@ -69,5 +69,43 @@ TEST(RegistryGlobalPlannerOmni, KinodynamicAStarPlansWithTheOmniModelByDefaultAn
   EXPECT_GT(std::fabs(angleDifference(isotropic.trajectory.back().yaw, M_PI / 2)), 1.0);
 }
 
+
+TEST(RegistryGlobalPlannerOmni, StartInsideTheStrictConstraintStillDriftingCanLeave) {
+  // Issue 13 (willow_corridor_walker, t = 17.3 s): an evasion ended 0.41 m from the corridor's wall,
+  // inside the strict (circumscribed) constraint, the robot still drifting along the wall at
+  // 0.11 m/s (braking at 0.37 m/s^2) towards a cell 1.75 cm ahead whose cost is higher (137
+  // against 133: a bump in the wall). The relaxed constraint "never closer than now" (below the start
+  // cell's cost + 1) left no primitive: coasting enters that cell, braking hard enough to stay out
+  // of it walks backwards faster than max_vel_x_backwards by the primitive's end, and the search ran
+  // dry after one expansion. The wall and the bump as measured there (0.05 m cells).
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const RobotModel robot = RobotModel::fromYaml(test::sourcePath("robots/jueying_mini.yaml"));
+  OccupancyGrid grid(200, 100, 0.05);
+  const int col = 150, row = 48;  // the robot's cell
+  for (int cx = 0; cx < 200; ++cx)
+    for (int cy = 0; cy <= row - 9; ++cy) grid.set(cx, cy, CellState::Occupied);
+  for (const int dx : {-8, -6, -3, -2, 10}) grid.set(col + dx, row - 8, CellState::Occupied);
+  GlobalPlannerSettings settings;  // the circumscribed hard constraint (the loop's default)
+  RegistryGlobalPlanner planner(robot, settings, "test scenario");
+  GlobalPlanRequest request;
+  request.costmap = std::make_shared<Costmap>(grid, robot, CostmapParams{});
+  request.start.x = col * 0.05 + 0.0175, request.start.y = row * 0.05 + 0.03, request.start.yaw = -2.9577;
+  request.start.vx = -0.1091, request.start.vy = -0.0203;
+  request.start.ax = 0.3593, request.start.ay = 0.0668;
+  request.goal.x = 1.0, request.goal.y = 3.0, request.goal.yaw = M_PI;
+  request.time_limit = 5.0;
+  const std::uint8_t strict = planner.hardCostThreshold(*request.costmap);
+  const std::uint8_t here = request.costmap->cost(request.start.x, request.start.y);
+  ASSERT_GE(here, strict);
+  ASSERT_GT(request.costmap->cost(request.start.x - 0.02, request.start.y), here);
+  const GlobalPlanResult result = planner.plan(request);
+  ASSERT_TRUE(result.solved) << result.message;
+  // Never into the inscribed zone, and the plan's own threshold covers every sample of it.
+  for (const TrajectorySample& s : result.trajectory.samples()) {
+    ASSERT_LT(request.costmap->cost(s.x, s.y), costs::kInscribed) << s.t;
+    ASSERT_LT(request.costmap->cost(s.x, s.y), result.cost_threshold) << s.t;
+  }
+}
+
 }  // namespace
 }  // namespace kinonav

@@ -6,6 +6,7 @@
 /// inflated costmap, as the paper's hard collision constraint does.
 
 #include "kinonav/collision/ProblemContext.h"
+#include "kinonav/collision/StartEscape.h"
 #include "kinonav/map/Costmap.h"
 
 #include <ompl/base/SpaceInformation.h>
@@ -23,10 +24,13 @@ struct DoubleIntegratorValidityOptions {
   std::uint8_t cost_threshold = costs::kInscribed;
   /// Bound on the total speed sqrt(vx^2 + vy^2) [m/s]; 0 = only the per-axis bounds of the space.
   double max_speed = 0.0;
+  /// Near a start inside the hard constraint, the relaxed threshold there (StartEscape); the
+  /// ProblemContext and clearRadius() keep cost_threshold (stricter, so still conservative).
+  StartEscape escape;
 };
 
 /// Valid = inside the state space bounds (position box and per-axis velocity box), below the
-/// cost threshold, and within the total speed bound. clearance() is the costmap's distance to the
+/// cost threshold (the escape's near the start), and within the total speed bound. clearance() is the costmap's distance to the
 /// nearest obstacle at the position (bilinear in the distance field) — approximate, as OMPL's
 /// specs say. Thread-safe for concurrent calls (read-only).
 class DoubleIntegratorValidityChecker : public ompl::base::StateValidityChecker, public ProblemContextCarrier {

@@ -18,7 +18,10 @@
 /// Both kinds are held to the same hard constraint on the robot's centre (hardCostThreshold(),
 /// settings.hard_constraint), so that only the front end differs between them. When the robot's
 /// own position violates it, that plan relaxes it just enough for the robot's cell (never closer to
-/// an obstacle than it is now; at most to 253, inscribed) and says so (GlobalPlanResult::cost_threshold).
+/// an obstacle than it is now; at most to 253, inscribed), and to 253 within the disc where the
+/// robot's braking at its limits can end plus a cell diagonal (StartEscape: a robot still drifting
+/// cannot keep "never closer than now" to the centimetre), and says so
+/// (GlobalPlanResult::cost_threshold: the threshold every sample of the plan is below).
 ///
 /// Planning model (control planners): the parameter `model` (isotropic | omni) selects the control
 /// problem (ControlSetup); with omni, Kinodynamic A* plans within the robot's body-frame limits
@@ -29,6 +32,7 @@
 /// InputError naming the planner. `goal_tolerance` [m] (default 0.1) and `goal_velocity_tolerance`
 /// [m/s] (default 0.1) shape the goal region; `sample_period` [s] (default 0.05) the output.
 
+#include "kinonav/collision/StartEscape.h"
 #include "kinonav/navigation/GlobalPlanner.h"
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/TimeParameterization.h"
@@ -55,8 +59,8 @@ public:
   bool isKinodynamic() const { return control_; }
 
 private:
-  GlobalPlanResult planControl(const GlobalPlanRequest& request, std::uint8_t threshold);
-  GlobalPlanResult planGeometric(const GlobalPlanRequest& request, std::uint8_t threshold);
+  GlobalPlanResult planControl(const GlobalPlanRequest& request, std::uint8_t threshold, const StartEscape& escape);
+  GlobalPlanResult planGeometric(const GlobalPlanRequest& request, std::uint8_t threshold, const StartEscape& escape);
 
   RobotModel robot_;
   GlobalPlannerSettings settings_;

@@ -7,6 +7,7 @@
 /// OmniPropagator; the robot file's body-frame limits). Both with the centre-on-costmap hard
 /// constraint and the KinodynamicObjective.
 
+#include "kinonav/collision/StartEscape.h"
 #include "kinonav/map/Costmap.h"
 #include "kinonav/planning/KinodynamicObjective.h"
 #include "kinonav/robot/RobotModel.h"
@@ -44,6 +45,8 @@ struct ControlSetupParams {
   /// Hard constraint: the robot centre's cell cost must be below this (253 = inscribed: the
   /// footprint's inscribed disc is clear).
   std::uint8_t cost_threshold = costs::kInscribed;
+  /// Near a start inside the hard constraint, the threshold there (none by default).
+  StartEscape escape;
   /// OMPL's propagation step [s] and control durations in steps, for OMPL's own control planners
   /// (SST, RRT, KPIECE); Kinodynamic A* uses its own tau.
   double propagation_step = 0.1;
