@@ -11,9 +11,10 @@ namespace {
 
 constexpr double kInf = 1e20;
 
-// Felzenszwalb-Huttenlocher 1-D squared distance transform of f (length n) into d, O(n).
+// Felzenszwalb-Huttenlocher 1-D squared distance transform of f (length n) into d[from, to), O(n):
+// the lower envelope needs the whole line, the output only the cells asked for.
 // v (n) and z (n + 1) are scratch buffers.
-void squaredDistance1D(const double* f, int n, double* d, int* v, double* z) {
+void squaredDistance1D(const double* f, int n, double* d, int from, int to, int* v, double* z) {
   int k = 0;
   v[0] = 0;
   z[0] = -kInf;
@@ -37,11 +38,11 @@ void squaredDistance1D(const double* f, int n, double* d, int* v, double* z) {
     z[k + 1] = kInf;
   }
   if (f[v[0]] >= kInf) {  // the whole line has no finite value
-    std::fill(d, d + n, kInf);
+    std::fill(d + from, d + to, kInf);
     return;
   }
   k = 0;
-  for (int q = 0; q < n; ++q) {
+  for (int q = from; q < to; ++q) {
     while (z[k + 1] < q) ++k;
     const double dq = double(q) - v[k];
     d[q] = dq * dq + f[v[k]];
@@ -107,16 +108,20 @@ void DistanceField::transform(const OccupancyGrid& grid, const CellBox& window, 
   const int n = std::max(W, H);
   std::vector<double> line(n), out(n), z(n + 1);
   std::vector<int> v(n);
-  // Columns, then rows (separable transform).
+  // Columns, then rows (separable transform). Only the target's rows and columns are read back:
+  // the column pass writes the target's rows, the row pass runs on those rows only and writes the
+  // target's columns (the same values as the whole window's transform there).
+  const int rowFrom = target.y0 - window.y0 + padBottom, rowTo = target.y1 - window.y0 + padBottom + 1;
+  const int colFrom = target.x0 - window.x0 + padLeft, colTo = target.x1 - window.x0 + padLeft + 1;
   for (int x = 0; x < W; ++x) {
     for (int y = 0; y < H; ++y) line[y] = f[static_cast<std::size_t>(y) * W + x];
-    squaredDistance1D(line.data(), H, out.data(), v.data(), z.data());
-    for (int y = 0; y < H; ++y) f[static_cast<std::size_t>(y) * W + x] = out[y];
+    squaredDistance1D(line.data(), H, out.data(), rowFrom, rowTo, v.data(), z.data());
+    for (int y = rowFrom; y < rowTo; ++y) f[static_cast<std::size_t>(y) * W + x] = out[y];
   }
-  for (int y = 0; y < H; ++y) {
+  for (int y = rowFrom; y < rowTo; ++y) {
     double* row = &f[static_cast<std::size_t>(y) * W];
-    squaredDistance1D(row, W, out.data(), v.data(), z.data());
-    std::copy(out.begin(), out.begin() + W, row);
+    squaredDistance1D(row, W, out.data(), colFrom, colTo, v.data(), z.data());
+    std::copy(out.begin() + colFrom, out.begin() + colTo, row + colFrom);
   }
 
   const float far = std::numeric_limits<float>::max();
