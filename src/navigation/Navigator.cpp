@@ -2,6 +2,7 @@
 
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/common/ThreadCpuClock.h"
 
 #include <chrono>
 #include <cmath>
@@ -170,6 +171,7 @@ bool Navigator::planGlobal(const TrajectorySample& state, const std::shared_ptr<
   record.replanned = true;
   const std::string why = toString(reason);
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = threadCpuSeconds();
   std::string error;
   try {
     GlobalPlanRequest request;
@@ -186,6 +188,7 @@ bool Navigator::planGlobal(const TrajectorySample& state, const std::shared_ptr<
     error = "global planner threw a non-standard exception (" + why + ")";
   }
   record.global_s += seconds(t0);
+  record.global_cpu_s += threadCpuSeconds() - cpu0;
   if (!error.empty()) {
     ++failures_;
     lastError_ = error;
@@ -249,6 +252,7 @@ bool Navigator::optimizeLocal(const TrajectorySample& state, const std::shared_p
     request.reference.append(s);
   }
   const auto start = std::chrono::steady_clock::now();
+  const double cpuStart = threadCpuSeconds();
   std::string error;
   LocalPlanResult result;
   try {
@@ -261,6 +265,7 @@ bool Navigator::optimizeLocal(const TrajectorySample& state, const std::shared_p
     error = "local planner threw a non-standard exception";
   }
   record.local_s = seconds(start);
+  record.local_cpu_s = threadCpuSeconds() - cpuStart;
   if (!error.empty()) {
     ++failures_;
     lastError_ = error;

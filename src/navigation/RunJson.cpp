@@ -53,7 +53,12 @@ std::string runJson(const ScenarioRun& run, const std::string& scenarioPath) {
   j["timing"] = {{"cycle_period_s", r.cycle_period_s}, {"global_s", summaryJson(r.global_s)},
                  {"local_s", summaryJson(r.local_s)},  {"costmap_s", summaryJson(r.costmap_s)},
                  {"scan_s", summaryJson(r.scan_s)},     {"check_s", summaryJson(r.check_s)},
-                 {"cycle_s", summaryJson(r.cycle_s)}};
+                 {"cycle_s", summaryJson(r.cycle_s)},
+                 // The same in the loop thread's CPU time (wall time also counts other processes).
+                 {"cpu", {{"global_s", summaryJson(r.global_cpu)},
+                          {"local_s", summaryJson(r.local_cpu)},
+                          {"costmap_s", summaryJson(r.costmap_cpu)},
+                          {"cycle_s", summaryJson(r.cycle_cpu)}}}};
   nlohmann::json cycles = nlohmann::json::array();
   for (std::size_t i = 0; i < run.cycles.size(); ++i) {
     const CycleRecord& c = run.cycles[i];
@@ -62,6 +67,10 @@ std::string runJson(const ScenarioRun& run, const std::string& scenarioPath) {
                       {"global_s", c.global_s},
                       {"local_s", c.local_s},
                       {"check_s", c.check_s},
+                      {"global_cpu_s", c.global_cpu_s},
+                      {"local_cpu_s", c.local_cpu_s},
+                      {"costmap_cpu_s", number(i < r.cycle_costmap_cpu_s.size() ? r.cycle_costmap_cpu_s[i] : NAN)},
+                      {"cycle_cpu_s", number(i < r.cycle_cpu_s.size() ? r.cycle_cpu_s[i] : NAN)},
                       {"commanding", c.commanding},
                       {"band_duration_s", c.band_duration},
                       {"band_speed", c.band_speed},

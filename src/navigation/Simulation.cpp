@@ -2,6 +2,7 @@
 
 #include "kinonav/common/InputError.h"
 #include "kinonav/common/PlaneRotation.h"
+#include "kinonav/common/ThreadCpuClock.h"
 
 #include <algorithm>
 #include <chrono>
@@ -78,7 +79,7 @@ SimulationReport Simulation::run() {
   const long ratio = std::lround(settings_.command_rate / settings_.local_rate);
   const double dt = 1.0 / settings_.command_rate;
   report.cycle_period_s = 1.0 / settings_.local_rate;
-  std::vector<double> globalS, localS, costmapS, scanS, checkS, cycleS;
+  std::vector<double> globalS, localS, costmapS, scanS, checkS, cycleS, globalCpu, localCpu;
   bool inCollision = false;
   double minClearance = settings_.clearance_cap;
   double arrivalTime = std::numeric_limits<double>::quiet_NaN();
@@ -96,20 +97,25 @@ SimulationReport Simulation::run() {
     const bool cycled = tick % ratio == 0 && !navigator_.arrived();
     if (cycled) {
       const auto cycleStart = std::chrono::steady_clock::now();
+      const double cycleCpuStart = threadCpuSeconds();
       const LaserScan scan = lidar_.scan(world_, odometry.x, odometry.y, odometry.yaw, t);
       scanS.push_back(secondsSince(cycleStart));
       const auto mapStart = std::chrono::steady_clock::now();
+      const double mapCpuStart = threadCpuSeconds();
       updater_.integrate(scan);
       updater_.clearFootprint(robot_.footprintAt(odometry.x, odometry.y, odometry.yaw));
       const std::shared_ptr<const Costmap> costmap = updater_.costmap();
       costmapS.push_back(secondsSince(mapStart));
       report.cycle_costmap_s.push_back(costmapS.back());
+      report.cycle_costmap_cpu_s.push_back(threadCpuSeconds() - mapCpuStart);
       navigator_.cycle(estimate, costmap, updater_.predictedObstacles());
       const CycleRecord& record = navigator_.cycles().back();
-      if (record.replanned) globalS.push_back(record.global_s);
+      if (record.replanned) globalS.push_back(record.global_s), globalCpu.push_back(record.global_cpu_s);
       localS.push_back(record.local_s);
+      localCpu.push_back(record.local_cpu_s);
       checkS.push_back(record.check_s);
       cycleS.push_back(secondsSince(cycleStart));
+      report.cycle_cpu_s.push_back(threadCpuSeconds() - cycleCpuStart);
       if (!record.commanding && !navigator_.arrived()) ++report.zero_command_cycles;
     }
     if (navigator_.arrived() && std::isnan(arrivalTime)) arrivalTime = t;
@@ -187,6 +193,10 @@ SimulationReport Simulation::run() {
   report.scan_s = SeriesSummary::of(scanS);
   report.check_s = SeriesSummary::of(checkS);
   report.cycle_s = SeriesSummary::of(cycleS);
+  report.global_cpu = SeriesSummary::of(globalCpu);
+  report.local_cpu = SeriesSummary::of(localCpu);
+  report.costmap_cpu = SeriesSummary::of(report.cycle_costmap_cpu_s);
+  report.cycle_cpu = SeriesSummary::of(report.cycle_cpu_s);
   return report;
 }
 

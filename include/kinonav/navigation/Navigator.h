@@ -65,6 +65,8 @@ struct CycleRecord {
   double global_s = 0.0;    ///< wall time of the global plan attempt [s] (0 when none)
   double local_s = 0.0;     ///< wall time of the local optimisation [s]
   double check_s = 0.0;     ///< wall time of the plan checks (blockage, deviation) [s]
+  double global_cpu_s = 0.0;  ///< this thread's CPU time of the global plan attempt [s]
+  double local_cpu_s = 0.0;   ///< this thread's CPU time of the local optimisation [s]
   bool commanding = false;  ///< the cycle ended with a band to follow (false: zero command)
   double band_duration = 0.0;  ///< of the band handed to the tracker [s]
   double band_speed = 0.0;     ///< the band's mean speed over its first second [m/s]

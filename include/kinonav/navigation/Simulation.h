@@ -72,7 +72,10 @@ struct SimulationReport {
   /// Navigator::cycles() entry: where the time went near obstacles.
   std::vector<double> cycle_clearance_m;
   std::vector<double> cycle_costmap_s;  ///< costmap update wall time of each local cycle [s]
-  SeriesSummary global_s, local_s, costmap_s, scan_s, check_s, cycle_s;  ///< compute per local cycle
+  SeriesSummary global_s, local_s, costmap_s, scan_s, check_s, cycle_s;  ///< compute per local cycle (wall)
+  std::vector<double> cycle_costmap_cpu_s, cycle_cpu_s;  ///< this thread's CPU time of each local cycle [s]
+  /// The same in this thread's CPU time (the machine may be shared: wall time counts other work).
+  SeriesSummary global_cpu, local_cpu, costmap_cpu, cycle_cpu;
   double cycle_period_s = 0.1;
   std::vector<SimulationFrame> frames;
 };

@@ -193,7 +193,10 @@ int runSimulate(const std::vector<std::string>& args) {
               << r.planner_failures << "   evasions " << r.evasions << "\n"
               << "compute p95  global " << fixed(1e3 * r.global_s.p95, 1) << " ms, local " << fixed(1e3 * r.local_s.p95, 1)
               << " ms, costmap " << fixed(1e3 * r.costmap_s.p95, 1) << " ms, cycle " << fixed(1e3 * r.cycle_s.p95, 1)
-              << " ms (period " << fixed(1e3 * r.cycle_period_s, 0) << " ms)\n";
+              << " ms (period " << fixed(1e3 * r.cycle_period_s, 0) << " ms)\n"
+              << "cpu p95      global " << fixed(1e3 * r.global_cpu.p95, 1) << " ms, local " << fixed(1e3 * r.local_cpu.p95, 1)
+              << " ms, costmap " << fixed(1e3 * r.costmap_cpu.p95, 1) << " ms, cycle " << fixed(1e3 * r.cycle_cpu.p95, 1)
+              << " ms (this thread's CPU time)\n";
     if (!r.error.empty()) std::cout << "last error   " << r.error << "\n";
     std::cout << "wrote        " << out << "/run.json, run.csv, run.png, run.svg, " << (frames > 0 ? "run.gif, " : "")
               << "run_animation.svg, " << (cl.has("no-html") ? "" : "view.html, ") << "frames/ (" << frames << " frames)\n";
