@@ -65,6 +65,14 @@ ceres::LinearSolverType solverType(TebLinearSolver s) {
   return ceres::SPARSE_NORMAL_CHOLESKY;
 }
 
+// The band's problems are built by this file alone, block by block, from distinct parameters:
+// Ceres' per-insertion checks (duplicate blocks, sizes, aliasing) only cost time here.
+ceres::Problem::Options problemOptions() {
+  ceres::Problem::Options options;
+  options.disable_all_safety_checks = true;
+  return options;
+}
+
 bool sameViaPoints(const std::vector<ViaPoint>& a, const std::vector<ViaPoint>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
@@ -302,7 +310,7 @@ void TebOptimizer::buildProblem(ceres::Problem& problem, TimedElasticBand& band,
 
 double TebOptimizer::objective(const TimedElasticBand& band, int round) const {
   TimedElasticBand copy = band;
-  ceres::Problem problem;
+  ceres::Problem problem(problemOptions());
   buildProblem(problem, copy, weightsOfRound(round));
   double cost = 0.0;
   problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
@@ -342,7 +350,7 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
   // One round: resize, rebuild the problem with this round's weights, a few LM iterations.
   auto solveRound = [&](int round) {
     resize();
-    ceres::Problem problem;
+    ceres::Problem problem(problemOptions());
     buildProblem(problem, band_, weightsOfRound(round));
     ceres::Solver::Options options;
     options.minimizer_type = ceres::TRUST_REGION;
