@@ -66,6 +66,28 @@ void expectRunFiles(const std::string& out, bool clockIsSimulated = true) {
   EXPECT_GT(j["total_time_s"].get<double>(), 0.0);
   EXPECT_GT(j["cycles"].size(), 20u);
   EXPECT_TRUE(j["timing"]["local_s"].contains("p95"));
+  // The loop thread's CPU time per cycle: its parts (costmap update, global plan, local stage) add
+  // up to at most the cycle's (nested intervals of one clock), and a single thread's CPU time does
+  // not exceed the wall time (up to the two clocks' reading order and the CPU clock's accounting:
+  // 0.1 ms + 5 %; a process clock or a unit slip would be far off).
+  auto withinWall = [](double cpu, double wall) { return cpu <= wall * 1.05 + 1e-4; };
+  double localCpu = 0.0;
+  for (const nlohmann::json& c : j["cycles"]) {
+    const double cycle = c.at("cycle_cpu_s").get<double>(), costmap = c.at("costmap_cpu_s").get<double>();
+    const double global = c.at("global_cpu_s").get<double>(), local = c.at("local_cpu_s").get<double>();
+    EXPECT_GE(costmap, 0.0);
+    EXPECT_GE(global, 0.0);
+    EXPECT_GE(local, 0.0);
+    EXPECT_LE(costmap + global + local, cycle + 1e-6) << c.dump();
+    EXPECT_TRUE(withinWall(global, c.at("global_s").get<double>())) << c.dump();
+    EXPECT_TRUE(withinWall(local, c.at("local_s").get<double>())) << c.dump();
+    localCpu += local;
+  }
+  EXPECT_GT(localCpu, 0.0);
+  for (const char* part : {"global_s", "local_s", "costmap_s", "cycle_s"}) {
+    ASSERT_TRUE(j["timing"]["cpu"].contains(part)) << part;
+    EXPECT_TRUE(withinWall(j["timing"]["cpu"][part]["p95"].get<double>(), j["timing"][part]["p95"].get<double>())) << part;
+  }
   // One entry per adopted global plan, the first made at t = 0 from the start (the promise a
   // closed-loop benchmark compares the executed time with), then one per replan.
   ASSERT_TRUE(j.contains("plans"));
