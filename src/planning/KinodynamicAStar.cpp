@@ -211,7 +211,7 @@ void KinodynamicAStar::setAnytimeLambdaStep(double step) {
   anytimeStep_ = step;
 }
 void KinodynamicAStar::setAnytimeInitialLambda(double lambda) {
-  requireNonNegative(lambda, "anytime_initial_lambda");
+  requireNonNegative(lambda, kOwner, "anytime_initial_lambda");
   anytimeInitialLambda_ = lambda;
 }
 void KinodynamicAStar::setStartAcceleration(const std::vector<double>& a) {
