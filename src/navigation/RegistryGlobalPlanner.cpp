@@ -130,7 +130,9 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
   // the default of the other control planners.
   const PlanningModel fallback = settings_.name == "kinodynamic_astar" ? PlanningModel::Omni : PlanningModel::Isotropic;
   if (control_) model_ = takePlanningModel(params, fallback, source + ": planner.params");
-  // A geometric planner's path is timed under `model`, the name Kinodynamic A* plans under.
+  // A geometric planner's path is timed under `model`, the name Kinodynamic A* plans under; by
+  // default under the robot-frame limits, as the loop's default front end plans (a fair baseline:
+  // issue 13 item 3), "model: isotropic" for the paper's comparison.
   if (!control_ && params.count("model")) {
     timingModel_ = parseTimingModel(params.at("model"), source, "planner.params.model");
     params.erase("model");

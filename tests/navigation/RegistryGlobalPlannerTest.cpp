@@ -40,26 +40,28 @@ GlobalPlanResult planDiagonal(const RobotModel& robot, const std::map<std::strin
 
 }  // namespace
 
-TEST(RegistryGlobalPlanner, GridAStarIsTimedUnderTheIsotropicModelByDefault) {
+TEST(RegistryGlobalPlanner, GridAStarIsTimedUnderTheRobotFrameLimitsByDefaultAndIsotropicByName) {
   const RobotModel robot = jueying();
-  const GlobalPlanResult iso = planDiagonal(robot, {});
-  ASSERT_TRUE(iso.solved) << iso.message;
-  const double L = 8.0 * std::sqrt(2.0);
-  // Rest to rest on a diagonal line: a = sqrt(2) acc_lim_x along it (each axis at acc_lim_x).
-  const double a = std::sqrt(2.0) * robot.acc_lim_x, v = robot.max_vel_x;
-  EXPECT_NEAR(iso.trajectory.duration(), L / v + v / a, 0.06);  // 0.05 s samples
-  for (const auto& s : iso.trajectory.samples()) {
-    ASSERT_LE(std::hypot(s.vx, s.vy), v * (1 + 1e-9));
-    ASSERT_LE(std::max(std::abs(s.ax), std::abs(s.ay)), robot.acc_lim_x * (1 + 1e-9));
-  }
-  // The same name selects the robot-frame limits: tangential acc_lim_x along the path, slower here.
-  const GlobalPlanResult omni = planDiagonal(robot, {{"model", "omni"}});
+  const double L = 8.0 * std::sqrt(2.0), v = robot.max_vel_x;
+  // Default: the robot-frame limits the loop's default front end plans under (tangential acc_lim_x
+  // along the path, centripetal acc_lim_y), the fair baseline of issue 13 item 3.
+  const GlobalPlanResult omni = planDiagonal(robot, {});
   ASSERT_TRUE(omni.solved) << omni.message;
-  EXPECT_NEAR(omni.trajectory.duration(), L / v + v / robot.acc_lim_x, 0.06);
+  EXPECT_NEAR(omni.trajectory.duration(), L / v + v / robot.acc_lim_x, 0.06);  // 0.05 s samples
   for (const auto& s : omni.trajectory.samples()) {
     const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
     ASSERT_LE(std::abs(c * s.ax + sn * s.ay), robot.acc_lim_x * (1 + 1e-9));
     ASSERT_LE(std::abs(-sn * s.ax + c * s.ay), robot.acc_lim_y * (1 + 1e-9));
+  }
+  // "model: isotropic", the paper's: rest to rest on a diagonal line, a = sqrt(2) acc_lim_x along it
+  // (each axis at acc_lim_x), so faster here.
+  const GlobalPlanResult iso = planDiagonal(robot, {{"model", "isotropic"}});
+  ASSERT_TRUE(iso.solved) << iso.message;
+  const double a = std::sqrt(2.0) * robot.acc_lim_x;
+  EXPECT_NEAR(iso.trajectory.duration(), L / v + v / a, 0.06);
+  for (const auto& s : iso.trajectory.samples()) {
+    ASSERT_LE(std::hypot(s.vx, s.vy), v * (1 + 1e-9));
+    ASSERT_LE(std::max(std::abs(s.ax), std::abs(s.ay)), robot.acc_lim_x * (1 + 1e-9));
   }
 }
 

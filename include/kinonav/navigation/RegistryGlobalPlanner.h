@@ -69,7 +69,7 @@ private:
   PlanningModel model_ = PlanningModel::Isotropic;  ///< of control planners
   double rho_ = 1.0, rhoC_ = 1.0;
   double goalTolerance_ = 0.1, goalVelocityTolerance_ = 0.1, samplePeriod_ = 0.05;
-  TimingModel timingModel_ = TimingModel::Isotropic;  ///< geometric planners: the timing's limit model
+  TimingModel timingModel_ = TimingModel::Omni;  ///< geometric planners: the timing's limit model
 };
 
 }  // namespace kinonav
