@@ -6,6 +6,7 @@
 #include "kinonav/benchmarking/RunMetrics.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/map/MapIO.h"
+#include "SmallGrids.h"
 
 #include <gtest/gtest.h>
 
@@ -258,8 +259,7 @@ namespace {
 TEST(BenchmarkExperiment, QueriesInCollisionOrUnreachableAreInputErrors) {
   TempDir dir("experiment");
   OccupancyGrid g(120, 60, 0.05);  // 6 m x 3 m, a full wall at x = 3 m
-  for (int y = 0; y < 60; ++y)
-    for (int x = 58; x < 62; ++x) g.set(x, y, CellState::Occupied);
+  test::occupyCells(g, 58, 0, 62, 60);
   saveRosMap(g, dir.file("wall.yaml"));
   const std::string head = "name: w\nrobot: " + test::sourcePath("robots/jueying_mini.yaml") +
                            "\nmaps:\n  - file: wall.yaml\nplanners:\n  - planner: grid_astar\n";

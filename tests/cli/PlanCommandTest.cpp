@@ -9,6 +9,7 @@
 
 #include "ProgramRun.h"
 #include "TestSupport.h"
+#include "SmallGrids.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -29,8 +30,7 @@ namespace fs = std::filesystem;
 std::string roomMap(const test::TempDir& dir) {
   OccupancyGrid g(240, 160, 0.05);
   auto fill = [&](int x0, int y0, int x1, int y1) {
-    for (int y = y0; y < y1; ++y)
-      for (int x = x0; x < x1; ++x) g.set(x, y, CellState::Occupied);
+    test::occupyCells(g, x0, y0, x1, y1);
   };
   fill(100, 0, 108, 110);   // wall at x = 5 m with a gap above y = 5.5 m
   fill(170, 40, 230, 46);   // box around (10, 3.5): x 8.5..11.5, y 2..5

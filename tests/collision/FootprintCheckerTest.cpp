@@ -9,6 +9,7 @@
 #include "BoxRobot.h"
 #include "CollisionReference.h"
 #include "TestSupport.h"
+#include "SmallGrids.h"
 
 #include <gtest/gtest.h>
 
@@ -75,8 +76,7 @@ OccupancyGrid randomGrid(std::mt19937& rng, int w, int h, double res, double occ
   std::uniform_int_distribution<int> X(0, w - 1), Y(0, h - 1), S(1, 6);
   for (int b = 0; b < 6; ++b) {
     const int x0 = X(rng), y0 = Y(rng), bw = S(rng), bh = S(rng);
-    for (int cy = y0; cy < std::min(h, y0 + bh); ++cy)
-      for (int cx = x0; cx < std::min(w, x0 + bw); ++cx) g.set(cx, cy, CellState::Occupied);
+    test::occupyCells(g, x0, y0, std::min(w, x0 + bw), std::min(h, y0 + bh));
   }
   return g;
 }
@@ -278,10 +278,8 @@ TEST(FootprintCheckerTest, UnknownCellsFollowTheCostmapUnlessOverridden) {
 
 TEST(FootprintCheckerTest, MergedBoxesAreFewOnBlockyMaps) {
   OccupancyGrid g(100, 100, 0.05);
-  for (int cy = 0; cy < 100; ++cy)
-    for (int cx = 40; cx < 45; ++cx) g.set(cx, cy, CellState::Occupied);  // a wall: one box
-  for (int cy = 10; cy < 30; ++cy)
-    for (int cx = 60; cx < 80; ++cx) g.set(cx, cy, CellState::Occupied);  // a block: one box
+  test::occupyCells(g, 40, 0, 45, 100);  // a wall: one box
+  test::occupyCells(g, 60, 10, 80, 30);  // a block: one box
   const RobotModel box = polygonRobot("box", test::boxFootprint());
   const FootprintChecker c(Costmap(g, box), box);
   EXPECT_EQ(c.obstacleBoxCount(), 2u);

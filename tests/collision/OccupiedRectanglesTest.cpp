@@ -1,6 +1,7 @@
 // Merged rectangles cover exactly the obstacle cells, without overlaps.
 
 #include "kinonav/collision/OccupiedRectangles.h"
+#include "SmallGrids.h"
 
 #include <gtest/gtest.h>
 
@@ -49,8 +50,7 @@ TEST(OccupiedRectanglesTest, ExactCoverOnRandomGrids) {
 TEST(OccupiedRectanglesTest, BlocksBecomeOneRectangle) {
   OccupancyGrid g(20, 20, 0.1);
   EXPECT_TRUE(occupiedRectangles(g, true).empty());
-  for (int cy = 3; cy < 9; ++cy)
-    for (int cx = 2; cx < 15; ++cx) g.set(cx, cy, CellState::Occupied);
+  test::occupyCells(g, 2, 3, 15, 9);
   const auto rects = occupiedRectangles(g, true);
   ASSERT_EQ(rects.size(), 1u);
   EXPECT_EQ(rects[0].x0, 2);

@@ -1,4 +1,5 @@
 #include "kinonav/collision/PointValidityChecker.h"
+#include "SmallGrids.h"
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -14,8 +15,7 @@ namespace {
 
 std::shared_ptr<const Costmap> blockCostmap() {
   OccupancyGrid g(100, 80, 0.05);  // 5 m x 4 m, a block in the middle
-  for (int y = 30; y < 50; ++y)
-    for (int x = 40; x < 60; ++x) g.set(x, y, CellState::Occupied);
+  test::occupyCells(g, 40, 30, 60, 50);
   RobotModel r;
   r.footprint_radius = 0.2;
   return std::make_shared<Costmap>(g, r, CostmapParams{});

@@ -7,6 +7,7 @@
 #include "CollisionReference.h"
 
 #include "BoxRobot.h"
+#include "SmallGrids.h"
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
@@ -26,8 +27,7 @@ namespace ob = ompl::base;
 OccupancyGrid makeGrid() {
   OccupancyGrid g(120, 100, 0.05, -1.0, -1.0);
   auto block = [&](int x0, int y0, int x1, int y1) {
-    for (int cy = y0; cy < y1; ++cy)
-      for (int cx = x0; cx < x1; ++cx) g.set(cx, cy, CellState::Occupied);
+    test::occupyCells(g, x0, y0, x1, y1);
   };
   block(30, 30, 40, 70);
   block(70, 10, 90, 25);

@@ -2,6 +2,7 @@
 
 #include "kinonav/common/InputError.h"
 #include "BoxRobot.h"
+#include "SmallGrids.h"
 
 #include <gtest/gtest.h>
 
@@ -214,8 +215,7 @@ TEST(CostmapUpdater, RevealsUnexpectedObstacleAndForgetsMovingOne) {
 
 TEST(CostmapUpdater, ClearsRemovedRegionsAndRevealsUnknownCells) {
   OccupancyGrid known(100, 60, 0.05);
-  for (int y = 20; y < 40; ++y)
-    for (int x = 60; x < 70; ++x) known.set(x, y, CellState::Occupied);  // a pillar that was removed
+  test::occupyCells(known, 60, 20, 70, 40);  // a pillar that was removed
   for (int y = 0; y < 60; ++y)
     for (int x = 80; x < 100; ++x) known.set(x, y, CellState::Unknown);  // unexplored strip, truly free
   SimWorld world(known, UnknownTruth::Free);

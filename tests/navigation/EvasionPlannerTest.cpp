@@ -12,6 +12,7 @@
 #include "kinonav/navigation/Shape.h"
 
 #include "StandInPlanners.h"
+#include "SmallGrids.h"
 
 #include <gtest/gtest.h>
 
@@ -334,8 +335,7 @@ TEST(EvasionPlanner, RandomConfigurationsGiveSafeManoeuvresOrReportNone) {
     for (int k = 0; k < boxes; ++k) {
       const int x0 = static_cast<int>(unit(rng) * 190), y0 = static_cast<int>(unit(rng) * 190);
       const int w = 4 + static_cast<int>(unit(rng) * 26), h = 4 + static_cast<int>(unit(rng) * 26);
-      for (int cy = y0; cy < std::min(200, y0 + h); ++cy)
-        for (int cx = x0; cx < std::min(200, x0 + w); ++cx) g.set(cx, cy, CellState::Occupied);
+      test::occupyCells(g, x0, y0, std::min(200, x0 + w), std::min(200, y0 + h));
     }
     // A free start pose, possibly walking.
     EvasionRequest request;

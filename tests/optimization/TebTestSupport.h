@@ -3,6 +3,7 @@
 // written independently of the optimizer (its own definitions of eq. 21-23 and an exact
 // polygon-vs-occupied-cell collision test).
 
+#include "SmallGrids.h"
 #include "TestSupport.h"
 
 #include "kinonav/common/Angles.h"
@@ -23,11 +24,6 @@ namespace kinonav::test {
 
 inline RobotModel jueyingMini() { return RobotModel::fromYaml(sourcePath("robots/jueying_mini.yaml")); }
 inline RobotModel jueyingMiniDiff() { return RobotModel::fromYaml(sourcePath("robots/jueying_mini_diff.yaml")); }
-
-/// A free grid of w x h metres at resolution res with origin (x0, y0).
-inline OccupancyGrid freeGrid(double w, double h, double res = 0.05, double x0 = 0.0, double y0 = 0.0) {
-  return OccupancyGrid(static_cast<int>(std::lround(w / res)), static_cast<int>(std::lround(h / res)), res, x0, y0);
-}
 
 /// Marks the cells whose centres lie in the axis-aligned box [x0, x1] x [y0, y1].
 inline void fillBox(OccupancyGrid& grid, double x0, double y0, double x1, double y1) {

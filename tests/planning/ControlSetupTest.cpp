@@ -9,6 +9,7 @@
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/OmniGoal.h"
 #include "kinonav/planning/OmniPropagator.h"
+#include "SmallGrids.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
@@ -24,8 +25,7 @@ RobotModel jueying() { return jueyingBox("test"); }
 
 std::shared_ptr<const Costmap> roomCostmap() {
   OccupancyGrid g(200, 160, 0.05);  // 10 m x 8 m
-  for (int y = 0; y < 110; ++y)
-    for (int x = 96; x < 104; ++x) g.set(x, y, CellState::Occupied);
+  occupyCells(g, 96, 0, 104, 110);
   return std::make_shared<Costmap>(g, jueying(), CostmapParams{});
 }
 

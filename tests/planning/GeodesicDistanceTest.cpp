@@ -1,4 +1,5 @@
 #include "kinonav/planning/GeodesicDistance.h"
+#include "SmallGrids.h"
 
 #include <gtest/gtest.h>
 
@@ -102,8 +103,7 @@ Costmap boxMap(std::mt19937& rng) {
   std::uniform_int_distribution<int> X(0, 230), Y(0, 170), S(2, 16);
   for (int b = 0; b < 14; ++b) {
     const int x0 = X(rng), y0 = Y(rng), w = S(rng), h = S(rng);
-    for (int y = y0; y < std::min(180, y0 + h); ++y)
-      for (int x = x0; x < std::min(240, x0 + w); ++x) g.set(x, y, CellState::Occupied);
+    test::occupyCells(g, x0, y0, std::min(240, x0 + w), std::min(180, y0 + h));
   }
   for (int y = 0; y < 180; ++y)
     if (y < 80 || y > 99) g.set(120, y, CellState::Occupied);

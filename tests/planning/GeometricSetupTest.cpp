@@ -7,6 +7,7 @@
 #include "kinonav/planning/GridAStar.h"
 
 #include "BoxRobot.h"
+#include "SmallGrids.h"
 
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
@@ -30,8 +31,7 @@ RobotModel robot() {
 
 std::shared_ptr<const Costmap> room() {
   OccupancyGrid g(200, 160, 0.05);  // 10 m x 8 m, a wall with a gap at the top
-  for (int y = 0; y < 110; ++y)
-    for (int x = 96; x < 104; ++x) g.set(x, y, CellState::Occupied);
+  test::occupyCells(g, 96, 0, 104, 110);
   return std::make_shared<Costmap>(g, robot(), CostmapParams{});
 }
 

@@ -9,6 +9,7 @@
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/TrajectoryConversion.h"
 #include "kinonav/robot/RobotModel.h"
+#include "SmallGrids.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
@@ -20,12 +21,8 @@ namespace kinonav::test {
 namespace {
 
 OccupancyGrid gridWithBlocks(double w, double h, const std::vector<std::array<double, 4>>& blocks) {
-  const double res = 0.05;
-  OccupancyGrid g(static_cast<int>(std::lround(w / res)), static_cast<int>(std::lround(h / res)), res);
-  for (const auto& b : blocks)
-    for (int cy = static_cast<int>(b[1] / res); cy < static_cast<int>(b[3] / res); ++cy)
-      for (int cx = static_cast<int>(b[0] / res); cx < static_cast<int>(b[2] / res); ++cx)
-        if (g.inside(cx, cy)) g.set(cx, cy, CellState::Occupied);
+  OccupancyGrid g = freeGrid(w, h);
+  for (const auto& b : blocks) occupyRect(g, b[0], b[1], b[2], b[3]);
   return g;
 }
 

@@ -3,6 +3,7 @@
 #include "KinodynamicTestSupport.h"
 #include "kinonav/planning/Obvp.h"
 #include "kinonav/planning/TrajectoryConversion.h"
+#include "SmallGrids.h"
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -16,16 +17,9 @@
 namespace kinonav::test {
 namespace {
 
-OccupancyGrid emptyGrid(double w, double h, double res = 0.05) {
-  return OccupancyGrid(static_cast<int>(std::lround(w / res)), static_cast<int>(std::lround(h / res)), res);
-}
+OccupancyGrid emptyGrid(double w, double h, double res = 0.05) { return test::freeGrid(w, h, res); }
 
-void fillRect(OccupancyGrid& g, double x0, double y0, double x1, double y1) {
-  const double r = g.resolution();
-  for (int cy = static_cast<int>(y0 / r); cy < static_cast<int>(y1 / r); ++cy)
-    for (int cx = static_cast<int>(x0 / r); cx < static_cast<int>(x1 / r); ++cx)
-      if (g.inside(cx, cy)) g.set(cx, cy, CellState::Occupied);
-}
+void fillRect(OccupancyGrid& g, double x0, double y0, double x1, double y1) { test::occupyRect(g, x0, y0, x1, y1); }
 
 /// 20 m x 12 m with three walls with gaps and a few blocks.
 OccupancyGrid clutteredGrid() {

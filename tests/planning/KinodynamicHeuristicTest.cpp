@@ -4,6 +4,7 @@
 // the obstacle-aware bounds against the cost of straight motions measured independently.
 
 #include "kinonav/planning/KinodynamicHeuristic.h"
+#include "SmallGrids.h"
 
 #include <gtest/gtest.h>
 
@@ -91,8 +92,7 @@ TEST(KinodynamicHeuristic, MinimumDurationIsTheSlowestAxisAndTheSpeedBound) {
 /// (thick enough that the coarse cells inside it hold no free cell).
 Costmap roomWithWall() {
   OccupancyGrid g(120, 60, 0.05);
-  for (int y = 0; y < 48; ++y)
-    for (int x = 50; x < 70; ++x) g.set(x, y, CellState::Occupied);
+  test::occupyCells(g, 50, 0, 70, 48);
   RobotModel robot;
   robot.footprint_radius = 0.1;
   CostmapParams params;

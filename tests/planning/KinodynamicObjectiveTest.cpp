@@ -2,6 +2,7 @@
 
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
 #include "kinonav/planning/Obvp.h"
+#include "SmallGrids.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
@@ -27,8 +28,7 @@ oc::SpaceInformationPtr makeSpace(unsigned int n) {
 /// 6 m x 6 m at 0.05 m with a 1 m square block in the middle; point robot of radius 0.1 m.
 std::shared_ptr<const kinonav::Costmap> blockCostmap() {
   kinonav::OccupancyGrid grid(120, 120, 0.05);
-  for (int y = 50; y < 70; ++y)
-    for (int x = 50; x < 70; ++x) grid.set(x, y, kinonav::CellState::Occupied);
+  kinonav::test::occupyCells(grid, 50, 50, 70, 70);
   kinonav::RobotModel robot;
   robot.footprint_radius = 0.1;
   kinonav::CostmapParams params;

@@ -5,6 +5,7 @@
 #include "kinonav/common/InputError.h"
 #include "kinonav/planning/GridAStar.h"
 #include "kinonav/planning/QueryCheck.h"
+#include "SmallGrids.h"
 
 #include <ompl/util/Console.h>
 #include <gtest/gtest.h>
@@ -27,8 +28,7 @@ RobotModel pointRobot() {
 /// 10 m x 10 m, 0.1 m cells, a wall x in [4, 6) for y < 8.
 std::shared_ptr<const Costmap> wallMap() {
   OccupancyGrid g(100, 100, 0.1);
-  for (int y = 0; y < 80; ++y)
-    for (int x = 40; x < 60; ++x) g.set(x, y, CellState::Occupied);
+  test::occupyCells(g, 40, 0, 60, 80);
   return std::make_shared<Costmap>(g, pointRobot(), CostmapParams{});
 }
 

@@ -2,6 +2,7 @@
 // finer midpoint rule, and the uniform and timed forms agree on uniform samples.
 
 #include "kinonav/planning/SoftCostIntegral.h"
+#include "SmallGrids.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +14,7 @@ namespace {
 
 Costmap pillarMap() {
   OccupancyGrid g(100, 100, 0.05);
-  for (int y = 45; y < 55; ++y)
-    for (int x = 45; x < 55; ++x) g.set(x, y, CellState::Occupied);
+  test::occupyCells(g, 45, 45, 55, 55);
   RobotModel robot;
   robot.footprint_radius = 0.2;
   CostmapParams params;

@@ -8,6 +8,7 @@
 #include "kinonav/planning/TrajectoryConversion.h"
 
 #include "BoxRobot.h"
+#include "SmallGrids.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -31,8 +32,7 @@ RobotModel rectangleRobot() { return test::jueyingBox("rect"); }
 Costmap roomCostmap(bool wall) {
   OccupancyGrid g(400, 200, 0.05);
   if (wall)
-    for (int y = 140; y < 200; ++y)
-      for (int x = 0; x < 400; ++x) g.set(x, y, CellState::Occupied);
+    test::occupyCells(g, 0, 140, 400, 200);
   CostmapParams p;
   p.inflation_radius = 1.0;
   return Costmap(g, rectangleRobot(), p);
@@ -203,8 +203,7 @@ TEST(TrajectoryMetrics, CentreAndFootprintCollisionChecks) {
 TEST(TrajectoryMetrics, KinodynamicAStarPathCostEqualsItsObjective) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   OccupancyGrid g(200, 160, 0.05);  // 10 m x 8 m with a wall in the middle
-  for (int y = 0; y < 110; ++y)
-    for (int x = 96; x < 104; ++x) g.set(x, y, CellState::Occupied);
+  test::occupyCells(g, 96, 0, 104, 110);
   auto costmap = std::make_shared<Costmap>(g, rectangleRobot(), CostmapParams{});
   ControlSetupParams params;
   params.rho = 1.5;

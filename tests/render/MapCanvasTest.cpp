@@ -9,6 +9,7 @@
 
 #include "BoxRobot.h"
 #include "TestSupport.h"
+#include "SmallGrids.h"
 
 #include <cairo.h>
 #include <gtest/gtest.h>
@@ -92,8 +93,7 @@ std::string head(const std::string& path, std::size_t n) {
 // the lower-right: a flipped axis would swap them.
 OccupancyGrid makeGrid() {
   OccupancyGrid g(60, 40, 0.1, -1.0, -0.5);
-  for (int cy = 30; cy < 36; ++cy)
-    for (int cx = 5; cx < 12; ++cx) g.set(cx, cy, CellState::Occupied);
+  test::occupyCells(g, 5, 30, 12, 36);
   for (int cy = 3; cy < 8; ++cy)
     for (int cx = 48; cx < 55; ++cx) g.set(cx, cy, CellState::Unknown);
   return g;
