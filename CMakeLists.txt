@@ -62,22 +62,24 @@ target_include_directories(kinonav_render PRIVATE
   $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
 kinonav_add_layer(collision    PUBLIC_DEPS kinonav::map kinonav::robot ompl::ompl fcl)
 kinonav_add_layer(optimization PUBLIC_DEPS kinonav::collision kinonav::trajectory ompl::ompl Ceres::ceres)
-# planning's TebRefinePlanner (plan, then refine with TEB) is the one piece above optimization.
-kinonav_add_layer(planning     PUBLIC_DEPS kinonav::collision kinonav::trajectory kinonav::optimization ompl::ompl
+kinonav_add_layer(planning     PUBLIC_DEPS kinonav::collision kinonav::trajectory ompl::ompl
                                PRIVATE_DEPS Boost::filesystem ${CMAKE_DL_LIBS})
 # PlannerRegistry searches the install plugin directory for bare plugin names.
 target_compile_definitions(kinonav_planning PRIVATE
   KINONAV_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/kinonav/plugins")
+# Plan, then refine with TEB (TebRefinePlanner) and the CLI's and Python's query (PlanQuery): the
+# pieces that use both planning and optimization.
+kinonav_add_layer(pipeline     PUBLIC_DEPS kinonav::planning kinonav::optimization)
 # Benchmark harness: experiments, OMPL benchmark logs, Planner Arena databases, summaries.
-kinonav_add_layer(benchmarking PUBLIC_DEPS kinonav::planning kinonav::render PRIVATE_DEPS SQLite::SQLite3)
+kinonav_add_layer(benchmarking PUBLIC_DEPS kinonav::pipeline kinonav::render PRIVATE_DEPS SQLite::SQLite3)
 # nlohmann_json is header-only: its headers only, so that the exported static libraries need no JSON
-# target (plan.json in planning, run.json in navigation, summaries in benchmarking).
-foreach(_json_layer benchmarking planning)
+# target (plan.json in pipeline, run.json in navigation, summaries in benchmarking).
+foreach(_json_layer benchmarking pipeline)
   target_include_directories(kinonav_${_json_layer} PRIVATE
     $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
 endforeach()
 kinonav_add_layer(bridge       PUBLIC_DEPS kinonav::robot kinonav::trajectory Threads::Threads)
-kinonav_add_layer(navigation   PUBLIC_DEPS kinonav::planning kinonav::optimization kinonav::bridge kinonav::render)
+kinonav_add_layer(navigation   PUBLIC_DEPS kinonav::pipeline kinonav::bridge kinonav::render)
 target_include_directories(kinonav_navigation PRIVATE
   $<TARGET_PROPERTY:nlohmann_json::nlohmann_json,INTERFACE_INCLUDE_DIRECTORIES>)
 

@@ -9,7 +9,7 @@ target_compile_definitions(kinonav_test_support PUBLIC
   KINONAV_SHARED_MAPS_DIR="${KINONAV_SHARED_MAPS_DIR}"
   KINONAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-foreach(layer common robot trajectory map render collision planning optimization benchmarking bridge navigation)
+foreach(layer common robot trajectory map render collision planning optimization pipeline benchmarking bridge navigation)
   kinonav_add_layer_tests(${layer})
 endforeach()
 

@@ -8,10 +8,11 @@
 /// - planning: KinodynamicAStar and GridAStar (OMPL planners), the double-integrator propagator, goal
 ///   and objective, obvp() (eq. 9-11), the front end's problem (makeControlSetup) and its report
 ///   (PlanReport), time parameterization of geometric paths, conversion of control paths to
-///   trajectories, PlannerRegistry (planners by name, Boost.DLL plugins) and TebRefinePlanner
-///   ("plan with X, then refine with TEB": teb_refine, geometric_teb_refine);
+///   trajectories, PlannerRegistry (planners by name, Boost.DLL plugins);
 /// - optimization: TebOptimizer (paper §IV: Timed Elastic Band post-optimizer with the
-///   omnidirectional model) for any OMPL plan or kinonav::Trajectory, its config, task and report.
+///   omnidirectional model) for any OMPL plan or kinonav::Trajectory, its config, task and report;
+/// - pipeline: TebRefinePlanner ("plan with X, then refine with TEB": teb_refine, geometric_teb_refine;
+///   call registerPipelinePlanners() to have the registry offer them by name) and planQuery().
 ///
 /// Link `kinonav::kinonav` (CMake: `find_package(kinonav REQUIRED)`). Plugin authors also include
 /// kinonav/planning/PluginApi.h; the driver bridge, navigation and rendering layers have their own
@@ -41,7 +42,6 @@
 #include "kinonav/planning/Obvp.h"
 #include "kinonav/planning/PlanReport.h"
 #include "kinonav/planning/PlannerRegistry.h"
-#include "kinonav/planning/TebRefinePlanner.h"
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryConversion.h"
 
@@ -50,3 +50,6 @@
 #include "kinonav/optimization/TebOptimizer.h"
 #include "kinonav/optimization/TebReport.h"
 #include "kinonav/optimization/TebTask.h"
+
+#include "kinonav/pipeline/PipelinePlanners.h"
+#include "kinonav/pipeline/TebRefinePlanner.h"

@@ -2,12 +2,14 @@
 // TEB", as "teb_refine" (control problems) or "geometric_teb_refine" (built with
 // KINONAV_TEB_REFINE_GEOMETRIC=1). The inner planner comes from this module's own registry: kinonav's
 // and OMPL's built-in planners.
+#include "kinonav/pipeline/PipelinePlanners.h"
+#include "kinonav/pipeline/TebRefinePlanner.h"
 #include "kinonav/planning/PluginApi.h"
-#include "kinonav/planning/TebRefinePlanner.h"
 
 namespace {
 
 kinonav::plugin::PlannerPluginInfo tebRefinePlugin() {
+  kinonav::registerPipelinePlanners();  // the module's own registry offers the refine planners too
   const kinonav::TebRefineVariant variant =
       kinonav::tebRefineVariant(KINONAV_TEB_REFINE_GEOMETRIC ? kinonav::PlannerKind::Geometric : kinonav::PlannerKind::Control);
   kinonav::plugin::PlannerPluginInfo info;

@@ -4,12 +4,14 @@
 #include "Bindings.h"
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/pipeline/PipelinePlanners.h"
 
 #include <ompl/util/Console.h>
 
 PYBIND11_MODULE(_kinonav, m) {
   namespace py = pybind11;
   using namespace kinonav::python;
+  kinonav::registerPipelinePlanners();  // teb_refine, geometric_teb_refine by name
   m.doc() = "kinonav: kinodynamic planning, TEB refinement, closed-loop simulation and benchmarks (C++ library)";
   // Bad input (file, field, value): a ValueError; no solution: a RuntimeError.
   static py::exception<kinonav::InputError> inputError(m, "InputError", PyExc_ValueError);

@@ -5,7 +5,7 @@
 
 #include "kinonav/common/InputError.h"
 #include "kinonav/optimization/TebOptimizer.h"
-#include "kinonav/planning/PlanQuery.h"
+#include "kinonav/pipeline/PlanQuery.h"
 
 #include <pybind11/stl.h>
 

@@ -3,6 +3,7 @@
 #include "kinonav/common/FileSystem.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/common/YamlFields.h"
+#include "kinonav/pipeline/PipelinePlanners.h"
 #include "kinonav/planning/PlannerRegistry.h"
 
 #include <algorithm>
@@ -201,6 +202,7 @@ BenchmarkPlanner readPlanner(const YamlFields& p, const std::string& field) {
   BenchmarkPlanner out;
   out.field = field;
   out.planner = p.requireString("planner");
+  registerPipelinePlanners();  // teb_refine, geometric_teb_refine
   if (!PlannerRegistry::instance().has(out.planner)) {
     std::string known;
     for (const auto& n : PlannerRegistry::instance().names()) known += (known.empty() ? "" : ", ") + n;

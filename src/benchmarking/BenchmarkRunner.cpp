@@ -4,9 +4,10 @@
 #include "kinonav/benchmarking/RunMetrics.h"
 #include "kinonav/common/AtomicFile.h"
 #include "kinonav/common/InputError.h"
+#include "kinonav/pipeline/PipelinePlanners.h"
+#include "kinonav/pipeline/TebRefinePlanner.h"
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/GeometricSetup.h"
-#include "kinonav/planning/TebRefinePlanner.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryMetrics.h"
@@ -298,6 +299,7 @@ std::unique_ptr<TrajectoryMetrics> measureOrWarn(const std::function<Trajectory(
 std::string solutionPathsFile(const std::string& logPath) { return logPath + ".paths.json"; }
 
 std::vector<PlannerGroup> plannerGroups(const BenchmarkConfig& config) {
+  registerPipelinePlanners();  // a config made in code names teb_refine without readPlanner()
   std::vector<PlannerGroup> groups;
   for (std::size_t i = 0; i < config.planners.size(); ++i) {
     const BenchmarkPlanner& p = config.planners[i];

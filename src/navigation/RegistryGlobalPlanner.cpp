@@ -5,6 +5,7 @@
 #include "kinonav/common/InputError.h"
 #include "kinonav/common/PlaneRotation.h"
 #include "kinonav/common/YamlFields.h"
+#include "kinonav/pipeline/PipelinePlanners.h"
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlannerRegistry.h"
@@ -113,6 +114,7 @@ StartEscape startEscape(const TrajectorySample& start, const Costmap& costmap, c
 
 RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSettings settings, const std::string& source)
     : robot_(std::move(robot)), settings_(std::move(settings)) {
+  registerPipelinePlanners();  // planner.name may be teb_refine
   PlannerRegistry& registry = PlannerRegistry::instance();
   if (!registry.has(settings_.name)) {
     std::string known;

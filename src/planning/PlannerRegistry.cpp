@@ -6,7 +6,6 @@
 #include "kinonav/planning/GridAStar.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PluginApi.h"
-#include "kinonav/planning/TebRefinePlanner.h"
 
 #include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/config.h>
@@ -58,6 +57,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <utility>
 
 namespace kinonav {
 
@@ -168,13 +168,55 @@ struct PluginModule {
 
 const char* toString(PlannerKind kind) { return kind == PlannerKind::Control ? "control" : "geometric"; }
 
+namespace {
+
+// Built-in planners that upper layers add (addBuiltinRegistrar), by key, in the order added.
+struct BuiltinRegistrars {
+  std::mutex mutex;
+  std::vector<std::pair<std::string, PlannerRegistry::BuiltinRegistrar>> list;
+};
+
+BuiltinRegistrars& builtinRegistrars() {
+  static BuiltinRegistrars registrars;
+  return registrars;
+}
+
+}  // namespace
+
 PlannerRegistry& PlannerRegistry::instance() {
   static PlannerRegistry registry(true);
   return registry;
 }
 
 PlannerRegistry::PlannerRegistry(bool withBuiltins) {
-  if (withBuiltins) addBuiltins();
+  if (withBuiltins) {
+    addBuiltins();
+    BuiltinRegistrars& r = builtinRegistrars();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    for (const auto& keyed : r.list) addBuiltinEntries(keyed.second());
+  }
+}
+
+void PlannerRegistry::addBuiltinRegistrar(const std::string& key, BuiltinRegistrar registrar) {
+  if (!registrar) throw InputError("PlannerRegistry: builtin registrar '" + key + "' has no function");
+  {
+    BuiltinRegistrars& r = builtinRegistrars();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    for (const auto& keyed : r.list)
+      if (keyed.first == key) return;
+    r.list.emplace_back(key, registrar);
+  }
+  // The process-wide registry may exist already (a registry made later gets them in its constructor).
+  instance().addBuiltinEntries(registrar());
+}
+
+void PlannerRegistry::addBuiltinEntries(std::vector<PlannerEntry> entries) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (PlannerEntry& e : entries) {
+    e.origin = "built-in";
+    // A plugin loaded earlier under the same name stays active, as it shadows a built-in.
+    if (entries_.count(e.name) == 0) entries_[e.name] = std::move(e);
+  }
 }
 
 PlannerRegistry::~PlannerRegistry() = default;
@@ -204,16 +246,6 @@ void PlannerRegistry::addBuiltins() {
       "kinonav: Kinodynamic A* over a double integrator (paper section III): constant-acceleration "
       "primitives, OBVP heuristic (eq. 9-11), soft collision cost (eq. 13-19)",
       controlAllocatorFor<KinodynamicAStar>(), doubleIntegratorRequirement);
-
-  // Plan with an inner planner, then refine with TEB: one entry per kind of problem.
-  for (const PlannerKind kind : {K::Control, K::Geometric}) {
-    const TebRefineVariant v = tebRefineVariant(kind);
-    add(v.name, kind, v.description,
-        [v](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr {
-          return std::make_shared<TebRefinePlanner>(si, v.default_inner, v.name);
-        },
-        TebRefinePlanner::requirement);
-  }
 
   // OMPL control planners (the unprefixed names).
   add("sst", K::Control, "OMPL control::SST: stable sparse RRT, asymptotically near-optimal",

@@ -25,6 +25,7 @@
 #include <cstdlib>
 #include <dlfcn.h>
 #include <map>
+#include <memory>
 #include <set>
 
 using namespace kinonav;
@@ -291,6 +292,38 @@ TEST_F(PlannerRegistryTest, UserEntriesCanBeAddedButNotDuplicated) {
   auto planner = reg.allocate("mine", si);
   const auto pdef = geometricProblem(si);
   EXPECT_EQ(solveFirst(planner, pdef), ob::PlannerStatus::EXACT_SOLUTION);
+}
+
+TEST_F(PlannerRegistryTest, BuiltinRegistrarsReachTheInstanceAndLaterRegistries) {
+  PlannerRegistry& reg = PlannerRegistry::instance();
+  ASSERT_FALSE(reg.has("registrar_grid"));
+  PlannerRegistry earlier(true);
+  const auto calls = std::make_shared<int>(0);  // the registrar outlives this test
+  const PlannerRegistry::BuiltinRegistrar registrar = [calls] {
+    ++*calls;
+    PlannerEntry e;
+    e.name = "registrar_grid";
+    e.description = "grid A* added by a layer above planning";
+    e.allocate = [](const ob::SpaceInformationPtr& si) { return std::make_shared<GridAStar>(si); };
+    e.origin = "user";
+    return std::vector<PlannerEntry>{e};
+  };
+  PlannerRegistry::addBuiltinRegistrar("test.registrar", registrar);
+  EXPECT_EQ(*calls, 1);
+  EXPECT_TRUE(reg.has("registrar_grid"));
+  EXPECT_EQ(reg.entry("registrar_grid").origin, "built-in");
+  EXPECT_FALSE(earlier.has("registrar_grid"));
+  PlannerRegistry later(true);
+  EXPECT_TRUE(later.has("registrar_grid"));
+  EXPECT_EQ(*calls, 2);
+  EXPECT_FALSE(PlannerRegistry(false).has("registrar_grid"));
+  // The same key again is a no-op.
+  PlannerRegistry::addBuiltinRegistrar("test.registrar", registrar);
+  EXPECT_EQ(*calls, 2);
+  EXPECT_CONTAINS(messageOf([] { PlannerRegistry::addBuiltinRegistrar("test.empty", nullptr); }), "test.empty");
+  const auto si = geometricSpace();
+  const auto pdef = geometricProblem(si);
+  EXPECT_EQ(solveFirst(later.allocate("registrar_grid", si), pdef), ob::PlannerStatus::EXACT_SOLUTION);
 }
 
 TEST_F(PlannerRegistryTest, GridAStarPluginLoadsByNameAndSolves) {

@@ -45,7 +45,8 @@ struct PlannerEntry {
 /// `projest`, `sbl`, `bkpiece`, `lbkpiece`, `stride`, `spars`, `spars2`.
 /// Names are unambiguous: `rrt`, `kpiece`, `est`, `sst` and `pdst` are the **control** planners; their
 /// geometric namesakes are `geometric_rrt`, `geometric_kpiece`, `geometric_est`, `geometric_sst` and
-/// `geometric_pdst`.
+/// `geometric_pdst`. Layers above planning add built-ins with addBuiltinRegistrar(): the pipeline layer's
+/// `teb_refine` and `geometric_teb_refine` (kinonav::registerPipelinePlanners()).
 ///
 /// Plugins: loadPlugin() opens a module built with `KINONAV_PLANNER_PLUGIN` (see PluginApi.h) and
 /// registers its planner. A plugin planner shadows a built-in of the same name (entry().origin tells
@@ -61,6 +62,14 @@ public:
   static PlannerRegistry& instance();
   /// A separate registry, with or without the built-ins (for tests and embedding).
   explicit PlannerRegistry(bool withBuiltins = true);
+
+  /// Makes the entries of built-in planners that a layer above planning provides.
+  using BuiltinRegistrar = std::function<std::vector<PlannerEntry>()>;
+  /// Adds \p registrar's planners to the built-ins (origin "built-in"): to instance() now (created if
+  /// needed; a name a plugin already took keeps the plugin) and to every registry constructed with
+  /// built-ins from now on. A \p key already added is a no-op, so layers may call this from every
+  /// entry point (e.g. kinonav::registerPipelinePlanners()).
+  static void addBuiltinRegistrar(const std::string& key, BuiltinRegistrar registrar);
   ~PlannerRegistry();
   PlannerRegistry(const PlannerRegistry&) = delete;
   PlannerRegistry& operator=(const PlannerRegistry&) = delete;
@@ -102,6 +111,7 @@ public:
 
 private:
   void addBuiltins();
+  void addBuiltinEntries(std::vector<PlannerEntry> entries);
   std::string resolvePluginPath(const std::string& pathOrName) const;
 
   mutable std::mutex mutex_;

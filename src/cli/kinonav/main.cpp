@@ -3,6 +3,7 @@
 #include "CommandLine.h"
 
 #include "kinonav/common/InputError.h"
+#include "kinonav/pipeline/PipelinePlanners.h"
 
 #include <exception>
 #include <iostream>
@@ -27,6 +28,7 @@ void printOverview() {
 
 int main(int argc, char** argv) {
   using namespace kinonav::cli;
+  kinonav::registerPipelinePlanners();  // teb_refine, geometric_teb_refine for every command
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     printOverview();

@@ -1,4 +1,4 @@
-#include "kinonav/planning/TebRefinePlanner.h"
+#include "kinonav/pipeline/TebRefinePlanner.h"
 
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
 #include "kinonav/common/InputError.h"

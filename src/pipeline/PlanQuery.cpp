@@ -1,11 +1,12 @@
-#include "kinonav/planning/PlanQuery.h"
+#include "kinonav/pipeline/PlanQuery.h"
 
 #include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/optimization/TebOptimizer.h"
+#include "kinonav/pipeline/PipelinePlanners.h"
+#include "kinonav/pipeline/TebRefinePlanner.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlannerRegistry.h"
-#include "kinonav/planning/TebRefinePlanner.h"
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryMetrics.h"
 
@@ -131,6 +132,7 @@ void validate(const PlanQuery& q, PlannerKind kind) {
 }  // namespace
 
 PlanOutcome planQuery(const std::shared_ptr<const Costmap>& costmap, const RobotModel& robot, PlanQuery q) {
+  registerPipelinePlanners();  // q.planner may be teb_refine
   const PlannerKind kind = PlannerRegistry::instance().entry(q.planner).kind;
   validate(q, kind);
   const bool geometric = kind == PlannerKind::Geometric;

@@ -7,7 +7,7 @@
 #include "kinonav/map/Costmap.h"
 #include "kinonav/map/MapIO.h"
 #include "kinonav/optimization/TebConfig.h"
-#include "kinonav/planning/PlanQuery.h"
+#include "kinonav/pipeline/PlanQuery.h"
 #include "kinonav/robot/RobotModel.h"
 
 #include "TestSupport.h"

@@ -3,12 +3,13 @@
 // (re-integrated controls, dense validity, bounds, start and goal), and a refinement that breaks the
 // problem's checks falls back to the inner path with its reason.
 
-#include "kinonav/planning/TebRefinePlanner.h"
+#include "kinonav/pipeline/TebRefinePlanner.h"
 
 #include "KinodynamicTestSupport.h"
 #include "TestSupport.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/map/MapIO.h"
+#include "kinonav/pipeline/PipelinePlanners.h"
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/GeometricSetup.h"
 #include "kinonav/planning/PlannerRegistry.h"
@@ -35,6 +36,7 @@ protected:
   void SetUp() override {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     setenv("KINONAV_PLUGIN_PATH", KINONAV_PLUGIN_BUILD_DIR, 1);
+    registerPipelinePlanners();
   }
 };
 

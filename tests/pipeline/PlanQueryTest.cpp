@@ -1,7 +1,7 @@
 // planQuery (the query `kinonav plan` and the Python module run) and planJson: validation naming the
 // field, the planning model chosen, via-point legs joined, the TEB back end, plan.json's keys.
 
-#include "kinonav/planning/PlanQuery.h"
+#include "kinonav/pipeline/PlanQuery.h"
 
 #include "kinonav/common/InputError.h"
 #include "kinonav/map/MapIO.h"
