@@ -16,6 +16,7 @@
 #include "kinonav/planning/Obvp.h"
 #include "kinonav/planning/TrajectoryMetrics.h"
 #include "kinonav/trajectory/HeadingMetrics.h"
+#include "kinonav/common/ThreadCpuClock.h"
 
 #include "Quantile.h"
 
@@ -25,7 +26,6 @@
 #include <ompl/control/PathControl.h>
 #include <ompl/util/Console.h>
 
-#include <time.h>
 
 #include <algorithm>
 #include <limits>
@@ -43,11 +43,7 @@ namespace {
 using kinonav::bench::quantile;
 
 /// CPU time of this thread [ms]: on a shared machine wall time also counts other processes.
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
+double threadCpuMs() { return 1e3 * kinonav::threadCpuSeconds(); }
 
 // ---- OBVP (the heuristic of every generated node) ----
 

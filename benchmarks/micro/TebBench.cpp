@@ -16,6 +16,7 @@
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlanReport.h"
+#include "kinonav/common/ThreadCpuClock.h"
 
 #include "Quantile.h"
 
@@ -23,7 +24,6 @@
 
 #include <ompl/util/Console.h>
 
-#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -39,11 +39,7 @@
 
 namespace {
 
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
-}
+double threadCpuMs() { return 1e3 * kinonav::threadCpuSeconds(); }
 
 using kinonav::bench::quantile;
 
