@@ -165,7 +165,9 @@ def usableCells(obstacles, resolution, radius):
 def pullTaut(points, usable, rosMap):
     """Greedy string pulling of a polyline over the usable cells: from each kept vertex, go on to
     later vertices while the straight segment to them stays visible (every quarter-cell sample on
-    a usable cell); the last visible one is kept next."""
+    a usable cell); the last visible one is kept next. Repeated on the result resampled every cell
+    until it stops getting shorter (one pass depends on where the grid path's vertices lie);
+    tests/support/ShortestRoute.h is the same for the C++ tests."""
     h, w = usable.shape
     res = rosMap.resolution
 
@@ -183,15 +185,31 @@ def pullTaut(points, usable, rosMap):
                 return False
         return True
 
-    out = [points[0]]
-    k = 0
-    while k < len(points) - 1:
-        far = k + 1
-        while far + 1 < len(points) and visible(points[k], points[far + 1]):
-            far += 1
-        out.append(points[far])
-        k = far
-    return out
+    def pull(pts):
+        out = [pts[0]]
+        k = 0
+        while k < len(pts) - 1:
+            far = k + 1
+            while far + 1 < len(pts) and visible(pts[k], pts[far + 1]):
+                far += 1
+            out.append(pts[far])
+            k = far
+        return out
+
+    def resample(pts):
+        dense = [pts[0]]
+        for a, b in zip(pts, pts[1:]):
+            n = max(1, int(math.ceil(math.hypot(b[0] - a[0], b[1] - a[1]) / res)))
+            dense += [(a[0] + (b[0] - a[0]) * i / n, a[1] + (b[1] - a[1]) * i / n) for i in range(1, n + 1)]
+        return dense
+
+    taut = pull(points)
+    for _ in range(20):
+        better = pull(resample(taut))
+        if polylineLength(better) > polylineLength(taut) - 1e-6:
+            break
+        taut = better
+    return taut
 
 
 def polylineLength(points):

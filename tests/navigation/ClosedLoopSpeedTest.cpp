@@ -1,16 +1,15 @@
 // How fast the closed loop (Kinodynamic A* + TEB local planner + tracker + simulated quadruped, in
 // virtual time) walks, against its own first global plan and against the physical bound
-// L / v_max + v_max / a_max, with L the shortest collision-free route (issue 13). L is a lower
-// bound of the shortest route of the robot's centre on the true world (the centre's cell below the
-// inscribed cost, an 8-connected grid distance made a lower bound by GeodesicDistance), so the
-// ratios asserted here are never flattered by the estimate of L.
+// L / v_max + v_max / a_max, with L the shortest collision-free route (issue 13): the robot
+// centre's shortest route on the true world (cells below the inscribed cost), an 8-connected grid
+// path pulled taut (ShortestRoute.h), the definition benchmarks/closed_loop.py uses too.
 
 #include "kinonav/navigation/ScenarioRunner.h"
 
 #include "kinonav/map/Costmap.h"
 #include "kinonav/map/MapIO.h"
-#include "kinonav/planning/GeodesicDistance.h"
 
+#include "ShortestRoute.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
@@ -22,17 +21,17 @@ using namespace kinonav;
 
 namespace {
 
-/// Lower bound of the shortest route from the scenario's start to its goal on the true world [m].
-double shortestRouteLowerBound(const ScenarioRun& run) {
+/// The shortest route from the scenario's start to its goal on the true world [m].
+double shortestRouteLength(const ScenarioRun& run) {
   const Costmap costmap(run.world.trueGrid(), run.robot);
-  GeodesicDistance geodesic(costmap, costs::kInscribed, costmap.resolution());
   const NavigationGoal& goal = run.scenario.goals.back();
-  EXPECT_TRUE(geodesic.setGoal(goal.x, goal.y, run.scenario.start.x, run.scenario.start.y));
-  return geodesic.lowerBound(run.scenario.start.x, run.scenario.start.y);
+  const auto route = test::shortestRoute(costmap, costs::kInscribed, run.scenario.start.x, run.scenario.start.y, goal.x, goal.y);
+  EXPECT_FALSE(route.empty());
+  return test::routeLength(route);
 }
 
 double physicalBound(const ScenarioRun& run) {
-  return shortestRouteLowerBound(run) / run.robot.max_vel_x + run.robot.max_vel_x / run.robot.acc_lim_x;
+  return shortestRouteLength(run) / run.robot.max_vel_x + run.robot.max_vel_x / run.robot.acc_lim_x;
 }
 
 ScenarioRun runBundled(const std::string& file) {
@@ -44,18 +43,16 @@ ScenarioRun runBundled(const std::string& file) {
 
 }  // namespace
 
-TEST(ClosedLoopSpeed, ShortestRouteLowerBoundOnAnEmptyMapIsTheStraightLine) {
-  // The bound's own check: 22 m apart on an empty map, the lower bound lies within the 8-connected
-  // grid's error (1 / 1.0824) and one cell diagonal below the straight line, never above it.
+TEST(ClosedLoopSpeed, ShortestRouteOnAnEmptyMapIsTheStraightLine) {
+  // The bound's own check: 22 m apart on an empty map the taut route is the straight line.
   const Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/empty_sideways.yaml"));
   ScenarioRun run;
   run.scenario = scenario;
   run.robot = RobotModel::fromYaml(scenario.robot_path);
   run.world = scenario.buildWorld(loadMap(scenario.map_path));
-  const double L = shortestRouteLowerBound(run);
+  const double L = shortestRouteLength(run);
   const double straight = std::hypot(scenario.goals.back().x - scenario.start.x, scenario.goals.back().y - scenario.start.y);
-  EXPECT_LE(L, straight);
-  EXPECT_GE(L, straight / 1.0824 - 0.1);
+  EXPECT_NEAR(L, straight, 1e-9);
 }
 
 TEST(ClosedLoopSpeed, SidewaysGoalOnAnEmptyMapKeepsItsPlansPromise) {
@@ -74,10 +71,7 @@ TEST(ClosedLoopSpeed, SidewaysGoalOnAnEmptyMapKeepsItsPlansPromise) {
 TEST(ClosedLoopSpeedLong, DemoScenarioAgainstThePhysicalBound) {
   if (!std::getenv("KINONAV_LONG_TESTS")) GTEST_SKIP() << "long (ctest -L long runs it)";
   // scenarios/default.yaml (40 m through the polygon world, a box the map does not know, a walker).
-  // Issue 13's target is 1.3 x the bound, not met yet: with this lower bound of L (36.0 m, a bound
-  // of 48.0 s) the run took 110.1 s = 2.29 x before the TEB warm-start fix and the band timed at
-  // the limits, 96.5 s = 2.01 x after them, 73.7 s = 1.54 x with bands that merge into the path
-  // beside the walking robot instead of braking for a kink (BandMerge). This asserts that level.
+  // Issue 13's target is 1.3 x the bound (L = 37.3 m, bound 50.5 s).
   const ScenarioRun run = runBundled("scenarios/default.yaml");
   ASSERT_TRUE(run.report.arrived) << run.report.error;
   EXPECT_EQ(run.report.collisions, 0u);
