@@ -9,11 +9,14 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/Exception.h>
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
-#include <new>
 #include <limits>
+#include <new>
 #include <stdexcept>
 
 namespace kinonav {
@@ -38,11 +41,22 @@ constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
 /// n zeroed elements from calloc: a large block comes zeroed from the system, so only the pages a
-/// search touches cost anything.
+/// search touches cost anything. A block of several MB is marked for transparent huge pages: a
+/// corner-to-corner search on a 2000 x 2000 map touches most of its 32 MB of g, and 4 kB pages
+/// made that one page fault per 512 cells (the single query of `kinonav plan` paid more for them
+/// than for the search itself).
 template <class T>
 T* lazyZeroedArray(std::size_t n) {
   void* p = std::calloc(n, sizeof(T));
   if (!p) throw std::bad_alloc();
+  const std::size_t bytes = n * sizeof(T);
+  if (bytes >= (std::size_t{4} << 20)) {
+    const std::uintptr_t page = 4096;
+    const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
+    const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
+    // Advice only: without THP support the call fails and the pages stay small.
+    if (end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+  }
   return static_cast<T*>(p);
 }
 
