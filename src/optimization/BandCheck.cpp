@@ -42,7 +42,7 @@ std::vector<LimitCheck> checkLimits(const BandProfile& profile, const RobotModel
 }
 
 ClearanceCheck checkClearance(const TimedElasticBand& band, const FootprintChecker& checker, const ObstacleGrid& grid,
-                              double cap) {
+                              const std::vector<FootprintCircle>& circles, double cap) {
   ClearanceCheck result;
   result.checked = true;
   result.cap = cap;
@@ -58,10 +58,22 @@ ClearanceCheck checkClearance(const TimedElasticBand& band, const FootprintCheck
     double x, y, yaw, t, bound;
   };
   std::vector<Sample> samples;
+  const double cells = std::sqrt(2.0) * res;
   auto add = [&](double x, double y, double yaw, double t) {
-    // Lower bound of the clearance: the origin's cell centre is within res/sqrt2 of the origin, the
-    // nearest obstacle square within res/sqrt2 of its centre, the footprint within `reach`.
-    const double bound = grid.field().distance(x, y) - std::sqrt(2.0) * res - reach;
+    // Lower bound of the clearance: a point's cell centre is within res/sqrt2 of it, the nearest
+    // obstacle square within res/sqrt2 of its centre; the footprint lies within `reach` of the
+    // origin, and within the union of the covering circles.
+    double bound = grid.field().distance(x, y) - cells - reach;
+    if (!circles.empty()) {
+      const double c = std::cos(yaw), s = std::sin(yaw);
+      double cover = std::numeric_limits<double>::infinity();
+      for (const FootprintCircle& circle : circles) {
+        const double cx = x + c * circle.centre.x() - s * circle.centre.y();
+        const double cy = y + s * circle.centre.x() + c * circle.centre.y();
+        cover = std::min(cover, grid.field().distance(cx, cy) - cells - circle.radius);
+      }
+      bound = std::max(bound, cover);
+    }
     samples.push_back({x, y, yaw, t, bound});
   };
   add(band.pose(0)[0], band.pose(0)[1], band.pose(0)[2], times[0]);

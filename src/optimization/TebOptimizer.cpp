@@ -398,7 +398,7 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
   double checkTime = 0.0;
   auto timedClearance = [&](const TimedElasticBand& b) {
     const double t0 = elapsed();
-    ClearanceCheck c = checkClearance(b, *checker_, *grid_);
+    ClearanceCheck c = checkClearance(b, *checker_, *grid_, circles_);
     checkTime += elapsed() - t0;
     return c;
   };

@@ -2,6 +2,9 @@
 
 #include "kinonav/optimization/BandCheck.h"
 #include "kinonav/optimization/BandProfile.h"
+#include "kinonav/optimization/FootprintCircles.h"
+#include "kinonav/optimization/ObstacleGrid.h"
+#include "kinonav/map/Costmap.h"
 #include "kinonav/optimization/residuals/SegmentVelocity.h"
 
 #include <gtest/gtest.h>
@@ -118,6 +121,52 @@ TEST(BandCheck, LimitPeaksAreKnotValuesAndSlopes) {
   d.limits = checkLimits(BandProfile(sideways, {}, {}), robot, TebModel::Diff);
   ASSERT_NE(d.limit("diff_lateral"), nullptr);
   EXPECT_NEAR(d.limit("diff_lateral")->peak, 0.1, 1e-12);
+}
+
+// The footprint-circle bound only skips samples that cannot be the closest: the clearance, its
+// time and the colliding samples are those of the origin-disc bound alone (the exact check of every
+// sample the field cannot rule out), on random bands weaving between boxes, some through them.
+TEST(BandCheck, CircleBoundKeepsTheExactClearance) {
+  const RobotModel robot = jueyingMini();
+  OccupancyGrid grid = freeGrid(12.0, 8.0);
+  fillBox(grid, 3.0, 2.0, 3.6, 3.2);
+  fillBox(grid, 6.0, 4.5, 7.0, 5.0);
+  fillBox(grid, 8.5, 1.0, 8.8, 4.0);
+  const Costmap costmap(grid, robot);
+  const FootprintChecker checker(costmap, robot);
+  const ObstacleGrid obstacles(costmap, 3.0);
+  const std::vector<FootprintCircle> circles = coverFootprint(robot);
+  ASSERT_GT(circles.size(), 1u);
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int colliding = 0, close = 0;
+  std::uint64_t exactWithout = 0, exactWith = 0;
+  for (int k = 0; k < 60; ++k) {
+    TimedElasticBand band;
+    double x = 1.0 + u(rng), y = 1.0 + 6.0 * u(rng), th = 6.0 * u(rng);
+    band.start({x, y, th});
+    for (int i = 0; i < 30; ++i) {
+      x += 0.35 * u(rng), y = std::clamp(y + 0.4 * u(rng) - 0.2, 0.8, 7.2), th += 0.6 * u(rng) - 0.3;
+      band.append({x, y, th}, 0.3);
+    }
+    const FootprintCheckerStats before = checker.stats();
+    const ClearanceCheck plain = checkClearance(band, checker, obstacles);
+    const FootprintCheckerStats between = checker.stats();
+    const ClearanceCheck covered = checkClearance(band, checker, obstacles, circles);
+    const FootprintCheckerStats after = checker.stats();
+    exactWithout += between.queries - before.queries;
+    exactWith += after.queries - between.queries;
+    EXPECT_EQ(covered.samples, plain.samples);
+    EXPECT_EQ(covered.min_clearance, plain.min_clearance) << "band " << k;
+    EXPECT_EQ(covered.colliding_samples, plain.colliding_samples) << "band " << k;
+    if (plain.min_clearance > 0.0) EXPECT_EQ(covered.at_time, plain.at_time) << "band " << k;
+    colliding += plain.colliding_samples > 0;
+    close += plain.min_clearance > 0.0 && plain.min_clearance < 0.5;
+  }
+  // Both kinds of band occur, and the circles rule out more samples than the origin's disc.
+  EXPECT_GT(colliding, 5);
+  EXPECT_GT(close, 5);
+  EXPECT_LT(exactWith, exactWithout);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/optimization/BandProfile.h"
+#include "kinonav/optimization/FootprintCircles.h"
 #include "kinonav/optimization/ObstacleGrid.h"
 #include "kinonav/optimization/TebConfig.h"
 #include "kinonav/optimization/TebReport.h"
@@ -21,8 +22,11 @@ std::vector<LimitCheck> checkLimits(const BandProfile& profile, const RobotModel
 /// Exact footprint clearance (collision layer's FootprintChecker: polygon vs occupied cells and the
 /// map border) at poses sampled along the band every res/2 of footprint motion (translation or
 /// corner sweep), resolved up to \p cap. \p grid's distance field orders the samples and skips
-/// those that provably cannot be the closest.
+/// those that provably cannot be the closest: a sample's clearance is at least the field's distance
+/// at the footprint's origin less its circumscribed radius, and at least the smallest over
+/// \p circles (a cover of the same footprint, FootprintCircles.h) of the field's distance at the
+/// circle's centre less its radius (both less the field's sqrt(2) res discretisation).
 ClearanceCheck checkClearance(const TimedElasticBand& band, const FootprintChecker& checker, const ObstacleGrid& grid,
-                              double cap = 1.0);
+                              const std::vector<FootprintCircle>& circles = {}, double cap = 1.0);
 
 }  // namespace kinonav
