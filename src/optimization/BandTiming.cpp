@@ -53,6 +53,7 @@ std::pair<double, double> xRange(const std::vector<HalfPlane>& h) {
       const double det = h[p].a * h[q].b - h[q].a * h[p].b;
       if (std::fabs(det) < 1e-14) continue;
       const double x = (h[p].c * h[q].b - h[q].c * h[p].b) / det;
+      if (x >= lo && x <= hi) continue;  // feasible or not, it cannot widen the range
       const double u = (h[p].a * h[q].c - h[q].a * h[p].c) / det;
       bool ok = true;
       for (const auto& k : h)
@@ -139,12 +140,14 @@ std::vector<double> fastestIntervals(const std::vector<TimedElasticBand::Pose>& 
     // Backward: the speeds^2 from which the rest of the run can still be followed.
     std::vector<std::pair<double, double>> K(m + 1);
     K[m] = xGoal >= 0.0 ? std::make_pair(std::min(xGoal, xMax[m]), std::min(xGoal, xMax[m])) : std::make_pair(0.0, xMax[m]);
+    std::vector<HalfPlane> h;  // one segment's polygon, its storage reused along the run
+    h.reserve(10);
     for (std::size_t j = m; j-- > 0;) {
       if (ds[j] <= kNegligible) {
         K[j] = {std::max(K[j + 1].first, 0.0), std::min(K[j + 1].second, xMax[j])};
         continue;
       }
-      std::vector<HalfPlane> h;
+      h.clear();
       accelerationPlanes(j, h);
       h.push_back({-1.0, 0.0, 0.0});                                      // x >= 0
       h.push_back({1.0, 0.0, std::min(xMax[j], 1e12)});                   // x <= cap
