@@ -7,7 +7,8 @@
 // with the 0.6 m x 0.4 m footprint; plans that start in collision, or end where no heading fits, are
 // skipped). Each benchmark iteration optimises every plan once; per-call times are this
 // thread's CPU time (the machine is shared) and wall time. TEB_PARAMS="key=value,..." sets TEB
-// parameters for experiments (e.g. TEB_PARAMS=no_inner_iterations=10).
+// parameters for experiments (e.g. TEB_PARAMS=no_inner_iterations=10); TEB_BENCH_PLAN_TIME=<s> sets
+// the front end's time limit (2 s; raised under valgrind, the plans are the same in every run).
 #include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/map/Costmap.h"
 #include "kinonav/map/MapIO.h"
@@ -103,6 +104,10 @@ const TebFixture* fixture(int index) {
   setup.simple->setPlanner(planner);
   const auto& g = f->costmap->grid();
   const kinonav::FootprintChecker checker(*f->costmap, f->robot);
+  // TEB_BENCH_PLAN_TIME=<s>: the front end's time limit (2 s, as `kinonav plan`); raise it under
+  // valgrind, where the limit would otherwise cut plans short differently from run to run.
+  const char* planTimeText = std::getenv("TEB_BENCH_PLAN_TIME");
+  const double planTime = planTimeText ? std::atof(planTimeText) : 2.0;
   std::mt19937 rng(4242u + static_cast<unsigned>(index));
   std::uniform_int_distribution<int> X(0, g.width() - 1), Y(0, g.height() - 1);
   for (int attempt = 0; attempt < 4000 && f->plans.size() < 12; ++attempt) {
@@ -117,7 +122,7 @@ const TebFixture* fixture(int index) {
       setup.setStartAndGoal(s.x(), s.y(), 0.0, 0.0, e.x(), e.y());
       setup.simple->getProblemDefinition()->clearSolutionPaths();
       planner->clear();
-      const kinonav::PlanReport report = kinonav::solveAndReport(setup, 2.0);
+      const kinonav::PlanReport report = kinonav::solveAndReport(setup, planTime);
       // The front end checks the centre only: keep plans whose start footprint (a pose TEB cannot
       // move) is clear, so a collision in the result is TEB's own.
       const auto& s0 = report.trajectory.front();
