@@ -30,37 +30,16 @@ namespace {
 
 using namespace kinonav::residuals;
 
-// Pointers to each parameter block's values.
-std::vector<const double*> blockPointers(const std::vector<std::vector<double>>& params) {
-  std::vector<const double*> ptrs;
-  for (const auto& p : params) ptrs.push_back(p.data());
-  return ptrs;
-}
-
 // Evaluates a functor's residuals with doubles.
 template <int kResiduals, int... kBlocks, typename Functor>
 std::array<double, kResiduals> evaluate(const Functor& f, const std::vector<std::vector<double>>& params) {
   ceres::AutoDiffCostFunction<Functor, kResiduals, kBlocks...> cost(new Functor(f));
-  const std::vector<const double*> ptrs = blockPointers(params);
+  std::vector<const double*> ptrs;
+  for (const auto& p : params) ptrs.push_back(p.data());
   std::array<double, kResiduals> r{};
   EXPECT_TRUE(cost.Evaluate(ptrs.data(), r.data(), nullptr));
   return r;
 }
-
-// Row-major Jacobian storage per parameter block, and the block pointers Ceres' Evaluate takes
-// (null for a block listed in \p constant, as Ceres passes for a fixed pose).
-template <int kResiduals, int... kBlocks>
-struct JacobianBlocks {
-  explicit JacobianBlocks(double fill, const std::vector<int>& constant = {}) {
-    for (int s : {kBlocks...}) blocks.emplace_back(static_cast<std::size_t>(kResiduals * s), fill);
-    for (std::size_t b = 0; b < blocks.size(); ++b) {
-      const bool fixed = std::find(constant.begin(), constant.end(), static_cast<int>(b)) != constant.end();
-      pointers.push_back(fixed ? nullptr : blocks[b].data());
-    }
-  }
-  std::vector<std::vector<double>> blocks;
-  std::vector<double*> pointers;
-};
 
 // Autodiff Jacobians against central differences; returns the largest absolute difference.
 template <int kResiduals, int... kBlocks, typename Functor>
@@ -70,41 +49,60 @@ double jacobianError(const Functor& f, const std::vector<std::vector<double>>& p
   options.relative_step_size = 1e-7;
   ceres::NumericDiffCostFunction<Functor, ceres::CENTRAL, kResiduals, kBlocks...> numeric(
       new Functor(f), ceres::TAKE_OWNERSHIP, kResiduals, options);
-  const std::vector<const double*> ptrs = blockPointers(params);
-  JacobianBlocks<kResiduals, kBlocks...> ja(0.0), jn(0.0);
+  std::vector<const double*> ptrs;
+  for (const auto& p : params) ptrs.push_back(p.data());
+  const std::vector<int> sizes = {kBlocks...};
+  std::vector<std::vector<double>> ja, jn;
+  std::vector<double*> pa, pn;
+  for (int s : sizes) {
+    ja.emplace_back(static_cast<std::size_t>(kResiduals * s));
+    jn.emplace_back(static_cast<std::size_t>(kResiduals * s));
+  }
+  for (std::size_t b = 0; b < sizes.size(); ++b) pa.push_back(ja[b].data()), pn.push_back(jn[b].data());
   std::array<double, kResiduals> ra{}, rn{};
-  EXPECT_TRUE(autodiff.Evaluate(ptrs.data(), ra.data(), ja.pointers.data()));
-  EXPECT_TRUE(numeric.Evaluate(ptrs.data(), rn.data(), jn.pointers.data()));
+  EXPECT_TRUE(autodiff.Evaluate(ptrs.data(), ra.data(), pa.data()));
+  EXPECT_TRUE(numeric.Evaluate(ptrs.data(), rn.data(), pn.data()));
   double worst = 0.0;
-  for (std::size_t b = 0; b < ja.blocks.size(); ++b)
-    for (std::size_t k = 0; k < ja.blocks[b].size(); ++k)
-      worst = std::max(worst, std::fabs(ja.blocks[b][k] - jn.blocks[b][k]));
+  for (std::size_t b = 0; b < sizes.size(); ++b)
+    for (std::size_t k = 0; k < ja[b].size(); ++k) worst = std::max(worst, std::fabs(ja[b][k] - jn[b][k]));
   return worst;
 }
 
 // A cost function with its own Jacobian (Create()) against AutoDiffCostFunction on the same functor:
-// residuals equal to rounding (Jet division multiplies by the inverse); returns the largest
-// Jacobian difference relative to max(1, |entry|). Blocks listed in \p constant get no Jacobian
-// (as for a fixed pose), the others must all be filled.
+// residuals equal to rounding (Jet division multiplies by the inverse), and the largest Jacobian difference relative to max(1, |entry|) is
+// returned. Blocks listed in \p constant get no Jacobian (as for a fixed pose), the others must still
+// be filled.
 template <int kResiduals, int... kBlocks, typename Functor>
 double analyticJacobianError(const Functor& f, ceres::CostFunction& analytic,
-                             const std::vector<std::vector<double>>& params, const std::vector<int>& constant = {}) {
+                             const std::vector<std::vector<double>>& params, std::vector<int> constant = {}) {
   ceres::AutoDiffCostFunction<Functor, kResiduals, kBlocks...> autodiff(new Functor(f));
-  const std::vector<const double*> ptrs = blockPointers(params);
-  JacobianBlocks<kResiduals, kBlocks...> ja(0.0), jn(std::nan(""), constant);
+  std::vector<const double*> ptrs;
+  for (const auto& p : params) ptrs.push_back(p.data());
+  const std::vector<int> sizes = {kBlocks...};
+  std::vector<std::vector<double>> ja, jn;
+  std::vector<double*> pa, pn;
+  for (int s : sizes) {
+    ja.emplace_back(static_cast<std::size_t>(kResiduals * s), 0.0);
+    jn.emplace_back(static_cast<std::size_t>(kResiduals * s), std::nan(""));
+  }
+  for (std::size_t b = 0; b < sizes.size(); ++b) {
+    const bool fixed = std::find(constant.begin(), constant.end(), static_cast<int>(b)) != constant.end();
+    pa.push_back(ja[b].data());
+    pn.push_back(fixed ? nullptr : jn[b].data());
+  }
   std::array<double, kResiduals> ra{}, rn{}, rOnly{};
-  EXPECT_TRUE(autodiff.Evaluate(ptrs.data(), ra.data(), ja.pointers.data()));
-  EXPECT_TRUE(analytic.Evaluate(ptrs.data(), rn.data(), jn.pointers.data()));
+  EXPECT_TRUE(autodiff.Evaluate(ptrs.data(), ra.data(), pa.data()));
+  EXPECT_TRUE(analytic.Evaluate(ptrs.data(), rn.data(), pn.data()));
   EXPECT_TRUE(analytic.Evaluate(ptrs.data(), rOnly.data(), nullptr));
   for (int k = 0; k < kResiduals; ++k) {
     EXPECT_NEAR(ra[k], rn[k], 1e-13 * std::max(1.0, std::fabs(ra[k])));
     EXPECT_NEAR(ra[k], rOnly[k], 1e-13 * std::max(1.0, std::fabs(ra[k])));
   }
   double worst = 0.0;
-  for (std::size_t b = 0; b < ja.blocks.size(); ++b) {
-    if (!jn.pointers[b]) continue;
-    for (std::size_t k = 0; k < ja.blocks[b].size(); ++k) {
-      const double e = std::fabs(ja.blocks[b][k] - jn.blocks[b][k]) / std::max(1.0, std::fabs(ja.blocks[b][k]));
+  for (std::size_t b = 0; b < sizes.size(); ++b) {
+    if (!pn[b]) continue;
+    for (std::size_t k = 0; k < ja[b].size(); ++k) {
+      const double e = std::fabs(ja[b][k] - jn[b][k]) / std::max(1.0, std::fabs(ja[b][k]));
       worst = std::isnan(e) ? std::numeric_limits<double>::infinity() : std::max(worst, e);
     }
   }
