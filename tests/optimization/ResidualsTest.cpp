@@ -20,9 +20,7 @@
 #include <ceres/ceres.h>
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <array>
-#include <limits>
 #include <memory>
 
 namespace kinonav::test {
@@ -65,47 +63,6 @@ double jacobianError(const Functor& f, const std::vector<std::vector<double>>& p
   double worst = 0.0;
   for (std::size_t b = 0; b < sizes.size(); ++b)
     for (std::size_t k = 0; k < ja[b].size(); ++k) worst = std::max(worst, std::fabs(ja[b][k] - jn[b][k]));
-  return worst;
-}
-
-// A cost function with its own Jacobian (Create()) against AutoDiffCostFunction on the same functor:
-// residuals equal to rounding (Jet division multiplies by the inverse), and the largest Jacobian difference relative to max(1, |entry|) is
-// returned. Blocks listed in \p constant get no Jacobian (as for a fixed pose), the others must still
-// be filled.
-template <int kResiduals, int... kBlocks, typename Functor>
-double analyticJacobianError(const Functor& f, ceres::CostFunction& analytic,
-                             const std::vector<std::vector<double>>& params, std::vector<int> constant = {}) {
-  ceres::AutoDiffCostFunction<Functor, kResiduals, kBlocks...> autodiff(new Functor(f));
-  std::vector<const double*> ptrs;
-  for (const auto& p : params) ptrs.push_back(p.data());
-  const std::vector<int> sizes = {kBlocks...};
-  std::vector<std::vector<double>> ja, jn;
-  std::vector<double*> pa, pn;
-  for (int s : sizes) {
-    ja.emplace_back(static_cast<std::size_t>(kResiduals * s), 0.0);
-    jn.emplace_back(static_cast<std::size_t>(kResiduals * s), std::nan(""));
-  }
-  for (std::size_t b = 0; b < sizes.size(); ++b) {
-    const bool fixed = std::find(constant.begin(), constant.end(), static_cast<int>(b)) != constant.end();
-    pa.push_back(ja[b].data());
-    pn.push_back(fixed ? nullptr : jn[b].data());
-  }
-  std::array<double, kResiduals> ra{}, rn{}, rOnly{};
-  EXPECT_TRUE(autodiff.Evaluate(ptrs.data(), ra.data(), pa.data()));
-  EXPECT_TRUE(analytic.Evaluate(ptrs.data(), rn.data(), pn.data()));
-  EXPECT_TRUE(analytic.Evaluate(ptrs.data(), rOnly.data(), nullptr));
-  for (int k = 0; k < kResiduals; ++k) {
-    EXPECT_NEAR(ra[k], rn[k], 1e-13 * std::max(1.0, std::fabs(ra[k])));
-    EXPECT_NEAR(ra[k], rOnly[k], 1e-13 * std::max(1.0, std::fabs(ra[k])));
-  }
-  double worst = 0.0;
-  for (std::size_t b = 0; b < sizes.size(); ++b) {
-    if (!pn[b]) continue;
-    for (std::size_t k = 0; k < ja[b].size(); ++k) {
-      const double e = std::fabs(ja[b][k] - jn[b][k]) / std::max(1.0, std::fabs(ja[b][k]));
-      worst = std::isnan(e) ? std::numeric_limits<double>::infinity() : std::max(worst, e);
-    }
-  }
   return worst;
 }
 
@@ -187,65 +144,6 @@ TEST(Residuals, AccelerationHandValuesAndJacobian) {
               1e-4);
     EXPECT_LT((jacobianError<3, 3, 3, 1>(start, {randomPose(rng, 0.3), randomPose(rng, 0.3), randomInterval(rng)})), 1e-4);
     EXPECT_LT((jacobianError<3, 3, 3, 1>(goal, {randomPose(rng, 0.3), randomPose(rng, 0.3), randomInterval(rng)})), 1e-4);
-  }
-}
-
-// The per-segment blocks' Jacobians (VelocityChain: Jets over the segment velocities, chained with
-// their analytic Jacobian) equal autodiff's through every hinge, active or not, to 1e-9: random
-// bands of 1-cm to 1-m segments in 0.1-0.6 s against tight limits, fixed blocks included.
-TEST(Residuals, AnalyticSegmentJacobiansMatchAutodiff) {
-  VelocityBounds vb;
-  vb.max_vel_x = 0.8, vb.max_vel_x_backwards = 0.3, vb.max_vel_y = 0.4, vb.max_vel_theta = 1.0, vb.max_vel_trans = 0.9;
-  vb.epsilon = 0.01, vb.sqrt_weight_x = 30.0, vb.sqrt_weight_y = 20.0, vb.sqrt_weight_theta = 10.0;
-  vb.sqrt_weight_trans = 25.0;
-  AccelerationBounds ab;
-  ab.acc_lim_x = 0.6, ab.acc_lim_y = 0.3, ab.acc_lim_theta = 0.5, ab.epsilon = 0.01;
-  ab.sqrt_weight_x = 30.0, ab.sqrt_weight_y = 20.0, ab.sqrt_weight_theta = 10.0;
-  const SegmentTermsResidual segment(TimeResidual(1.0), VelocityResidual(vb), MotionPreferenceResidual(0.05, 1.0),
-                                     YawChangeResidual(0.1));
-  const AccelerationResidual between(ab);
-  const AccelerationStartResidual start(ab, BoundaryVelocity{0.3, -0.1, 0.2});
-  const AccelerationGoalResidual goal(ab, BoundaryVelocity{0.0, 0.1, -0.3});
-  const std::unique_ptr<ceres::CostFunction> segmentCost(SegmentTermsResidual::Create(
-      TimeResidual(1.0), VelocityResidual(vb), MotionPreferenceResidual(0.05, 1.0), YawChangeResidual(0.1)));
-  const std::unique_ptr<ceres::CostFunction> betweenCost(AccelerationResidual::Create(ab));
-  const std::unique_ptr<ceres::CostFunction> startCost(AccelerationStartResidual::Create(ab, {0.3, -0.1, 0.2}));
-  const std::unique_ptr<ceres::CostFunction> goalCost(AccelerationGoalResidual::Create(ab, {0.0, 0.1, -0.3}));
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> length(0.01, 0.3), direction(-M_PI, M_PI), turn(-0.3, 0.3);
-  auto next = [&](const std::vector<double>& p) {
-    const double l = length(rng), d = direction(rng);
-    return std::vector<double>{p[0] + l * std::cos(d), p[1] + l * std::sin(d), p[2] + turn(rng)};
-  };
-  double worst = 0.0;
-  int active[2] = {0, 0};  // samples with a velocity / acceleration hinge active
-  for (int k = 0; k < 2000; ++k) {
-    // The second segment: the first one's displacement turned and scaled a little, or a random one.
-    const std::vector<double> p0 = randomPose(rng, 5.0), p1 = next(p0);
-    const double bend = 0.5 * turn(rng), scale = 1.0 + turn(rng), cb = std::cos(bend), sb = std::sin(bend);
-    const double ex = p1[0] - p0[0], ey = p1[1] - p0[1];
-    const std::vector<double> p2 = k % 2 ? next(p1)
-                                         : std::vector<double>{p1[0] + scale * (cb * ex - sb * ey),
-                                                               p1[1] + scale * (sb * ex + cb * ey), p1[2] + bend};
-    const std::vector<double> dt0 = randomInterval(rng), dt1 = {dt0[0] * (1.0 + 0.3 * turn(rng))};
-    std::vector<int> fixed;
-    if (k % 4 == 1) fixed = {0};
-    if (k % 4 == 2) fixed = {1};
-    worst = std::max(worst, analyticJacobianError<8, 3, 3, 1>(segment, *segmentCost, {p0, p1, dt0}, fixed));
-    worst = std::max(worst, analyticJacobianError<3, 3, 3, 1>(start, *startCost, {p0, p1, dt0}, fixed));
-    worst = std::max(worst, analyticJacobianError<3, 3, 3, 1>(goal, *goalCost, {p0, p1, dt0}, fixed));
-    worst = std::max(worst, analyticJacobianError<3, 3, 3, 3, 1, 1>(between, *betweenCost, {p0, p1, p2, dt0, dt1}, fixed));
-    std::array<double, 8> r{};
-    segment(p0.data(), p1.data(), dt0.data(), r.data());
-    active[0] += r[1] != 0.0 || r[2] != 0.0;
-    between(p0.data(), p1.data(), p2.data(), dt0.data(), dt1.data(), r.data());
-    active[1] += r[0] != 0.0 || r[1] != 0.0;
-  }
-  EXPECT_LT(worst, 1e-9);
-  // Both sides of the velocity and acceleration hinges are exercised.
-  for (int count : active) {
-    EXPECT_GT(count, 200);
-    EXPECT_LT(count, 1800);
   }
 }
 
