@@ -41,6 +41,9 @@ constexpr double kKeepDurations[] = {0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0}
 /// lambda_heuristic of the omni model unless set: it solves more of the real-map queries of
 /// bench_micro within 1 s than 2 (see benchmarks/results/kinodynamic_astar.md).
 constexpr double kOmniDefaultLambda = 3.0;
+/// resolution of the omni model unless set [m]: with its yaw-rate cells, cells of 0.1 m double the
+/// expansions on bench_micro's warehouse queries (see benchmarks/results/kinodynamic_astar.md).
+constexpr double kOmniDefaultResolution = 0.15;
 /// Goal states sampled from a GoalSampleableRegion for the heuristic and shots.
 constexpr unsigned int kMaxTargets = 8;
 
@@ -114,6 +117,8 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
                             "auto,isotropic,omni");
   declareParam<double>("yaw_resolution", this, &KinodynamicAStar::setYawResolution,
                        &KinodynamicAStar::getYawResolution, "0.05:0.05:3.14");
+  declareParam<unsigned int>("yaw_rate_cells", this, &KinodynamicAStar::setYawRateCells,
+                             &KinodynamicAStar::getYawRateCells, "1:2:9");
   declareParam<bool>("anytime", this, &KinodynamicAStar::setAnytime, &KinodynamicAStar::getAnytime, "0,1");
   declareParam<double>("anytime_lambda_step", this, &KinodynamicAStar::setAnytimeLambdaStep,
                        &KinodynamicAStar::getAnytimeLambdaStep, "0.05:0.05:5.0");
@@ -152,11 +157,19 @@ void KinodynamicAStar::setLambdaHeuristic(double lambda) {
   lambdaSet_ = true;
 }
 double KinodynamicAStar::getLambdaHeuristic() const {
-  if (lambdaSet_) return lambda_;
-  const bool omni = model_ == "omni" || (model_ == "auto" && omniPropagatorOf(*siC_) != nullptr);
-  return omni ? kOmniDefaultLambda : lambda_;
+  return lambdaSet_ || !plansOmni() ? lambda_ : kOmniDefaultLambda;
 }
-void KinodynamicAStar::setResolution(double r) { requirePositive(r, kOwner, "resolution"); resolution_ = r; }
+void KinodynamicAStar::setResolution(double r) {
+  requirePositive(r, kOwner, "resolution");
+  resolution_ = r;
+  resolutionSet_ = true;
+}
+double KinodynamicAStar::getResolution() const {
+  return resolutionSet_ || !plansOmni() ? resolution_ : kOmniDefaultResolution;
+}
+bool KinodynamicAStar::plansOmni() const {
+  return model_ == "omni" || (model_ == "auto" && omniPropagatorOf(*siC_) != nullptr);
+}
 void KinodynamicAStar::setVelocityResolution(double r) {
   if (!std::isfinite(r)) throw std::invalid_argument("KinodynamicAStar: velocity_resolution must be finite");
   velocityResolution_ = r;
@@ -206,6 +219,12 @@ void KinodynamicAStar::setModel(const std::string& model) {
   model_ = model;
 }
 void KinodynamicAStar::setYawResolution(double r) { requirePositive(r, kOwner, "yaw_resolution"); yawResolution_ = r; }
+void KinodynamicAStar::setYawRateCells(unsigned int cells) {
+  if (cells % 2 == 0)
+    throw std::invalid_argument("KinodynamicAStar: yaw_rate_cells must be odd (a middle cell for not turning), got " +
+                                std::to_string(cells));
+  yawRateCells_ = cells;
+}
 void KinodynamicAStar::setAnytimeLambdaStep(double step) {
   requirePositive(step, kOwner, "anytime_lambda_step");
   anytimeStep_ = step;
@@ -300,6 +319,7 @@ void KinodynamicAStar::readProblemContext() {
     objective_ = dynamic_cast<const KinodynamicObjective*>(pdef_->getOptimizationObjective().get());
   effRho_ = objective_ != nullptr ? objective_->rho() : rho_;
   effLambda_ = getLambdaHeuristic();
+  effResolution_ = getResolution();
   stepSize_ = siC_->getPropagationStepSize();
   effTau_ = wholeSteps(tau_);
   if (std::fabs(effTau_ - tau_) > 1e-9 * tau_)
@@ -349,7 +369,7 @@ void KinodynamicAStar::buildCellKeys() {
   radix_.assign(2 * n_, 1);
   long double total = 1.0L;
   for (unsigned int i = 0; i < n_; ++i) {
-    radix_[i] = static_cast<std::uint64_t>(std::floor((posHigh_[i] - posLow_[i]) / resolution_)) + 1;
+    radix_[i] = static_cast<std::uint64_t>(std::floor((posHigh_[i] - posLow_[i]) / effResolution_)) + 1;
     total *= radix_[i];
     if (effVelocityResolution_ > 0.0) {
       radix_[n_ + i] =
@@ -461,7 +481,7 @@ bool KinodynamicAStar::cellKey(const double* x, std::uint64_t& key) const {
       mult *= cells;
     }
   }
-  const double inv = 1.0 / resolution_;
+  const double inv = 1.0 / effResolution_;
   for (unsigned int i = 0; i < n_; ++i) {
     const double c = (x[i] - posLow_[i]) * inv;
     if (!(c >= 0.0) || c >= static_cast<double>(radix_[i])) return false;

@@ -60,25 +60,33 @@ void KinodynamicAStar::prepareOmni() {
     uHigh_[i] = std::min(uHigh_[i], axes[i].back());
   }
 
-  // Cells: x, y and yaw (hybrid-A* style, the default: velocity_resolution < 0 or 0), or also the
-  // body forward velocity at velocity_resolution > 0 and the yaw rate in three cells (on the real
-  // maps of bench_micro fine velocity cells multiply the expansions by about 2.4).
+  // Cells: x, y, yaw and the yaw rate in yaw_rate_cells cells (default 3: turning right, not,
+  // left), or also the body forward velocity at velocity_resolution > 0 (on the real maps of
+  // bench_micro fine velocity cells multiply the expansions by about 2.4). Without yaw-rate cells
+  // (yaw_rate_cells 1) a primitive that starts a turn (alpha tau = 0.26 rad/s, 0.07 rad of yaw)
+  // ends in the cell of its twin that does not turn, which costs less effort and takes the cell:
+  // the search cannot start a turn where it moves less than a cell per primitive (the demo's plan
+  // crawled through a gap at 0.26 m/s with its heading 0.6 rad off the way, capped by max_vel_y).
   effVelocityResolution_ = velocityResolution_ > 0.0 ? velocityResolution_ : (omniVelocityCells_ ? kRetryVelocityCell : 0.0);
+  const unsigned int yawRateCells = effVelocityResolution_ > 0.0 ? std::max(3u, yawRateCells_) : yawRateCells_;
   omniCell_[0] = effVelocityResolution_;
-  omniCell_[1] = effVelocityResolution_ > 0.0 ? 2.0 * l.max_vel_theta / 3.0 : 0.0;  // turning left, not, right
+  omniCell_[1] = yawRateCells > 1 ? 2.0 * l.max_vel_theta / yawRateCells : 0.0;
   omniCell_[2] = yawResolution_;
   radix_.assign(6, 1);
   long double total = 1.0L;
   for (int i = 0; i < 2; ++i) {
-    radix_[i] = static_cast<std::uint64_t>(std::floor((posHigh_[i] - posLow_[i]) / resolution_)) + 1;
+    radix_[i] = static_cast<std::uint64_t>(std::floor((posHigh_[i] - posLow_[i]) / effResolution_)) + 1;
     total *= radix_[i];
   }
   radix_[2] = static_cast<std::uint64_t>(std::ceil(2.0 * M_PI / yawResolution_));
   total *= radix_[2];
   if (omniCell_[0] > 0.0) {
     radix_[3] = static_cast<std::uint64_t>(std::floor((l.max_vel_x + l.max_vel_x_backwards) / omniCell_[0])) + 1;
-    radix_[4] = static_cast<std::uint64_t>(std::floor(2.0 * l.max_vel_theta / omniCell_[1])) + 1;
-    total *= radix_[3] * radix_[4];
+    total *= radix_[3];
+  }
+  if (omniCell_[1] > 0.0) {
+    radix_[4] = yawRateCells;
+    total *= radix_[4];
   }
   if (total > 9.0e18L)
     throw ompl::Exception("KinodynamicAStar: resolution too fine for the state bounds (more than 2^63 cells)");
@@ -119,18 +127,20 @@ bool KinodynamicAStar::omniCellKey(const double* x, std::uint64_t& key) const {
     const double c = offset / size;
     return c <= 0.0 ? std::uint64_t{0} : std::min(static_cast<std::uint64_t>(c), cells - 1);
   };
+  const OmniLimits& l = omni_->limits();
   if (omniCell_[0] > 0.0) {
-    const OmniLimits& l = omni_->limits();
     double vbx = 0.0, vby = 0.0;
     OmniMotion::bodyVelocity(x, vbx, vby);
     key += cellOf(vbx + l.max_vel_x_backwards, omniCell_[0], radix_[3]) * mult;
     mult *= radix_[3];
+  }
+  if (omniCell_[1] > 0.0) {
     key += cellOf(x[5] + l.max_vel_theta, omniCell_[1], radix_[4]) * mult;
     mult *= radix_[4];
   }
   key += cellOf(x[2] + M_PI, omniCell_[2], radix_[2]) * mult;
   mult *= radix_[2];
-  const double inv = 1.0 / resolution_;
+  const double inv = 1.0 / effResolution_;
   for (unsigned int i = 0; i < 2; ++i) {
     const double c = (x[i] - posLow_[i]) * inv;
     if (!(c >= 0.0) || c >= static_cast<double>(radix_[i])) return false;

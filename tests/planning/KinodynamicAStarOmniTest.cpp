@@ -16,10 +16,13 @@
 
 #include <gtest/gtest.h>
 #include <ompl/control/PathControl.h>
+#include <ompl/control/PlannerData.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
 
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <cmath>
 #include <random>
@@ -216,6 +219,58 @@ TEST(KinodynamicAStarOmni, GuidedPlanWalksOnThroughItsWaypointsInsteadOfStopping
     if (walking && v < 0.05) ++stops, walking = false;
   }
   EXPECT_LE(stops - 1, 2) << "duration " << p.duration;
+}
+
+/// Children of the root (at rest) after one expansion, shots and guidance off: by the sign of their
+/// yaw acceleration {alpha < 0, alpha = 0, alpha > 0}, and [3] the turns on the spot (no body
+/// acceleration, alpha != 0).
+std::array<int, 4> rootChildrenByTurn(unsigned int yawRateCells) {
+  const auto map = emptyMap(10.0, 10.0);
+  ControlQuery q;
+  q.start_x = 5.0, q.start_y = 5.0, q.start_yaw = 0.3;
+  q.goal_x = 8.0, q.goal_y = 8.0, q.goal_yaw = 1.0;
+  const Planned p = plan(map, q, PlanningModel::Omni, 0.0, [&](KinodynamicAStar& a) {
+    a.setYawRateCells(yawRateCells);
+    a.setMaxExpansions(1);
+    a.setShotDistance(0.0);
+    a.setLineShotDistance(0.0);
+    a.setJumpDistance(0.0);
+  });
+  ompl::base::PlannerData data(p.planner->getSpaceInformation());
+  p.planner->getPlannerData(data);
+  std::array<int, 4> count{0, 0, 0, 0};
+  const unsigned int root = data.getStartIndex(0);
+  std::vector<unsigned int> children;
+  data.getEdges(root, children);
+  for (unsigned int c : children) {
+    const auto& edge = static_cast<const ompl::control::PlannerDataEdgeControl&>(data.getEdge(root, c));
+    const double* u = edge.getControl()->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+    ++count[u[2] < 0.0 ? 0 : u[2] > 0.0 ? 2 : 1];
+    if (u[0] == 0.0 && u[1] == 0.0 && u[2] != 0.0) ++count[3];
+  }
+  return count;
+}
+
+TEST(KinodynamicAStarOmni, YawRateCellsKeepATurnThatStartsApartFromItsStraightTwin) {
+  // From rest, a primitive of yaw acceleration acc_lim_theta turns 0.07 rad in tau = 0.5 s: it ends
+  // in the position and yaw cell of its twin with the same body acceleration and no turn, which
+  // costs less effort, and the turn on the spot ends in the start's own, closed, cell. With cells
+  // of x, y and yaw only, the search could not start a turn where it moves less than a cell per
+  // primitive (the demo's plan crawled through a gap with its heading 0.6 rad off its way). With
+  // the three yaw-rate cells every turning child keeps a cell of its own.
+  const std::array<int, 4> cells = rootChildrenByTurn(3);
+  EXPECT_GT(cells[1], 0);
+  EXPECT_GE(cells[0], cells[1]);
+  EXPECT_GE(cells[2], cells[1]);
+  EXPECT_EQ(cells[3], 2);  // the turns on the spot, left and right
+  // Without them (the former cells) the turns on the spot are lost, and turning children with them.
+  const std::array<int, 4> none = rootChildrenByTurn(1);
+  EXPECT_EQ(none[3], 0);
+  EXPECT_LT(none[0] + none[2], cells[0] + cells[2]);
+  EXPECT_THROW(KinodynamicAStar(makeControlSetup(emptyMap(5.0, 5.0), robot(), ControlSetupParams{})
+                                    .simple->getSpaceInformation())
+                   .setYawRateCells(2),
+               std::invalid_argument);
 }
 
 TEST(KinodynamicAStarOmni, ModelParameterMustMatchTheProblem) {

@@ -157,9 +157,10 @@ struct AnytimeSolution {
 /// goal adds one turn-walk motion to rest at the farthest point in sight (up to jump_distance)
 /// along the geodesic bound's descent, as a node of its cell, once per coarse cell and yaw octant
 /// (a motion primitive of its own; the search still decides); closed-set cells of (x, y at
-/// `resolution` and yaw at `yaw_resolution`; with velocity_resolution > 0 also the body forward
-/// velocity at that size and the yaw rate in three cells: turning left, not turning, right; a
-/// search without velocity cells that runs dry is repeated once with cells of 0.4 m/s, since the
+/// `resolution`, yaw at `yaw_resolution` and the yaw rate in `yaw_rate_cells` cells, by default
+/// three: turning right, not turning, left, so that a primitive that starts a turn does not lose
+/// its cell to its cheaper twin that does not turn; with velocity_resolution > 0 also the body
+/// forward velocity at that size; a search without velocity cells that runs dry is repeated once with cells of 0.4 m/s, since the
 /// first arrival in a narrow passage may be too fast to turn there, and in that retry a turn on the
 /// spot, whose first primitives from rest end in the cell they start in, is kept as an InCellTurn
 /// node without a cell of its own, up to 3 in a row, so that the robot can turn where it cannot walk). "auto" (default) is omni on
@@ -211,9 +212,11 @@ public:
   void setLambdaHeuristic(double lambda);
   /// The set value, else the default of the model this problem plans with.
   double getLambdaHeuristic() const;
-  /// Position cell size of the closed set [position units] (> 0).
+  /// Position cell size of the closed set [position units] (> 0); default 0.1, and 0.15 for the
+  /// omni model (with its yaw-rate cells) unless set.
   void setResolution(double resolution);
-  double getResolution() const { return resolution_; }
+  /// The set value, else the default of the model this problem plans with.
+  double getResolution() const;
   /// Velocity cell size of the closed set: > 0 explicit, 0 = cells by position only (hybrid-A*
   /// style, fastest, but starved when 0.5 u_max tau^2 is below `resolution`), < 0 (default) = one
   /// lattice step of velocity change, min_i (u_max_i / mu) tau.
@@ -286,6 +289,12 @@ public:
   /// Yaw cell size of the omni model's closed set [rad] (> 0).
   void setYawResolution(double resolution);
   double getYawResolution() const { return yawResolution_; }
+  /// Yaw-rate cells of the omni model's closed set over [-max_vel_theta, max_vel_theta] (odd, >= 1;
+  /// default 3: turning right, not turning, turning left; 1: none, cells of x, y and yaw only).
+  void setYawRateCells(unsigned int cells);
+  unsigned int getYawRateCells() const { return yawRateCells_; }
+  /// True when this problem plans with the omni model (the model parameter and the problem).
+  bool plansOmni() const;
   /// True when the last setup / solve planned with the omni model.
   bool omniModel() const { return omni_ != nullptr; }
 
@@ -421,6 +430,7 @@ protected:
   double lambda_ = 2.0;
   bool lambdaSet_ = false;  ///< setLambdaHeuristic() was called: no model default
   double resolution_ = 0.1;
+  bool resolutionSet_ = false;  ///< setResolution() was called: no model default
   double velocityResolution_ = -1.0;
   unsigned int maxExpansions_ = 100000;
   double shotDistance_ = 3.0;
@@ -436,6 +446,7 @@ protected:
   std::vector<double> startAcceleration_;
   std::string model_ = "auto";
   double yawResolution_ = 0.3927;
+  unsigned int yawRateCells_ = 3;
   bool anytime_ = false;
   double anytimeStep_ = 0.25;
   double anytimeInitialLambda_ = 0.0;
@@ -452,6 +463,7 @@ protected:
   const KinodynamicObjective* objective_ = nullptr;
   double effRho_ = 1.0;
   double effLambda_ = 2.0;  ///< lambda_heuristic of this solve (getLambdaHeuristic())
+  double effResolution_ = 0.1;  ///< resolution of this solve (getResolution())
   /// tau as searched: a whole number of the SpaceInformation's propagation steps (see wholeSteps()).
   double effTau_ = 0.5;
   double stepSize_ = 0.0;
