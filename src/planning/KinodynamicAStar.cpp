@@ -38,12 +38,6 @@ constexpr std::uint32_t kNone = CellIndex::kNone;
 constexpr unsigned int kMaxDim = 16;
 /// Durations of the keep-the-start-acceleration primitives, in units of tau.
 constexpr double kKeepDurations[] = {0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0};
-/// lambda_heuristic of the omni model unless set: it solves more of the real-map queries of
-/// bench_micro within 1 s than 2 (see benchmarks/results/kinodynamic_astar.md).
-constexpr double kOmniDefaultLambda = 3.0;
-/// resolution of the omni model unless set [m]: with its yaw-rate cells, cells of 0.1 m double the
-/// expansions on bench_micro's warehouse queries (see benchmarks/results/kinodynamic_astar.md).
-constexpr double kOmniDefaultResolution = 0.15;
 /// Goal states sampled from a GoalSampleableRegion for the heuristic and shots.
 constexpr unsigned int kMaxTargets = 8;
 
@@ -153,20 +147,16 @@ void KinodynamicAStar::setRho(double rho) { requirePositive(rho, kOwner, "rho");
 void KinodynamicAStar::setRhoC(double rhoC) { requireNonNegative(rhoC, kOwner, "rho_c"); rhoC_ = rhoC; }
 void KinodynamicAStar::setLambdaHeuristic(double lambda) {
   requireNonNegative(lambda, kOwner, "lambda_heuristic");
-  lambda_ = lambda;
-  lambdaSet_ = true;
+  lambda_.value = lambda;
+  lambda_.set = true;
 }
-double KinodynamicAStar::getLambdaHeuristic() const {
-  return lambdaSet_ || !plansOmni() ? lambda_ : kOmniDefaultLambda;
-}
+double KinodynamicAStar::getLambdaHeuristic() const { return modelValue(lambda_); }
 void KinodynamicAStar::setResolution(double r) {
   requirePositive(r, kOwner, "resolution");
-  resolution_ = r;
-  resolutionSet_ = true;
+  resolution_.value = r;
+  resolution_.set = true;
 }
-double KinodynamicAStar::getResolution() const {
-  return resolutionSet_ || !plansOmni() ? resolution_ : kOmniDefaultResolution;
-}
+double KinodynamicAStar::getResolution() const { return modelValue(resolution_); }
 bool KinodynamicAStar::plansOmni() const {
   return model_ == "omni" || (model_ == "auto" && omniPropagatorOf(*siC_) != nullptr);
 }

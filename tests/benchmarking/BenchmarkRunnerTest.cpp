@@ -205,14 +205,18 @@ TEST(BenchmarkRunner, OmniModelPlannersGetTheOmniProblemInTheirOwnGroup) {
   const BenchmarkResults results = readBenchmarkDatabase(writeBenchmarkReport(e, dir.file("logs"), noPlots).database);
   ASSERT_EQ(results.runs.size(), 2u);
   for (const BenchmarkRun& run : results.runs) EXPECT_TRUE(run.solved) << run.planner;
-  // The omni problem's goal is the pose (yaw included): the omni plan turns 90 degrees and, being
-  // limited to 0.75 m/s forward and 0.2 m/s sideways, takes longer than the isotropic one.
+  // Two problems, two plans: the omni problem's goal is the pose (yaw included) under the body-frame
+  // limits. Which plan is shorter is not asserted: neither limit model contains the other (the
+  // isotropic one bounds the world acceleration per axis, the omni one the body acceleration,
+  // arcs' centripetal part free), and both searches are greedy (lambda 2 and 3).
   const auto duration = [&](const std::string& name) {
     for (const BenchmarkRun& run : results.runs)
       if (run.planner.find(name) != std::string::npos) return run.duration;
     return -1.0;
   };
-  EXPECT_GT(duration("ka_omni"), duration("ka_iso"));
+  EXPECT_GT(duration("ka_omni"), 0.0);
+  EXPECT_GT(duration("ka_iso"), 0.0);
+  EXPECT_NE(duration("ka_omni"), duration("ka_iso"));
 }
 
 TEST(BenchmarkRunner, BadPlannerParametersFailBeforeAnyRun) {

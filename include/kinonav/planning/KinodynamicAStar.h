@@ -427,10 +427,15 @@ protected:
   unsigned int mu_ = 2;
   double rho_ = 1.0;
   double rhoC_ = 0.0;
-  double lambda_ = 2.0;
-  bool lambdaSet_ = false;  ///< setLambdaHeuristic() was called: no model default
-  double resolution_ = 0.1;
-  bool resolutionSet_ = false;  ///< setResolution() was called: no model default
+  /// A parameter with a default of its own for the omni model: once set, the value holds for both.
+  struct ModelDefaulted {
+    double value;        ///< the isotropic model's default, or the value set
+    double omniDefault;  ///< the omni model's default
+    bool set = false;
+  };
+  double modelValue(const ModelDefaulted& p) const { return p.set || !plansOmni() ? p.value : p.omniDefault; }
+  ModelDefaulted lambda_{2.0, 3.0};        ///< omni: solves more real-map queries within 1 s than 2
+  ModelDefaulted resolution_{0.1, 0.15};  ///< omni: 0.1 m with the yaw-rate cells doubles the expansions
   double velocityResolution_ = -1.0;
   unsigned int maxExpansions_ = 100000;
   double shotDistance_ = 3.0;
