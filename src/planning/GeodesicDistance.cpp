@@ -17,8 +17,14 @@ GeodesicDistance::GeodesicDistance(const Costmap& costmap, std::uint8_t costThre
   const double r = costmap.resolution();
   if (!(cellSize > 0.0) || !std::isfinite(cellSize)) throw std::invalid_argument("GeodesicDistance: cell size must be > 0");
   if (!(rate.per_metre > 0.0) || !std::isfinite(rate.per_metre) || !(rate.soft_per_metre >= 0.0) ||
-      !std::isfinite(rate.soft_per_metre))
-    throw std::invalid_argument("GeodesicDistance: cost rate needs per_metre > 0 and soft_per_metre >= 0");
+      !std::isfinite(rate.soft_per_metre) || !(rate.diagonal_per_metre >= 0.0) ||
+      !std::isfinite(rate.diagonal_per_metre) || !(rate.grid_ratio >= 1.0) || !std::isfinite(rate.grid_ratio))
+    throw std::invalid_argument(
+        "GeodesicDistance: cost rate needs per_metre > 0, soft_per_metre >= 0, diagonal_per_metre >= 0 and "
+        "grid_ratio >= 1");
+  diagonalExtra_ = rate.diagonal_per_metre > 0.0 ? rate.diagonal_per_metre - rate.per_metre : 0.0;
+  if (diagonalExtra_ < 0.0)
+    throw std::invalid_argument("GeodesicDistance: diagonal_per_metre must be 0 or >= per_metre");
   factor_ = std::max(1, static_cast<int>(std::lround(cellSize / r)));
   cell_ = factor_ * r;
   width_ = (costmap.grid().width() + factor_ - 1) / factor_;
@@ -60,9 +66,11 @@ bool GeodesicDistance::freeCell(int index) {
 double GeodesicDistance::cellRate(int index) const { return rate_of_[static_cast<std::size_t>(index)]; }
 
 double GeodesicDistance::heuristicTo(int index) const {
-  // Octile distance to the hint cell at the smallest rate: consistent on the 8-connected grid.
+  // Octile distance to the hint cell at the smallest rates: consistent on the 8-connected grid.
   const double dx = std::abs(index % width_ - hintX_), dy = std::abs(index / width_ - hintY_);
-  return rate_.per_metre * cell_ * (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
+  if (diagonalExtra_ == 0.0) return rate_.per_metre * cell_ * (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
+  const double axis = rate_.per_metre, diagonal = rate_.per_metre + diagonalExtra_;
+  return cell_ * (axis * (std::max(dx, dy) - std::min(dx, dy)) + diagonal * kSqrt2 * std::min(dx, dy));
 }
 
 bool GeodesicDistance::setGoal(double gx, double gy, double hintX, double hintY) {
@@ -111,7 +119,9 @@ void GeodesicDistance::expandUntilClosed(int target) {
       // A diagonal step needs one of the two side cells free (the robot passes the corner).
       if (k >= 4 && !freeCell(y * width_ + nx) && !freeCell(ny * width_ + x)) continue;
       // Half the step in each cell.
-      const double g = e.g + (k < 4 ? cell_ : kSqrt2 * cell_) * 0.5 * (cellRate(e.cell) + cellRate(n));
+      // (Diagonal steps at their own time rate: per_metre + diagonalExtra_.)
+      const double g = e.g + (k < 4 ? cell_ : kSqrt2 * cell_) * 0.5 *
+                                 (cellRate(e.cell) + cellRate(n) + (k < 4 ? 0.0 : 2.0 * diagonalExtra_));
       if (g < g_[ni]) {
         if (g_[ni] == kUnreachable) touched_.push_back(static_cast<std::uint32_t>(n));
         g_[ni] = g;
@@ -138,7 +148,7 @@ double GeodesicDistance::distance(double x, double y) {
 double GeodesicDistance::lowerBound(double x, double y) {
   const double c = distance(x, y);
   if (c == kUnreachable) return kUnreachable;
-  return std::max(0.0, c / 1.0824 - kSqrt2 * cell_ * maxRate());
+  return std::max(0.0, c / rate_.grid_ratio - kSqrt2 * cell_ * maxRate());
 }
 
 }  // namespace kinonav

@@ -12,6 +12,7 @@
 #include "kinonav/planning/OmniPropagator.h"
 #include "kinonav/planning/PrimitiveLattice.h"
 #include "kinonav/planning/SoftCostIntegral.h"
+#include "kinonav/planning/VelocityGauge.h"
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -43,6 +44,8 @@ constexpr double kKeepDurations[] = {0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0}
 constexpr double kOmniDefaultLambda = 3.0;
 /// Goal states sampled from a GoalSampleableRegion for the heuristic and shots.
 constexpr unsigned int kMaxTargets = 8;
+/// Velocity lattices larger than this get no VelocityGauge (their hull is nearly the speed disc).
+constexpr std::size_t kMaxGaugeVelocities = 20000;
 
 double* valuesOf(ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
 double* valuesOf(oc::Control* c) { return c->as<oc::RealVectorControlSpace::ControlType>()->values; }
@@ -114,9 +117,13 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
                             "auto,isotropic,omni");
   declareParam<double>("yaw_resolution", this, &KinodynamicAStar::setYawResolution,
                        &KinodynamicAStar::getYawResolution, "0.05:0.05:3.14");
+  declareParam<int>("velocity_gauge_heuristic", this, &KinodynamicAStar::setVelocityGaugeHeuristic,
+                    &KinodynamicAStar::getVelocityGaugeHeuristic, "-1:1:1");
   declareParam<bool>("anytime", this, &KinodynamicAStar::setAnytime, &KinodynamicAStar::getAnytime, "0,1");
   declareParam<double>("anytime_lambda_step", this, &KinodynamicAStar::setAnytimeLambdaStep,
                        &KinodynamicAStar::getAnytimeLambdaStep, "0.05:0.05:5.0");
+  declareParam<double>("anytime_heuristic_resolution", this, &KinodynamicAStar::setAnytimeHeuristicResolution,
+                       &KinodynamicAStar::getAnytimeHeuristicResolution, "0.0:0.05:2.0");
   declareParam<double>("anytime_initial_lambda", this, &KinodynamicAStar::setAnytimeInitialLambda,
                        &KinodynamicAStar::getAnytimeInitialLambda, "0.0:0.25:20.0");
 
@@ -210,9 +217,19 @@ void KinodynamicAStar::setAnytimeLambdaStep(double step) {
   requirePositive(step, kOwner, "anytime_lambda_step");
   anytimeStep_ = step;
 }
+void KinodynamicAStar::setAnytimeHeuristicResolution(double r) {
+  requireNonNegative(r, kOwner, "anytime_heuristic_resolution");
+  anytimeHeuristicResolution_ = r;
+}
 void KinodynamicAStar::setAnytimeInitialLambda(double lambda) {
   requireNonNegative(lambda, kOwner, "anytime_initial_lambda");
   anytimeInitialLambda_ = lambda;
+}
+void KinodynamicAStar::setVelocityGaugeHeuristic(int mode) {
+  if (mode < -1 || mode > 1)
+    throw std::invalid_argument("KinodynamicAStar: velocity_gauge_heuristic must be -1, 0 or 1, got " +
+                                std::to_string(mode));
+  velocityGaugeHeuristic_ = mode;
 }
 void KinodynamicAStar::setStartAcceleration(const std::vector<double>& a) {
   for (double x : a)
@@ -370,7 +387,7 @@ void KinodynamicAStar::sampleGoalTargets() {
       velHigh_);
 }
 
-void KinodynamicAStar::buildHeuristic() {
+void KinodynamicAStar::buildHeuristic(double cellSize) {
   HeuristicLimits limits;
   limits.n = n_;
   limits.rho = effRho_;
@@ -385,7 +402,7 @@ void KinodynamicAStar::buildHeuristic() {
   GeodesicProblem problem;
   problem.costmap = &kinonavChecker_->costmap();
   problem.costThreshold = kinonavChecker_->options().cost_threshold;
-  problem.cellSize = obstacleHeuristicResolution_;
+  problem.cellSize = cellSize;
   problem.goalX = targets_[0].state[0];
   problem.goalY = targets_[0].state[1];
   const double* s0 = valuesOf(pdef_->getStartState(0));
@@ -396,7 +413,53 @@ void KinodynamicAStar::buildHeuristic() {
   if (softCostHeuristic_ && objective_ != nullptr && objective_->hasSoftCost() &&
       objective_->costmap().get() == problem.costmap)
     problem.rhoC = objective_->rhoC();
+  if (useVelocityGauge()) applyVelocityGauge(problem);
   heuristic_.buildGeodesic(problem);
+}
+
+bool KinodynamicAStar::useVelocityGauge() const {
+  if (velocityGaugeHeuristic_ == 0 || (velocityGaugeHeuristic_ < 0 && !anytime_)) return false;
+  // Every velocity of the search on one lattice: the closed-form isotropic primitives of one
+  // duration (the start-acceleration primitives have others) from starts on the lattice.
+  if (omni_ != nullptr || n_ != 2 || !closedForm_) return false;
+  for (std::size_t p = 0; p < primitives_.size(); p += n_)
+    for (unsigned int i = 0; i < n_; ++i) {
+      if (!(latticeStep_[i] > 0.0)) return false;
+      const double k = primitives_[p + i] / latticeStep_[i];
+      if (std::fabs(k - std::round(k)) > 1e-9) return false;
+    }
+  for (unsigned int s = 0; s < pdef_->getStartStateCount(); ++s) {
+    const double* x = valuesOf(pdef_->getStartState(s));
+    if (startAcceleration_.size() == n_ && norm(x + n_, n_) > kEps) return false;
+    for (unsigned int i = 0; i < n_; ++i) {
+      const double k = x[n_ + i] / (latticeStep_[i] * effTau_);
+      if (std::fabs(k - std::round(k)) > 1e-9) return false;
+    }
+  }
+  return true;
+}
+
+void KinodynamicAStar::applyVelocityGauge(GeodesicProblem& problem) {
+  const std::array<double, 2> step{latticeStep_[0] * effTau_, latticeStep_[1] * effTau_};
+  if (gaugeKey_ != std::array<double, 7>{step[0], step[1], velLow_[0], velLow_[1], velHigh_[0], velHigh_[1], effMaxSpeed_}) {
+    gaugeKey_ = {step[0], step[1], velLow_[0], velLow_[1], velHigh_[0], velHigh_[1], effMaxSpeed_};
+    gauge_ = GridGauge{};
+    // Every start is on the lattice through 0 (useVelocityGauge), so its velocities are the same set.
+    const auto velocities = latticeVelocities({0.0, 0.0}, step, {velLow_[0], velLow_[1]},
+                                              {velHigh_[0], velHigh_[1]}, effMaxSpeed_, kMaxGaugeVelocities);
+    try {
+      if (!velocities.empty()) gauge_ = VelocityGauge(velocities).gridGauge();
+    } catch (const std::invalid_argument&) {
+      gauge_ = GridGauge{};  // the set cannot move in every direction: no gauge
+    }
+  }
+  if (!(gauge_.axisTime > 0.0)) return;
+  problem.axisTime = gauge_.axisTime;
+  problem.diagonalTime = gauge_.diagonalTime;
+  problem.gridRatio = gauge_.gridRatio;
+  // A shot (within shot_distance of the goal) leaves the lattice: at most that distance at the
+  // speed bound instead of the gauge's slowest heading.
+  problem.slackTime = shotDistance_ * std::max(0.0, gauge_.maxTime - 1.0 / problem.speed);
 }
 
 bool KinodynamicAStar::positionInBounds(const double* x) const {
@@ -529,17 +592,17 @@ void KinodynamicAStar::pushOpen(std::uint32_t node) {
   const Node& nd = nodes_[node];
   const double weighted = weight_ * nd.h;
   open_.push_back({nd.g + weighted, weighted, node});
+  std::push_heap(open_.begin(), open_.end(), openAfter);
+}
+
+bool KinodynamicAStar::openAfter(const OpenEntry& a, const OpenEntry& b) {
   // Min-heap on f; on equal f prefer the smaller h (deeper node).
-  std::push_heap(open_.begin(), open_.end(), [](const OpenEntry& a, const OpenEntry& b) {
-    return a.f > b.f || (a.f == b.f && a.h > b.h);
-  });
+  return a.f > b.f || (a.f == b.f && a.h > b.h);
 }
 
 bool KinodynamicAStar::popOpen(std::uint32_t& node) {
   while (!open_.empty()) {
-    std::pop_heap(open_.begin(), open_.end(), [](const OpenEntry& a, const OpenEntry& b) {
-      return a.f > b.f || (a.f == b.f && a.h > b.h);
-    });
+    std::pop_heap(open_.begin(), open_.end(), openAfter);
     const OpenEntry e = open_.back();
     open_.pop_back();
     const Node& nd = nodes_[e.node];
@@ -785,6 +848,7 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   incons_.clear();
   solutions_.clear();
   solveStart_ = std::chrono::steady_clock::now();
+  ptcSkip_ = 0;
 
   // Goal states given explicitly must be valid places; sampled ones that are not are dropped.
   const bool explicitGoal = goal_.explicitStates();
@@ -797,7 +861,7 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   }
   prepareShots();
 
-  buildHeuristic();
+  buildHeuristic(obstacleHeuristicResolution_);
 
   // Starts: read directly (PlannerInputStates would also drop a start whose velocity is slightly
   // above the limits, which the velocity rules handle); a start must be valid and inside the
@@ -833,7 +897,7 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   termination_ = SearchTermination::OpenListExhausted;
   std::uint32_t node = kNone;
   while (true) {
-    if (ptc()) {
+    if (stopRequested(ptc)) {
       termination_ = SearchTermination::TerminationCondition;
       break;
     }
@@ -875,6 +939,17 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   OMPL_INFORM("%s: %s after %zu expansions; approximate solution %g from the goal", getName().c_str(),
               toString(termination_), stats_.expansions, closestDistance_);
   return {true, true};
+}
+
+bool KinodynamicAStar::stopRequested(const ob::PlannerTerminationCondition& ptc) {
+  // A condition on CPU time is a system call per evaluation (a quarter of the search's time when
+  // asked at every expansion): asked at every kPtcPeriod-th expansion only, the first one included.
+  if (ptcSkip_ > 0) {
+    --ptcSkip_;
+    return false;
+  }
+  ptcSkip_ = kPtcPeriod - 1;
+  return ptc();
 }
 
 bool KinodynamicAStar::visit(std::uint32_t node) {

@@ -7,6 +7,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace ob = ompl::base;
 
@@ -50,7 +51,15 @@ void KinodynamicAStar::reportSolution(std::uint32_t node) {
   publishedBestCost_.store(nodes_[node].g, std::memory_order_relaxed);
 }
 
-void KinodynamicAStar::rebuildOpen() {
+bool KinodynamicAStar::refineHeuristic() {
+  if (!(anytimeHeuristicResolution_ > 0.0) || anytimeHeuristicResolution_ == obstacleHeuristicResolution_ ||
+      !heuristic_.hasGeodesic())
+    return false;
+  buildHeuristic(anytimeHeuristicResolution_);
+  return true;
+}
+
+void KinodynamicAStar::rebuildOpen(bool newHeuristic) {
   // A node is current while it is still its cell's node (cell-less kinds always are).
   const auto current = [this](std::uint32_t i) {
     const Node& nd = nodes_[i];
@@ -68,20 +77,35 @@ void KinodynamicAStar::rebuildOpen() {
   for (Node& nd : nodes_) nd.closed = false;
   open_.clear();
   incons_.clear();
-  for (std::uint32_t i : next) pushOpen(i);  // keys g + lambda h with the new lambda
+  // Keys g + lambda h with the new lambda, heapified at once (linear, not n log n pushes).
+  for (std::uint32_t i : next) {
+    Node& nd = nodes_[i];
+    if (newHeuristic && nd.kind != NodeKind::ShotEnd) {
+      // Nodes created from now on get the new h in admitPrimitive; the closed ones keep theirs
+      // (an improved arrival is a new node).
+      nd.h = heuristic(stateOf(i));
+      if (nd.h == std::numeric_limits<double>::infinity()) continue;  // no way to the goal on the new grid
+    }
+    const double weighted = weight_ * nd.h;
+    open_.push_back({nodes_[i].g + weighted, weighted, i});
+  }
+  std::make_heap(open_.begin(), open_.end(), openAfter);
 }
 
 void KinodynamicAStar::improveSolution(const ob::PlannerTerminationCondition& ptc) {
+  bool firstRound = true;
   while (weight_ > 1.0) {
-    if (ptc() || stats_.expansions >= maxExpansions_) return;
+    if (stopRequested(ptc) || stats_.expansions >= maxExpansions_) return;
     // From a first iteration at anytime_initial_lambda straight down to lambda_heuristic, then in
     // steps (the rounds in between would each cost a rebuild for little gain).
     weight_ = std::max(1.0, std::min(weight_ - anytimeStep_, effLambda_));
     stats_.finalLambda = weight_;
-    rebuildOpen();
+    // The second iteration may switch to finer heuristic grids (anytime_heuristic_resolution).
+    rebuildOpen(firstRound && refineHeuristic());
+    firstRound = false;
     std::uint32_t node = kNoNode;
     while (true) {
-      if (ptc() || stats_.expansions >= maxExpansions_) return;
+      if (stopRequested(ptc) || stats_.expansions >= maxExpansions_) return;
       if (!popOpen(node)) break;  // nothing left below the solution's cost at this lambda
       const Node& nd = nodes_[node];
       // The iteration is over when no open node can lead to a cheaper solution at this lambda.

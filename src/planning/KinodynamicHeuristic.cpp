@@ -19,14 +19,31 @@ bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
   softGeodesic_.reset();
   if (p.costmap == nullptr || !(p.speed > 0.0)) return false;
   geodesicSpeed_ = p.speed;
-  geodesic_ = std::make_unique<GeodesicDistance>(*p.costmap, p.costThreshold, p.cellSize);
+  slackTime_ = p.slackTime;
+  slackCost_ = limits_.rho * p.slackTime;
+  // Time per metre in speed-bound metres (1 in every direction without a velocity set's gauge).
+  GeodesicCostRate timeRate;
+  if (p.axisTime > 0.0) {
+    timeRate.per_metre = p.axisTime * p.speed;
+    timeRate.diagonal_per_metre = p.diagonalTime * p.speed;
+    timeRate.grid_ratio = p.gridRatio;
+  }
+  geodesic_ = std::make_unique<GeodesicDistance>(*p.costmap, p.costThreshold, p.cellSize, timeRate);
   if (!geodesic_->setGoal(p.goalX, p.goalY, p.startX, p.startY)) {
     geodesic_.reset();
     return false;
   }
   if (p.rhoC >= 0.0) {
-    softGeodesic_ = std::make_unique<GeodesicDistance>(*p.costmap, p.costThreshold, p.cellSize,
-                                                       GeodesicCostRate{limits_.rho / geodesicSpeed_, p.rhoC});
+    GeodesicCostRate softRate{limits_.rho / geodesicSpeed_, p.rhoC};
+    if (p.axisTime > 0.0) {
+      // Time at the gauge's rates (exact on the grid: ratio gridRatio), the soft part at ratio 1.0824
+      // through its rate (a grid path is at most that much longer than a straight one).
+      softRate.per_metre = limits_.rho * p.axisTime;
+      softRate.diagonal_per_metre = limits_.rho * p.diagonalTime;
+      softRate.soft_per_metre = p.rhoC * p.gridRatio / 1.0824;
+      softRate.grid_ratio = p.gridRatio;
+    }
+    softGeodesic_ = std::make_unique<GeodesicDistance>(*p.costmap, p.costThreshold, p.cellSize, softRate);
     softGeodesic_->setGoal(p.goalX, p.goalY, p.startX, p.startY);
   }
   return true;
@@ -36,13 +53,13 @@ double KinodynamicHeuristic::minimumTime(double x, double y) {
   if (!geodesic_) return 0.0;
   const double d = geodesic_->lowerBound(x, y);
   if (d == GeodesicDistance::kUnreachable) return kUnreachable;
-  return d / geodesicSpeed_;
+  return std::max(0.0, d / geodesicSpeed_ - slackTime_);
 }
 
 double KinodynamicHeuristic::timeAndSoftCost(double x, double y) {
   if (!softGeodesic_) return 0.0;
   const double bound = softGeodesic_->lowerBound(x, y);
-  return bound == GeodesicDistance::kUnreachable ? kUnreachable : bound;
+  return bound == GeodesicDistance::kUnreachable ? kUnreachable : std::max(0.0, bound - slackCost_);
 }
 
 double KinodynamicHeuristic::minimumDuration(const double* x, const double* g, double minimumTime) const {

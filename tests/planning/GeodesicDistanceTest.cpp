@@ -10,8 +10,10 @@
 namespace kinonav {
 namespace {
 
-/// Independent reference: full Dijkstra over coarse cells with the same free / corner rules.
-std::vector<double> dijkstra(const Costmap& map, int factor, int goal, std::uint8_t threshold) {
+/// Independent reference: full Dijkstra over coarse cells with the same free / corner rules, each
+/// step costing its length times \p axis (axis steps) or \p diagonal (diagonal steps).
+std::vector<double> dijkstra(const Costmap& map, int factor, int goal, std::uint8_t threshold, double axis = 1.0,
+                             double diagonal = 1.0) {
   const int W = (map.grid().width() + factor - 1) / factor, H = (map.grid().height() + factor - 1) / factor;
   std::vector<char> free(static_cast<std::size_t>(W) * H, 0);
   for (int cy = 0; cy < map.grid().height(); ++cy)
@@ -35,7 +37,7 @@ std::vector<double> dijkstra(const Costmap& map, int factor, int goal, std::uint
         const int nx = x + dx, ny = y + dy;
         if (nx < 0 || ny < 0 || nx >= W || ny >= H || !free[ny * W + nx]) continue;
         if (dx && dy && !free[y * W + nx] && !free[ny * W + x]) continue;
-        const double ng = g + ((dx && dy) ? std::sqrt(2.0) : 1.0) * s;
+        const double ng = g + ((dx && dy) ? std::sqrt(2.0) * diagonal : axis) * s;
         if (ng < d[ny * W + nx]) {
           d[ny * W + nx] = ng;
           q.push({ng, ny * W + nx});
@@ -156,6 +158,48 @@ TEST(GeodesicDistance, WeightedCostBoundsTimeAndSoftCostOfFreeSegments) {
   // which matters less on the planner's 30 m paths) is more than half of the true integral.
   EXPECT_GT(longOnes, 50);
   EXPECT_GT(tight, longOnes * 3 / 4);
+}
+
+TEST(GeodesicDistance, DiagonalStepsAtTheirOwnRateMatchAFullDijkstra) {
+  // The octagonal gauge of VelocityGauge: 1 / 0.75 s/m on axis steps, 1 / 0.707 s/m on diagonals.
+  std::mt19937 rng(8);
+  const double axis = 1.0 / 0.75, diagonal = 1.0 / std::sqrt(0.5);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Costmap map = boxMap(rng);
+    GeodesicCostRate rate;
+    rate.per_metre = axis;
+    rate.diagonal_per_metre = diagonal;
+    rate.grid_ratio = 1.0;
+    GeodesicDistance geo(map, costs::kInscribed, 0.25, rate);
+    std::uniform_real_distribution<double> X(0.0, 12.0), Y(0.0, 9.0);
+    const double gx = X(rng), gy = Y(rng);
+    const bool goalFree = geo.setGoal(gx, gy, X(rng), Y(rng));
+    const int W = 48;
+    const int goal = static_cast<int>(gy / 0.25) * W + static_cast<int>(gx / 0.25);
+    const auto reference = dijkstra(map, 5, goal, costs::kInscribed, axis, diagonal);
+    EXPECT_EQ(goalFree, reference[goal] == 0.0);
+    int reached = 0;
+    for (int q = 0; q < 200; ++q) {
+      const double x = X(rng), y = Y(rng);
+      const int cell = static_cast<int>(y / 0.25) * W + static_cast<int>(x / 0.25);
+      const double d = geo.distance(x, y);
+      if (reference[cell] == GeodesicDistance::kUnreachable) {
+        EXPECT_EQ(d, GeodesicDistance::kUnreachable);
+        continue;
+      }
+      EXPECT_NEAR(d, reference[cell], 1e-9) << "trial " << trial;
+      // grid_ratio 1: lowerBound is the grid cost less the fixed end correction only.
+      EXPECT_NEAR(geo.lowerBound(x, y), std::max(0.0, d - std::sqrt(2.0) * 0.25 * diagonal), 1e-9);
+      ++reached;
+    }
+    EXPECT_GT(reached, 50);
+  }
+  GeodesicCostRate slower;
+  slower.diagonal_per_metre = 0.5;  // below per_metre
+  EXPECT_THROW(GeodesicDistance(boxMap(rng), costs::kInscribed, 0.25, slower), std::invalid_argument);
+  GeodesicCostRate ratio;
+  ratio.grid_ratio = 0.9;
+  EXPECT_THROW(GeodesicDistance(boxMap(rng), costs::kInscribed, 0.25, ratio), std::invalid_argument);
 }
 
 TEST(GeodesicDistance, ConstantRateScalesTheDistance) {

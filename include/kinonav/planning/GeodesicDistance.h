@@ -12,16 +12,24 @@
 
 #include "kinonav/map/Costmap.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <vector>
 
 namespace kinonav {
 
-/// Cost per metre of path in a coarse cell: per_metre + soft_per_metre * min F over the cell.
+/// Cost per metre of path in a coarse cell: per_metre + soft_per_metre * min F over the cell, with
+/// per_metre replaced by diagonal_per_metre on diagonal steps when that is > 0 (a direction-dependent
+/// time per metre: the octagonal speed gauge of a velocity lattice, VelocityGauge).
 struct GeodesicCostRate {
   double per_metre = 1.0;
   double soft_per_metre = 0.0;
+  double diagonal_per_metre = 0.0;  ///< 0 = per_metre; else >= per_metre
+  /// How much more a grid path can cost than a continuous one at these rates: lowerBound() divides
+  /// by it. 1.0824 = 1 / cos 22.5 deg for a direction-independent rate; 1 when the rates are an
+  /// octagonal gauge's (which the 8-connected grid measures exactly).
+  double grid_ratio = 1.0824;
 };
 
 class GeodesicDistance {
@@ -45,14 +53,17 @@ public:
   double distance(double x, double y);
 
   /// distance() made a lower bound of the cost of any continuous path from (x, y) itself: divided
-  /// by 1.0824 (how much longer an 8-connected path can be than a straight one) and less the cost
-  /// of a cell diagonal at maxRate() (the start is not at its cell's centre); kUnreachable as there.
+  /// by grid_ratio (1.0824 by default: how much longer an 8-connected path can be than a straight
+  /// one) and less the cost of a cell diagonal at maxRate() (the start is not at its cell's
+  /// centre); kUnreachable as there.
   double lowerBound(double x, double y);
 
   double cellSize() const { return cell_; }
   /// The largest rate any cell can have (per_metre + soft_per_metre * C_max): bounds the cost of
   /// the part of a path inside one cell, for callers that correct for the cell-centre start.
-  double maxRate() const { return rate_.per_metre + rate_.soft_per_metre * costmap_->params().c_max; }
+  double maxRate() const {
+    return std::max(rate_.per_metre, rate_.diagonal_per_metre) + rate_.soft_per_metre * costmap_->params().c_max;
+  }
   /// Coarse cells expanded since setGoal() (work done).
   std::size_t expansions() const { return expansions_; }
 
@@ -72,7 +83,8 @@ private:
   int width_ = 0, height_ = 0;
   GeodesicCostRate rate_;
   std::vector<std::uint8_t> occupancy_;  ///< per coarse cell: unknown / free / blocked (lazily filled)
-  std::vector<double> rate_of_;           ///< per free coarse cell: its cost per metre (set with occupancy_)
+  std::vector<double> rate_of_;           ///< per free coarse cell: its soft cost per metre (set with occupancy_)
+  double diagonalExtra_ = 0.0;  ///< diagonal_per_metre - per_metre (0: one rate for every step)
   // Search state (reset by setGoal in time proportional to what was touched).
   std::vector<double> g_;
   std::vector<std::uint8_t> closed_;

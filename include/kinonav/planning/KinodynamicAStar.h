@@ -10,10 +10,12 @@
 #include "kinonav/planning/GoalAdapter.h"
 #include "kinonav/planning/KinodynamicHeuristic.h"
 #include "kinonav/planning/OmniHeuristic.h"
+#include "kinonav/planning/VelocityGauge.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/control/SpaceInformation.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -266,12 +268,21 @@ public:
   void setObstacleHeuristicResolution(double resolution);
   double getObstacleHeuristicResolution() const { return obstacleHeuristicResolution_; }
 
+  /// Lattice speed bound in the obstacle-aware heuristic (see the class comment): 1 = on, 0 = off,
+  /// -1 (default) = on in anytime mode only.
+  void setVelocityGaugeHeuristic(int mode);
+  int getVelocityGaugeHeuristic() const { return velocityGaugeHeuristic_; }
+
   /// 0 (default) = one-shot search; 1 = anytime (see the class comment).
   void setAnytime(bool on) { anytime_ = on; }
   bool getAnytime() const { return anytime_; }
   /// Decrease of lambda between anytime iterations (> 0).
   void setAnytimeLambdaStep(double step);
   double getAnytimeLambdaStep() const { return anytimeStep_; }
+  /// Anytime: coarse cell size [m] of the obstacle-aware heuristic's grids from the second iteration
+  /// on (finer = tighter; built once the first solution is out), 0 = obstacle_heuristic_resolution.
+  void setAnytimeHeuristicResolution(double resolution);
+  double getAnytimeHeuristicResolution() const { return anytimeHeuristicResolution_; }
   /// lambda of the anytime search's first iteration (0: lambda_heuristic); the next iterations
   /// lower it by anytime_lambda_step down to 1.
   void setAnytimeInitialLambda(double lambda);
@@ -343,10 +354,16 @@ protected:
   /// Goal states for the heuristic and the shots.
   void sampleGoalTargets();
   /// The heuristic of this solve (after the goal states are validated), its grids built once.
-  void buildHeuristic();
+  void buildHeuristic(double cellSize);
+  /// The velocity-gauge bound applies: on, and every velocity the search can hold is on one lattice.
+  bool useVelocityGauge() const;
+  /// The lattice's gauge (kept while the lattice and limits stay the same) into \p problem.
+  void applyVelocityGauge(GeodesicProblem& problem);
   std::uint32_t addNode(const double* state, const double* control, double duration, std::uint32_t parent,
                         double g, NodeKind kind);
   void pushOpen(std::uint32_t node);
+  /// The open list's heap order: \p a leaves after \p b.
+  static bool openAfter(const OpenEntry& a, const OpenEntry& b);
   bool popOpen(std::uint32_t& node);
 
   bool positionInBounds(const double* x) const;
@@ -362,6 +379,9 @@ protected:
   /// Checks a constant control from \p from over \p duration: fills \p end and the motion's cost.
   bool checkMotion(const double* from, const double* u, double duration, double* end, double& cost);
   void expand(std::uint32_t node);
+  /// \p ptc, evaluated at every kPtcPeriod-th call of this solve (the first included).
+  bool stopRequested(const ompl::base::PlannerTerminationCondition& ptc);
+  static constexpr unsigned int kPtcPeriod = 16;
   /// Closes a node taken from the open list: true when it reaches the goal (then not expanded),
   /// else tries the shot and expands it.
   bool visit(std::uint32_t node);
@@ -383,7 +403,9 @@ protected:
   /// Lowers lambda and improves solution_ while \p ptc and the expansion budget allow.
   void improveSolution(const ompl::base::PlannerTerminationCondition& ptc);
   /// The next iteration's open list: open nodes and INCONS with keys of the current weight_.
-  void rebuildOpen();
+  void rebuildOpen(bool newHeuristic);
+  /// Anytime: the heuristic's grids at anytime_heuristic_resolution; true when they were rebuilt.
+  bool refineHeuristic();
   /// A node of a cell closed in this iteration was replaced by a cheaper arrival (anytime).
   void noteInconsistent(std::uint32_t node);
   void writeState(const double* x, ompl::base::State* s) const;
@@ -436,9 +458,11 @@ protected:
   std::vector<double> startAcceleration_;
   std::string model_ = "auto";
   double yawResolution_ = 0.3927;
+  int velocityGaugeHeuristic_ = -1;
   bool anytime_ = false;
   double anytimeStep_ = 0.25;
   double anytimeInitialLambda_ = 0.0;
+  double anytimeHeuristicResolution_ = 0.0;
 
   // Problem, fixed by setup() / solve().
   unsigned int n_ = 0;
@@ -472,6 +496,9 @@ protected:
   GoalAdapter goal_;                 ///< the problem's goal as the search uses it
   std::vector<GoalTarget> targets_;
   KinodynamicHeuristic heuristic_;   ///< OBVP, T_min and the obstacle-aware bounds of this solve
+  /// The velocity lattice's gauge and what it was computed for (step, velocity box, speed bound).
+  GridGauge gauge_;
+  std::array<double, 7> gaugeKey_{NAN, NAN, NAN, NAN, NAN, NAN, NAN};
   AnalyticExpansion analytic_;       ///< the shots of this solve
   /// The omni model of this solve (the OmniPropagator's), else nullptr.
   const OmniMotion* omni_ = nullptr;
@@ -489,6 +516,7 @@ protected:
   std::vector<std::uint32_t> incons_;  ///< anytime: nodes improved after their cell was closed
   std::vector<AnytimeSolution> solutions_;
   std::chrono::steady_clock::time_point solveStart_;  ///< for AnytimeSolution::seconds
+  unsigned int ptcSkip_ = 0;  ///< stopRequested() calls left before the next evaluation of the condition
   /// Cost of the best solution so far for the progress property "best cost REAL" (inf before one).
   std::atomic<double> publishedBestCost_{std::numeric_limits<double>::infinity()};
   std::vector<Node> nodes_;

@@ -38,6 +38,13 @@ struct GeodesicProblem {
   double speed = 0.0;
   /// rho_c of the soft-cost bound; negative = no soft-cost bound.
   double rhoC = -1.0;
+  /// Least time per metre along the grid's axis and diagonal steps, and the grid ratio of
+  /// GeodesicCostRate, of the search's velocity set (VelocityGauge); axisTime = 0: the speed bound
+  /// (1 / speed per metre in every direction, ratio 1.0824).
+  double axisTime = 0.0, diagonalTime = 0.0, gridRatio = 1.0824;
+  /// Subtracted from both bounds [s of travel]: the stretch near the goal that a shot covers at
+  /// speeds outside the velocity set.
+  double slackTime = 0.0;
 };
 
 class KinodynamicHeuristic {
@@ -74,6 +81,8 @@ private:
   HeuristicLimits limits_;
   std::unique_ptr<GeodesicDistance> geodesic_;
   double geodesicSpeed_ = 0.0;
+  double slackTime_ = 0.0;
+  double slackCost_ = 0.0;  ///< rho * slackTime_
   /// Same grid, path cost rho / v_max + rho_c F per metre.
   std::unique_ptr<GeodesicDistance> softGeodesic_;
 };
