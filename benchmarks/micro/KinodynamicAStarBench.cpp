@@ -146,8 +146,8 @@ const MapFixture* mapFixture(int index) {
 
 /// Extra planner parameters for experiments: KA_PARAMS="key=value,key=value". false (and the
 /// benchmark skipped with an error naming the entry) for one the planner does not take.
-bool applyExtraParams(kinonav::KinodynamicAStar& planner, benchmark::State& state) {
-  const char* extra = std::getenv("KA_PARAMS");
+bool applyExtraParams(kinonav::KinodynamicAStar& planner, benchmark::State& state, const char* variable = "KA_PARAMS") {
+  const char* extra = std::getenv(variable);
   if (extra == nullptr) return true;
   const std::string list = extra;
   for (std::size_t pos = 0; pos < list.size();) {
@@ -155,7 +155,7 @@ bool applyExtraParams(kinonav::KinodynamicAStar& planner, benchmark::State& stat
     const std::string kv = list.substr(pos, end - pos);
     const std::size_t eq = kv.find('=');
     if (eq == std::string::npos || !planner.params().setParam(kv.substr(0, eq), kv.substr(eq + 1))) {
-      state.SkipWithError(("bad KA_PARAMS entry '" + kv + "'").c_str());
+      state.SkipWithError(("bad " + std::string(variable) + " entry '" + kv + "'").c_str());
       return false;
     }
     pos = end + 1;
@@ -287,8 +287,9 @@ BENCHMARK(BM_KinodynamicAStarMaps)
 // over CPU time against the lambda = 1 optimum (one-shot, max_expansions 3 M, 30 s CPU). Both budgets
 // are this thread's CPU time, so that a loaded machine does not cut the searches short. Arguments:
 // map, model (0 isotropic, 1 omni, with the planMaps yaws). KA_PAIRS=N uses the first N pairs per
-// map (default 10); KA_PARAMS as above (the anytime planner only); KA_VERBOSE=1 prints each query's
-// solutions (CPU ms, cost). ----
+// map (default 10); KA_PARAMS as above (the anytime planner only), KA_REF_PARAMS the same for the
+// reference; KA_VERBOSE=1 prints each query's solutions (CPU ms, cost) and the heuristic at the
+// start (h(start), lambda 1) against the optimum. ----
 
 void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
@@ -322,7 +323,13 @@ void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
       auto reference = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
       reference->setLambdaHeuristic(1.0);
       reference->setMaxExpansions(3000000);
+      if (!applyExtraParams(*reference, state, "KA_REF_PARAMS")) return;
       reference->setProblemDefinition(pdef);
+      // h at the start (the first expansion's f at lambda 1): how tight the heuristic is.
+      double h0 = -1.0;
+      reference->setExpansionCallback([&h0](const double*, double, double f) {
+        if (h0 < 0.0) h0 = f;
+      });
       pdef->clearSolutionPaths();
       const double r0 = threadCpuMs();
       const bool refSolved =
@@ -364,8 +371,8 @@ void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
         }
       }
       if (verbose) {
-        std::fprintf(stderr, "%s pair %zu: optimum %.3f (%s, %zu expansions); anytime %zu expansions, final lambda %.2f:",
-                     f->name.c_str(), k, optimum, refSolved ? "exact" : "not exact", refExpansions,
+        std::fprintf(stderr, "%s pair %zu: optimum %.3f (%s, %zu expansions, h(start) %.3f); anytime %zu expansions, final lambda %.2f:",
+                     f->name.c_str(), k, optimum, refSolved ? "exact" : "not exact", refExpansions, h0,
                      planner->lastStatistics().expansions, planner->lastStatistics().finalLambda);
         for (const auto& [ms, cost] : stamps) std::fprintf(stderr, " %.1f ms %.3f;", ms, cost);
         std::fprintf(stderr, "\n");
