@@ -205,6 +205,65 @@ TEST_F(KinodynamicAStarAnytimeTest, WithTheDefaultCellsSolutionsImproveAndEndNea
   RecordProperty("worst_gap_to_lambda_1", std::to_string(worst));
 }
 
+TEST_F(KinodynamicAStarAnytimeTest, TheLatticeGaugeAndFinerGridsKeepTheIsotropicOptimum) {
+  // kinonav's isotropic problem (its checker feeds the obstacle-aware heuristic): the anytime
+  // search with the velocity gauge (on by default in anytime mode) and heuristic grids of 0.1 m
+  // from the second iteration ends at the cost of the plain lambda = 1 search, with fewer
+  // expansions for lambda = 1 than that search needs.
+  const RobotModel robot = RobotModel::fromYaml(sourcePath("robots/jueying_mini.yaml"));
+  const auto map = std::make_shared<Costmap>(
+      gridWithBlocks(12.0, 8.0, {{{4.0, 0.0, 4.5, 5.0}}, {{7.5, 3.0, 8.0, 8.0}}}), robot, CostmapParams{});
+  ControlSetupParams params;
+  params.model = PlanningModel::Isotropic;
+  const ControlSetup setup = makeControlSetup(map, robot, params);
+  ControlQuery q;
+  q.start_x = 1.5, q.start_y = 1.5, q.goal_x = 10.5, q.goal_y = 6.5;
+  setup.setQuery(q);
+  const auto pdef = setup.simple->getProblemDefinition();
+  const auto run = [&](bool anytime, double lambda, int gauge, double resolution) {
+    auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
+    planner->setAnytime(anytime);
+    planner->setLambdaHeuristic(lambda);
+    planner->setVelocityGaugeHeuristic(gauge);
+    planner->setAnytimeHeuristicResolution(resolution);
+    planner->setMaxExpansions(2000000);
+    planner->setProblemDefinition(pdef);
+    pdef->clearSolutionPaths();
+    EXPECT_EQ(planner->solve(ob::timedPlannerTerminationCondition(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    return planner;
+  };
+  const auto plain = run(false, 1.0, 0, 0.0);
+  const auto gauged = run(false, 1.0, 1, 0.0);
+  EXPECT_LT(gauged->lastStatistics().expansions, plain->lastStatistics().expansions);
+  EXPECT_NEAR(gauged->lastStatistics().solutionCost, plain->lastStatistics().solutionCost,
+              0.005 * plain->lastStatistics().solutionCost);
+  const auto oneShot = run(false, 2.0, 1, 0.0);
+  const auto anytime = run(true, 2.0, -1, 0.1);
+  const auto& solutions = anytime->lastSolutions();
+  ASSERT_GE(solutions.size(), 2u);
+  // The first iteration is the one-shot search with the same heuristic.
+  EXPECT_EQ(solutions.front().cost, oneShot->lastStatistics().solutionCost);
+  EXPECT_EQ(solutions.front().expansions, oneShot->lastStatistics().expansions);
+  expectStrictlyDecreasing(solutions);
+  EXPECT_EQ(anytime->lastStatistics().finalLambda, 1.0);
+  EXPECT_NEAR(solutions.back().cost, plain->lastStatistics().solutionCost, 0.005 * plain->lastStatistics().solutionCost);
+  // Every reported path ends in the goal, and its trajectory every 0.05 s is valid for the
+  // problem's checker and within the speed bound (1 %).
+  ASSERT_EQ(pdef->getSolutions().size(), solutions.size());
+  const auto si = setup.simple->getSpaceInformation();
+  ob::ScopedState<> state(si);
+  for (const auto& s : pdef->getSolutions()) {
+    const auto& path = *s.path_->as<oc::PathControl>();
+    EXPECT_TRUE(pdef->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
+    for (const TrajectorySample& p : toTrajectory(path, 0.05).samples()) {
+      const double values[4] = {p.x, p.y, 0.0, 0.0};  // the checker at rest: the planner owns the speeds
+      for (int i = 0; i < 4; ++i) state[i] = values[i];
+      ASSERT_TRUE(si->isValid(state.get())) << "t " << p.t << " at " << p.x << ", " << p.y;
+      ASSERT_LE(std::hypot(p.vx, p.vy), 1.01 * robot.max_vel_x) << "t " << p.t;
+    }
+  }
+}
+
 TEST_F(KinodynamicAStarAnytimeTest, TheOmniModelImprovesToo) {
   // The omni problem as kinonav plan builds it (body-frame limits of jueying_mini), lambda 3 -> 1.
   const RobotModel robot = RobotModel::fromYaml(sourcePath("robots/jueying_mini.yaml"));
