@@ -23,8 +23,6 @@ GeodesicDistance::GeodesicDistance(const Costmap& costmap, std::uint8_t costThre
         "GeodesicDistance: cost rate needs per_metre > 0, soft_per_metre >= 0, diagonal_per_metre >= 0 and "
         "grid_ratio >= 1");
   diagonalExtra_ = rate.diagonal_per_metre > 0.0 ? rate.diagonal_per_metre - rate.per_metre : 0.0;
-  if (diagonalExtra_ < 0.0)
-    throw std::invalid_argument("GeodesicDistance: diagonal_per_metre must be 0 or >= per_metre");
   factor_ = std::max(1, static_cast<int>(std::lround(cellSize / r)));
   cell_ = factor_ * r;
   width_ = (costmap.grid().width() + factor_ - 1) / factor_;
@@ -69,8 +67,12 @@ double GeodesicDistance::heuristicTo(int index) const {
   // Octile distance to the hint cell at the smallest rates: consistent on the 8-connected grid.
   const double dx = std::abs(index % width_ - hintX_), dy = std::abs(index / width_ - hintY_);
   if (diagonalExtra_ == 0.0) return rate_.per_metre * cell_ * (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
-  const double axis = rate_.per_metre, diagonal = rate_.per_metre + diagonalExtra_;
-  return cell_ * (axis * (std::max(dx, dy) - std::min(dx, dy)) + diagonal * kSqrt2 * std::min(dx, dy));
+  // Per cell: an axis step costs at least a, a diagonal step at least d. Octile when a <= d <= 2 a
+  // (the cheapest way is then diagonals, then axis steps); otherwise the straight distance at the
+  // least rate per metre of either step (consistent too: no step is cheaper per metre).
+  const double a = rate_.per_metre, d = kSqrt2 * (rate_.per_metre + diagonalExtra_);
+  if (d >= a && d <= 2.0 * a) return cell_ * (a * (std::max(dx, dy) - std::min(dx, dy)) + d * std::min(dx, dy));
+  return cell_ * std::min(a, d / kSqrt2) * std::hypot(dx, dy);
 }
 
 bool GeodesicDistance::setGoal(double gx, double gy, double hintX, double hintY) {

@@ -161,10 +161,11 @@ TEST(GeodesicDistance, WeightedCostBoundsTimeAndSoftCostOfFreeSegments) {
 }
 
 TEST(GeodesicDistance, DiagonalStepsAtTheirOwnRateMatchAFullDijkstra) {
-  // The octagonal gauge of VelocityGauge: 1 / 0.75 s/m on axis steps, 1 / 0.707 s/m on diagonals.
+  // The octagonal gauge of VelocityGauge (1 / 0.75 s/m on axis steps, 1 / 0.707 s/m on diagonals),
+  // and a velocity box without a speed bound (diagonals faster: 1 / 1.06 s/m).
   std::mt19937 rng(8);
-  const double axis = 1.0 / 0.75, diagonal = 1.0 / std::sqrt(0.5);
-  for (int trial = 0; trial < 5; ++trial) {
+  for (int trial = 0; trial < 6; ++trial) {
+    const double axis = 1.0 / 0.75, diagonal = trial % 2 == 0 ? 1.0 / std::sqrt(0.5) : 1.0 / std::hypot(0.75, 0.75);
     const Costmap map = boxMap(rng);
     GeodesicCostRate rate;
     rate.per_metre = axis;
@@ -189,14 +190,11 @@ TEST(GeodesicDistance, DiagonalStepsAtTheirOwnRateMatchAFullDijkstra) {
       }
       EXPECT_NEAR(d, reference[cell], 1e-9) << "trial " << trial;
       // grid_ratio 1: lowerBound is the grid cost less the fixed end correction only.
-      EXPECT_NEAR(geo.lowerBound(x, y), std::max(0.0, d - std::sqrt(2.0) * 0.25 * diagonal), 1e-9);
+      EXPECT_NEAR(geo.lowerBound(x, y), std::max(0.0, d - std::sqrt(2.0) * 0.25 * std::max(axis, diagonal)), 1e-9);
       ++reached;
     }
     EXPECT_GT(reached, 50);
   }
-  GeodesicCostRate slower;
-  slower.diagonal_per_metre = 0.5;  // below per_metre
-  EXPECT_THROW(GeodesicDistance(boxMap(rng), costs::kInscribed, 0.25, slower), std::invalid_argument);
   GeodesicCostRate ratio;
   ratio.grid_ratio = 0.9;
   EXPECT_THROW(GeodesicDistance(boxMap(rng), costs::kInscribed, 0.25, ratio), std::invalid_argument);

@@ -26,6 +26,15 @@ OccupancyGrid gridWithBlocks(double w, double h, const std::vector<std::array<do
   return g;
 }
 
+/// kinonav's own problem as `kinonav plan` builds it on a 12 m x 8 m map with two walls.
+ControlSetup twoWallProblem(const RobotModel& robot, PlanningModel model) {
+  const auto map = std::make_shared<Costmap>(
+      gridWithBlocks(12.0, 8.0, {{{4.0, 0.0, 4.5, 5.0}}, {{7.5, 3.0, 8.0, 8.0}}}), robot, CostmapParams{});
+  ControlSetupParams params;
+  params.model = model;
+  return makeControlSetup(map, robot, params);
+}
+
 struct SolveRun {
   ob::PlannerStatus status;
   double cost = 0.0;
@@ -63,6 +72,19 @@ void expectEverySolutionValid(const Problem2D& p, std::size_t expected) {
     const auto* checker = static_cast<const DiscValidityChecker*>(p.si->getStateValidityChecker().get());
     expectPathFeasible(path, *p.si, p.limits, [checker](const double* x) { return checker->discClear(x[0], x[1]); });
     EXPECT_TRUE(p.pdef->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
+  }
+}
+
+/// The problem definition holds \p expected solutions, each ending in the goal; \p check sees each
+/// one's trajectory every 0.05 s.
+template <typename Check>
+void expectEverySolutionEndsInTheGoal(const ob::ProblemDefinitionPtr& pdef, std::size_t expected, const Check& check) {
+  ASSERT_EQ(pdef->getSolutions().size(), expected);
+  for (const auto& s : pdef->getSolutions()) {
+    const auto& path = *s.path_->as<oc::PathControl>();
+    EXPECT_TRUE(pdef->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
+    const Trajectory t = toTrajectory(path, 0.05);
+    for (const TrajectorySample& q : t.samples()) check(q);
   }
 }
 
@@ -211,11 +233,7 @@ TEST_F(KinodynamicAStarAnytimeTest, TheLatticeGaugeAndFinerGridsKeepTheIsotropic
   // from the second iteration ends at the cost of the plain lambda = 1 search, with fewer
   // expansions for lambda = 1 than that search needs.
   const RobotModel robot = RobotModel::fromYaml(sourcePath("robots/jueying_mini.yaml"));
-  const auto map = std::make_shared<Costmap>(
-      gridWithBlocks(12.0, 8.0, {{{4.0, 0.0, 4.5, 5.0}}, {{7.5, 3.0, 8.0, 8.0}}}), robot, CostmapParams{});
-  ControlSetupParams params;
-  params.model = PlanningModel::Isotropic;
-  const ControlSetup setup = makeControlSetup(map, robot, params);
+  const ControlSetup setup = twoWallProblem(robot, PlanningModel::Isotropic);
   ControlQuery q;
   q.start_x = 1.5, q.start_y = 1.5, q.goal_x = 10.5, q.goal_y = 6.5;
   setup.setQuery(q);
@@ -249,29 +267,20 @@ TEST_F(KinodynamicAStarAnytimeTest, TheLatticeGaugeAndFinerGridsKeepTheIsotropic
   EXPECT_NEAR(solutions.back().cost, plain->lastStatistics().solutionCost, 0.005 * plain->lastStatistics().solutionCost);
   // Every reported path ends in the goal, and its trajectory every 0.05 s is valid for the
   // problem's checker and within the speed bound (1 %).
-  ASSERT_EQ(pdef->getSolutions().size(), solutions.size());
   const auto si = setup.simple->getSpaceInformation();
   ob::ScopedState<> state(si);
-  for (const auto& s : pdef->getSolutions()) {
-    const auto& path = *s.path_->as<oc::PathControl>();
-    EXPECT_TRUE(pdef->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
-    for (const TrajectorySample& p : toTrajectory(path, 0.05).samples()) {
-      const double values[4] = {p.x, p.y, 0.0, 0.0};  // the checker at rest: the planner owns the speeds
-      for (int i = 0; i < 4; ++i) state[i] = values[i];
-      ASSERT_TRUE(si->isValid(state.get())) << "t " << p.t << " at " << p.x << ", " << p.y;
-      ASSERT_LE(std::hypot(p.vx, p.vy), 1.01 * robot.max_vel_x) << "t " << p.t;
-    }
-  }
+  expectEverySolutionEndsInTheGoal(pdef, solutions.size(), [&](const TrajectorySample& p) {
+    const double values[4] = {p.x, p.y, 0.0, 0.0};  // the checker at rest: the planner owns the speeds
+    for (int i = 0; i < 4; ++i) state[i] = values[i];
+    ASSERT_TRUE(si->isValid(state.get())) << "t " << p.t << " at " << p.x << ", " << p.y;
+    ASSERT_LE(std::hypot(p.vx, p.vy), 1.01 * robot.max_vel_x) << "t " << p.t;
+  });
 }
 
 TEST_F(KinodynamicAStarAnytimeTest, TheOmniModelImprovesToo) {
   // The omni problem as kinonav plan builds it (body-frame limits of jueying_mini), lambda 3 -> 1.
   const RobotModel robot = RobotModel::fromYaml(sourcePath("robots/jueying_mini.yaml"));
-  const auto map = std::make_shared<Costmap>(
-      gridWithBlocks(12.0, 8.0, {{{4.0, 0.0, 4.5, 5.0}}, {{7.5, 3.0, 8.0, 8.0}}}), robot, CostmapParams{});
-  ControlSetupParams params;
-  params.model = PlanningModel::Omni;
-  const ControlSetup setup = makeControlSetup(map, robot, params);
+  const ControlSetup setup = twoWallProblem(robot, PlanningModel::Omni);
   ControlQuery q;
   q.start_x = 1.5, q.start_y = 1.5, q.start_yaw = 0.0;
   q.goal_x = 10.5, q.goal_y = 6.5, q.goal_yaw = M_PI / 2;
@@ -296,26 +305,20 @@ TEST_F(KinodynamicAStarAnytimeTest, TheOmniModelImprovesToo) {
     expectStrictlyDecreasing(solutions);
     // Every reported path ends in the goal, and its trajectory every 0.05 s is valid for the
     // problem's checker and within the body-frame limits (1 %).
-    ASSERT_EQ(pdef->getSolutions().size(), solutions.size());
     const auto si = setup.simple->getSpaceInformation();
     ob::ScopedState<> state(si);
-    for (const auto& s : pdef->getSolutions()) {
-      const auto& path = *s.path_->as<oc::PathControl>();
-      EXPECT_TRUE(pdef->getGoal()->isSatisfied(path.getState(path.getStateCount() - 1)));
-      const Trajectory t = toTrajectory(path, 0.05);
-      for (const TrajectorySample& q : t.samples()) {
-        // The checker at rest: the planner owns the velocity limits (checked below, as in the omni tests).
-        const double values[6] = {q.x, q.y, q.yaw, 0.0, 0.0, 0.0};
-        for (int i = 0; i < 6; ++i) state[i] = values[i];
-        ASSERT_TRUE(si->isValid(state.get())) << "t " << q.t << " at " << q.x << ", " << q.y;
-        const double bx = std::cos(q.yaw) * q.vx + std::sin(q.yaw) * q.vy;
-        const double by = -std::sin(q.yaw) * q.vx + std::cos(q.yaw) * q.vy;
-        ASSERT_LE(bx, 1.01 * robot.max_vel_x) << "t " << q.t;
-        ASSERT_LE(-bx, 1.01 * robot.max_vel_x_backwards + 1e-6) << "t " << q.t;
-        ASSERT_LE(std::fabs(by), 1.01 * robot.max_vel_y) << "t " << q.t;
-        ASSERT_LE(std::fabs(q.wz), 1.01 * robot.max_vel_theta) << "t " << q.t;
-      }
-    }
+    expectEverySolutionEndsInTheGoal(pdef, solutions.size(), [&](const TrajectorySample& q) {
+      // The checker at rest: the planner owns the velocity limits (checked below, as in the omni tests).
+      const double values[6] = {q.x, q.y, q.yaw, 0.0, 0.0, 0.0};
+      for (int i = 0; i < 6; ++i) state[i] = values[i];
+      ASSERT_TRUE(si->isValid(state.get())) << "t " << q.t << " at " << q.x << ", " << q.y;
+      const double bx = std::cos(q.yaw) * q.vx + std::sin(q.yaw) * q.vy;
+      const double by = -std::sin(q.yaw) * q.vx + std::cos(q.yaw) * q.vy;
+      ASSERT_LE(bx, 1.01 * robot.max_vel_x) << "t " << q.t;
+      ASSERT_LE(-bx, 1.01 * robot.max_vel_x_backwards + 1e-6) << "t " << q.t;
+      ASSERT_LE(std::fabs(by), 1.01 * robot.max_vel_y) << "t " << q.t;
+      ASSERT_LE(std::fabs(q.wz), 1.01 * robot.max_vel_theta) << "t " << q.t;
+    });
   }
   EXPECT_EQ(costs[0], costs[1]);  // the first anytime solution is the one-shot's
   EXPECT_EQ(firstExpansions[0], firstExpansions[1]);

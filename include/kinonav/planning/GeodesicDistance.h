@@ -25,7 +25,7 @@ namespace kinonav {
 struct GeodesicCostRate {
   double per_metre = 1.0;
   double soft_per_metre = 0.0;
-  double diagonal_per_metre = 0.0;  ///< 0 = per_metre; else >= per_metre
+  double diagonal_per_metre = 0.0;  ///< 0 = per_metre
   /// How much more a grid path can cost than a continuous one at these rates: lowerBound() divides
   /// by it. 1.0824 = 1 / cos 22.5 deg for a direction-independent rate; 1 when the rates are an
   /// octagonal gauge's (which the 8-connected grid measures exactly).

@@ -125,6 +125,18 @@ struct AnytimeSolution {
 /// corridors and doors narrower than 2 l2 is invisible to h, and with rho_c = 5 the search spends
 /// most of its expansions rediscovering it.
 ///
+/// Lattice speed bound (velocity_gauge_heuristic; default -1 = in anytime mode only, 1 = always,
+/// 0 = never): when every velocity the search can hold lies on one lattice (the isotropic closed-form
+/// primitives of one duration, starts whose velocity is a whole number of steps u tau, no
+/// start-acceleration primitives from a moving start), the two grids charge each step the least
+/// time of any motion with those velocities (VelocityGauge: for jueying_mini 1 / 0.75 s/m along the
+/// axes and 1 / 0.707 s/m along the diagonals, which the 8-connected grid measures exactly, so the
+/// time part is not divided by 1.0824), less shot_distance times the gap between the gauge's slowest
+/// heading and the speed bound (a shot leaves the lattice). Up to the same grid discretisation as
+/// above it bounds every completion on the search's lattice (not every continuous trajectory). On
+/// the real-map queries it raises h at the start by about 8 % and lowers the lambda = 1 search's
+/// expansions by 10-40 % (benchmarks/results/kinodynamic_astar.md).
+///
 /// Search: one node per cell of (position cells of size `resolution`, velocity cells of size
 /// velocity_resolution unless that is 0); a cell is closed once expanded; a cheaper arrival in an open cell replaces
 /// its node and is pushed again (the stale heap entry is skipped when popped). The goal test uses
@@ -182,7 +194,12 @@ struct AnytimeSolution {
 /// that graph (one node per cell, the cheapest arrival found so far) can differ from the one-shot
 /// lambda = 1 search's (whose node per cell is the first arrival closed), so the two costs agree
 /// exactly only where every cell holds one reachable lattice state (the tests' lattice-aligned
-/// problems) and are close otherwise.
+/// problems) and are close otherwise. From the second iteration on, the obstacle-aware grids are
+/// rebuilt at anytime_heuristic_resolution (0.1 m by default, against obstacle_heuristic_resolution
+/// 0.25 m for the first solution: the soft-cost bound's min F over a coarse cell is much closer to
+/// F on finer cells) and the open nodes' h recomputed; nodes created later get the new h. The
+/// termination condition is evaluated at every 16th expansion (one call per expansion was a quarter
+/// of the search's time with a CPU-time condition), in both modes.
 class KinodynamicAStar : public ompl::base::Planner {
 public:
   explicit KinodynamicAStar(const ompl::control::SpaceInformationPtr& si);
@@ -281,6 +298,7 @@ public:
   double getAnytimeLambdaStep() const { return anytimeStep_; }
   /// Anytime: coarse cell size [m] of the obstacle-aware heuristic's grids from the second iteration
   /// on (finer = tighter; built once the first solution is out), 0 = obstacle_heuristic_resolution.
+  /// Default 0.1 (see the class comment).
   void setAnytimeHeuristicResolution(double resolution);
   double getAnytimeHeuristicResolution() const { return anytimeHeuristicResolution_; }
   /// lambda of the anytime search's first iteration (0: lambda_heuristic); the next iterations
@@ -462,7 +480,7 @@ protected:
   bool anytime_ = false;
   double anytimeStep_ = 0.25;
   double anytimeInitialLambda_ = 0.0;
-  double anytimeHeuristicResolution_ = 0.0;
+  double anytimeHeuristicResolution_ = 0.1;
 
   // Problem, fixed by setup() / solve().
   unsigned int n_ = 0;
