@@ -123,7 +123,7 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
   declareParam<double>("anytime_lambda_step", this, &KinodynamicAStar::setAnytimeLambdaStep,
                        &KinodynamicAStar::getAnytimeLambdaStep, "0.05:0.05:5.0");
   declareParam<double>("anytime_heuristic_resolution", this, &KinodynamicAStar::setAnytimeHeuristicResolution,
-                       &KinodynamicAStar::getAnytimeHeuristicResolution, "0.0:0.05:2.0");
+                       &KinodynamicAStar::getAnytimeHeuristicResolution, "-1.0:0.05:2.0");
   declareParam<double>("anytime_initial_lambda", this, &KinodynamicAStar::setAnytimeInitialLambda,
                        &KinodynamicAStar::getAnytimeInitialLambda, "0.0:0.25:20.0");
 
@@ -218,7 +218,7 @@ void KinodynamicAStar::setAnytimeLambdaStep(double step) {
   anytimeStep_ = step;
 }
 void KinodynamicAStar::setAnytimeHeuristicResolution(double r) {
-  requireNonNegative(r, kOwner, "anytime_heuristic_resolution");
+  if (r != -1.0) requireNonNegative(r, kOwner, "anytime_heuristic_resolution");
   anytimeHeuristicResolution_ = r;
 }
 void KinodynamicAStar::setAnytimeInitialLambda(double lambda) {

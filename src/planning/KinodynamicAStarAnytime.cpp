@@ -52,10 +52,10 @@ void KinodynamicAStar::reportSolution(std::uint32_t node) {
 }
 
 bool KinodynamicAStar::refineHeuristic() {
-  if (!(anytimeHeuristicResolution_ > 0.0) || anytimeHeuristicResolution_ == obstacleHeuristicResolution_ ||
-      !heuristic_.hasGeodesic())
-    return false;
-  buildHeuristic(anytimeHeuristicResolution_);
+  // Default (-1): 0.1 m for the isotropic model, none for the omni model (kinodynamic_astar.md).
+  const double cell = anytimeHeuristicResolution_ >= 0.0 ? anytimeHeuristicResolution_ : (omni_ != nullptr ? 0.0 : 0.1);
+  if (!(cell > 0.0) || cell == obstacleHeuristicResolution_ || !heuristic_.hasGeodesic()) return false;
+  buildHeuristic(cell);
   return true;
 }
 

@@ -195,9 +195,11 @@ struct AnytimeSolution {
 /// lambda = 1 search's (whose node per cell is the first arrival closed), so the two costs agree
 /// exactly only where every cell holds one reachable lattice state (the tests' lattice-aligned
 /// problems) and are close otherwise. From the second iteration on, the obstacle-aware grids are
-/// rebuilt at anytime_heuristic_resolution (0.1 m by default, against obstacle_heuristic_resolution
-/// 0.25 m for the first solution: the soft-cost bound's min F over a coarse cell is much closer to
-/// F on finer cells) and the open nodes' h recomputed; nodes created later get the new h. The
+/// rebuilt at anytime_heuristic_resolution (isotropic model: 0.1 m by default, against
+/// obstacle_heuristic_resolution 0.25 m for the first solution: the soft-cost bound's min F over a
+/// coarse cell is much closer to F on finer cells; omni model: not by default, where it halved the
+/// expansions per second for no clear gain) and the open nodes' h recomputed; nodes created later
+/// get the new h. The
 /// termination condition is evaluated at every 16th expansion (one call per expansion was a quarter
 /// of the search's time with a CPU-time condition), in both modes.
 class KinodynamicAStar : public ompl::base::Planner {
@@ -297,8 +299,8 @@ public:
   void setAnytimeLambdaStep(double step);
   double getAnytimeLambdaStep() const { return anytimeStep_; }
   /// Anytime: coarse cell size [m] of the obstacle-aware heuristic's grids from the second iteration
-  /// on (finer = tighter; built once the first solution is out), 0 = obstacle_heuristic_resolution.
-  /// Default 0.1 (see the class comment).
+  /// on (finer = tighter; built once the first solution is out), 0 = obstacle_heuristic_resolution,
+  /// -1 (default) = 0.1 m for the isotropic model and 0 for the omni model (see the class comment).
   void setAnytimeHeuristicResolution(double resolution);
   double getAnytimeHeuristicResolution() const { return anytimeHeuristicResolution_; }
   /// lambda of the anytime search's first iteration (0: lambda_heuristic); the next iterations
@@ -480,7 +482,7 @@ protected:
   bool anytime_ = false;
   double anytimeStep_ = 0.25;
   double anytimeInitialLambda_ = 0.0;
-  double anytimeHeuristicResolution_ = 0.1;
+  double anytimeHeuristicResolution_ = -1.0;
 
   // Problem, fixed by setup() / solve().
   unsigned int n_ = 0;
