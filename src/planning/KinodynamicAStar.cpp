@@ -431,6 +431,7 @@ bool KinodynamicAStar::useVelocityGauge() const {
   for (unsigned int s = 0; s < pdef_->getStartStateCount(); ++s) {
     const double* x = valuesOf(pdef_->getStartState(s));
     if (startAcceleration_.size() == n_ && norm(x + n_, n_) > kEps) return false;
+    if (!velocityAllowed(x + n_, x + n_)) return false;  // a start above a limit holds other velocities
     for (unsigned int i = 0; i < n_; ++i) {
       const double k = x[n_ + i] / (latticeStep_[i] * effTau_);
       if (std::fabs(k - std::round(k)) > 1e-9) return false;

@@ -181,7 +181,8 @@ struct AnytimeSolution {
 /// is an error at solve().
 ///
 /// Anytime (parameter `anytime` = 1, ARA*-style, both models): the first solution is the one-shot
-/// search's (same expansions, same path) at lambda_heuristic, or at anytime_initial_lambda when that
+/// search's with the same heuristic (same expansions, same path; the isotropic model's anytime
+/// heuristic has the velocity gauge, so velocity_gauge_heuristic = 1 for the one-shot twin) at lambda_heuristic, or at anytime_initial_lambda when that
 /// is > 0 (a larger one finds a first solution sooner), and while the termination condition allows, lambda is
 /// lowered by anytime_lambda_step (lambda -> max(1, lambda - step)) and the search goes on from
 /// where it stopped: g-values and nodes are kept, a cheaper arrival in a cell closed in this
