@@ -10,10 +10,12 @@
 #include "kinonav/planning/GoalAdapter.h"
 #include "kinonav/planning/KinodynamicHeuristic.h"
 #include "kinonav/planning/OmniHeuristic.h"
+#include "kinonav/planning/VelocityGauge.h"
 
 #include <ompl/base/Planner.h>
 #include <ompl/control/SpaceInformation.h>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -123,6 +125,18 @@ struct AnytimeSolution {
 /// corridors and doors narrower than 2 l2 is invisible to h, and with rho_c = 5 the search spends
 /// most of its expansions rediscovering it.
 ///
+/// Lattice speed bound (velocity_gauge_heuristic; default -1 = in anytime mode only, 1 = always,
+/// 0 = never): when every velocity the search can hold lies on one lattice (the isotropic closed-form
+/// primitives of one duration, starts whose velocity is a whole number of steps u tau, no
+/// start-acceleration primitives from a moving start), the two grids charge each step the least
+/// time of any motion with those velocities (VelocityGauge: for jueying_mini 1 / 0.75 s/m along the
+/// axes and 1 / 0.707 s/m along the diagonals, which the 8-connected grid measures exactly, so the
+/// time part is not divided by 1.0824), less shot_distance times the gap between the gauge's slowest
+/// heading and the speed bound (a shot leaves the lattice). Up to the same grid discretisation as
+/// above it bounds every completion on the search's lattice (not every continuous trajectory). On
+/// the real-map queries it raises h at the start by about 8 % and lowers the lambda = 1 search's
+/// expansions by 10-40 % (benchmarks/results/kinodynamic_astar.md).
+///
 /// Search: one node per cell of (position cells of size `resolution`, velocity cells of size
 /// velocity_resolution unless that is 0); a cell is closed once expanded; a cheaper arrival in an open cell replaces
 /// its node and is pushed again (the stale heap entry is skipped when popped). The goal test uses
@@ -168,7 +182,8 @@ struct AnytimeSolution {
 /// is an error at solve().
 ///
 /// Anytime (parameter `anytime` = 1, ARA*-style, both models): the first solution is the one-shot
-/// search's (same expansions, same path) at lambda_heuristic, or at anytime_initial_lambda when that
+/// search's with the same heuristic (same expansions, same path; the isotropic model's anytime
+/// heuristic has the velocity gauge, so velocity_gauge_heuristic = 1 for the one-shot twin) at lambda_heuristic, or at anytime_initial_lambda when that
 /// is > 0 (a larger one finds a first solution sooner), and while the termination condition allows, lambda is
 /// lowered by anytime_lambda_step (lambda -> max(1, lambda - step)) and the search goes on from
 /// where it stopped: g-values and nodes are kept, a cheaper arrival in a cell closed in this
@@ -181,7 +196,14 @@ struct AnytimeSolution {
 /// that graph (one node per cell, the cheapest arrival found so far) can differ from the one-shot
 /// lambda = 1 search's (whose node per cell is the first arrival closed), so the two costs agree
 /// exactly only where every cell holds one reachable lattice state (the tests' lattice-aligned
-/// problems) and are close otherwise.
+/// problems) and are close otherwise. From the second iteration on, the obstacle-aware grids are
+/// rebuilt at anytime_heuristic_resolution (isotropic model: 0.1 m by default, against
+/// obstacle_heuristic_resolution 0.25 m for the first solution: the soft-cost bound's min F over a
+/// coarse cell is much closer to F on finer cells; omni model: not by default, where it halved the
+/// expansions per second for no clear gain) and the open nodes' h recomputed; nodes created later
+/// get the new h. The
+/// termination condition is evaluated at every 16th expansion (one call per expansion was a quarter
+/// of the search's time with a CPU-time condition), in both modes.
 class KinodynamicAStar : public ompl::base::Planner {
 public:
   explicit KinodynamicAStar(const ompl::control::SpaceInformationPtr& si);
@@ -269,12 +291,22 @@ public:
   void setObstacleHeuristicResolution(double resolution);
   double getObstacleHeuristicResolution() const { return obstacleHeuristicResolution_; }
 
+  /// Lattice speed bound in the obstacle-aware heuristic (see the class comment): 1 = on, 0 = off,
+  /// -1 (default) = on in anytime mode only.
+  void setVelocityGaugeHeuristic(int mode);
+  int getVelocityGaugeHeuristic() const { return velocityGaugeHeuristic_; }
+
   /// 0 (default) = one-shot search; 1 = anytime (see the class comment).
   void setAnytime(bool on) { anytime_ = on; }
   bool getAnytime() const { return anytime_; }
   /// Decrease of lambda between anytime iterations (> 0).
   void setAnytimeLambdaStep(double step);
   double getAnytimeLambdaStep() const { return anytimeStep_; }
+  /// Anytime: coarse cell size [m] of the obstacle-aware heuristic's grids from the second iteration
+  /// on (finer = tighter; built once the first solution is out), 0 = obstacle_heuristic_resolution,
+  /// -1 (default) = 0.1 m for the isotropic model and 0 for the omni model (see the class comment).
+  void setAnytimeHeuristicResolution(double resolution);
+  double getAnytimeHeuristicResolution() const { return anytimeHeuristicResolution_; }
   /// lambda of the anytime search's first iteration (0: lambda_heuristic); the next iterations
   /// lower it by anytime_lambda_step down to 1.
   void setAnytimeInitialLambda(double lambda);
@@ -352,10 +384,16 @@ protected:
   /// Goal states for the heuristic and the shots.
   void sampleGoalTargets();
   /// The heuristic of this solve (after the goal states are validated), its grids built once.
-  void buildHeuristic();
+  void buildHeuristic(double cellSize);
+  /// The velocity-gauge bound applies: on, and every velocity the search can hold is on one lattice.
+  bool useVelocityGauge() const;
+  /// The lattice's gauge (kept while the lattice and limits stay the same) into \p problem.
+  void applyVelocityGauge(GeodesicProblem& problem);
   std::uint32_t addNode(const double* state, const double* control, double duration, std::uint32_t parent,
                         double g, NodeKind kind);
   void pushOpen(std::uint32_t node);
+  /// The open list's heap order: \p a leaves after \p b.
+  static bool openAfter(const OpenEntry& a, const OpenEntry& b);
   bool popOpen(std::uint32_t& node);
 
   bool positionInBounds(const double* x) const;
@@ -371,6 +409,9 @@ protected:
   /// Checks a constant control from \p from over \p duration: fills \p end and the motion's cost.
   bool checkMotion(const double* from, const double* u, double duration, double* end, double& cost);
   void expand(std::uint32_t node);
+  /// \p ptc, evaluated at every kPtcPeriod-th call of this solve (the first included).
+  bool stopRequested(const ompl::base::PlannerTerminationCondition& ptc);
+  static constexpr unsigned int kPtcPeriod = 16;
   /// Closes a node taken from the open list: true when it reaches the goal (then not expanded),
   /// else tries the shot and expands it.
   bool visit(std::uint32_t node);
@@ -392,7 +433,9 @@ protected:
   /// Lowers lambda and improves solution_ while \p ptc and the expansion budget allow.
   void improveSolution(const ompl::base::PlannerTerminationCondition& ptc);
   /// The next iteration's open list: open nodes and INCONS with keys of the current weight_.
-  void rebuildOpen();
+  void rebuildOpen(bool newHeuristic);
+  /// Anytime: the heuristic's grids at anytime_heuristic_resolution; true when they were rebuilt.
+  bool refineHeuristic();
   /// A node of a cell closed in this iteration was replaced by a cheaper arrival (anytime).
   void noteInconsistent(std::uint32_t node);
   void writeState(const double* x, ompl::base::State* s) const;
@@ -452,9 +495,11 @@ protected:
   std::string model_ = "auto";
   double yawResolution_ = 0.3927;
   unsigned int yawRateCells_ = 3;
+  int velocityGaugeHeuristic_ = -1;
   bool anytime_ = false;
   double anytimeStep_ = 0.25;
   double anytimeInitialLambda_ = 0.0;
+  double anytimeHeuristicResolution_ = -1.0;
 
   // Problem, fixed by setup() / solve().
   unsigned int n_ = 0;
@@ -489,6 +534,9 @@ protected:
   GoalAdapter goal_;                 ///< the problem's goal as the search uses it
   std::vector<GoalTarget> targets_;
   KinodynamicHeuristic heuristic_;   ///< OBVP, T_min and the obstacle-aware bounds of this solve
+  /// The velocity lattice's gauge and what it was computed for (step, velocity box, speed bound).
+  GridGauge gauge_;
+  std::array<double, 7> gaugeKey_{NAN, NAN, NAN, NAN, NAN, NAN, NAN};
   AnalyticExpansion analytic_;       ///< the shots of this solve
   /// The omni model of this solve (the OmniPropagator's), else nullptr.
   const OmniMotion* omni_ = nullptr;
@@ -506,6 +554,7 @@ protected:
   std::vector<std::uint32_t> incons_;  ///< anytime: nodes improved after their cell was closed
   std::vector<AnytimeSolution> solutions_;
   std::chrono::steady_clock::time_point solveStart_;  ///< for AnytimeSolution::seconds
+  unsigned int ptcSkip_ = 0;  ///< stopRequested() calls left before the next evaluation of the condition
   /// Cost of the best solution so far for the progress property "best cost REAL" (inf before one).
   std::atomic<double> publishedBestCost_{std::numeric_limits<double>::infinity()};
   std::vector<Node> nodes_;
