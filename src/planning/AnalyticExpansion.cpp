@@ -1,6 +1,7 @@
 #include "kinonav/planning/AnalyticExpansion.h"
 
 #include "kinonav/planning/DoubleIntegratorShot.h"
+#include "kinonav/planning/OmniArcShot.h"
 #include "kinonav/planning/OmniLineShot.h"
 #include "kinonav/planning/OmniMotion.h"
 #include "kinonav/planning/OmniShot.h"
@@ -116,30 +117,41 @@ bool AnalyticExpansion::checkPieces(const double* from, const std::vector<OmniPi
   return true;
 }
 
+bool AnalyticExpansion::addPlan(const double* from, const std::vector<OmniPiece>& plan, ShotResult& result) const {
+  ++result.tried;
+  std::vector<double> ends, costs;
+  if (!checkPieces(from, plan, ends, costs)) return false;
+  const double* cur = &ends[ends.size() - 6];
+  ShotSegment segment;  // per piece: end state (6), control (3), cost; its duration
+  for (std::size_t k = 0; k < plan.size(); ++k) {
+    segment.pieces.insert(segment.pieces.end(), &ends[6 * k], &ends[6 * k] + 6);
+    segment.pieces.insert(segment.pieces.end(), plan[k].u, plan[k].u + 3);
+    segment.pieces.push_back(costs[k]);
+    segment.durations.push_back(plan[k].duration);
+  }
+  bool satisfied = false;
+  segment.goalDistance = checker_.goalDistance(cur, satisfied);
+  if (!satisfied) return false;
+  result.segments.push_back(std::move(segment));
+  return true;
+}
+
 bool AnalyticExpansion::lineShot(const double* from, const OmniTarget& t, ShotResult& result) const {
   const OmniLineShot shot(*omni_, lineShotStep());
   std::vector<OmniPiece> plan;
   const bool moving = planarSpeed(from) > kEps;
   for (const bool keepSpeed : {true, false}) {
     if (!keepSpeed && !moving) break;  // at rest both are the same
-    if (!shot.plan(from, t, keepSpeed, plan)) continue;
-    ++result.tried;
-    std::vector<double> ends, costs;
-    if (!checkPieces(from, plan, ends, costs)) continue;
-    const double* cur = &ends[ends.size() - 6];
-    ShotSegment segment;  // per piece: end state (6), control (3), cost; its duration
-    for (std::size_t k = 0; k < plan.size(); ++k) {
-      segment.pieces.insert(segment.pieces.end(), &ends[6 * k], &ends[6 * k] + 6);
-      segment.pieces.insert(segment.pieces.end(), plan[k].u, plan[k].u + 3);
-      segment.pieces.push_back(costs[k]);
-      segment.durations.push_back(plan[k].duration);
-    }
-    bool satisfied = false;
-    segment.goalDistance = checker_.goalDistance(cur, satisfied);
-    if (!satisfied) continue;
-    result.segments.push_back(std::move(segment));
-    return true;
+    if (shot.plan(from, t, keepSpeed, plan) && addPlan(from, plan, result)) return true;
   }
+  return false;
+}
+
+bool AnalyticExpansion::arcShot(const double* from, const OmniTarget& t, ShotResult& result) const {
+  const OmniArcShot shot(*omni_, lineShotStep());
+  std::vector<OmniPiece> plan;
+  for (double f : OmniArcShot::kSpeedFractions)
+    if (shot.plan(from, t, f * shot.walkingSpeed(), plan) && addPlan(from, plan, result)) return true;
   return false;
 }
 
@@ -150,6 +162,7 @@ void AnalyticExpansion::shootOmni(const double* from, ShotResult& result) const 
     const double distance = std::hypot(t.x - from[0], t.y - from[1]);
     if (distance <= limits_.lineShotDistance && checker_.lineOfSight(from, t.x, t.y)) {
       result.goalInSight = true;
+      if (limits_.arcShots) arcShot(from, t, result);
       lineShot(from, t, result);
     }
     if (distance > limits_.shotDistance) continue;

@@ -94,6 +94,7 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
                        &KinodynamicAStar::getShotDistance, "0.0:0.5:50.0");
   declareParam<double>("line_shot_distance", this, &KinodynamicAStar::setLineShotDistance,
                        &KinodynamicAStar::getLineShotDistance, "0.0:0.5:1000.0");
+  declareParam<bool>("arc_shots", this, &KinodynamicAStar::setArcShots, &KinodynamicAStar::getArcShots, "0,1");
   declareParam<double>("jump_distance", this, &KinodynamicAStar::setJumpDistance, &KinodynamicAStar::getJumpDistance,
                        "0.0:0.5:100.0");
   declareParam<double>("goal_tolerance", this, &KinodynamicAStar::setGoalTolerance,
@@ -723,6 +724,7 @@ void KinodynamicAStar::prepareShots() {
   limits.uHigh = uHigh_;
   limits.shotDistance = shotDistance_;
   limits.lineShotDistance = lineShotDistance_;
+  limits.arcShots = arcShots_;
   limits.omniPiece = wholeSteps(0.25 * effTau_);
   if (omni_ != nullptr)
     analytic_.resetOmni(std::move(checker), std::move(limits), *omni_, *omniHeuristic_, omniTargets_);

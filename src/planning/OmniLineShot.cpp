@@ -11,47 +11,9 @@ namespace kinonav {
 
 namespace {
 
-/// Pieces longer than this are split (whole steps): nodes of the path stay short, and the cubic
-/// Hermite samples of OmniMotion::sampleBetween stay within a millimetre on the align arcs.
-constexpr double kMaxPiece = 1.0;
 constexpr int kMaxHeadingIterations = 12;
 /// Lateral miss at the goal the align stage's heading may leave [m].
 constexpr double kHeadingMiss = 1e-3;
-
-/// One axis of the align stage: constant accelerations over consecutive phases.
-struct AxisPlan {
-  std::vector<RampPhase> phases;
-  double at(double t) const {  // acceleration at time t (0 after the last phase)
-    double start = 0.0;
-    for (const RampPhase& p : phases) {
-      if (t < start + p.duration) return p.acceleration;
-      start += p.duration;
-    }
-    return 0.0;
-  }
-};
-
-/// Brakes \p v to 0 within \p aMax in whole steps; false when it cannot (aMax = 0 and v != 0).
-bool brake(double v, double aMax, double step, AxisPlan& axis) {
-  if (v == 0.0) return true;
-  if (!(aMax > 0.0)) return false;
-  const double T = step * std::max(1.0, std::ceil(std::fabs(v) / aMax / step - 1e-9));
-  axis.phases.push_back({T, -v / T});
-  return true;
-}
-
-void appendSplit(const double* u, double duration, double step, std::vector<OmniPiece>& pieces) {
-  const long total = std::lround(duration / step);
-  const long most = std::max(1L, static_cast<long>(std::floor(kMaxPiece / step + 1e-9)));
-  for (long done = 0; done < total;) {
-    const long k = std::min(most, total - done);
-    OmniPiece p;
-    std::copy(u, u + 3, p.u);
-    p.duration = k * step;
-    pieces.push_back(p);
-    done += k;
-  }
-}
 
 }  // namespace
 
@@ -60,32 +22,18 @@ OmniLineShot::OmniLineShot(const OmniMotion& motion, double step) : motion_(&mot
 }
 
 void OmniLineShot::endOf(const double* x, const std::vector<OmniPiece>& pieces, double* end) {
-  std::copy(x, x + 6, end);
-  for (const OmniPiece& p : pieces) OmniMotion::integrate(end, p.u, p.duration, end);
+  endOfPieces(x, pieces, end);
 }
 
 bool OmniLineShot::align(const double* x, double psi, bool keepSpeed, std::vector<OmniPiece>& pieces) const {
   const OmniLimits& l = motion_->limits();
   double vbx = 0.0, vby = 0.0;
   OmniMotion::bodyVelocity(x, vbx, vby);
-  AxisPlan ax, ay, yaw;
-  if (!(keepSpeed && vbx >= 0.0) && !brake(vbx, l.acc_lim_x, step_, ax)) return false;
-  if (!brake(vby, l.acc_lim_y, step_, ay)) return false;
+  OmniAxisProfile ax, ay, yaw;
+  if (!(keepSpeed && vbx >= 0.0) && !appendBrake(vbx, l.acc_lim_x, step_, ax)) return false;
+  if (!appendBrake(vby, l.acc_lim_y, step_, ay)) return false;
   if (!quantizedRamp(psi - x[2], x[5], l.max_vel_theta, l.acc_lim_theta, step_, yaw.phases)) return false;
-  // Merge the three axes' switching times (all whole steps) into pieces of constant control.
-  std::vector<double> cuts{0.0};
-  for (const AxisPlan* a : {&ax, &ay, &yaw}) {
-    double t = 0.0;
-    for (const RampPhase& p : a->phases) cuts.push_back(t += p.duration);
-  }
-  std::sort(cuts.begin(), cuts.end());
-  for (std::size_t i = 1; i < cuts.size(); ++i) {
-    const double duration = step_ * std::round((cuts[i] - cuts[i - 1]) / step_);
-    if (duration <= 0.0) continue;
-    const double mid = 0.5 * (cuts[i] + cuts[i - 1]);
-    const double u[3] = {ax.at(mid), ay.at(mid), yaw.at(mid)};
-    appendSplit(u, duration, step_, pieces);
-  }
+  appendMerged(ax, ay, yaw, step_, pieces);
   return true;
 }
 

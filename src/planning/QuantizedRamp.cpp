@@ -68,4 +68,21 @@ bool quantizedRamp(double distance, double v0, double vMax, double aMax, double 
   return !phases.empty();
 }
 
+bool rampWithDurations(double distance, double v0, const std::vector<RampPhase>& shape, double vMax, double aMax,
+                       std::vector<RampPhase>& phases) {
+  phases.clear();
+  if (shape.size() < 2) return false;
+  const double T1 = shape.front().duration, T3 = shape.back().duration, T2 = shape.size() == 3 ? shape[1].duration : 0.0;
+  // D = v0 T1 / 2 + v_p (T1 / 2 + T2 + T3 / 2), signed.
+  const double peak = (distance - 0.5 * v0 * T1) / (0.5 * T1 + T2 + 0.5 * T3);
+  const double a1 = (peak - v0) / T1, a3 = -peak / T3;
+  if (std::fabs(peak) > vMax * (1.0 + kRelTol) || std::fabs(a1) > aMax * (1.0 + kRelTol) ||
+      std::fabs(a3) > aMax * (1.0 + kRelTol))
+    return false;
+  phases.push_back({T1, a1});
+  if (T2 > 0.0) phases.push_back({T2, 0.0});
+  phases.push_back({T3, a3});
+  return true;
+}
+
 }  // namespace kinonav

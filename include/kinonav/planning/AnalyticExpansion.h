@@ -7,8 +7,9 @@
 /// Isotropic model: within shot_distance of a goal state, the OBVP cubic (eq. 9-11) to it
 /// (DoubleIntegratorShot); a region without goal states is aimed at its nearest state at rest
 /// (GoalAdapter::project). Omni model, per goal state: within line_shot_distance and in sight
-/// along a free straight line, the turn-walk-turn shot (OmniLineShot, keeping the speed, then
-/// from a stop); within shot_distance the cubic OmniShot, tried for 1, 1.4 and 2 times the OBVP's
+/// along a free straight line, the turn-while-walking shot (OmniArcShot, at the first of its
+/// turning speeds whose pieces are valid; with arc_shots) and the turn-walk-turn shot (OmniLineShot,
+/// keeping the speed, then from a stop), both kept for the search to choose the cheaper; within shot_distance the cubic OmniShot, tried for 1, 1.4 and 2 times the OBVP's
 /// duration, and when none reaches the goal, in two stages: to the goal position at rest, then a
 /// turn on the spot.
 
@@ -46,6 +47,7 @@ struct ShotLimits {
   std::vector<double> uLow, uHigh;   ///< control box (isotropic cubic)
   double shotDistance = 0.0;         ///< cubic shots within this position distance of a goal state
   double lineShotDistance = 0.0;     ///< omni: turn-walk-turn shots within this distance, in sight
+  bool arcShots = false;             ///< omni: turn-while-walking shots (OmniArcShot) there too
   double omniPiece = 0.0;            ///< omni: piece duration of the cubic (about tau / 4, whole steps)
 };
 
@@ -89,6 +91,10 @@ private:
   void shootOmni(const double* from, ShotResult& result) const;
   /// The turn-walk-turn shot from \p from to \p target (OmniLineShot); true when one was added.
   bool lineShot(const double* from, const OmniTarget& target, ShotResult& result) const;
+  /// The turn-while-walking shot from \p from to \p target (OmniArcShot); true when one was added.
+  bool arcShot(const double* from, const OmniTarget& target, ShotResult& result) const;
+  /// Checks \p plan from \p from and adds it as a segment when its end satisfies the goal.
+  bool addPlan(const double* from, const std::vector<OmniPiece>& plan, ShotResult& result) const;
 
   ShotChecker checker_;
   ShotLimits limits_;

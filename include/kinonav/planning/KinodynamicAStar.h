@@ -233,6 +233,10 @@ public:
   /// does not see the goal (0 = none).
   void setJumpDistance(double d);
   double getJumpDistance() const { return jumpDistance_; }
+  /// Omni model: shots and guidance jumps that turn while walking (OmniArcShot) besides the
+  /// turn-walk-turn ones (default true); false = turn-walk-turn only.
+  void setArcShots(bool on) { arcShots_ = on; }
+  bool getArcShots() const { return arcShots_; }
   /// Accept states whose GoalRegion distance is <= this (0 = the goal's own threshold / test).
   void setGoalTolerance(double tolerance);
   double getGoalTolerance() const { return goalTolerance_; }
@@ -426,6 +430,7 @@ protected:
   double shotDistance_ = 3.0;
   double lineShotDistance_ = 50.0;
   double jumpDistance_ = 8.0;
+  bool arcShots_ = true;
   double goalTolerance_ = 0.0;
   double collisionResolution_ = 0.0;
   double maxSpeed_ = 0.0;

@@ -22,15 +22,11 @@
 
 #include "kinonav/planning/OmniHeuristic.h"
 #include "kinonav/planning/OmniMotion.h"
+#include "kinonav/planning/OmniPieces.h"
 
 #include <vector>
 
 namespace kinonav {
-
-struct OmniPiece {
-  double u[3] = {0.0, 0.0, 0.0};  ///< body acceleration ux, uy and yaw acceleration alpha
-  double duration = 0.0;          ///< [s], whole steps
-};
 
 class OmniLineShot {
 public:

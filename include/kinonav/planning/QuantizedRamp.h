@@ -28,6 +28,12 @@ struct RampPhase {
 /// brake in D), |v0| > vMax, or the limits are not > 0.
 bool quantizedRamp(double distance, double v0, double vMax, double aMax, double step, std::vector<RampPhase>& phases);
 
+/// The move of quantizedRamp with the phase durations of \p shape (its result for some distance):
+/// the peak speed and accelerations that cover \p distance from \p v0 to rest in those durations
+/// (continuous in the distance). false when they exceed \p vMax or \p aMax, or \p shape is empty.
+bool rampWithDurations(double distance, double v0, const std::vector<RampPhase>& shape, double vMax, double aMax,
+                       std::vector<RampPhase>& phases);
+
 /// Duration of the continuous time-optimal move (the bound quantizedRamp rounds up); infinity when
 /// it cannot stop within the distance.
 double timeOptimalRampDuration(double distance, double v0, double vMax, double aMax);
