@@ -6,6 +6,7 @@
 
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
 #include "kinonav/planning/KinodynamicObjective.h"
+#include "kinonav/planning/OmniArcShot.h"
 #include "kinonav/planning/OmniGoal.h"
 #include "kinonav/planning/OmniLineShot.h"
 #include "kinonav/planning/OmniMotion.h"
@@ -286,6 +287,7 @@ bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
   OmniTarget waypoint;
   waypoint.x = wx, waypoint.y = wy, waypoint.yaw_free = true;
   const OmniLineShot shot(*omni_, analytic_.lineShotStep());
+  const OmniArcShot arc(*omni_, analytic_.lineShotStep());
   std::vector<OmniPiece> plan;
   const bool moving = planarSpeed(from) > kEps;
   // Each jump adds two ends: walking towards the waypoint (the jump without its final braking,
@@ -297,8 +299,12 @@ bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
   const OmniLimits& limits = omni_->limits();
   const double cruise = limits.max_vel_trans > 0.0 ? std::min(limits.max_vel_x, limits.max_vel_trans) : limits.max_vel_x;
   enum class Jump { Added, Taken, Failed };  // Taken: its cell already has a cheaper or closed arrival
-  const auto tryJump = [&](bool keepSpeed, bool endMoving) {
-    if (!shot.plan(from, waypoint, keepSpeed, plan)) return Jump::Failed;
+  // A jump's plan: turn-walk-turn (keeping the speed or not), or turning while walking at a
+  // fraction of the walking speed (arcFraction > 0: OmniArcShot).
+  const auto tryJump = [&](bool keepSpeed, bool endMoving, double arcFraction = 0.0) {
+    const bool planned = arcFraction > 0.0 ? arc.plan(from, waypoint, arcFraction * arc.walkingSpeed(), plan)
+                                           : shot.plan(from, waypoint, keepSpeed, plan);
+    if (!planned) return Jump::Failed;
     if (endMoving) {
       // The walk stage's braking pieces are its trailing pieces of pure forward deceleration.
       std::size_t keep = plan.size();
@@ -329,6 +335,15 @@ bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
     return Jump::Added;
   };
   bool added = false;
+  // Turning while walking first (an end walking on only): the corner walked at speed.
+  if (arcShots_)
+    for (double f : OmniArcShot::kSpeedFractions) {
+      const Jump j = tryJump(true, true, f);
+      if (j != Jump::Failed) {
+        added = j == Jump::Added;
+        break;
+      }
+    }
   for (const bool keepSpeed : {true, false}) {
     if (!keepSpeed && !moving) break;
     added = tryJump(keepSpeed, true) == Jump::Added || added;

@@ -349,10 +349,12 @@ TEST(ScenarioRunner, LocalPlannerExceptionStopsTheRobotAndIsReported) {
 }
 
 TEST(ScenarioRunner, GlobalPlannerExceptionOnABlockedPlanStopsTheRobotAndIsReported) {
-  // unknown_obstacle.yaml: the first plan is blocked within a second as the lidar sees more of
-  // the wall; every replan throws, and a blocked plan must not be followed.
+  // unknown_obstacle.yaml with a lidar of 5 m: the first plan does not know the wall, and is
+  // blocked as the lidar sees it; every replan throws, and a blocked plan must not be followed.
+  // (With the scenario's 10 m the first plan, made after the first scan, walks round the wall.)
   Scenario scenario = Scenario::fromYaml(test::sourcePath("scenarios/unknown_obstacle.yaml"));
-  scenario.time_limit = 8.0;
+  scenario.time_limit = 12.0;
+  scenario.lidar.range_max = 5.0;
   ScenarioRunOptions options;
   options.frame_period = 0.0;
   int calls = 0;

@@ -15,6 +15,8 @@
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
+
+#include <array>
 #include <ompl/control/PathControl.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
@@ -182,8 +184,12 @@ TEST(KinodynamicAStarOmni, TurnWalkTurnShotPlansAnOpenQueryStraightAndCheaper) {
   ControlQuery q;
   q.start_x = 5.0, q.start_y = 5.0, q.start_yaw = 0.0;
   q.goal_x = 5.0, q.goal_y = 25.0, q.goal_yaw = 3.1416;
-  const Planned line = plan(map, q, PlanningModel::Omni);
-  const Planned cubic = plan(map, q, PlanningModel::Omni, 0.0, [](KinodynamicAStar& a) { a.setLineShotDistance(0.0); });
+  // Turn-walk-turn alone (no arc shots, in shots or guidance jumps) against the cubic.
+  const Planned line = plan(map, q, PlanningModel::Omni, 0.0, [](KinodynamicAStar& a) { a.setArcShots(false); });
+  const Planned cubic = plan(map, q, PlanningModel::Omni, 0.0, [](KinodynamicAStar& a) {
+    a.setLineShotDistance(0.0);
+    a.setArcShots(false);
+  });
   ASSERT_EQ(line.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
   ASSERT_EQ(cubic.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
   expectWithinLimits(line.trajectory, r);
@@ -193,6 +199,28 @@ TEST(KinodynamicAStarOmni, TurnWalkTurnShotPlansAnOpenQueryStraightAndCheaper) {
   EXPECT_LE(line.cost, cubic.cost);
   EXPECT_LT(line.duration, 36.0);  // 20 m at 0.75 m/s and two quarter turns: 34.6 s time-optimal
   EXPECT_LT(std::hypot(line.trajectory.back().x - 5.0, line.trajectory.back().y - 25.0), 0.1 + 1e-9);
+}
+
+TEST(KinodynamicAStarOmni, ArcShotsPlanTurnsFasterThanTurnWalkTurn) {
+  // Empty 30 m map, from rest: a goal that asks a 90-degree turn (8 m ahead, 6 m to the left,
+  // facing +y) and the README's U-turn above. The arc shot walks its turns; within every
+  // robot-frame limit, on the goal.
+  const RobotModel r = robot();
+  const auto map = std::make_shared<const Costmap>(loadMap(test::sourcePath("maps/empty_30m.yaml")), r, CostmapParams{});
+  const std::array<std::array<double, 3>, 2> goals{{{13.0, 11.0, M_PI / 2}, {5.0, 25.0, 3.1416}}};
+  for (const std::array<double, 3>& g : goals) {
+    ControlQuery q;
+    q.start_x = 5.0, q.start_y = 5.0, q.start_yaw = 0.0;
+    q.goal_x = g[0], q.goal_y = g[1], q.goal_yaw = g[2];
+    const Planned arc = plan(map, q, PlanningModel::Omni);
+    const Planned line = plan(map, q, PlanningModel::Omni, 0.0, [](KinodynamicAStar& a) { a.setArcShots(false); });
+    ASSERT_EQ(arc.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(line.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+    expectWithinLimits(arc.trajectory, r);
+    EXPECT_LT(arc.duration, line.duration - 1.0) << g[0] << ", " << g[1];
+    EXPECT_LT(arc.cost, line.cost);
+    EXPECT_LT(std::hypot(arc.trajectory.back().x - g[0], arc.trajectory.back().y - g[1]), 0.1 + 1e-9);
+  }
 }
 
 TEST(KinodynamicAStarOmni, GuidedPlanWalksOnThroughItsWaypointsInsteadOfStoppingAtEach) {
