@@ -8,7 +8,7 @@
 #include "kinonav/planning/OmniLineShot.h"
 
 #include "JueyingMiniLimits.h"
-#include "OmniBodyRk4.h"
+#include "OmniShotTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -55,15 +55,7 @@ TEST(OmniArcShot, RandomShotsStayWithinTheLimitsAndEndOnTheGoal) {
   for (int k = 0; k < 600; ++k) {
     double x[6] = {0.0, 0.0, Y(rng), 0.0, 0.0, 0.0};
     double vbx = 0.0, vby = 0.0;
-    if (k % 3 != 0) {  // moving forward, a little sideways, turning
-      vbx = U(rng) * l.max_vel_x;
-      vby = (2.0 * U(rng) - 1.0) * l.max_vel_y;
-      const double n = std::hypot(vbx, vby);
-      if (n > l.max_vel_trans) vbx *= l.max_vel_trans / n, vby *= l.max_vel_trans / n;
-      x[5] = (2.0 * U(rng) - 1.0) * l.max_vel_theta;
-    }
-    x[3] = std::cos(x[2]) * vbx - std::sin(x[2]) * vby;
-    x[4] = std::sin(x[2]) * vbx + std::cos(x[2]) * vby;
+    if (k % 3 != 0) test::randomMovingStart(rng, l, 0.0, x, vbx, vby);  // forward, a little sideways, turning
     OmniTarget g;
     const double d = 2.0 + 18.0 * U(rng), a = Y(rng);
     g.x = d * std::cos(a), g.y = d * std::sin(a), g.yaw = Y(rng), g.yaw_free = k % 5 == 0;
@@ -78,7 +70,9 @@ TEST(OmniArcShot, RandomShotsStayWithinTheLimitsAndEndOnTheGoal) {
     EXPECT_LT(std::hypot(s.z[0] - g.x, s.z[1] - g.y), 0.03 + 1e-3) << k;
     EXPECT_LT(std::hypot(s.z[3], s.z[4]), 1e-6) << k;
     EXPECT_LT(std::fabs(s.z[5]), 1e-6) << k;
-    if (!g.yaw_free) EXPECT_LT(std::fabs(angleDifference(s.z[2], g.yaw)), 1e-6) << k;
+    if (!g.yaw_free) {
+      EXPECT_LT(std::fabs(angleDifference(s.z[2], g.yaw)), 1e-6) << k;
+    }
     double end[6];
     endOfPieces(x, pieces, end);
     EXPECT_LT(std::hypot(end[0] - s.z[0], end[1] - s.z[1]), 1e-4) << k;

@@ -8,7 +8,7 @@
 #include "kinonav/planning/QuantizedRamp.h"
 
 #include "JueyingMiniLimits.h"
-#include "OmniBodyRk4.h"
+#include "OmniShotTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -33,18 +33,7 @@ TEST(OmniLineShot, RandomShotsStayWithinTheLimitsAndEndOnTheGoal) {
     const bool rest = k % 3 == 0;
     double x[6] = {0.0, 0.0, Y(rng), 0.0, 0.0, 0.0};
     double vbx = 0.0, vby = 0.0;
-    if (!rest) {
-      vbx = -l.max_vel_x_backwards + U(rng) * (l.max_vel_x + l.max_vel_x_backwards);
-      vby = (2.0 * U(rng) - 1.0) * l.max_vel_y;
-      const double n = std::hypot(vbx, vby);
-      if (n > l.max_vel_trans) {
-        vbx *= l.max_vel_trans / n;
-        vby *= l.max_vel_trans / n;
-      }
-      x[5] = (2.0 * U(rng) - 1.0) * l.max_vel_theta;
-    }
-    x[3] = std::cos(x[2]) * vbx - std::sin(x[2]) * vby;
-    x[4] = std::sin(x[2]) * vbx + std::cos(x[2]) * vby;
+    if (!rest) test::randomMovingStart(rng, l, -l.max_vel_x_backwards, x, vbx, vby);
     OmniTarget g;
     const double d = 2.0 + 18.0 * U(rng), a = Y(rng);
     g.x = d * std::cos(a), g.y = d * std::sin(a), g.yaw = Y(rng), g.yaw_free = k % 5 == 0;

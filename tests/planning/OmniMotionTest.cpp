@@ -6,6 +6,7 @@
 #include "kinonav/common/Angles.h"
 
 #include "JueyingMiniLimits.h"
+#include "OmniShotTestSupport.h"
 
 #include <gtest/gtest.h>
 
@@ -21,26 +22,8 @@ void rk4(const double* x0, const double* u, double t, int steps, double* out) {
   double vbx = 0.0, vby = 0.0;
   OmniMotion::bodyVelocity(x0, vbx, vby);
   double z[6] = {x0[0], x0[1], x0[2], vbx, vby, x0[5]};
-  auto f = [&](const double* s, double* d) {
-    d[0] = std::cos(s[2]) * s[3] - std::sin(s[2]) * s[4];
-    d[1] = std::sin(s[2]) * s[3] + std::cos(s[2]) * s[4];
-    d[2] = s[5];
-    d[3] = u[0];
-    d[4] = u[1];
-    d[5] = u[2];
-  };
   const double h = t / steps;
-  for (int k = 0; k < steps; ++k) {
-    double k1[6], k2[6], k3[6], k4[6], tmp[6];
-    f(z, k1);
-    for (int i = 0; i < 6; ++i) tmp[i] = z[i] + 0.5 * h * k1[i];
-    f(tmp, k2);
-    for (int i = 0; i < 6; ++i) tmp[i] = z[i] + 0.5 * h * k2[i];
-    f(tmp, k3);
-    for (int i = 0; i < 6; ++i) tmp[i] = z[i] + h * k3[i];
-    f(tmp, k4);
-    for (int i = 0; i < 6; ++i) z[i] += h / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-  }
+  for (int k = 0; k < steps; ++k) test::rk4BodyStep(z, u, h);
   out[0] = z[0];
   out[1] = z[1];
   out[2] = z[2];
