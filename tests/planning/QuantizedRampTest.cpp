@@ -77,3 +77,54 @@ TEST(QuantizedRamp, TimeOptimalDurationMatchesTheTrapezoidAndTheTriangle) {
 
 }  // namespace
 }  // namespace kinonav
+
+namespace kinonav {
+namespace {
+
+TEST(QuantizedRamp, KeptDurationsCoverANearbyDistanceWithinTheLimitsOrRefuse) {
+  // rampWithDurations with the durations of quantizedRamp's move for D: for D itself the same
+  // phases; for D' = D + a few per cent, the phases integrated in closed form cover D' and stop,
+  // in those durations, within the limits, or it refuses exactly when the needed peak speed or
+  // accelerations exceed them.
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> D(-3.0, 3.0), F(-1.0, 1.0), E(-0.05, 0.05);
+  const double vMax = 0.7, aMax = 0.52, step = 0.05;
+  int kept = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const double distance = D(rng), v0 = 0.5 * F(rng) * vMax;
+    std::vector<RampPhase> shape, same, phases;
+    if (!quantizedRamp(distance, v0, vMax, aMax, step, shape)) continue;
+    ASSERT_TRUE(rampWithDurations(distance, v0, shape, vMax, aMax, same)) << k;
+    ASSERT_EQ(same.size(), shape.size());
+    for (std::size_t i = 0; i < shape.size(); ++i) {
+      EXPECT_EQ(same[i].duration, shape[i].duration);
+      EXPECT_NEAR(same[i].acceleration, shape[i].acceleration, 1e-12);
+    }
+    const double other = distance * (1.0 + E(rng));
+    const bool ok = rampWithDurations(other, v0, shape, vMax, aMax, phases);
+    double x = 0.0, v = v0, peak = 0.0, aPeak = 0.0;
+    // The needed profile in these durations, solved independently: x(T) = other, v(T) = 0.
+    const double T1 = shape.front().duration, T3 = shape.back().duration;
+    const double T2 = shape.size() == 3 ? shape[1].duration : 0.0;
+    const double vp = (other - 0.5 * v0 * T1) / (0.5 * T1 + T2 + 0.5 * T3);
+    const bool fits = std::fabs(vp) <= vMax * (1 + 1e-12) && std::fabs(vp - v0) / T1 <= aMax * (1 + 1e-12) &&
+                      std::fabs(vp) / T3 <= aMax * (1 + 1e-12);
+    EXPECT_EQ(ok, fits) << k;
+    if (!ok) continue;
+    ++kept;
+    for (const RampPhase& p : phases) {
+      x += v * p.duration + 0.5 * p.acceleration * p.duration * p.duration;
+      v += p.acceleration * p.duration;
+      peak = std::max(peak, std::fabs(v));
+      aPeak = std::max(aPeak, std::fabs(p.acceleration));
+    }
+    EXPECT_NEAR(x, other, 1e-9) << k;
+    EXPECT_NEAR(v, 0.0, 1e-12) << k;
+    EXPECT_LE(peak, vMax * (1 + 1e-9));
+    EXPECT_LE(aPeak, aMax * (1 + 1e-9));
+  }
+  EXPECT_GT(kept, 500);
+}
+
+}  // namespace
+}  // namespace kinonav
