@@ -11,7 +11,7 @@
 namespace kinonav {
 
 namespace {
-constexpr int kMaxNewtonIterations = 16;
+constexpr int kMaxNewtonIterations = 10;
 constexpr int kMaxHeadingIterations = 10;
 /// Lateral miss at the goal the heading may leave [m] (as OmniLineShot's).
 constexpr double kHeadingMiss = 1e-3;
@@ -76,7 +76,7 @@ bool OmniArcShot::approach(const double* x, const OmniTarget& goal, double psi, 
     yaw.phases.insert(yaw.phases.end(), second.begin(), second.end());
   }
   pieces.clear();
-  appendMerged(ax, ay, yaw, step_, pieces);
+  appendMerged(ax, ay, yaw, step_, pieces, false);  // split once at the end (plan)
   endOfPieces(x, pieces, end);
   return true;
 }
@@ -182,7 +182,7 @@ bool OmniArcShot::plan(const double* x, const OmniTarget& goal, double speed, st
   OmniMotion::bodyVelocity(end, vbx, vby);
   std::vector<RampPhase> ramp;
   if (!quantizedRamp(along, vbx, walkingSpeed(), l.acc_lim_x, step_, ramp)) return false;
-  pieces = std::move(pre);
+  for (const OmniPiece& p : pre) appendSplit(p.u, p.duration, step_, pieces);
   for (const RampPhase& p : ramp) {
     const double u[3] = {p.acceleration, 0.0, 0.0};
     appendSplit(u, p.duration, step_, pieces);
