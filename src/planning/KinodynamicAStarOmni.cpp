@@ -334,20 +334,19 @@ bool KinodynamicAStar::omniTryJump(std::uint32_t node) {
     admitPrimitive(parent, plan.back().u, plan.back().duration, cur, g, key, existing);
     return Jump::Added;
   };
-  bool added = false, arcAdded = false;
-  // Turning while walking first (an end walking on only): the corner walked at speed. When it is
-  // added, the turn-walk-turn jump adds only its end at rest.
+  bool added = false;
+  // Turning while walking first (an end walking on only): the corner walked at speed.
   if (arcShots_)
     for (double f : OmniArcShot::kSpeedFractions) {
       const Jump j = tryJump(true, true, f);
       if (j != Jump::Failed) {
-        added = arcAdded = j == Jump::Added;
+        added = j == Jump::Added;
         break;
       }
     }
   for (const bool keepSpeed : {true, false}) {
     if (!keepSpeed && !moving) break;
-    if (!arcAdded) added = tryJump(keepSpeed, true) == Jump::Added || added;
+    added = tryJump(keepSpeed, true) == Jump::Added || added;
     const Jump atRest = tryJump(keepSpeed, false);
     if (atRest == Jump::Taken) return added;
     added = atRest == Jump::Added || added;
