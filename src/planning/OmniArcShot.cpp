@@ -11,7 +11,7 @@
 namespace kinonav {
 
 namespace {
-constexpr int kMaxNewtonIterations = 10;
+constexpr int kMaxNewtonIterations = 16;
 constexpr int kMaxHeadingIterations = 10;
 /// Lateral miss at the goal the heading may leave [m] (as OmniLineShot's).
 constexpr double kHeadingMiss = 1e-3;
