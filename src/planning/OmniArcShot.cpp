@@ -76,7 +76,7 @@ bool OmniArcShot::approach(const double* x, const OmniTarget& goal, double psi, 
     yaw.phases.insert(yaw.phases.end(), second.begin(), second.end());
   }
   pieces.clear();
-  appendMerged(ax, ay, yaw, step_, pieces, false);  // split once at the end (plan)
+  appendMerged(ax, ay, yaw, step_, pieces);
   endOfPieces(x, pieces, end);
   return true;
 }
@@ -182,7 +182,7 @@ bool OmniArcShot::plan(const double* x, const OmniTarget& goal, double speed, st
   OmniMotion::bodyVelocity(end, vbx, vby);
   std::vector<RampPhase> ramp;
   if (!quantizedRamp(along, vbx, walkingSpeed(), l.acc_lim_x, step_, ramp)) return false;
-  for (const OmniPiece& p : pre) appendSplit(p.u, p.duration, step_, pieces);
+  pieces = std::move(pre);
   for (const RampPhase& p : ramp) {
     const double u[3] = {p.acceleration, 0.0, 0.0};
     appendSplit(u, p.duration, step_, pieces);

@@ -57,7 +57,7 @@ void appendSplit(const double* u, double duration, double step, std::vector<Omni
 }
 
 void appendMerged(const OmniAxisProfile& ux, const OmniAxisProfile& uy, const OmniAxisProfile& alpha, double step,
-                  std::vector<OmniPiece>& pieces, bool split) {
+                  std::vector<OmniPiece>& pieces) {
   std::vector<double> cuts{0.0};
   for (const OmniAxisProfile* a : {&ux, &uy, &alpha}) {
     double t = 0.0;
@@ -71,11 +71,7 @@ void appendMerged(const OmniAxisProfile& ux, const OmniAxisProfile& uy, const Om
     if (duration <= kTiny) continue;
     const double mid = 0.5 * (cuts[i] + cuts[i - 1]);
     const double u[3] = {ux.at(mid), uy.at(mid), alpha.at(mid)};
-    if (split) {
-      appendSplit(u, duration, step, pieces);
-    } else {
-      pieces.push_back(OmniPiece{{u[0], u[1], u[2]}, duration});
-    }
+    appendSplit(u, duration, step, pieces);
   }
 }
 
