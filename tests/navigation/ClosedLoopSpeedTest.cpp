@@ -14,8 +14,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
 using namespace kinonav;
 
@@ -70,11 +72,23 @@ TEST(ClosedLoopSpeed, SidewaysGoalOnAnEmptyMapKeepsItsPlansPromise) {
 
 TEST(ClosedLoopSpeedLong, DemoScenarioAgainstThePhysicalBound) {
   if (!std::getenv("KINONAV_LONG_TESTS")) GTEST_SKIP() << "long (ctest -L long runs it)";
-  // scenarios/default.yaml (40 m through the polygon world, a box the map does not know, a walker).
-  // Issue 13's target is 1.3 x the bound (L = 37.3 m, bound 50.5 s).
-  const ScenarioRun run = runBundled("scenarios/default.yaml");
-  ASSERT_TRUE(run.report.arrived) << run.report.error;
-  EXPECT_EQ(run.report.collisions, 0u);
-  const double bound = physicalBound(run);
-  EXPECT_LE(run.report.total_time_s / bound, 1.6) << run.report.total_time_s << " s against " << bound << " s";
+  // scenarios/default.yaml (40 m through the polygon world, a box the map does not know, a walker
+  // crossing the route), bound 50.5 s (L = 37.3 m). Where the robot meets the walker decides many
+  // seconds, and a change of 1e-9 in the TEB solver moves one run by up to 20 s, so the median over
+  // five seeds is judged, not one run. Issue 13's target is 1.3 x the bound, not met: the median is
+  // 1.45 x (73.4 s; benchmarks/results/closed_loop_breakdown.md), and this asserts that level.
+  const Scenario bundled = Scenario::fromYaml(test::sourcePath("scenarios/default.yaml"));
+  std::vector<double> ratios;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    Scenario scenario = bundled;
+    scenario.seed = seed;
+    ScenarioRunOptions options;
+    options.frame_period = 0.0;
+    const ScenarioRun run = runScenario(scenario, options);
+    ASSERT_TRUE(run.report.arrived) << "seed " << seed << ": " << run.report.error;
+    EXPECT_EQ(run.report.collisions, 0u) << "seed " << seed;
+    ratios.push_back(run.report.total_time_s / physicalBound(run));
+  }
+  std::sort(ratios.begin(), ratios.end());
+  EXPECT_LE(ratios[2], 1.5) << "median of five seeds; worst " << ratios.back();
 }
