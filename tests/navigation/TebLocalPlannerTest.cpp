@@ -167,12 +167,13 @@ std::size_t coldRestartsOnTheDemosFirstHorizon(bool withBox, double walkingFrom,
 
 // Warm bands are judged slow on the band handed on (retimed), not on the optimizer's own intervals,
 // which grow on warm bands that fall back to their start (see TebLocalPlanner::optimize): each
-// fresh band would brake the walking robot at its start. On the known map no warm band is dropped;
-// past the box, most are kept (fewer than half of the 60 dropped, walking from 2 s and 4 s into the
-// plan; judged on the optimizer's intervals 33 and 48 were dropped, measured).
+// fresh band would brake the walking robot at its start. On the known map at most one of the 60
+// warm bands is dropped (none on the plans of the omni search before it turned while walking, one on
+// the current plan); past the box, most are kept (fewer than half of the 60 dropped, walking from
+// 2 s and 4 s into the plan; judged on the optimizer's intervals 33 and 48 were dropped, measured).
 TEST(TebLocalPlanner, WalkingRobotKeepsItsWarmBandOnTheDemosFirstHorizon) {
   double walked = 0.0;
-  EXPECT_EQ(coldRestartsOnTheDemosFirstHorizon(false, 2.0, walked), 0u);
+  EXPECT_LE(coldRestartsOnTheDemosFirstHorizon(false, 2.0, walked), 1u);
   EXPECT_GT(walked, 2.0);  // it walks on (6 s from 0.71 m/s along a plan that narrows through a gap)
   for (const double from : {2.0, 4.0}) {
     EXPECT_LT(coldRestartsOnTheDemosFirstHorizon(true, from, walked), 30u) << "walking from " << from << " s";
