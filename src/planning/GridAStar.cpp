@@ -10,6 +10,7 @@
 #include <ompl/util/Exception.h>
 
 #include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -51,7 +52,7 @@ T* lazyZeroedArray(std::size_t n) {
   if (!p) throw std::bad_alloc();
   const std::size_t bytes = n * sizeof(T);
   if (bytes >= (std::size_t{4} << 20)) {
-    const std::uintptr_t page = 4096;
+    static const std::uintptr_t page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
     const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
     const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
     // Advice only: without THP support the call fails and the pages stay small.
