@@ -13,6 +13,12 @@ namespace {
 const double* values(const ompl::base::State* state) {
   return state->as<ompl::base::RealVectorStateSpace::StateType>()->values;
 }
+
+// Planners drive velocities to their bounds, and a rotation or a sum of accelerations lands one
+// rounding error beyond (0.75 -> 0.7500000000000001): such states are at the bound, not beyond it.
+// Without the tolerance OMPL's PathControl::check() rejected paths that ran at full speed.
+constexpr double kRoundingTolerance = 1e-9;
+double withTolerance(double bound) { return bound + kRoundingTolerance * std::max(1.0, std::fabs(bound)); }
 }  // namespace
 
 DoubleIntegratorValidityChecker::DoubleIntegratorValidityChecker(const ompl::base::SpaceInformationPtr& si,
@@ -37,7 +43,10 @@ DoubleIntegratorValidityChecker::DoubleIntegratorValidityChecker(const ompl::bas
 }
 
 bool DoubleIntegratorValidityChecker::positionAndSpeedValid(double x, double y, double vx, double vy) const {
-  if (options_.max_speed > 0.0 && !(vx * vx + vy * vy <= options_.max_speed * options_.max_speed)) return false;
+  if (options_.max_speed > 0.0) {
+    const double limit = withTolerance(options_.max_speed);
+    if (!(vx * vx + vy * vy <= limit * limit)) return false;
+  }
   return costmap_->cost(x, y) < options_.escape.thresholdAt(x, y, options_.cost_threshold);
 }
 
@@ -65,8 +74,15 @@ double DoubleIntegratorValidityChecker::clearRadius(double x, double y) const {
 }
 
 bool DoubleIntegratorValidityChecker::isValid(const ompl::base::State* state) const {
-  if (!si_->satisfiesBounds(state)) return false;
   const double* v = values(state);
+  // The space's bounds: positions exactly (the map's edge), velocities, yaw and yaw rate up to rounding.
+  const ompl::base::RealVectorBounds& bounds = si_->getStateSpace()->as<ompl::base::RealVectorStateSpace>()->getBounds();
+  for (std::size_t i = 0; i < bounds.low.size(); ++i) {
+    const bool position = i < 2;
+    const double low = position ? bounds.low[i] : -withTolerance(-bounds.low[i]);
+    const double high = position ? bounds.high[i] : withTolerance(bounds.high[i]);
+    if (!(v[i] >= low && v[i] <= high)) return false;
+  }
   const unsigned int n = si_->getStateDimension() / 2;  // velocities start at n
   return positionAndSpeedValid(v[0], v[1], v[n], v[n + 1]);
 }

@@ -117,6 +117,29 @@ TEST(ControlSetup, AStartAboveTheSpeedLimitIsNotRejectedByTheChecker) {
                      [](const double*) { return true; }, 0.051);
 }
 
+TEST(ControlSetup, FullSpeedSolutionsPassOmplsPathCheckInBothModels) {
+  // OMPL's PathControl::check() (and the "correct solution" column of ompl::tools::Benchmark)
+  // re-propagates every control step by step and asks the checker at every step. The plans run at
+  // the speed bound, where a rotation or a sum of accelerations lands a rounding error beyond it.
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const RobotModel robot = RobotModel::fromYaml(sourcePath("robots/jueying_mini.yaml"));
+  for (const PlanningModel model : {PlanningModel::Isotropic, PlanningModel::Omni}) {
+    ControlSetupParams params;
+    params.model = model;
+    const auto setup = makeControlSetup(roomCostmap(), robot, params);
+    const double queries[][4] = {{1.0, 1.0, 9.0, 7.0}, {1.0, 7.0, 9.0, 1.0}, {2.0, 4.0, 8.5, 6.5}, {1.0, 1.0, 9.0, 1.0}};
+    for (const auto& q : queries) {
+      setup.setStartAndGoal(q[0], q[1], 0.0, 0.0, q[2], q[3]);
+      auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
+      setup.simple->setPlanner(planner);
+      ASSERT_EQ(setup.simple->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+      const auto& path = setup.simple->getSolutionPath();
+      EXPECT_TRUE(path.check()) << "model " << static_cast<int>(model) << " from " << q[0] << ", " << q[1];
+      setup.simple->clear();
+    }
+  }
+}
+
 TEST(ControlSetup, BadInputNamesTheFieldAndValue) {
   RobotModel slow = jueying();
   slow.source = "robots/slow.yaml";

@@ -30,7 +30,9 @@ struct DoubleIntegratorValidityOptions {
 };
 
 /// Valid = inside the state space bounds (position box and per-axis velocity box), below the
-/// cost threshold (the escape's near the start), and within the total speed bound. clearance() is the costmap's distance to the
+/// cost threshold (the escape's near the start), and within the total speed bound. Velocity, yaw
+/// and yaw-rate bounds and the speed bound hold up to a relative 1e-9: a state one rounding error
+/// beyond a bound it was driven to is at the bound (OMPL's PathControl::check() re-propagates it). clearance() is the costmap's distance to the
 /// nearest obstacle at the position (bilinear in the distance field) — approximate, as OMPL's
 /// specs say. Thread-safe for concurrent calls (read-only).
 class DoubleIntegratorValidityChecker : public ompl::base::StateValidityChecker, public ProblemContextCarrier {
