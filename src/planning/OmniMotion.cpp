@@ -13,8 +13,16 @@ namespace {
 
 constexpr double kEps = 1e-9;
 /// 3-point Gauss-Legendre on [0, 1]: exact for polynomials of degree <= 5.
-constexpr double kNode[3] = {0.5 - 0.38729833462074168852, 0.5, 0.5 + 0.38729833462074168852};
-constexpr double kWeight[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+constexpr double kNode3[3] = {0.5 - 0.38729833462074168852, 0.5, 0.5 + 0.38729833462074168852};
+constexpr double kWeight3[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+/// 4-point Gauss-Legendre on [0, 1]: exact for polynomials of degree <= 7. The integrand
+/// (body velocity, linear, times the heading's cos / sin, whose phase is quadratic in time) has
+/// its first non-zero terms beyond degree 5 at degree 7; 3 points left up to 5e-7 m on a 0.8 s
+/// turn from rest, more than OMPL's PathControl::check() tolerates between a motion and the same
+/// motion re-propagated in steps (float epsilon).
+constexpr double kNode4[4] = {0.5 - 0.43056815579702629, 0.5 - 0.16999052179242813, 0.5 + 0.16999052179242813,
+                              0.5 + 0.43056815579702629};
+constexpr double kWeight4[4] = {0.17392742256872693, 0.32607257743127307, 0.32607257743127307, 0.17392742256872693};
 /// Largest turn over one quadrature sub-interval [rad].
 constexpr double kMaxTurnPerStep = 0.5;
 
@@ -101,19 +109,31 @@ void OmniMotion::integrate(const double* x, const double* u, double t, double* o
 void OmniMotion::integrate(const double* x, const OmniFrame& f, const double* u, double t, double* out) {
   const double yaw0 = x[2], w0 = x[5];
   const double w1 = w0 + u[2] * t;
-  // |wz| is largest at an end (affine): the turn over the motion is at most max(|w0|, |w1|) t.
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::max(std::fabs(w0), std::fabs(w1)) * t / kMaxTurnPerStep)));
-  const double h = t / steps;
   double px = x[0], py = x[1];
-  for (int k = 0; k < steps; ++k)
-    for (int j = 0; j < 3; ++j) {
-      const double s = (k + kNode[j]) * h;
-      const double vbx = f.vbx + u[0] * s, vby = f.vby + u[1] * s;
-      double c = 0.0, sn = 0.0;
-      rotatedHeading(f, w0 * s + 0.5 * u[2] * s * s, c, sn);
-      px += kWeight[j] * h * (c * vbx - sn * vby);
-      py += kWeight[j] * h * (sn * vbx + c * vby);
-    }
+  if (w0 == 0.0 && u[2] == 0.0) {
+    // No turn: the body frame is the start's, the motion a world-frame double integrator (exact).
+    const double ax = f.cos_yaw * u[0] - f.sin_yaw * u[1], ay = f.sin_yaw * u[0] + f.cos_yaw * u[1];
+    px += (x[3] + 0.5 * ax * t) * t;
+    py += (x[4] + 0.5 * ay * t) * t;
+  } else {
+    // |wz| is largest at an end (affine): the turn over the motion is at most max(|w0|, |w1|) t.
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(std::max(std::fabs(w0), std::fabs(w1)) * t / kMaxTurnPerStep)));
+    const double h = t / steps;
+    // The displacement in the start's frame (turns relative to the start heading), rotated once.
+    double bx = 0.0, by = 0.0;
+    for (int k = 0; k < steps; ++k)
+      for (int j = 0; j < 4; ++j) {
+        const double s = (k + kNode4[j]) * h;
+        const double vbx = f.vbx + u[0] * s, vby = f.vby + u[1] * s;
+        double c = 0.0, sn = 0.0;
+        turnSinCos(w0 * s + 0.5 * u[2] * s * s, c, sn);
+        bx += kWeight4[j] * (c * vbx - sn * vby);
+        by += kWeight4[j] * (sn * vbx + c * vby);
+      }
+    px += h * (f.cos_yaw * bx - f.sin_yaw * by);
+    py += h * (f.sin_yaw * bx + f.cos_yaw * by);
+  }
   const double turn = w0 * t + 0.5 * u[2] * t * t;
   const double vbx1 = f.vbx + u[0] * t, vby1 = f.vby + u[1] * t;
   double c = 0.0, sn = 0.0;
@@ -156,10 +176,10 @@ double OmniMotion::effort(const double* x, const OmniFrame& f, const double* u, 
   // |a_w|^2 = (ux - wz v_by)^2 + (uy + wz v_bx)^2: degree 4 in s, so 3-point Gauss-Legendre is exact.
   double sum = 0.0;
   for (int j = 0; j < 3; ++j) {
-    const double s = kNode[j] * t;
+    const double s = kNode3[j] * t;
     const double w = x[5] + u[2] * s;
     const double bx = u[0] - w * (f.vby + u[1] * s), by = u[1] + w * (f.vbx + u[0] * s);
-    sum += kWeight[j] * (bx * bx + by * by);
+    sum += kWeight3[j] * (bx * bx + by * by);
   }
   return sum * t + u[2] * u[2] * t;
 }
