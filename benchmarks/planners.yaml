@@ -31,6 +31,7 @@ queries:
 planners:
   - {planner: kinodynamic_astar, runs: 5}
   # Anytime: lambda 2 lowered to 1 while the budget lasts (benchmarks/anytime.yaml is the small run of it).
+  - {planner: kinodynamic_astar, name: kinodynamic_astar_anytime_0.1s, params: {anytime: 1, max_expansions: 500000}, time_limit: 0.1}
   - {planner: kinodynamic_astar, name: kinodynamic_astar_anytime_1s, params: {anytime: 1, max_expansions: 500000}, time_limit: 1}
   - {planner: kinodynamic_astar, name: kinodynamic_astar_anytime_5s, params: {anytime: 1, max_expansions: 500000}}
   - {planner: sst, name: sst_5s}
@@ -41,6 +42,11 @@ planners:
   - {planner: sst, name: sst_20s, time_limit: 20, runs: 2}
   - {planner: sst, name: sst_60s, time_limit: 60, runs: 1}
   - {planner: rrtstar, name: rrtstar_0.5s, time_limit: 0.5}
+  # The cost-over-time comparison at 0.1, 1 and 5 s (report: "Cost at 0.1, 1 and 5 s").
+  - {planner: sst, name: sst_0.1s, time_limit: 0.1}
+  - {planner: sst, name: sst_1s, time_limit: 1}
+  - {planner: rrtstar, name: rrtstar_0.1s, time_limit: 0.1}
+  - {planner: rrtstar, name: rrtstar_1s, time_limit: 1}
 runs: 3
 time_limit: 5
 seed: 1
