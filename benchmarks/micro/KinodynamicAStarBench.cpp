@@ -33,6 +33,8 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <memory>
 #include <queue>
 #include <random>
@@ -288,11 +290,61 @@ BENCHMARK(BM_KinodynamicAStarMaps)
 // are this thread's CPU time, so that a loaded machine does not cut the searches short. Arguments:
 // map, model (0 isotropic, 1 omni, with the planMaps yaws). KA_PAIRS=N uses the first N pairs per
 // map (default 10); KA_PARAMS as above (the anytime planner only), KA_REF_PARAMS the same for the
-// reference; KA_VERBOSE=1 prints each query's solutions (CPU ms, cost) and the heuristic at the
-// start (h(start), lambda 1) against the optimum. ----
+// reference; KA_VERBOSE=1 prints each query's solutions (CPU ms, cost), its rounds and the
+// heuristic at the start (h(start), lambda 1) against the optimum; KA_REF_CACHE=file keeps the
+// references between runs (see ReferenceCache). ----
+
+/// The lambda = 1 reference of one query.
+struct ReferenceResult {
+  bool exact = false;
+  double optimum = 0.0;
+  std::size_t expansions = 0;
+  double h0 = -1.0;  ///< f of the first expansion (h at the start)
+};
+
+/// KA_REF_CACHE=file: the references computed before, one line per query (key, then the result),
+/// so that runs which change only the anytime planner skip the reference searches (seconds each).
+/// The file must be removed when the reference planner itself changes.
+class ReferenceCache {
+public:
+  ReferenceCache() {
+    const char* path = std::getenv("KA_REF_CACHE");
+    if (path == nullptr) return;
+    path_ = path;
+    std::ifstream in(path_);
+    for (std::string line; std::getline(in, line);) {
+      const std::size_t bar = line.rfind('|');
+      if (bar == std::string::npos) continue;
+      ReferenceResult r;
+      int exact = 0;
+      if (std::sscanf(line.c_str() + bar + 1, "%d %lf %zu %lf", &exact, &r.optimum, &r.expansions, &r.h0) != 4) continue;
+      r.exact = exact != 0;
+      entries_[line.substr(0, bar)] = r;
+    }
+  }
+  bool find(const std::string& key, ReferenceResult& out) const {
+    const auto it = entries_.find(key);
+    if (it == entries_.end()) return false;
+    out = it->second;
+    return true;
+  }
+  void store(const std::string& key, const ReferenceResult& r) {
+    entries_[key] = r;
+    if (path_.empty()) return;
+    std::ofstream out(path_, std::ios::app);
+    char buffer[128];
+    std::snprintf(buffer, sizeof buffer, "%d %.17g %zu %.17g", r.exact ? 1 : 0, r.optimum, r.expansions, r.h0);
+    out << key << '|' << buffer << '\n';
+  }
+
+private:
+  std::string path_;
+  std::map<std::string, ReferenceResult> entries_;
+};
 
 void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  static ReferenceCache referenceCache;
   const MapFixture* f = mapFixture(static_cast<int>(state.range(0)));
   if (f == nullptr) {
     state.SkipWithError("../shared/maps not found");
@@ -319,25 +371,33 @@ void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
       query.goal_yaw = yaw(yawRng);
       setup.setQuery(query);
       const auto pdef = setup.simple->getProblemDefinition();
-      // The reference: lambda = 1 from scratch with the expansion limit raised.
-      auto reference = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
-      reference->setLambdaHeuristic(1.0);
-      reference->setMaxExpansions(3000000);
-      if (!applyExtraParams(*reference, state, "KA_REF_PARAMS")) return;
-      reference->setProblemDefinition(pdef);
-      // h at the start (the first expansion's f at lambda 1): how tight the heuristic is.
-      double h0 = -1.0;
-      reference->setExpansionCallback([&h0](const double*, double, double f) {
-        if (h0 < 0.0) h0 = f;
-      });
-      pdef->clearSolutionPaths();
-      const double r0 = threadCpuMs();
-      const bool refSolved =
-          reference->solve(ompl::base::PlannerTerminationCondition([&] { return threadCpuMs() - r0 > 30000.0; })) ==
-          ompl::base::PlannerStatus::EXACT_SOLUTION;
-      const double optimum = reference->lastStatistics().solutionCost;
-      const std::size_t refExpansions = reference->lastStatistics().expansions;
-      reference.reset();
+      // The reference: lambda = 1 from scratch with the expansion limit raised (or its cached result).
+      const std::string cacheKey = f->name + (omni ? " omni " : " isotropic ") + std::to_string(k) + " " +
+                                   (std::getenv("KA_REF_PARAMS") != nullptr ? std::getenv("KA_REF_PARAMS") : "-");
+      ReferenceResult ref;
+      if (!referenceCache.find(cacheKey, ref)) {
+        auto reference = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
+        reference->setLambdaHeuristic(1.0);
+        reference->setMaxExpansions(3000000);
+        if (!applyExtraParams(*reference, state, "KA_REF_PARAMS")) return;
+        reference->setProblemDefinition(pdef);
+        // h at the start (the first expansion's f at lambda 1): how tight the heuristic is.
+        reference->setExpansionCallback([&ref](const double*, double, double f) {
+          if (ref.h0 < 0.0) ref.h0 = f;
+        });
+        pdef->clearSolutionPaths();
+        const double r0 = threadCpuMs();
+        ref.exact =
+            reference->solve(ompl::base::PlannerTerminationCondition([&] { return threadCpuMs() - r0 > 30000.0; })) ==
+            ompl::base::PlannerStatus::EXACT_SOLUTION;
+        ref.optimum = reference->lastStatistics().solutionCost;
+        ref.expansions = reference->lastStatistics().expansions;
+        referenceCache.store(cacheKey, ref);
+      }
+      const bool refSolved = ref.exact;
+      const double optimum = ref.optimum;
+      const std::size_t refExpansions = ref.expansions;
+      const double h0 = ref.h0;
       // Anytime from the default lambda, 1 s CPU; each solution stamped with this thread's CPU time.
       auto planner = std::make_shared<kinonav::KinodynamicAStar>(setup.simple->getSpaceInformation());
       planner->setAnytime(true);
@@ -375,6 +435,11 @@ void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
                      f->name.c_str(), k, optimum, refSolved ? "exact" : "not exact", refExpansions, h0,
                      planner->lastStatistics().expansions, planner->lastStatistics().finalLambda);
         for (const auto& [ms, cost] : stamps) std::fprintf(stderr, " %.1f ms %.3f;", ms, cost);
+        std::fprintf(stderr, "\n  rounds (lambda: open at start, expansions, re-expansions, cost at end / optimum, %s):",
+                     "finished or stopped");
+        for (const kinonav::AnytimeRound& r : planner->lastRounds())
+          std::fprintf(stderr, " %.2f: %zu, %zu, %zu, %.3f %s;", r.lambda, r.open, r.expansions, r.reexpansions,
+                       r.endCost / optimum, r.finished ? "f" : "s");
         std::fprintf(stderr, "\n");
       }
     }

@@ -122,6 +122,8 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
   declareParam<bool>("anytime", this, &KinodynamicAStar::setAnytime, &KinodynamicAStar::getAnytime, "0,1");
   declareParam<double>("anytime_lambda_step", this, &KinodynamicAStar::setAnytimeLambdaStep,
                        &KinodynamicAStar::getAnytimeLambdaStep, "0.05:0.05:5.0");
+  declareParam<double>("anytime_second_lambda", this, &KinodynamicAStar::setAnytimeSecondLambda,
+                       &KinodynamicAStar::getAnytimeSecondLambda, "0.0:0.05:20.0");
   declareParam<double>("anytime_heuristic_resolution", this, &KinodynamicAStar::setAnytimeHeuristicResolution,
                        &KinodynamicAStar::getAnytimeHeuristicResolution, "-1.0:0.05:2.0");
   declareParam<double>("anytime_initial_lambda", this, &KinodynamicAStar::setAnytimeInitialLambda,
@@ -225,8 +227,18 @@ void KinodynamicAStar::setYawRateCells(unsigned int cells) {
 }
 void KinodynamicAStar::setAnytimeLambdaStep(double step) {
   requirePositive(step, kOwner, "anytime_lambda_step");
-  anytimeStep_ = step;
+  anytimeStep_.value = step;
+  anytimeStep_.set = true;
 }
+void KinodynamicAStar::setAnytimeSecondLambda(double lambda) {
+  requireNonNegative(lambda, kOwner, "anytime_second_lambda");
+  if (lambda > 0.0 && lambda < 1.0)
+    throw std::invalid_argument("KinodynamicAStar: anytime_second_lambda must be 0 or >= 1, got " +
+                                std::to_string(lambda));
+  anytimeSecondLambda_.value = lambda;
+  anytimeSecondLambda_.set = true;
+}
+double KinodynamicAStar::getAnytimeSecondLambda() const { return modelValue(anytimeSecondLambda_); }
 void KinodynamicAStar::setAnytimeHeuristicResolution(double r) {
   if (r != -1.0) requireNonNegative(r, kOwner, "anytime_heuristic_resolution");
   anytimeHeuristicResolution_ = r;
@@ -730,6 +742,7 @@ void KinodynamicAStar::admitPrimitive(std::uint32_t parent, const double* u, dou
   const std::uint32_t child = addNode(end, u, duration, parent, g, NodeKind::Primitive);
   nodes_[child].cell = key;
   nodes_[child].h = h;
+  if (existing != kNone) nodes_[child].reopened = nodes_[existing].expanded || nodes_[existing].reopened;
   cells_.set(key, child);
   if (existing != kNone) ++stats_.decreaseKeys;  // the old entry stays in the heap, stale
   if (existing != kNone && nodes_[existing].closed)
@@ -860,6 +873,7 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   stats_.finalLambda = weight_;
   incons_.clear();
   solutions_.clear();
+  rounds_.clear();
   solveStart_ = std::chrono::steady_clock::now();
   ptcSkip_ = 0;
 
@@ -939,6 +953,16 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   }
 
   solution_ = solution;
+  if (anytime_) {
+    AnytimeRound first;
+    first.lambda = weight_;
+    first.expansions = stats_.expansions;
+    first.startCost = std::numeric_limits<double>::infinity();
+    first.endCost = solution != kNone ? nodes_[solution].g : first.startCost;
+    first.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart_).count();
+    first.finished = solution != kNone;
+    rounds_.push_back(first);
+  }
   if (solution != kNone) {
     reportSolution(solution);
     OMPL_INFORM("%s: solved after %zu expansions (%zu nodes), cost %g", getName().c_str(), stats_.expansions,
@@ -968,6 +992,8 @@ bool KinodynamicAStar::stopRequested(const ob::PlannerTerminationCondition& ptc)
 bool KinodynamicAStar::visit(std::uint32_t node) {
   Node& nd = nodes_[node];
   nd.closed = true;
+  nd.expanded = true;
+  if (nd.reopened) ++stats_.reexpansions;
   ++stats_.expansions;
   publishedExpansions_.store(stats_.expansions, std::memory_order_relaxed);
   if (expansionCallback_) expansionCallback_(stateOf(node), nd.g, nd.g + weight_ * nd.h);

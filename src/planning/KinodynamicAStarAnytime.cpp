@@ -93,19 +93,39 @@ void KinodynamicAStar::rebuildOpen(bool newHeuristic) {
 }
 
 void KinodynamicAStar::improveSolution(const ob::PlannerTerminationCondition& ptc) {
+  const auto now = [this] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart_).count(); };
   bool firstRound = true;
   while (weight_ > 1.0) {
     if (stopRequested(ptc) || stats_.expansions >= maxExpansions_) return;
-    // From a first iteration at anytime_initial_lambda straight down to lambda_heuristic, then in
-    // steps (the rounds in between would each cost a rebuild for little gain).
-    weight_ = std::max(1.0, std::min(weight_ - anytimeStep_, effLambda_));
+    // From the first iteration straight down to anytime_second_lambda, then in steps: the rounds
+    // in between cost expansions (many of them re-expansions) for solutions that the lower lambda's
+    // round beats soon after (kinodynamic_astar.md, "Cost over time").
+    const double second = getAnytimeSecondLambda() > 0.0 ? getAnytimeSecondLambda() : effLambda_;
+    weight_ = std::max(1.0, std::min(weight_ - getAnytimeLambdaStep(), firstRound ? second : weight_));
     stats_.finalLambda = weight_;
+    AnytimeRound round;
+    round.lambda = weight_;
+    round.startCost = nodes_[solution_].g;
+    const double t0 = now();
+    const std::size_t e0 = stats_.expansions, r0 = stats_.reexpansions;
     // The second iteration may switch to finer heuristic grids (anytime_heuristic_resolution).
     rebuildOpen(firstRound && refineHeuristic());
+    round.open = open_.size();
     firstRound = false;
+    const auto close = [&](bool finished) {
+      round.expansions = stats_.expansions - e0;
+      round.reexpansions = stats_.reexpansions - r0;
+      round.endCost = nodes_[solution_].g;
+      round.seconds = now() - t0;
+      round.finished = finished;
+      rounds_.push_back(round);
+    };
     std::uint32_t node = kNoNode;
     while (true) {
-      if (stopRequested(ptc) || stats_.expansions >= maxExpansions_) return;
+      if (stopRequested(ptc) || stats_.expansions >= maxExpansions_) {
+        close(false);
+        return;
+      }
       if (!popOpen(node)) break;  // nothing left below the solution's cost at this lambda
       const Node& nd = nodes_[node];
       // The iteration is over when no open node can lead to a cheaper solution at this lambda.
@@ -119,6 +139,7 @@ void KinodynamicAStar::improveSolution(const ob::PlannerTerminationCondition& pt
                     stats_.expansions);
       }
     }
+    close(true);
   }
 }
 

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <random>
+#include <stdexcept>
 
 namespace kinonav::test {
 namespace {
@@ -155,9 +156,8 @@ TEST_F(KinodynamicAStarAnytimeTest, OnAnExactLatticeTheLastSolutionIsTheLambdaOn
 
 TEST_F(KinodynamicAStarAnytimeTest, AnInitialLambdaStartsWithThatOneShotSolutionAndStillEndsAtTheOptimum) {
   // anytime_initial_lambda = 6: the first iteration is the one-shot lambda = 6 search (on some
-  // queries fewer expansions than lambda 3's), then lambda_heuristic = 3, 2.75, ... 1 on the same nodes
-  // (on these small problems the iterations above 3 of a plain step schedule find nothing, so the
-  // jump to lambda_heuristic is not visible here; the benchmark measures it).
+  // queries fewer expansions than lambda 3's), then anytime_second_lambda = 1.4, 1.35, ... 1 on the
+  // same nodes.
   std::mt19937 rng(9);
   const auto map = makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.3);
   const auto startHigh = [](KinodynamicAStar& planner) {
@@ -190,6 +190,67 @@ TEST_F(KinodynamicAStarAnytimeTest, AnInitialLambdaStartsWithThatOneShotSolution
   }
   EXPECT_GE(compared, 5);
   EXPECT_GE(fewer, 1);
+}
+
+TEST_F(KinodynamicAStarAnytimeTest, RoundsJumpToTheSecondLambdaThenStepDownEachWithinItsBound) {
+  // The schedule: the first round at the initial lambda, the second at anytime_second_lambda (1.4
+  // for the isotropic model, or lambda_heuristic when it is 0), then steps of anytime_lambda_step
+  // (0.05) to 1. Each finished round is ARA*'s: its solution costs at most lambda times the optimum
+  // (the heuristic is consistent on this exact lattice; 0.5 % for the goal tolerance's last stretch).
+  std::mt19937 rng(5);
+  const auto map = makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.3);
+  int compared = 0;
+  for (int query = 0; query < 12; ++query) {
+    Problem2D p = makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0);
+    if (!setLatticeQuery(p, rng)) continue;
+    const SolveRun optimum = solveWith(p, 1.0, false, latticeCells);
+    if (optimum.status != ob::PlannerStatus::EXACT_SOLUTION) continue;
+    for (const double second : {-1.0, 0.0, 2.0}) {
+      p.pdef->clearSolutionPaths();
+      KinodynamicAStar planner(p.si);
+      planner.setProblemDefinition(p.pdef);
+      planner.setCollisionResolution(p.map->resolution());
+      latticeCells(planner);
+      planner.setLambdaHeuristic(3.0);
+      planner.setAnytimeInitialLambda(6.0);
+      if (second >= 0.0) planner.setAnytimeSecondLambda(second);
+      planner.setAnytime(true);
+      planner.setMaxExpansions(2000000);
+      planner.setup();
+      ASSERT_EQ(planner.solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
+      EXPECT_EQ(planner.getAnytimeSecondLambda(), second < 0.0 ? 1.4 : second);
+      const auto& rounds = planner.lastRounds();
+      ASSERT_GE(rounds.size(), 2u);
+      EXPECT_EQ(rounds[0].lambda, 6.0);
+      EXPECT_EQ(rounds[1].lambda, second < 0.0 ? 1.4 : second == 0.0 ? 3.0 : 2.0);
+      std::size_t expansions = 0;
+      for (std::size_t k = 0; k < rounds.size(); ++k) {
+        const AnytimeRound& r = rounds[k];
+        if (k >= 2) {
+          EXPECT_NEAR(r.lambda, std::max(1.0, rounds[k - 1].lambda - 0.05), 1e-12) << "round " << k;
+        }
+        EXPECT_TRUE(r.finished) << "round " << k;  // the budget allows every round
+        EXPECT_LE(r.reexpansions, r.expansions);
+        if (k > 0) {
+          EXPECT_EQ(r.startCost, rounds[k - 1].endCost);
+        }
+        EXPECT_LE(r.endCost, r.startCost);
+        EXPECT_LE(r.endCost, r.lambda * optimum.cost * 1.005) << "round " << k << " at lambda " << r.lambda;
+        expansions += r.expansions;
+      }
+      EXPECT_EQ(rounds.back().lambda, 1.0);
+      EXPECT_EQ(expansions, planner.lastStatistics().expansions);
+      EXPECT_EQ(rounds.back().endCost, planner.lastStatistics().solutionCost);
+      EXPECT_NEAR(planner.lastStatistics().solutionCost, optimum.cost, 1e-9 * optimum.cost) << "query " << query;
+    }
+    ++compared;
+  }
+  EXPECT_GE(compared, 5);
+  KinodynamicAStar planner(makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0).si);
+  EXPECT_THROW(planner.setAnytimeSecondLambda(0.5), std::invalid_argument);
+  EXPECT_THROW(planner.setAnytimeSecondLambda(-1.0), std::invalid_argument);
+  EXPECT_TRUE(planner.params().setParam("anytime_second_lambda", "1.2"));
+  EXPECT_EQ(planner.getAnytimeSecondLambda(), 1.2);
 }
 
 TEST_F(KinodynamicAStarAnytimeTest, WithTheDefaultCellsSolutionsImproveAndEndNearTheLambdaOneResult) {

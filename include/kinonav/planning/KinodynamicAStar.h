@@ -57,6 +57,7 @@ struct SearchStatistics {
   double bestGoalDistance = 0.0;    ///< goal distance of the returned path's end
   double solutionCost = 0.0;        ///< g of the returned path's end
   std::size_t improvements = 0;     ///< anytime: solutions reported after the first
+  std::size_t reexpansions = 0;     ///< expansions of a cell expanded before (anytime)
   double finalLambda = 0.0;         ///< lambda of the last search iteration (anytime: the last one begun)
 };
 
@@ -66,6 +67,18 @@ struct AnytimeSolution {
   double lambda = 0.0;         ///< heuristic weight of the iteration that found it
   std::size_t expansions = 0;  ///< expansions so far (all iterations)
   double seconds = 0.0;        ///< wall time since solve() began
+};
+
+/// One iteration (round) of an anytime solve() (the first is the one-shot search's).
+struct AnytimeRound {
+  double lambda = 0.0;
+  std::size_t open = 0;          ///< nodes in the open list and INCONS when the round began
+  std::size_t expansions = 0;    ///< expansions in this round
+  std::size_t reexpansions = 0;  ///< ... of cells expanded before (this round or an earlier one)
+  double startCost = 0.0;        ///< best solution's cost when the round began (inf in the first)
+  double endCost = 0.0;          ///< ... when it ended
+  double seconds = 0.0;          ///< wall time of the round
+  bool finished = false;         ///< ended because no open node could improve the solution at lambda
 };
 
 /// Kinodynamic A* for an ompl::control::SpaceInformation whose state space is a
@@ -185,7 +198,8 @@ struct AnytimeSolution {
 /// search's with the same heuristic (same expansions, same path; the isotropic model's anytime
 /// heuristic has the velocity gauge, so velocity_gauge_heuristic = 1 for the one-shot twin) at lambda_heuristic, or at anytime_initial_lambda when that
 /// is > 0 (a larger one finds a first solution sooner), and while the termination condition allows, lambda is
-/// lowered by anytime_lambda_step (lambda -> max(1, lambda - step)) and the search goes on from
+/// lowered, first to anytime_second_lambda (isotropic 1.4, omni 2 by default), then by
+/// anytime_lambda_step (0.05, omni 0.1; lambda -> max(1, lambda - step)), and the search goes on from
 /// where it stopped: g-values and nodes are kept, a cheaper arrival in a cell closed in this
 /// iteration replaces the cell's node and waits in an INCONS list (instead of being dropped), and
 /// each iteration starts from the open list plus INCONS with the keys f = g + lambda h of the new
@@ -303,21 +317,32 @@ public:
   /// 0 (default) = one-shot search; 1 = anytime (see the class comment).
   void setAnytime(bool on) { anytime_ = on; }
   bool getAnytime() const { return anytime_; }
-  /// Decrease of lambda between anytime iterations (> 0).
+  /// Decrease of lambda between anytime iterations after the second (> 0); default 0.05, and 0.1
+  /// for the omni model, whose rounds are slower. Once set, the value holds for both models.
   void setAnytimeLambdaStep(double step);
-  double getAnytimeLambdaStep() const { return anytimeStep_; }
+  /// The set value, else the default of the model this problem plans with.
+  double getAnytimeLambdaStep() const { return modelValue(anytimeStep_); }
+  /// lambda of the anytime search's second iteration, the first after the first solution (>= 1, or
+  /// 0 = lambda_heuristic); default 1.4 for the isotropic model and 2 for the omni model (the
+  /// rounds above it cost expansions for solutions the second one beats; kinodynamic_astar.md).
+  /// Once set, the value holds for both models.
+  void setAnytimeSecondLambda(double lambda);
+  /// The set value, else the default of the model this problem plans with.
+  double getAnytimeSecondLambda() const;
   /// Anytime: coarse cell size [m] of the obstacle-aware heuristic's grids from the second iteration
   /// on (finer = tighter; built once the first solution is out), 0 = obstacle_heuristic_resolution,
   /// -1 (default) = 0.1 m for the isotropic model and 0 for the omni model (see the class comment).
   void setAnytimeHeuristicResolution(double resolution);
   double getAnytimeHeuristicResolution() const { return anytimeHeuristicResolution_; }
-  /// lambda of the anytime search's first iteration (0: lambda_heuristic); the next iterations
-  /// lower it by anytime_lambda_step down to 1.
+  /// lambda of the anytime search's first iteration (0: lambda_heuristic); the second one is at
+  /// anytime_second_lambda, the next ones lower it by anytime_lambda_step down to 1.
   void setAnytimeInitialLambda(double lambda);
   double getAnytimeInitialLambda() const { return anytimeInitialLambda_; }
   /// The solutions the last anytime solve() reported, in order (costs strictly decreasing); the
   /// one-shot search's single solution otherwise.
   const std::vector<AnytimeSolution>& lastSolutions() const { return solutions_; }
+  /// The rounds of the last anytime solve() (the first one: the search to the first solution).
+  const std::vector<AnytimeRound>& lastRounds() const { return rounds_; }
 
   /// Planning model: "auto" (default), "isotropic" or "omni" (see the class comment).
   void setModel(const std::string& model);
@@ -362,6 +387,8 @@ protected:
     std::uint32_t parent = CellIndex::kNone;
     NodeKind kind = NodeKind::Root;
     bool closed = false;
+    bool expanded = false;  ///< visited (closed flags are reset between anytime rounds; this is not)
+    bool reopened = false;  ///< its cell had been expanded before this node arrived (anytime)
   };
   struct OpenEntry {
     double f;
@@ -502,7 +529,8 @@ protected:
   unsigned int yawRateCells_ = 3;
   int velocityGaugeHeuristic_ = -1;
   bool anytime_ = false;
-  double anytimeStep_ = 0.25;
+  ModelDefaulted anytimeStep_{0.05, 0.1};
+  ModelDefaulted anytimeSecondLambda_{1.4, 2.0};
   double anytimeInitialLambda_ = 0.0;
   double anytimeHeuristicResolution_ = -1.0;
 
@@ -558,6 +586,7 @@ protected:
   double weight_ = 2.0;
   std::vector<std::uint32_t> incons_;  ///< anytime: nodes improved after their cell was closed
   std::vector<AnytimeSolution> solutions_;
+  std::vector<AnytimeRound> rounds_;
   std::chrono::steady_clock::time_point solveStart_;  ///< for AnytimeSolution::seconds
   unsigned int ptcSkip_ = 0;  ///< stopRequested() calls left before the next evaluation of the condition
   /// Cost of the best solution so far for the progress property "best cost REAL" (inf before one).
