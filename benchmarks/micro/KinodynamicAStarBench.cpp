@@ -305,9 +305,8 @@ struct ReferenceResult {
 /// KA_REF_CACHE=file: the references computed before, one line per query (key, then the result),
 /// so that runs which change only the anytime planner skip the reference searches (seconds each).
 /// The file must be removed when the reference planner itself changes. Costs and ratios are the
-/// same with it; first-solution CPU times are not comparable (without the reference's solve just
-/// before, a first solution can take several times longer on a cold heap: 52 against 9.5 ms on
-/// warehouse pair 2), so the results tables are measured without it.
+/// same with it; first-solution CPU times were not (warehouse pair 2: 52-73 ms with it, 5.5-9.5 ms
+/// without, the same search), so the results tables are measured without it.
 class ReferenceCache {
 public:
   ReferenceCache() {
