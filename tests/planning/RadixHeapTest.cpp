@@ -8,6 +8,8 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <set>
+#include <vector>
 
 namespace kinonav {
 namespace {
@@ -77,6 +79,47 @@ TEST(RadixHeap, EqualKeysPopNewestFirst) {
   EXPECT_TRUE(heap.empty());
   heap.clear();
   EXPECT_EQ(heap.lastKey(), 0u);
+}
+
+// The whole pop sequence, ties included, of a workload whose buckets span many chunks: every pop
+// must give the least key and, among equal keys, the item pushed last. Keys are drawn from a few
+// values above the last popped one so that thousands of items share keys and buckets; after a
+// clear() the same heap (its chunks reused) must repeat the sequence exactly.
+TEST(RadixHeap, PopsLeastKeyNewestFirstAcrossChunksAndAfterClear) {
+  std::mt19937_64 rng(11);
+  std::vector<std::pair<int, int>> script;  // (pushes, pops) per round
+  for (int round = 0; round < 400; ++round) script.emplace_back(static_cast<int>(rng() % 3000), static_cast<int>(rng() % 2500));
+  std::vector<int> firstRun;
+  RadixHeap<int> heap;
+  for (int run = 0; run < 2; ++run) {
+    heap.clear();
+    std::mt19937_64 keys(5);
+    // Reference: ordered by (key ascending, push index descending).
+    std::set<std::pair<std::uint64_t, int>> reference;
+    std::vector<int> popped;
+    std::uint64_t last = 0;
+    int id = 0;
+    for (const auto& [pushes, pops] : script) {
+      for (int p = 0; p < pushes; ++p, ++id) {
+        const std::uint64_t key = last + keys() % 4 * (std::uint64_t{1} << (keys() % 40));
+        heap.push(key, id);
+        reference.emplace(key, -id);
+      }
+      for (int p = 0; p < pops && !heap.empty(); ++p) {
+        const auto item = heap.pop();
+        const auto least = *reference.begin();
+        reference.erase(reference.begin());
+        ASSERT_EQ(item.key, least.first) << "run " << run << " pop " << popped.size();
+        ASSERT_EQ(item.value, -least.second) << "run " << run << " pop " << popped.size();
+        popped.push_back(item.value);
+        last = item.key;
+      }
+      ASSERT_EQ(heap.size(), reference.size());
+    }
+    EXPECT_GT(reference.size(), 10000u);  // left in the heap for clear()
+    if (run == 0) firstRun = popped;
+    else EXPECT_EQ(popped, firstRun);
+  }
 }
 
 }  // namespace
