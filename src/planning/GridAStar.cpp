@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <new>
 #include <stdexcept>
@@ -41,24 +42,37 @@ constexpr int moveOf(std::uint8_t state) { return state >> 2; }
 constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 
-/// n zeroed elements from calloc: a large block comes zeroed from the system, so only the pages a
-/// search touches cost anything. A block of several MB is marked for transparent huge pages: a
-/// corner-to-corner search on a 2000 x 2000 map touches most of its 32 MB of g, and 4 kB pages
-/// made that one page fault per 512 cells (the single query of `kinonav plan` paid more for them
-/// than for the search itself).
+/// Transparent huge pages are PMD-sized: 2 MB on x86-64 (and on arm64 with 4 kB base pages).
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+/// n zeroed elements mapped from the system, so only the pages a search touches cost anything.
+/// A block of a huge page or more starts on a huge-page boundary, spans whole huge pages and is
+/// marked for transparent huge pages: a corner-to-corner search on a 2000 x 2000 map touches most
+/// of its 32 MB of g and 4 MB of state bytes, and with 4 kB pages each of those page faults (one
+/// per 512 cells of g, per 4096 of state) cost the single query of `kinonav plan` more than its
+/// search did.
 template <class T>
-T* lazyZeroedArray(std::size_t n) {
-  void* p = std::calloc(n, sizeof(T));
-  if (!p) throw std::bad_alloc();
-  const std::size_t bytes = n * sizeof(T);
-  if (bytes >= (std::size_t{4} << 20)) {
-    static const std::uintptr_t page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
-    const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(p) + page - 1) & ~(page - 1);
-    const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(page - 1);
+std::unique_ptr<T[], GridAStar::MappedDeleter> mappedZeroedArray(std::size_t n) {
+  static const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+  const std::size_t bytes = std::max<std::size_t>(n, 1) * sizeof(T);
+  const bool huge = bytes >= kHugePage && kHugePage % page == 0;
+  const std::size_t align = huge ? kHugePage : page;
+  const std::size_t length = (bytes + align - 1) / align * align;
+  // Over-map by the alignment and unmap the unaligned head and the tail.
+  const std::size_t mapped = huge ? length + kHugePage : length;
+  void* raw = ::mmap(nullptr, mapped, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (raw == MAP_FAILED) throw std::bad_alloc();
+  auto* base = static_cast<char*>(raw);
+  if (huge) {
+    const std::uintptr_t address = reinterpret_cast<std::uintptr_t>(raw);
+    const std::size_t head = ((address + kHugePage - 1) & ~(kHugePage - 1)) - address;
+    if (head > 0) ::munmap(base, head);
+    ::munmap(base + head + length, kHugePage - head);
+    base += head;
     // Advice only: without THP support the call fails and the pages stay small.
-    if (end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    (void)::madvise(base, length, MADV_HUGEPAGE);
   }
-  return static_cast<T*>(p);
+  return std::unique_ptr<T[], GridAStar::MappedDeleter>(reinterpret_cast<T*>(base), GridAStar::MappedDeleter{length});
 }
 
 const ob::RealVectorBounds& planarBounds(const ob::StateSpacePtr& space) {
@@ -195,21 +209,30 @@ void GridAStar::configureGrid() {
   if (!scratch2_) scratch2_ = si_->allocState();
 }
 
-void GridAStar::FreeDeleter::operator()(void* p) const { std::free(p); }
+void GridAStar::MappedDeleter::operator()(void* p) const {
+  if (p) ::munmap(p, bytes);
+}
 
 void GridAStar::prepareSearchArrays() {
   const std::size_t n = static_cast<std::size_t>(width_) * height_;
   if (!g_ || cellCount_ != n) {
     g_.reset();
     state_.reset();
-    g_.reset(lazyZeroedArray<double>(n));
-    state_.reset(lazyZeroedArray<std::uint8_t>(n));  // all kUnvisited
-    touched_.clear();
-    touched_.reserve(1u << 16);
+    g_ = mappedZeroedArray<double>(n);
+    state_ = mappedZeroedArray<std::uint8_t>(n);  // all kUnvisited
+    touchedRows_[0] = 0;
+    touchedRows_[1] = -1;
     cellCount_ = n;
   }
-  for (const std::int32_t c : touched_) state_[static_cast<std::size_t>(c)] = kUnvisited;
-  touched_.clear();
+  // The rows the last search set states in (one row beyond those of its expanded cells), all
+  // kUnvisited again: one pass over whole rows instead of a list of the cells, which kept the hot loop
+  // busier than this reset.
+  if (touchedRows_[1] >= touchedRows_[0]) {
+    const std::size_t first = static_cast<std::size_t>(touchedRows_[0]) * width_;
+    std::memset(state_.get() + first, kUnvisited, static_cast<std::size_t>(touchedRows_[1] - touchedRows_[0] + 1) * width_);
+  }
+  touchedRows_[0] = 0;
+  touchedRows_[1] = -1;  // none
   if (!costmap_ && flags_.size() != n) flags_.assign(n, kUnknown);
 }
 
@@ -359,12 +382,18 @@ ob::PlannerStatus GridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
   open_.clear();
   std::uint8_t* const state = state_.get();
   double* const g = g_.get();
+  // The rows of the cells given a state, for the next search's reset (prepareSearchArrays()); every
+  // row until this search has ended normally.
+  touchedRows_[0] = 0;
+  touchedRows_[1] = height_ - 1;
+  int rowLow = height_, rowHigh = -1;
   for (const auto& sc : startCells) {
     const std::int32_t c = sc.first;
     if (state[c] != kUnvisited) continue;
     state[c] = withMove(kOpen, kNoParent);
     g[c] = 0.0;
-    touched_.push_back(c);
+    rowLow = std::min(rowLow, c / width_);
+    rowHigh = std::max(rowHigh, c / width_);
     open_.push(RadixHeap<Node>::keyOf(heuristic(c % width_, c / width_)), {c});
   }
 
@@ -420,6 +449,8 @@ ob::PlannerStatus GridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
 
     const double gc = g[c];
     const int cx = c % width, cy = c / width;
+    rowLow = std::min(rowLow, cy - 1);  // the neighbours' rows
+    rowHigh = std::max(rowHigh, cy + 1);
     const bool border = cx == 0 || cy == 0 || cx == width - 1 || cy == height_ - 1;
     for (int k = 0; k < 8; ++k) {
       if (border) {
@@ -439,13 +470,15 @@ ob::PlannerStatus GridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
         setCellCentre(scratch2_, cx + kDx[k], cy + kDy[k]);
         if (!si_->checkMotion(scratch_, scratch2_)) continue;
       }
-      if (nextState == kUnvisited) touched_.push_back(n);
       g[n] = ng;
       state[n] = withMove(kOpen, k);
       // Rounding may put f an ulp below its parent's; the heap needs keys >= the last popped one.
       open_.push(std::max(RadixHeap<Node>::keyOf(ng + h(cx + kDx[k], cy + kDy[k])), open_.lastKey()), {n});
     }
   }
+
+  touchedRows_[0] = std::max(rowLow, 0);
+  touchedRows_[1] = std::min(rowHigh, height_ - 1);
 
   const bool exact = found >= 0;
   const std::int32_t last = exact ? found : nearest;

@@ -340,6 +340,47 @@ TEST_F(GridAStarTest, RandomGridsAgreeWithDijkstraAndReportUnreachableGoals) {
   EXPECT_GT(unreachable, 5);
 }
 
+// One planner answering a sequence of queries on one grid (each search starts from the states the
+// last left: finished ones, and ones stopped by the termination condition with open cells left)
+// must give what a fresh planner gives: the Dijkstra length and the same number of expansions.
+TEST_F(GridAStarTest, RepeatedQueriesOnOnePlannerMatchFreshPlanners) {
+  std::mt19937 rng(23);
+  for (int grid = 0; grid < 6; ++grid) {
+    const int w = 20 + static_cast<int>(rng() % 50), h = 20 + static_cast<int>(rng() % 50);
+    const TestGrid g = randomGrid(w, h, 0.25, rng);
+    std::uniform_int_distribution<int> col(0, w - 1), row(0, h - 1);
+    Problem reused(g, grid % 2 == 1);
+    for (int query = 0; query < 25; ++query) {
+      int sc, sr, gc, gr;
+      do {
+        sc = col(rng), sr = row(rng);
+      } while (g.isBlocked(sc, sr));
+      do {
+        gc = col(rng), gr = row(rng);
+      } while (g.isBlocked(gc, gr));
+      const auto start = reused.cellState(g, sc, sr), goal = reused.cellState(g, gc, gr);
+      if (query % 5 == 4) {  // stopped after its first poll: most of its cells stay open
+        reused.pdef->clearSolutionPaths();
+        reused.pdef->clearStartStates();
+        reused.pdef->setStartAndGoalStates(start, goal, 1e-9);
+        reused.planner->clear();
+        int polls = 0;
+        reused.planner->solve(ob::PlannerTerminationCondition([&polls] { return ++polls > 1; }));
+        continue;
+      }
+      const Status status = reused.solve(start, goal);
+      Problem fresh(g, grid % 2 == 1);
+      ASSERT_EQ(Status(fresh.solve(start, goal)), status) << "grid " << grid << " query " << query;
+      EXPECT_EQ(reused.planner->expansions(), fresh.planner->expansions()) << "grid " << grid << " query " << query;
+      const double reference = dijkstra(g, sc, sr, gc, gr);
+      if (std::isfinite(reference)) {
+        ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << "grid " << grid << " query " << query;
+        EXPECT_NEAR(planarLength(reused.path()), reference, 1e-9) << "grid " << grid << " query " << query;
+      }
+    }
+  }
+}
+
 TEST_F(GridAStarTest, CostWeightFollowsTheWeightedDijkstra) {
   // A 40 x 20 map with a wall; the costmap inflates it, and cost_weight trades length for clearance.
   TestGrid g;

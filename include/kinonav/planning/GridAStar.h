@@ -41,8 +41,9 @@ namespace kinonav {
 /// - **Search.** A radix heap on f (RadixHeap.h: the octile heuristic is consistent, so popped f
 ///   never decreases) with lazy deletion (an improved node is pushed again and stale entries are
 ///   skipped when popped). One byte per cell holds open / closed and the move the cell was entered
-///   by (dense in cache, and only the cells a search touched are reset by the next one); g lives in
-///   an array allocated zeroed by the system, so only the pages a search touches cost anything.
+///   by (dense in cache, and only the rows a search touched are reset by the next one); g lives in
+///   an array mapped zeroed from the system (huge pages where the system has them), so only the
+///   pages a search touches cost anything.
 ///   Neighbours are index offsets, with bounds checks only on the grid's border. Ties
 ///   on f pop newest first. The termination condition is polled every 256 expansions; on timeout
 ///   or when the goal is unreachable the path to the closed cell nearest the goal is reported as an
@@ -93,6 +94,12 @@ public:
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
+  /// Unmaps one of the search's arrays (mapped zeroed from the system).
+  struct MappedDeleter {
+    std::size_t bytes;  // the mapping's length
+    void operator()(void* p) const;
+  };
+
 private:
   /// Open-list entry under key f. A cell's first pop carries its least g (its h is fixed, so the
   /// least key is the least g); later entries of the cell find it closed and are skipped.
@@ -131,13 +138,10 @@ private:
 
   /// Per-cell search state, one byte: kUnvisited / kOpen / kClosed in the low 2 bits, the move the
   /// cell was entered by (index into the 8 moves, kNoParent for a start) above them.
-  struct FreeDeleter {
-    void operator()(void* p) const;
-  };
-  std::unique_ptr<std::uint8_t[], FreeDeleter> state_;
-  std::unique_ptr<double[], FreeDeleter> g_;  // valid where state_ is open or closed
+  std::unique_ptr<std::uint8_t[], MappedDeleter> state_;
+  std::unique_ptr<double[], MappedDeleter> g_;  // valid where state_ is open or closed
   std::size_t cellCount_ = 0;
-  std::vector<std::int32_t> touched_;  // cells whose state_ the last search set: reset by the next
+  int touchedRows_[2] = {0, -1};  // first and last row whose state_ the last search set: reset by the next
   std::vector<std::uint8_t> flags_;  // CellFlag cache for the validity checker path
   RadixHeap<Node> open_;  // f never decreases along a pop sequence: the octile heuristic is consistent
   std::vector<std::pair<int, int>> goalCells_;  // enumerable goals' cells (heuristic targets)
