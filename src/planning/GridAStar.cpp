@@ -75,6 +75,14 @@ std::unique_ptr<T[], GridAStar::MappedDeleter> mappedZeroedArray(std::size_t n) 
   return std::unique_ptr<T[], GridAStar::MappedDeleter>(reinterpret_cast<T*>(base), GridAStar::MappedDeleter{length});
 }
 
+/// The open list's key of f: its bit pattern without the lowest kTieBits bits, so f that differ by
+/// less than 2^kTieBits units in the last place (2^-36 relatively) pop as ties (newest first).
+/// That is below the rounding noise of g itself, a sum of up to one rounded step cost per cell of
+/// the path, and it spares the radix heap the levels that only sort that noise: its items pass
+/// through fewer buckets.
+constexpr int kTieBits = 16;
+std::uint64_t openKey(double f) { return RadixHeap<int>::keyOf(f) >> kTieBits; }
+
 const ob::RealVectorBounds& planarBounds(const ob::StateSpacePtr& space) {
   if (auto* se2 = dynamic_cast<ob::SE2StateSpace*>(space.get())) return se2->getBounds();
   return space->as<ob::RealVectorStateSpace>()->getBounds();
@@ -394,7 +402,7 @@ ob::PlannerStatus GridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
     g[c] = 0.0;
     rowLow = std::min(rowLow, c / width_);
     rowHigh = std::max(rowHigh, c / width_);
-    open_.push(RadixHeap<Node>::keyOf(heuristic(c % width_, c / width_)), {c});
+    open_.push(openKey(heuristic(c % width_, c / width_)), {c});
   }
 
   const int width = width_;
@@ -473,7 +481,7 @@ ob::PlannerStatus GridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
       g[n] = ng;
       state[n] = withMove(kOpen, k);
       // Rounding may put f an ulp below its parent's; the heap needs keys >= the last popped one.
-      open_.push(std::max(RadixHeap<Node>::keyOf(ng + h(cx + kDx[k], cy + kDy[k])), open_.lastKey()), {n});
+      open_.push(std::max(openKey(ng + h(cx + kDx[k], cy + kDy[k])), open_.lastKey()), {n});
     }
   }
 

@@ -428,6 +428,56 @@ TEST_F(GridAStarTest, CostWeightFollowsTheWeightedDijkstra) {
   }
 }
 
+// Weighted step costs take many values, so the f of different paths come close: the open list's
+// ties (f within 2^-36 relatively) must still leave every path's weighted cost optimal (the
+// weighted Dijkstra's to 1e-9 over many random maps, weights and queries).
+TEST_F(GridAStarTest, WeightedCostsOfRandomQueriesMatchTheWeightedDijkstra) {
+  std::mt19937 rng(29);
+  const double res = 0.1;
+  const RobotModel robot = RobotModel::fromYaml(test::sourcePath("robots/point.yaml"));
+  int solved = 0;
+  for (int map = 0; map < 12; ++map) {
+    const TestGrid g = randomGrid(25 + static_cast<int>(rng() % 25), 25 + static_cast<int>(rng() % 25), 0.04, rng);
+    auto costmap = std::make_shared<Costmap>(toOccupancy(g, res), robot, CostmapParams{0.6, 2.0 + map % 4, 1.0, -1.0, true});
+    TestGrid ref = g;  // the costmap's traversable cells
+    for (int r = 0; r < g.height; ++r)
+      for (int c = 0; c < g.width; ++c) ref.blocked[r * g.width + c] = costmap->cellCost(c, g.height - 1 - r) >= 253;
+    std::uniform_int_distribution<int> col(0, g.width - 1), row(0, g.height - 1);
+    for (int query = 0; query < 8; ++query) {
+      const double w = std::uniform_real_distribution<double>(0.3, 12.0)(rng);
+      const auto factor = [&](int c, int r) {
+        return 1.0 + w * std::min<double>(costmap->cellCost(c, g.height - 1 - r), 252.0) / 252.0;
+      };
+      int sc, sr, gc, gr;
+      do {
+        sc = col(rng), sr = row(rng);
+      } while (ref.isBlocked(sc, sr));
+      do {
+        gc = col(rng), gr = row(rng);
+      } while (ref.isBlocked(gc, gr));
+      const double reference = res * dijkstra(ref, sc, sr, gc, gr, factor);
+      if (!std::isfinite(reference)) continue;
+      Problem p(g, false, res);
+      p.planner->setCostmap(costmap);
+      p.planner->setCostWeight(w);
+      ASSERT_EQ(Status(p.solve(p.cellState(g, sc, sr, res), p.cellState(g, gc, gr, res))),
+                ob::PlannerStatus::EXACT_SOLUTION);
+      double weighted = 0.0;
+      const auto& path = p.path();
+      for (std::size_t i = 1; i < path.getStateCount(); ++i) {
+        const auto* a = path.getState(i - 1)->as<ob::RealVectorStateSpace::StateType>();
+        const auto* b = path.getState(i)->as<ob::RealVectorStateSpace::StateType>();
+        const int c = static_cast<int>(std::floor(b->values[0] / res));
+        const int r = g.height - 1 - static_cast<int>(std::floor(b->values[1] / res));
+        weighted += std::hypot(b->values[0] - a->values[0], b->values[1] - a->values[1]) * factor(c, r);
+      }
+      EXPECT_NEAR(weighted, reference, 1e-9) << "map " << map << " query " << query << " w = " << w;
+      ++solved;
+    }
+  }
+  EXPECT_GT(solved, 60);
+}
+
 TEST_F(GridAStarTest, ExactStartAndGoalAreKeptAndYawOnlyChangesAtTheGoal) {
   TestGrid g;
   g.width = 10;
