@@ -258,6 +258,43 @@ private:
   double lo_, hi_;
 };
 
+/// A uniformly drawn free cell (col, row) of \p g (draws col, then row, until free).
+void randomFreeCell(const TestGrid& g, std::mt19937& rng, int& col, int& row) {
+  std::uniform_int_distribution<int> cols(0, g.width - 1), rows(0, g.height - 1);
+  do {
+    col = cols(rng), row = rows(rng);
+  } while (g.isBlocked(col, row));
+}
+
+/// The costmap's traversable cells (< 253) as a test grid of \p g's size.
+TestGrid traversableCells(const TestGrid& g, const Costmap& costmap) {
+  TestGrid ref = g;
+  for (int r = 0; r < g.height; ++r)
+    for (int c = 0; c < g.width; ++c) ref.blocked[r * g.width + c] = costmap.cellCost(c, g.height - 1 - r) >= 253;
+  return ref;
+}
+
+/// GridAStar's step factor 1 + w * cost / 252 of the cell (col, row from top).
+std::function<double(int, int)> costFactor(const TestGrid& g, const Costmap& costmap, double w) {
+  return [&g, &costmap, w](int c, int r) {
+    return 1.0 + w * std::min<double>(costmap.cellCost(c, g.height - 1 - r), 252.0) / 252.0;
+  };
+}
+
+/// The weighted cost of an R^2 path: each segment's length times the factor of the cell it ends in.
+double weightedCost(const og::PathGeometric& path, const TestGrid& g, double res,
+                    const std::function<double(int, int)>& factor) {
+  double weighted = 0.0;
+  for (std::size_t i = 1; i < path.getStateCount(); ++i) {
+    const auto* a = path.getState(i - 1)->as<ob::RealVectorStateSpace::StateType>();
+    const auto* b = path.getState(i)->as<ob::RealVectorStateSpace::StateType>();
+    const int c = static_cast<int>(std::floor(b->values[0] / res));
+    const int r = g.height - 1 - static_cast<int>(std::floor(b->values[1] / res));
+    weighted += std::hypot(b->values[0] - a->values[0], b->values[1] - a->values[1]) * factor(c, r);
+  }
+  return weighted;
+}
+
 class QuietOmpl : public ::testing::Test {
 protected:
   void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
@@ -313,14 +350,9 @@ TEST_F(GridAStarTest, RandomGridsAgreeWithDijkstraAndReportUnreachableGoals) {
   for (int trial = 0; trial < 120; ++trial) {
     const int w = 5 + static_cast<int>(rng() % 30), h = 5 + static_cast<int>(rng() % 30);
     const TestGrid g = randomGrid(w, h, 0.1 + 0.3 * (trial % 4) / 3.0, rng);
-    std::uniform_int_distribution<int> col(0, w - 1), row(0, h - 1);
     int sc, sr, gc, gr;
-    do {
-      sc = col(rng), sr = row(rng);
-    } while (g.isBlocked(sc, sr));
-    do {
-      gc = col(rng), gr = row(rng);
-    } while (g.isBlocked(gc, gr));
+    randomFreeCell(g, rng, sc, sr);
+    randomFreeCell(g, rng, gc, gr);
     const double reference = dijkstra(g, sc, sr, gc, gr);
     Problem p(g, trial % 2 == 1);
     const auto status = p.solve(p.cellState(g, sc, sr), p.cellState(g, gc, gr));
@@ -348,16 +380,11 @@ TEST_F(GridAStarTest, RepeatedQueriesOnOnePlannerMatchFreshPlanners) {
   for (int grid = 0; grid < 6; ++grid) {
     const int w = 20 + static_cast<int>(rng() % 50), h = 20 + static_cast<int>(rng() % 50);
     const TestGrid g = randomGrid(w, h, 0.25, rng);
-    std::uniform_int_distribution<int> col(0, w - 1), row(0, h - 1);
     Problem reused(g, grid % 2 == 1);
     for (int query = 0; query < 25; ++query) {
       int sc, sr, gc, gr;
-      do {
-        sc = col(rng), sr = row(rng);
-      } while (g.isBlocked(sc, sr));
-      do {
-        gc = col(rng), gr = row(rng);
-      } while (g.isBlocked(gc, gr));
+      randomFreeCell(g, rng, sc, sr);
+      randomFreeCell(g, rng, gc, gr);
       const auto start = reused.cellState(g, sc, sr), goal = reused.cellState(g, gc, gr);
       if (query % 5 == 4) {  // stopped after its first poll: most of its cells stay open
         reused.pdef->clearSolutionPaths();
@@ -402,29 +429,13 @@ TEST_F(GridAStarTest, CostWeightFollowsTheWeightedDijkstra) {
     const int sc = 2, sr = 2, gc = 37, gr = 17;
     ASSERT_FALSE(g.isBlocked(sc, sr));
     ASSERT_FALSE(g.isBlocked(gc, gr));
-    const auto factor = [&](int c, int r) {
-      const int cy = g.height - 1 - r;
-      const double cost = std::min<double>(costmap->cellCost(c, cy), 252.0);
-      return 1.0 + w * cost / 252.0;
-    };
-    // The costmap's traversable cells (< 253) as the reference grid.
-    TestGrid ref = g;
-    for (int r = 0; r < g.height; ++r)
-      for (int c = 0; c < g.width; ++c) ref.blocked[r * g.width + c] = costmap->cellCost(c, g.height - 1 - r) >= 253;
+    const auto factor = costFactor(g, *costmap, w);
+    const TestGrid ref = traversableCells(g, *costmap);
     const double reference = res * dijkstra(ref, sc, sr, gc, gr, factor);
     ASSERT_EQ(Status(p.solve(p.cellState(g, sc, sr, res), p.cellState(g, gc, gr, res))), ob::PlannerStatus::EXACT_SOLUTION);
     // Recompute the weighted cost of the returned path and compare.
-    double weighted = 0.0;
-    const auto& path = p.path();
-    for (std::size_t i = 1; i < path.getStateCount(); ++i) {
-      const auto* a = path.getState(i - 1)->as<ob::RealVectorStateSpace::StateType>();
-      const auto* b = path.getState(i)->as<ob::RealVectorStateSpace::StateType>();
-      const int c = static_cast<int>(std::floor(b->values[0] / res));
-      const int r = g.height - 1 - static_cast<int>(std::floor(b->values[1] / res));
-      weighted += std::hypot(b->values[0] - a->values[0], b->values[1] - a->values[1]) * factor(c, r);
-    }
-    EXPECT_NEAR(weighted, reference, 1e-9) << "w = " << w;
-    expectGridMoves(ref, path, res);
+    EXPECT_NEAR(weightedCost(p.path(), g, res, factor), reference, 1e-9) << "w = " << w;
+    expectGridMoves(ref, p.path(), res);
   }
 }
 
@@ -439,22 +450,13 @@ TEST_F(GridAStarTest, WeightedCostsOfRandomQueriesMatchTheWeightedDijkstra) {
   for (int map = 0; map < 12; ++map) {
     const TestGrid g = randomGrid(25 + static_cast<int>(rng() % 25), 25 + static_cast<int>(rng() % 25), 0.04, rng);
     auto costmap = std::make_shared<Costmap>(toOccupancy(g, res), robot, CostmapParams{0.6, 2.0 + map % 4, 1.0, -1.0, true});
-    TestGrid ref = g;  // the costmap's traversable cells
-    for (int r = 0; r < g.height; ++r)
-      for (int c = 0; c < g.width; ++c) ref.blocked[r * g.width + c] = costmap->cellCost(c, g.height - 1 - r) >= 253;
-    std::uniform_int_distribution<int> col(0, g.width - 1), row(0, g.height - 1);
+    const TestGrid ref = traversableCells(g, *costmap);
     for (int query = 0; query < 8; ++query) {
       const double w = std::uniform_real_distribution<double>(0.3, 12.0)(rng);
-      const auto factor = [&](int c, int r) {
-        return 1.0 + w * std::min<double>(costmap->cellCost(c, g.height - 1 - r), 252.0) / 252.0;
-      };
+      const auto factor = costFactor(g, *costmap, w);
       int sc, sr, gc, gr;
-      do {
-        sc = col(rng), sr = row(rng);
-      } while (ref.isBlocked(sc, sr));
-      do {
-        gc = col(rng), gr = row(rng);
-      } while (ref.isBlocked(gc, gr));
+      randomFreeCell(ref, rng, sc, sr);
+      randomFreeCell(ref, rng, gc, gr);
       const double reference = res * dijkstra(ref, sc, sr, gc, gr, factor);
       if (!std::isfinite(reference)) continue;
       Problem p(g, false, res);
@@ -462,16 +464,8 @@ TEST_F(GridAStarTest, WeightedCostsOfRandomQueriesMatchTheWeightedDijkstra) {
       p.planner->setCostWeight(w);
       ASSERT_EQ(Status(p.solve(p.cellState(g, sc, sr, res), p.cellState(g, gc, gr, res))),
                 ob::PlannerStatus::EXACT_SOLUTION);
-      double weighted = 0.0;
-      const auto& path = p.path();
-      for (std::size_t i = 1; i < path.getStateCount(); ++i) {
-        const auto* a = path.getState(i - 1)->as<ob::RealVectorStateSpace::StateType>();
-        const auto* b = path.getState(i)->as<ob::RealVectorStateSpace::StateType>();
-        const int c = static_cast<int>(std::floor(b->values[0] / res));
-        const int r = g.height - 1 - static_cast<int>(std::floor(b->values[1] / res));
-        weighted += std::hypot(b->values[0] - a->values[0], b->values[1] - a->values[1]) * factor(c, r);
-      }
-      EXPECT_NEAR(weighted, reference, 1e-9) << "map " << map << " query " << query << " w = " << w;
+      EXPECT_NEAR(weightedCost(p.path(), g, res, factor), reference, 1e-9)
+          << "map " << map << " query " << query << " w = " << w;
       ++solved;
     }
   }

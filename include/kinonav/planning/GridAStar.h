@@ -45,7 +45,7 @@ namespace kinonav {
 ///   an array mapped zeroed from the system (huge pages where the system has them), so only the
 ///   pages a search touches cost anything.
 ///   Neighbours are index offsets, with bounds checks only on the grid's border. Ties
-///   on f pop newest first. The termination condition is polled every 256 expansions; on timeout
+///   on f (f within 2^-36 of each other, relatively: below g's own rounding noise) pop newest first. The termination condition is polled every 256 expansions; on timeout
 ///   or when the goal is unreachable the path to the closed cell nearest the goal is reported as an
 ///   approximate solution.
 ///
