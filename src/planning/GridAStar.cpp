@@ -228,19 +228,13 @@ void GridAStar::prepareSearchArrays() {
     state_.reset();
     g_ = mappedZeroedArray<double>(n);
     state_ = mappedZeroedArray<std::uint8_t>(n);  // all kUnvisited
-    touchedRows_[0] = 0;
-    touchedRows_[1] = -1;
+    touched_[0] = touched_[1] = 0;
     cellCount_ = n;
   }
-  // The rows the last search set states in (one row beyond those of its expanded cells), all
-  // kUnvisited again: one pass over whole rows instead of a list of the cells, which kept the hot loop
-  // busier than this reset.
-  if (touchedRows_[1] >= touchedRows_[0]) {
-    const std::size_t first = static_cast<std::size_t>(touchedRows_[0]) * width_;
-    std::memset(state_.get() + first, kUnvisited, static_cast<std::size_t>(touchedRows_[1] - touchedRows_[0] + 1) * width_);
-  }
-  touchedRows_[0] = 0;
-  touchedRows_[1] = -1;  // none
+  // The whole rows the last search set states in (one row beyond those of its expanded cells), all
+  // kUnvisited again in one pass (a list of the cells cost the hot loop more than this pass).
+  std::memset(state_.get() + touched_[0], kUnvisited, touched_[1] - touched_[0]);
+  touched_[0] = touched_[1] = 0;
   if (!costmap_ && flags_.size() != n) flags_.assign(n, kUnknown);
 }
 
@@ -391,9 +385,9 @@ ob::PlannerStatus GridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
   std::uint8_t* const state = state_.get();
   double* const g = g_.get();
   // The rows of the cells given a state, for the next search's reset (prepareSearchArrays()); every
-  // row until this search has ended normally.
-  touchedRows_[0] = 0;
-  touchedRows_[1] = height_ - 1;
+  // cell until this search has ended normally.
+  touched_[0] = 0;
+  touched_[1] = cellCount_;
   int rowLow = height_, rowHigh = -1;
   for (const auto& sc : startCells) {
     const std::int32_t c = sc.first;
@@ -485,8 +479,10 @@ ob::PlannerStatus GridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
     }
   }
 
-  touchedRows_[0] = std::max(rowLow, 0);
-  touchedRows_[1] = std::min(rowHigh, height_ - 1);
+  rowLow = std::max(rowLow, 0);
+  rowHigh = std::min(rowHigh, height_ - 1);
+  touched_[0] = static_cast<std::size_t>(rowLow) * width_;
+  touched_[1] = rowHigh >= rowLow ? static_cast<std::size_t>(rowHigh + 1) * width_ : touched_[0];
 
   const bool exact = found >= 0;
   const std::int32_t last = exact ? found : nearest;

@@ -408,6 +408,40 @@ TEST_F(GridAStarTest, RepeatedQueriesOnOnePlannerMatchFreshPlanners) {
   }
 }
 
+// A planner moved to a costmap of the same number of cells but another shape keeps its arrays:
+// what the last search set must still be reset.
+TEST_F(GridAStarTest, ACostmapOfAnotherShapeAndTheSameCellCountStartsClean) {
+  std::mt19937 rng(31);
+  const RobotModel robot = RobotModel::fromYaml(test::sourcePath("robots/point.yaml"));
+  const TestGrid wide = randomGrid(60, 20, 0.1, rng), tall = randomGrid(20, 60, 0.1, rng);
+  const CostmapParams params{0.5, 3.0, 1.0, -1.0, true};
+  const TestGrid space = randomGrid(60, 60, 0.0, rng);  // the problems' bounds, valid everywhere
+  const auto wideMap = std::make_shared<Costmap>(toOccupancy(wide), robot, params);
+  const auto tallMap = std::make_shared<Costmap>(toOccupancy(tall), robot, params);
+  Problem reused(space, false);
+  reused.planner->setCostmap(wideMap);
+  for (int query = 0; query < 20; ++query) {
+    int sc, sr, gc, gr;
+    randomFreeCell(wide, rng, sc, sr);
+    randomFreeCell(wide, rng, gc, gr);
+    reused.solve(reused.cellState(wide, sc, sr), reused.cellState(wide, gc, gr));  // leaves states on wide's rows
+    randomFreeCell(tall, rng, sc, sr);
+    randomFreeCell(tall, rng, gc, gr);
+    reused.planner->setCostmap(tallMap);
+    Problem fresh(space, false);
+    fresh.planner->setCostmap(tallMap);
+    const auto start = fresh.cellState(tall, sc, sr), goal = fresh.cellState(tall, gc, gr);
+    const Status status = reused.solve(start, goal);
+    ASSERT_EQ(Status(fresh.solve(start, goal)), status) << "query " << query;
+    EXPECT_EQ(reused.planner->expansions(), fresh.planner->expansions()) << "query " << query;
+    const double reference = dijkstra(traversableCells(tall, *tallMap), sc, sr, gc, gr);
+    if (std::isfinite(reference)) {
+      EXPECT_NEAR(planarLength(reused.path()), reference, 1e-9) << "query " << query;
+    }
+    reused.planner->setCostmap(wideMap);
+  }
+}
+
 TEST_F(GridAStarTest, CostWeightFollowsTheWeightedDijkstra) {
   // A 40 x 20 map with a wall; the costmap inflates it, and cost_weight trades length for clearance.
   TestGrid g;

@@ -44,10 +44,10 @@ namespace kinonav {
 ///   by (dense in cache, and only the rows a search touched are reset by the next one); g lives in
 ///   an array mapped zeroed from the system (huge pages where the system has them), so only the
 ///   pages a search touches cost anything.
-///   Neighbours are index offsets, with bounds checks only on the grid's border. Ties
-///   on f (f within 2^-36 of each other, relatively: below g's own rounding noise) pop newest first. The termination condition is polled every 256 expansions; on timeout
-///   or when the goal is unreachable the path to the closed cell nearest the goal is reported as an
-///   approximate solution.
+///   Neighbours are index offsets, with bounds checks only on the grid's border. Ties on f (f
+///   within 2^-36 of each other, relatively: below g's own rounding noise) pop newest first. The
+///   termination condition is polled every 256 expansions; on timeout or when the goal is
+///   unreachable the path to the closed cell nearest the goal is reported as an approximate solution.
 ///
 /// Parameters (ParamSet): `cost_weight` (≥ 0, default 0), `resolution` (metres per cell when no costmap
 /// is set; 0 = the problem context's costmap resolution, else the state space's longest valid segment length), `check_motions` (bool, default 0).
@@ -141,7 +141,7 @@ private:
   std::unique_ptr<std::uint8_t[], MappedDeleter> state_;
   std::unique_ptr<double[], MappedDeleter> g_;  // valid where state_ is open or closed
   std::size_t cellCount_ = 0;
-  int touchedRows_[2] = {0, -1};  // first and last row whose state_ the last search set: reset by the next
+  std::size_t touched_[2] = {0, 0};  // cells [begin, end) holding what the last search set in state_: reset by the next
   std::vector<std::uint8_t> flags_;  // CellFlag cache for the validity checker path
   RadixHeap<Node> open_;  // f never decreases along a pop sequence: the octile heuristic is consistent
   std::vector<std::pair<int, int>> goalCells_;  // enumerable goals' cells (heuristic targets)
