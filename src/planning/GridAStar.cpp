@@ -75,8 +75,8 @@ std::unique_ptr<T[], GridAStar::MappedDeleter> mappedZeroedArray(std::size_t n) 
   return std::unique_ptr<T[], GridAStar::MappedDeleter>(reinterpret_cast<T*>(base), GridAStar::MappedDeleter{length});
 }
 
-/// The open list's key of f: its bit pattern without the lowest kTieBits bits, so f that differ by
-/// less than 2^kTieBits units in the last place (2^-36 relatively) pop as ties (newest first).
+/// The open list's key of f: its bit pattern without the lowest kTieBits bits, so f in one block of
+/// 2^kTieBits units in the last place (2^-36 relatively) pop as ties (newest first).
 /// That is below the rounding noise of g itself, a sum of up to one rounded step cost per cell of
 /// the path, and it spares the radix heap the levels that only sort that noise: its items pass
 /// through fewer buckets.
