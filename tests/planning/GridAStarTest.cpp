@@ -258,6 +258,43 @@ private:
   double lo_, hi_;
 };
 
+/// A uniformly drawn free cell (col, row) of \p g (draws col, then row, until free).
+void randomFreeCell(const TestGrid& g, std::mt19937& rng, int& col, int& row) {
+  std::uniform_int_distribution<int> cols(0, g.width - 1), rows(0, g.height - 1);
+  do {
+    col = cols(rng), row = rows(rng);
+  } while (g.isBlocked(col, row));
+}
+
+/// The costmap's traversable cells (< 253) as a test grid of \p g's size.
+TestGrid traversableCells(const TestGrid& g, const Costmap& costmap) {
+  TestGrid ref = g;
+  for (int r = 0; r < g.height; ++r)
+    for (int c = 0; c < g.width; ++c) ref.blocked[r * g.width + c] = costmap.cellCost(c, g.height - 1 - r) >= 253;
+  return ref;
+}
+
+/// GridAStar's step factor 1 + w * cost / 252 of the cell (col, row from top).
+std::function<double(int, int)> costFactor(const TestGrid& g, const Costmap& costmap, double w) {
+  return [&g, &costmap, w](int c, int r) {
+    return 1.0 + w * std::min<double>(costmap.cellCost(c, g.height - 1 - r), 252.0) / 252.0;
+  };
+}
+
+/// The weighted cost of an R^2 path: each segment's length times the factor of the cell it ends in.
+double weightedCost(const og::PathGeometric& path, const TestGrid& g, double res,
+                    const std::function<double(int, int)>& factor) {
+  double weighted = 0.0;
+  for (std::size_t i = 1; i < path.getStateCount(); ++i) {
+    const auto* a = path.getState(i - 1)->as<ob::RealVectorStateSpace::StateType>();
+    const auto* b = path.getState(i)->as<ob::RealVectorStateSpace::StateType>();
+    const int c = static_cast<int>(std::floor(b->values[0] / res));
+    const int r = g.height - 1 - static_cast<int>(std::floor(b->values[1] / res));
+    weighted += std::hypot(b->values[0] - a->values[0], b->values[1] - a->values[1]) * factor(c, r);
+  }
+  return weighted;
+}
+
 class QuietOmpl : public ::testing::Test {
 protected:
   void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
@@ -313,14 +350,9 @@ TEST_F(GridAStarTest, RandomGridsAgreeWithDijkstraAndReportUnreachableGoals) {
   for (int trial = 0; trial < 120; ++trial) {
     const int w = 5 + static_cast<int>(rng() % 30), h = 5 + static_cast<int>(rng() % 30);
     const TestGrid g = randomGrid(w, h, 0.1 + 0.3 * (trial % 4) / 3.0, rng);
-    std::uniform_int_distribution<int> col(0, w - 1), row(0, h - 1);
     int sc, sr, gc, gr;
-    do {
-      sc = col(rng), sr = row(rng);
-    } while (g.isBlocked(sc, sr));
-    do {
-      gc = col(rng), gr = row(rng);
-    } while (g.isBlocked(gc, gr));
+    randomFreeCell(g, rng, sc, sr);
+    randomFreeCell(g, rng, gc, gr);
     const double reference = dijkstra(g, sc, sr, gc, gr);
     Problem p(g, trial % 2 == 1);
     const auto status = p.solve(p.cellState(g, sc, sr), p.cellState(g, gc, gr));
@@ -338,6 +370,76 @@ TEST_F(GridAStarTest, RandomGridsAgreeWithDijkstraAndReportUnreachableGoals) {
   }
   EXPECT_GT(reachable, 40);
   EXPECT_GT(unreachable, 5);
+}
+
+// One planner answering a sequence of queries on one grid (each search starts from the states the
+// last left: finished ones, and ones stopped by the termination condition with open cells left)
+// must give what a fresh planner gives: the Dijkstra length and the same number of expansions.
+TEST_F(GridAStarTest, RepeatedQueriesOnOnePlannerMatchFreshPlanners) {
+  std::mt19937 rng(23);
+  for (int grid = 0; grid < 6; ++grid) {
+    const int w = 20 + static_cast<int>(rng() % 50), h = 20 + static_cast<int>(rng() % 50);
+    const TestGrid g = randomGrid(w, h, 0.25, rng);
+    Problem reused(g, grid % 2 == 1);
+    for (int query = 0; query < 25; ++query) {
+      int sc, sr, gc, gr;
+      randomFreeCell(g, rng, sc, sr);
+      randomFreeCell(g, rng, gc, gr);
+      const auto start = reused.cellState(g, sc, sr), goal = reused.cellState(g, gc, gr);
+      if (query % 5 == 4) {  // stopped after its first poll: most of its cells stay open
+        reused.pdef->clearSolutionPaths();
+        reused.pdef->clearStartStates();
+        reused.pdef->setStartAndGoalStates(start, goal, 1e-9);
+        reused.planner->clear();
+        int polls = 0;
+        reused.planner->solve(ob::PlannerTerminationCondition([&polls] { return ++polls > 1; }));
+        continue;
+      }
+      const Status status = reused.solve(start, goal);
+      Problem fresh(g, grid % 2 == 1);
+      ASSERT_EQ(Status(fresh.solve(start, goal)), status) << "grid " << grid << " query " << query;
+      EXPECT_EQ(reused.planner->expansions(), fresh.planner->expansions()) << "grid " << grid << " query " << query;
+      const double reference = dijkstra(g, sc, sr, gc, gr);
+      if (std::isfinite(reference)) {
+        ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << "grid " << grid << " query " << query;
+        EXPECT_NEAR(planarLength(reused.path()), reference, 1e-9) << "grid " << grid << " query " << query;
+      }
+    }
+  }
+}
+
+// A planner moved to a costmap of the same number of cells but another shape keeps its arrays:
+// what the last search set must still be reset.
+TEST_F(GridAStarTest, ACostmapOfAnotherShapeAndTheSameCellCountStartsClean) {
+  std::mt19937 rng(31);
+  const RobotModel robot = RobotModel::fromYaml(test::sourcePath("robots/point.yaml"));
+  const TestGrid wide = randomGrid(60, 20, 0.1, rng), tall = randomGrid(20, 60, 0.1, rng);
+  const CostmapParams params{0.5, 3.0, 1.0, -1.0, true};
+  const TestGrid space = randomGrid(60, 60, 0.0, rng);  // the problems' bounds, valid everywhere
+  const auto wideMap = std::make_shared<Costmap>(toOccupancy(wide), robot, params);
+  const auto tallMap = std::make_shared<Costmap>(toOccupancy(tall), robot, params);
+  Problem reused(space, false);
+  reused.planner->setCostmap(wideMap);
+  for (int query = 0; query < 20; ++query) {
+    int sc, sr, gc, gr;
+    randomFreeCell(wide, rng, sc, sr);
+    randomFreeCell(wide, rng, gc, gr);
+    reused.solve(reused.cellState(wide, sc, sr), reused.cellState(wide, gc, gr));  // leaves states on wide's rows
+    randomFreeCell(tall, rng, sc, sr);
+    randomFreeCell(tall, rng, gc, gr);
+    reused.planner->setCostmap(tallMap);
+    Problem fresh(space, false);
+    fresh.planner->setCostmap(tallMap);
+    const auto start = fresh.cellState(tall, sc, sr), goal = fresh.cellState(tall, gc, gr);
+    const Status status = reused.solve(start, goal);
+    ASSERT_EQ(Status(fresh.solve(start, goal)), status) << "query " << query;
+    EXPECT_EQ(reused.planner->expansions(), fresh.planner->expansions()) << "query " << query;
+    const double reference = dijkstra(traversableCells(tall, *tallMap), sc, sr, gc, gr);
+    if (std::isfinite(reference)) {
+      EXPECT_NEAR(planarLength(reused.path()), reference, 1e-9) << "query " << query;
+    }
+    reused.planner->setCostmap(wideMap);
+  }
 }
 
 TEST_F(GridAStarTest, CostWeightFollowsTheWeightedDijkstra) {
@@ -361,30 +463,47 @@ TEST_F(GridAStarTest, CostWeightFollowsTheWeightedDijkstra) {
     const int sc = 2, sr = 2, gc = 37, gr = 17;
     ASSERT_FALSE(g.isBlocked(sc, sr));
     ASSERT_FALSE(g.isBlocked(gc, gr));
-    const auto factor = [&](int c, int r) {
-      const int cy = g.height - 1 - r;
-      const double cost = std::min<double>(costmap->cellCost(c, cy), 252.0);
-      return 1.0 + w * cost / 252.0;
-    };
-    // The costmap's traversable cells (< 253) as the reference grid.
-    TestGrid ref = g;
-    for (int r = 0; r < g.height; ++r)
-      for (int c = 0; c < g.width; ++c) ref.blocked[r * g.width + c] = costmap->cellCost(c, g.height - 1 - r) >= 253;
+    const auto factor = costFactor(g, *costmap, w);
+    const TestGrid ref = traversableCells(g, *costmap);
     const double reference = res * dijkstra(ref, sc, sr, gc, gr, factor);
     ASSERT_EQ(Status(p.solve(p.cellState(g, sc, sr, res), p.cellState(g, gc, gr, res))), ob::PlannerStatus::EXACT_SOLUTION);
     // Recompute the weighted cost of the returned path and compare.
-    double weighted = 0.0;
-    const auto& path = p.path();
-    for (std::size_t i = 1; i < path.getStateCount(); ++i) {
-      const auto* a = path.getState(i - 1)->as<ob::RealVectorStateSpace::StateType>();
-      const auto* b = path.getState(i)->as<ob::RealVectorStateSpace::StateType>();
-      const int c = static_cast<int>(std::floor(b->values[0] / res));
-      const int r = g.height - 1 - static_cast<int>(std::floor(b->values[1] / res));
-      weighted += std::hypot(b->values[0] - a->values[0], b->values[1] - a->values[1]) * factor(c, r);
-    }
-    EXPECT_NEAR(weighted, reference, 1e-9) << "w = " << w;
-    expectGridMoves(ref, path, res);
+    EXPECT_NEAR(weightedCost(p.path(), g, res, factor), reference, 1e-9) << "w = " << w;
+    expectGridMoves(ref, p.path(), res);
   }
+}
+
+// Weighted step costs take many values, so the f of different paths come close: the open list's
+// ties (f within 2^-36 relatively) must still leave every path's weighted cost optimal (the
+// weighted Dijkstra's to 1e-9 over many random maps, weights and queries).
+TEST_F(GridAStarTest, WeightedCostsOfRandomQueriesMatchTheWeightedDijkstra) {
+  std::mt19937 rng(29);
+  const double res = 0.1;
+  const RobotModel robot = RobotModel::fromYaml(test::sourcePath("robots/point.yaml"));
+  int solved = 0;
+  for (int map = 0; map < 12; ++map) {
+    const TestGrid g = randomGrid(25 + static_cast<int>(rng() % 25), 25 + static_cast<int>(rng() % 25), 0.04, rng);
+    auto costmap = std::make_shared<Costmap>(toOccupancy(g, res), robot, CostmapParams{0.6, 2.0 + map % 4, 1.0, -1.0, true});
+    const TestGrid ref = traversableCells(g, *costmap);
+    for (int query = 0; query < 8; ++query) {
+      const double w = std::uniform_real_distribution<double>(0.3, 12.0)(rng);
+      const auto factor = costFactor(g, *costmap, w);
+      int sc, sr, gc, gr;
+      randomFreeCell(ref, rng, sc, sr);
+      randomFreeCell(ref, rng, gc, gr);
+      const double reference = res * dijkstra(ref, sc, sr, gc, gr, factor);
+      if (!std::isfinite(reference)) continue;
+      Problem p(g, false, res);
+      p.planner->setCostmap(costmap);
+      p.planner->setCostWeight(w);
+      ASSERT_EQ(Status(p.solve(p.cellState(g, sc, sr, res), p.cellState(g, gc, gr, res))),
+                ob::PlannerStatus::EXACT_SOLUTION);
+      EXPECT_NEAR(weightedCost(p.path(), g, res, factor), reference, 1e-9)
+          << "map " << map << " query " << query << " w = " << w;
+      ++solved;
+    }
+  }
+  EXPECT_GT(solved, 60);
 }
 
 TEST_F(GridAStarTest, ExactStartAndGoalAreKeptAndYawOnlyChangesAtTheGoal) {
