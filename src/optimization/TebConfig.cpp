@@ -63,6 +63,8 @@ const std::map<std::string, Setter>& setters() {
       {"max_samples", integer(&TebConfig::max_samples)},
       {"no_outer_iterations", integer(&TebConfig::no_outer_iterations)},
       {"no_inner_iterations", integer(&TebConfig::no_inner_iterations)},
+      {"initial_trust_region", number(&TebConfig::initial_trust_region)},
+      {"final_trust_region", number(&TebConfig::final_trust_region)},
       {"no_collision_repair_rounds", integer(&TebConfig::no_collision_repair_rounds)},
       {"time_budget", number(&TebConfig::time_budget)},
       {"penalty_epsilon", number(&TebConfig::penalty_epsilon)},
@@ -139,6 +141,9 @@ void TebConfig::validate(const std::string& source) const {
   if (max_samples < min_samples) fail("max_samples", "must be >= min_samples", max_samples);
   if (no_outer_iterations < 1) fail("no_outer_iterations", "must be >= 1", no_outer_iterations);
   if (no_inner_iterations < 1) fail("no_inner_iterations", "must be >= 1", no_inner_iterations);
+  for (const auto& [name, radius] : {std::pair<const char*, double>{"initial_trust_region", initial_trust_region},
+                                     {"final_trust_region", final_trust_region}})
+    if (!(radius > 0.0) || !std::isfinite(radius)) fail(name, "must be a finite number > 0", radius);
   if (no_collision_repair_rounds < 0) fail("no_collision_repair_rounds", "must be >= 0", no_collision_repair_rounds);
   if (!std::isfinite(time_budget)) fail("time_budget", "must be finite", time_budget);
   if (!(penalty_epsilon >= 0.0)) fail("penalty_epsilon", "must be >= 0", penalty_epsilon);

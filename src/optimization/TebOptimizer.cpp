@@ -360,9 +360,13 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
     options.num_threads = 1;
     options.logging_type = ceres::SILENT;
     options.minimizer_progress_to_stdout = false;
-    // Each round starts a fresh problem: Ceres' default radius (1e4) spends the few iterations of a
-    // round rejecting Gauss-Newton steps that overshoot into the hinges.
-    options.initial_trust_region_radius = 10.0;
+    // Each round starts a fresh problem at initial_trust_region. The last regular round and the
+    // repair rounds start at final_trust_region instead: nearly undamped steps (a large radius, the
+    // projected line search shortening them) move the band far in few iterations but leave the
+    // stiff soft constraints (limit hinges, the diff model's non-holonomic term) overshot; damped
+    // steps at the end settle them (benchmarks/results/teb.md).
+    options.initial_trust_region_radius =
+        round >= config_.no_outer_iterations - 1 ? config_.final_trust_region : config_.initial_trust_region;
     // Bound-constrained steps (dT >= dt_min) go through Ceres' projected Armijo line search: with
     // bisection it needs only costs, not the Jacobians cubic interpolation evaluates (less time and
     // a better optimum at the same iteration count: benchmarks/results/teb.md).

@@ -46,6 +46,11 @@ TEST(TebConfig, ValidateNamesTheField) {
   c = TebConfig{};
   c.weight_obstacle = -1.0;
   EXPECT_NE(messageOf([&] { c.validate(); }).find("weight_obstacle"), std::string::npos);
+  c = TebConfig{};
+  c.set("initial_trust_region", "1e8");
+  c.set("final_trust_region", "0");
+  EXPECT_EQ(c.initial_trust_region, 1e8);
+  EXPECT_NE(messageOf([&] { c.validate(); }).find("final_trust_region"), std::string::npos);
 }
 
 TEST(TebConfig, FromYaml) {

@@ -429,7 +429,8 @@ RandomCase makeRandomCase(std::mt19937& rng, const RobotModel& robot, bool nearO
 }
 
 // The property test: seeded random feasible inputs, in free space and near obstacles.
-TEST(TebOptimizer, RandomFeasibleInputsRespectLimitsClearObstaclesAndDoNotSlowDown) {
+// 60 omni and 20 diff-drive random feasible inputs, free and near obstacles, optimised with `base`.
+void checkRandomFeasibleInputs(const TebConfig& base) {
   const RobotModel omni = jueyingMini();
   const RobotModel diffRobot = jueyingMiniDiff();
   std::mt19937 rng(20240611);
@@ -443,7 +444,7 @@ TEST(TebOptimizer, RandomFeasibleInputsRespectLimitsClearObstaclesAndDoNotSlowDo
     const RobotModel& robot = diff ? diffRobot : omni;
     RandomCase c = makeRandomCase(rng, robot, near, diff);
     const Costmap costmap(c.grid, robot);
-    TebConfig cfg;
+    TebConfig cfg = base;
     cfg.time_budget = 0;  // no deadline in a test (the same work on a loaded machine)
     TebOptimizer teb(robot, cfg);
     teb.setCostmap(costmap);
@@ -490,6 +491,19 @@ TEST(TebOptimizer, RandomFeasibleInputsRespectLimitsClearObstaclesAndDoNotSlowDo
             << "); worst duration out/in " << worstRatio << " in free space, " << worstRatioNear
             << " near obstacles; min clearance " << minClearance << " m; " << fallbacks
             << " kept the initial band; total duration " << totalOut << " s, total solve " << totalMs << " ms\n";
+}
+
+TEST(TebOptimizer, RandomFeasibleInputsRespectLimitsClearObstaclesAndDoNotSlowDown) {
+  checkRandomFeasibleInputs(TebConfig{});
+}
+
+// Nearly undamped rounds (a large initial trust region) end with a damped round: without it the
+// diff model's non-holonomic term and the lateral hinges stay overshot (slip 2-3 % of max_vel_x
+// with final_trust_region = initial_trust_region = 1e8); with it every check above holds.
+TEST(TebOptimizer, UndampedRoundsEndDampedAndMeetTheSameChecks) {
+  TebConfig fast;
+  fast.initial_trust_region = 1e8;
+  checkRandomFeasibleInputs(fast);
 }
 
 }  // namespace

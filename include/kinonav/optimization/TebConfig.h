@@ -38,6 +38,12 @@ struct TebConfig {
   // Solver.
   int no_outer_iterations = 4;  ///< resize + rebuild + solve rounds
   int no_inner_iterations = 5;  ///< Levenberg-Marquardt iterations per round
+  /// Levenberg-Marquardt's trust-region radius (1 / its initial damping) at the start of each round
+  /// but the last; a large one (1e8) takes nearly Gauss-Newton steps.
+  double initial_trust_region = 10.0;
+  /// The radius at the start of the last regular round and of the repair rounds: damped steps that
+  /// settle the soft constraints the undamped rounds overshoot.
+  double final_trust_region = 10.0;
   /// Extra rounds, each with the obstacle weight raised by weight_adapt_factor again, while the
   /// final check still finds the footprint overlapping an obstacle (0: report the overlap only).
   int no_collision_repair_rounds = 3;
