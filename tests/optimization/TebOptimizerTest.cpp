@@ -493,17 +493,10 @@ void checkRandomFeasibleInputs(const TebConfig& base) {
             << " kept the initial band; total duration " << totalOut << " s, total solve " << totalMs << " ms\n";
 }
 
+// With the default's nearly undamped rounds (initial_trust_region 1e8) this fails unless the last
+// round is damped (final_trust_region 1e8: the diff model slips 2-3 % of max_vel_x sideways).
 TEST(TebOptimizer, RandomFeasibleInputsRespectLimitsClearObstaclesAndDoNotSlowDown) {
   checkRandomFeasibleInputs(TebConfig{});
-}
-
-// Nearly undamped rounds (a large initial trust region) end with a damped round: without it the
-// diff model's non-holonomic term and the lateral hinges stay overshot (slip 2-3 % of max_vel_x
-// with final_trust_region = initial_trust_region = 1e8); with it every check above holds.
-TEST(TebOptimizer, UndampedRoundsEndDampedAndMeetTheSameChecks) {
-  TebConfig fast;
-  fast.initial_trust_region = 1e8;
-  checkRandomFeasibleInputs(fast);
 }
 
 }  // namespace

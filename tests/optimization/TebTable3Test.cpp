@@ -90,6 +90,11 @@ TEST(TebTable3, OmnidirectionalAgainstNonOmnidirectional) {
   config.time_budget = 0.0;  // offline post-optimisation: no deadline
   config.no_outer_iterations = 6;
   config.no_inner_iterations = 15;
+  // The paper's yaw energy term (sec. IV), weighted for this experiment: turning away from the wall
+  // and back on the way to the next point lets the band use the faster forward axis (0.75 against
+  // 0.2 m/s), and at the default weight (0.1) a converged band does (0.9 rad, 25.0 s). Only the
+  // solver's damping kept it side-stepping before (benchmarks/results/teb_table3.md).
+  config.weight_yaw_change = 5.0;
   Legs result[2];
   double maxYawChangeBetween[2] = {0.0, 0.0};
   for (int m = 0; m < 2; ++m) {

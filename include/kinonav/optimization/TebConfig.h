@@ -40,7 +40,7 @@ struct TebConfig {
   int no_inner_iterations = 5;  ///< Levenberg-Marquardt iterations per round
   /// Levenberg-Marquardt's trust-region radius (1 / its initial damping) at the start of each round
   /// but the last; a large one (1e8) takes nearly Gauss-Newton steps.
-  double initial_trust_region = 10.0;
+  double initial_trust_region = 1e8;
   /// The radius at the start of the last regular round and of the repair rounds: damped steps that
   /// settle the soft constraints the undamped rounds overshoot.
   double final_trust_region = 10.0;
