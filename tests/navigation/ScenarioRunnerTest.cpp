@@ -175,13 +175,14 @@ TEST(ScenarioRunner, RobotStepsOutOfABlindWalkersLaneInsteadOfStoppingInIt) {
     const Eigen::Vector2d a(samples[i - 1].x, samples[i - 1].y), b(samples[i].x, samples[i].y);
     const double sa = normal.dot(a - B), sb = normal.dot(b - B);
     if ((sa < 0.0) == (sb < 0.0)) continue;
+    // The walker below walks the track's line at constant velocity: where the route crosses that
+    // line need not lie between the bouncing walker's ends (the route round the south of the
+    // unknown box crosses it 1.8 m beyond B).
     const Eigen::Vector2d p = a + sa / (sa - sb) * (b - a);
-    const double along = towardsE.dot(p - B);
-    if (along < 0.0 || along > (E - B).norm()) continue;
     tStar = samples[i].t;
     crossing = p;
   }
-  ASSERT_GT(tStar, 0.0) << "the robot's route no longer crosses the walker's track";
+  ASSERT_GT(tStar, 0.0) << "the robot's route no longer crosses the walker's line";
   const Eigen::Vector2d atTStar = crossing - 1.0 * towardsE;
   scenario.moving_obstacles = {MovingObstacle::constantVelocity(trackWalker.name(), trackWalker.body(),
                                                                 atTStar - speed * tStar * towardsE, speed * towardsE)};
