@@ -18,7 +18,7 @@ const double* values(const ompl::base::State* state) {
 DoubleIntegratorValidityChecker::DoubleIntegratorValidityChecker(const ompl::base::SpaceInformationPtr& si,
                                                                  std::shared_ptr<const Costmap> costmap,
                                                                  DoubleIntegratorValidityOptions options)
-    : ompl::base::StateValidityChecker(si), ProblemContextCarrier({costmap, options.cost_threshold, true, {}}),
+    : ompl::base::StateValidityChecker(si), ProblemContextCarrier({costmap, options.cost_threshold, options.footprint == nullptr, {}}),
       costmap_(std::move(costmap)), options_(options) {
   if (!si) throw std::invalid_argument("DoubleIntegratorValidityChecker: no space information");
   const auto* space = dynamic_cast<const ompl::base::RealVectorStateSpace*>(si->getStateSpace().get());
@@ -30,6 +30,8 @@ DoubleIntegratorValidityChecker::DoubleIntegratorValidityChecker(const ompl::bas
   if (!costmap_) throw std::invalid_argument("DoubleIntegratorValidityChecker: no costmap");
   if (options_.cost_threshold < 1)
     throw std::invalid_argument("DoubleIntegratorValidityChecker: cost_threshold must be in [1, 255], got 0");
+  if ((options_.footprint || options_.escape_footprint) && space->getDimension() != 6)
+    throw std::invalid_argument("DoubleIntegratorValidityChecker: a footprint needs the 6-D omni space (a yaw)");
   if (!std::isfinite(options_.max_speed) || options_.max_speed < 0.0)
     throw std::invalid_argument("DoubleIntegratorValidityChecker: max_speed must be finite and >= 0, got " +
                                 std::to_string(options_.max_speed));
@@ -61,14 +63,26 @@ double DoubleIntegratorValidityChecker::clearRadius(double x, double y) const {
   // Inside the map: the disc must not reach the map's edge (outside is lethal).
   const double fromEdges = std::min({x - grid.originX(), grid.originX() + grid.widthMeters() - x, y - grid.originY(),
                                      grid.originY() + grid.heightMeters() - y}) - 1e-3 * res;
-  return std::max(0.0, std::min(fromObstacles, fromEdges));
+  const double centre = std::max(0.0, std::min(fromObstacles, fromEdges));
+  if (!options_.footprint) return centre;
+  // The footprint lies within its circumscribed radius R of its centre q: clear at every heading when
+  // the true distance D(q) to the obstacle squares exceeds R. With h half a cell diagonal,
+  // D(q) >= d(c_q) - 2h (an obstacle square reaches h beyond its centre, q is within h of its cell
+  // centre c_q) and d(c_q) >= d(c_p) - r - 2h for |q - p| <= r: r < d(c_p) - R - 4h.
+  const double R = options_.footprint->circumscribedRadius();
+  return std::max(0.0, std::min(centre, std::min(fromObstacles + l - std::sqrt(2.0) * res, fromEdges) - R));
 }
 
 bool DoubleIntegratorValidityChecker::isValid(const ompl::base::State* state) const {
   if (!si_->satisfiesBounds(state)) return false;
   const double* v = values(state);
   const unsigned int n = si_->getStateDimension() / 2;  // velocities start at n
-  return positionAndSpeedValid(v[0], v[1], v[n], v[n + 1]);
+  if (!positionAndSpeedValid(v[0], v[1], v[n], v[n + 1])) return false;
+  if (!options_.footprint) return true;
+  // Inside the escape disc the escape's centre threshold alone holds (the start may be too close).
+  if (options_.escape.contains(v[0], v[1]))
+    return !options_.escape_footprint || !options_.escape_footprint->inCollision(v[0], v[1], v[2]);
+  return !options_.footprint->inCollision(v[0], v[1], v[2]);
 }
 
 bool DoubleIntegratorValidityChecker::isValid(const ompl::base::State* state, double& dist) const {

@@ -40,6 +40,8 @@ ControlSetup makeControlSetup(std::shared_ptr<const Costmap> costmap, const Robo
 
   const OccupancyGrid& grid = costmap->grid();
   const bool omni = params.model == PlanningModel::Omni;
+  if (!omni && (params.footprint || params.escape_footprint))
+    throw InputError(ps, "footprint", "the oriented footprint needs the omni model (the isotropic one has no yaw)");
   const OmniLimits limits = omni ? OmniLimits::fromRobot(robot) : OmniLimits{};
   const unsigned int n = omni ? 3 : 2;
   const double maxSpeed = omni ? limits.maxPlanarSpeed() : robot.max_vel_x;
@@ -88,6 +90,8 @@ ControlSetup makeControlSetup(std::shared_ptr<const Costmap> costmap, const Robo
   validity.cost_threshold = params.cost_threshold;
   validity.max_speed = maxSpeed;
   validity.escape = params.escape;
+  validity.footprint = params.footprint;
+  validity.escape_footprint = params.escape_footprint;
   auto checker = std::make_shared<DoubleIntegratorValidityChecker>(si, costmap, validity);
   checker->setRobot(robot);  // for planners that need the robot (the TEB refinement)
   si->setStateValidityChecker(checker);

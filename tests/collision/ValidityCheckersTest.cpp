@@ -2,6 +2,7 @@
 // states, the SE(2) checker against the footprint checker, bad spaces rejected, threads.
 
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
+#include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/collision/SE2ValidityChecker.h"
 
 #include "CollisionReference.h"
@@ -43,13 +44,19 @@ DoubleIntegratorValidityOptions validityOptions(std::uint8_t threshold, double m
   return o;
 }
 
-ob::SpaceInformationPtr doubleIntegratorSpace(const OccupancyGrid& g, double vmaxX, double vmaxY) {
-  auto space = std::make_shared<ob::RealVectorStateSpace>(4);
-  ob::RealVectorBounds b(4);
+/// Bounds of dimension \p n whose position (the first two coordinates) is \p g's extent.
+ob::RealVectorBounds mapBounds(const OccupancyGrid& g, unsigned int n) {
+  ob::RealVectorBounds b(n);
   b.setLow(0, g.originX());
   b.setHigh(0, g.originX() + g.widthMeters());
   b.setLow(1, g.originY());
   b.setHigh(1, g.originY() + g.heightMeters());
+  return b;
+}
+
+ob::SpaceInformationPtr doubleIntegratorSpace(const OccupancyGrid& g, double vmaxX, double vmaxY) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(4);
+  ob::RealVectorBounds b = mapBounds(g, 4);
   b.setLow(2, -0.2);
   b.setHigh(2, vmaxX);
   b.setLow(3, -vmaxY);
@@ -141,6 +148,65 @@ TEST(DoubleIntegratorValidityCheckerTest, EveryPointInsideTheClearRadiusIsValid)
   }
   EXPECT_GT(positive, 3000);
   EXPECT_GT(tight, positive * 9 / 10);
+}
+
+ob::SpaceInformationPtr omniSpace(const OccupancyGrid& g) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(6);
+  ob::RealVectorBounds b = mapBounds(g, 6);
+  b.setLow(2, -M_PI);
+  b.setHigh(2, M_PI);
+  for (int i = 3; i < 6; ++i) b.setLow(i, -1.0), b.setHigh(i, 1.0);
+  space->setBounds(b);
+  return std::make_shared<ob::SpaceInformation>(space);
+}
+
+TEST(DoubleIntegratorValidityCheckerTest, OmniStatesHoldTheFootprintAtTheirYawOutsideTheEscape) {
+  // The oriented footprint constraint (the navigator's hard_constraint "footprint"): valid = the
+  // centre below 253 and the footprint at the state's yaw clear (the exact FCL check), except in
+  // the escape disc; and the clear radius vouches for every centre and yaw within it.
+  const OccupancyGrid g = makeGrid();
+  const RobotModel robot = test::boxRobot();
+  auto costmap = std::make_shared<const Costmap>(g, robot);
+  auto footprint = std::make_shared<const FootprintChecker>(*costmap, robot);
+  auto si = omniSpace(g);
+  StartEscape escape;
+  escape.x = 2.0, escape.y = 1.5, escape.radius = 0.8, escape.cost_threshold = costs::kInscribed;
+  DoubleIntegratorValidityOptions options = validityOptions(costs::kInscribed, 0.0, escape);
+  options.footprint = footprint;
+  const DoubleIntegratorValidityChecker checker(si, costmap, options);
+  EXPECT_FALSE(checker.problemContext().centre_on_costmap);
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> ux(-1.0, 5.0), uy(-1.0, 4.0), uyaw(-M_PI, M_PI), angle(0.0, 2.0 * M_PI),
+      unit(0.0, 1.0);
+  ob::ScopedState<ob::RealVectorStateSpace> s(si);
+  int valid = 0, notAtEveryHeading = 0, escaped = 0, vouched = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double x = ux(rng), y = uy(rng), yaw = uyaw(rng);
+    s[0] = x, s[1] = y, s[2] = yaw, s[3] = s[4] = s[5] = 0.0;
+    const bool near = std::hypot(x - 2.0, y - 1.5) <= 0.8;
+    const bool centre = costmap->cost(x, y) < costs::kInscribed;
+    ASSERT_EQ(checker.isValid(s.get()), centre && (near || !footprint->inCollision(x, y, yaw))) << x << " " << y;
+    valid += checker.isValid(s.get());
+    escaped += centre && near && footprint->inCollision(x, y, yaw);
+    if (!near && checker.isValid(s.get()) && footprint->inCollision(x, y, yaw + M_PI / 2)) ++notAtEveryHeading;
+    const double r = checker.clearRadius(x, y);
+    if (r <= 0.0) continue;
+    ++vouched;
+    for (int j = 0; j < 16; ++j) {
+      const double a = angle(rng), rho = j < 4 ? r : r * std::sqrt(unit(rng));
+      const double px = x + rho * std::cos(a), py = y + rho * std::sin(a);
+      s[0] = px, s[1] = py, s[2] = uyaw(rng);
+      ASSERT_TRUE(checker.isValid(s.get())) << "(" << px << ", " << py << ") at " << rho << " of (" << x << ", " << y
+                                            << "), r = " << r;
+    }
+  }
+  EXPECT_GT(valid, 2000);
+  EXPECT_GT(notAtEveryHeading, 100);  // the yaw matters: poses the circumscribed disc would forbid
+  EXPECT_GT(escaped, 20);
+  EXPECT_GT(vouched, 5000);
+  // Only omni states have a yaw.
+  EXPECT_THROW(DoubleIntegratorValidityChecker(doubleIntegratorSpace(g, 0.75, 0.3), costmap, options),
+               std::invalid_argument);
 }
 
 TEST(DoubleIntegratorValidityCheckerTest, InscribedCentresCollideAtEveryHeading) {

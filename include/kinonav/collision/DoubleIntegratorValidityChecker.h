@@ -3,8 +3,10 @@
 /// OMPL state validity for the double integrator of the front end (paper §III): states of a
 /// RealVectorStateSpace of dimension 4, (x, y, vx, vy), or of the omni planning model, dimension 6,
 /// (x, y, yaw, vx, vy, wz). The robot is reduced to its centre on the
-/// inflated costmap, as the paper's hard collision constraint does.
+/// inflated costmap, as the paper's hard collision constraint does; omni states may in addition
+/// hold the footprint at their yaw clear (exact, FootprintChecker).
 
+#include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/collision/ProblemContext.h"
 #include "kinonav/collision/StartEscape.h"
 #include "kinonav/map/Costmap.h"
@@ -27,10 +29,18 @@ struct DoubleIntegratorValidityOptions {
   /// Near a start inside the hard constraint, the relaxed threshold there (StartEscape); the
   /// ProblemContext and clearRadius() keep cost_threshold (stricter, so still conservative).
   StartEscape escape;
+  /// Omni (6-D) states only: the footprint of this checker's robot (the robot's own grown by a
+  /// margin) at the state's yaw must be clear too, outside the escape disc; inside it the escape's
+  /// centre threshold holds, and escape_footprint's footprint when set (the robot's own, so that a
+  /// start too close to something leaves it without touching it). Null = the centre alone (the
+  /// paper's constraint).
+  std::shared_ptr<const FootprintChecker> footprint;
+  std::shared_ptr<const FootprintChecker> escape_footprint;
 };
 
 /// Valid = inside the state space bounds (position box and per-axis velocity box), below the
-/// cost threshold (the escape's near the start), and within the total speed bound. clearance() is the costmap's distance to the
+/// cost threshold (the escape's near the start), within the total speed bound and, with
+/// options.footprint, the footprint clear at the state's yaw. clearance() is the costmap's distance to the
 /// nearest obstacle at the position (bilinear in the distance field) — approximate, as OMPL's
 /// specs say. Thread-safe for concurrent calls (read-only).
 class DoubleIntegratorValidityChecker : public ompl::base::StateValidityChecker, public ProblemContextCarrier {
@@ -50,7 +60,8 @@ public:
   bool positionAndSpeedValid(double x, double y, double vx, double vy) const;
   /// A radius r >= 0 such that every point within r of (x, y) is inside the map and has a cell
   /// cost below the threshold (conservative: from the distance field; 0 when it cannot tell,
-  /// e.g. for thresholds other than 253 and 254 or when unknown cells are not obstacles). Lets a
+  /// e.g. for thresholds other than 253 and 254 or when unknown cells are not obstacles; with a
+  /// footprint, also clear at every yaw: beyond its circumscribed radius). Lets a
   /// planner accept a whole short motion with one look-up instead of one per cell of travel.
   double clearRadius(double x, double y) const;
 

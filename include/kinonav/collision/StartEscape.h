@@ -20,11 +20,14 @@ struct StartEscape {
   double radius = 0.0;  ///< [m]; 0 = no escape
   std::uint8_t cost_threshold = costs::kInscribed;
 
+  /// Whether a centre at (px, py) is in the escape disc.
+  bool contains(double px, double py) const {
+    const double dx = px - x, dy = py - y;
+    return radius > 0.0 && dx * dx + dy * dy <= radius * radius;
+  }
   /// The threshold a centre at (px, py) is held to, given the problem's own \p base.
   std::uint8_t thresholdAt(double px, double py, std::uint8_t base) const {
-    if (!(radius > 0.0)) return base;
-    const double dx = px - x, dy = py - y;
-    return dx * dx + dy * dy <= radius * radius ? std::max(base, cost_threshold) : base;
+    return contains(px, py) ? std::max(base, cost_threshold) : base;
   }
 };
 

@@ -7,6 +7,7 @@
 /// OmniPropagator; the robot file's body-frame limits). Both with the centre-on-costmap hard
 /// constraint and the KinodynamicObjective.
 
+#include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/collision/StartEscape.h"
 #include "kinonav/map/Costmap.h"
 #include "kinonav/planning/KinodynamicObjective.h"
@@ -47,6 +48,12 @@ struct ControlSetupParams {
   std::uint8_t cost_threshold = costs::kInscribed;
   /// Near a start inside the hard constraint, the threshold there (none by default).
   StartEscape escape;
+  /// Omni model only: the footprint of this checker (on the same costmap) at each state's yaw must be
+  /// clear as well (outside the escape disc); null = the centre alone. An InputError for the
+  /// isotropic model, which has no yaw.
+  std::shared_ptr<const FootprintChecker> footprint;
+  /// With footprint: the footprint held inside the escape disc (DoubleIntegratorValidityOptions).
+  std::shared_ptr<const FootprintChecker> escape_footprint;
   /// OMPL's propagation step [s] and control durations in steps, for OMPL's own control planners
   /// (SST, RRT, KPIECE); Kinodynamic A* uses its own tau.
   double propagation_step = 0.1;
