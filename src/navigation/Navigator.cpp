@@ -127,7 +127,9 @@ bool Navigator::planBlocked(const Costmap& costmap) const {
   for (std::size_t i = progress_; i < samples.size(); ++i) {
     if (i > progress_) along += std::hypot(samples[i].x - samples[i - 1].x, samples[i].y - samples[i - 1].y);
     if (params_.blocked_check_distance > 0.0 && along > params_.blocked_check_distance) break;
-    if (costmap.cost(samples[i].x, samples[i].y) >= threshold) return true;
+    if (params_.blocked_cost > 0 ? costmap.cost(samples[i].x, samples[i].y) >= threshold
+                                 : globalPlanner_->sampleBlocked(costmap, samples[i], threshold, planEscape_))
+      return true;
   }
   return false;
 }
@@ -206,6 +208,7 @@ void Navigator::adoptPlan(const TrajectorySample& state, const Costmap& costmap,
   for (auto& s : plan.samples()) s.t += shift;
   plan_ = std::move(plan);
   planThreshold_ = result.cost_threshold > 0 ? result.cost_threshold : globalPlanner_->hardCostThreshold(costmap);
+  planEscape_ = result.escape;
   planTime_ = state.t;
   progressX_ = state.x;
   progressY_ = state.y;

@@ -90,6 +90,33 @@ ob::SpaceInformationPtr se2Space(const std::shared_ptr<const Costmap>& costmap, 
   return si;
 }
 
+/// \p robot with its footprint grown by \p margin [m]: a circle's radius (a point robot becomes a
+/// circle), a polygon's edges moved outwards by the margin and joined at their mitres (a superset
+/// of the points within the margin of a convex polygon).
+RobotModel grownFootprint(const RobotModel& robot, double margin) {
+  RobotModel grown = robot;
+  if (robot.footprint.size() < 3) {
+    grown.footprint.clear();
+    grown.footprint_radius = robot.footprint_radius + margin;
+    return grown;
+  }
+  const std::vector<Eigen::Vector2d>& p = robot.footprint;
+  const std::size_t n = p.size();
+  double area2 = 0.0;  // twice the signed area: > 0 counter-clockwise
+  for (std::size_t i = 0; i < n; ++i) area2 += p[i].x() * p[(i + 1) % n].y() - p[(i + 1) % n].x() * p[i].y();
+  const double side = area2 > 0.0 ? 1.0 : -1.0;
+  auto outward = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const Eigen::Vector2d d = (b - a).normalized();
+    return Eigen::Vector2d(side * d.y(), -side * d.x());
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d n1 = outward(p[(i + n - 1) % n], p[i]), n2 = outward(p[i], p[(i + 1) % n]);
+    // The vertex where both edges, moved by the margin, meet: m (n1 + n2) / (1 + n1 . n2).
+    grown.footprint[i] = p[i] + margin * (n1 + n2) / std::max(1e-9, 1.0 + n1.dot(n2));
+  }
+  return grown;
+}
+
 /// Where a start inside the strict constraint may go at the inscribed one: the disc in which braking
 /// at the robot's limits can end (body-frame forward and lateral stopping distances added, an upper
 /// bound of the distance travelled), widened by what the start speed carries the robot over
@@ -139,6 +166,12 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
     timingModel_ = parseTimingModel(params.at("model"), source, "planner.params.model");
     params.erase("model");
   }
+  // The oriented footprint needs a yaw: omni control planners only (the others keep "circumscribed").
+  if (settings_.hard_constraint == "footprint" && control_ && model_ == PlanningModel::Omni) {
+    footprint_ = true;
+    planFootprint_ = grownFootprint(robot_, settings_.hard_margin);
+    blockedFootprint_ = grownFootprint(robot_, 0.5 * settings_.hard_margin);
+  }
   // rho / rho_c shape the control problem's objective; keep them for the planner only if it declares them.
   std::map<std::string, std::string> probe = params;
   rho_ = takeNumber(probe, "rho", rho_, true, source, settings_.name);
@@ -175,7 +208,8 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
 }
 
 std::uint8_t RegistryGlobalPlanner::hardCostThreshold(const Costmap& costmap) const {
-  if (settings_.hard_constraint == "inscribed") return costs::kInscribed;
+  // "footprint": the centre below inscribed, the footprint at the planned yaw checked on top.
+  if (settings_.hard_constraint == "inscribed" || holdsFootprint()) return costs::kInscribed;
   // Distances in the costmap are between cell centres; an obstacle cell's square reaches half a
   // diagonal beyond its centre.
   const double d = robot_.circumscribedRadius() + costmap.resolution() * std::sqrt(0.5) + settings_.hard_margin;
@@ -202,14 +236,31 @@ GlobalPlanResult RegistryGlobalPlanner::plan(const GlobalPlanRequest& request) {
   // stops it to the centimetre).
   const std::uint8_t strict = hardCostThreshold(*request.costmap);
   const std::uint8_t here = request.costmap->cost(request.start.x, request.start.y);
-  const bool inside = here >= strict;
-  const std::uint8_t threshold = inside ? static_cast<std::uint8_t>(std::min<int>(here + 1, costs::kInscribed)) : strict;
-  const StartEscape escape = inside ? startEscape(request.start, *request.costmap, robot_) : StartEscape{};
+  // With the footprint constraint, a start whose footprint is not clear by the margin leaves through
+  // the escape disc on the centre constraint alone.
+  const auto footprint =
+      footprint_ ? std::make_shared<const FootprintChecker>(*request.costmap, planFootprint_) : nullptr;
+  const bool inside =
+      here >= strict || (footprint && footprint->inCollision(request.start.x, request.start.y, request.start.yaw));
+  const std::uint8_t threshold =
+      here >= strict ? static_cast<std::uint8_t>(std::min<int>(here + 1, costs::kInscribed)) : strict;
+  StartEscape escape = inside ? startEscape(request.start, *request.costmap, robot_) : StartEscape{};
+  // A footprint within the margin of an obstacle gets clear by moving the margin (at rest the disc
+  // alone would be a cell diagonal).
+  if (inside && footprint) escape.radius += settings_.hard_margin;
+  // In the disc the footprint itself stays clear (unless the robot already touches something).
+  std::shared_ptr<const FootprintChecker> escapeFootprint;
+  if (inside && footprint) {
+    escapeFootprint = std::make_shared<const FootprintChecker>(*request.costmap, robot_);
+    if (escapeFootprint->inCollision(request.start.x, request.start.y, request.start.yaw)) escapeFootprint.reset();
+  }
   GlobalPlanResult result =
-      control_ ? planControl(request, threshold, escape) : planGeometric(request, threshold, escape);
+      control_ ? planControl(request, threshold, escape, footprint, escapeFootprint)
+               : planGeometric(request, threshold, escape);
   // The threshold the plan keeps to (what the navigator's blocked check holds it to): the relaxed
   // one, raised where the plan leaves through the escape disc.
   result.cost_threshold = threshold;
+  if (holdsFootprint()) result.escape = escape;
   for (const TrajectorySample& s : result.trajectory.samples())
     if (escape.thresholdAt(s.x, s.y, threshold) != threshold)
       result.cost_threshold =
@@ -220,8 +271,21 @@ GlobalPlanResult RegistryGlobalPlanner::plan(const GlobalPlanRequest& request) {
   return result;
 }
 
+bool RegistryGlobalPlanner::sampleBlocked(const Costmap& costmap, const TrajectorySample& s, int threshold,
+                                          const StartEscape& escape) const {
+  if (costmap.cost(s.x, s.y) >= threshold) return true;
+  if (!footprint_ || escape.contains(s.x, s.y)) return false;
+  if (!blockedChecker_ || blockedCostmap_ != costmap.id()) {
+    blockedChecker_ = std::make_shared<const FootprintChecker>(costmap, blockedFootprint_);
+    blockedCostmap_ = costmap.id();
+  }
+  return blockedChecker_->inCollision(s.x, s.y, s.yaw);
+}
+
 GlobalPlanResult RegistryGlobalPlanner::planControl(const GlobalPlanRequest& r, std::uint8_t threshold,
-                                                   const StartEscape& escape) {
+                                                   const StartEscape& escape,
+                                                   std::shared_ptr<const FootprintChecker> footprint,
+                                                   std::shared_ptr<const FootprintChecker> escapeFootprint) {
   GlobalPlanResult out;
   ControlSetupParams csp;
   csp.model = model_;
@@ -229,6 +293,8 @@ GlobalPlanResult RegistryGlobalPlanner::planControl(const GlobalPlanRequest& r, 
   csp.rho_c = rhoC_;
   csp.cost_threshold = threshold;
   csp.escape = escape;
+  csp.footprint = std::move(footprint);
+  csp.escape_footprint = std::move(escapeFootprint);
   const ControlSetup setup = makeControlSetup(r.costmap, robot_, csp);
   ControlQuery query;
   query.start_x = r.start.x, query.start_y = r.start.y, query.start_yaw = r.start.yaw;

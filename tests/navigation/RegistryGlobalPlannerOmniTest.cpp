@@ -3,6 +3,7 @@
 
 #include "kinonav/navigation/RegistryGlobalPlanner.h"
 
+#include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/map/Costmap.h"
@@ -85,7 +86,8 @@ TEST(RegistryGlobalPlannerOmni, StartInsideTheStrictConstraintStillDriftingCanLe
   for (int cx = 0; cx < 200; ++cx)
     for (int cy = 0; cy <= row - 9; ++cy) grid.set(cx, cy, CellState::Occupied);
   for (const int dx : {-8, -6, -3, -2, 10}) grid.set(col + dx, row - 8, CellState::Occupied);
-  GlobalPlannerSettings settings;  // the circumscribed hard constraint (the loop's default)
+  GlobalPlannerSettings settings;
+  settings.hard_constraint = "circumscribed";  // the paper's
   RegistryGlobalPlanner planner(robot, settings, "test scenario");
   GlobalPlanRequest request;
   request.costmap = std::make_shared<Costmap>(grid, robot, CostmapParams{});
@@ -104,6 +106,60 @@ TEST(RegistryGlobalPlannerOmni, StartInsideTheStrictConstraintStillDriftingCanLe
   for (const TrajectorySample& s : result.trajectory.samples()) {
     ASSERT_LT(request.costmap->cost(s.x, s.y), costs::kInscribed) << s.t;
     ASSERT_LT(request.costmap->cost(s.x, s.y), result.cost_threshold) << s.t;
+  }
+}
+
+TEST(RegistryGlobalPlannerOmni, FootprintConstraintPassesACorridorTheCircumscribedDiscCannot) {
+  // A 1 m thick wall across an 8 m x 6 m map with a 0.75 m wide corridor through it: the Jueying
+  // (0.6 m x 0.4 m) walks it lengthwise with 0.175 m on each side; its circumscribed disc (0.72 m
+  // across) plus half a cell diagonal and the 5 cm margin on each side does not fit. "footprint"
+  // holds the footprint at the planned yaw clear by the margin (exact FCL distance checked here), and
+  // the navigator's blocked check passes the fresh plan on its own costmap, blocks it once a box
+  // stands in the corridor, and a start whose footprint is too close leaves through the escape.
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const RobotModel robot = RobotModel::fromYaml(test::sourcePath("robots/jueying_mini.yaml"));
+  OccupancyGrid grid(160, 120, 0.05);
+  for (int cx = 70; cx < 90; ++cx)
+    for (int cy = 0; cy < 120; ++cy)
+      if (cy < 53 || cy >= 68) grid.set(cx, cy, CellState::Occupied);  // the corridor: y in [2.65, 3.4)
+  const auto costmap = std::make_shared<Costmap>(grid, robot, CostmapParams{});
+  GlobalPlanRequest request;
+  request.costmap = costmap;
+  request.start.x = 1.5, request.start.y = 3.025, request.start.yaw = 0.0;
+  request.goal.x = 6.5, request.goal.y = 3.025, request.goal.yaw = 0.0;
+  request.time_limit = 5.0;
+  GlobalPlannerSettings settings;
+  settings.hard_constraint = "circumscribed";  // the paper's
+  EXPECT_FALSE(RegistryGlobalPlanner(robot, settings, "test scenario").plan(request).solved);
+  settings.hard_constraint = "footprint";
+  RegistryGlobalPlanner planner(robot, settings, "test scenario");
+  ASSERT_TRUE(planner.holdsFootprint());
+  EXPECT_EQ(planner.hardCostThreshold(*costmap), costs::kInscribed);
+  const GlobalPlanResult result = planner.plan(request);
+  ASSERT_TRUE(result.solved) << result.message;
+  EXPECT_EQ(result.escape.radius, 0.0);
+  const FootprintChecker exact(*costmap, robot);
+  for (const TrajectorySample& s : result.trajectory.samples()) {
+    ASSERT_GE(exact.signedDistance(s.x, s.y, s.yaw), settings.hard_margin - 1e-9) << s.t;
+    ASSERT_FALSE(planner.sampleBlocked(*costmap, s, result.cost_threshold, result.escape)) << s.t;
+  }
+  OccupancyGrid boxed = grid;
+  boxed.set(80, 60, CellState::Occupied);  // in the corridor, 0.2 m off its axis
+  const Costmap withBox(boxed, robot, CostmapParams{});
+  bool blocked = false;
+  for (const TrajectorySample& s : result.trajectory.samples())
+    blocked = blocked || planner.sampleBlocked(withBox, s, result.cost_threshold, result.escape);
+  EXPECT_TRUE(blocked);
+  // Standing sideways at the corridor's mouth, 0.15 m off its axis: the footprint is 3 cm from the
+  // wall, closer than the margin allows; the plan leaves through the escape disc.
+  request.start.x = 3.27, request.start.y = 3.175, request.start.yaw = M_PI / 2;
+  ASSERT_TRUE(exact.signedDistance(request.start.x, request.start.y, request.start.yaw) < settings.hard_margin);
+  const GlobalPlanResult escaped = planner.plan(request);
+  ASSERT_TRUE(escaped.solved) << escaped.message;
+  EXPECT_GT(escaped.escape.radius, 0.0);
+  for (const TrajectorySample& s : escaped.trajectory.samples()) {
+    ASSERT_FALSE(exact.inCollision(s.x, s.y, s.yaw)) << s.t;
+    ASSERT_FALSE(planner.sampleBlocked(*costmap, s, escaped.cost_threshold, escaped.escape)) << s.t;
   }
 }
 

@@ -4,6 +4,7 @@
 /// state (pose AND velocity) to a goal at rest, on the current costmap. Implementations adapt the
 /// planning layer (RegistryGlobalPlanner); tests may provide their own.
 
+#include "kinonav/collision/StartEscape.h"
 #include "kinonav/map/Costmap.h"
 #include "kinonav/navigation/NavigatorParams.h"
 #include "kinonav/trajectory/Trajectory.h"
@@ -29,6 +30,9 @@ struct GlobalPlanResult {
   /// hardCostThreshold(). A planner may relax it when the robot itself stands where the strict one
   /// forbids (so that it can leave); the navigator then replans once the robot is clear again.
   int cost_threshold = 0;
+  /// Where the plan was not held to the oriented footprint (a start too close to something leaves
+  /// through this disc with its centre constraint alone); radius 0 = nowhere.
+  StartEscape escape;
 };
 
 class GlobalPlanner {
@@ -44,6 +48,14 @@ public:
   virtual std::uint8_t hardCostThreshold(const Costmap& costmap) const {
     (void)costmap;
     return costs::kInscribed;
+  }
+  /// Whether the plan sample \p s is blocked on \p costmap, for a plan held to the centre cost
+  /// \p threshold and leaving through \p escape: by default its centre's cell cost reaches the
+  /// threshold; a planner that also holds the footprint checks it too.
+  virtual bool sampleBlocked(const Costmap& costmap, const TrajectorySample& s, int threshold,
+                             const StartEscape& escape) const {
+    (void)escape;
+    return costmap.cost(s.x, s.y) >= threshold;
   }
 };
 

@@ -172,6 +172,7 @@ private:
   Trajectory plan_;
   double planTime_ = 0.0;
   int planThreshold_ = costs::kInscribed;  ///< the hard constraint the current plan was made with
+  StartEscape planEscape_;  ///< where the current plan was not held to the footprint (GlobalPlanResult::escape)
   std::size_t progress_ = 0;
   std::size_t localGoal_ = 0;
   double progressX_ = 0.0, progressY_ = 0.0, progressT_ = -1.0;  ///< where and when progress was last seen  ///< plan sample the band ends at (kept while far enough ahead)

@@ -27,12 +27,15 @@ struct NavigationGoal {
 /// plan positions and are timed by TimeParameterization (starting from rest).
 struct GlobalPlannerSettings {
   std::string name = "kinodynamic_astar";
-  /// The hard collision constraint on the robot's centre (paper sec. III-C): "circumscribed" (the
-  /// centre farther than the circumscribed radius plus half a cell diagonal from every obstacle
-  /// cell: the footprint is clear at any heading) or "inscribed" (Nav2's 253: clear of the
+  /// The hard collision constraint (paper sec. III-C): "circumscribed" (the paper's, the default:
+  /// the centre farther than the circumscribed radius plus half a cell diagonal plus hard_margin
+  /// from every obstacle cell: the footprint is clear at any heading), "footprint" (the centre below
+  /// Nav2's 253 and the footprint at the planned yaw clear by hard_margin, exact; omni control
+  /// planners only, the others keep "circumscribed"; slower in the loop:
+  /// benchmarks/results/closed_loop_breakdown.md) or "inscribed" (Nav2's 253: clear of the
   /// inscribed disc only; the soft cost and the TEB keep the rest of the footprint away).
   std::string hard_constraint = "circumscribed";
-  /// Extra clearance of the "circumscribed" constraint [m], for tracking errors.
+  /// Extra clearance of the "circumscribed" and "footprint" constraints [m], for tracking errors.
   double hard_margin = 0.05;
   double time_limit = 1.0;                    ///< wall-clock budget of one plan [s]
   std::map<std::string, std::string> params;  ///< planner parameters, as OMPL ParamSet strings

@@ -16,7 +16,13 @@
 ///   baseline is timed under the same model as the front end it is compared with.
 ///
 /// Both kinds are held to the same hard constraint on the robot's centre (hardCostThreshold(),
-/// settings.hard_constraint), so that only the front end differs between them. When the robot's
+/// settings.hard_constraint), so that only the front end differs between them. With
+/// hard_constraint "footprint" an omni control planner instead holds the centre below "inscribed"
+/// and the footprint at each state's planned yaw clear by hard_margin (exact: FootprintChecker with
+/// the footprint grown by the margin); planners without a yaw (isotropic, geometric) keep
+/// "circumscribed" then. The navigator's blocked check (sampleBlocked) holds a plan to the footprint
+/// grown by half that margin, so that a lidar edge moving by a cell does not block a plan hugging
+/// its margin. When the robot's
 /// own position violates it, that plan relaxes it just enough for the robot's cell (never closer to
 /// an obstacle than it is now; at most to 253, inscribed), and to 253 within the disc where the
 /// robot's braking at its limits can end plus a cell diagonal (StartEscape: a robot still drifting
@@ -32,6 +38,7 @@
 /// InputError naming the planner. `goal_tolerance` [m] (default 0.1) and `goal_velocity_tolerance`
 /// [m/s] (default 0.1) shape the goal region; `sample_period` [s] (default 0.05) the output.
 
+#include "kinonav/collision/FootprintChecker.h"
 #include "kinonav/collision/StartEscape.h"
 #include "kinonav/navigation/GlobalPlanner.h"
 #include "kinonav/planning/ControlSetup.h"
@@ -56,10 +63,16 @@ public:
   /// the distance, so a lower cost means farther). Throws InputError when the costmap's inflation
   /// radius does not reach that far (the cost there would be 0).
   std::uint8_t hardCostThreshold(const Costmap& costmap) const override;
+  bool sampleBlocked(const Costmap& costmap, const TrajectorySample& s, int threshold,
+                     const StartEscape& escape) const override;
   bool isKinodynamic() const { return control_; }
+  /// Whether plans hold the oriented footprint ("footprint" with an omni control planner).
+  bool holdsFootprint() const { return footprint_; }
 
 private:
-  GlobalPlanResult planControl(const GlobalPlanRequest& request, std::uint8_t threshold, const StartEscape& escape);
+  GlobalPlanResult planControl(const GlobalPlanRequest& request, std::uint8_t threshold, const StartEscape& escape,
+                               std::shared_ptr<const FootprintChecker> footprint,
+                               std::shared_ptr<const FootprintChecker> escapeFootprint);
   GlobalPlanResult planGeometric(const GlobalPlanRequest& request, std::uint8_t threshold, const StartEscape& escape);
 
   RobotModel robot_;
@@ -70,6 +83,12 @@ private:
   double rho_ = 1.0, rhoC_ = 1.0;
   double goalTolerance_ = 0.1, goalVelocityTolerance_ = 0.1, samplePeriod_ = 0.05;
   TimingModel timingModel_ = TimingModel::Omni;  ///< geometric planners: the timing's limit model
+  bool footprint_ = false;    ///< plans hold the oriented footprint
+  RobotModel planFootprint_;     ///< the robot with its footprint grown by hard_margin
+  RobotModel blockedFootprint_;  ///< and by half of it, for the blocked check
+  /// The blocked check's footprint checker, for the costmap of id blockedCostmap_.
+  mutable std::shared_ptr<const FootprintChecker> blockedChecker_;
+  mutable std::uint64_t blockedCostmap_ = 0;
 };
 
 }  // namespace kinonav
