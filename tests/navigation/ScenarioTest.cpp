@@ -116,6 +116,17 @@ TEST(Scenario, DefaultsForOptionalSections) {
   EXPECT_EQ(s.goals.size(), 1u);
   EXPECT_TRUE(s.edits.empty());
   EXPECT_DOUBLE_EQ(s.navigation.local_rate, 10.0);
+  EXPECT_EQ(s.planner.hard_constraint, "circumscribed");  // the paper's
+}
+
+TEST(Scenario, HardConstraintByName) {
+  ScenarioFiles files;
+  for (const char* name : {"circumscribed", "inscribed", "footprint"}) {
+    const Scenario s = Scenario::fromYaml(
+        files.write(std::string(kMinimal) + "planner: {hard_constraint: " + name + ", hard_margin: 0.08}\n"));
+    EXPECT_EQ(s.planner.hard_constraint, name);
+    EXPECT_DOUBLE_EQ(s.planner.hard_margin, 0.08);
+  }
 }
 
 struct BadCase {
