@@ -237,7 +237,7 @@ GlobalPlanResult RegistryGlobalPlanner::plan(const GlobalPlanRequest& request) {
   const std::uint8_t strict = hardCostThreshold(*request.costmap);
   const std::uint8_t here = request.costmap->cost(request.start.x, request.start.y);
   // With the footprint constraint, a start whose footprint is not clear by the margin leaves through
-  // the escape disc on the centre constraint alone.
+  // the escape disc, held there to the centre constraint and its footprint without the margin.
   const auto footprint =
       footprint_ ? std::make_shared<const FootprintChecker>(*request.costmap, planFootprint_) : nullptr;
   const bool inside =
