@@ -465,8 +465,9 @@ bool KinodynamicAStar::useVelocityGauge() const {
 
 void KinodynamicAStar::applyVelocityGauge(GeodesicProblem& problem) {
   const std::array<double, 2> step{latticeStep_[0] * effTau_, latticeStep_[1] * effTau_};
-  if (gaugeKey_ != std::array<double, 7>{step[0], step[1], velLow_[0], velLow_[1], velHigh_[0], velHigh_[1], effMaxSpeed_}) {
-    gaugeKey_ = {step[0], step[1], velLow_[0], velLow_[1], velHigh_[0], velHigh_[1], effMaxSpeed_};
+  const std::array<double, 7> key{step[0], step[1], velLow_[0], velLow_[1], velHigh_[0], velHigh_[1], effMaxSpeed_};
+  if (gaugeKey_ != key) {
+    gaugeKey_ = key;
     gauge_ = GridGauge{};
     // Every start is on the lattice through 0 (useVelocityGauge), so its velocities are the same set.
     const auto velocities = latticeVelocities({0.0, 0.0}, step, {velLow_[0], velLow_[1]},
@@ -612,10 +613,14 @@ std::uint32_t KinodynamicAStar::addNode(const double* state, const double* contr
   return index;
 }
 
-void KinodynamicAStar::pushOpen(std::uint32_t node) {
+KinodynamicAStar::OpenEntry KinodynamicAStar::openEntry(std::uint32_t node) const {
   const Node& nd = nodes_[node];
   const double weighted = weight_ * nd.h;
-  open_.push_back({nd.g + weighted, weighted, node});
+  return {nd.g + weighted, weighted, node};
+}
+
+void KinodynamicAStar::pushOpen(std::uint32_t node) {
+  open_.push_back(openEntry(node));
   std::push_heap(open_.begin(), open_.end(), openAfter);
 }
 

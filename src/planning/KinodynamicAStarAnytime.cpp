@@ -86,8 +86,7 @@ void KinodynamicAStar::rebuildOpen(bool newHeuristic) {
       nd.h = heuristic(stateOf(i));
       if (nd.h == std::numeric_limits<double>::infinity()) continue;  // no way to the goal on the new grid
     }
-    const double weighted = weight_ * nd.h;
-    open_.push_back({nodes_[i].g + weighted, weighted, i});
+    open_.push_back(openEntry(i));
   }
   std::make_heap(open_.begin(), open_.end(), openAfter);
 }

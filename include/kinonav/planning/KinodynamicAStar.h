@@ -423,6 +423,8 @@ protected:
   std::uint32_t addNode(const double* state, const double* control, double duration, std::uint32_t parent,
                         double g, NodeKind kind);
   void pushOpen(std::uint32_t node);
+  /// \p node's open-list entry: key g + lambda h at the current lambda.
+  OpenEntry openEntry(std::uint32_t node) const;
   /// The open list's heap order: \p a leaves after \p b.
   static bool openAfter(const OpenEntry& a, const OpenEntry& b);
   bool popOpen(std::uint32_t& node);
