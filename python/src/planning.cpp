@@ -100,7 +100,8 @@ void bindPlanning(py::module_& m) {
       [](const py::object& map, const RobotModel& robot, const py::object& start, const py::object& goal,
          const std::string& planner, const py::dict& params, double timeLimit, double goalTolerance, double rho,
          double rhoC, const std::optional<std::string>& model, const std::string& space, const py::object& via,
-         const std::optional<std::string>& optimize, const std::string& tebModel, const py::dict& tebParams) {
+         const std::optional<std::string>& optimize, const std::string& tebModel, const py::dict& tebParams,
+         const std::string& hardConstraint, double hardMargin) {
         PlanQuery q;
         q.source = "kinonav.plan";
         q.start = numbers(start, "start");
@@ -115,6 +116,8 @@ void bindPlanning(py::module_& m) {
         if (space == "se2") q.space = GeometricSpace::SE2;
         else if (space != "plane")
           throw InputError(q.source, "space", "expected 'plane' or 'se2', got '" + space + "'");
+        q.hard_constraint = hardConstraintFromString(hardConstraint, q.source, "hard_constraint");
+        q.hard_margin = hardMargin;
         q.via = viaPoints(via);
         if (optimize && *optimize == "teb") q.teb = tebConfigFrom(tebModel, tebParams, "kinonav.plan: teb_params");
         else if (optimize && *optimize != "none")
@@ -133,11 +136,13 @@ void bindPlanning(py::module_& m) {
       py::arg("planner") = "kinodynamic_astar", py::arg("params") = py::dict(), py::arg("time_limit") = 5.0,
       py::arg("goal_tolerance") = 0.1, py::arg("rho") = 1.0, py::arg("rho_c") = 5.0, py::arg("model") = py::none(),
       py::arg("space") = "plane", py::arg("via") = py::none(), py::arg("optimize") = py::none(),
-      py::arg("teb_model") = "auto", py::arg("teb_params") = py::dict(),
+      py::arg("teb_model") = "auto", py::arg("teb_params") = py::dict(), py::arg("hard_constraint") = "inscribed",
+      py::arg("hard_margin") = 0.05,
       R"(Plans from start (x, y[, yaw[, vx, vy]]) to goal (x, y[, yaw]), reached at rest, on a Map (its
 costmap for the robot) or a Costmap, with a registry planner by name and its parameters, as
 `kinonav plan` does. model: 'omni' or 'isotropic' (control planners); space: 'plane' or 'se2'
-(geometric planners); optimize='teb' refines with TEB (teb_model auto|omni|diff, teb_params, via
+(geometric planners); hard_constraint: 'inscribed' (the paper's), 'circumscribed' or 'footprint'
+(clear by hard_margin [m] at the planned yaw); optimize='teb' refines with TEB (teb_model auto|omni|diff, teb_params, via
 points (x, y[, yaw[, dwell]])). The GIL is released while planning. Raises InputError for bad
 input, NoSolutionError when no path is found; an approximate path has report['status'] == 'approximate'.)");
 }

@@ -19,6 +19,7 @@ QUERIES = [
     dict(start=(2.0, 2.0), goal=(8.0, 6.0), planner="teb_refine", params={"time_budget": 0}),
     dict(start=(2.0, 2.0), goal=(8.0, 6.0), optimize="teb", via=[(5.0, 2.5)], teb_params={"time_budget": 0}),
     dict(start=(2.0, 2.0), goal=(8.0, 6.0), params={"lambda_heuristic": 1.5}, rho=2.0),
+    dict(start=(2.0, 2.0, 0.0), goal=(8.0, 6.0, 1.57), hard_constraint="footprint", hard_margin=0.1),
 ]
 
 
@@ -30,6 +31,8 @@ def cli_args(q):
         args += ["--param", f"{k}={v}"]
     if "rho" in q:
         args += ["--rho", repr(q["rho"])]
+    if "hard_constraint" in q:
+        args += ["--hard-constraint", q["hard_constraint"], "--hard-margin", repr(q["hard_margin"])]
     if q.get("optimize"):
         args += ["--optimize", q["optimize"]]
     for k, v in q.get("teb_params", {}).items():
@@ -46,7 +49,7 @@ def csv_lines(trajectory):
     ]
 
 
-@pytest.mark.parametrize("query", QUERIES, ids=lambda q: q.get("planner", "kinodynamic_astar") + ("+teb" if q.get("optimize") else "") + f"-{len(q['start'])}")
+@pytest.mark.parametrize("query", QUERIES, ids=lambda q: q.get("planner", "kinodynamic_astar") + ("+teb" if q.get("optimize") else "") + f"-{len(q['start'])}" + ("-" + q["hard_constraint"] if "hard_constraint" in q else ""))
 def test_plan_equals_cli(query, cli, source_dir, robot, map20, tmp_path):
     out = tmp_path / "cli"
     subprocess.run([cli, "plan", "--map", str(source_dir / "maps/polygon_world_20m.yaml"),

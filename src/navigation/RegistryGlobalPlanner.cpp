@@ -7,10 +7,12 @@
 #include "kinonav/common/YamlFields.h"
 #include "kinonav/pipeline/PipelinePlanners.h"
 #include "kinonav/planning/ControlSetup.h"
+#include "kinonav/planning/HardConstraint.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryConversion.h"
+#include "kinonav/robot/GrownFootprint.h"
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalState.h>
@@ -88,33 +90,6 @@ ob::SpaceInformationPtr se2Space(const std::shared_ptr<const Costmap>& costmap, 
   si->setStateValidityCheckingResolution(0.5 * costmap->resolution() / space->getMaximumExtent());
   si->setup();
   return si;
-}
-
-/// \p robot with its footprint grown by \p margin [m]: a circle's radius (a point robot becomes a
-/// circle), a polygon's edges moved outwards by the margin and joined at their mitres (a superset
-/// of the points within the margin of a convex polygon).
-RobotModel grownFootprint(const RobotModel& robot, double margin) {
-  RobotModel grown = robot;
-  if (robot.footprint.size() < 3) {
-    grown.footprint.clear();
-    grown.footprint_radius = robot.footprint_radius + margin;
-    return grown;
-  }
-  const std::vector<Eigen::Vector2d>& p = robot.footprint;
-  const std::size_t n = p.size();
-  double area2 = 0.0;  // twice the signed area: > 0 counter-clockwise
-  for (std::size_t i = 0; i < n; ++i) area2 += p[i].x() * p[(i + 1) % n].y() - p[(i + 1) % n].x() * p[i].y();
-  const double side = area2 > 0.0 ? 1.0 : -1.0;
-  auto outward = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    const Eigen::Vector2d d = (b - a).normalized();
-    return Eigen::Vector2d(side * d.y(), -side * d.x());
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d n1 = outward(p[(i + n - 1) % n], p[i]), n2 = outward(p[i], p[(i + 1) % n]);
-    // The vertex where both edges, moved by the margin, meet: m (n1 + n2) / (1 + n1 . n2).
-    grown.footprint[i] = p[i] + margin * (n1 + n2) / std::max(1e-9, 1.0 + n1.dot(n2));
-  }
-  return grown;
 }
 
 /// Where a start inside the strict constraint may go at the inscribed one: the disc in which braking
@@ -209,22 +184,10 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
 
 std::uint8_t RegistryGlobalPlanner::hardCostThreshold(const Costmap& costmap) const {
   // "footprint": the centre below inscribed, the footprint at the planned yaw checked on top.
-  if (settings_.hard_constraint == "inscribed" || holdsFootprint()) return costs::kInscribed;
-  // Distances in the costmap are between cell centres; an obstacle cell's square reaches half a
-  // diagonal beyond its centre.
-  const double d = robot_.circumscribedRadius() + costmap.resolution() * std::sqrt(0.5) + settings_.hard_margin;
-  if (d <= costmap.l1()) return costs::kInscribed;
-  if (d >= costmap.l2())
-    throw InputError("costmap", "inflation_radius",
-                     "must exceed the circumscribed radius plus half a cell diagonal plus the margin (" + std::to_string(d) +
-                         " m) for the 'circumscribed' hard constraint, got " + std::to_string(costmap.l2()));
-  // The costmap's own inflation formula (Nav2): (253 - 1) exp(-lambda_c (l - l1)), truncated.
-  const auto c = static_cast<std::uint8_t>((costs::kInscribed - 1) *
-                                           std::exp(-costmap.params().cost_scaling_factor * (d - costmap.l1())));
-  if (c < 1)
-    throw InputError("costmap", "cost_scaling_factor",
-                     "decays to 0 before the circumscribed radius; lower it or use the 'inscribed' hard constraint");
-  return c;
+  if (holdsFootprint()) return costs::kInscribed;
+  const HardConstraint centre =
+      settings_.hard_constraint == "inscribed" ? HardConstraint::Inscribed : HardConstraint::Circumscribed;
+  return centreCostThreshold(centre, costmap, robot_, settings_.hard_margin);
 }
 
 GlobalPlanResult RegistryGlobalPlanner::plan(const GlobalPlanRequest& request) {

@@ -9,6 +9,7 @@
 #include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/planning/TrajectoryMetrics.h"
+#include "kinonav/robot/GrownFootprint.h"
 
 #include <nlohmann/json.hpp>
 
@@ -119,6 +120,8 @@ void validate(const PlanQuery& q, PlannerKind kind) {
     throw InputError(q.source, "goal_tolerance", "must be > 0, got " + std::to_string(q.goal_tolerance));
   if (!(q.rho > 0.0)) throw InputError(q.source, "rho", "must be > 0, got " + std::to_string(q.rho));
   if (!(q.rho_c >= 0.0)) throw InputError(q.source, "rho_c", "must be >= 0, got " + std::to_string(q.rho_c));
+  if (!(q.hard_margin >= 0.0) || !std::isfinite(q.hard_margin))
+    throw InputError(q.source, "hard_margin", "must be finite and >= 0, got " + std::to_string(q.hard_margin));
   if (kind == PlannerKind::Geometric) {
     if (q.start.size() == 5 && (q.start[3] != 0.0 || q.start[4] != 0.0))
       throw InputError(q.source, "start", "geometric planner '" + q.planner + "' plans from rest; give x,y[,yaw]");
@@ -151,6 +154,21 @@ PlanOutcome planQuery(const std::shared_ptr<const Costmap>& costmap, const Robot
   const std::vector<double>& start = q.start;
   const std::vector<double>& goal = q.goal;
   const double svx = start.size() == 5 ? start[3] : 0.0, svy = start.size() == 5 ? start[4] : 0.0;
+  // The hard constraint: the centre's threshold, and for "footprint" the footprint grown by the
+  // margin at each state's yaw (the omni model's or the SE(2) space's).
+  const std::uint8_t centreThreshold = centreCostThreshold(q.hard_constraint, *costmap, robot, q.hard_margin);
+  std::shared_ptr<const FootprintChecker> heldFootprint;
+  if (q.hard_constraint == HardConstraint::Footprint) {
+    const bool hasYaw = geometric ? q.space == GeometricSpace::SE2 : model == PlanningModel::Omni;
+    if (!hasYaw)
+      throw InputError(q.source, "hard_constraint",
+                       "'footprint' needs a planned yaw (the omni model, or --space se2 for geometric planners); '" +
+                           q.planner + "' plans " + out.model);
+    heldFootprint = std::make_shared<const FootprintChecker>(*costmap, grownFootprint(robot, q.hard_margin));
+  }
+  out.hard_constraint = q.hard_constraint;
+  setupParams.cost_threshold = centreThreshold;
+  setupParams.footprint = heldFootprint;
   const FootprintChecker footprint(*costmap, robot);
   PlanReportOptions reportOptions;
   if (start.size() >= 3) reportOptions.start_yaw = start[2];
@@ -162,6 +180,8 @@ PlanOutcome planQuery(const std::shared_ptr<const Costmap>& costmap, const Robot
     // the trapezoidal profile under the robot's body-frame limits (heading along the path).
     GeometricSetupParams geometricParams;
     geometricParams.space = q.space;
+    geometricParams.cost_threshold = centreThreshold;
+    geometricParams.footprint = heldFootprint;
     const GeometricSetup setup = makeGeometricSetup(costmap, robot, geometricParams);
     setup.setStartAndGoal(start[0], start[1], start.size() >= 3 ? start[2] : 0.0, goal[0], goal[1],
                           goal.size() >= 3 ? goal[2] : 0.0, q.goal_tolerance, q.source);
@@ -240,6 +260,7 @@ std::string planJson(const PlanOutcome& o) {
   j["status"] = toString(r.status);
   j["planner"] = o.planner;
   j["model"] = o.model;
+  j["hard_constraint"] = toString(o.hard_constraint);
   j["planning_time_s"] = r.planning_time_s;
   j["duration_s"] = r.duration_s;
   j["effort"] = r.effort;

@@ -355,7 +355,11 @@ TEST(PlanCommandTest, BadInputExitsTwoNamingIt) {
                         Case{" --planner kinodynamic_astar --space se2 --start 1,1 --goal 3,3", "--space"},
                         Case{" --planner grid_astar --start 1,1,0,0.5,0 --goal 3,3", "--start"},
                         Case{" --planner grid_astar --start 1,1 --goal 3,3 --optimize teb --via 2,2", "--via"},
-                        Case{" --planner grid_astar --start 1,1 --goal 3,3 --param tau=1", "tau"}}) {
+                        Case{" --planner grid_astar --start 1,1 --goal 3,3 --param tau=1", "tau"},
+                        Case{" --start 1,1 --goal 3,3 --hard-constraint body", "--hard-constraint"},
+                        Case{" --start 1,1 --goal 3,3 --hard-margin 0.1", "--hard-margin"},
+                        Case{" --start 1,1 --goal 3,3 --hard-constraint footprint --hard-margin -1", "--hard-margin"},
+                        Case{" --start 1,1 --goal 3,3 --model isotropic --hard-constraint footprint", "hard_constraint"}}) {
     const test::ProgramResult r = test::runKinonav(base + c.args);
     EXPECT_EQ(r.exitCode, 2) << c.args << "\n" << r.out << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << ": " << r.err;

@@ -79,6 +79,37 @@ TEST_F(PlanQueryTest, BadQueriesNameTheField) {
   EXPECT_EQ(badField(q), "model");
   q = query("grid_astar"), q.via = {viaPoint(5.0, 2.5)};
   EXPECT_EQ(badField(q), "via");
+  q = query(), q.model = PlanningModel::Isotropic, q.hard_constraint = HardConstraint::Footprint;
+  EXPECT_EQ(badField(q), "hard_constraint");  // the isotropic model plans no yaw
+  q = query("grid_astar"), q.hard_constraint = HardConstraint::Footprint;
+  EXPECT_EQ(badField(q), "hard_constraint");  // nor does the plane space
+  q = query(), q.hard_constraint = HardConstraint::Footprint, q.hard_margin = -0.1;
+  EXPECT_EQ(badField(q), "hard_margin");
+}
+
+// The paper's constraint (the centre's cell below 253) keeps only the inscribed disc clear: on the
+// bundled 30 m map the omni plan's footprint touches the polygons at its planned yaw (clearance 0,
+// the soft cost alone keeps the corners off). "circumscribed" and "footprint" hold the footprint
+// clear by their margin at every output sample.
+TEST_F(PlanQueryTest, FootprintAndCircumscribedConstraintsKeepTheMargin) {
+  const auto map30 = std::make_shared<const Costmap>(loadMap(test::sourcePath("maps/polygon_world_30m.yaml")),
+                                                     *robot_, CostmapParams{});
+  PlanQuery q = query();
+  q.start = {2.0, 2.0, 0.785}, q.goal = {28.0, 28.0, 0.785};
+  const PlanOutcome paper = planQuery(map30, *robot_, q);
+  ASSERT_EQ(paper.report.status, PlanStatus::Exact);
+  EXPECT_EQ(paper.hard_constraint, HardConstraint::Inscribed);
+  EXPECT_LT(paper.report.min_clearance_m, 0.01);  // the case the other constraints are for
+  for (HardConstraint c : {HardConstraint::Circumscribed, HardConstraint::Footprint}) {
+    q.hard_constraint = c;
+    const PlanOutcome o = planQuery(map30, *robot_, q);
+    ASSERT_EQ(o.report.status, PlanStatus::Exact) << toString(c);
+    EXPECT_EQ(o.hard_constraint, c);
+    // The margin is held between the checked states (half a cell apart): allow a centimetre.
+    EXPECT_GE(o.report.min_clearance_m, q.hard_margin - 0.01) << toString(c);
+    EXPECT_LE(o.report.duration_s, 1.1 * paper.report.duration_s) << toString(c);
+    EXPECT_NE(planJson(o).find(std::string("\"hard_constraint\": \"") + toString(c) + "\""), std::string::npos);
+  }
 }
 
 TEST_F(PlanQueryTest, ThePlanningModelFollowsThePlannerAndItsParameters) {

@@ -10,6 +10,7 @@
 #include "kinonav/optimization/TebTask.h"
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/GeometricSetup.h"
+#include "kinonav/planning/HardConstraint.h"
 #include "kinonav/planning/PlanReport.h"
 #include "kinonav/robot/RobotModel.h"
 #include "kinonav/trajectory/Trajectory.h"
@@ -34,6 +35,10 @@ struct PlanQuery {
   /// Control planners' model; unset: "model" in params, else omni for kinodynamic_astar, isotropic otherwise.
   std::optional<PlanningModel> model;
   GeometricSpace space = GeometricSpace::Plane;  ///< geometric planners only
+  /// The front end's hard constraint (paper sec. III-C); footprint needs the yaw of the omni model
+  /// or of the SE(2) space.
+  HardConstraint hard_constraint = HardConstraint::Inscribed;
+  double hard_margin = 0.05;  ///< [m] circumscribed and footprint: the clearance kept beyond the footprint
   std::vector<ViaPoint> via;                     ///< control planners; reached at rest, in order
   std::optional<TebConfig> teb;                  ///< TEB back end after the front end
   std::string source = "plan query";             ///< names the query's origin in error messages
@@ -43,6 +48,7 @@ struct PlanOutcome {
   PlanReport report;      ///< the output trajectory (refined when TEB ran) and its metrics
   std::string planner;
   std::string model;      ///< "omni"/"isotropic" (control) or "plane"/"se2" (geometric)
+  HardConstraint hard_constraint = HardConstraint::Inscribed;  ///< the constraint the front end was held to
   bool teb = false;       ///< the TEB back end ran
   Trajectory front_end;   ///< with teb: the front end's trajectory before refinement
   TebReport teb_report;   ///< with teb or a refining planner that refined

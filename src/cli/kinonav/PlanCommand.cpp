@@ -11,6 +11,7 @@
 #include "kinonav/pipeline/PlanQuery.h"
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/GeometricSetup.h"
+#include "kinonav/planning/HardConstraint.h"
 #include "kinonav/planning/PlanReport.h"
 #include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/render/MapCanvas.h"
@@ -71,6 +72,8 @@ struct PlanOptions {
   std::map<std::string, std::string> plannerParams;
   double timeLimit = 0.0, goalTolerance = 0.0;
   ControlSetupParams setupParams;
+  std::string hardConstraint;  ///< --hard-constraint (empty: the query's default)
+  double hardMargin = 0.05;    ///< --hard-margin
   bool teb = false;  ///< --optimize teb
   std::vector<ViaPoint> via;
   TebConfig tebConfig;
@@ -90,6 +93,7 @@ CommandLine planCommandLine() {
       "plan",
       "kinonav plan [--map YAML] [--robot YAML] --start X,Y[,YAW[,VX,VY]] --goal X,Y[,YAW] [--planner NAME]\n"
       "             [--model omni|isotropic] [--space plane|se2] [--time-limit S] [--anytime]\n"
+      "             [--hard-constraint inscribed|circumscribed|footprint [--hard-margin M]]\n"
       "             [--optimize teb [--teb-model omni|diff] [--via X,Y[,YAW[,DWELL]]]...]\n"
       "             [--out DIR] [--json]",
       "Plans a trajectory from start to goal (at rest) with Kinodynamic A* (paper §III): constant-\n"
@@ -126,6 +130,11 @@ CommandLine planCommandLine() {
        {"goal-tolerance", "M", "goal position tolerance [m] (default 0.1)"},
        {"rho", "R", "time weight rho of eq. 5 (default 1)"},
        {"rho-c", "R", "soft collision weight rho_c of eq. 13 (default 5)"},
+       {"hard-constraint", "NAME",
+        "the front end's hard constraint: inscribed (default, the paper's: the centre's cell below 253, the corners kept "
+        "off by rho_c), circumscribed (clear at any heading, plus the margin) or footprint (the footprint at the "
+        "planned yaw clear by the margin: omni model or --space se2)"},
+       {"hard-margin", "M", "with --hard-constraint circumscribed or footprint: clearance kept [m] (default 0.05)"},
        {"optimize", "NAME", "back end after the front end: none (default) or teb"},
        {"model", "NAME",
         "control planners' planning model: omni (default for kinodynamic_astar: the robot's body-frame limits) or "
@@ -167,6 +176,14 @@ PlanOptions readOptions(const CommandLine& cl) {
   o.setupParams.rho = cl.positiveNumber("rho", o.setupParams.rho);
   o.setupParams.rho_c = cl.number("rho-c", o.setupParams.rho_c);
   if (o.setupParams.rho_c < 0.0) cl.fail("option '--rho-c': must be >= 0, got '" + cl.value("rho-c") + "'");
+  o.hardConstraint = cl.valueOr("hard-constraint", "");
+  if (!o.hardConstraint.empty() && o.hardConstraint != "inscribed" && o.hardConstraint != "circumscribed" &&
+      o.hardConstraint != "footprint")
+    cl.fail("option '--hard-constraint': expected inscribed, circumscribed or footprint, got '" + o.hardConstraint + "'");
+  o.hardMargin = cl.number("hard-margin", o.hardMargin);
+  if (o.hardMargin < 0.0) cl.fail("option '--hard-margin': must be >= 0, got '" + cl.value("hard-margin") + "'");
+  if (cl.has("hard-margin") && o.hardConstraint != "circumscribed" && o.hardConstraint != "footprint")
+    cl.fail("option '--hard-margin' needs --hard-constraint circumscribed or footprint");
   const std::string optimizer = cl.valueOr("optimize", "none");
   if (optimizer != "none" && optimizer != "teb")
     cl.fail("option '--optimize': unknown back end '" + optimizer + "' (available: none, teb)");
@@ -217,6 +234,9 @@ PlanQuery makeQuery(const PlanOptions& o, const PlannerChoice& choice) {
   query.rho_c = o.setupParams.rho_c;
   if (!choice.geometric) query.model = choice.model;
   query.space = choice.spaceName == "se2" ? GeometricSpace::SE2 : GeometricSpace::Plane;
+  if (!o.hardConstraint.empty())
+    query.hard_constraint = hardConstraintFromString(o.hardConstraint, "command line", "--hard-constraint");
+  query.hard_margin = o.hardMargin;
   query.via = o.via;
   if (o.teb) query.teb = o.tebConfig;
   query.source = "command line";
