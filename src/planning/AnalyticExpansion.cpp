@@ -44,10 +44,10 @@ void AnalyticExpansion::resetOmni(ShotChecker checker, ShotLimits limits, const 
   omniTargets_ = std::move(targets);
 }
 
-ShotResult AnalyticExpansion::shoot(const double* from) const {
+ShotResult AnalyticExpansion::shoot(const double* from, double costBudget) const {
   ShotResult result;
   if (omni_ != nullptr)
-    shootOmni(from, result);
+    shootOmni(from, costBudget, result);
   else
     shootIsotropic(from, result);
   return result;
@@ -136,34 +136,64 @@ bool AnalyticExpansion::addPlan(const double* from, const std::vector<OmniPiece>
   return true;
 }
 
-bool AnalyticExpansion::lineShot(const double* from, const OmniTarget& t, ShotResult& result) const {
+double AnalyticExpansion::planEffortTime(const double* from, const std::vector<OmniPiece>& plan, double stopAbove) const {
+  double cur[6], next[6], sum = 0.0;
+  std::copy(from, from + 6, cur);
+  for (const OmniPiece& p : plan) {
+    const OmniFrame f = OmniFrame::of(cur);
+    sum += OmniMotion::effort(cur, f, p.u, p.duration) + limits_.rho * p.duration;  // eq. 8
+    if (sum > stopAbove) break;
+    OmniMotion::integrate(cur, f, p.u, p.duration, next);
+    std::copy(next, next + 6, cur);
+  }
+  return sum;
+}
+
+bool AnalyticExpansion::overBudget(const double* from, const std::vector<OmniPiece>& plan, double costBudget,
+                                   ShotResult& result) const {
+  if (costBudget == std::numeric_limits<double>::infinity()) return false;
+  // The checker's cost adds rho_c times the soft cost (>= 0) to the same sum; the margin covers
+  // its own rounding.
+  const double slack = 1e-9 * (1.0 + std::fabs(costBudget));
+  if (!(planEffortTime(from, plan, costBudget + slack) > costBudget + slack)) return false;
+  ++result.tried;
+  ++result.overBudget;
+  return true;
+}
+
+bool AnalyticExpansion::lineShot(const double* from, const OmniTarget& t, double costBudget, ShotResult& result) const {
   const OmniLineShot shot(*omni_, lineShotStep());
   std::vector<OmniPiece> plan;
   const bool moving = planarSpeed(from) > kEps;
   for (const bool keepSpeed : {true, false}) {
     if (!keepSpeed && !moving) break;  // at rest both are the same
-    if (shot.plan(from, t, keepSpeed, plan) && addPlan(from, plan, result)) return true;
+    if (!shot.plan(from, t, keepSpeed, plan)) continue;
+    if (overBudget(from, plan, costBudget, result)) return false;
+    if (addPlan(from, plan, result)) return true;
   }
   return false;
 }
 
-bool AnalyticExpansion::arcShot(const double* from, const OmniTarget& t, ShotResult& result) const {
+bool AnalyticExpansion::arcShot(const double* from, const OmniTarget& t, double costBudget, ShotResult& result) const {
   const OmniArcShot shot(*omni_, lineShotStep());
   std::vector<OmniPiece> plan;
-  for (double f : OmniArcShot::kSpeedFractions)
-    if (shot.plan(from, t, f * shot.walkingSpeed(), plan) && addPlan(from, plan, result)) return true;
+  for (double f : OmniArcShot::kSpeedFractions) {
+    if (!shot.plan(from, t, f * shot.walkingSpeed(), plan)) continue;
+    if (overBudget(from, plan, costBudget, result)) return false;
+    if (addPlan(from, plan, result)) return true;
+  }
   return false;
 }
 
-void AnalyticExpansion::shootOmni(const double* from, ShotResult& result) const {
+void AnalyticExpansion::shootOmni(const double* from, double costBudget, ShotResult& result) const {
   const OmniShot shot(*omni_);
   const double piece = limits_.omniPiece;
   for (const OmniTarget& t : omniTargets_) {
     const double distance = std::hypot(t.x - from[0], t.y - from[1]);
     if (distance <= limits_.lineShotDistance && checker_.lineOfSight(from, t.x, t.y)) {
       result.goalInSight = true;
-      if (limits_.arcShots) arcShot(from, t, result);
-      lineShot(from, t, result);
+      if (limits_.arcShots) arcShot(from, t, costBudget, result);
+      lineShot(from, t, costBudget, result);
     }
     if (distance > limits_.shotDistance) continue;
     ++result.tried;

@@ -829,8 +829,16 @@ void KinodynamicAStar::tryShot(std::uint32_t node) {
   if (omni_ != nullptr && bestShotEnd_ != kNone && nodes_[node].g + nodes_[node].h >= nodes_[bestShotEnd_].g) return;
   double from[2 * kMaxDim];
   std::copy(stateOf(node), stateOf(node) + 2 * n_, from);  // values_ grows below
-  const ShotResult shots = analytic_.shoot(from);
+  // Anytime rounds (an incumbent solution): a shot whose end does not undercut the incumbent and
+  // the best shot cannot become a solution, so its plan is dropped by its cost before any check.
+  double budget = std::numeric_limits<double>::infinity();
+  if (omni_ != nullptr && solution_ != kNone) {
+    const double best = bestShotEnd_ != kNone ? std::min(nodes_[solution_].g, nodes_[bestShotEnd_].g) : nodes_[solution_].g;
+    budget = best - nodes_[node].g;
+  }
+  const ShotResult shots = analytic_.shoot(from, budget);
   stats_.shotsTried += shots.tried;
+  stats_.shotsOverBudget += shots.overBudget;
   for (const ShotSegment& shot : shots.segments) addShot(node, shot);
   if (omni_ != nullptr && !shots.goalInSight && jumpDistance_ > 0.0) omniTryJump(node);
 }

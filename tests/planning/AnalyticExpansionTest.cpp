@@ -8,11 +8,13 @@
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
 #include "kinonav/planning/Obvp.h"
 #include "kinonav/planning/OmniMotion.h"
+#include "kinonav/planning/OmniPieces.h"
 
 #include "JueyingMiniLimits.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -242,6 +244,77 @@ TEST(AnalyticExpansion, OmniLineShotInSightAndCubicWithinReach) {
     for (const ShotSegment& s : result.segments) expectOmniChain(from, s, world, k);
   }
   EXPECT_GT(lineShots, 0);
+}
+
+TEST(AnalyticExpansion, OmniShotsOverTheCostBudgetAreDroppedBeforeTheirChecks) {
+  // Free space, arc and line shots: with a cost budget the segments returned are exactly those
+  // the unbudgeted call returns that cost less than the budget (each piece's cost is effort + rho T
+  // here, so effort and time are the whole cost), the others are counted as over budget and their
+  // pieces never reach the checker. Fails where the budget is ignored (segments over it returned).
+  const OmniLimits l = test::jueyingMiniLimits();
+  const OmniHeuristic heuristic(kRho, l);
+  ShotLimits limits = omniLimits();
+  limits.arcShots = true;
+  limits.shotDistance = 0.0;  // the in-sight shots only
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  int dropped = 0, kept = 0;
+  for (int k = 0; k < 80; ++k) {
+    const double speed = 0.75 * std::abs(U(rng));
+    const double yaw = M_PI * U(rng);
+    const double from[6] = {U(rng), U(rng), yaw, speed * std::cos(yaw), speed * std::sin(yaw), 0.3 * U(rng)};
+    const double d = 1.5 + 12.0 * std::abs(U(rng)), a = M_PI * U(rng);
+    OmniWorld world(l);
+    world.goal.x = from[0] + d * std::cos(a);
+    world.goal.y = from[1] + d * std::sin(a);
+    world.goal.yaw = M_PI * U(rng);
+    AnalyticExpansion expansion;
+    expansion.resetOmni(world.checker(), limits, world.motion, heuristic, {world.goal});
+    const ShotResult all = expansion.shoot(from);
+    const int allMotions = world.motions;
+    if (all.segments.empty()) continue;
+    std::vector<double> costs;
+    for (const ShotSegment& s : all.segments) {
+      double c = 0.0;
+      std::vector<OmniPiece> plan;
+      for (std::size_t p = 0; p < s.durations.size(); ++p) {
+        c += s.pieces[p * 10 + 9];
+        OmniPiece piece;
+        std::copy(&s.pieces[p * 10 + 6], &s.pieces[p * 10 + 9], piece.u);
+        piece.duration = s.durations[p];
+        plan.push_back(piece);
+      }
+      // The pre-test's sum is the checker's cost (no soft cost here).
+      EXPECT_NEAR(expansion.planEffortTime(from, plan), c, 1e-9 * c) << k;
+      costs.push_back(c);
+    }
+    // A budget between the segments' costs, or below / above all of them.
+    const double lo = *std::min_element(costs.begin(), costs.end()), hi = *std::max_element(costs.begin(), costs.end());
+    const double budget = k % 5 == 0 ? 0.9 * lo : k % 5 == 1 ? 1.1 * hi : lo + (hi - lo) * (0.5 + 0.5 * U(rng)) + 1e-6;
+    world.motions = 0;
+    const ShotResult cut = expansion.shoot(from, budget);
+    EXPECT_EQ(cut.goalInSight, all.goalInSight) << k;
+    std::size_t j = 0, over = 0;
+    for (std::size_t i = 0; i < all.segments.size(); ++i) {
+      if (!(costs[i] < budget)) {
+        ++over;
+        continue;
+      }
+      ASSERT_LT(j, cut.segments.size()) << k;
+      EXPECT_EQ(cut.segments[j].pieces, all.segments[i].pieces) << k;
+      ++j;
+    }
+    EXPECT_EQ(j, cut.segments.size()) << k;
+    // Plans the checker would have refused are dropped too (counted, never checked).
+    EXPECT_GE(cut.overBudget, over) << k;
+    if (over > 0) {
+      EXPECT_LT(world.motions, allMotions) << k;
+      ++dropped;
+    }
+    kept += static_cast<int>(j);
+  }
+  EXPECT_GT(dropped, 10);
+  EXPECT_GT(kept, 10);
 }
 
 }  // namespace

@@ -361,7 +361,12 @@ TEST_F(KinodynamicAStarAnytimeTest, TheOmniModelImprovesToo) {
     ASSERT_FALSE(solutions.empty());
     firstExpansions[anytime] = solutions.front().expansions;
     costs.push_back(solutions.front().cost);
-    if (!anytime) continue;
+    // Shots are dropped by their cost only once there is an incumbent (the rounds after the first).
+    if (!anytime) {
+      EXPECT_EQ(planner->lastStatistics().shotsOverBudget, 0u);
+      continue;
+    }
+    EXPECT_GT(planner->lastStatistics().shotsOverBudget, 0u);
     ASSERT_GE(solutions.size(), 2u);
     expectStrictlyDecreasing(solutions);
     // Every reported path ends in the goal, and its trajectory every 0.05 s is valid for the

@@ -18,6 +18,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace kinonav {
@@ -62,6 +63,7 @@ struct ShotSegment {
 struct ShotResult {
   std::vector<ShotSegment> segments;  ///< the shots that reached the goal, in the order tried
   std::size_t tried = 0;              ///< shots attempted
+  std::size_t overBudget = 0;         ///< omni: planned shots dropped by the cost budget before any check
   bool goalInSight = false;           ///< omni: a goal state within line_shot_distance is in sight
 };
 
@@ -74,8 +76,16 @@ public:
   void resetOmni(ShotChecker checker, ShotLimits limits, const OmniMotion& motion, const OmniHeuristic& heuristic,
                  std::vector<OmniTarget> targets);
 
-  /// Every shot from \p from ([p; v]) within reach, checked.
-  ShotResult shoot(const double* from) const;
+  /// Every shot from \p from ([p; v]) within reach, checked. Omni: a turn-walk-turn or
+  /// turn-while-walking plan whose effort and time alone (eq. 8, the soft cost >= 0 left out)
+  /// reach \p costBudget is dropped before its pieces are checked (it could not end cheaper), and
+  /// ends its kind of shot as a valid one does (the slower turning speeds of the arc shot and the
+  /// braked turn-walk-turn are for where the first plan is not valid).
+  ShotResult shoot(const double* from, double costBudget = std::numeric_limits<double>::infinity()) const;
+  /// Effort and time (eq. 8 without the soft cost) of \p plan from \p from, integrated piece by
+  /// piece as the checker does; stops adding once it exceeds \p stopAbove.
+  double planEffortTime(const double* from, const std::vector<OmniPiece>& plan,
+                        double stopAbove = std::numeric_limits<double>::infinity()) const;
 
   /// Checks \p plan's pieces in turn from \p from (omni): each piece's end state (6 values) and
   /// cost; false at the first piece that is not valid (or for an empty plan).
@@ -88,11 +98,13 @@ private:
   void shootIsotropic(const double* from, ShotResult& result) const;
   /// The OBVP cubic from \p from to \p target (isotropic).
   void shootAt(const double* from, const GoalTarget& target, ShotResult& result) const;
-  void shootOmni(const double* from, ShotResult& result) const;
+  void shootOmni(const double* from, double costBudget, ShotResult& result) const;
   /// The turn-walk-turn shot from \p from to \p target (OmniLineShot); true when one was added.
-  bool lineShot(const double* from, const OmniTarget& target, ShotResult& result) const;
+  bool lineShot(const double* from, const OmniTarget& target, double costBudget, ShotResult& result) const;
   /// The turn-while-walking shot from \p from to \p target (OmniArcShot); true when one was added.
-  bool arcShot(const double* from, const OmniTarget& target, ShotResult& result) const;
+  bool arcShot(const double* from, const OmniTarget& target, double costBudget, ShotResult& result) const;
+  /// \p plan's effort and time reach \p costBudget (counted in \p result).
+  bool overBudget(const double* from, const std::vector<OmniPiece>& plan, double costBudget, ShotResult& result) const;
   /// Checks \p plan from \p from and adds it as a segment when its end satisfies the goal.
   bool addPlan(const double* from, const std::vector<OmniPiece>& plan, ShotResult& result) const;
 

@@ -53,6 +53,7 @@ struct SearchStatistics {
   std::size_t decreaseKeys = 0;     ///< open cells whose node was replaced by a cheaper one
   std::size_t shotsTried = 0;       ///< analytic expansions attempted
   std::size_t shotsValid = 0;       ///< ... that passed every check
+  std::size_t shotsOverBudget = 0;  ///< ... dropped before their checks: their cost reaches the incumbent (anytime, omni)
   std::size_t validityChecks = 0;   ///< calls to the state validity checker
   double bestGoalDistance = 0.0;    ///< goal distance of the returned path's end
   double solutionCost = 0.0;        ///< g of the returned path's end
