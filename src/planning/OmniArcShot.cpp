@@ -117,7 +117,18 @@ bool OmniArcShot::plan(const double* x, const OmniTarget& goal, double speed, st
   const double qx = goal.yaw_free ? goal.x : goal.x - target * std::cos(goal.yaw);
   const double qy = goal.yaw_free ? goal.y : goal.y - target * std::sin(goal.yaw);
   psi = x[2] + angleDifference(std::atan2(qy - x[1], qx - x[0]), x[2]);
+  // The iterates before: each step is a function of (psi, H) alone, so an iterate equal to the one
+  // one or two steps back repeats with that period (the quantized turns make two-cycles common),
+  // and the loop would end on the member of the cycle its last step lands on.
+  double psi1 = std::numeric_limits<double>::quiet_NaN(), hold1 = psi1, psi2 = psi1, hold2 = psi1;
+  const auto same = [](double a, double b) { return a == b && std::signbit(a) == std::signbit(b); };
   for (int k = 0; k < kMaxNewtonIterations; ++k) {
+    if (same(psi, psi1) && same(hold, hold1)) break;
+    if (same(psi, psi2) && same(hold, hold2)) {
+      if ((kMaxNewtonIterations - k) % 2 != 0) psi = psi1, hold = hold1;
+      break;
+    }
+    psi2 = psi1, hold2 = hold1, psi1 = psi, hold1 = hold;
     if (!approach(x, goal, psi, hold, v, nullptr, pre, end)) return false;
     miss(end, goal, cross, along);
     if (std::fabs(cross) <= kHeadingMiss && (goal.yaw_free || std::fabs(along - target) <= 0.5 * v * step_)) break;
