@@ -142,9 +142,9 @@ const TebFixture* fixture(int index) {
 kinonav::TebConfig benchConfig(int solver) {
   kinonav::TebConfig config;
   config.time_budget = 0.0;  // measure the full work
-  config.linear_solver = solver == 0   ? kinonav::TebLinearSolver::SparseNormalCholesky
-                         : solver == 1 ? kinonav::TebLinearSolver::DenseSchur
-                                       : kinonav::TebLinearSolver::DenseQr;
+  // 0: the default (BandSolver); 1: Ceres with SPARSE_NORMAL_CHOLESKY, 2: with DENSE_SCHUR.
+  if (solver > 0) config.solver = kinonav::TebSolver::Ceres;
+  if (solver == 2) config.linear_solver = kinonav::TebLinearSolver::DenseSchur;
   if (const char* extra = std::getenv("TEB_PARAMS")) {
     std::string list = extra;
     for (std::size_t pos = 0; pos < list.size();) {

@@ -51,6 +51,8 @@ const std::map<std::string, Setter>& setters() {
                                               {"auto", TebModel::Auto}, {"omni", TebModel::Omni}, {"diff", TebModel::Diff}})},
       {"heading_init", choice(&TebConfig::heading_init, std::map<std::string, TebHeadingInit>{
                                                             {"auto", TebHeadingInit::Auto}, {"input", TebHeadingInit::Input}})},
+      {"solver", choice(&TebConfig::solver, std::map<std::string, TebSolver>{
+                                                {"band", TebSolver::Band}, {"ceres", TebSolver::Ceres}})},
       {"linear_solver",
        choice(&TebConfig::linear_solver, std::map<std::string, TebLinearSolver>{
                                              {"sparse_normal_cholesky", TebLinearSolver::SparseNormalCholesky},

@@ -5,6 +5,8 @@
 #include "kinonav/common/PlaneRotation.h"
 #include "kinonav/optimization/BandCheck.h"
 #include "kinonav/optimization/BandMerge.h"
+#include "kinonav/optimization/BandProblem.h"
+#include "kinonav/optimization/BandSolver.h"
 #include "kinonav/optimization/OmplPathConversion.h"
 #include "kinonav/optimization/residuals/AccelerationResidual.h"
 #include "kinonav/optimization/residuals/DiffDriveKinematicsResidual.h"
@@ -66,10 +68,12 @@ ceres::LinearSolverType solverType(TebLinearSolver s) {
 }
 
 // The band's problems are built by this file alone, block by block, from distinct parameters:
-// Ceres' per-insertion checks (duplicate blocks, sizes, aliasing) only cost time here.
+// Ceres' per-insertion checks (duplicate blocks, sizes, aliasing) only cost time here. The
+// BandProblem keeps the cost functions.
 ceres::Problem::Options problemOptions() {
   ceres::Problem::Options options;
   options.disable_all_safety_checks = true;
+  options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   return options;
 }
 
@@ -145,16 +149,16 @@ namespace {
 using namespace residuals;
 
 // Parameter blocks (eq. 20): poses s_i = (x, y, theta) and intervals dT_i > 0 (dwells held).
-void addParameterBlocks(ceres::Problem& problem, TimedElasticBand& band, double dtMin) {
+void addParameterBlocks(BandProblem& problem, TimedElasticBand& band, double dtMin) {
   for (std::size_t i = 0; i < band.poseCount(); ++i) {
-    problem.AddParameterBlock(band.pose(i).data(), 3);
-    if (band.fix(i) == PoseFix::Pose) problem.SetParameterBlockConstant(band.pose(i).data());
-    if (band.fix(i) == PoseFix::Position) problem.SetManifold(band.pose(i).data(), new ceres::SubsetManifold(3, {0, 1}));
+    problem.addParameter(band.pose(i).data(), 3);
+    if (band.fix(i) == PoseFix::Pose) problem.setConstant(band.pose(i).data());
+    if (band.fix(i) == PoseFix::Position) problem.setHeadingOnly(band.pose(i).data());
   }
   for (std::size_t i = 0; i < band.segmentCount(); ++i) {
-    problem.AddParameterBlock(&band.dt(i), 1);
-    if (band.isDwell(i)) problem.SetParameterBlockConstant(&band.dt(i));  // held exactly as long as asked
-    else problem.SetParameterLowerBound(&band.dt(i), 0, dtMin);
+    problem.addParameter(&band.dt(i), 1);
+    if (band.isDwell(i)) problem.setConstant(&band.dt(i));  // held exactly as long as asked
+    else problem.setLowerBound(&band.dt(i), dtMin);
   }
 }
 
@@ -210,20 +214,19 @@ struct AccelerationTerms {
 };
 
 // A dwell (both poses held): only its time counts (a constant).
-void addDwellTime(ceres::Problem& problem, TimedElasticBand& band, std::size_t i, const TebConfig& c) {
-  problem.AddResidualBlock(TimeResidual::Create(c.weight_optimaltime), nullptr, &band.dt(i));
+void addDwellTime(BandProblem& problem, TimedElasticBand& band, std::size_t i, const TebConfig& c) {
+  problem.addResidual(TimeResidual::Create(c.weight_optimaltime), {&band.dt(i)});
 }
 
 // Minimum time (gamma_t dT), velocity limits (eq. 21-23), forward/lateral weighting
 // (gamma_x vx^2 dT + gamma_y vy^2 dT, sec. V.C.2) and the yaw-change energy (omega^2 dT, sec. IV).
-void addSegmentTerms(ceres::Problem& problem, TimedElasticBand& band, std::size_t i, const SegmentTerms& terms) {
-  problem.AddResidualBlock(SegmentTermsResidual::Create(terms.time, terms.velocity, terms.motion, terms.yaw), nullptr,
-                           band.pose(i).data(), band.pose(i + 1).data(), &band.dt(i));
+void addSegmentTerms(BandProblem& problem, TimedElasticBand& band, std::size_t i, const SegmentTerms& terms) {
+  problem.addResidual(SegmentTermsResidual::Create(terms.time, terms.velocity, terms.motion, terms.yaw), {band.pose(i).data(), band.pose(i + 1).data(), &band.dt(i)});
 }
 
 // Acceleration (eq. 23): between consecutive segments; from the start / a dwell's stop; into the
 // goal / a dwell.
-void addAccelerationTerms(ceres::Problem& problem, TimedElasticBand& band, std::size_t i, const AccelerationTerms& terms) {
+void addAccelerationTerms(BandProblem& problem, TimedElasticBand& band, std::size_t i, const AccelerationTerms& terms) {
   const std::size_t segments = band.segmentCount();
   double* a = band.pose(i).data();
   double* b = band.pose(i + 1).data();
@@ -231,27 +234,25 @@ void addAccelerationTerms(ceres::Problem& problem, TimedElasticBand& band, std::
   const bool firstOfRun = i == 0 || band.isDwell(i - 1);
   const bool lastOfRun = i + 1 == segments || band.isDwell(i + 1);
   if (firstOfRun)
-    problem.AddResidualBlock(AccelerationStartResidual::Create(terms.bounds, i == 0 ? terms.start : terms.rest), nullptr,
-                             a, b, dt);
+    problem.addResidual(AccelerationStartResidual::Create(terms.bounds, i == 0 ? terms.start : terms.rest), {a, b, dt});
   if (lastOfRun) {
     if (i + 1 < segments || !terms.goalFree)
-      problem.AddResidualBlock(
-          AccelerationGoalResidual::Create(terms.bounds, i + 1 == segments ? terms.goal : terms.rest), nullptr, a, b, dt);
+      problem.addResidual(
+          AccelerationGoalResidual::Create(terms.bounds, i + 1 == segments ? terms.goal : terms.rest), {a, b, dt});
   } else
-    problem.AddResidualBlock(AccelerationResidual::Create(terms.bounds), nullptr, a, b, band.pose(i + 2).data(), dt,
-                             &band.dt(i + 1));
+    problem.addResidual(AccelerationResidual::Create(terms.bounds), {a, b, band.pose(i + 2).data(), dt,
+                             &band.dt(i + 1)});
 }
 
 // Diff-drive comparison model only: the original TEB non-holonomic constraint and forward drive.
-void addDiffDriveTerms(ceres::Problem& problem, TimedElasticBand& band, std::size_t i, const TebConfig& c) {
-  problem.AddResidualBlock(DiffDriveKinematicsResidual::Create(std::sqrt(c.weight_kinematics_nh),
-                                                               std::sqrt(c.weight_kinematics_forward_drive)),
-                           nullptr, band.pose(i).data(), band.pose(i + 1).data());
+void addDiffDriveTerms(BandProblem& problem, TimedElasticBand& band, std::size_t i, const TebConfig& c) {
+  problem.addResidual(DiffDriveKinematicsResidual::Create(std::sqrt(c.weight_kinematics_nh),
+                                                               std::sqrt(c.weight_kinematics_forward_drive)), {band.pose(i).data(), band.pose(i + 1).data()});
 }
 
 // Per pose: attraction to the initial path, and obstacle clearance of each footprint circle near
 // an obstacle (poses far from everything get no obstacle residual).
-void addPoseTerms(ceres::Problem& problem, TimedElasticBand& band, const TebConfig& c, double obstacleWeight,
+void addPoseTerms(BandProblem& problem, TimedElasticBand& band, const TebConfig& c, double obstacleWeight,
                   const std::vector<Eigen::Vector2d>& reference, const ObstacleGrid* grid,
                   const std::vector<FootprintCircle>& circles) {
   ObstacleTerm ot;
@@ -280,14 +281,16 @@ void addPoseTerms(ceres::Problem& problem, TimedElasticBand& band, const TebConf
       }
     }
     if (ceres::CostFunction* terms = PoseTermsResidual::Create(std::move(attraction), std::move(near)))
-      problem.AddResidualBlock(terms, nullptr, p);
+      problem.addResidual(terms, {p});
   }
 }
 
 }  // namespace
 
-void TebOptimizer::buildProblem(ceres::Problem& problem, TimedElasticBand& band, const Weights& weights) const {
+void TebOptimizer::buildProblem(BandProblem& problem, TimedElasticBand& band, const Weights& weights) const {
   const bool diff = model_ == TebModel::Diff;
+  // Per segment: its interval, its terms, up to two acceleration blocks and the diff model's; per pose one block.
+  problem.reserve(band.poseCount() + band.segmentCount(), 4 * band.segmentCount() + band.poseCount());
   addParameterBlocks(problem, band, config_.dt_min);
   const SegmentTerms segment = segmentTerms(robot_, config_, diff);
   const BodyVelocity goalBody = goalVelocityOf(band);
@@ -308,13 +311,15 @@ void TebOptimizer::buildProblem(ceres::Problem& problem, TimedElasticBand& band,
   addPoseTerms(problem, band, config_, weights.obstacle, reference_, grid_.get(), circles_);
 }
 
+void TebOptimizer::buildProblem(BandProblem& problem, TimedElasticBand& band, int round) const {
+  buildProblem(problem, band, weightsOfRound(round));
+}
+
 double TebOptimizer::objective(const TimedElasticBand& band, int round) const {
   TimedElasticBand copy = band;
-  ceres::Problem problem(problemOptions());
+  BandProblem problem;
   buildProblem(problem, copy, weightsOfRound(round));
-  double cost = 0.0;
-  problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr);
-  return 2.0 * cost;  // Ceres reports 1/2 sum r^2
+  return 2.0 * problem.cost();  // 1/2 sum r^2, as Ceres reports it
 }
 
 Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTime) {
@@ -350,31 +355,44 @@ Trajectory TebOptimizer::run(BandSeed seed, double inputDuration, double initTim
   // One round: resize, rebuild the problem with this round's weights, a few LM iterations.
   auto solveRound = [&](int round) {
     resize();
-    ceres::Problem problem(problemOptions());
+    BandProblem problem;
     buildProblem(problem, band_, weightsOfRound(round));
-    ceres::Solver::Options options;
-    options.minimizer_type = ceres::TRUST_REGION;
-    options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    options.linear_solver_type = solverType(config_.linear_solver);
-    options.max_num_iterations = config_.no_inner_iterations;
-    options.num_threads = 1;
-    options.logging_type = ceres::SILENT;
-    options.minimizer_progress_to_stdout = false;
     // Each round starts a fresh problem at initial_trust_region. The last regular round and the
     // repair rounds start at final_trust_region instead: nearly undamped steps (a large radius, the
     // projected line search shortening them) move the band far in few iterations but leave the
     // stiff soft constraints (limit hinges, the diff model's non-holonomic term) overshot; damped
     // steps at the end settle them (benchmarks/results/teb.md).
-    options.initial_trust_region_radius =
+    const double radius =
         round >= config_.no_outer_iterations - 1 ? config_.final_trust_region : config_.initial_trust_region;
-    // Bound-constrained steps (dT >= dt_min) go through Ceres' projected Armijo line search: with
-    // bisection it needs only costs, not the Jacobians cubic interpolation evaluates (less time and
-    // a better optimum at the same iteration count: benchmarks/results/teb.md).
-    options.line_search_interpolation_type = ceres::BISECTION;
-    if (budget > 0.0) options.max_solver_time_in_seconds = std::max(budget - elapsed(), 1e-4);
-    ceres::Solver::Summary summary;
-    ceres::Solve(options, &problem, &summary);
-    report_.solver_iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+    const double timeLeft = budget > 0.0 ? std::max(budget - elapsed(), 1e-4) : 0.0;
+    if (config_.solver == TebSolver::Band) {
+      BandSolverOptions options;
+      options.max_iterations = config_.no_inner_iterations;
+      options.initial_trust_region = radius;
+      options.max_time = timeLeft;
+      const BandSolverSummary summary = solveBand(problem, options);
+      report_.solver_iterations += summary.successful_steps + summary.unsuccessful_steps;
+    } else {
+      ceres::Problem ceresProblem(problemOptions());
+      problem.toCeres(ceresProblem);
+      ceres::Solver::Options options;
+      options.minimizer_type = ceres::TRUST_REGION;
+      options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+      options.linear_solver_type = solverType(config_.linear_solver);
+      options.max_num_iterations = config_.no_inner_iterations;
+      options.num_threads = 1;
+      options.logging_type = ceres::SILENT;
+      options.minimizer_progress_to_stdout = false;
+      options.initial_trust_region_radius = radius;
+      // Bound-constrained steps (dT >= dt_min) go through Ceres' projected Armijo line search: with
+      // bisection it needs only costs, not the Jacobians cubic interpolation evaluates (less time and
+      // a better optimum at the same iteration count: benchmarks/results/teb.md).
+      options.line_search_interpolation_type = ceres::BISECTION;
+      if (timeLeft > 0.0) options.max_solver_time_in_seconds = timeLeft;
+      ceres::Solver::Summary summary;
+      ceres::Solve(options, &ceresProblem, &summary);
+      report_.solver_iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+    }
     ++report_.outer_iterations;
   };
   auto budgetLeft = [&] { return budget <= 0.0 || elapsed() < budget; };

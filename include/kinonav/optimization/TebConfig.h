@@ -21,7 +21,13 @@ enum class TebHeadingInit {
   Input,  ///< the input's yaw as given
 };
 
-/// Linear solver inside each Levenberg-Marquardt step.
+/// Which Levenberg-Marquardt solves the band's rounds.
+enum class TebSolver {
+  Band,   ///< BandSolver: the normal equations in band form, a banded Cholesky (default)
+  Ceres,  ///< ceres::Solve with linear_solver (the same semantics; for comparison)
+};
+
+/// Linear solver inside each Levenberg-Marquardt step of the Ceres solver.
 enum class TebLinearSolver { SparseNormalCholesky, DenseSchur, DenseQr };
 
 struct TebConfig {
@@ -48,7 +54,8 @@ struct TebConfig {
   /// final check still finds the footprint overlapping an obstacle (0: report the overlap only).
   int no_collision_repair_rounds = 3;
   double time_budget = 0.1;     ///< hard stop on the whole optimisation [s]; <= 0 for none
-  TebLinearSolver linear_solver = TebLinearSolver::SparseNormalCholesky;
+  TebSolver solver = TebSolver::Band;
+  TebLinearSolver linear_solver = TebLinearSolver::SparseNormalCholesky;  ///< solver: ceres only
 
   // Limits.
   double penalty_epsilon = 0.01;  ///< hinge margin inside every limit (clamped, never inverted)

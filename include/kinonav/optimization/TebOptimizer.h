@@ -30,9 +30,6 @@
 #include <memory>
 #include <vector>
 
-namespace ceres {
-class Problem;
-}
 namespace ompl {
 namespace control {
 class PathControl;
@@ -45,6 +42,7 @@ class PathGeometric;
 namespace kinonav {
 
 struct OmplPathSamples;
+class BandProblem;
 
 class TebOptimizer {
 public:
@@ -105,13 +103,17 @@ public:
   /// R(B) = sum of squared residuals of \p band (eq. 24) with the obstacle weight of round
   /// \p round, against the last run's reference path and boundary velocities.
   double objective(const TimedElasticBand& band, int round) const;
+  /// Adds every term of eq. 24 for \p band (whose poses and intervals are the parameters) to
+  /// \p problem with the obstacle weight of round \p round, against the last run's reference path
+  /// and boundary velocities: the problem each round solves.
+  void buildProblem(BandProblem& problem, TimedElasticBand& band, int round) const;
 
 private:
   struct Weights {
     double obstacle = 0.0;
   };
   /// Adds every term of eq. 24 for \p band to \p problem. The one place the problem is assembled.
-  void buildProblem(ceres::Problem& problem, TimedElasticBand& band, const Weights& weights) const;
+  void buildProblem(BandProblem& problem, TimedElasticBand& band, const Weights& weights) const;
   Trajectory run(BandSeed seed, double inputDuration, double initTime);
   /// Both OMPL entry points after their path conversion (which took \p conversionTime seconds).
   Trajectory optimizeOmplSamples(const OmplPathSamples& samples, const TebTask& task, const char* source,
