@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
+#include <stdexcept>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -13,14 +15,17 @@ namespace kinonav {
 
 namespace {
 
-// One residual block that reads at least one free variable.
+// One residual block that reads at least one free variable (the band's read at most five
+// parameter blocks).
 struct Block {
+  static constexpr int kMaxBlocks = 8;
   const ceres::CostFunction* cost = nullptr;
-  std::vector<const double*> values;  // the parameter blocks, in the cost function's order
-  std::vector<int> jacobianOffset;    // into the block's Jacobian storage; -1 for a constant block
-  std::vector<int> blockSize;
-  // The free columns: variable index and (parameter, component) they come from.
-  std::vector<int> columnVar, columnParam, columnComponent;
+  int blocks = 0;
+  std::array<const double*, kMaxBlocks> values{};  // the parameter blocks, in the cost function's order
+  std::array<int, kMaxBlocks> jacobianOffset{};    // into the Jacobian storage; -1 for a constant block
+  // The free columns: variable index, and where column c's row r is: jacobian[base + r * stride].
+  int columns = 0;
+  std::array<int, 3 * kMaxBlocks> var{}, base{}, stride{};
   int residuals = 0;
   int jacobianSize = 0;
 };
@@ -55,40 +60,33 @@ public:
       Block b;
       b.cost = r.cost.get();
       b.residuals = r.cost->num_residuals();
-      const std::size_t np = r.parameters.size();
-      b.values.reserve(np);
-      b.jacobianOffset.reserve(np);
-      b.blockSize.reserve(np);
-      b.columnVar.reserve(3 * np);
-      b.columnParam.reserve(3 * np);
-      b.columnComponent.reserve(3 * np);
+      if (r.parameters.size() > static_cast<std::size_t>(Block::kMaxBlocks))
+        throw std::logic_error("BandSolver: a residual block on more than 8 parameter blocks");
       int lo = std::numeric_limits<int>::max(), hi = -1;
-      for (std::size_t k = 0; k < r.parameters.size(); ++k) {
-        const int p = r.parameters[k];
+      for (const int p : r.parameters) {
         const auto& par = params[static_cast<std::size_t>(p)];
-        b.values.push_back(par.values);
-        b.blockSize.push_back(par.size);
+        const int k = b.blocks++;
+        b.values[k] = par.values;
         const int v0 = first[static_cast<std::size_t>(p)];
-        if (v0 < 0) {
-          b.jacobianOffset.push_back(-1);
-          continue;
-        }
-        b.jacobianOffset.push_back(b.jacobianSize);
-        b.jacobianSize += b.residuals * par.size;
+        b.jacobianOffset[k] = v0 < 0 ? -1 : b.jacobianSize;
+        if (v0 < 0) continue;
         const bool headingOnly = par.freedom == BandProblem::Freedom::HeadingOnly;
         for (int c = 0; c < (headingOnly ? 1 : par.size); ++c) {
-          b.columnVar.push_back(v0 + c);
-          b.columnParam.push_back(static_cast<int>(k));
-          b.columnComponent.push_back(headingOnly ? 2 : c);
+          if (par.size > 3) throw std::logic_error("BandSolver: a parameter block of more than 3 values");
+          b.var[b.columns] = v0 + c;
+          b.base[b.columns] = b.jacobianSize + (headingOnly ? 2 : c);
+          b.stride[b.columns] = par.size;
+          ++b.columns;
           lo = std::min(lo, v0 + c);
           hi = std::max(hi, v0 + c);
         }
+        b.jacobianSize += b.residuals * par.size;
       }
-      if (b.columnVar.empty()) continue;  // constant: Ceres leaves it out of the solve too
+      if (b.columns == 0) continue;  // constant: Ceres leaves it out of the solve too
       bandwidth_ = std::max(bandwidth_, hi - lo);
       maxResiduals_ = std::max(maxResiduals_, b.residuals);
       maxJacobian_ = std::max(maxJacobian_, b.jacobianSize);
-      maxColumns_ = std::max(maxColumns_, static_cast<int>(b.columnVar.size()));
+      maxColumns_ = std::max(maxColumns_, b.columns);
       blocks_.push_back(std::move(b));
     }
     residual_.resize(static_cast<std::size_t>(maxResiduals_));
@@ -109,11 +107,10 @@ public:
   void setState(const Eigen::VectorXd& x) {
     for (int v = 0; v < variables(); ++v) *target_[static_cast<std::size_t>(v)] = x[v];
   }
-  /// P(x + delta): the bounds dT >= dt_min by projection (Ceres' Plus with bounds).
-  Eigen::VectorXd plus(const Eigen::VectorXd& x, const Eigen::VectorXd& delta) const {
-    Eigen::VectorXd y = x + delta;
+  /// y = P(x + alpha delta): the bounds dT >= dt_min by projection (Ceres' Plus with bounds).
+  void plus(const Eigen::VectorXd& x, double alpha, const Eigen::VectorXd& delta, Eigen::VectorXd& y) const {
+    y = x + alpha * delta;
     for (int v = 0; v < variables(); ++v) y[v] = std::max(y[v], lower_[static_cast<std::size_t>(v)]);
-    return y;
   }
 
   /// 1/2 sum r^2 at the current state; +inf where a residual is not finite, or as soon as the sum
@@ -135,33 +132,30 @@ public:
     cost = 0.0;
     g.setZero(variables());
     h.setZero();
-    std::vector<double*> jacobians;
+    std::array<double*, Block::kMaxBlocks> jacobians{};
     for (const Block& b : blocks_) {
-      jacobians.assign(b.values.size(), nullptr);
-      for (std::size_t k = 0; k < b.values.size(); ++k)
-        if (b.jacobianOffset[k] >= 0) jacobians[k] = jacobian_.data() + b.jacobianOffset[k];
+      for (int k = 0; k < b.blocks; ++k)
+        jacobians[k] = b.jacobianOffset[k] >= 0 ? jacobian_.data() + b.jacobianOffset[k] : nullptr;
       b.cost->Evaluate(b.values.data(), residual_.data(), jacobians.data());
       const int m = b.residuals;
-      const int nc = static_cast<int>(b.columnVar.size());
+      const int nc = b.columns;
       double s = 0.0;
       for (int k = 0; k < m; ++k) s += residual_[static_cast<std::size_t>(k)] * residual_[static_cast<std::size_t>(k)];
       cost += 0.5 * s;
       // The free columns, column-major (row-major m x size per parameter block in Ceres).
       for (int c = 0; c < nc; ++c) {
-        const int k = b.columnParam[static_cast<std::size_t>(c)];
-        const double* jp = jacobians[static_cast<std::size_t>(k)];
-        const int size = b.blockSize[static_cast<std::size_t>(k)], comp = b.columnComponent[static_cast<std::size_t>(c)];
-        for (int row = 0; row < m; ++row) columns_[static_cast<std::size_t>(c * m + row)] = jp[row * size + comp];
+        const double* jc = jacobian_.data() + b.base[c];
+        for (int row = 0; row < m; ++row) columns_[static_cast<std::size_t>(c * m + row)] = jc[row * b.stride[c]];
       }
       for (int c = 0; c < nc; ++c) {
         const double* jc = columns_.data() + c * m;
-        const int vc = b.columnVar[static_cast<std::size_t>(c)];
+        const int vc = b.var[c];
         double gc = 0.0;
         for (int row = 0; row < m; ++row) gc += jc[row] * residual_[static_cast<std::size_t>(row)];
         g[vc] += gc;
         for (int d = 0; d <= c; ++d) {
           const double* jd = columns_.data() + d * m;
-          const int vd = b.columnVar[static_cast<std::size_t>(d)];
+          const int vd = b.var[d];
           double hcd = 0.0;
           for (int row = 0; row < m; ++row) hcd += jc[row] * jd[row];
           h.lower(std::max(vc, vd), std::min(vc, vd)) += hcd;
@@ -209,8 +203,10 @@ BandSolverSummary solveBand(const BandProblem& problem, const BandSolverOptions&
   // Jacobian column scaling, fixed from the first Jacobian: s_j = 1 / (1 + |J_j|).
   Eigen::VectorXd scale(n), diagonal(n);
   for (int j = 0; j < n; ++j) scale[j] = 1.0 / (1.0 + std::sqrt(h.diagonal(j)));
+  Eigen::VectorXd projected(n);
   auto gradientConverged = [&] {  // |x - P(x - g)|_inf <= tolerance
-    return (x - eval.plus(x, -g)).lpNorm<Eigen::Infinity>() <= o.gradient_tolerance;
+    eval.plus(x, -1.0, g, projected);
+    return (x - projected).lpNorm<Eigen::Infinity>() <= o.gradient_tolerance;
   };
   double radius = o.initial_trust_region, decrease = 2.0;
   bool reuseDiagonal = false;
@@ -222,7 +218,7 @@ BandSolverSummary solveBand(const BandProblem& problem, const BandSolverOptions&
     reuseDiagonal = true;
   };
   summary.converged = gradientConverged();
-  Eigen::VectorXd step(n), delta(n), candidate(n);
+  Eigen::VectorXd step(n), delta(n), candidate(n), hDelta(n);
   for (int iteration = 0; !summary.converged && iteration < o.max_iterations && radius >= o.min_trust_region &&
                           !outOfTime();
        ++iteration) {
@@ -241,7 +237,8 @@ BandSolverSummary solveBand(const BandProblem& problem, const BandSolverOptions&
       a.solve(step);
       delta = scale.cwiseProduct(step);
       // model decrease = -(g . delta + 1/2 delta^T H delta)
-      modelDecrease = -(g.dot(delta) + 0.5 * delta.dot(h.multiply(delta)));
+      h.multiply(delta, hDelta);
+      modelDecrease = -(g.dot(delta) + 0.5 * delta.dot(hDelta));
       valid = delta.allFinite() && modelDecrease > 0.0;
     }
     if (!valid) {
@@ -257,7 +254,7 @@ BandSolverSummary solveBand(const BandProblem& problem, const BandSolverOptions&
     auto armijoBound = [&](double alpha) { return cost + o.line_search_sufficient_decrease * slope * alpha; };
     const bool lineSearch = eval.constrained() && o.max_line_search_iterations > 0;
     auto phi = [&](double alpha, double limit) {
-      candidate = eval.plus(x, alpha * delta);
+      eval.plus(x, alpha, delta, candidate);
       eval.setState(candidate);
       ++summary.cost_evaluations;
       return eval.cost(limit);

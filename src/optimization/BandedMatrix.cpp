@@ -11,7 +11,13 @@ BandedMatrix::BandedMatrix(int n, int bandwidth)
 void BandedMatrix::setZero() { std::fill(a_.begin(), a_.end(), 0.0); }
 
 Eigen::VectorXd BandedMatrix::multiply(const Eigen::VectorXd& x) const {
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(n_);
+  Eigen::VectorXd y(n_);
+  multiply(x, y);
+  return y;
+}
+
+void BandedMatrix::multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
+  y.setZero(n_);
   for (int i = 0; i < n_; ++i) {
     y[i] += diagonal(i) * x[i];
     for (int j = std::max(0, i - b_); j < i; ++j) {
@@ -20,7 +26,6 @@ Eigen::VectorXd BandedMatrix::multiply(const Eigen::VectorXd& x) const {
       y[j] += v * x[i];
     }
   }
-  return y;
 }
 
 Eigen::MatrixXd BandedMatrix::dense() const {

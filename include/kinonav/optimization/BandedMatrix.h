@@ -28,6 +28,7 @@ public:
   double diagonal(int i) const { return lower(i, i); }
   /// y = A x.
   Eigen::VectorXd multiply(const Eigen::VectorXd& x) const;
+  void multiply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   /// The full matrix (tests).
   Eigen::MatrixXd dense() const;
 
