@@ -132,6 +132,32 @@ double projectedGradient(const BandProblem& problem) {
   return worst;
 }
 
+// The same options for both solvers: Ceres' defaults but the bisection line search the optimizer
+// uses; \p tolerance (> 0) replaces the function and parameter tolerances.
+BandSolverOptions bandOptions(int iterations, double radius, double tolerance) {
+  BandSolverOptions o;
+  o.max_iterations = iterations;
+  o.initial_trust_region = radius;
+  if (tolerance > 0.0) o.function_tolerance = o.parameter_tolerance = tolerance;
+  return o;
+}
+
+ceres::Solver::Summary solveWithCeres(const BandProblem& problem, int iterations, double radius, double tolerance) {
+  ceres::Problem::Options po;
+  po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  ceres::Problem cp(po);
+  problem.toCeres(cp);
+  ceres::Solver::Options co;
+  co.max_num_iterations = iterations;
+  co.initial_trust_region_radius = radius;
+  if (tolerance > 0.0) co.function_tolerance = co.parameter_tolerance = tolerance;
+  co.line_search_interpolation_type = ceres::BISECTION;
+  co.logging_type = ceres::SILENT;
+  ceres::Solver::Summary cs;
+  ceres::Solve(co, &cp, &cs);
+  return cs;
+}
+
 // A smooth chain like the band's (3-vectors and scalars, each residual reading neighbours, the first
 // vector constant, the last one free in its third component only): r = b - a - c sin(a) - 0.1 s
 // between consecutive vectors and a prior on each scalar, in half of the chains bounded below
@@ -186,23 +212,8 @@ TEST(BandSolver, ReachesTheMinimumCeresReachesOnRandomChains) {
     BandProblem problem, reference;
     build(mine, problem, std::mt19937(k));
     build(theirs, reference, std::mt19937(k));
-    BandSolverOptions options;
-    options.max_iterations = 200;
-    options.function_tolerance = 1e-15;
-    options.parameter_tolerance = 1e-15;
-    const BandSolverSummary summary = solveBand(problem, options);
-    ceres::Problem::Options po;
-    po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    ceres::Problem cp(po);
-    reference.toCeres(cp);
-    ceres::Solver::Options co;
-    co.max_num_iterations = 200;
-    co.function_tolerance = 1e-15;
-    co.parameter_tolerance = 1e-15;
-    co.line_search_interpolation_type = ceres::BISECTION;
-    co.logging_type = ceres::SILENT;
-    ceres::Solver::Summary cs;
-    ceres::Solve(co, &cp, &cs);
+    const BandSolverSummary summary = solveBand(problem, bandOptions(200, 1e4, 1e-15));
+    solveWithCeres(reference, 200, 1e4, 1e-15);
     SCOPED_TRACE("chain " + std::to_string(k));
     EXPECT_TRUE(summary.converged);
     EXPECT_NEAR(problem.cost(), reference.cost(), 1e-9 * (1.0 + reference.cost()));
@@ -234,21 +245,8 @@ TEST(BandSolver, TakesCeresStepsOnRandomBands) {
     r.teb->buildProblem(problem, mine, round);
     r.teb->buildProblem(reference, theirs, round);
     const double start = problem.cost();
-    BandSolverOptions options;
-    options.initial_trust_region = radius;
-    options.max_iterations = iterations;
-    const BandSolverSummary summary = solveBand(problem, options);
-    ceres::Problem::Options po;
-    po.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
-    ceres::Problem cp(po);
-    reference.toCeres(cp);
-    ceres::Solver::Options co;
-    co.max_num_iterations = iterations;
-    co.initial_trust_region_radius = radius;
-    co.line_search_interpolation_type = ceres::BISECTION;
-    co.logging_type = ceres::SILENT;
-    ceres::Solver::Summary cs;
-    ceres::Solve(co, &cp, &cs);
+    const BandSolverSummary summary = solveBand(problem, bandOptions(iterations, radius, 0.0));
+    const ceres::Solver::Summary cs = solveWithCeres(reference, iterations, radius, 0.0);
     SCOPED_TRACE("band " + std::to_string(k) + ": " + std::to_string(mine.poseCount()) + " poses, round " +
                  std::to_string(round) + ", radius " + std::to_string(radius) + ", " + std::to_string(iterations) +
                  " iterations");
