@@ -2,7 +2,9 @@
 /// \file
 /// The Timed Elastic Band post-optimizer with an omnidirectional quadruped model (paper sec. IV):
 /// refines a timed path from a front end (kinonav::Trajectory, ompl::control::PathControl or
-/// ompl::geometric::PathGeometric) into a kinonav::Trajectory with yaw, on Ceres.
+/// ompl::geometric::PathGeometric) into a kinonav::Trajectory with yaw. The residuals are Ceres
+/// cost functions; each round's Levenberg-Marquardt is BandSolver's (banded normal equations) or,
+/// with `solver: ceres`, ceres::Solve's.
 ///
 /// B* = argmin_B sum_k gamma_k R_k(B) (eq. 24) over the band B = (poses, dT) (eq. 20) with
 /// terms: robot-frame velocity and acceleration limits (eq. 21-23), minimum time, attraction to the
