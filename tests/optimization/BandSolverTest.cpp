@@ -262,5 +262,51 @@ TEST(BandSolver, TakesCeresStepsOnRandomBands) {
   }
 }
 
+// The optimizer with either solver (`solver: band`, the default, or `solver: ceres`): the same bands,
+// except where rounding flips one of autoResize's split / merge decisions between rounds: from there
+// on the bands differ (case 1 here: 28 poses, 9.29 s with the band solver, 29 poses, 10.54 s with
+// Ceres; both collision-free within the limits).
+TEST(BandSolver, TheOptimizerGivesTheSameBandWithEitherSolver) {
+  std::mt19937 rng(4242);
+  int same = 0;
+  const RobotModel robot = jueyingMini();
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 0; k < 12; ++k) {
+    const auto poses = randomSmoothPath(rng, 0.0, 0.0, 2.0 + 5.0 * unit(rng), k % 3);
+    Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+    for (const auto& p : poses) lo = lo.cwiseMin(p.head<2>()), hi = hi.cwiseMax(p.head<2>());
+    OccupancyGrid grid = freeGrid(hi.x() - lo.x() + 6.0, hi.y() - lo.y() + 6.0, 0.05, lo.x() - 3.0, lo.y() - 3.0);
+    if (k % 2 == 1) {
+      const auto& p = poses[poses.size() / 2];
+      fillBox(grid, p.x() + 0.6, p.y() - 0.3, p.x() + 1.1, p.y() + 0.3);
+    }
+    const Costmap costmap(grid, robot);
+    const Trajectory input = timeFeasibly(poses, robot);
+    std::vector<Trajectory> out;
+    std::vector<int> iterations;
+    for (TebSolver solver : {TebSolver::Band, TebSolver::Ceres}) {
+      TebConfig config;
+      config.time_budget = 0.0;
+      config.solver = solver;
+      TebOptimizer teb(robot, config);
+      teb.setCostmap(costmap);
+      out.push_back(teb.optimize(input));
+      iterations.push_back(teb.report().solver_iterations);
+    }
+    SCOPED_TRACE("case " + std::to_string(k));
+    if (out[0].size() != out[1].size()) continue;
+    ++same;
+    EXPECT_NEAR(out[0].duration(), out[1].duration(), 1e-6 * out[1].duration());
+    for (std::size_t i = 0; i < out[0].size(); ++i) {
+      EXPECT_NEAR(out[0].samples()[i].x, out[1].samples()[i].x, 1e-6);
+      EXPECT_NEAR(out[0].samples()[i].y, out[1].samples()[i].y, 1e-6);
+      EXPECT_NEAR(out[0].samples()[i].yaw, out[1].samples()[i].yaw, 1e-6);
+    }
+    // Ceres counts each round's start as a step.
+    EXPECT_LT(iterations[0], iterations[1]);
+  }
+  EXPECT_GE(same, 10);
+}
+
 }  // namespace
 }  // namespace kinonav::test

@@ -24,6 +24,10 @@ TEST(TebConfig, SetParsesEveryKindAndNamesBadValues) {
   c.set("no_inner_iterations", "7");
   c.set("model", "diff");
   c.set("linear_solver", "dense_schur");
+  EXPECT_EQ(c.solver, TebSolver::Band);  // the default
+  c.set("solver", "ceres");
+  EXPECT_EQ(c.solver, TebSolver::Ceres);
+  EXPECT_NE(messageOf([&] { c.set("solver", "gauss"); }).find("expected one of band, ceres"), std::string::npos);
   EXPECT_EQ(c.dt_ref, 0.25);
   EXPECT_EQ(c.no_inner_iterations, 7);
   EXPECT_EQ(c.model, TebModel::Diff);
