@@ -15,6 +15,7 @@
 
 #include <Eigen/Cholesky>
 
+#include <iostream>
 #include <random>
 
 namespace kinonav::test {
@@ -305,6 +306,7 @@ TEST(BandSolver, TheOptimizerGivesTheSameBandWithEitherSolver) {
     // Ceres counts each round's start as a step.
     EXPECT_LT(iterations[0], iterations[1]);
   }
+  std::cout << "[ band vs ceres ] " << same << " of 12 inputs: the same band\n";
   EXPECT_GE(same, 10);
 }
 
