@@ -2,7 +2,9 @@
 /// \file
 /// The Timed Elastic Band post-optimizer with an omnidirectional quadruped model (paper sec. IV):
 /// refines a timed path from a front end (kinonav::Trajectory, ompl::control::PathControl or
-/// ompl::geometric::PathGeometric) into a kinonav::Trajectory with yaw, on Ceres.
+/// ompl::geometric::PathGeometric) into a kinonav::Trajectory with yaw. The residuals are Ceres
+/// cost functions; each round's Levenberg-Marquardt is BandSolver's (banded normal equations) or,
+/// with `solver: ceres`, ceres::Solve's.
 ///
 /// B* = argmin_B sum_k gamma_k R_k(B) (eq. 24) over the band B = (poses, dT) (eq. 20) with
 /// terms: robot-frame velocity and acceleration limits (eq. 21-23), minimum time, attraction to the
@@ -30,9 +32,6 @@
 #include <memory>
 #include <vector>
 
-namespace ceres {
-class Problem;
-}
 namespace ompl {
 namespace control {
 class PathControl;
@@ -45,6 +44,7 @@ class PathGeometric;
 namespace kinonav {
 
 struct OmplPathSamples;
+class BandProblem;
 
 class TebOptimizer {
 public:
@@ -105,13 +105,17 @@ public:
   /// R(B) = sum of squared residuals of \p band (eq. 24) with the obstacle weight of round
   /// \p round, against the last run's reference path and boundary velocities.
   double objective(const TimedElasticBand& band, int round) const;
+  /// Adds every term of eq. 24 for \p band (whose poses and intervals are the parameters) to
+  /// \p problem with the obstacle weight of round \p round, against the last run's reference path
+  /// and boundary velocities: the problem each round solves.
+  void buildProblem(BandProblem& problem, TimedElasticBand& band, int round) const;
 
 private:
   struct Weights {
     double obstacle = 0.0;
   };
   /// Adds every term of eq. 24 for \p band to \p problem. The one place the problem is assembled.
-  void buildProblem(ceres::Problem& problem, TimedElasticBand& band, const Weights& weights) const;
+  void buildProblem(BandProblem& problem, TimedElasticBand& band, const Weights& weights) const;
   Trajectory run(BandSeed seed, double inputDuration, double initTime);
   /// Both OMPL entry points after their path conversion (which took \p conversionTime seconds).
   Trajectory optimizeOmplSamples(const OmplPathSamples& samples, const TebTask& task, const char* source,
