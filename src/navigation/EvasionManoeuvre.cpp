@@ -56,6 +56,13 @@ Eigen::Vector2d worldToBody(const Eigen::Vector2d& world, double yaw) {
   return {c * world.x() + s * world.y(), -s * world.x() + c * world.y()};
 }
 
+double accelLimitAlong(const RobotModel& r, const Eigen::Vector2d& u) {
+  double a = std::numeric_limits<double>::infinity();
+  if (std::fabs(u.x()) > 1e-9) a = std::min(a, r.acc_lim_x / std::fabs(u.x()));
+  if (std::fabs(u.y()) > 1e-9) a = std::min(a, r.acc_lim_y / std::fabs(u.y()));
+  return std::isfinite(a) ? a : 0.0;
+}
+
 ManoeuvreStart::ManoeuvreStart(const RobotModel& robot, const TrajectorySample& start_, const TrajectorySample& rest_)
     : start(start_), rest(rest_), alpha(robot.acc_lim_theta) {
   yawBrakeTime = std::fabs(start.wz) / alpha;

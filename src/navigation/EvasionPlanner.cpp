@@ -23,14 +23,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kEps = 1e-9;
 constexpr const char* kSource = "navigation.evasion";
 
-/// Largest acceleration along the body-frame unit direction \p u within the per-axis limits.
-double accelLimitAlong(const RobotModel& r, const Eigen::Vector2d& u) {
-  double a = kInf;
-  if (std::fabs(u.x()) > kEps) a = std::min(a, r.acc_lim_x / std::fabs(u.x()));
-  if (std::fabs(u.y()) > kEps) a = std::min(a, r.acc_lim_y / std::fabs(u.y()));
-  return std::isfinite(a) ? a : 0.0;
-}
-
 /// The footprint at a pose; a point robot is its centre.
 std::vector<Eigen::Vector2d> bodyAt(const RobotModel& robot, double x, double y, double yaw) {
   std::vector<Eigen::Vector2d> body = robot.footprintAt(x, y, yaw);

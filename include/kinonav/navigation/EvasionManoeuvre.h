@@ -29,6 +29,8 @@ const char* toString(Manoeuvre manoeuvre);
 
 /// A world-frame vector in the body frame of heading \p yaw (eq. 22's rotation).
 Eigen::Vector2d worldToBody(const Eigen::Vector2d& world, double yaw);
+/// Largest acceleration along the body-frame unit direction \p u within \p robot's per-axis limits.
+double accelLimitAlong(const RobotModel& robot, const Eigen::Vector2d& u);
 
 /// What every manoeuvre starts from: the start state, where braking (yaw rate too) ends, and the
 /// braking of the yaw rate alone, which a shift does while it moves.
