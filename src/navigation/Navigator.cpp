@@ -3,6 +3,7 @@
 #include "kinonav/common/Angles.h"
 #include "kinonav/common/InputError.h"
 #include "kinonav/common/ThreadCpuClock.h"
+#include "kinonav/navigation/YieldTiming.h"
 
 #include <chrono>
 #include <cmath>
@@ -274,6 +275,22 @@ bool Navigator::optimizeLocal(const TrajectorySample& state, const std::shared_p
     lastError_ = error;
     event(state.t, NavigatorEvent::Kind::LocalFailure, error);
     return false;
+  }
+  // Giving way: a band that meets a moving obstacle's predicted disc (or where it may walk back
+  // along its trail) is walked later along the same path when that keeps it clear (YieldTiming.h),
+  // as evadeEarly judges the way: the robot slows down for a crossing walker and passes behind it
+  // instead of stepping aside and standing there until a whole new plan is clear.
+  if (evasionPlanner_ && params_.evasion.give_way && !obstacles_.empty()) {
+    const auto clear = [&](const Trajectory& band) {
+      return evasionPlanner_->clearOf(band, state.t, obstacles_, params_.evasion.path_margin, false, true);
+    };
+    if (!clear(result.band)) {
+      YieldTimingParams yield;
+      yield.horizon = params_.evasion.horizon;
+      yield.time_step = params_.evasion.time_step;
+      Trajectory later = yieldAlong(result.band, state.t, robot_, yield, clear);
+      if (!later.empty()) result.band = std::move(later);
+    }
   }
   record.band_duration = result.band.duration();
   const TrajectorySample ahead = result.band.sampleAt(state.t + 1.0);

@@ -385,7 +385,7 @@ void readEvasion(const YamlFields& n, NavigatorParams& p) {
     const YamlFields e = n.child("evasion");
     e.rejectUnknownKeys({"enabled", "horizon", "pose_horizon", "search_radius", "ring_step", "angle_step_deg", "margin", "path_margin",
                          "static_margin", "time_step", "progress_weight", "clearance_weight", "clearance_cap",
-                         "retry_period", "trails"});
+                         "retry_period", "trails", "give_way"});
     EvasionParams& v = p.evasion;
     v.enabled = e.optionalBool("enabled", v.enabled);
     v.horizon = optionalPositive(e, "horizon", v.horizon);
@@ -404,6 +404,7 @@ void readEvasion(const YamlFields& n, NavigatorParams& p) {
     v.clearance_cap = optionalNonNegative(e, "clearance_cap", v.clearance_cap);
     v.retry_period = optionalNonNegative(e, "retry_period", v.retry_period);
     v.trails = e.optionalBool("trails", v.trails);
+    v.give_way = e.optionalBool("give_way", v.give_way);
   }
 }
 

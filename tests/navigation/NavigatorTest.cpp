@@ -15,6 +15,8 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 using namespace kinonav;
 
@@ -279,19 +281,25 @@ public:
   }
 };
 
-/// A walker coming head-on along the robot's route y = 4 at 0.4 m/s; it does not avoid the robot.
-Loop headOnWalker(bool evade) {
-  OccupancyGrid known(280, 160, 0.05);  // 14 m x 8 m, empty
+/// The robot from (1, 4) to (12, 4) on the empty \p known grid with \p walkers (0.3 m discs at
+/// constant velocity, from \p starts with \p velocities), 60 s, no frames.
+Loop routeWithWalkers(const OccupancyGrid& known, const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& walkers,
+                      std::unique_ptr<GlobalPlanner> planner, const NavigatorParams& params) {
   SimWorld truth(known);
-  truth.addMovingObstacle(
-      MovingObstacle::constantVelocity("walker", Shape::disc({0.0, 0.0}, 0.3), {13.0, 4.0}, {-0.4, 0.0}));
-  NavigatorParams params;
-  params.evasion.enabled = evade;
-  Loop loop(known, std::move(truth), std::make_unique<BlockedLinePlanner>(), {{12.0, 4.0, 0.0, 0.0}},
-            PlanarPose{1.0, 4.0, 0.0}, params);
+  for (const auto& [start, velocity] : walkers)
+    truth.addMovingObstacle(MovingObstacle::constantVelocity("walker", Shape::disc({0.0, 0.0}, 0.3), start, velocity));
+  Loop loop(known, std::move(truth), std::move(planner), {{12.0, 4.0, 0.0, 0.0}}, PlanarPose{1.0, 4.0, 0.0}, params);
   loop.settings.time_limit = 60.0;
   loop.settings.frame_period = 0.0;
   return loop;
+}
+
+/// A walker coming head-on along the robot's route y = 4 at 0.4 m/s; it does not avoid the robot.
+Loop headOnWalker(bool evade) {
+  NavigatorParams params;
+  params.evasion.enabled = evade;
+  return routeWithWalkers(OccupancyGrid(280, 160, 0.05), {{{13.0, 4.0}, {-0.4, 0.0}}},  // 14 m x 8 m, empty
+                          std::make_unique<BlockedLinePlanner>(), params);
 }
 }  // namespace
 
@@ -376,4 +384,56 @@ TEST(Navigator, DwellingRobotEvadesAWalkerAndDwellsAgainOnReturn) {
   // Held for the whole dwell after the return, then on to the goal.
   EXPECT_GE(r.goal_times[1] - lastVia, 15.0);
   EXPECT_DOUBLE_EQ(r.goal_times[0], lastVia);
+}
+
+namespace {
+/// The robot walks the straight route y = 4 from x = 1 to x = 12 (a plan that cannot go around);
+/// without \p crossing no walker, else a blind walker (0.4 m/s) crosses it at x = 6, walking +y,
+/// timed to reach the route \p lateBy seconds after the robot's centre would cross x = 6 without
+/// it (at \p crossing).
+Loop crossingWalker(bool giveWay, double crossing, double lateBy) {
+  NavigatorParams params;
+  params.evasion.give_way = giveWay;
+  std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> walkers;
+  if (crossing > 0.0) walkers.push_back({{6.0, 4.0 - 0.4 * (crossing + lateBy)}, {0.0, 0.4}});
+  return routeWithWalkers(OccupancyGrid(280, 200, 0.05), walkers, std::make_unique<StraightLinePlanner>(),  // 14 m x 10 m
+                          params);
+}
+
+/// When the robot's centre first reaches x.
+double timeAtX(const SimulationReport& r, double x) {
+  for (const auto& s : r.executed.samples())
+    if (s.x >= x) return s.t;
+  return -1.0;
+}
+}  // namespace
+
+TEST(Navigator, GivesWayOnItsRouteToAWalkerCrossingAheadInsteadOfSteppingAside) {
+  Loop calmLoop = crossingWalker(false, 0.0, 0.0);
+  const SimulationReport calm = calmLoop.run();
+  ASSERT_TRUE(calm.success) << calm.error;
+  const double crossing = timeAtX(calm, 6.0);
+  ASSERT_GT(crossing, 0.0);
+  // The walker reaches the route 1.5-2 s before the robot would: at its speed the robot would
+  // meet the walker's disc. Without giving way the robot steps aside (an evasion off the route);
+  // giving way it slows down on its route, passes behind the walker and loses less.
+  for (double early : {1.5, 2.0}) {
+    Loop stepping = crossingWalker(false, crossing, -early);
+    const SimulationReport old = stepping.run();
+    Loop yielding = crossingWalker(true, crossing, -early);
+    const SimulationReport r = yielding.run();
+    for (const SimulationReport* run : {&old, &r}) {
+      EXPECT_TRUE(run->success) << early << ": " << run->error;
+      EXPECT_EQ(run->collisions, 0u) << early;
+      EXPECT_GT(run->min_clearance_m, 0.0) << early;
+    }
+    EXPECT_GE(old.evasions, 1u) << early;
+    EXPECT_EQ(r.evasions, 0u) << early;
+    double offRoute = 0.0;
+    for (const auto& s : r.executed.samples()) offRoute = std::max(offRoute, std::fabs(s.y - 4.0));
+    EXPECT_LT(offRoute, 0.05) << early;
+    // Behind the walker: when the robot crosses x = 6 the walker's disc is past the robot's side.
+    EXPECT_GT(yielding.world.movingObstacles().front().positionAt(timeAtX(r, 6.0)).y(), 4.0 + 0.3 + 0.2) << early;
+    EXPECT_LT(r.total_time_s, old.total_time_s) << early;
+  }
 }

@@ -12,6 +12,11 @@
 /// a plan sample whose centre lies on a cell of at least that cost, so a plan the planner just
 /// found is never blocked on the costmap it was planned on.
 ///
+/// Moving obstacles (giving way, evasion.give_way): a band that meets a moving obstacle's predicted
+/// disc over the evasion horizon (constant velocity, and where it may walk back along its trail) is
+/// walked later along its own path, slowed just enough to keep clear (YieldTiming), when such a
+/// timing exists.
+///
 /// Moving obstacles (Evading): when the robot would be stopped (the plan is blocked and the replan
 /// failed, or the local planner failed), or dwells at a via point (the dwell starts again when it
 /// is back), while a moving obstacle's predicted path sweeps its

@@ -99,6 +99,11 @@ struct EvasionParams {
   /// The evasion (pose and manoeuvre) also keeps clear of each obstacle's observed trail, where it
   /// may walk back at its observed speed (PredictedObstacle::reachableOnTrail).
   bool trails = true;
+  /// Before evading, give way along the band: the same path walked later, slowed just enough
+  /// that it keeps clear of every predicted disc and trail over the horizon (YieldTiming,
+  /// Navigator). Off by default: it wins the demo's seeds but loses about 1 s in each walker
+  /// scenario of benchmarks/closed_loop.yaml (benchmarks/results/closed_loop_breakdown.md).
+  bool give_way = false;
 };
 
 struct NavigatorParams {
