@@ -75,11 +75,11 @@ TEST(ClosedLoopSpeedLong, DemoScenarioAgainstThePhysicalBound) {
   // scenarios/default.yaml (40 m through the polygon world, a box the map does not know, a walker
   // crossing the route), bound 50.5 s (L = 37.3 m). Where the robot meets the walker decides many
   // seconds, and a change of 1e-9 in the TEB solver moves one run by up to 20 s, so the median over
-  // five seeds is judged, not one run. Issue 13's target is 1.3 x the bound, not met: the median is
-  // 1.45 x (73.4 s; benchmarks/results/closed_loop_breakdown.md), and this asserts that level.
+  // ten seeds is judged, not one run: issue 13's target, 1.3 x the bound (the median is 1.25 x,
+  // 63.35 s; benchmarks/results/closed_loop_breakdown.md).
   const Scenario bundled = Scenario::fromYaml(test::sourcePath("scenarios/default.yaml"));
   std::vector<double> ratios;
-  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     Scenario scenario = bundled;
     scenario.seed = seed;
     ScenarioRunOptions options;
@@ -90,5 +90,5 @@ TEST(ClosedLoopSpeedLong, DemoScenarioAgainstThePhysicalBound) {
     ratios.push_back(run.report.total_time_s / physicalBound(run));
   }
   std::sort(ratios.begin(), ratios.end());
-  EXPECT_LE(ratios[2], 1.5) << "median of five seeds; worst " << ratios.back();
+  EXPECT_LE(0.5 * (ratios[4] + ratios[5]), 1.3) << "median of ten seeds; worst " << ratios.back();
 }
