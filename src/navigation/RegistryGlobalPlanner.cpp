@@ -7,7 +7,6 @@
 #include "kinonav/common/YamlFields.h"
 #include "kinonav/pipeline/PipelinePlanners.h"
 #include "kinonav/planning/ControlSetup.h"
-#include "kinonav/planning/HardConstraint.h"
 #include "kinonav/planning/KinodynamicAStar.h"
 #include "kinonav/planning/PlannerRegistry.h"
 #include "kinonav/planning/TimeParameterization.h"
@@ -141,8 +140,9 @@ RegistryGlobalPlanner::RegistryGlobalPlanner(RobotModel robot, GlobalPlannerSett
     timingModel_ = parseTimingModel(params.at("model"), source, "planner.params.model");
     params.erase("model");
   }
+  constraint_ = hardConstraintFromString(settings_.hard_constraint, source, "planner.hard_constraint");
   // The oriented footprint needs a yaw: omni control planners only (the others keep "circumscribed").
-  if (settings_.hard_constraint == "footprint" && control_ && model_ == PlanningModel::Omni) {
+  if (constraint_ == HardConstraint::Footprint && control_ && model_ == PlanningModel::Omni) {
     footprint_ = true;
     planFootprint_ = grownFootprint(robot_, settings_.hard_margin);
     blockedFootprint_ = grownFootprint(robot_, 0.5 * settings_.hard_margin);
@@ -186,7 +186,7 @@ std::uint8_t RegistryGlobalPlanner::hardCostThreshold(const Costmap& costmap) co
   // "footprint": the centre below inscribed, the footprint at the planned yaw checked on top.
   if (holdsFootprint()) return costs::kInscribed;
   const HardConstraint centre =
-      settings_.hard_constraint == "inscribed" ? HardConstraint::Inscribed : HardConstraint::Circumscribed;
+      constraint_ == HardConstraint::Inscribed ? HardConstraint::Inscribed : HardConstraint::Circumscribed;
   return centreCostThreshold(centre, costmap, robot_, settings_.hard_margin);
 }
 

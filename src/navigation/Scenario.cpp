@@ -6,6 +6,7 @@
 #include "kinonav/common/YamlFields.h"
 #include "kinonav/map/GridGeometry.h"
 #include "kinonav/optimization/TebConfig.h"
+#include "kinonav/planning/HardConstraint.h"
 
 #include <cmath>
 #include <filesystem>
@@ -249,10 +250,7 @@ void readPlanner(const YamlFields& top, const std::string& path, Scenario& s) {
     s.planner.hard_margin = optionalNonNegative(p, "hard_margin", s.planner.hard_margin);
     s.planner.name = p.optionalString("name", s.planner.name);
     s.planner.hard_constraint = p.optionalString("hard_constraint", s.planner.hard_constraint);
-    if (s.planner.hard_constraint != "circumscribed" && s.planner.hard_constraint != "inscribed" &&
-        s.planner.hard_constraint != "footprint")
-      p.fail("hard_constraint",
-             "expected 'footprint', 'circumscribed' or 'inscribed', got '" + s.planner.hard_constraint + "'");
+    hardConstraintFromString(s.planner.hard_constraint, p.source(), p.fieldName("hard_constraint"));  // checks the name
     s.planner.time_limit = optionalPositive(p, "time_limit", s.planner.time_limit);
     if (p.has("params")) {
       const YamlFields params = p.child("params");

@@ -132,7 +132,8 @@ file(GLOB _navigation_scenario_sources CONFIGURE_DEPENDS
      "${_src}/navigation/Scenario.cpp" "${_src}/navigation/Shape.cpp" "${_src}/navigation/MovingObstacle.cpp"
      "${_src}/navigation/SimWorld.cpp" "${_src}/map/Costmap.cpp" "${_src}/map/DistanceField.cpp"
      "${_src}/map/GridChange.cpp"
-     "${_src}/robot/RobotModel.cpp" "${_src}/robot/VelocityLimits.cpp" "${_src}/optimization/TebConfig.cpp")
+     "${_src}/robot/RobotModel.cpp" "${_src}/robot/VelocityLimits.cpp" "${_src}/optimization/TebConfig.cpp"
+     "${_src}/planning/HardConstraint.cpp")
 file(GLOB_RECURSE _fuzz_all_headers CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/kinonav/*.h"
      "${_src}/map/*.h" "${PROJECT_SOURCE_DIR}/tests/fuzz/*.h")
 

@@ -42,6 +42,7 @@
 #include "kinonav/collision/StartEscape.h"
 #include "kinonav/navigation/GlobalPlanner.h"
 #include "kinonav/planning/ControlSetup.h"
+#include "kinonav/planning/HardConstraint.h"
 #include "kinonav/planning/TimeParameterization.h"
 #include "kinonav/robot/RobotModel.h"
 
@@ -83,6 +84,7 @@ private:
   double rho_ = 1.0, rhoC_ = 1.0;
   double goalTolerance_ = 0.1, goalVelocityTolerance_ = 0.1, samplePeriod_ = 0.05;
   TimingModel timingModel_ = TimingModel::Omni;  ///< geometric planners: the timing's limit model
+  HardConstraint constraint_ = HardConstraint::Circumscribed;  ///< settings.hard_constraint, parsed
   bool footprint_ = false;    ///< plans hold the oriented footprint
   RobotModel planFootprint_;     ///< the robot with its footprint grown by hard_margin
   RobotModel blockedFootprint_;  ///< and by half of it, for the blocked check

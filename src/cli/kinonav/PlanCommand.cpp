@@ -27,6 +27,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,7 +73,7 @@ struct PlanOptions {
   std::map<std::string, std::string> plannerParams;
   double timeLimit = 0.0, goalTolerance = 0.0;
   ControlSetupParams setupParams;
-  std::string hardConstraint;  ///< --hard-constraint (empty: the query's default)
+  std::optional<HardConstraint> hardConstraint;  ///< --hard-constraint (none: the query's default)
   double hardMargin = 0.05;    ///< --hard-margin
   bool teb = false;  ///< --optimize teb
   std::vector<ViaPoint> via;
@@ -176,13 +177,11 @@ PlanOptions readOptions(const CommandLine& cl) {
   o.setupParams.rho = cl.positiveNumber("rho", o.setupParams.rho);
   o.setupParams.rho_c = cl.number("rho-c", o.setupParams.rho_c);
   if (o.setupParams.rho_c < 0.0) cl.fail("option '--rho-c': must be >= 0, got '" + cl.value("rho-c") + "'");
-  o.hardConstraint = cl.valueOr("hard-constraint", "");
-  if (!o.hardConstraint.empty() && o.hardConstraint != "inscribed" && o.hardConstraint != "circumscribed" &&
-      o.hardConstraint != "footprint")
-    cl.fail("option '--hard-constraint': expected inscribed, circumscribed or footprint, got '" + o.hardConstraint + "'");
+  if (cl.has("hard-constraint"))
+    o.hardConstraint = hardConstraintFromString(cl.value("hard-constraint"), "command line", "--hard-constraint");
   o.hardMargin = cl.number("hard-margin", o.hardMargin);
   if (o.hardMargin < 0.0) cl.fail("option '--hard-margin': must be >= 0, got '" + cl.value("hard-margin") + "'");
-  if (cl.has("hard-margin") && o.hardConstraint != "circumscribed" && o.hardConstraint != "footprint")
+  if (cl.has("hard-margin") && (!o.hardConstraint || *o.hardConstraint == HardConstraint::Inscribed))
     cl.fail("option '--hard-margin' needs --hard-constraint circumscribed or footprint");
   const std::string optimizer = cl.valueOr("optimize", "none");
   if (optimizer != "none" && optimizer != "teb")
@@ -234,8 +233,7 @@ PlanQuery makeQuery(const PlanOptions& o, const PlannerChoice& choice) {
   query.rho_c = o.setupParams.rho_c;
   if (!choice.geometric) query.model = choice.model;
   query.space = choice.spaceName == "se2" ? GeometricSpace::SE2 : GeometricSpace::Plane;
-  if (!o.hardConstraint.empty())
-    query.hard_constraint = hardConstraintFromString(o.hardConstraint, "command line", "--hard-constraint");
+  if (o.hardConstraint) query.hard_constraint = *o.hardConstraint;
   query.hard_margin = o.hardMargin;
   query.via = o.via;
   if (o.teb) query.teb = o.tebConfig;
