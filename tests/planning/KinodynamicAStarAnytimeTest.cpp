@@ -52,6 +52,9 @@ SolveRun solveWith(Problem2D& p, double lambda, bool anytime, const Configure& c
   planner.setCollisionResolution(p.map->resolution());
   planner.setLambdaHeuristic(lambda);
   planner.setAnytime(anytime);
+  // The first round at lambda itself (0 = lambda_heuristic), not at the default initial lambda 6,
+  // so that it is the one-shot search at lambda; configure may set another.
+  planner.setAnytimeInitialLambda(0.0);
   planner.setMaxExpansions(2000000);
   configure(planner);
   planner.setup();
@@ -168,6 +171,7 @@ TEST_F(KinodynamicAStarAnytimeTest, AnInitialLambdaStartsWithThatOneShotSolution
   for (int query = 0; query < 12; ++query) {
     Problem2D p = makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0);
     if (!setLatticeQuery(p, rng)) continue;
+    EXPECT_EQ(KinodynamicAStar(p.si).getAnytimeInitialLambda(), 6.0);  // the default
     const SolveRun optimum = solveWith(p, 1.0, false, latticeCells);
     if (optimum.status != ob::PlannerStatus::EXACT_SOLUTION) continue;
     const SolveRun oneShot6 = solveWith(p, 6.0, false, latticeCells);
@@ -305,6 +309,7 @@ TEST_F(KinodynamicAStarAnytimeTest, TheLatticeGaugeAndFinerGridsKeepTheIsotropic
     planner->setLambdaHeuristic(lambda);
     planner->setVelocityGaugeHeuristic(gauge);
     planner->setAnytimeHeuristicResolution(resolution);
+    planner->setAnytimeInitialLambda(0.0);  // the first round at lambda, as the one-shot twin
     planner->setMaxExpansions(2000000);
     planner->setProblemDefinition(pdef);
     pdef->clearSolutionPaths();
@@ -352,6 +357,7 @@ TEST_F(KinodynamicAStarAnytimeTest, TheOmniModelImprovesToo) {
   for (bool anytime : {false, true}) {
     auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
     planner->setAnytime(anytime);
+    planner->setAnytimeInitialLambda(0.0);  // the first round at lambda_heuristic (3), as the one-shot search
     planner->setMaxExpansions(400000);
     planner->setProblemDefinition(pdef);
     pdef->clearSolutionPaths();

@@ -197,8 +197,8 @@ struct AnytimeRound {
 ///
 /// Anytime (parameter `anytime` = 1, ARA*-style, both models): the first solution is the one-shot
 /// search's with the same heuristic (same expansions, same path; the isotropic model's anytime
-/// heuristic has the velocity gauge, so velocity_gauge_heuristic = 1 for the one-shot twin) at lambda_heuristic, or at anytime_initial_lambda when that
-/// is > 0 (a larger one finds a first solution sooner), and while the termination condition allows, lambda is
+/// heuristic has the velocity gauge, so velocity_gauge_heuristic = 1 for the one-shot twin) at anytime_initial_lambda (6 by default: a
+/// first solution 2-3 times sooner than at lambda_heuristic; 0 = lambda_heuristic), and while the termination condition allows, lambda is
 /// lowered, first to anytime_second_lambda (isotropic 1.4, omni 2 by default), then by
 /// anytime_lambda_step (0.05, omni 0.1; lambda -> max(1, lambda - step)), and the search goes on from
 /// where it stopped: g-values and nodes are kept, a cheaper arrival in a cell closed in this
@@ -534,7 +534,7 @@ protected:
   bool anytime_ = false;
   ModelDefaulted anytimeStep_{0.05, 0.1};
   ModelDefaulted anytimeSecondLambda_{1.4, 2.0};
-  double anytimeInitialLambda_ = 0.0;
+  double anytimeInitialLambda_ = 6.0;
   double anytimeHeuristicResolution_ = -1.0;
 
   // Problem, fixed by setup() / solve().
