@@ -30,6 +30,10 @@
 #include <optional>
 #include <sstream>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 namespace ob = ompl::base;
 namespace oc = ompl::control;
 namespace og = ompl::geometric;
@@ -38,6 +42,18 @@ namespace ot = ompl::tools;
 namespace kinonav {
 
 namespace {
+
+/// Called before each run's clock starts: merges and returns the memory the previous run freed.
+/// OMPL's benchmark destroys each run's PlannerData (small blocks per vertex and edge) and the
+/// planner's clear() frees its nodes; glibc keeps such blocks in its fast bins and merges all of
+/// them at the next large allocation or free, which otherwise falls inside the next timed solve
+/// (50-120 ms of CPU after a run of about 500 k nodes: 0.1 s anytime runs that ended after 0
+/// expansions).
+void consolidateFreedMemory() {
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -394,7 +410,10 @@ BenchmarkRunResult runBenchmark(const BenchmarkExperiment& e, const BenchmarkRun
         for (const auto& planner : planners) b.addPlanner(planner);
         ss.setPlanner(planners.front());  // else SimpleSetup::setup() allocates a default planner
         addProblemParameters(b, e, problem, g);
-        b.setPreRunEvent([&](const ob::PlannerPtr& planner) { progress.runStarts(planner->getName()); });
+        b.setPreRunEvent([&](const ob::PlannerPtr& planner) {
+          consolidateFreedMemory();
+          progress.runStarts(planner->getName());
+        });
         b.setPostRunEvent([&](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
           std::unique_ptr<TrajectoryMetrics> m;
           Trajectory timed;
@@ -417,7 +436,10 @@ BenchmarkRunResult runBenchmark(const BenchmarkExperiment& e, const BenchmarkRun
         for (const auto& planner : planners) b.addPlanner(planner);
         ss.setPlanner(planners.front());
         addProblemParameters(b, e, problem, g);
-        b.setPreRunEvent([&](const ob::PlannerPtr& planner) { progress.runStarts(planner->getName()); });
+        b.setPreRunEvent([&](const ob::PlannerPtr& planner) {
+          consolidateFreedMemory();
+          progress.runStarts(planner->getName());
+        });
         b.setPostRunEvent([&](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
           std::unique_ptr<TrajectoryMetrics> m;
           Trajectory timed;
