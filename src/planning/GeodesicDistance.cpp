@@ -8,20 +8,27 @@ namespace kinonav {
 
 namespace {
 constexpr double kSqrt2 = 1.4142135623730951;
+constexpr double kSqrt5 = 2.2360679774997896;
 }  // namespace
 
 bool GeodesicDistance::worse(const Entry& a, const Entry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); }
 
 GeodesicDistance::GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize, GeodesicCostRate rate)
-    : costmap_(&costmap), threshold_(costThreshold), rate_(rate) {
+    : costmap_(&costmap),
+      fine_(costmap.cells()),
+      fineWidth_(costmap.grid().width()),
+      fineHeight_(costmap.grid().height()),
+      threshold_(costThreshold),
+      rate_(rate) {
   const double r = costmap.resolution();
   if (!(cellSize > 0.0) || !std::isfinite(cellSize)) throw std::invalid_argument("GeodesicDistance: cell size must be > 0");
   if (!(rate.per_metre > 0.0) || !std::isfinite(rate.per_metre) || !(rate.soft_per_metre >= 0.0) ||
       !std::isfinite(rate.soft_per_metre) || !(rate.diagonal_per_metre >= 0.0) ||
-      !std::isfinite(rate.diagonal_per_metre) || !(rate.grid_ratio >= 1.0) || !std::isfinite(rate.grid_ratio))
+      !std::isfinite(rate.diagonal_per_metre) || !(rate.grid_ratio >= 1.0) || !std::isfinite(rate.grid_ratio) ||
+      (rate.knight_steps && rate.diagonal_per_metre > 0.0))
     throw std::invalid_argument(
-        "GeodesicDistance: cost rate needs per_metre > 0, soft_per_metre >= 0, diagonal_per_metre >= 0 and "
-        "grid_ratio >= 1");
+        "GeodesicDistance: cost rate needs per_metre > 0, soft_per_metre >= 0, diagonal_per_metre >= 0, "
+        "grid_ratio >= 1 and no diagonal_per_metre with knight_steps");
   diagonalExtra_ = rate.diagonal_per_metre > 0.0 ? rate.diagonal_per_metre - rate.per_metre : 0.0;
   factor_ = std::max(1, static_cast<int>(std::lround(cellSize / r)));
   cell_ = factor_ * r;
@@ -30,6 +37,7 @@ GeodesicDistance::GeodesicDistance(const Costmap& costmap, std::uint8_t costThre
   const std::size_t cells = static_cast<std::size_t>(width_) * height_;
   occupancy_.assign(cells, kUnknown);
   rate_of_.assign(cells, rate.per_metre);
+  edges_.assign(cells, 0);
   g_.assign(cells, kUnreachable);
   closed_.assign(cells, 0);
 }
@@ -39,12 +47,16 @@ bool GeodesicDistance::freeCell(int index) {
   if (o == kUnknown) {
     const int cx = index % width_, cy = index / width_;
     o = kBlocked;
-    for (int y = cy * factor_; y < (cy + 1) * factor_ && o == kBlocked; ++y)
-      for (int x = cx * factor_; x < (cx + 1) * factor_; ++x)
-        if (costmap_->cellCost(x, y) < threshold_) {  // outside the grid is lethal
+    // Outside the grid is lethal: only the part of the coarse cell inside it is read.
+    const int x0 = cx * factor_, x1 = std::min((cx + 1) * factor_, fineWidth_);
+    for (int y = cy * factor_; y < std::min((cy + 1) * factor_, fineHeight_) && o == kBlocked; ++y) {
+      const std::uint8_t* row = fine_ + static_cast<std::size_t>(y) * fineWidth_;
+      for (int x = x0; x < x1; ++x)
+        if (row[x] < threshold_) {
           o = kFree;
           break;
         }
+    }
     if (o == kFree && rate_.soft_per_metre > 0.0) {
       // min F over the cell = F(largest distance in it): Costmap::distance() interpolates
       // bilinearly between cell-centre distances, so inside this coarse cell it never exceeds the
@@ -61,12 +73,63 @@ bool GeodesicDistance::freeCell(int index) {
   return o == kFree;
 }
 
+bool GeodesicDistance::eastOpen(int x, int y) {
+  std::uint8_t& e = edges_[static_cast<std::size_t>(y) * width_ + x];
+  if (!(e & 1)) {
+    e |= 1;
+    // Fine cell (X - 1, i) west of the edge touches (X, j) east of it, |i - j| <= 1, both rows in
+    // this coarse row (a crossing at the coarse corner is a diagonal step's).
+    const int X = (x + 1) * factor_, y0 = y * factor_, y1 = (y + 1) * factor_ - 1;
+    for (int i = y0; i <= y1 && !(e & 2); ++i)
+      if (fineFree(X - 1, i))
+        for (int j = std::max(y0, i - 1); j <= std::min(y1, i + 1); ++j)
+          if (fineFree(X, j)) {
+            e |= 2;
+            break;
+          }
+  }
+  return e & 2;
+}
+
+bool GeodesicDistance::northOpen(int x, int y) {
+  std::uint8_t& e = edges_[static_cast<std::size_t>(y) * width_ + x];
+  if (!(e & 4)) {
+    e |= 4;
+    const int Y = (y + 1) * factor_, x0 = x * factor_, x1 = (x + 1) * factor_ - 1;
+    for (int i = x0; i <= x1 && !(e & 8); ++i)
+      if (fineFree(i, Y - 1))
+        for (int j = std::max(x0, i - 1); j <= std::min(x1, i + 1); ++j)
+          if (fineFree(j, Y)) {
+            e |= 8;
+            break;
+          }
+  }
+  return e & 8;
+}
+
+bool GeodesicDistance::diagonalOpen(int x, int y, int sx, int sy) {
+  // Through a side cell: (x, y) -> (x + sx, y) -> (x + sx, y + sy), or via (x, y + sy).
+  const int ex = sx > 0 ? x : x - 1;  // the column whose east edge a step in x crosses
+  const int ny = sy > 0 ? y : y - 1;  // the row whose north edge a step in y crosses
+  if ((eastOpen(ex, y) && northOpen(x + sx, ny)) || (northOpen(x, ny) && eastOpen(ex, y + sy))) return true;
+  // Across the corner point: the fine cells of both coarse cells that touch it.
+  const int X = (sx > 0 ? x + 1 : x) * factor_, Y = (sy > 0 ? y + 1 : y) * factor_;
+  return fineFree(sx > 0 ? X - 1 : X, sy > 0 ? Y - 1 : Y) && fineFree(sx > 0 ? X : X - 1, sy > 0 ? Y : Y - 1);
+}
+
 double GeodesicDistance::cellRate(int index) const { return rate_of_[static_cast<std::size_t>(index)]; }
 
 double GeodesicDistance::heuristicTo(int index) const {
   // Octile distance to the hint cell at the smallest rates: consistent on the 8-connected grid.
   const double dx = std::abs(index % width_ - hintX_), dy = std::abs(index / width_ - hintY_);
-  if (diagonalExtra_ == 0.0) return rate_.per_metre * cell_ * (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
+  const double lo = std::min(dx, dy), hi = std::max(dx, dy);
+  if (rate_.knight_steps) {
+    // The 16-connected grid's own distance in free space (a norm, each step costing its norm at the
+    // least rate: consistent): (2, 1) and (1, 0) steps below slope 1/2, (2, 1) and (1, 1) above.
+    if (2.0 * lo <= hi) return rate_.per_metre * cell_ * (hi - 2.0 * lo + kSqrt5 * lo);
+    return rate_.per_metre * cell_ * (kSqrt5 * (hi - lo) + kSqrt2 * (2.0 * lo - hi));
+  }
+  if (diagonalExtra_ == 0.0) return rate_.per_metre * cell_ * (hi + (kSqrt2 - 1.0) * lo);
   // Per cell: an axis step costs at least a, a diagonal step at least d. Octile when a <= d <= 2 a
   // (the cheapest way is then diagonals, then axis steps); otherwise the straight distance at the
   // least rate per metre of either step (consistent too: no step is cheaper per metre).
@@ -101,8 +164,9 @@ bool GeodesicDistance::setGoal(double gx, double gy, double hintX, double hintY)
 }
 
 void GeodesicDistance::expandUntilClosed(int target) {
-  static const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  static const int dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  static const int dx[16] = {1, -1, 0, 0, 1, 1, -1, -1, 2, 2, -2, -2, 1, 1, -1, -1};
+  static const int dy[16] = {0, 0, 1, -1, 1, -1, 1, -1, 1, -1, 1, -1, 2, -2, 2, -2};
+  const int steps = rate_.knight_steps ? 16 : 8;
   while (!open_.empty() && !closed_[static_cast<std::size_t>(target)]) {
     std::pop_heap(open_.begin(), open_.end(), worse);
     const Entry e = open_.back();
@@ -112,18 +176,38 @@ void GeodesicDistance::expandUntilClosed(int target) {
     closed_[ci] = 1;
     ++expansions_;
     const int x = e.cell % width_, y = e.cell / width_;
-    for (int k = 0; k < 8; ++k) {
+    for (int k = 0; k < steps; ++k) {
       const int nx = x + dx[k], ny = y + dy[k];
       if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
       const int n = ny * width_ + nx;
       const auto ni = static_cast<std::size_t>(n);
       if (closed_[ni] || !freeCell(n)) continue;
-      // A diagonal step needs one of the two side cells free (the robot passes the corner).
-      if (k >= 4 && !freeCell(y * width_ + nx) && !freeCell(ny * width_ + x)) continue;
-      // Half the step in each cell.
-      // (Diagonal steps at their own time rate: per_metre + diagonalExtra_.)
-      const double g = e.g + (k < 4 ? cell_ : kSqrt2 * cell_) * 0.5 *
-                                 (cellRate(e.cell) + cellRate(n) + (k < 4 ? 0.0 : 2.0 * diagonalExtra_));
+      double g = 0.0;
+      if (k < 4) {
+        // Half the step in each cell.
+        if (!(dx[k] != 0 ? eastOpen(std::min(x, nx), y) : northOpen(x, std::min(y, ny)))) continue;
+        g = e.g + cell_ * 0.5 * (cellRate(e.cell) + cellRate(n));
+      } else if (k < 8) {
+        // (Diagonal steps at their own time rate: per_metre + diagonalExtra_.)
+        if (!diagonalOpen(x, y, dx[k], dy[k])) continue;
+        g = e.g + kSqrt2 * cell_ * 0.5 * (cellRate(e.cell) + cellRate(n) + 2.0 * diagonalExtra_);
+      } else {
+        // (2, 1): one axis step (ax, ay) and one diagonal in either order; its line crosses the two
+        // cells m1 = here + (ax, ay) and m2 = target - (ax, ay), a quarter of it in each cell.
+        const int sx = dx[k] > 0 ? 1 : -1, sy = dy[k] > 0 ? 1 : -1;
+        const int ax = std::abs(dx[k]) == 2 ? sx : 0, ay = ax == 0 ? sy : 0;
+        const int m1x = x + ax, m1y = y + ay, m2x = nx - ax, m2y = ny - ay;
+        const auto axisOpen = [&](int px, int py, int qx, int qy) {
+          return px != qx ? eastOpen(std::min(px, qx), py) : northOpen(px, std::min(py, qy));
+        };
+        if (!((axisOpen(x, y, m1x, m1y) && diagonalOpen(m1x, m1y, sx, sy)) ||
+              (diagonalOpen(x, y, sx, sy) && axisOpen(m2x, m2y, nx, ny))))
+          continue;
+        const int m1 = m1y * width_ + m1x, m2 = m2y * width_ + m2x;
+        freeCell(m1);  // their rates (per_metre where not free)
+        freeCell(m2);
+        g = e.g + kSqrt5 * cell_ * 0.25 * (cellRate(e.cell) + cellRate(m1) + cellRate(m2) + cellRate(n));
+      }
       if (g < g_[ni]) {
         if (g_[ni] == kUnreachable) touched_.push_back(static_cast<std::uint32_t>(n));
         g_[ni] = g;

@@ -23,6 +23,9 @@ bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
   slackCost_ = limits_.rho * p.slackTime;
   // Time per metre in speed-bound metres (1 in every direction without a velocity set's gauge).
   GeodesicCostRate timeRate;
+  // One rate in every direction: the 16-connected grid (ratio 1.0275 instead of 1.0824).
+  timeRate.knight_steps = !(p.axisTime > 0.0);
+  timeRate.grid_ratio = kGridRatio16;
   if (p.axisTime > 0.0) {
     timeRate.per_metre = p.axisTime * p.speed;
     timeRate.diagonal_per_metre = p.diagonalTime * p.speed;
@@ -35,12 +38,14 @@ bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
   }
   if (p.rhoC >= 0.0) {
     GeodesicCostRate softRate{limits_.rho / geodesicSpeed_, p.rhoC};
+    softRate.knight_steps = timeRate.knight_steps;
+    softRate.grid_ratio = kGridRatio16;
     if (p.axisTime > 0.0) {
       // Time at the gauge's rates (exact on the grid: ratio gridRatio), the soft part at ratio 1.0824
       // through its rate (a grid path is at most that much longer than a straight one).
       softRate.per_metre = limits_.rho * p.axisTime;
       softRate.diagonal_per_metre = limits_.rho * p.diagonalTime;
-      softRate.soft_per_metre = p.rhoC * p.gridRatio / 1.0824;
+      softRate.soft_per_metre = p.rhoC * p.gridRatio / kGridRatio8;
       softRate.grid_ratio = p.gridRatio;
     }
     softGeodesic_ = std::make_unique<GeodesicDistance>(*p.costmap, p.costThreshold, p.cellSize, softRate);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <queue>
 #include <random>
@@ -10,15 +12,49 @@
 namespace kinonav {
 namespace {
 
-/// Independent reference: full Dijkstra over coarse cells with the same free / corner rules, each
-/// step costing its length times \p axis (axis steps) or \p diagonal (diagonal steps).
+/// Independent reference: full Dijkstra over coarse cells with the rules of GeodesicDistance.h
+/// written from the fine cells' side: every pair of free fine cells that touch (by a side or a
+/// corner) in two different coarse cells opens the crossing between those two (an edge when they
+/// are axis neighbours, the corner when diagonal ones); a diagonal step also exists through a side
+/// cell whose two edges are open, a (2, 1) step where an axis and a diagonal step (either order)
+/// make it. Each step costs its length times \p axis (axis and (2, 1) steps) or \p diagonal.
 std::vector<double> dijkstra(const Costmap& map, int factor, int goal, std::uint8_t threshold, double axis = 1.0,
-                             double diagonal = 1.0) {
-  const int W = (map.grid().width() + factor - 1) / factor, H = (map.grid().height() + factor - 1) / factor;
+                             double diagonal = 1.0, bool knights = false) {
+  const int fw = map.grid().width(), fh = map.grid().height();
+  const int W = (fw + factor - 1) / factor, H = (fh + factor - 1) / factor;
+  const auto fineFree = [&](int x, int y) { return x >= 0 && y >= 0 && x < fw && y < fh && map.cellCost(x, y) < threshold; };
   std::vector<char> free(static_cast<std::size_t>(W) * H, 0);
-  for (int cy = 0; cy < map.grid().height(); ++cy)
-    for (int cx = 0; cx < map.grid().width(); ++cx)
-      if (map.cellCost(cx, cy) < threshold) free[static_cast<std::size_t>(cy / factor) * W + cx / factor] = 1;
+  // crossing[c][k]: from coarse cell c to its neighbour (dx, dy) = k-th of the 8 directions.
+  const int ddx[8] = {1, 1, 0, -1, -1, -1, 0, 1}, ddy[8] = {0, 1, 1, 1, 0, -1, -1, -1};
+  std::vector<std::array<char, 8>> crossing(free.size(), std::array<char, 8>{});
+  for (int y = 0; y < fh; ++y)
+    for (int x = 0; x < fw; ++x) {
+      if (!fineFree(x, y)) continue;
+      const int c = (y / factor) * W + x / factor;
+      free[c] = 1;
+      for (int k = 0; k < 8; ++k) {
+        const int nx = x + ddx[k], ny = y + ddy[k];
+        if (!fineFree(nx, ny)) continue;
+        const int cdx = nx / factor - x / factor, cdy = ny / factor - y / factor;
+        for (int j = 0; j < 8; ++j)
+          if (ddx[j] == cdx && ddy[j] == cdy) crossing[c][j] = 1;
+      }
+    }
+  const auto cellAt = [&](int x, int y) { return x >= 0 && y >= 0 && x < W && y < H ? y * W + x : -1; };
+  const auto step8 = [&](int x, int y, int dx, int dy) {  // the 8-connected grid's step
+    const int n = cellAt(x + dx, y + dy);
+    if (n < 0 || !free[n]) return false;
+    int k = 0;
+    while (ddx[k] != dx || ddy[k] != dy) ++k;
+    if (crossing[y * W + x][k]) return true;
+    if (dx == 0 || dy == 0) return false;
+    const auto edge = [&](int px, int py, int ex, int ey) {
+      int j = 0;
+      while (ddx[j] != ex || ddy[j] != ey) ++j;
+      return cellAt(px, py) >= 0 && crossing[py * W + px][j] != 0;
+    };
+    return (edge(x, y, dx, 0) && edge(x + dx, y, 0, dy)) || (edge(x, y, 0, dy) && edge(x, y + dy, dx, 0));
+  };
   std::vector<double> d(free.size(), GeodesicDistance::kUnreachable);
   if (!free[goal]) return d;
   using Item = std::pair<double, int>;
@@ -31,16 +67,28 @@ std::vector<double> dijkstra(const Costmap& map, int factor, int goal, std::uint
     q.pop();
     if (g > d[c]) continue;
     const int x = c % W, y = c / W;
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        if (!dx && !dy) continue;
-        const int nx = x + dx, ny = y + dy;
-        if (nx < 0 || ny < 0 || nx >= W || ny >= H || !free[ny * W + nx]) continue;
-        if (dx && dy && !free[y * W + nx] && !free[ny * W + x]) continue;
-        const double ng = g + ((dx && dy) ? std::sqrt(2.0) * diagonal : axis) * s;
-        if (ng < d[ny * W + nx]) {
-          d[ny * W + nx] = ng;
-          q.push({ng, ny * W + nx});
+    for (int dy = -2; dy <= 2; ++dy)
+      for (int dx = -2; dx <= 2; ++dx) {
+        const int ax = std::abs(dx), ay = std::abs(dy);
+        if ((!dx && !dy) || (ax == 2 && ay != 1) || (ay == 2 && ax != 1) || (!knights && (ax == 2 || ay == 2))) continue;
+        const int n = cellAt(x + dx, y + dy);
+        if (n < 0 || !free[n]) continue;
+        double len = 0.0;
+        if (ax + ay == 3) {
+          const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+          const int ux = ax == 2 ? sx : 0, uy = ay == 2 ? sy : 0;  // the axis part
+          if (!((step8(x, y, ux, uy) && step8(x + ux, y + uy, sx, sy)) ||
+                (step8(x, y, sx, sy) && step8(x + sx, y + sy, ux, uy))))
+            continue;
+          len = std::sqrt(5.0) * axis;
+        } else {
+          if (!step8(x, y, dx, dy)) continue;
+          len = (dx && dy) ? std::sqrt(2.0) * diagonal : axis;
+        }
+        const double ng = g + len * s;
+        if (ng < d[n]) {
+          d[n] = ng;
+          q.push({ng, n});
         }
       }
   }
@@ -61,14 +109,16 @@ TEST(GeodesicDistance, LazyQueriesMatchAFullDijkstra) {
     CostmapParams params;
     params.inflation_radius = 0.3;
     const Costmap map(g, robot, params);
-    GeodesicDistance geo(map, costs::kInscribed, 0.25);  // 5 cells per coarse cell
+    GeodesicCostRate rate;
+    rate.knight_steps = trial % 2 == 1;
+    GeodesicDistance geo(map, costs::kInscribed, 0.25, rate);  // 5 cells per coarse cell
     ASSERT_DOUBLE_EQ(geo.cellSize(), 0.25);
     std::uniform_real_distribution<double> X(0.0, 6.0), Y(0.0, 4.5);
     const double gx = X(rng), gy = Y(rng);
     const bool goalFree = geo.setGoal(gx, gy, X(rng), Y(rng));
     const int W = 24;
     const int goal = static_cast<int>(gy / 0.25) * W + static_cast<int>(gx / 0.25);
-    const auto reference = dijkstra(map, 5, goal, costs::kInscribed);
+    const auto reference = dijkstra(map, 5, goal, costs::kInscribed, 1.0, 1.0, rate.knight_steps);
     EXPECT_EQ(goalFree, reference[goal] == 0.0);
     for (int q = 0; q < 200; ++q) {
       const double x = X(rng), y = Y(rng);
@@ -98,6 +148,215 @@ TEST(GeodesicDistance, IsOptimisticAboutPartlyFreeCells) {
   EXPECT_GT(geo.expansions(), 0u);
 }
 
+
+TEST(GeodesicDistance, PassesOnlyWhereFreeFineCellsTouchAcrossACellEdge) {
+  // A wall 11 fine cells thick (x 2.35..2.9 m) holding a free pocket that fills coarse cell
+  // (10, 9): the pocket's coarse cell and its two neighbours in the row are free coarse cells, but
+  // no free fine cell of the pocket touches one outside, so the centre cannot pass there.
+  for (const bool door : {false, true}) {
+    OccupancyGrid g(100, 100, 0.05);
+    for (int y = 0; y < 100; ++y)
+      for (int x = 47; x <= 57; ++x)
+        if (!(x >= 50 && x <= 54 && y >= 45 && y <= 49) && !(door && y == 10)) g.set(x, y, CellState::Occupied);
+    RobotModel robot;
+    const Costmap map(g, robot, CostmapParams{0.0, 3.0, 1.0, 0.0, true});
+    for (const bool knights : {false, true}) {
+      GeodesicCostRate rate;
+      rate.knight_steps = knights;
+      GeodesicDistance geo(map, costs::kLethal, 0.25, rate);
+      ASSERT_TRUE(geo.setGoal(4.0, 2.4, 1.0, 2.4));
+      // The pocket is a free coarse cell that no step leads into.
+      EXPECT_EQ(geo.distance(2.6, 2.4), GeodesicDistance::kUnreachable);
+      if (door) {
+        // The way is through the door at y = 0.5 m, down and back up: about 5.1 m straight.
+        EXPECT_GT(geo.distance(1.0, 2.4), 4.5);
+        EXPECT_LT(geo.distance(1.0, 2.4), 5.5);
+      } else {
+        EXPECT_EQ(geo.distance(1.0, 2.4), GeodesicDistance::kUnreachable);
+      }
+    }
+  }
+}
+
+TEST(GeodesicDistance, KnightStepsMeasureTheSixteenConnectedNorm) {
+  // Free space: (dx, dy) cells away costs the 16-connected grid's norm, (2, 1) moves and axis or
+  // diagonal ones; lowerBound divides by 1.0275.
+  OccupancyGrid g(200, 200, 0.05);
+  RobotModel robot;
+  const Costmap map(g, robot, CostmapParams{0.0, 3.0, 1.0, 0.0, true});
+  GeodesicCostRate rate;
+  rate.knight_steps = true;
+  rate.grid_ratio = kGridRatio16;
+  GeodesicDistance geo(map, costs::kLethal, 0.25, rate);
+  const double s = 0.25;
+  ASSERT_TRUE(geo.setGoal(0.1, 0.1, 9.0, 9.0));
+  for (int dx = 0; dx < 40; dx += 3)
+    for (int dy = 0; dy < 40; dy += 5) {
+      const int lo = std::min(dx, dy), hi = std::max(dx, dy);
+      const double norm = 2 * lo <= hi ? hi - 2.0 * lo + std::sqrt(5.0) * lo
+                                       : std::sqrt(5.0) * (hi - lo) + std::sqrt(2.0) * (2 * lo - hi);
+      const double x = (dx + 0.5) * s, y = (dy + 0.5) * s;
+      EXPECT_NEAR(geo.distance(x, y), norm * s, 1e-9) << dx << ", " << dy;
+      EXPECT_NEAR(geo.lowerBound(x, y), std::max(0.0, norm * s / 1.0275 - std::sqrt(2.0) * s), 1e-9);
+      // Never above the straight distance between the cell centres times the ratio.
+      EXPECT_LE(norm, kGridRatio16 * std::hypot(dx, dy) + 1e-12);
+    }
+  GeodesicCostRate gauge = rate;
+  gauge.diagonal_per_metre = 1.5;
+  EXPECT_THROW(GeodesicDistance(map, costs::kLethal, 0.25, gauge), std::invalid_argument);
+}
+
+/// Exact shortest paths of the centre through the free fine cells (their closed union, as the
+/// point look-ups of the checker see it): a visibility graph over the obstacles' convex corners.
+class VisibilityPaths {
+public:
+  VisibilityPaths(const Costmap& map, std::uint8_t threshold) : map_(map), threshold_(threshold) {
+    const int w = map.grid().width(), h = map.grid().height();
+    for (int j = 1; j < h; ++j)
+      for (int i = 1; i < w; ++i) {
+        const int blocked = !freeFine(i - 1, j - 1) + !freeFine(i, j - 1) + !freeFine(i - 1, j) + !freeFine(i, j);
+        if (blocked == 1) vertices_.push_back({i * map.resolution(), j * map.resolution()});
+      }
+  }
+  std::size_t vertices() const { return vertices_.size(); }
+
+  /// Dijkstra over the corners from the goal (the last node).
+  void setGoal(double gx, double gy) {
+    nodes_ = vertices_;
+    nodes_.push_back({gx, gy});
+    const std::size_t n = nodes_.size();
+    dist_.assign(n, GeodesicDistance::kUnreachable);
+    std::vector<char> done(n, 0);
+    dist_[n - 1] = 0.0;
+    for (;;) {
+      std::size_t u = n;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!done[i] && dist_[i] < GeodesicDistance::kUnreachable && (u == n || dist_[i] < dist_[u])) u = i;
+      if (u == n) break;
+      done[u] = 1;
+      for (std::size_t v = 0; v < n; ++v) {
+        if (done[v]) continue;
+        const double len = std::hypot(nodes_[v][0] - nodes_[u][0], nodes_[v][1] - nodes_[u][1]);
+        if (dist_[u] + len < dist_[v] && visible(nodes_[u], nodes_[v])) dist_[v] = dist_[u] + len;
+      }
+    }
+  }
+  /// Length of the shortest free path from (x, y) to the goal.
+  double length(double x, double y) const {
+    const std::array<double, 2> p{x, y};
+    double best = GeodesicDistance::kUnreachable;
+    for (std::size_t v = 0; v < nodes_.size(); ++v) {
+      const double len = std::hypot(nodes_[v][0] - x, nodes_[v][1] - y);
+      if (dist_[v] + len < best && visible(p, nodes_[v])) best = dist_[v] + len;
+    }
+    return best;
+  }
+  /// A point is free when a free fine cell holds it (boundaries count for both sides).
+  bool freePoint(double x, double y) const {
+    const double fx = x / map_.resolution(), fy = y / map_.resolution();
+    const auto cells = [](double f, int out[2]) {
+      out[0] = static_cast<int>(std::floor(f));
+      out[1] = std::fabs(f - std::round(f)) < 1e-9 ? static_cast<int>(std::round(f)) - 1 : out[0];
+    };
+    int cx[2], cy[2];
+    cells(fx, cx);
+    cells(fy, cy);
+    for (int a : cx)
+      for (int b : cy)
+        if (freeFine(a, b)) return true;
+    return false;
+  }
+
+private:
+  bool freeFine(int x, int y) const {
+    return x >= 0 && y >= 0 && x < map_.grid().width() && y < map_.grid().height() && map_.cellCost(x, y) < threshold_;
+  }
+  bool visible(const std::array<double, 2>& a, const std::array<double, 2>& b) const {
+    const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const int steps = std::max(2, static_cast<int>(std::ceil(len / (map_.resolution() / 20.0))));
+    for (int i = 1; i < steps; ++i) {
+      const double t = static_cast<double>(i) / steps;
+      if (!freePoint(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]))) return false;
+    }
+    return true;
+  }
+  const Costmap& map_;
+  std::uint8_t threshold_;
+  std::vector<std::array<double, 2>> vertices_, nodes_;
+  std::vector<double> dist_;
+};
+
+TEST(GeodesicDistance, LowerBoundIsBelowTheShortestCentrePathThroughClutter) {
+  // Random 4 m x 3.2 m maps of scattered fine cells, boxes and one-cell walls with narrow doors
+  // (1-3 fine cells), coarse cells of 5 x 5: the 8- and 16-connected bounds never exceed the exact
+  // shortest free path, and they are not trivial (the grid cost before its end correction is
+  // most of it).
+  std::mt19937 rng(21);
+  int checked = 0, tight8 = 0, tight16 = 0, raised = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    OccupancyGrid g(80, 64, 0.05);
+    std::bernoulli_distribution speck(0.012);
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 80; ++x)
+        if (speck(rng)) g.set(x, y, CellState::Occupied);
+    std::uniform_int_distribution<int> X(0, 79), Y(0, 63), S(1, 8), Door(1, 3);
+    for (int b = 0; b < 6; ++b) {
+      const int x0 = X(rng), y0 = Y(rng);
+      test::occupyCells(g, x0, y0, std::min(80, x0 + S(rng)), std::min(64, y0 + S(rng)));
+    }
+    for (int w = 0; w < 3; ++w) {
+      const bool vertical = w != 1;
+      const int at = vertical ? X(rng) : Y(rng), len = vertical ? 64 : 80;
+      const int d0 = std::uniform_int_distribution<int>(0, len - 4)(rng), d1 = std::uniform_int_distribution<int>(0, len - 4)(rng);
+      const int w0 = Door(rng), w1 = Door(rng);
+      for (int k = 0; k < len; ++k) {
+        if ((k >= d0 && k < d0 + w0) || (k >= d1 && k < d1 + w1)) continue;
+        if (vertical) g.set(at, k, CellState::Occupied);
+        else g.set(k, at, CellState::Occupied);
+      }
+    }
+    RobotModel robot;
+    const Costmap map(g, robot, CostmapParams{0.0, 3.0, 1.0, 0.0, true});
+    VisibilityPaths paths(map, costs::kLethal);
+    ASSERT_GT(paths.vertices(), 20u);
+    std::uniform_real_distribution<double> PX(0.0, 4.0), PY(0.0, 3.2);
+    const auto freeRandomPoint = [&](double& x, double& y) {
+      do {
+        x = PX(rng), y = PY(rng);
+      } while (!paths.freePoint(x, y));
+    };
+    double gx = 0.0, gy = 0.0;
+    freeRandomPoint(gx, gy);
+    paths.setGoal(gx, gy);
+    GeodesicCostRate rate8, rate16;
+    rate16.knight_steps = true;
+    rate16.grid_ratio = kGridRatio16;
+    GeodesicDistance geo8(map, costs::kLethal, 0.25, rate8), geo16(map, costs::kLethal, 0.25, rate16);
+    for (int q = 0; q < 25; ++q) {
+      double x = 0.0, y = 0.0;
+      freeRandomPoint(x, y);
+      ASSERT_TRUE(geo8.setGoal(gx, gy, x, y));
+      ASSERT_TRUE(geo16.setGoal(gx, gy, x, y));
+      const double length = paths.length(x, y);
+      const double b8 = geo8.lowerBound(x, y), b16 = geo16.lowerBound(x, y);
+      if (length == GeodesicDistance::kUnreachable) continue;  // (the grid may still pass: optimistic)
+      ASSERT_NE(b8, GeodesicDistance::kUnreachable) << "trial " << trial;
+      ASSERT_NE(b16, GeodesicDistance::kUnreachable) << "trial " << trial;
+      EXPECT_LE(b8, length + 1e-9) << "trial " << trial << " (" << x << ", " << y << ") -> (" << gx << ", " << gy << ")";
+      EXPECT_LE(b16, length + 1e-9) << "trial " << trial << " (" << x << ", " << y << ") -> (" << gx << ", " << gy << ")";
+      ++checked;
+      if (length > 1.5) {
+        tight8 += geo8.distance(x, y) > 0.85 * length;
+        tight16 += geo16.distance(x, y) > 0.85 * length;
+      }
+      raised += b16 > b8 + 1e-9;
+    }
+  }
+  EXPECT_GT(checked, 150);
+  EXPECT_GT(tight8, checked / 4);
+  EXPECT_GT(tight16, checked / 4);
+  EXPECT_GT(raised, checked / 2);  // the 16-connected bound is the tighter one on most queries
+}
 
 /// 12 m x 9 m: random boxes and a wall with a door; the front end's l1 = 0.2 m, l2 = 0.8 m.
 Costmap boxMap(std::mt19937& rng) {

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Shortest 8-connected grid path to a goal through free space, computed lazily: a reverse
+/// Shortest 8- or 16-connected grid path to a goal through free space, computed lazily: a reverse
 /// resumable A* (Silver 2005) from the goal towards a hint position, resumed whenever a cell that
 /// is not yet closed is asked for. Kinodynamic A* uses it as the obstacle-aware part of its
 /// heuristic (the "holonomic with obstacles" heuristic of Hybrid A*), on coarse cells.
@@ -9,6 +9,33 @@
 /// the soft collision cost F(s) (eq. 15-16) over the coarse cell: with a = 1, b = 0 (the default)
 /// the result is the grid distance in metres; with a = rho / v_max, b = rho_c it bounds the
 /// time-plus-soft-cost part rho T + rho_c integral F ds of the front end's cost (eq. 13, 18).
+///
+/// Which steps the grid has (the centre's free space is the union of the free costmap cells, the
+/// fine cells; a coarse cell is free when any fine cell in it is):
+/// - an axis step between two coarse cells where a free fine cell on one side of their shared edge
+///   touches (by a side or a corner) a free fine cell on the other side: where the centre can
+///   cross that edge;
+/// - a diagonal step A -> D where the centre can get from A to D through one of the two side cells
+///   B, C (both axis steps A-B, B-D or A-C, C-D exist) or across the corner point itself (the fine
+///   cells of A and D at the corner are free);
+/// - (knight_steps) a step (2, 1) where the 8-connected grid has it as one axis and one diagonal
+///   step in either order, i.e. where one of the three monotone cell chains from A to its target
+///   inside their 3 x 2 box is passable.
+/// Why lowerBound() stays below the cost of every path the centre can take. Follow such a path P
+/// through the coarse cells it visits: consecutive ones share an edge it crosses or a corner it
+/// passes, so each change is an axis step or a corner-crossing diagonal of the grid (all its cells
+/// free); the rules above only remove steps that no such P takes. Where P runs monotonically from
+/// a cell to a diagonal neighbour through a side cell, or to a (2, 1) neighbour through its 3 x 2
+/// box, it passes one of the chains that open the shortcut, so the shortcuts the grid-ratio
+/// argument uses are there too: a grid path through P's cells costs at most grid_ratio times P
+/// from cell centre to cell centre (1 / cos of half the largest angle between step directions,
+/// the straight line's worst case, kGridRatio8 / kGridRatio16), and the centres lie within half a
+/// cell diagonal of P's ends (the end correction of lowerBound()). Per-metre rates are the cells'
+/// least (an axis or diagonal step half in each end cell, a (2, 1) step a quarter in each of the
+/// four cells its straight line crosses, the two middle ones taken even where the step is opened
+/// by another chain: a cell that is not free has the least rate, per_metre). The tests check the
+/// bound against exact shortest paths (visibility graphs over the fine cells' corners) on random
+/// cluttered maps.
 
 #include "kinonav/map/Costmap.h"
 
@@ -27,19 +54,31 @@ struct GeodesicCostRate {
   double soft_per_metre = 0.0;
   double diagonal_per_metre = 0.0;  ///< 0 = per_metre
   /// How much more a grid path can cost than a continuous one at these rates: lowerBound() divides
-  /// by it. 1.0824 = 1 / cos 22.5 deg for a direction-independent rate; 1 when the rates are an
+  /// by it. 1.0824 = 1 / cos 22.5 deg for a direction-independent rate on the 8-connected grid,
+  /// 1.0275 = 1 / cos 13.28 deg on the 16-connected one (knight_steps); 1 when the rates are an
   /// octagonal gauge's (which the 8-connected grid measures exactly).
   double grid_ratio = 1.0824;
+  /// Steps (2, 1) and its symmetric ones too (a 16-connected grid); only with one rate for every
+  /// direction (diagonal_per_metre 0).
+  bool knight_steps = false;
 };
+
+/// grid_ratio of the 8- and 16-connected grids for a direction-independent rate: the worst length
+/// of a grid path between two cell centres over their straight distance, 1 / cos of half the
+/// largest angle between neighbouring step directions (45 deg, resp. 26.57 deg between (1, 0) and
+/// (2, 1)).
+inline constexpr double kGridRatio8 = 1.0824;
+inline constexpr double kGridRatio16 = 1.0275;
 
 class GeodesicDistance {
 public:
   static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
   /// Coarse cells of about \p cellSize metres (a whole number of costmap cells). A coarse cell is
-  /// free when ANY costmap cell in it has a cost below \p costThreshold (optimistic: a passage the
-  /// robot centre can use is never closed; its freeness is looked up when first needed).
-  /// Throws std::invalid_argument unless cellSize > 0, per_metre > 0 and soft_per_metre >= 0.
+  /// free when ANY costmap cell in it has a cost below \p costThreshold, and neighbours as in the
+  /// file comment (optimistic: a passage the robot centre can use is never closed; freeness and
+  /// steps are looked up when first needed). Throws std::invalid_argument unless cellSize > 0,
+  /// per_metre > 0, soft_per_metre >= 0, grid_ratio >= 1 and (knight_steps) diagonal_per_metre 0.
   GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize, GeodesicCostRate rate = {});
 
   /// Restarts from a goal at (gx, gy); the search heads for (hintX, hintY) first (the start).
@@ -47,8 +86,9 @@ public:
   bool setGoal(double gx, double gy, double hintX, double hintY);
 
   /// Cost of the cheapest grid path from the centre of the coarse cell holding (x, y) to the goal's
-  /// (with the default rate: its length [m]); exact for the 8-connected grid (steps of one cell or a
-  /// cell diagonal, each costing its length times the mean rate of its two cells). kUnreachable when
+  /// (with the default rate: its length [m]); exact for the grid of the file comment (steps of one
+  /// cell, a cell diagonal or (knight_steps) a (2, 1) move, each costing its length times the mean
+  /// rate of the cells its straight line crosses). kUnreachable when
   /// (x, y) is outside the map, in a non-free coarse cell, or not connected to the goal.
   double distance(double x, double y);
 
@@ -72,11 +112,23 @@ private:
   struct Entry;
   static bool worse(const Entry& a, const Entry& b);
   bool freeCell(int index);
+  /// Whether the centre can cross the east (north) edge of coarse cell (x, y) to its neighbour.
+  bool eastOpen(int x, int y);
+  bool northOpen(int x, int y);
+  /// Whether the diagonal step from (x, y) to (x + sx, y + sy) exists (sx, sy = +-1).
+  bool diagonalOpen(int x, int y, int sx, int sy);
+  /// Costmap cell (x, y) below the threshold (outside the map is lethal).
+  bool fineFree(int x, int y) const {
+    return x >= 0 && y >= 0 && x < fineWidth_ && y < fineHeight_ &&
+           fine_[static_cast<std::size_t>(y) * fineWidth_ + x] < threshold_;
+  }
   void expandUntilClosed(int target);
   double heuristicTo(int index) const;
   double cellRate(int index) const;
 
   const Costmap* costmap_;
+  const std::uint8_t* fine_;  ///< costmap_->cells()
+  int fineWidth_, fineHeight_;
   std::uint8_t threshold_;
   int factor_ = 1;       ///< costmap cells per coarse cell side
   double cell_ = 0.0;    ///< coarse cell size [m]
@@ -84,6 +136,8 @@ private:
   GeodesicCostRate rate_;
   std::vector<std::uint8_t> occupancy_;  ///< per coarse cell: unknown / free / blocked (lazily filled)
   std::vector<double> rate_of_;           ///< per free coarse cell: its soft cost per metre (set with occupancy_)
+  /// Per coarse cell, its east and north edges: bit 0 / 2 known, bit 1 / 3 open (lazily filled).
+  std::vector<std::uint8_t> edges_;
   double diagonalExtra_ = 0.0;  ///< diagonal_per_metre - per_metre (0: one rate for every step)
   // Search state (reset by setGoal in time proportional to what was touched).
   std::vector<double> g_;
