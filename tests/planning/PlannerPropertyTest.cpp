@@ -546,5 +546,43 @@ TEST_F(PlannerProperties, TimeLimitsAreHonouredWithinABound) {
   RecordProperty("worst_overshoot_ms", static_cast<int>(std::lround(worst * 1e3)));
 }
 
+TEST_F(PlannerProperties, KinodynamicAStarHeuristicAtTheStartIsBelowTheLambdaOneCost) {
+  // Admissibility on the real maps, both planning models: with lambda = 1 the first expansion's f
+  // is h(start) (the obstacle-aware grids, the OBVP and the omni bounds together) and no solution
+  // found costs less than it; short queries, so that the lambda = 1 search ends.
+  int exact = 0, queriesRun = 0;
+  std::mt19937 yawRng(3);
+  std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
+  for (const PlanningModel model : {PlanningModel::Isotropic, PlanningModel::Omni})
+    for (const std::string& file : mapFiles()) {
+      const RealMap& m = realMap(file);
+      ControlSetupParams params;
+      params.model = model;
+      const ControlSetup setup = makeControlSetup(m.costmap, robot(), params);
+      for (const Query& q : sampleQueries(m, 29, queries(2, 10), 3.0, 9.0)) {
+        ControlQuery cq;
+        cq.start_x = q.sx, cq.start_y = q.sy, cq.goal_x = q.gx, cq.goal_y = q.gy;
+        cq.start_yaw = yaw(yawRng), cq.goal_yaw = yaw(yawRng);
+        setup.setQuery(cq);
+        auto planner = std::make_shared<KinodynamicAStar>(setup.simple->getSpaceInformation());
+        planner->setLambdaHeuristic(1.0);
+        planner->setMaxExpansions(400000);
+        double h0 = -1.0;
+        planner->setExpansionCallback([&h0](const double*, double, double f) {
+          if (h0 < 0.0) h0 = f;
+        });
+        planner->setProblemDefinition(setup.simple->getProblemDefinition());
+        ++queriesRun;
+        if (planner->solve(ob::timedPlannerTerminationCondition(20.0)) != ob::PlannerStatus::EXACT_SOLUTION) continue;
+        ++exact;
+        const double cost = planner->lastStatistics().solutionCost;
+        EXPECT_GT(h0, 0.0);
+        EXPECT_LE(h0, cost + 1e-9) << (model == PlanningModel::Omni ? "omni " : "isotropic ") << q.describe(file)
+                                   << ": h(start) " << h0 << ", lambda = 1 cost " << cost;
+      }
+    }
+  EXPECT_GE(exact, queriesRun * 3 / 4);
+}
+
 }  // namespace
 }  // namespace kinonav
