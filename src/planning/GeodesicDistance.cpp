@@ -14,14 +14,11 @@ constexpr double kSqrt5 = 2.2360679774997896;
 bool GeodesicDistance::worse(const Entry& a, const Entry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); }
 
 GeodesicDistance::GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize, GeodesicCostRate rate)
-    : costmap_(&costmap),
-      fine_(costmap.cells()),
-      fineWidth_(costmap.grid().width()),
-      fineHeight_(costmap.grid().height()),
-      threshold_(costThreshold),
-      rate_(rate) {
-  const double r = costmap.resolution();
-  if (!(cellSize > 0.0) || !std::isfinite(cellSize)) throw std::invalid_argument("GeodesicDistance: cell size must be > 0");
+    : GeodesicDistance(std::make_shared<CoarseCells>(costmap, costThreshold, cellSize), rate) {}
+
+GeodesicDistance::GeodesicDistance(std::shared_ptr<CoarseCells> cells, GeodesicCostRate rate)
+    : cells_(std::move(cells)), rate_(rate) {
+  if (!cells_) throw std::invalid_argument("GeodesicDistance: no coarse cells");
   if (!(rate.per_metre > 0.0) || !std::isfinite(rate.per_metre) || !(rate.soft_per_metre >= 0.0) ||
       !std::isfinite(rate.soft_per_metre) || !(rate.diagonal_per_metre >= 0.0) ||
       !std::isfinite(rate.diagonal_per_metre) || !(rate.grid_ratio >= 1.0) || !std::isfinite(rate.grid_ratio) ||
@@ -29,95 +26,37 @@ GeodesicDistance::GeodesicDistance(const Costmap& costmap, std::uint8_t costThre
     throw std::invalid_argument(
         "GeodesicDistance: cost rate needs per_metre > 0, soft_per_metre >= 0, diagonal_per_metre >= 0, "
         "grid_ratio >= 1 and no diagonal_per_metre with knight_steps");
+  costmap_ = &cells_->costmap();
   diagonalExtra_ = rate.diagonal_per_metre > 0.0 ? rate.diagonal_per_metre - rate.per_metre : 0.0;
-  factor_ = std::max(1, static_cast<int>(std::lround(cellSize / r)));
-  cell_ = factor_ * r;
-  width_ = (costmap.grid().width() + factor_ - 1) / factor_;
-  height_ = (costmap.grid().height() + factor_ - 1) / factor_;
-  const std::size_t cells = static_cast<std::size_t>(width_) * height_;
-  occupancy_.assign(cells, kUnknown);
-  rate_of_.assign(cells, rate.per_metre);
-  edges_.assign(cells, 0);
-  g_.assign(cells, kUnreachable);
-  closed_.assign(cells, 0);
+  factor_ = cells_->factor();
+  cell_ = cells_->cellSize();
+  width_ = cells_->width();
+  height_ = cells_->height();
+  const std::size_t count = static_cast<std::size_t>(width_) * height_;
+  rate_of_.assign(count, rate.per_metre);
+  if (rate.soft_per_metre > 0.0) rateSet_.assign(count, 0);
+  g_.assign(count, kUnreachable);
+  closed_.assign(count, 0);
 }
 
 bool GeodesicDistance::freeCell(int index) {
-  std::uint8_t& o = occupancy_[static_cast<std::size_t>(index)];
-  if (o == kUnknown) {
+  if (!cells_->free(index)) return false;
+  if (!rateSet_.empty() && !rateSet_[static_cast<std::size_t>(index)]) {
+    rateSet_[static_cast<std::size_t>(index)] = 1;
+    // min F over the cell = F(largest distance in it): Costmap::distance() interpolates
+    // bilinearly between cell-centre distances, so inside this coarse cell it never exceeds the
+    // largest centre distance of its fine cells and their one-cell ring (F falls with distance).
     const int cx = index % width_, cy = index / width_;
-    o = kBlocked;
-    // Outside the grid is lethal: only the part of the coarse cell inside it is read.
-    const int x0 = cx * factor_, x1 = std::min((cx + 1) * factor_, fineWidth_);
-    for (int y = cy * factor_; y < std::min((cy + 1) * factor_, fineHeight_) && o == kBlocked; ++y) {
-      const std::uint8_t* row = fine_ + static_cast<std::size_t>(y) * fineWidth_;
-      for (int x = x0; x < x1; ++x)
-        if (row[x] < threshold_) {
-          o = kFree;
-          break;
-        }
-    }
-    if (o == kFree && rate_.soft_per_metre > 0.0) {
-      // min F over the cell = F(largest distance in it): Costmap::distance() interpolates
-      // bilinearly between cell-centre distances, so inside this coarse cell it never exceeds the
-      // largest centre distance of its fine cells and their one-cell ring (F falls with distance).
-      const DistanceField& field = costmap_->distanceField();
-      double lMax = 0.0;
-      for (int y = std::max(0, cy * factor_ - 1); y <= std::min(field.height() - 1, (cy + 1) * factor_); ++y)
-        for (int x = std::max(0, cx * factor_ - 1); x <= std::min(field.width() - 1, (cx + 1) * factor_); ++x)
-          lMax = std::max(lMax, field.cellDistance(x, y));
-      const double fMin = costmap_->softCostAtDistance(lMax);
-      rate_of_[static_cast<std::size_t>(index)] = rate_.per_metre + rate_.soft_per_metre * fMin;
-    }
+    const DistanceField& field = costmap_->distanceField();
+    double lMax = 0.0;
+    for (int y = std::max(0, cy * factor_ - 1); y <= std::min(field.height() - 1, (cy + 1) * factor_); ++y)
+      for (int x = std::max(0, cx * factor_ - 1); x <= std::min(field.width() - 1, (cx + 1) * factor_); ++x)
+        lMax = std::max(lMax, field.cellDistance(x, y));
+    const double fMin = costmap_->softCostAtDistance(lMax);
+    rate_of_[static_cast<std::size_t>(index)] = rate_.per_metre + rate_.soft_per_metre * fMin;
   }
-  return o == kFree;
+  return true;
 }
-
-bool GeodesicDistance::eastOpen(int x, int y) {
-  std::uint8_t& e = edges_[static_cast<std::size_t>(y) * width_ + x];
-  if (!(e & 1)) {
-    e |= 1;
-    // Fine cell (X - 1, i) west of the edge touches (X, j) east of it, |i - j| <= 1, both rows in
-    // this coarse row (a crossing at the coarse corner is a diagonal step's).
-    const int X = (x + 1) * factor_, y0 = y * factor_, y1 = (y + 1) * factor_ - 1;
-    for (int i = y0; i <= y1 && !(e & 2); ++i)
-      if (fineFree(X - 1, i))
-        for (int j = std::max(y0, i - 1); j <= std::min(y1, i + 1); ++j)
-          if (fineFree(X, j)) {
-            e |= 2;
-            break;
-          }
-  }
-  return e & 2;
-}
-
-bool GeodesicDistance::northOpen(int x, int y) {
-  std::uint8_t& e = edges_[static_cast<std::size_t>(y) * width_ + x];
-  if (!(e & 4)) {
-    e |= 4;
-    const int Y = (y + 1) * factor_, x0 = x * factor_, x1 = (x + 1) * factor_ - 1;
-    for (int i = x0; i <= x1 && !(e & 8); ++i)
-      if (fineFree(i, Y - 1))
-        for (int j = std::max(x0, i - 1); j <= std::min(x1, i + 1); ++j)
-          if (fineFree(j, Y)) {
-            e |= 8;
-            break;
-          }
-  }
-  return e & 8;
-}
-
-bool GeodesicDistance::diagonalOpen(int x, int y, int sx, int sy) {
-  // Through a side cell: (x, y) -> (x + sx, y) -> (x + sx, y + sy), or via (x, y + sy).
-  const int ex = sx > 0 ? x : x - 1;  // the column whose east edge a step in x crosses
-  const int ny = sy > 0 ? y : y - 1;  // the row whose north edge a step in y crosses
-  if ((eastOpen(ex, y) && northOpen(x + sx, ny)) || (northOpen(x, ny) && eastOpen(ex, y + sy))) return true;
-  // Across the corner point: the fine cells of both coarse cells that touch it.
-  const int X = (sx > 0 ? x + 1 : x) * factor_, Y = (sy > 0 ? y + 1 : y) * factor_;
-  return fineFree(sx > 0 ? X - 1 : X, sy > 0 ? Y - 1 : Y) && fineFree(sx > 0 ? X : X - 1, sy > 0 ? Y : Y - 1);
-}
-
-double GeodesicDistance::cellRate(int index) const { return rate_of_[static_cast<std::size_t>(index)]; }
 
 double GeodesicDistance::heuristicTo(int index) const {
   // Octile distance to the hint cell at the smallest rates: consistent on the 8-connected grid.
@@ -185,11 +124,11 @@ void GeodesicDistance::expandUntilClosed(int target) {
       double g = 0.0;
       if (k < 4) {
         // Half the step in each cell.
-        if (!(dx[k] != 0 ? eastOpen(std::min(x, nx), y) : northOpen(x, std::min(y, ny)))) continue;
+        if (!axisOpen(x, y, nx, ny)) continue;
         g = e.g + cell_ * 0.5 * (cellRate(e.cell) + cellRate(n));
       } else if (k < 8) {
         // (Diagonal steps at their own time rate: per_metre + diagonalExtra_.)
-        if (!diagonalOpen(x, y, dx[k], dy[k])) continue;
+        if (!cells_->diagonalOpen(x, y, dx[k], dy[k])) continue;
         g = e.g + kSqrt2 * cell_ * 0.5 * (cellRate(e.cell) + cellRate(n) + 2.0 * diagonalExtra_);
       } else {
         // (2, 1): one axis step (ax, ay) and one diagonal in either order; its line crosses the two
@@ -197,11 +136,8 @@ void GeodesicDistance::expandUntilClosed(int target) {
         const int sx = dx[k] > 0 ? 1 : -1, sy = dy[k] > 0 ? 1 : -1;
         const int ax = std::abs(dx[k]) == 2 ? sx : 0, ay = ax == 0 ? sy : 0;
         const int m1x = x + ax, m1y = y + ay, m2x = nx - ax, m2y = ny - ay;
-        const auto axisOpen = [&](int px, int py, int qx, int qy) {
-          return px != qx ? eastOpen(std::min(px, qx), py) : northOpen(px, std::min(py, qy));
-        };
-        if (!((axisOpen(x, y, m1x, m1y) && diagonalOpen(m1x, m1y, sx, sy)) ||
-              (diagonalOpen(x, y, sx, sy) && axisOpen(m2x, m2y, nx, ny))))
+        if (!((axisOpen(x, y, m1x, m1y) && cells_->diagonalOpen(m1x, m1y, sx, sy)) ||
+              (cells_->diagonalOpen(x, y, sx, sy) && axisOpen(m2x, m2y, nx, ny))))
           continue;
         const int m1 = m1y * width_ + m1x, m2 = m2y * width_ + m2x;
         freeCell(m1);  // their rates (per_metre where not free)

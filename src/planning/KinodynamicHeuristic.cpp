@@ -48,7 +48,7 @@ bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
       softRate.soft_per_metre = p.rhoC * p.gridRatio / kGridRatio8;
       softRate.grid_ratio = p.gridRatio;
     }
-    softGeodesic_ = std::make_unique<GeodesicDistance>(*p.costmap, p.costThreshold, p.cellSize, softRate);
+    softGeodesic_ = std::make_unique<GeodesicDistance>(geodesic_->cells(), softRate);  // the same cells
     softGeodesic_->setGoal(p.goalX, p.goalY, p.startX, p.startY);
   }
   return true;

@@ -38,10 +38,12 @@
 /// cluttered maps.
 
 #include "kinonav/map/Costmap.h"
+#include "kinonav/planning/CoarseCells.h"
 
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace kinonav {
@@ -80,6 +82,9 @@ public:
   /// steps are looked up when first needed). Throws std::invalid_argument unless cellSize > 0,
   /// per_metre > 0, soft_per_metre >= 0, grid_ratio >= 1 and (knight_steps) diagonal_per_metre 0.
   GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize, GeodesicCostRate rate = {});
+  /// The same on coarse cells shared with other grids (cells() of another one: the same costmap,
+  /// threshold and cell size, their look-ups done once).
+  GeodesicDistance(std::shared_ptr<CoarseCells> cells, GeodesicCostRate rate = {});
 
   /// Restarts from a goal at (gx, gy); the search heads for (hintX, hintY) first (the start).
   /// Returns false when the goal's coarse cell is not free (then every distance is kUnreachable).
@@ -99,6 +104,7 @@ public:
   double lowerBound(double x, double y);
 
   double cellSize() const { return cell_; }
+  const std::shared_ptr<CoarseCells>& cells() const { return cells_; }
   /// The largest rate any cell can have (per_metre + soft_per_metre * C_max): bounds the cost of
   /// the part of a path inside one cell, for callers that correct for the cell-centre start.
   double maxRate() const {
@@ -108,36 +114,27 @@ public:
   std::size_t expansions() const { return expansions_; }
 
 private:
-  enum : std::uint8_t { kUnknown = 0, kFree = 1, kBlocked = 2 };
   struct Entry;
   static bool worse(const Entry& a, const Entry& b);
+  /// cells_->free(index), and the cell's rate set when first seen free.
   bool freeCell(int index);
-  /// Whether the centre can cross the east (north) edge of coarse cell (x, y) to its neighbour.
-  bool eastOpen(int x, int y);
-  bool northOpen(int x, int y);
-  /// Whether the diagonal step from (x, y) to (x + sx, y + sy) exists (sx, sy = +-1).
-  bool diagonalOpen(int x, int y, int sx, int sy);
-  /// Costmap cell (x, y) below the threshold (outside the map is lethal).
-  bool fineFree(int x, int y) const {
-    return x >= 0 && y >= 0 && x < fineWidth_ && y < fineHeight_ &&
-           fine_[static_cast<std::size_t>(y) * fineWidth_ + x] < threshold_;
+  bool axisOpen(int x, int y, int nx, int ny) {
+    return x != nx ? cells_->eastOpen(std::min(x, nx), y) : cells_->northOpen(x, std::min(y, ny));
   }
   void expandUntilClosed(int target);
   double heuristicTo(int index) const;
-  double cellRate(int index) const;
+  double cellRate(int index) const { return rate_of_[static_cast<std::size_t>(index)]; }
 
+  std::shared_ptr<CoarseCells> cells_;
   const Costmap* costmap_;
-  const std::uint8_t* fine_;  ///< costmap_->cells()
-  int fineWidth_, fineHeight_;
-  std::uint8_t threshold_;
   int factor_ = 1;       ///< costmap cells per coarse cell side
   double cell_ = 0.0;    ///< coarse cell size [m]
   int width_ = 0, height_ = 0;
   GeodesicCostRate rate_;
-  std::vector<std::uint8_t> occupancy_;  ///< per coarse cell: unknown / free / blocked (lazily filled)
-  std::vector<double> rate_of_;           ///< per free coarse cell: its soft cost per metre (set with occupancy_)
-  /// Per coarse cell, its east and north edges: bit 0 / 2 known, bit 1 / 3 open (lazily filled).
-  std::vector<std::uint8_t> edges_;
+  /// Per coarse cell: its cost per metre (per_metre until the cell is seen free, then with its soft
+  /// cost; rateSet_ marks those seen when soft_per_metre > 0).
+  std::vector<double> rate_of_;
+  std::vector<std::uint8_t> rateSet_;
   double diagonalExtra_ = 0.0;  ///< diagonal_per_metre - per_metre (0: one rate for every step)
   // Search state (reset by setGoal in time proportional to what was touched).
   std::vector<double> g_;
