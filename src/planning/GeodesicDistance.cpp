@@ -8,7 +8,6 @@ namespace kinonav {
 
 namespace {
 constexpr double kSqrt2 = 1.4142135623730951;
-constexpr double kSqrt5 = 2.2360679774997896;
 }  // namespace
 
 bool GeodesicDistance::worse(const Entry& a, const Entry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); }
@@ -21,11 +20,10 @@ GeodesicDistance::GeodesicDistance(std::shared_ptr<CoarseCells> cells, GeodesicC
   if (!cells_) throw std::invalid_argument("GeodesicDistance: no coarse cells");
   if (!(rate.per_metre > 0.0) || !std::isfinite(rate.per_metre) || !(rate.soft_per_metre >= 0.0) ||
       !std::isfinite(rate.soft_per_metre) || !(rate.diagonal_per_metre >= 0.0) ||
-      !std::isfinite(rate.diagonal_per_metre) || !(rate.grid_ratio >= 1.0) || !std::isfinite(rate.grid_ratio) ||
-      (rate.knight_steps && rate.diagonal_per_metre > 0.0))
+      !std::isfinite(rate.diagonal_per_metre) || !(rate.grid_ratio >= 1.0) || !std::isfinite(rate.grid_ratio))
     throw std::invalid_argument(
-        "GeodesicDistance: cost rate needs per_metre > 0, soft_per_metre >= 0, diagonal_per_metre >= 0, "
-        "grid_ratio >= 1 and no diagonal_per_metre with knight_steps");
+        "GeodesicDistance: cost rate needs per_metre > 0, soft_per_metre >= 0, diagonal_per_metre >= 0 and "
+        "grid_ratio >= 1");
   costmap_ = &cells_->costmap();
   diagonalExtra_ = rate.diagonal_per_metre > 0.0 ? rate.diagonal_per_metre - rate.per_metre : 0.0;
   factor_ = cells_->factor();
@@ -62,12 +60,6 @@ double GeodesicDistance::heuristicTo(int index) const {
   // Octile distance to the hint cell at the smallest rates: consistent on the 8-connected grid.
   const double dx = std::abs(index % width_ - hintX_), dy = std::abs(index / width_ - hintY_);
   const double lo = std::min(dx, dy), hi = std::max(dx, dy);
-  if (rate_.knight_steps) {
-    // The 16-connected grid's own distance in free space (a norm, each step costing its norm at the
-    // least rate: consistent): (2, 1) and (1, 0) steps below slope 1/2, (2, 1) and (1, 1) above.
-    if (2.0 * lo <= hi) return rate_.per_metre * cell_ * (hi - 2.0 * lo + kSqrt5 * lo);
-    return rate_.per_metre * cell_ * (kSqrt5 * (hi - lo) + kSqrt2 * (2.0 * lo - hi));
-  }
   if (diagonalExtra_ == 0.0) return rate_.per_metre * cell_ * (hi + (kSqrt2 - 1.0) * lo);
   // Per cell: an axis step costs at least a, a diagonal step at least d. Octile when a <= d <= 2 a
   // (the cheapest way is then diagonals, then axis steps); otherwise the straight distance at the
@@ -103,9 +95,8 @@ bool GeodesicDistance::setGoal(double gx, double gy, double hintX, double hintY)
 }
 
 void GeodesicDistance::expandUntilClosed(int target) {
-  static const int dx[16] = {1, -1, 0, 0, 1, 1, -1, -1, 2, 2, -2, -2, 1, 1, -1, -1};
-  static const int dy[16] = {0, 0, 1, -1, 1, -1, 1, -1, 1, -1, 1, -1, 2, -2, 2, -2};
-  const int steps = rate_.knight_steps ? 16 : 8;
+  static const int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static const int dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   while (!open_.empty() && !closed_[static_cast<std::size_t>(target)]) {
     std::pop_heap(open_.begin(), open_.end(), worse);
     const Entry e = open_.back();
@@ -115,7 +106,7 @@ void GeodesicDistance::expandUntilClosed(int target) {
     closed_[ci] = 1;
     ++expansions_;
     const int x = e.cell % width_, y = e.cell / width_;
-    for (int k = 0; k < steps; ++k) {
+    for (int k = 0; k < 8; ++k) {
       const int nx = x + dx[k], ny = y + dy[k];
       if (nx < 0 || ny < 0 || nx >= width_ || ny >= height_) continue;
       const int n = ny * width_ + nx;
@@ -126,23 +117,10 @@ void GeodesicDistance::expandUntilClosed(int target) {
         // Half the step in each cell.
         if (!axisOpen(x, y, nx, ny)) continue;
         g = e.g + cell_ * 0.5 * (cellRate(e.cell) + cellRate(n));
-      } else if (k < 8) {
+      } else {
         // (Diagonal steps at their own time rate: per_metre + diagonalExtra_.)
         if (!cells_->diagonalOpen(x, y, dx[k], dy[k])) continue;
         g = e.g + kSqrt2 * cell_ * 0.5 * (cellRate(e.cell) + cellRate(n) + 2.0 * diagonalExtra_);
-      } else {
-        // (2, 1): one axis step (ax, ay) and one diagonal in either order; its line crosses the two
-        // cells m1 = here + (ax, ay) and m2 = target - (ax, ay), a quarter of it in each cell.
-        const int sx = dx[k] > 0 ? 1 : -1, sy = dy[k] > 0 ? 1 : -1;
-        const int ax = std::abs(dx[k]) == 2 ? sx : 0, ay = ax == 0 ? sy : 0;
-        const int m1x = x + ax, m1y = y + ay, m2x = nx - ax, m2y = ny - ay;
-        if (!((axisOpen(x, y, m1x, m1y) && cells_->diagonalOpen(m1x, m1y, sx, sy)) ||
-              (cells_->diagonalOpen(x, y, sx, sy) && axisOpen(m2x, m2y, nx, ny))))
-          continue;
-        const int m1 = m1y * width_ + m1x, m2 = m2y * width_ + m2x;
-        freeCell(m1);  // their rates (per_metre where not free)
-        freeCell(m2);
-        g = e.g + kSqrt5 * cell_ * 0.25 * (cellRate(e.cell) + cellRate(m1) + cellRate(m2) + cellRate(n));
       }
       if (g < g_[ni]) {
         if (g_[ni] == kUnreachable) touched_.push_back(static_cast<std::uint32_t>(n));

@@ -23,9 +23,6 @@ bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
   slackCost_ = limits_.rho * p.slackTime;
   // Time per metre in speed-bound metres (1 in every direction without a velocity set's gauge).
   GeodesicCostRate timeRate;
-  // One rate in every direction: the 16-connected grid (ratio 1.0275 instead of 1.0824).
-  timeRate.knight_steps = !(p.axisTime > 0.0);
-  timeRate.grid_ratio = kGridRatio16;
   if (p.axisTime > 0.0) {
     timeRate.per_metre = p.axisTime * p.speed;
     timeRate.diagonal_per_metre = p.diagonalTime * p.speed;
@@ -38,8 +35,6 @@ bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
   }
   if (p.rhoC >= 0.0) {
     GeodesicCostRate softRate{limits_.rho / geodesicSpeed_, p.rhoC};
-    softRate.knight_steps = timeRate.knight_steps;
-    softRate.grid_ratio = kGridRatio16;
     if (p.axisTime > 0.0) {
       // Time at the gauge's rates (exact on the grid: ratio gridRatio), the soft part at ratio 1.0824
       // through its rate (a grid path is at most that much longer than a straight one).

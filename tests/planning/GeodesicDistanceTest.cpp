@@ -16,10 +16,9 @@ namespace {
 /// written from the fine cells' side: every pair of free fine cells that touch (by a side or a
 /// corner) in two different coarse cells opens the crossing between those two (an edge when they
 /// are axis neighbours, the corner when diagonal ones); a diagonal step also exists through a side
-/// cell whose two edges are open, a (2, 1) step where an axis and a diagonal step (either order)
-/// make it. Each step costs its length times \p axis (axis and (2, 1) steps) or \p diagonal.
+/// cell whose two edges are open. Each step costs its length times \p axis or \p diagonal.
 std::vector<double> dijkstra(const Costmap& map, int factor, int goal, std::uint8_t threshold, double axis = 1.0,
-                             double diagonal = 1.0, bool knights = false) {
+                             double diagonal = 1.0) {
   const int fw = map.grid().width(), fh = map.grid().height();
   const int W = (fw + factor - 1) / factor, H = (fh + factor - 1) / factor;
   const auto fineFree = [&](int x, int y) { return x >= 0 && y >= 0 && x < fw && y < fh && map.cellCost(x, y) < threshold; };
@@ -41,7 +40,7 @@ std::vector<double> dijkstra(const Costmap& map, int factor, int goal, std::uint
       }
     }
   const auto cellAt = [&](int x, int y) { return x >= 0 && y >= 0 && x < W && y < H ? y * W + x : -1; };
-  const auto step8 = [&](int x, int y, int dx, int dy) {  // the 8-connected grid's step
+  const auto step8 = [&](int x, int y, int dx, int dy) {  // a step of the grid
     const int n = cellAt(x + dx, y + dy);
     if (n < 0 || !free[n]) return false;
     int k = 0;
@@ -67,25 +66,12 @@ std::vector<double> dijkstra(const Costmap& map, int factor, int goal, std::uint
     q.pop();
     if (g > d[c]) continue;
     const int x = c % W, y = c / W;
-    for (int dy = -2; dy <= 2; ++dy)
-      for (int dx = -2; dx <= 2; ++dx) {
-        const int ax = std::abs(dx), ay = std::abs(dy);
-        if ((!dx && !dy) || (ax == 2 && ay != 1) || (ay == 2 && ax != 1) || (!knights && (ax == 2 || ay == 2))) continue;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!dx && !dy) continue;
         const int n = cellAt(x + dx, y + dy);
-        if (n < 0 || !free[n]) continue;
-        double len = 0.0;
-        if (ax + ay == 3) {
-          const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
-          const int ux = ax == 2 ? sx : 0, uy = ay == 2 ? sy : 0;  // the axis part
-          if (!((step8(x, y, ux, uy) && step8(x + ux, y + uy, sx, sy)) ||
-                (step8(x, y, sx, sy) && step8(x + sx, y + sy, ux, uy))))
-            continue;
-          len = std::sqrt(5.0) * axis;
-        } else {
-          if (!step8(x, y, dx, dy)) continue;
-          len = (dx && dy) ? std::sqrt(2.0) * diagonal : axis;
-        }
-        const double ng = g + len * s;
+        if (n < 0 || !free[n] || !step8(x, y, dx, dy)) continue;
+        const double ng = g + ((dx && dy) ? std::sqrt(2.0) * diagonal : axis) * s;
         if (ng < d[n]) {
           d[n] = ng;
           q.push({ng, n});
@@ -109,16 +95,14 @@ TEST(GeodesicDistance, LazyQueriesMatchAFullDijkstra) {
     CostmapParams params;
     params.inflation_radius = 0.3;
     const Costmap map(g, robot, params);
-    GeodesicCostRate rate;
-    rate.knight_steps = trial % 2 == 1;
-    GeodesicDistance geo(map, costs::kInscribed, 0.25, rate);  // 5 cells per coarse cell
+    GeodesicDistance geo(map, costs::kInscribed, 0.25);  // 5 cells per coarse cell
     ASSERT_DOUBLE_EQ(geo.cellSize(), 0.25);
     std::uniform_real_distribution<double> X(0.0, 6.0), Y(0.0, 4.5);
     const double gx = X(rng), gy = Y(rng);
     const bool goalFree = geo.setGoal(gx, gy, X(rng), Y(rng));
     const int W = 24;
     const int goal = static_cast<int>(gy / 0.25) * W + static_cast<int>(gx / 0.25);
-    const auto reference = dijkstra(map, 5, goal, costs::kInscribed, 1.0, 1.0, rate.knight_steps);
+    const auto reference = dijkstra(map, 5, goal, costs::kInscribed);
     EXPECT_EQ(goalFree, reference[goal] == 0.0);
     for (int q = 0; q < 200; ++q) {
       const double x = X(rng), y = Y(rng);
@@ -160,10 +144,8 @@ TEST(GeodesicDistance, PassesOnlyWhereFreeFineCellsTouchAcrossACellEdge) {
         if (!(x >= 50 && x <= 54 && y >= 45 && y <= 49) && !(door && y == 10)) g.set(x, y, CellState::Occupied);
     RobotModel robot;
     const Costmap map(g, robot, CostmapParams{0.0, 3.0, 1.0, 0.0, true});
-    for (const bool knights : {false, true}) {
-      GeodesicCostRate rate;
-      rate.knight_steps = knights;
-      GeodesicDistance geo(map, costs::kLethal, 0.25, rate);
+    {
+      GeodesicDistance geo(map, costs::kLethal, 0.25);
       ASSERT_TRUE(geo.setGoal(4.0, 2.4, 1.0, 2.4));
       // The pocket is a free coarse cell that no step leads into.
       EXPECT_EQ(geo.distance(2.6, 2.4), GeodesicDistance::kUnreachable);
@@ -176,34 +158,6 @@ TEST(GeodesicDistance, PassesOnlyWhereFreeFineCellsTouchAcrossACellEdge) {
       }
     }
   }
-}
-
-TEST(GeodesicDistance, KnightStepsMeasureTheSixteenConnectedNorm) {
-  // Free space: (dx, dy) cells away costs the 16-connected grid's norm, (2, 1) moves and axis or
-  // diagonal ones; lowerBound divides by 1.0275.
-  OccupancyGrid g(200, 200, 0.05);
-  RobotModel robot;
-  const Costmap map(g, robot, CostmapParams{0.0, 3.0, 1.0, 0.0, true});
-  GeodesicCostRate rate;
-  rate.knight_steps = true;
-  rate.grid_ratio = kGridRatio16;
-  GeodesicDistance geo(map, costs::kLethal, 0.25, rate);
-  const double s = 0.25;
-  ASSERT_TRUE(geo.setGoal(0.1, 0.1, 9.0, 9.0));
-  for (int dx = 0; dx < 40; dx += 3)
-    for (int dy = 0; dy < 40; dy += 5) {
-      const int lo = std::min(dx, dy), hi = std::max(dx, dy);
-      const double norm = 2 * lo <= hi ? hi - 2.0 * lo + std::sqrt(5.0) * lo
-                                       : std::sqrt(5.0) * (hi - lo) + std::sqrt(2.0) * (2 * lo - hi);
-      const double x = (dx + 0.5) * s, y = (dy + 0.5) * s;
-      EXPECT_NEAR(geo.distance(x, y), norm * s, 1e-9) << dx << ", " << dy;
-      EXPECT_NEAR(geo.lowerBound(x, y), std::max(0.0, norm * s / 1.0275 - std::sqrt(2.0) * s), 1e-9);
-      // Never above the straight distance between the cell centres times the ratio.
-      EXPECT_LE(norm, kGridRatio16 * std::hypot(dx, dy) + 1e-12);
-    }
-  GeodesicCostRate gauge = rate;
-  gauge.diagonal_per_metre = 1.5;
-  EXPECT_THROW(GeodesicDistance(map, costs::kLethal, 0.25, gauge), std::invalid_argument);
 }
 
 /// Exact shortest paths of the centre through the free fine cells (their closed union, as the
@@ -288,11 +242,11 @@ private:
 
 TEST(GeodesicDistance, LowerBoundIsBelowTheShortestCentrePathThroughClutter) {
   // Random 4 m x 3.2 m maps of scattered fine cells, boxes and one-cell walls with narrow doors
-  // (1-3 fine cells), coarse cells of 5 x 5: the 8- and 16-connected bounds never exceed the exact
-  // shortest free path, and they are not trivial (the grid cost before its end correction is
-  // most of it).
+  // (1-3 fine cells), coarse cells of 5 x 5: the bound never exceeds the exact shortest free path;
+  // it is not trivial (the grid cost before its end correction is most of the path), and from
+  // cell centres the grid cost is above the path on some queries (so the grid ratio matters).
   std::mt19937 rng(21);
-  int checked = 0, tight8 = 0, tight16 = 0, raised = 0;
+  int checked = 0, tight = 0, longer = 0;
   for (int trial = 0; trial < 12; ++trial) {
     OccupancyGrid g(80, 64, 0.05);
     std::bernoulli_distribution speck(0.012);
@@ -325,37 +279,35 @@ TEST(GeodesicDistance, LowerBoundIsBelowTheShortestCentrePathThroughClutter) {
         x = PX(rng), y = PY(rng);
       } while (!paths.freePoint(x, y));
     };
+    const auto freeRandomCentre = [&](double& x, double& y) {
+      do {
+        x = (std::floor(PX(rng) / 0.25) + 0.5) * 0.25, y = (std::floor(PY(rng) / 0.25) + 0.5) * 0.25;
+      } while (y > 3.2 || !paths.freePoint(x, y));
+    };
     double gx = 0.0, gy = 0.0;
-    freeRandomPoint(gx, gy);
+    freeRandomCentre(gx, gy);  // the goal at a coarse cell's centre
     paths.setGoal(gx, gy);
-    GeodesicCostRate rate8, rate16;
-    rate16.knight_steps = true;
-    rate16.grid_ratio = kGridRatio16;
-    GeodesicDistance geo8(map, costs::kLethal, 0.25, rate8), geo16(map, costs::kLethal, 0.25, rate16);
-    for (int q = 0; q < 25; ++q) {
+    GeodesicDistance geo(map, costs::kLethal, 0.25);
+    for (int q = 0; q < 50; ++q) {
+      // Half the starts at coarse cell centres.
+      const bool centre = q % 2 == 1;
       double x = 0.0, y = 0.0;
-      freeRandomPoint(x, y);
-      ASSERT_TRUE(geo8.setGoal(gx, gy, x, y));
-      ASSERT_TRUE(geo16.setGoal(gx, gy, x, y));
+      if (centre) freeRandomCentre(x, y);
+      else freeRandomPoint(x, y);
+      ASSERT_TRUE(geo.setGoal(gx, gy, x, y));
       const double length = paths.length(x, y);
-      const double b8 = geo8.lowerBound(x, y), b16 = geo16.lowerBound(x, y);
+      const double bound = geo.lowerBound(x, y);
       if (length == GeodesicDistance::kUnreachable) continue;  // (the grid may still pass: optimistic)
-      ASSERT_NE(b8, GeodesicDistance::kUnreachable) << "trial " << trial;
-      ASSERT_NE(b16, GeodesicDistance::kUnreachable) << "trial " << trial;
-      EXPECT_LE(b8, length + 1e-9) << "trial " << trial << " (" << x << ", " << y << ") -> (" << gx << ", " << gy << ")";
-      EXPECT_LE(b16, length + 1e-9) << "trial " << trial << " (" << x << ", " << y << ") -> (" << gx << ", " << gy << ")";
+      ASSERT_NE(bound, GeodesicDistance::kUnreachable) << "trial " << trial;
+      EXPECT_LE(bound, length + 1e-9) << "trial " << trial << " (" << x << ", " << y << ") -> (" << gx << ", " << gy << ")";
+      if (centre) longer += geo.distance(x, y) > length + 1e-9;
       ++checked;
-      if (length > 1.5) {
-        tight8 += geo8.distance(x, y) > 0.85 * length;
-        tight16 += geo16.distance(x, y) > 0.85 * length;
-      }
-      raised += b16 > b8 + 1e-9;
+      if (length > 1.5) tight += geo.distance(x, y) > 0.85 * length;
     }
   }
-  EXPECT_GT(checked, 150);
-  EXPECT_GT(tight8, checked / 4);
-  EXPECT_GT(tight16, checked / 4);
-  EXPECT_GT(raised, checked / 2);  // the 16-connected bound is the tighter one on most queries
+  EXPECT_GT(checked, 300);
+  EXPECT_GT(tight, checked / 4);
+  EXPECT_GT(longer, 10);
 }
 
 /// 12 m x 9 m: random boxes and a wall with a door; the front end's l1 = 0.2 m, l2 = 0.8 m.

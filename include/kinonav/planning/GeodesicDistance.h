@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Shortest 8- or 16-connected grid path to a goal through free space, computed lazily: a reverse
+/// Shortest 8-connected grid path to a goal through free space, computed lazily: a reverse
 /// resumable A* (Silver 2005) from the goal towards a hint position, resumed whenever a cell that
 /// is not yet closed is asked for. Kinodynamic A* uses it as the obstacle-aware part of its
 /// heuristic (the "holonomic with obstacles" heuristic of Hybrid A*), on coarse cells.
@@ -18,24 +18,20 @@
 /// - a diagonal step A -> D where the centre can get from A to D through one of the two side cells
 ///   B, C (both axis steps A-B, B-D or A-C, C-D exist) or across the corner point itself (the fine
 ///   cells of A and D at the corner are free);
-/// - (knight_steps) a step (2, 1) where the 8-connected grid has it as one axis and one diagonal
-///   step in either order, i.e. where one of the three monotone cell chains from A to its target
-///   inside their 3 x 2 box is passable.
 /// Why lowerBound() stays below the cost of every path the centre can take. Follow such a path P
 /// through the coarse cells it visits: consecutive ones share an edge it crosses or a corner it
 /// passes, so each change is an axis step or a corner-crossing diagonal of the grid (all its cells
-/// free); the rules above only remove steps that no such P takes. Where P runs monotonically from
-/// a cell to a diagonal neighbour through a side cell, or to a (2, 1) neighbour through its 3 x 2
-/// box, it passes one of the chains that open the shortcut, so the shortcuts the grid-ratio
-/// argument uses are there too: a grid path through P's cells costs at most grid_ratio times P
-/// from cell centre to cell centre (1 / cos of half the largest angle between step directions,
-/// the straight line's worst case, kGridRatio8 / kGridRatio16), and the centres lie within half a
-/// cell diagonal of P's ends (the end correction of lowerBound()). Per-metre rates are the cells'
-/// least (an axis or diagonal step half in each end cell, a (2, 1) step a quarter in each of the
-/// four cells its straight line crosses, the two middle ones taken even where the step is opened
-/// by another chain: a cell that is not free has the least rate, per_metre). The tests check the
-/// bound against exact shortest paths (visibility graphs over the fine cells' corners) on random
-/// cluttered maps.
+/// free); the rules above only remove steps that no such P takes. Where P runs from a cell to a
+/// diagonal neighbour through a side cell, it crosses both edges that open the diagonal, so the
+/// shortcuts of the grid-ratio argument are there too: a grid path through P's cells costs about
+/// at most grid_ratio times P (1 / cos 22.5 deg, the straight line's worst case, kGridRatio8), and
+/// the centres lie within half a cell diagonal of P's ends (the end correction of lowerBound(),
+/// which also absorbs the small detours through a narrow door's cell centre). Per-metre rates are
+/// the cells' least, half of a step in each of its cells. The tests check the bound against exact
+/// shortest paths (visibility graphs over the fine cells' corners) on random cluttered maps.
+/// No (2, 1) steps: a 16-connected grid is at most 1.0275 times a straight line in free space,
+/// but through clutter its centre-to-centre paths measured up to 1.067 times the exact shortest
+/// path (the corridors force 8-connected moves), so dividing by 1.0275 would not be a bound.
 
 #include "kinonav/map/Costmap.h"
 #include "kinonav/planning/CoarseCells.h"
@@ -56,21 +52,14 @@ struct GeodesicCostRate {
   double soft_per_metre = 0.0;
   double diagonal_per_metre = 0.0;  ///< 0 = per_metre
   /// How much more a grid path can cost than a continuous one at these rates: lowerBound() divides
-  /// by it. 1.0824 = 1 / cos 22.5 deg for a direction-independent rate on the 8-connected grid,
-  /// 1.0275 = 1 / cos 13.28 deg on the 16-connected one (knight_steps); 1 when the rates are an
-  /// octagonal gauge's (which the 8-connected grid measures exactly).
+  /// by it. kGridRatio8 for a direction-independent rate; 1 when the rates are an octagonal
+  /// gauge's (which the 8-connected grid measures exactly).
   double grid_ratio = 1.0824;
-  /// Steps (2, 1) and its symmetric ones too (a 16-connected grid); only with one rate for every
-  /// direction (diagonal_per_metre 0).
-  bool knight_steps = false;
 };
 
-/// grid_ratio of the 8- and 16-connected grids for a direction-independent rate: the worst length
-/// of a grid path between two cell centres over their straight distance, 1 / cos of half the
-/// largest angle between neighbouring step directions (45 deg, resp. 26.57 deg between (1, 0) and
-/// (2, 1)).
+/// grid_ratio of the 8-connected grid for a direction-independent rate: the worst length of a grid
+/// path between two cell centres over their straight distance, 1 / cos 22.5 deg.
 inline constexpr double kGridRatio8 = 1.0824;
-inline constexpr double kGridRatio16 = 1.0275;
 
 class GeodesicDistance {
 public:
@@ -80,7 +69,7 @@ public:
   /// free when ANY costmap cell in it has a cost below \p costThreshold, and neighbours as in the
   /// file comment (optimistic: a passage the robot centre can use is never closed; freeness and
   /// steps are looked up when first needed). Throws std::invalid_argument unless cellSize > 0,
-  /// per_metre > 0, soft_per_metre >= 0, grid_ratio >= 1 and (knight_steps) diagonal_per_metre 0.
+  /// per_metre > 0, soft_per_metre >= 0 and grid_ratio >= 1.
   GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize, GeodesicCostRate rate = {});
   /// The same on coarse cells shared with other grids (cells() of another one: the same costmap,
   /// threshold and cell size, their look-ups done once).
@@ -92,8 +81,8 @@ public:
 
   /// Cost of the cheapest grid path from the centre of the coarse cell holding (x, y) to the goal's
   /// (with the default rate: its length [m]); exact for the grid of the file comment (steps of one
-  /// cell, a cell diagonal or (knight_steps) a (2, 1) move, each costing its length times the mean
-  /// rate of the cells its straight line crosses). kUnreachable when
+  /// cell or a cell diagonal, each costing its length times the mean rate of its two cells).
+  /// kUnreachable when
   /// (x, y) is outside the map, in a non-free coarse cell, or not connected to the goal.
   double distance(double x, double y);
 

@@ -40,7 +40,7 @@ struct GeodesicProblem {
   double rhoC = -1.0;
   /// Least time per metre along the grid's axis and diagonal steps, and the grid ratio of
   /// GeodesicCostRate, of the search's velocity set (VelocityGauge); axisTime = 0: the speed bound
-  /// (1 / speed per metre in every direction, on the 16-connected grid: ratio 1.0275).
+  /// (1 / speed per metre in every direction, ratio 1.0824).
   double axisTime = 0.0, diagonalTime = 0.0, gridRatio = kGridRatio8;
   /// Subtracted from both bounds [s of travel]: the stretch near the goal that a shot covers at
   /// speeds outside the velocity set.
