@@ -17,18 +17,20 @@
 ///   cross that edge;
 /// - a diagonal step A -> D where the centre can get from A to D through one of the two side cells
 ///   B, C (both axis steps A-B, B-D or A-C, C-D exist) or across the corner point itself (the fine
-///   cells of A and D at the corner are free);
+///   cells of A and D at the corner are free).
 /// Why lowerBound() stays below the cost of every path the centre can take. Follow such a path P
 /// through the coarse cells it visits: consecutive ones share an edge it crosses or a corner it
 /// passes, so each change is an axis step or a corner-crossing diagonal of the grid (all its cells
 /// free); the rules above only remove steps that no such P takes. Where P runs from a cell to a
 /// diagonal neighbour through a side cell, it crosses both edges that open the diagonal, so the
-/// shortcuts of the grid-ratio argument are there too: a grid path through P's cells costs about
-/// at most grid_ratio times P (1 / cos 22.5 deg, the straight line's worst case, kGridRatio8), and
-/// the centres lie within half a cell diagonal of P's ends (the end correction of lowerBound(),
-/// which also absorbs the small detours through a narrow door's cell centre). Per-metre rates are
-/// the cells' least, half of a step in each of its cells. The tests check the bound against exact
-/// shortest paths (visibility graphs over the fine cells' corners) on random cluttered maps.
+/// shortcuts of the grid-ratio argument are there too: a grid path through P's cells costs at
+/// most about grid_ratio times P (1 / cos 22.5 deg, the straight line's worst case, kGridRatio8),
+/// and the centres lie within half a cell diagonal of P's ends (the end correction of
+/// lowerBound()). That is an argument, not a proof: through a narrow door the grid path must pass
+/// the door cell's centre, and from cell centres on the test's random cluttered maps it measured
+/// up to 0.23 % above grid_ratio times the exact shortest path, which the end correction covers
+/// there. Per-metre rates are the cells' least, half of a step in each of its cells. The tests
+/// check the bound against exact shortest paths (visibility graphs over the fine cells' corners).
 /// No (2, 1) steps: a 16-connected grid is at most 1.0275 times a straight line in free space,
 /// but through clutter its centre-to-centre paths measured up to 1.067 times the exact shortest
 /// path (the corridors force 8-connected moves), so dividing by 1.0275 would not be a bound.
