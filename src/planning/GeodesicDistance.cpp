@@ -13,60 +13,54 @@ constexpr double kSqrt2 = 1.4142135623730951;
 bool GeodesicDistance::worse(const Entry& a, const Entry& b) { return a.f > b.f || (a.f == b.f && a.g < b.g); }
 
 GeodesicDistance::GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize, GeodesicCostRate rate)
-    : costmap_(&costmap), threshold_(costThreshold), rate_(rate) {
-  const double r = costmap.resolution();
-  if (!(cellSize > 0.0) || !std::isfinite(cellSize)) throw std::invalid_argument("GeodesicDistance: cell size must be > 0");
+    : GeodesicDistance(std::make_shared<CoarseCells>(costmap, costThreshold, cellSize), rate) {}
+
+GeodesicDistance::GeodesicDistance(std::shared_ptr<CoarseCells> cells, GeodesicCostRate rate)
+    : cells_(std::move(cells)), rate_(rate) {
+  if (!cells_) throw std::invalid_argument("GeodesicDistance: no coarse cells");
   if (!(rate.per_metre > 0.0) || !std::isfinite(rate.per_metre) || !(rate.soft_per_metre >= 0.0) ||
       !std::isfinite(rate.soft_per_metre) || !(rate.diagonal_per_metre >= 0.0) ||
       !std::isfinite(rate.diagonal_per_metre) || !(rate.grid_ratio >= 1.0) || !std::isfinite(rate.grid_ratio))
     throw std::invalid_argument(
         "GeodesicDistance: cost rate needs per_metre > 0, soft_per_metre >= 0, diagonal_per_metre >= 0 and "
         "grid_ratio >= 1");
+  costmap_ = &cells_->costmap();
   diagonalExtra_ = rate.diagonal_per_metre > 0.0 ? rate.diagonal_per_metre - rate.per_metre : 0.0;
-  factor_ = std::max(1, static_cast<int>(std::lround(cellSize / r)));
-  cell_ = factor_ * r;
-  width_ = (costmap.grid().width() + factor_ - 1) / factor_;
-  height_ = (costmap.grid().height() + factor_ - 1) / factor_;
-  const std::size_t cells = static_cast<std::size_t>(width_) * height_;
-  occupancy_.assign(cells, kUnknown);
-  rate_of_.assign(cells, rate.per_metre);
-  g_.assign(cells, kUnreachable);
-  closed_.assign(cells, 0);
+  factor_ = cells_->factor();
+  cell_ = cells_->cellSize();
+  width_ = cells_->width();
+  height_ = cells_->height();
+  const std::size_t count = static_cast<std::size_t>(width_) * height_;
+  rate_of_.assign(count, rate.per_metre);
+  if (rate.soft_per_metre > 0.0) rateSet_.assign(count, 0);
+  g_.assign(count, kUnreachable);
+  closed_.assign(count, 0);
 }
 
 bool GeodesicDistance::freeCell(int index) {
-  std::uint8_t& o = occupancy_[static_cast<std::size_t>(index)];
-  if (o == kUnknown) {
+  if (!cells_->free(index)) return false;
+  if (!rateSet_.empty() && !rateSet_[static_cast<std::size_t>(index)]) {
+    rateSet_[static_cast<std::size_t>(index)] = 1;
+    // min F over the cell = F(largest distance in it): Costmap::distance() interpolates
+    // bilinearly between cell-centre distances, so inside this coarse cell it never exceeds the
+    // largest centre distance of its fine cells and their one-cell ring (F falls with distance).
     const int cx = index % width_, cy = index / width_;
-    o = kBlocked;
-    for (int y = cy * factor_; y < (cy + 1) * factor_ && o == kBlocked; ++y)
-      for (int x = cx * factor_; x < (cx + 1) * factor_; ++x)
-        if (costmap_->cellCost(x, y) < threshold_) {  // outside the grid is lethal
-          o = kFree;
-          break;
-        }
-    if (o == kFree && rate_.soft_per_metre > 0.0) {
-      // min F over the cell = F(largest distance in it): Costmap::distance() interpolates
-      // bilinearly between cell-centre distances, so inside this coarse cell it never exceeds the
-      // largest centre distance of its fine cells and their one-cell ring (F falls with distance).
-      const DistanceField& field = costmap_->distanceField();
-      double lMax = 0.0;
-      for (int y = std::max(0, cy * factor_ - 1); y <= std::min(field.height() - 1, (cy + 1) * factor_); ++y)
-        for (int x = std::max(0, cx * factor_ - 1); x <= std::min(field.width() - 1, (cx + 1) * factor_); ++x)
-          lMax = std::max(lMax, field.cellDistance(x, y));
-      const double fMin = costmap_->softCostAtDistance(lMax);
-      rate_of_[static_cast<std::size_t>(index)] = rate_.per_metre + rate_.soft_per_metre * fMin;
-    }
+    const DistanceField& field = costmap_->distanceField();
+    double lMax = 0.0;
+    for (int y = std::max(0, cy * factor_ - 1); y <= std::min(field.height() - 1, (cy + 1) * factor_); ++y)
+      for (int x = std::max(0, cx * factor_ - 1); x <= std::min(field.width() - 1, (cx + 1) * factor_); ++x)
+        lMax = std::max(lMax, field.cellDistance(x, y));
+    const double fMin = costmap_->softCostAtDistance(lMax);
+    rate_of_[static_cast<std::size_t>(index)] = rate_.per_metre + rate_.soft_per_metre * fMin;
   }
-  return o == kFree;
+  return true;
 }
-
-double GeodesicDistance::cellRate(int index) const { return rate_of_[static_cast<std::size_t>(index)]; }
 
 double GeodesicDistance::heuristicTo(int index) const {
   // Octile distance to the hint cell at the smallest rates: consistent on the 8-connected grid.
   const double dx = std::abs(index % width_ - hintX_), dy = std::abs(index / width_ - hintY_);
-  if (diagonalExtra_ == 0.0) return rate_.per_metre * cell_ * (std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
+  const double lo = std::min(dx, dy), hi = std::max(dx, dy);
+  if (diagonalExtra_ == 0.0) return rate_.per_metre * cell_ * (hi + (kSqrt2 - 1.0) * lo);
   // Per cell: an axis step costs at least a, a diagonal step at least d. Octile when a <= d <= 2 a
   // (the cheapest way is then diagonals, then axis steps); otherwise the straight distance at the
   // least rate per metre of either step (consistent too: no step is cheaper per metre).
@@ -118,12 +112,16 @@ void GeodesicDistance::expandUntilClosed(int target) {
       const int n = ny * width_ + nx;
       const auto ni = static_cast<std::size_t>(n);
       if (closed_[ni] || !freeCell(n)) continue;
-      // A diagonal step needs one of the two side cells free (the robot passes the corner).
-      if (k >= 4 && !freeCell(y * width_ + nx) && !freeCell(ny * width_ + x)) continue;
-      // Half the step in each cell.
-      // (Diagonal steps at their own time rate: per_metre + diagonalExtra_.)
-      const double g = e.g + (k < 4 ? cell_ : kSqrt2 * cell_) * 0.5 *
-                                 (cellRate(e.cell) + cellRate(n) + (k < 4 ? 0.0 : 2.0 * diagonalExtra_));
+      double g = 0.0;
+      if (k < 4) {
+        // Half the step in each cell.
+        if (!axisOpen(x, y, nx, ny)) continue;
+        g = e.g + cell_ * 0.5 * (cellRate(e.cell) + cellRate(n));
+      } else {
+        // (Diagonal steps at their own time rate: per_metre + diagonalExtra_.)
+        if (!cells_->diagonalOpen(x, y, dx[k], dy[k])) continue;
+        g = e.g + kSqrt2 * cell_ * 0.5 * (cellRate(e.cell) + cellRate(n) + 2.0 * diagonalExtra_);
+      }
       if (g < g_[ni]) {
         if (g_[ni] == kUnreachable) touched_.push_back(static_cast<std::uint32_t>(n));
         g_[ni] = g;

@@ -40,10 +40,10 @@ bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
       // through its rate (a grid path is at most that much longer than a straight one).
       softRate.per_metre = limits_.rho * p.axisTime;
       softRate.diagonal_per_metre = limits_.rho * p.diagonalTime;
-      softRate.soft_per_metre = p.rhoC * p.gridRatio / 1.0824;
+      softRate.soft_per_metre = p.rhoC * p.gridRatio / kGridRatio8;
       softRate.grid_ratio = p.gridRatio;
     }
-    softGeodesic_ = std::make_unique<GeodesicDistance>(*p.costmap, p.costThreshold, p.cellSize, softRate);
+    softGeodesic_ = std::make_unique<GeodesicDistance>(geodesic_->cells(), softRate);  // the same cells
     softGeodesic_->setGoal(p.goalX, p.goalY, p.startX, p.startY);
   }
   return true;
