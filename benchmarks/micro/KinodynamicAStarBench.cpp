@@ -292,7 +292,7 @@ BENCHMARK(BM_KinodynamicAStarMaps)
 // map (default 10); KA_PARAMS as above (the anytime planner only), KA_REF_PARAMS the same for the
 // reference; KA_VERBOSE=1 prints each query's solutions (CPU ms, cost), its rounds and the
 // heuristic at the start (h(start), lambda 1) against the optimum; KA_REF_CACHE=file keeps the
-// references between runs (see ReferenceCache). ----
+// references between runs (see ReferenceCache); KA_ANYTIME_CPU_MS=ms the anytime budget (default 1000). ----
 
 /// The lambda = 1 reference of one query.
 struct ReferenceResult {
@@ -360,6 +360,10 @@ void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
   const kinonav::ControlSetup setup = kinonav::makeControlSetup(f->costmap, f->robot, params);
   const bool verbose = std::getenv("KA_VERBOSE") != nullptr;
   const double checkpoints[] = {100.0, 250.0, 1000.0};  // CPU ms
+  // KA_ANYTIME_CPU_MS: the anytime search's CPU budget (default 1 s; larger under valgrind, so that
+  // a profile with max_expansions fixed does the same work as a run without it).
+  const double budgetMs =
+      std::getenv("KA_ANYTIME_CPU_MS") != nullptr ? std::strtod(std::getenv("KA_ANYTIME_CPU_MS"), nullptr) : 1000.0;
   std::vector<double> first, ratio[3], within3[3];
   int solved = 0, optimumFound = 0;
   for (auto _ : state) {
@@ -414,7 +418,7 @@ void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
             stamps.emplace_back(threadCpuMs() - c0, cost.value());
           });
       const auto status =
-          planner->solve(ompl::base::PlannerTerminationCondition([&] { return threadCpuMs() - c0 > 1000.0; }));
+          planner->solve(ompl::base::PlannerTerminationCondition([&] { return threadCpuMs() - c0 > budgetMs; }));
       pdef->setIntermediateSolutionCallback(nullptr);
       if (status == ompl::base::PlannerStatus::EXACT_SOLUTION && !stamps.empty()) {
         ++solved;
