@@ -166,17 +166,26 @@ const OmniFrame& KinodynamicAStar::omniFrameOf(const double* x) {
   return omniFrame_;
 }
 
+const OmniTurn& KinodynamicAStar::omniTurnOf(const double* x, const OmniFrame& f, double alpha, double t) {
+  const double key[8] = {x[0], x[1], x[2], x[3], x[4], x[5], alpha, t};
+  if (!std::equal(key, key + 8, omniTurnKey_)) {
+    std::copy(key, key + 8, omniTurnKey_);
+    omniTurn_ = OmniTurn::of(x, f, alpha, t);
+  }
+  return omniTurn_;
+}
+
 bool KinodynamicAStar::omniCheckMotion(const double* from, const double* u, double duration, double* end,
                                        double& cost) {
   const OmniFrame& f = omniFrameOf(from);
   if (!omni_->controlAllowed(u) || !omni_->velocityAllowed(from, f, u, duration)) return false;
   OmniMotion::integrate(from, f, u, duration, end);
   const double effortTime = OmniMotion::effort(from, f, u, duration) + effRho_ * duration;
-  return omniCheckIntegrated(from, u, duration, end, effortTime, cost);
+  return omniCheckIntegrated(from, f, u, duration, end, effortTime, cost);
 }
 
-bool KinodynamicAStar::omniCheckIntegrated(const double* from, const double* u, double duration, const double* end,
-                                           double effortTime, double& cost) {
+bool KinodynamicAStar::omniCheckIntegrated(const double* from, const OmniFrame& f, const double* u, double duration,
+                                           const double* end, double effortTime, double& cost) {
   if (!positionInBounds(end)) return false;
   cost = effortTime;  // eq. 8 with the world-frame effort
   // |p(t) - p0| <= (largest planar speed) t, largest at an end (|v| = |v_b|, affine): the disc test
@@ -197,8 +206,10 @@ bool KinodynamicAStar::omniCheckIntegrated(const double* from, const double* u, 
       if (!positionInBounds(x) || !isValidState(x)) return false;
     }
   }
-  // The soft cost only for motions that survive.
-  if (objective_ != nullptr && objective_->hasSoftCost()) cost = objective_->omniPrimitiveCost(from, u, duration);
+  // The soft cost only for motions that survive (eq. 19: effort and time + rho_c soft cost, as
+  // omniPrimitiveCost adds them, with the end and effort already known).
+  if (objective_ != nullptr && objective_->hasSoftCost())
+    cost = effortTime + objective_->rhoC() * objective_->omniSoftCost(from, f, u, duration, end);
   return true;
 }
 
@@ -209,7 +220,7 @@ void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, d
   const OmniFrame& f = omniFrameOf(from);
   // Cheap rejections before any validity check: limits, closed or cheaper cell.
   if (!omni_->controlAllowed(u) || !omni_->velocityAllowed(from, f, u, duration)) return;
-  OmniMotion::integrate(from, f, u, duration, end);
+  OmniMotion::integrate(from, f, omniTurnOf(from, f, u[2], duration), u, duration, end);
   std::uint64_t key = 0;
   if (!cellKey(end, key)) return;
   // A turn on the spot (pure yaw acceleration) from rest stays in its cell for several
@@ -222,7 +233,7 @@ void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, d
     if (depth >= kMaxInCellTurns) return;
     double cost = 0.0;
     const double effortTime = OmniMotion::effort(from, f, u, duration) + effRho_ * duration;
-    if (!omniCheckIntegrated(from, u, duration, end, effortTime, cost)) return;
+    if (!omniCheckIntegrated(from, f, u, duration, end, effortTime, cost)) return;
     const double h = heuristic(end);
     if (h == std::numeric_limits<double>::infinity()) return;
     const std::uint32_t child = addNode(end, u, duration, parent, g0 + cost, NodeKind::InCellTurn);
@@ -237,7 +248,7 @@ void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, d
   if (existing != kNone_ && ((nodes_[existing].closed && !anytime_) || g0 + effortTime >= nodes_[existing].g))
     return;
   double cost = 0.0;
-  if (!omniCheckIntegrated(from, u, duration, end, effortTime, cost)) return;
+  if (!omniCheckIntegrated(from, f, u, duration, end, effortTime, cost)) return;
   admitPrimitive(parent, u, duration, end, g0 + cost, key, existing);
 }
 

@@ -91,13 +91,19 @@ double KinodynamicObjective::softCost(const double* p0, const double* v0, const 
 
 double KinodynamicObjective::omniSoftCost(const double* x, const double* u, double tau) const {
   if (!costmap_ || !(tau > 0.0)) return 0.0;
+  const OmniFrame f = OmniFrame::of(x);
   double end[6];
-  OmniMotion::integrate(x, u, tau, end);
+  OmniMotion::integrate(x, f, u, tau, end);
+  return omniSoftCost(x, f, u, tau, end);
+}
+
+double KinodynamicObjective::omniSoftCost(const double* x, const OmniFrame& f, const double* u, double tau,
+                                          const double* end) const {
+  if (!costmap_ || !(tau > 0.0)) return 0.0;
   // |v| = |v_b| is affine in t: the larger end speed bounds it, as for the double integrator; the
   // samples' |v| exactly from v_b0 + (ux, uy) t, their positions as OmniMotion::sampleBetween.
   const double vmax = std::max(planarSpeed(x + 3), planarSpeed(end + 3));
-  double vbx = 0.0, vby = 0.0;
-  OmniMotion::bodyVelocity(x, vbx, vby);
+  const double vbx = f.vbx, vby = f.vby;
   return sampledSoftCost(*costmap_, x, vmax, tau,
                          [&](int i, int count, double t, double& px, double& py, double& speed) {
                            double s[6];

@@ -107,40 +107,63 @@ void OmniMotion::integrate(const double* x, const double* u, double t, double* o
 }
 
 void OmniMotion::integrate(const double* x, const OmniFrame& f, const double* u, double t, double* out) {
+  integrate(x, f, OmniTurn::of(x, f, u[2], t), u, t, out);
+}
+
+OmniTurn OmniTurn::of(const double* x, const OmniFrame& f, double alpha, double t) {
+  OmniTurn r;
+  const double w0 = x[5];
+  const double w1 = w0 + alpha * t;
+  r.none = w0 == 0.0 && alpha == 0.0;
+  if (!r.none) {
+    // |wz| is largest at an end (affine): the turn over the motion is at most max(|w0|, |w1|) t.
+    r.steps = std::max(1, static_cast<int>(std::ceil(std::max(std::fabs(w0), std::fabs(w1)) * t / kMaxTurnPerStep)));
+    r.h = t / r.steps;
+    for (int k = 0; k < std::min(r.steps, kMaxTabled); ++k)
+      for (int j = 0; j < 4; ++j) {
+        const double s = (k + kNode4[j]) * r.h;
+        turnSinCos(w0 * s + 0.5 * alpha * s * s, r.nodeCos[4 * k + j], r.nodeSin[4 * k + j]);
+      }
+  }
+  r.turn = w0 * t + 0.5 * alpha * t * t;
+  rotatedHeading(f, r.turn, r.endCos, r.endSin);
+  return r;
+}
+
+void OmniMotion::integrate(const double* x, const OmniFrame& f, const OmniTurn& turn, const double* u, double t,
+                           double* out) {
   const double yaw0 = x[2], w0 = x[5];
   const double w1 = w0 + u[2] * t;
   double px = x[0], py = x[1];
-  if (w0 == 0.0 && u[2] == 0.0) {
+  if (turn.none) {
     // No turn: the body frame is the start's, the motion a world-frame double integrator (exact).
     const double ax = f.cos_yaw * u[0] - f.sin_yaw * u[1], ay = f.sin_yaw * u[0] + f.cos_yaw * u[1];
     px += (x[3] + 0.5 * ax * t) * t;
     py += (x[4] + 0.5 * ay * t) * t;
   } else {
-    // |wz| is largest at an end (affine): the turn over the motion is at most max(|w0|, |w1|) t.
-    const int steps =
-        std::max(1, static_cast<int>(std::ceil(std::max(std::fabs(w0), std::fabs(w1)) * t / kMaxTurnPerStep)));
-    const double h = t / steps;
+    const double h = turn.h;
     // The displacement in the start's frame (turns relative to the start heading), rotated once.
     double bx = 0.0, by = 0.0;
-    for (int k = 0; k < steps; ++k)
+    for (int k = 0; k < turn.steps; ++k)
       for (int j = 0; j < 4; ++j) {
         const double s = (k + kNode4[j]) * h;
         const double vbx = f.vbx + u[0] * s, vby = f.vby + u[1] * s;
         double c = 0.0, sn = 0.0;
-        turnSinCos(w0 * s + 0.5 * u[2] * s * s, c, sn);
+        if (k < OmniTurn::kMaxTabled)
+          c = turn.nodeCos[4 * k + j], sn = turn.nodeSin[4 * k + j];
+        else
+          turnSinCos(w0 * s + 0.5 * u[2] * s * s, c, sn);
         bx += kWeight4[j] * (c * vbx - sn * vby);
         by += kWeight4[j] * (sn * vbx + c * vby);
       }
     px += h * (f.cos_yaw * bx - f.sin_yaw * by);
     py += h * (f.sin_yaw * bx + f.cos_yaw * by);
   }
-  const double turn = w0 * t + 0.5 * u[2] * t * t;
   const double vbx1 = f.vbx + u[0] * t, vby1 = f.vby + u[1] * t;
-  double c = 0.0, sn = 0.0;
-  rotatedHeading(f, turn, c, sn);
+  const double c = turn.endCos, sn = turn.endSin;
   out[0] = px;
   out[1] = py;
-  out[2] = normalizeAngle(yaw0 + turn);
+  out[2] = normalizeAngle(yaw0 + turn.turn);
   out[3] = c * vbx1 - sn * vby1;
   out[4] = sn * vbx1 + c * vby1;
   out[5] = w1;

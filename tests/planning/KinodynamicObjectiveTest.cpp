@@ -2,6 +2,7 @@
 
 #include "kinonav/planning/DoubleIntegratorPropagator.h"
 #include "kinonav/planning/Obvp.h"
+#include "kinonav/planning/OmniMotion.h"
 #include "SmallGrids.h"
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -95,6 +96,35 @@ TEST(KinodynamicObjective, SoftCostInsideTheBlockIsCmaxTimesArcLength) {
   // Far from obstacles: zero.
   const double far[2] = {0.9, 0.9}, still[2] = {0.0, 0.0};
   EXPECT_EQ(obj.softCost(far, v, still, 0.5), 0.0);
+}
+
+// Kinodynamic A*'s omni model adds the soft cost to the effort and time it has already computed,
+// with the primitive's end it has integrated (omniSoftCost with frame and end): its cost must be
+// omniPrimitiveCost's, bit for bit (the search's results are compared exactly across builds).
+TEST(KinodynamicObjective, OmniSoftCostFromAKnownEndAddsUpToThePrimitiveCostExactly) {
+  auto si = makeSpace(3);
+  auto map = blockCostmap();
+  const double rho = 1.3, rhoC = 2.5;
+  KinodynamicObjective obj(si, rho, rhoC, map);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> pos(1.0, 5.0), U(-1.0, 1.0), dur(0.05, 1.0);
+  int nonZero = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const double yaw = M_PI * U(rng), vbx = 0.4 + 0.4 * U(rng), vby = 0.2 * U(rng);
+    const double x[6] = {pos(rng), pos(rng), yaw, std::cos(yaw) * vbx - std::sin(yaw) * vby,
+                         std::sin(yaw) * vbx + std::cos(yaw) * vby, 0.7 * U(rng)};
+    const double u[3] = {U(rng), 0.17 * U(rng), 0.52 * U(rng)};
+    const double tau = dur(rng);
+    const kinonav::OmniFrame f = kinonav::OmniFrame::of(x);
+    double end[6];
+    kinonav::OmniMotion::integrate(x, f, u, tau, end);
+    const double soft = obj.omniSoftCost(x, f, u, tau, end);
+    EXPECT_EQ(soft, obj.omniSoftCost(x, u, tau)) << trial;
+    const double effortTime = kinonav::OmniMotion::effort(x, f, u, tau) + rho * tau;
+    EXPECT_EQ(effortTime + rhoC * soft, obj.omniPrimitiveCost(x, u, tau)) << trial;
+    nonZero += soft > 1e-3;
+  }
+  EXPECT_GT(nonZero, 100);  // the cases do cross the inflated zone
 }
 
 TEST(KinodynamicObjective, StateToStateCostIsTheObvpAndBoundsPrimitives) {

@@ -166,6 +166,38 @@ TEST(OmniMotion, SamplesBetweenTheEndsAreWithinHalfAMillimetreOfTheIntegration) 
   }
 }
 
+// The search builds one OmniTurn per start and yaw acceleration and integrates the primitives of
+// that alpha with it: their ends must be those of integrating each primitive on its own, bit for
+// bit (the search's results are compared exactly across builds). Long turns (more sub-intervals
+// than OmniTurn tables) included, and against RK4 there.
+TEST(OmniMotion, PrimitivesSharingOneTurnEndWhereEachIntegratedAloneEnds) {
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  int untabled = 0;
+  for (int k = 0; k < 300; ++k) {
+    Case c = randomCase(rng);
+    if (k % 3 == 0) c.t *= 8.0;  // up to 8 s: more than OmniTurn::kMaxTabled sub-intervals
+    if (k % 7 == 0) c.x[5] = 0.0, c.u[2] = 0.0;  // the straight case
+    const OmniFrame f = OmniFrame::of(c.x);
+    const OmniTurn turn = OmniTurn::of(c.x, f, c.u[2], c.t);
+    untabled += turn.steps > OmniTurn::kMaxTabled;
+    for (int m = 0; m < 15; ++m) {
+      const double u[3] = {U(rng), 0.17 * U(rng), c.u[2]};
+      double shared[6], alone[6];
+      OmniMotion::integrate(c.x, f, turn, u, c.t, shared);
+      OmniMotion::integrate(c.x, u, c.t, alone);
+      for (int i = 0; i < 6; ++i) EXPECT_EQ(shared[i], alone[i]) << k << " " << m << " " << i;
+      if (turn.steps > OmniTurn::kMaxTabled && m == 0) {
+        double b[6];
+        rk4(c.x, u, c.t, 8000, b);
+        EXPECT_NEAR(shared[0], b[0], 1e-4) << k;
+        EXPECT_NEAR(shared[1], b[1], 1e-4) << k;
+      }
+    }
+  }
+  EXPECT_GT(untabled, 10);
+}
+
 TEST(OmniMotion, ControlBoxIsTheAccelerationLimits) {
   const OmniMotion motion(test::jueyingMiniLimits());
   const double inside[3] = {1.0, -0.17, 0.52}, outside[3] = {0.0, 0.18, 0.0};

@@ -479,12 +479,16 @@ protected:
   bool omniCellKey(const double* x, std::uint64_t& key) const;
   double omniHeuristic(const double* x, double tGeo, double timeAndSoft);
   bool omniCheckMotion(const double* from, const double* u, double duration, double* end, double& cost);
-  /// omniCheckMotion's collision and soft-cost part for an end already integrated.
-  bool omniCheckIntegrated(const double* from, const double* u, double duration, const double* end,
+  /// omniCheckMotion's collision and soft-cost part for an end already integrated from \p from
+  /// (frame \p f) and its effort and time (eq. 8).
+  bool omniCheckIntegrated(const double* from, const OmniFrame& f, const double* u, double duration, const double* end,
                            double effortTime, double& cost);
   void omniTryPrimitive(std::uint32_t parent, const double* u, double duration);
   /// OmniFrame of \p x, cached for the primitives of one expansion.
   const OmniFrame& omniFrameOf(const double* x);
+  /// OmniTurn of \p x (frame \p f) for yaw acceleration \p alpha over \p t, cached: the lattice's
+  /// primitives come in blocks of one alpha (its slowest digit), so one expansion builds three.
+  const OmniTurn& omniTurnOf(const double* x, const OmniFrame& f, double alpha, double t);
   /// Every point of the straight segment from \p from's position to (\p gx, \p gy) is valid.
   bool omniLineOfSight(const double* from, double gx, double gy);
   /// Guidance from the geodesic: a turn-walk-turn motion to rest (any yaw) at the farthest point in
@@ -583,6 +587,8 @@ protected:
   bool omniVelocityCells_ = false;        ///< this solve is the retry with velocity cells
   OmniFrame omniFrame_;                   ///< omniFrameOf's cache
   double omniFrameState_[6] = {NAN, NAN, NAN, NAN, NAN, NAN};
+  OmniTurn omniTurn_;                                                   ///< omniTurnOf's cache
+  double omniTurnKey_[8] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};  ///< its state, alpha and duration
 
   // Search.
   /// lambda of the current iteration (lambda_ but in the anytime iterations after the first).

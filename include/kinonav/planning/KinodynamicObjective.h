@@ -11,6 +11,8 @@
 
 namespace kinonav {
 
+struct OmniFrame;
+
 /// Cost of double-integrator motions on a RealVectorStateSpace of dimension 2n (n positions, then n
 /// velocities). F(s) is read from the costmap at the first two position coordinates (x, y); without
 /// a costmap (or with rho_c = 0) the soft term is 0.
@@ -43,6 +45,10 @@ public:
   /// Soft cost integral F |v| dt (eq. 17-18) of an omni primitive: the same samples, weights and
   /// exact early out as softCost(), positions from OmniMotion::sampleBetween. Not multiplied by rho_c.
   double omniSoftCost(const double* x, const double* u, double tau) const;
+  /// The same for a primitive whose start frame \p f (OmniFrame::of(x)) and end \p end
+  /// (OmniMotion::integrate(x, f, u, tau)) the caller has already computed: the same value, without
+  /// integrating the primitive again.
+  double omniSoftCost(const double* x, const OmniFrame& f, const double* u, double tau, const double* end) const;
   /// F(p) |v| at one state (for callers that integrate along their own samples); 0 without costmap.
   double softCostRate(const double* p, const double* v) const;
   /// True when the soft term can be non-zero.

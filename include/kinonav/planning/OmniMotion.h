@@ -55,6 +55,21 @@ struct OmniFrame {
   static OmniFrame of(const double* x);
 };
 
+/// What every primitive from one state with one yaw acceleration and duration shares: the turn
+/// (wz0 s + alpha s^2 / 2) at integrate()'s quadrature nodes as its cosine and sine, and at the
+/// end; the primitives of one expansion differ in (ux, uy) within each of their few alphas.
+struct OmniTurn {
+  /// Sub-intervals whose nodes are tabled; integrate() computes those of longer turns itself.
+  static constexpr int kMaxTabled = 4;
+  int steps = 1;     ///< quadrature sub-intervals (each at most 0.5 rad of turning)
+  double h = 0.0;    ///< their length [s]
+  bool none = true;  ///< wz0 = alpha = 0: no turn (integrate's exact straight case)
+  double nodeCos[4 * kMaxTabled] = {}, nodeSin[4 * kMaxTabled] = {};
+  double turn = 0.0;                    ///< the yaw turned by the end [rad]
+  double endCos = 1.0, endSin = 0.0;    ///< cos and sin of the end's heading
+  static OmniTurn of(const double* x, const OmniFrame& f, double alpha, double t);
+};
+
 /// Excess of a state over each velocity limit (0 = within), in the order forward, backward,
 /// lateral, yaw rate, planar speed.
 struct OmniVelocityExcess {
@@ -77,6 +92,9 @@ public:
   static void integrate(const double* x, const double* u, double t, double* out);
   /// The same with the start's frame \p f (OmniFrame::of(x)) given.
   static void integrate(const double* x, const OmniFrame& f, const double* u, double t, double* out);
+  /// The same with the turn \p turn (OmniTurn::of(x, f, u[2], t)) given: the same end, bit for bit.
+  static void integrate(const double* x, const OmniFrame& f, const OmniTurn& turn, const double* u, double t,
+                        double* out);
   /// The state at time \p s of a primitive of duration \p t from \p x0 to \p x1 (its integrate()
   /// end) without trigonometry, for collision and soft-cost samples: yaw and yaw rate exact;
   /// position and world velocity from the cubic Hermite interpolation of the two ends (position
