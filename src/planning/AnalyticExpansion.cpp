@@ -105,6 +105,8 @@ bool AnalyticExpansion::checkPieces(const double* from, const std::vector<OmniPi
   ends.clear();
   costs.clear();
   if (plan.empty()) return false;
+  ends.reserve(6 * plan.size());  // one allocation each
+  costs.reserve(plan.size());
   double cur[6], next[6];
   std::copy(from, from + 6, cur);
   for (const OmniPiece& p : plan) {
@@ -123,6 +125,8 @@ bool AnalyticExpansion::addPlan(const double* from, const std::vector<OmniPiece>
   if (!checkPieces(from, plan, ends, costs)) return false;
   const double* cur = &ends[ends.size() - 6];
   ShotSegment segment;  // per piece: end state (6), control (3), cost; its duration
+  segment.pieces.reserve(10 * plan.size());
+  segment.durations.reserve(plan.size());
   for (std::size_t k = 0; k < plan.size(); ++k) {
     segment.pieces.insert(segment.pieces.end(), &ends[6 * k], &ends[6 * k] + 6);
     segment.pieces.insert(segment.pieces.end(), plan[k].u, plan[k].u + 3);

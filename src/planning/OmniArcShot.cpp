@@ -45,6 +45,8 @@ bool OmniArcShot::approach(const double* x, const OmniTarget& goal, double psi, 
   double vbx = 0.0, vby = 0.0;
   OmniMotion::bodyVelocity(x, vbx, vby);
   OmniAxisProfile ax, ay, yaw;
+  ax.phases.reserve(5);   // the speed change and the walk's ramp up, hold and ramp down
+  yaw.phases.reserve(7);  // two turns of up to three phases and the hold between: one allocation each
   if (!appendBrake(vby, l.acc_lim_y, step_, ay)) return false;
   if (vbx != speed) {
     // The speed change lasts at least as long as the lateral brake: the body velocity then moves

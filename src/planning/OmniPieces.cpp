@@ -58,7 +58,9 @@ void appendSplit(const double* u, double duration, double step, std::vector<Omni
 
 void appendMerged(const OmniAxisProfile& ux, const OmniAxisProfile& uy, const OmniAxisProfile& alpha, double step,
                   std::vector<OmniPiece>& pieces) {
-  std::vector<double> cuts{0.0};
+  std::vector<double> cuts;
+  cuts.reserve(1 + ux.phases.size() + uy.phases.size() + alpha.phases.size());  // one allocation
+  cuts.push_back(0.0);
   for (const OmniAxisProfile* a : {&ux, &uy, &alpha}) {
     double t = 0.0;
     for (const RampPhase& p : a->phases) cuts.push_back(t += p.duration);

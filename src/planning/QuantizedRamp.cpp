@@ -46,25 +46,41 @@ bool quantizedRamp(double distance, double v0, double vMax, double aMax, double 
   if (!continuousRamp(D, w0, vMax, aMax, c)) return false;
   const auto steps = [&](double t) { return std::max(1.0, std::ceil(t / step - 1e-9)); };
   const double k1 = steps(c.t1), k3 = steps(c.t3), k2 = c.t2 > 0.0 ? std::ceil(c.t2 / step - 1e-9) : 0.0;
+  // Rounding one phase up can need another one shorter (a start close to its braking distance):
+  // T1 = (k1 + i) step, T3 = (k3 + j) step, T2 = (k2 + m) step for i in [0, 3], j in [-2, 2],
+  // m in [-3, 3]; kept is the shortest that works, the first in (i, j, m) order among equally
+  // short ones. They are visited by i + j + m (the total in steps) from the fewest up, so that the
+  // search ends at the first total that works instead of solving for all 140.
   double bestTotal = std::numeric_limits<double>::infinity();
-  // Rounding one phase up can need another one shorter (a start close to its braking distance).
-  for (int i = 0; i <= 3; ++i)
-    for (int j = -2; j <= 2; ++j)
-      for (int m = -3; m <= 3; ++m) {
+  int bestIndex = -1;
+  double best[5] = {0.0, 0.0, 0.0, 0.0, 0.0};  // T1, T2, T3, a1, a3
+  for (int sum = -5; sum <= 6; ++sum) {
+    for (int i = 0; i <= 3; ++i)
+      for (int j = -2; j <= 2; ++j) {
+        const int m = sum - i - j;
+        if (m < -3 || m > 3) continue;
         if (k3 + j < 1.0 || k2 + m < 0.0) continue;
         const double T1 = (k1 + i) * step, T3 = (k3 + j) * step, T2 = (k2 + m) * step;
         const double total = T1 + T2 + T3;
-        if (total >= bestTotal) continue;
+        const int index = (i * 5 + (j + 2)) * 7 + (m + 3);
+        if (total > bestTotal || (total == bestTotal && index > bestIndex)) continue;
         const double peak = (D - 0.5 * w0 * T1) / (0.5 * T1 + T2 + 0.5 * T3);
         if (!(peak >= 0.0) || peak > vMax * (1.0 + kRelTol)) continue;
         const double a1 = (peak - w0) / T1, a3 = -peak / T3;
         if (std::fabs(a1) > aMax * (1.0 + kRelTol) || std::fabs(a3) > aMax * (1.0 + kRelTol)) continue;
         bestTotal = total;
-        phases.clear();
-        phases.push_back({T1, s * a1});
-        if (T2 > 0.0) phases.push_back({T2, 0.0});
-        phases.push_back({T3, s * a3});
+        bestIndex = index;
+        best[0] = T1, best[1] = T2, best[2] = T3, best[3] = a1, best[4] = a3;
       }
+    // Every total of a larger sum is at least one step longer, far beyond the totals' rounding.
+    if (bestIndex >= 0 && step > 1e-6 * bestTotal) break;
+  }
+  if (bestIndex >= 0) {
+    phases.reserve(3);  // one allocation for a new vector, not one per phase
+    phases.push_back({best[0], s * best[3]});
+    if (best[1] > 0.0) phases.push_back({best[1], 0.0});
+    phases.push_back({best[2], s * best[4]});
+  }
   return !phases.empty();
 }
 
@@ -79,6 +95,7 @@ bool rampWithDurations(double distance, double v0, const std::vector<RampPhase>&
   if (std::fabs(peak) > vMax * (1.0 + kRelTol) || std::fabs(a1) > aMax * (1.0 + kRelTol) ||
       std::fabs(a3) > aMax * (1.0 + kRelTol))
     return false;
+  phases.reserve(3);
   phases.push_back({T1, a1});
   if (T2 > 0.0) phases.push_back({T2, 0.0});
   phases.push_back({T3, a3});

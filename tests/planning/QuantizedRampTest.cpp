@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace kinonav {
@@ -61,6 +63,70 @@ TEST(QuantizedRamp, CoversTheDistanceAndStopsWithinTheLimitsInWholeSteps) {
   }
   EXPECT_GT(solved, 3000);
   EXPECT_LT(justCannot, 40);
+}
+
+/// The reference for quantizedRamp's choice: all 140 roundings of the continuous optimum's phases
+/// (the first up to 3 steps more, the braking 2 fewer to 2 more, the hold 3 fewer to 3 more) in
+/// (i, j, m) order, each solved for, the first of the shortest that work kept.
+bool allRoundings(double distance, double v0, double vMax, double aMax, double step, std::vector<RampPhase>& phases) {
+  phases.clear();
+  if (std::fabs(v0) > vMax * (1.0 + 1e-12)) return false;
+  if (distance == 0.0 && v0 == 0.0) return true;
+  const double s = distance > 0.0 || (distance == 0.0 && v0 > 0.0) ? 1.0 : -1.0;
+  const double D = s * distance, w0 = s * v0;
+  if (w0 > 0.0 && w0 * w0 / (2.0 * aMax) > D * (1.0 + 1e-9) + 1e-12) return false;
+  // The continuous optimum (bang-coast-bang) and its phases in whole steps.
+  const double peak0 = std::min(vMax, std::sqrt(std::max(0.0, aMax * D + 0.5 * w0 * w0)));
+  const double t1 = std::fabs(peak0 - w0) / aMax, t3 = peak0 / aMax;
+  const double t2 = peak0 > 0.0 ? std::max(0.0, (D - (2.0 * peak0 * peak0 - w0 * w0) / (2.0 * aMax)) / peak0) : 0.0;
+  const double k1 = std::max(1.0, std::ceil(t1 / step - 1e-9)), k3 = std::max(1.0, std::ceil(t3 / step - 1e-9));
+  const double k2 = t2 > 0.0 ? std::ceil(t2 / step - 1e-9) : 0.0;
+  double bestTotal = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= 3; ++i)
+    for (int j = -2; j <= 2; ++j)
+      for (int m = -3; m <= 3; ++m) {
+        if (k3 + j < 1.0 || k2 + m < 0.0) continue;
+        const double T1 = (k1 + i) * step, T3 = (k3 + j) * step, T2 = (k2 + m) * step;
+        const double total = T1 + T2 + T3;
+        if (total >= bestTotal) continue;
+        const double peak = (D - 0.5 * w0 * T1) / (0.5 * T1 + T2 + 0.5 * T3);
+        if (!(peak >= 0.0) || peak > vMax * (1.0 + 1e-12)) continue;
+        const double a1 = (peak - w0) / T1, a3 = -peak / T3;
+        if (std::fabs(a1) > aMax * (1.0 + 1e-12) || std::fabs(a3) > aMax * (1.0 + 1e-12)) continue;
+        bestTotal = total;
+        phases = {{T1, s * a1}};
+        if (T2 > 0.0) phases.push_back({T2, 0.0});
+        phases.push_back({T3, s * a3});
+      }
+  return !phases.empty();
+}
+
+// quantizedRamp visits the roundings by their total and stops at the first total that works: the
+// same phases, bit for bit, as trying all of them (the omni shots' plans are compared exactly
+// across builds). Distances, speeds and steps as the shots use them, and near-stops.
+TEST(QuantizedRamp, ChoosesThePhasesThatTryingAllRoundingsChooses) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> D(-25.0, 25.0), F(-1.0, 1.0), A(0.1, 2.0), V(0.1, 1.5);
+  const double steps[] = {0.05, 0.0667, 0.1, 0.125};
+  int solved = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double distance = k % 10 == 0 ? 0.01 * D(rng) : (k % 10 == 1 ? 0.3 * D(rng) : D(rng));
+    const double vMax = V(rng), aMax = A(rng), step = steps[k % 4];
+    // Every fifth a start near its braking distance (where the rounding needs the shorter phases).
+    double v0 = F(rng) * vMax;
+    if (k % 5 == 0 && distance != 0.0)
+      v0 = std::copysign(std::min(vMax, std::sqrt(2.0 * aMax * std::fabs(distance)) * (0.9 + 0.1 * F(rng))), distance);
+    std::vector<RampPhase> got, expected;
+    const bool ok = quantizedRamp(distance, v0, vMax, aMax, step, got);
+    ASSERT_EQ(ok, allRoundings(distance, v0, vMax, aMax, step, expected)) << k;
+    ASSERT_EQ(got.size(), expected.size()) << k;
+    for (std::size_t p = 0; p < got.size(); ++p) {
+      EXPECT_EQ(got[p].duration, expected[p].duration) << k << " " << p;
+      EXPECT_EQ(got[p].acceleration, expected[p].acceleration) << k << " " << p;
+    }
+    solved += ok;
+  }
+  EXPECT_GT(solved, 15000);
 }
 
 TEST(QuantizedRamp, TimeOptimalDurationMatchesTheTrapezoidAndTheTriangle) {
