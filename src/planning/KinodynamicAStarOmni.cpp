@@ -38,6 +38,9 @@ void KinodynamicAStar::prepareOmni() {
   omniHeuristic_.reset();
   omniTargets_.clear();
   omniJumpsTried_.clear();
+  // The costmap may have changed since the last solve: F and clear radii are looked up anew.
+  std::fill(omniStartSoftCost_, omniStartSoftCost_ + 3, NAN);
+  std::fill(omniClearRadius_, omniClearRadius_ + 3, NAN);
   const OmniPropagator* propagator = omniPropagatorOf(*siC_);
   if (model_ == "omni" && propagator == nullptr)
     throw ompl::Exception("KinodynamicAStar: model 'omni' needs the omni problem (an OmniPropagator over x, y, yaw, "
@@ -175,6 +178,22 @@ const OmniTurn& KinodynamicAStar::omniTurnOf(const double* x, const OmniFrame& f
   return omniTurn_;
 }
 
+double KinodynamicAStar::omniStartSoftCost(const double* x) {
+  if (!(x[0] == omniStartSoftCost_[0] && x[1] == omniStartSoftCost_[1])) {
+    omniStartSoftCost_[0] = x[0], omniStartSoftCost_[1] = x[1];
+    omniStartSoftCost_[2] = objective_->costmap()->softCost(x[0], x[1]);
+  }
+  return omniStartSoftCost_[2];
+}
+
+double KinodynamicAStar::omniClearRadius(const double* x) {
+  if (!(x[0] == omniClearRadius_[0] && x[1] == omniClearRadius_[1])) {
+    omniClearRadius_[0] = x[0], omniClearRadius_[1] = x[1];
+    omniClearRadius_[2] = clearanceChecker_->clearRadius(x[0], x[1]);
+  }
+  return omniClearRadius_[2];
+}
+
 bool KinodynamicAStar::omniCheckMotion(const double* from, const double* u, double duration, double* end,
                                        double& cost) {
   const OmniFrame& f = omniFrameOf(from);
@@ -185,7 +204,7 @@ bool KinodynamicAStar::omniCheckMotion(const double* from, const double* u, doub
 }
 
 bool KinodynamicAStar::omniCheckIntegrated(const double* from, const OmniFrame& f, const double* u, double duration,
-                                           const double* end, double effortTime, double& cost) {
+                                           const double* end, double effortTime, double& cost, double startSoftCost) {
   if (!positionInBounds(end)) return false;
   cost = effortTime;  // eq. 8 with the world-frame effort
   // |p(t) - p0| <= (largest planar speed) t, largest at an end (|v| = |v_b|, affine): the disc test
@@ -194,7 +213,7 @@ bool KinodynamicAStar::omniCheckIntegrated(const double* from, const OmniFrame& 
   const double r = vmax * duration;
   const bool inBounds = from[0] - r >= posLow_[0] && from[0] + r <= posHigh_[0] && from[1] - r >= posLow_[1] &&
                         from[1] + r <= posHigh_[1];
-  const bool clear = clearanceChecker_ != nullptr && inBounds && clearanceChecker_->clearRadius(from[0], from[1]) > r;
+  const bool clear = clearanceChecker_ != nullptr && inBounds && omniClearRadius(from) > r;
   if (!clear) {
     const int I = collisionSamples(vmax, duration);
     double x[6];
@@ -209,7 +228,7 @@ bool KinodynamicAStar::omniCheckIntegrated(const double* from, const OmniFrame& 
   // The soft cost only for motions that survive (eq. 19: effort and time + rho_c soft cost, as
   // omniPrimitiveCost adds them, with the end and effort already known).
   if (objective_ != nullptr && objective_->hasSoftCost())
-    cost = effortTime + objective_->rhoC() * objective_->omniSoftCost(from, f, u, duration, end);
+    cost = effortTime + objective_->rhoC() * objective_->omniSoftCost(from, f, u, duration, end, startSoftCost);
   return true;
 }
 
@@ -248,7 +267,8 @@ void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, d
   if (existing != kNone_ && ((nodes_[existing].closed && !anytime_) || g0 + effortTime >= nodes_[existing].g))
     return;
   double cost = 0.0;
-  if (!omniCheckIntegrated(from, f, u, duration, end, effortTime, cost)) return;
+  const bool soft = objective_ != nullptr && objective_->hasSoftCost();
+  if (!omniCheckIntegrated(from, f, u, duration, end, effortTime, cost, soft ? omniStartSoftCost(from) : NAN)) return;
   admitPrimitive(parent, u, duration, end, g0 + cost, key, existing);
 }
 

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -59,7 +60,8 @@ namespace {
 /// eq. 17-18 along one motion of duration \p tau from \p p0 whose speed is at most \p vmax:
 /// integral F(p(t)) |v(t)| dt over I_c samples, \p at(i, t, px, py, speed) giving the i-th sample.
 template <typename SampleAt>
-double sampledSoftCost(const Costmap& costmap, const double* p0, double vmax, double tau, SampleAt at) {
+double sampledSoftCost(const Costmap& costmap, const double* p0, double vmax, double tau, SampleAt at,
+                       double startSoftCost = std::numeric_limits<double>::quiet_NaN()) {
   // Exact early out: F = 0 beyond l2, and the interpolated distance changes by at most sqrt(2)
   // per metre (bilinear between exact cell distances), so a motion no longer than vmax tau that
   // starts more than l2 + sqrt(2) vmax tau from every obstacle has no soft cost.
@@ -68,9 +70,9 @@ double sampledSoftCost(const Costmap& costmap, const double* p0, double vmax, do
     return 0.0;
   const int Ic = softCostSampleCount(costmap, vmax, tau);
   const double dt = tau / (Ic - 1);
-  return softCostSampleSum(costmap, Ic, [&](int i, double& px, double& py, double& speed) {
-           at(i, Ic, i * dt, px, py, speed);
-         }) *
+  return softCostSampleSum(
+             costmap, Ic, [&](int i, double& px, double& py, double& speed) { at(i, Ic, i * dt, px, py, speed); },
+             startSoftCost) *
          dt;
 }
 
@@ -98,7 +100,7 @@ double KinodynamicObjective::omniSoftCost(const double* x, const double* u, doub
 }
 
 double KinodynamicObjective::omniSoftCost(const double* x, const OmniFrame& f, const double* u, double tau,
-                                          const double* end) const {
+                                          const double* end, double startSoftCost) const {
   if (!costmap_ || !(tau > 0.0)) return 0.0;
   // |v| = |v_b| is affine in t: the larger end speed bounds it, as for the double integrator; the
   // samples' |v| exactly from v_b0 + (ux, uy) t, their positions as OmniMotion::sampleBetween.
@@ -116,7 +118,8 @@ double KinodynamicObjective::omniSoftCost(const double* x, const OmniFrame& f, c
                            px = s[0];
                            py = s[1];
                            speed = std::hypot(vbx + u[0] * t, vby + u[1] * t);
-                         });
+                         },
+                         startSoftCost);
 }
 
 double KinodynamicObjective::omniPrimitiveCost(const double* x, const double* u, double tau) const {

@@ -99,8 +99,9 @@ TEST(KinodynamicObjective, SoftCostInsideTheBlockIsCmaxTimesArcLength) {
 }
 
 // Kinodynamic A*'s omni model adds the soft cost to the effort and time it has already computed,
-// with the primitive's end it has integrated (omniSoftCost with frame and end): its cost must be
-// omniPrimitiveCost's, bit for bit (the search's results are compared exactly across builds).
+// with the primitive's end it has integrated and F at its start (omniSoftCost with frame, end and
+// start F): its cost must be omniPrimitiveCost's, bit for bit (the search's results are compared
+// exactly across builds).
 TEST(KinodynamicObjective, OmniSoftCostFromAKnownEndAddsUpToThePrimitiveCostExactly) {
   auto si = makeSpace(3);
   auto map = blockCostmap();
@@ -120,6 +121,8 @@ TEST(KinodynamicObjective, OmniSoftCostFromAKnownEndAddsUpToThePrimitiveCostExac
     kinonav::OmniMotion::integrate(x, f, u, tau, end);
     const double soft = obj.omniSoftCost(x, f, u, tau, end);
     EXPECT_EQ(soft, obj.omniSoftCost(x, u, tau)) << trial;
+    // F at the start as the search passes it (shared by one expansion's primitives).
+    EXPECT_EQ(soft, obj.omniSoftCost(x, f, u, tau, end, map->softCost(x[0], x[1]))) << trial;
     const double effortTime = kinonav::OmniMotion::effort(x, f, u, tau) + rho * tau;
     EXPECT_EQ(effortTime + rhoC * soft, obj.omniPrimitiveCost(x, u, tau)) << trial;
     nonZero += soft > 1e-3;

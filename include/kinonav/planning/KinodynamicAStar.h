@@ -480,9 +480,14 @@ protected:
   double omniHeuristic(const double* x, double tGeo, double timeAndSoft);
   bool omniCheckMotion(const double* from, const double* u, double duration, double* end, double& cost);
   /// omniCheckMotion's collision and soft-cost part for an end already integrated from \p from
-  /// (frame \p f) and its effort and time (eq. 8).
+  /// (frame \p f) and its effort and time (eq. 8); \p startSoftCost is F at \p from when the
+  /// caller knows it (NaN otherwise).
   bool omniCheckIntegrated(const double* from, const OmniFrame& f, const double* u, double duration, const double* end,
-                           double effortTime, double& cost);
+                           double effortTime, double& cost, double startSoftCost = NAN);
+  /// F (the objective's costmap softCost) at \p x and the clear radius there, cached: the
+  /// primitives of one expansion start at one place.
+  double omniStartSoftCost(const double* x);
+  double omniClearRadius(const double* x);
   void omniTryPrimitive(std::uint32_t parent, const double* u, double duration);
   /// OmniFrame of \p x, cached for the primitives of one expansion.
   const OmniFrame& omniFrameOf(const double* x);
@@ -588,6 +593,8 @@ protected:
   OmniFrame omniFrame_;                   ///< omniFrameOf's cache
   double omniFrameState_[6] = {NAN, NAN, NAN, NAN, NAN, NAN};
   OmniTurn omniTurn_;                                                   ///< omniTurnOf's cache
+  double omniStartSoftCost_[3] = {NAN, NAN, NAN};  ///< omniStartSoftCost's cache: x, y, F
+  double omniClearRadius_[3] = {NAN, NAN, NAN};    ///< omniClearRadius's cache: x, y, radius
   double omniTurnKey_[8] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};  ///< its state, alpha and duration
 
   // Search.

@@ -7,6 +7,7 @@
 
 #include <ompl/base/OptimizationObjective.h>
 
+#include <limits>
 #include <memory>
 
 namespace kinonav {
@@ -47,8 +48,10 @@ public:
   double omniSoftCost(const double* x, const double* u, double tau) const;
   /// The same for a primitive whose start frame \p f (OmniFrame::of(x)) and end \p end
   /// (OmniMotion::integrate(x, f, u, tau)) the caller has already computed: the same value, without
-  /// integrating the primitive again.
-  double omniSoftCost(const double* x, const OmniFrame& f, const double* u, double tau, const double* end) const;
+  /// integrating the primitive again; \p startSoftCost, when not NaN, is F at x (costmap softCost),
+  /// which the primitives from one state share.
+  double omniSoftCost(const double* x, const OmniFrame& f, const double* u, double tau, const double* end,
+                      double startSoftCost = std::numeric_limits<double>::quiet_NaN()) const;
   /// F(p) |v| at one state (for callers that integrate along their own samples); 0 without costmap.
   double softCostRate(const double* p, const double* v) const;
   /// True when the soft term can be non-zero.

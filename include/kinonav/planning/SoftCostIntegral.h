@@ -6,6 +6,9 @@
 
 #include "kinonav/map/Costmap.h"
 
+#include <cmath>
+#include <limits>
+
 namespace kinonav {
 
 /// Samples for a motion of \p duration at speeds up to \p maxSpeed on \p costmap: I_c =
@@ -16,14 +19,18 @@ int softCostSampleCount(const Costmap& costmap, double maxSpeed, double duration
 /// both ends and 1 between, so that consecutive motions do not count their shared point twice.
 /// Times the samples' spacing it is the integral (callers multiply, so that rho_c * sum * dt
 /// keeps one rounding order). \p at(i, px, py, speed) gives sample i's position and speed.
+/// \p firstSoftCost, when not NaN, is F at sample 0 as the caller already knows it (motions from
+/// one state share it): the same sum without looking it up again.
 template <typename SampleAt>
-double softCostSampleSum(const Costmap& costmap, int count, SampleAt at) {
+double softCostSampleSum(const Costmap& costmap, int count, SampleAt at,
+                         double firstSoftCost = std::numeric_limits<double>::quiet_NaN()) {
   double sum = 0.0;
   for (int i = 0; i < count; ++i) {
     double px = 0.0, py = 0.0, speed = 0.0;
     at(i, px, py, speed);
     const double w = (i == 0 || i == count - 1) ? 0.5 : 1.0;
-    sum += w * costmap.softCost(px, py) * speed;  // eq. 18: F(p_i) |v_i|
+    const double F = i == 0 && !std::isnan(firstSoftCost) ? firstSoftCost : costmap.softCost(px, py);
+    sum += w * F * speed;  // eq. 18: F(p_i) |v_i|
   }
   return sum;
 }
