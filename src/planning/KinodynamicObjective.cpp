@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -59,7 +60,8 @@ namespace {
 /// eq. 17-18 along one motion of duration \p tau from \p p0 whose speed is at most \p vmax:
 /// integral F(p(t)) |v(t)| dt over I_c samples, \p at(i, t, px, py, speed) giving the i-th sample.
 template <typename SampleAt>
-double sampledSoftCost(const Costmap& costmap, const double* p0, double vmax, double tau, SampleAt at) {
+double sampledSoftCost(const Costmap& costmap, const double* p0, double vmax, double tau, SampleAt at,
+                       double startSoftCost = std::numeric_limits<double>::quiet_NaN()) {
   // Exact early out: F = 0 beyond l2, and the interpolated distance changes by at most sqrt(2)
   // per metre (bilinear between exact cell distances), so a motion no longer than vmax tau that
   // starts more than l2 + sqrt(2) vmax tau from every obstacle has no soft cost.
@@ -68,9 +70,9 @@ double sampledSoftCost(const Costmap& costmap, const double* p0, double vmax, do
     return 0.0;
   const int Ic = softCostSampleCount(costmap, vmax, tau);
   const double dt = tau / (Ic - 1);
-  return softCostSampleSum(costmap, Ic, [&](int i, double& px, double& py, double& speed) {
-           at(i, Ic, i * dt, px, py, speed);
-         }) *
+  return softCostSampleSum(
+             costmap, Ic, [&](int i, double& px, double& py, double& speed) { at(i, Ic, i * dt, px, py, speed); },
+             startSoftCost) *
          dt;
 }
 
@@ -91,13 +93,19 @@ double KinodynamicObjective::softCost(const double* p0, const double* v0, const 
 
 double KinodynamicObjective::omniSoftCost(const double* x, const double* u, double tau) const {
   if (!costmap_ || !(tau > 0.0)) return 0.0;
+  const OmniFrame f = OmniFrame::of(x);
   double end[6];
-  OmniMotion::integrate(x, u, tau, end);
+  OmniMotion::integrate(x, f, u, tau, end);
+  return omniSoftCost(x, f, u, tau, end);
+}
+
+double KinodynamicObjective::omniSoftCost(const double* x, const OmniFrame& f, const double* u, double tau,
+                                          const double* end, double startSoftCost) const {
+  if (!costmap_ || !(tau > 0.0)) return 0.0;
   // |v| = |v_b| is affine in t: the larger end speed bounds it, as for the double integrator; the
   // samples' |v| exactly from v_b0 + (ux, uy) t, their positions as OmniMotion::sampleBetween.
   const double vmax = std::max(planarSpeed(x + 3), planarSpeed(end + 3));
-  double vbx = 0.0, vby = 0.0;
-  OmniMotion::bodyVelocity(x, vbx, vby);
+  const double vbx = f.vbx, vby = f.vby;
   return sampledSoftCost(*costmap_, x, vmax, tau,
                          [&](int i, int count, double t, double& px, double& py, double& speed) {
                            double s[6];
@@ -110,7 +118,8 @@ double KinodynamicObjective::omniSoftCost(const double* x, const double* u, doub
                            px = s[0];
                            py = s[1];
                            speed = std::hypot(vbx + u[0] * t, vby + u[1] * t);
-                         });
+                         },
+                         startSoftCost);
 }
 
 double KinodynamicObjective::omniPrimitiveCost(const double* x, const double* u, double tau) const {

@@ -7,9 +7,12 @@
 
 #include <ompl/base/OptimizationObjective.h>
 
+#include <limits>
 #include <memory>
 
 namespace kinonav {
+
+struct OmniFrame;
 
 /// Cost of double-integrator motions on a RealVectorStateSpace of dimension 2n (n positions, then n
 /// velocities). F(s) is read from the costmap at the first two position coordinates (x, y); without
@@ -43,6 +46,12 @@ public:
   /// Soft cost integral F |v| dt (eq. 17-18) of an omni primitive: the same samples, weights and
   /// exact early out as softCost(), positions from OmniMotion::sampleBetween. Not multiplied by rho_c.
   double omniSoftCost(const double* x, const double* u, double tau) const;
+  /// The same for a primitive whose start frame \p f (OmniFrame::of(x)) and end \p end
+  /// (OmniMotion::integrate(x, f, u, tau)) the caller has already computed: the same value, without
+  /// integrating the primitive again; \p startSoftCost, when not NaN, is F at x (costmap softCost),
+  /// which the primitives from one state share.
+  double omniSoftCost(const double* x, const OmniFrame& f, const double* u, double tau, const double* end,
+                      double startSoftCost = std::numeric_limits<double>::quiet_NaN()) const;
   /// F(p) |v| at one state (for callers that integrate along their own samples); 0 without costmap.
   double softCostRate(const double* p, const double* v) const;
   /// True when the soft term can be non-zero.
