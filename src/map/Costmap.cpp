@@ -2,6 +2,7 @@
 
 #include "kinonav/common/InputError.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 
@@ -33,10 +34,11 @@ std::uint64_t nextCostmapId() {
 // Near obstacles (k < 2^20, far beyond any inflation radius) the float's 24 bits pin k down, so
 // rounding recovers it and the costs below use the exact double distance sqrt(k)·resolution,
 // as Nav2's inflation layer does; costs do not flip at truncation boundaries through float error.
-double exactCellDistance(double stored, double resolution) {
+// Returns -1 beyond that range (the stored value is then used as it is).
+long long squaredCells(float stored, double resolution) {
   const double cells = stored / resolution;
-  if (!(cells < 1024.0)) return stored;
-  return std::sqrt(std::round(cells * cells)) * resolution;
+  if (!(cells < 1024.0)) return -1;
+  return static_cast<long long>(cells * cells + 0.5);  // round(): cells * cells >= 0, close to an integer
 }
 
 }  // namespace
@@ -45,6 +47,11 @@ Costmap::Costmap(const OccupancyGrid& grid, const RobotModel& robot, CostmapPara
     : id_(nextCostmapId()), grid_(grid), params_((validate(params), params)) {
   field_ = DistanceField(grid_, DistanceFieldOptions{params_.unknown_is_obstacle, true, params_.distance_horizon});
   l1_ = params_.inscribed_radius >= 0.0 ? params_.inscribed_radius : robot.inscribedRadius();
+  const double reach = (params_.inflation_radius + 1e-6 * grid_.resolution()) / grid_.resolution();
+  const std::size_t tableSize = static_cast<std::size_t>(std::min(reach * reach, double(1 << 20))) + 2;
+  freeValueBySquaredCells_.resize(tableSize);
+  for (std::size_t k = 0; k < tableSize; ++k)
+    freeValueBySquaredCells_[k] = freeCellValue(std::sqrt(static_cast<double>(k)) * grid_.resolution());
   cells_.resize(static_cast<std::size_t>(grid_.width()) * grid_.height());
   computeCells(CellBox{0, 0, grid_.width() - 1, grid_.height() - 1});
 }
@@ -57,18 +64,23 @@ Costmap::Costmap(const Costmap& previous, OccupancyGrid grid, std::vector<CellBo
       field_(previous.field_),
       params_(previous.params_),
       l1_(previous.l1_),
+      freeValueBySquaredCells_(previous.freeValueBySquaredCells_),
       cells_(previous.cells_) {
-  field_.update(grid_, changed_);  // checks the geometry and that the horizon is finite
-  for (const CellBox& box : changed_) computeCells(field_.affectedBy(box));
+  // The cells whose distance changed (checks the geometry and that the horizon is finite) ...
+  for (const CellBox& box : field_.update(grid_, changed_)) computeCells(box);
+  // ... and those whose state changed at the same distance (unknown <-> occupied, unknown <-> free).
+  for (const CellBox& box : changed_) {
+    const CellBox b = box.clipped(grid_.width(), grid_.height());
+    for (int cy = b.y0; cy <= b.y1; ++cy)
+      for (int cx = b.x0; cx <= b.x1; ++cx)
+        if (grid_.at(cx, cy) != previous.grid_.at(cx, cy)) computeCells(CellBox{cx, cy, cx, cy});
+  }
 }
 
-std::uint8_t Costmap::cellValue(CellState state, double storedDistance) const {
+std::uint8_t Costmap::freeCellValue(double d) const {
   // A tolerance far below a cell, so an l1 computed with rounding (0.09999...) still covers
   // the cells exactly l1 away.
   const double eps = 1e-6 * grid_.resolution();
-  const double d = exactCellDistance(storedDistance, grid_.resolution());
-  if (state == CellState::Occupied) return costs::kLethal;
-  if (state == CellState::Unknown) return params_.unknown_is_obstacle ? costs::kLethal : costs::kUnknown;
   if (d <= l1_ + eps) return costs::kInscribed;
   // Nav2's inflation: (253 - 1) * exp(-lambda_c (l - l1)), truncated.
   if (d <= params_.inflation_radius + eps)
@@ -76,10 +88,20 @@ std::uint8_t Costmap::cellValue(CellState state, double storedDistance) const {
   return costs::kFree;
 }
 
+std::uint8_t Costmap::cellValue(CellState state, float storedDistance) const {
+  if (state == CellState::Occupied) return costs::kLethal;
+  if (state == CellState::Unknown) return params_.unknown_is_obstacle ? costs::kLethal : costs::kUnknown;
+  const long long k = squaredCells(storedDistance, grid_.resolution());
+  if (k < 0) return freeCellValue(storedDistance);
+  if (static_cast<std::size_t>(k) < freeValueBySquaredCells_.size()) return freeValueBySquaredCells_[k];
+  return freeCellValue(std::sqrt(static_cast<double>(k)) * grid_.resolution());
+}
+
 void Costmap::computeCells(const CellBox& box) {
   for (int cy = box.y0; cy <= box.y1; ++cy)
     for (int cx = box.x0; cx <= box.x1; ++cx)
-      cells_[static_cast<std::size_t>(cy) * grid_.width() + cx] = cellValue(grid_.at(cx, cy), field_.cellDistance(cx, cy));
+      cells_[static_cast<std::size_t>(cy) * grid_.width() + cx] =
+          cellValue(grid_.at(cx, cy), static_cast<float>(field_.cellDistance(cx, cy)));
 }
 
 std::uint8_t Costmap::cellCost(int cx, int cy) const {

@@ -57,6 +57,19 @@ DistanceField::DistanceField(const OccupancyGrid& grid, DistanceFieldOptions opt
   dist_.resize(static_cast<std::size_t>(geometry_.width) * geometry_.height);
   const CellBox all{0, 0, geometry_.width - 1, geometry_.height - 1};
   if (!all.empty()) transform(grid, all, all);
+  if (std::isfinite(options_.max_distance)) {
+    auto offsets = std::make_shared<Offsets>();
+    const int r = offsets->reach = reachCells();
+    const float cap = static_cast<float>(options_.max_distance);
+    offsets->value.resize(static_cast<std::size_t>(2 * r + 1) * (2 * r + 1));
+    for (int dy = -r; dy <= r; ++dy)
+      for (int dx = -r; dx <= r; ++dx) {
+        const double sq = double(dx) * dx + double(dy) * dy;  // as transform() stores it
+        offsets->value[static_cast<std::size_t>(dy + r) * (2 * r + 1) + (dx + r)] =
+            std::min(static_cast<float>(std::sqrt(sq) * geometry_.resolution), cap);
+      }
+    offsets_ = std::move(offsets);
+  }
 }
 
 int DistanceField::reachCells() const {
@@ -69,18 +82,66 @@ CellBox DistanceField::affectedBy(const CellBox& changed) const {
   return changed.grown(reachCells()).clipped(geometry_.width, geometry_.height);
 }
 
-void DistanceField::update(const OccupancyGrid& grid, const std::vector<CellBox>& changed) {
+std::vector<CellBox> DistanceField::update(const OccupancyGrid& grid, const std::vector<CellBox>& changed) {
   const GridGeometry& g = grid.geometry();
   if (g.width != geometry_.width || g.height != geometry_.height || g.resolution != geometry_.resolution ||
       g.originX != geometry_.originX || g.originY != geometry_.originY)
     throw std::invalid_argument("DistanceField::update: the grid's geometry differs from the field's");
+  if (!offsets_)
+    throw std::invalid_argument("DistanceField: an unbounded field (max_distance infinite) has no local updates");
+  const int w = geometry_.width, h = geometry_.height;
+  const int r = offsets_->reach, side = 2 * r + 1;
+  const float* offset = offsets_->value.data();
+  const float cap = static_cast<float>(options_.max_distance);
+  // The cells whose obstacle status flipped; a stored 0 is an obstacle (any other cell is at least a
+  // cell, or the cap, away from one).
+  std::vector<std::pair<int, int>> added, removed;
   for (const CellBox& box : changed) {
-    const CellBox target = affectedBy(box);
-    if (target.empty()) continue;
-    // The obstacles within max_distance of the target: a target value is either the distance to
-    // one of them (exact) or beyond max_distance (stored as max_distance) in both computations.
-    transform(grid, box.grown(2 * reachCells()).clipped(geometry_.width, geometry_.height), target);
+    const CellBox b = box.clipped(w, h);
+    for (int cy = b.y0; cy <= b.y1; ++cy)
+      for (int cx = b.x0; cx <= b.x1; ++cx) {
+        const bool was = dist_[geometry_.index(cx, cy)] == 0.0f, is = isObstacle(grid.at(cx, cy));
+        if (was != is) (is ? added : removed).emplace_back(cx, cy);
+      }
   }
+  // Visits the cells within reach of (cx, cy) with the value a lone obstacle there gives them.
+  const auto aroundCell = [&](int cx, int cy, auto&& visit) {
+    const int x0 = std::max(cx - r, 0), x1 = std::min(cx + r, w - 1);
+    for (int y = std::max(cy - r, 0); y <= std::min(cy + r, h - 1); ++y) {
+      const float* values = offset + static_cast<std::size_t>(y - cy + r) * side + (x0 - cx + r);
+      float* stored = &dist_[geometry_.index(x0, y)];
+      for (int x = x0; x <= x1; ++x, ++values, ++stored) visit(x, y, *values, *stored);
+    }
+  };
+  // A removed obstacle: the cells it was nearest to (read before anything is written). Cells at the
+  // cap stay there (removing an obstacle only moves others away).
+  std::vector<CellBox> recompute;
+  for (const auto& [cx, cy] : removed) {
+    CellBox nearest;
+    aroundCell(cx, cy, [&](int x, int y, float value, float stored) {
+      if (value < cap && stored == value) nearest = nearest.united(CellBox{x, y, x, y});
+    });
+    recompute.push_back(nearest);
+  }
+  // A new obstacle: the stored value is min(previous, distance to it) (float and cap are monotone).
+  std::vector<CellBox> dirty;
+  for (const auto& [cx, cy] : added) {
+    CellBox lowered;
+    aroundCell(cx, cy, [&](int x, int y, float value, float& stored) {
+      if (value < stored) {
+        stored = value;
+        lowered = lowered.united(CellBox{x, y, x, y});
+      }
+    });
+    if (!lowered.empty()) dirty.push_back(lowered);
+  }
+  // The cells a removal may have moved away: exact transform of each (merged) box from the obstacles
+  // within max_distance of it, over the new grid (additions included).
+  mergeWhereCheaper(recompute, r);
+  for (const CellBox& box : recompute) transform(grid, box.grown(r).clipped(w, h), box);
+  dirty.insert(dirty.end(), recompute.begin(), recompute.end());
+  mergeWhereCheaper(dirty, 0);
+  return dirty;
 }
 
 void DistanceField::transform(const OccupancyGrid& grid, const CellBox& window, const CellBox& target) {

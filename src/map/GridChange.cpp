@@ -1,6 +1,7 @@
 #include "kinonav/map/GridChange.h"
 
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 
 namespace kinonav {
@@ -30,7 +31,7 @@ std::vector<CellBox> changedCellBoxes(const OccupancyGrid& before, const Occupan
   std::vector<CellBox> boxes;
   for (int cy = 0; cy < h; ++cy) {
     const std::size_t row = static_cast<std::size_t>(cy) * w;
-    if (std::equal(a + row, a + row + w, b + row)) continue;  // most rows do not change
+    if (std::memcmp(a + row, b + row, static_cast<std::size_t>(w) * sizeof(CellState)) == 0) continue;  // most rows do not change
     for (int cx = 0; cx < w; ++cx) {
       if (a[row + cx] == b[row + cx]) continue;
       const CellBox cell{cx, cy, cx, cy};
@@ -54,6 +55,23 @@ std::vector<CellBox> changedCellBoxes(const OccupancyGrid& before, const Occupan
         }
   }
   return boxes;
+}
+
+void mergeWhereCheaper(std::vector<CellBox>& boxes, int margin) {
+  boxes.erase(std::remove_if(boxes.begin(), boxes.end(), [](const CellBox& b) { return b.empty(); }), boxes.end());
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+      for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+        const CellBox both = boxes[i].united(boxes[j]);
+        if (both.grown(margin).area() <= boxes[i].grown(margin).area() + boxes[j].grown(margin).area()) {
+          boxes[i] = both;
+          boxes.erase(boxes.begin() + static_cast<std::ptrdiff_t>(j));
+          merged = true;
+          --j;
+        }
+      }
+  }
 }
 
 }  // namespace kinonav

@@ -239,6 +239,48 @@ TEST(Costmap, BuiltFromItsPredecessorEqualsAFreshBuild) {
   }
 }
 
+TEST(Costmap, EdgeNoiseSequencesEqualAFreshBuild) {
+  // Property test: the loop's case, obstacle edges flipping a few cells per scan (free <-> occupied,
+  // free <-> unknown, unknown <-> occupied), thirty costmaps in a chain, each equal to a fresh build.
+  for (unsigned seed = 1; seed <= 30; ++seed) {
+    std::mt19937 rng(seed);
+    const int W = 30 + static_cast<int>(rng() % 60), H = 30 + static_cast<int>(rng() % 60);
+    OccupancyGrid g(W, H, 0.05, -2.0, 0.5);
+    for (int k = 0; k < 5; ++k) {
+      const int x = static_cast<int>(rng() % W), y = static_cast<int>(rng() % H), len = 3 + static_cast<int>(rng() % 25);
+      for (int i = 0; i < len; ++i) g.set(std::min(W - 1, x + (k % 2 ? 0 : i)), std::min(H - 1, y + (k % 2 ? i : 0)), CellState::Occupied);
+    }
+    CostmapParams params;
+    params.inflation_radius = std::vector<double>{0.3, 0.8}[seed % 2];
+    params.unknown_is_obstacle = (seed / 2) % 2 == 0;
+    params.distance_horizon = params.inflation_radius + std::vector<double>{0.05, 0.7}[(seed / 4) % 2];
+    const RobotModel robot = boxRobot(0.12, 0.08);
+    auto costmap = std::make_shared<const Costmap>(g, robot, params);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    for (int step = 0; step < 30; ++step) {
+      const OccupancyGrid before = g;
+      for (int k = 0, flips = 1 + static_cast<int>(rng() % 8), tries = 0; k < flips && tries < 2000; ++tries) {
+        const int cx = static_cast<int>(rng() % W), cy = static_cast<int>(rng() % H);
+        bool edge = false;
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+            if (g.inside(cx + dx, cy + dy) && g.at(cx + dx, cy + dy) != g.at(cx, cy)) edge = true;
+        if (!edge) continue;
+        g.set(cx, cy, static_cast<CellState>((static_cast<int>(g.at(cx, cy)) + 1 + rng() % 2) % 3));
+        ++k;
+      }
+      const auto updated = std::make_shared<const Costmap>(*costmap, g, changedCellBoxes(before, g, static_cast<int>(rng() % 6)));
+      const Costmap fresh(g, robot, params);
+      for (int cy = 0; cy < H; ++cy)
+        for (int cx = 0; cx < W; ++cx) {
+          ASSERT_EQ(updated->cellCost(cx, cy), fresh.cellCost(cx, cy)) << "step " << step << ": " << cx << "," << cy;
+          ASSERT_EQ(updated->distanceField().cellDistance(cx, cy), fresh.distanceField().cellDistance(cx, cy));
+        }
+      costmap = updated;
+    }
+  }
+}
+
 TEST(Costmap, DistanceHorizonMustExceedTheInflationRadius) {
   OccupancyGrid g(10, 10, 0.1);
   CostmapParams p;

@@ -277,6 +277,59 @@ TEST(DistanceField, LocalUpdateEqualsAFreshTransform) {
   }
 }
 
+namespace {
+/// Lidar-like noise at obstacle edges: a few cells next to an obstacle / free boundary flip, some
+/// gaining and some losing their obstacle (both in one update), some Unknown.
+void flipSomeEdgeCells(OccupancyGrid& g, std::mt19937& rng) {
+  const int flips = 1 + static_cast<int>(rng() % 12);
+  for (int k = 0, tries = 0; k < flips && tries < 1000; ++tries) {
+    const int cx = static_cast<int>(rng() % g.width()), cy = static_cast<int>(rng() % g.height());
+    const CellState s = g.at(cx, cy);
+    bool edge = false;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (g.inside(cx + dx, cy + dy) && (g.at(cx + dx, cy + dy) == CellState::Free) != (s == CellState::Free)) edge = true;
+    if (!edge) continue;
+    g.set(cx, cy, s == CellState::Free ? (rng() % 5 == 0 ? CellState::Unknown : CellState::Occupied) : CellState::Free);
+    ++k;
+  }
+}
+}  // namespace
+
+TEST(DistanceField, EdgeNoiseUpdatesEqualAFreshTransformAndReportEveryChangedCell) {
+  // Property test: the loop's case, a known world whose obstacle edges flip a few cells per scan,
+  // twenty updates in a row. Every value equals a fresh transform's (bit for bit), and every cell
+  // whose value changed lies in one of the boxes update() returns.
+  for (unsigned seed = 1; seed <= 80; ++seed) {
+    std::mt19937 rng(seed);
+    const int W = 20 + static_cast<int>(rng() % 70), H = 20 + static_cast<int>(rng() % 70);
+    OccupancyGrid g = randomGrid(rng, W, H, 0.0);
+    for (int k = 0; k < 6; ++k) {  // walls and blocks
+      const int x = static_cast<int>(rng() % W), y = static_cast<int>(rng() % H);
+      const int w = 1 + static_cast<int>(rng() % 15), h = 1 + static_cast<int>(rng() % 4);
+      for (int cy = y; cy < std::min(H, y + (k % 2 ? w : h)); ++cy)
+        for (int cx = x; cx < std::min(W, x + (k % 2 ? h : w)); ++cx) g.set(cx, cy, CellState::Occupied);
+    }
+    DistanceFieldOptions options{seed % 2 == 0, (seed / 2) % 2 == 0, std::vector<double>{0.3, 0.8, 1.5}[seed % 3]};
+    DistanceField field(g, options);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    for (int step = 0; step < 20; ++step) {
+      const OccupancyGrid before = g;
+      const DistanceField old = field;
+      flipSomeEdgeCells(g, rng);
+      const std::vector<CellBox> dirty = field.update(g, changedCellBoxes(before, g, static_cast<int>(rng() % 10)));
+      expectSameField(field, DistanceField(g, options));
+      for (int cy = 0; cy < H; ++cy)
+        for (int cx = 0; cx < W; ++cx) {
+          if (field.cellDistance(cx, cy) == old.cellDistance(cx, cy)) continue;
+          bool held = false;
+          for (const CellBox& b : dirty) held = held || b.contains(cx, cy);
+          ASSERT_TRUE(held) << "step " << step << ": cell " << cx << "," << cy << " changed outside the returned boxes";
+        }
+    }
+  }
+}
+
 TEST(DistanceField, LocalUpdateNeedsABoundAndTheSameGeometry) {
   OccupancyGrid g(10, 10, 0.1);
   DistanceField unbounded(g);

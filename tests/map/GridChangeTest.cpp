@@ -57,3 +57,40 @@ TEST(GridChange, BoxesHoldEveryChangedCellAndAreFartherApartThanTheGap) {
 TEST(GridChange, RefusesGridsOfDifferentSize) {
   EXPECT_THROW(changedCellBoxes(OccupancyGrid(3, 4, 0.1), OccupancyGrid(4, 3, 0.1), 1), std::invalid_argument);
 }
+
+TEST(GridChange, MergingWhereCheaperKeepsEveryCellAndNeverCostsMore) {
+  // Property test over random box sets: every cell of the input is in some output box, no output box
+  // is empty, the total grown area does not grow, and no two output boxes would be cheaper as one.
+  for (unsigned seed = 1; seed <= 300; ++seed) {
+    std::mt19937 rng(seed);
+    std::vector<CellBox> boxes;
+    const int n = static_cast<int>(rng() % 9);
+    for (int k = 0; k < n; ++k) {
+      const int x = static_cast<int>(rng() % 80), y = static_cast<int>(rng() % 80);
+      boxes.push_back(CellBox{x, y, x + static_cast<int>(rng() % 12) - 1, y + static_cast<int>(rng() % 12)});
+    }
+    const int margin = static_cast<int>(rng() % 20);
+    std::vector<CellBox> merged = boxes;
+    mergeWhereCheaper(merged, margin);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    long long before = 0, after = 0;
+    for (const CellBox& b : boxes) {
+      if (b.empty()) continue;
+      before += b.grown(margin).area();
+      for (int cy = b.y0; cy <= b.y1; ++cy)
+        for (int cx = b.x0; cx <= b.x1; ++cx) {
+          bool held = false;
+          for (const CellBox& m : merged) held = held || m.contains(cx, cy);
+          ASSERT_TRUE(held) << "cell " << cx << "," << cy;
+        }
+    }
+    for (std::size_t i = 0; i < merged.size(); ++i) {
+      EXPECT_FALSE(merged[i].empty());
+      after += merged[i].grown(margin).area();
+      for (std::size_t j = i + 1; j < merged.size(); ++j)
+        EXPECT_GT(merged[i].united(merged[j]).grown(margin).area(),
+                  merged[i].grown(margin).area() + merged[j].grown(margin).area());
+    }
+    EXPECT_LE(after, before);
+  }
+}

@@ -75,7 +75,9 @@ public:
 
 private:
   /// Nav2 value of one cell from its state and its distance to the nearest obstacle.
-  std::uint8_t cellValue(CellState state, double storedDistance) const;
+  std::uint8_t cellValue(CellState state, float storedDistance) const;
+  /// Nav2 value of a cell that is not an obstacle, at exact distance \p d from the nearest one.
+  std::uint8_t freeCellValue(double d) const;
   void computeCells(const CellBox& box);
 
   std::uint64_t id_ = 0;
@@ -85,6 +87,8 @@ private:
   DistanceField field_;
   CostmapParams params_;
   double l1_ = 0.0;
+  /// freeCellValue(sqrt(k) resolution) for the squared cell distances k up to just beyond l2.
+  std::vector<std::uint8_t> freeValueBySquaredCells_;
   std::vector<std::uint8_t> cells_;
 };
 

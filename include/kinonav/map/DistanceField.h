@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace kinonav {
@@ -29,11 +30,15 @@ public:
   explicit DistanceField(const OccupancyGrid& grid, DistanceFieldOptions options = {});
 
   /// Brings the field up to date with \p grid (same geometry as the field's), whose cells differ
-  /// from the grid the field was computed from only inside \p changed. Recomputes affectedBy(box)
-  /// for each box, from the obstacles within max_distance of it: every value equals what the
-  /// constructor computes from \p grid. Throws std::invalid_argument when max_distance is infinite
-  /// (a change could then reach every cell) or the geometry differs.
-  void update(const OccupancyGrid& grid, const std::vector<CellBox>& changed);
+  /// from the grid the field was computed from only inside \p changed; every value equals what the
+  /// constructor computes from \p grid. Only cells whose obstacle status flipped count (the old
+  /// status is a stored 0): a new obstacle lowers the cells within max_distance of it to their
+  /// distance from it where that is smaller; a removed one changes only the cells it was nearest to
+  /// (their stored value equals their distance from it), which are recomputed exactly from the
+  /// obstacles within max_distance of them. Returns boxes that hold every cell whose value changed.
+  /// Throws std::invalid_argument when max_distance is infinite (a change could then reach every
+  /// cell) or the geometry differs.
+  std::vector<CellBox> update(const OccupancyGrid& grid, const std::vector<CellBox>& changed);
   /// The cells whose values a change inside \p changed can alter: those within max_distance of it,
   /// clipped to the grid. Needs a finite max_distance.
   CellBox affectedBy(const CellBox& changed) const;
@@ -56,9 +61,20 @@ private:
   /// The exact transform over the cells of \p window (clipped to the grid), from the obstacles in
   /// it and, where it reaches the grid's edge, the border ring; written (capped) into \p target.
   void transform(const OccupancyGrid& grid, const CellBox& window, const CellBox& target);
+  bool isObstacle(CellState s) const {
+    return s == CellState::Occupied || (s == CellState::Unknown && options_.unknown_is_obstacle);
+  }
+  /// The value a single obstacle gives at offset (dx, dy) cells, |dx|, |dy| <= reachCells(): the
+  /// stored (float, capped) distance, as transform() writes it. Shared by copies; built with a
+  /// finite max_distance.
+  struct Offsets {
+    int reach = 0;
+    std::vector<float> value;  ///< (2 reach + 1)^2, row-major from (-reach, -reach)
+  };
   DistanceFieldOptions options_;
   GridGeometry geometry_;
   std::vector<float> dist_;
+  std::shared_ptr<const Offsets> offsets_;
 };
 
 }  // namespace kinonav

@@ -32,4 +32,9 @@ struct CellBox {
 /// clusters of changes give a few boxes. Empty when the grids are equal.
 std::vector<CellBox> changedCellBoxes(const OccupancyGrid& before, const OccupancyGrid& after, int mergeGap);
 
+/// Merges boxes (in place, empty ones dropped) while two of them grown by \p margin cover no more
+/// cells as one box (their union grown by \p margin) than apart: the work per box is its area grown
+/// by the margin, so overlapping and close boxes are done once.
+void mergeWhereCheaper(std::vector<CellBox>& boxes, int margin);
+
 }  // namespace kinonav
