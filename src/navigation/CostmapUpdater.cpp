@@ -28,8 +28,10 @@ CostmapUpdater::CostmapUpdater(OccupancyGrid known, RobotModel robot, CostmapUpd
   costmap();  // validates the costmap parameters now, not at the first scan
 }
 
-void CostmapUpdater::forEachCellOnSegment(const OccupancyGrid& grid, const Eigen::Vector2d& a,
-                                          const Eigen::Vector2d& b, const std::function<void(int, int)>& visit) {
+namespace {
+/// forEachCellOnSegment with the visitor inlined (the scan's beams cross tens of thousands of cells).
+template <typename Visit>
+void cellsOnSegment(const OccupancyGrid& grid, const Eigen::Vector2d& a, const Eigen::Vector2d& b, Visit&& visit) {
   const Eigen::Vector2d d = b - a;
   const double length = d.norm();
   GridRay ray(grid.geometry(), a, length > 0.0 ? Eigen::Vector2d(d / length) : Eigen::Vector2d::Zero());
@@ -39,6 +41,12 @@ void CostmapUpdater::forEachCellOnSegment(const OccupancyGrid& grid, const Eigen
     ray.step();
     visit(ray.cx(), ray.cy());
   }
+}
+}  // namespace
+
+void CostmapUpdater::forEachCellOnSegment(const OccupancyGrid& grid, const Eigen::Vector2d& a,
+                                          const Eigen::Vector2d& b, const std::function<void(int, int)>& visit) {
+  cellsOnSegment(grid, a, b, visit);
 }
 
 namespace {
@@ -115,14 +123,22 @@ void CostmapUpdater::discVelocity(Track& track) {
 
 void CostmapUpdater::integrate(const LaserScan& scan) {
   OccupancyGrid& g = persistent_;
-  // A cell cleared by one beam may be marked again by another: compare the layer as a whole.
-  const std::vector<CellState> before = g.cells();
-  const auto clear = [&g](int cx, int cy) {
-    if (g.inside(cx, cy)) g.set(cx, cy, CellState::Free);
+  // Every write that changes a cell, with the state it had: a cell cleared by one beam may be marked
+  // again by another, so the layer changed where a cell's last state differs from its first.
+  std::vector<std::pair<std::size_t, CellState>> written;
+  const auto write = [&g, &written](int cx, int cy, CellState s) {
+    const std::size_t index = g.geometry().index(cx, cy);
+    const CellState old = g.cells()[index];
+    if (old == s) return;
+    written.emplace_back(index, old);
+    g.set(cx, cy, s);
+  };
+  const auto clear = [&g, &write](int cx, int cy) {
+    if (g.inside(cx, cy)) write(cx, cy, CellState::Free);
   };
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     const double reach = scan.source[i] == LaserScan::kNoReturn ? scan.ranges[i] : scan.ranges[i] - params_.clear_margin;
-    if (reach > 0.0) forEachCellOnSegment(g, scan.origin, scan.origin + reach * scan.beamDirection(i), clear);
+    if (reach > 0.0) cellsOnSegment(g, scan.origin, scan.origin + reach * scan.beamDirection(i), clear);
   }
   std::vector<std::pair<int, int>> moving;
   std::map<int, std::vector<Eigen::Vector2d>> returns;  // per mover, its return points
@@ -132,7 +148,7 @@ void CostmapUpdater::integrate(const LaserScan& scan) {
     int cx = 0, cy = 0;
     if (!g.worldToCell(p.x(), p.y(), cx, cy)) continue;
     if (scan.source[i] == LaserScan::kStatic) {
-      g.set(cx, cy, CellState::Occupied);
+      write(cx, cy, CellState::Occupied);
     } else {
       moving.emplace_back(cx, cy);
       returns[scan.source[i]].push_back(p);
@@ -189,7 +205,11 @@ void CostmapUpdater::integrate(const LaserScan& scan) {
   }
   std::sort(moving.begin(), moving.end());
   moving.erase(std::unique(moving.begin(), moving.end()), moving.end());
-  const bool changed = moving != moving_ || g.cells() != before;
+  std::stable_sort(written.begin(), written.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  bool layerChanged = false;
+  for (std::size_t i = 0; i < written.size() && !layerChanged; ++i)
+    layerChanged = (i == 0 || written[i].first != written[i - 1].first) && g.cells()[written[i].first] != written[i].second;
+  const bool changed = moving != moving_ || layerChanged;
   moving_ = std::move(moving);
   // The costmap is rebuilt only when the belief changed (a static, fully seen world costs nothing).
   if (changed) stale_ = true;
