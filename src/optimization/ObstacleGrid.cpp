@@ -67,9 +67,12 @@ ObstacleGrid::ObstacleGrid(const ObstacleGrid& previous, const Costmap& costmap)
     for (int cy = box.y0; cy <= box.y1; ++cy)
       for (int cx = box.x0; cx <= box.x1; ++cx)
         inverted_.set(cx, cy, isObstacle(cx, cy) ? CellState::Free : CellState::Occupied);
-  outside_.update(grid_, changed);
-  inside_.update(inverted_, changed);
-  for (const CellBox& box : changed) computeValues(outside_.affectedBy(box));
+  // A value changes only with one of the two fields (an obstacle flip changes both at its cell).
+  std::vector<CellBox> dirty = outside_.update(grid_, changed);
+  const std::vector<CellBox> insideDirty = inside_.update(inverted_, changed);
+  dirty.insert(dirty.end(), insideDirty.begin(), insideDirty.end());
+  mergeWhereCheaper(dirty, 0);
+  for (const CellBox& box : dirty) computeValues(box);
   makeInterpolator();
 }
 
