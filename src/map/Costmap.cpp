@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <stdexcept>
 
 namespace kinonav {
 
@@ -66,15 +67,44 @@ Costmap::Costmap(const Costmap& previous, OccupancyGrid grid, std::vector<CellBo
       l1_(previous.l1_),
       freeValueBySquaredCells_(previous.freeValueBySquaredCells_),
       cells_(previous.cells_) {
+  updateFrom(previous);
+}
+
+Costmap::Costmap(Costmap&& spare, const Costmap& previous, OccupancyGrid grid, std::vector<CellBox> changed)
+    : id_(nextCostmapId()),
+      baseId_(previous.id_),
+      changed_(std::move(changed)),
+      grid_(std::move(grid)),
+      field_(std::move(spare.field_)),
+      params_(previous.params_),
+      l1_(previous.l1_),
+      freeValueBySquaredCells_(previous.freeValueBySquaredCells_),
+      cells_(std::move(spare.cells_)) {
+  if (previous.baseId_ != spare.id_ || cells_.size() != previous.cells_.size())
+    throw std::invalid_argument("Costmap: the spare costmap is not the one the previous costmap was computed from");
+  const int w = grid_.width();
+  for (const CellBox& box : previous.differFromBase_) {
+    field_.assign(previous.field_, box);
+    for (int cy = box.y0; cy <= box.y1; ++cy)
+      std::copy(&previous.cells_[static_cast<std::size_t>(cy) * w + box.x0],
+                &previous.cells_[static_cast<std::size_t>(cy) * w + box.x1] + 1, &cells_[static_cast<std::size_t>(cy) * w + box.x0]);
+  }
+  updateFrom(previous);
+}
+
+void Costmap::updateFrom(const Costmap& previous) {
   // The cells whose distance changed (checks the geometry and that the horizon is finite) ...
-  for (const CellBox& box : field_.update(grid_, changed_)) computeCells(box);
+  differFromBase_ = field_.update(grid_, changed_);
+  for (const CellBox& box : differFromBase_) computeCells(box);
   // ... and those whose state changed at the same distance (unknown <-> occupied, unknown <-> free).
   for (const CellBox& box : changed_) {
     const CellBox b = box.clipped(grid_.width(), grid_.height());
+    differFromBase_.push_back(b);
     for (int cy = b.y0; cy <= b.y1; ++cy)
       for (int cx = b.x0; cx <= b.x1; ++cx)
         if (grid_.at(cx, cy) != previous.grid_.at(cx, cy)) computeCells(CellBox{cx, cy, cx, cy});
   }
+  mergeWhereCheaper(differFromBase_, 0);
 }
 
 std::uint8_t Costmap::freeCellValue(double d) const {

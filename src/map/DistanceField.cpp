@@ -144,6 +144,19 @@ std::vector<CellBox> DistanceField::update(const OccupancyGrid& grid, const std:
   return dirty;
 }
 
+void DistanceField::assign(const DistanceField& other, const CellBox& box) {
+  const GridGeometry& g = other.geometry_;
+  if (g.width != geometry_.width || g.height != geometry_.height || g.resolution != geometry_.resolution ||
+      g.originX != geometry_.originX || g.originY != geometry_.originY ||
+      !(other.options_.max_distance == options_.max_distance) ||
+      other.options_.unknown_is_obstacle != options_.unknown_is_obstacle ||
+      other.options_.border_is_obstacle != options_.border_is_obstacle)
+    throw std::invalid_argument("DistanceField::assign: the fields differ in geometry or options");
+  const CellBox b = box.clipped(geometry_.width, geometry_.height);
+  for (int cy = b.y0; cy <= b.y1; ++cy)
+    std::copy(&other.dist_[geometry_.index(b.x0, cy)], &other.dist_[geometry_.index(b.x1, cy)] + 1, &dist_[geometry_.index(b.x0, cy)]);
+}
+
 void DistanceField::transform(const OccupancyGrid& grid, const CellBox& window, const CellBox& target) {
   // Padded by one cell on the sides where the window reaches the grid's edge, so the out-of-map
   // ring can act as an obstacle there.

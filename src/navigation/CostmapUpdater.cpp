@@ -326,9 +326,15 @@ std::shared_ptr<const Costmap> CostmapUpdater::costmap() {
       // Boxes closer than the two recompute margins are cheaper as one.
       const int reach = costmap_->distanceField().reachCells();
       std::vector<CellBox> changed = changedCellBoxes(costmap_->grid(), next, 2 * reach);
-      costmap_ = std::make_shared<const Costmap>(*costmap_, std::move(next), std::move(changed));
+      std::shared_ptr<Costmap> computed;
+      if (spare_ && spare_.use_count() == 1 && costmap_->baseId() == spare_->id())
+        computed = std::make_shared<Costmap>(std::move(*spare_), *costmap_, std::move(next), std::move(changed));
+      else
+        computed = std::make_shared<Costmap>(*costmap_, std::move(next), std::move(changed));
+      spare_ = std::move(costmap_);
+      costmap_ = std::move(computed);
     } else {
-      costmap_ = std::make_shared<const Costmap>(next, robot_, params_.costmap);
+      costmap_ = std::make_shared<Costmap>(next, robot_, params_.costmap);
     }
     lastRebuildSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ++rebuilds_;

@@ -241,7 +241,8 @@ TEST(Costmap, BuiltFromItsPredecessorEqualsAFreshBuild) {
 
 TEST(Costmap, EdgeNoiseSequencesEqualAFreshBuild) {
   // Property test: the loop's case, obstacle edges flipping a few cells per scan (free <-> occupied,
-  // free <-> unknown, unknown <-> occupied), thirty costmaps in a chain, each equal to a fresh build.
+  // free <-> unknown, unknown <-> occupied), thirty costmaps in a chain, each equal to a fresh build;
+  // from the second on, most are computed in the storage of the costmap two steps back.
   for (unsigned seed = 1; seed <= 30; ++seed) {
     std::mt19937 rng(seed);
     const int W = 30 + static_cast<int>(rng() % 60), H = 30 + static_cast<int>(rng() % 60);
@@ -255,7 +256,8 @@ TEST(Costmap, EdgeNoiseSequencesEqualAFreshBuild) {
     params.unknown_is_obstacle = (seed / 2) % 2 == 0;
     params.distance_horizon = params.inflation_radius + std::vector<double>{0.05, 0.7}[(seed / 4) % 2];
     const RobotModel robot = boxRobot(0.12, 0.08);
-    auto costmap = std::make_shared<const Costmap>(g, robot, params);
+    auto costmap = std::make_shared<Costmap>(g, robot, params);
+    std::shared_ptr<Costmap> spare;
     SCOPED_TRACE("seed " + std::to_string(seed));
     for (int step = 0; step < 30; ++step) {
       const OccupancyGrid before = g;
@@ -269,16 +271,31 @@ TEST(Costmap, EdgeNoiseSequencesEqualAFreshBuild) {
         g.set(cx, cy, static_cast<CellState>((static_cast<int>(g.at(cx, cy)) + 1 + rng() % 2) % 3));
         ++k;
       }
-      const auto updated = std::make_shared<const Costmap>(*costmap, g, changedCellBoxes(before, g, static_cast<int>(rng() % 6)));
+      std::vector<CellBox> changed = changedCellBoxes(before, g, static_cast<int>(rng() % 6));
+      const auto updated = spare && rng() % 4 != 0 ? std::make_shared<Costmap>(std::move(*spare), *costmap, g, std::move(changed))
+                                                   : std::make_shared<Costmap>(*costmap, g, std::move(changed));
       const Costmap fresh(g, robot, params);
       for (int cy = 0; cy < H; ++cy)
         for (int cx = 0; cx < W; ++cx) {
           ASSERT_EQ(updated->cellCost(cx, cy), fresh.cellCost(cx, cy)) << "step " << step << ": " << cx << "," << cy;
           ASSERT_EQ(updated->distanceField().cellDistance(cx, cy), fresh.distanceField().cellDistance(cx, cy));
         }
+      spare = costmap;
       costmap = updated;
     }
   }
+}
+
+TEST(Costmap, ReusesOnlyTheStorageOfTheCostmapItsPredecessorWasComputedFrom) {
+  OccupancyGrid g(20, 20, 0.05);
+  CostmapParams params;
+  params.distance_horizon = 1.0;
+  const RobotModel robot = boxRobot(0.12, 0.08);
+  Costmap first(g, robot, params);
+  g.set(3, 3, CellState::Occupied);
+  const Costmap second(first, g, {CellBox{3, 3, 3, 3}});
+  Costmap unrelated(g, robot, params);
+  EXPECT_THROW(Costmap(std::move(unrelated), second, g, {}), std::invalid_argument);
 }
 
 TEST(Costmap, DistanceHorizonMustExceedTheInflationRadius) {

@@ -42,6 +42,11 @@ public:
   /// distance_horizon) whose grid differs from \p grid only inside \p changed: only the cells within
   /// the horizon of a change are recomputed, and every value equals a fresh build's.
   Costmap(const Costmap& previous, OccupancyGrid grid, std::vector<CellBox> changed);
+  /// The same costmap as Costmap(previous, grid, changed), in the storage of \p spare, the costmap
+  /// \p previous was computed from (previous.baseId() == spare.id(), else std::invalid_argument):
+  /// spare is first brought to previous's values where they differ, instead of copying all cells.
+  /// \p spare is left empty.
+  Costmap(Costmap&& spare, const Costmap& previous, OccupancyGrid grid, std::vector<CellBox> changed);
 
   /// Identity of this costmap, and of the one it was computed from with changedSinceBase() (0 when
   /// built from scratch): lets a consumer that holds data for the base update it the same way.
@@ -79,10 +84,13 @@ private:
   /// Nav2 value of a cell that is not an obstacle, at exact distance \p d from the nearest one.
   std::uint8_t freeCellValue(double d) const;
   void computeCells(const CellBox& box);
+  /// The update from previous (whose values this one holds) to grid_ with changed_.
+  void updateFrom(const Costmap& previous);
 
   std::uint64_t id_ = 0;
   std::uint64_t baseId_ = 0;
   std::vector<CellBox> changed_;
+  std::vector<CellBox> differFromBase_;  ///< hold every cell whose state, distance or value differs from the base's
   OccupancyGrid grid_;
   DistanceField field_;
   CostmapParams params_;

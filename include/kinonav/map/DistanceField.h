@@ -39,6 +39,9 @@ public:
   /// Throws std::invalid_argument when max_distance is infinite (a change could then reach every
   /// cell) or the geometry differs.
   std::vector<CellBox> update(const OccupancyGrid& grid, const std::vector<CellBox>& changed);
+  /// Copies \p other's values in \p box (clipped to the grid) over this field's; same geometry and
+  /// options (else std::invalid_argument).
+  void assign(const DistanceField& other, const CellBox& box);
   /// The cells whose values a change inside \p changed can alter: those within max_distance of it,
   /// clipped to the grid. Needs a finite max_distance.
   CellBox affectedBy(const CellBox& changed) const;

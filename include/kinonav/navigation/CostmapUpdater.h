@@ -124,7 +124,10 @@ private:
   void fitDisc(const std::vector<Eigen::Vector2d>& points, const Eigen::Vector2d& origin, Track& track) const;
   static void discVelocity(Track& track);
   static constexpr double kDiscVelocityWindow = 1.0;  ///< [s]
-  std::shared_ptr<const Costmap> costmap_;
+  std::shared_ptr<Costmap> costmap_;
+  /// The costmap before costmap_ (costmap_ was computed from it): its storage is reused for the
+  /// next one when nobody else holds it any more.
+  std::shared_ptr<Costmap> spare_;
   bool stale_ = true;
   double lastRebuildSeconds_ = 0.0;
   std::size_t rebuilds_ = 0;
