@@ -87,6 +87,7 @@ std::vector<CellBox> DistanceField::update(const OccupancyGrid& grid, const std:
   if (g.width != geometry_.width || g.height != geometry_.height || g.resolution != geometry_.resolution ||
       g.originX != geometry_.originX || g.originY != geometry_.originY)
     throw std::invalid_argument("DistanceField::update: the grid's geometry differs from the field's");
+  if (changed.empty()) return {};
   if (!offsets_)
     throw std::invalid_argument("DistanceField: an unbounded field (max_distance infinite) has no local updates");
   const int w = geometry_.width, h = geometry_.height;
