@@ -39,8 +39,8 @@ void KinodynamicAStar::prepareOmni() {
   omniTargets_.clear();
   omniJumpsTried_.clear();
   // The costmap may have changed since the last solve: F and clear radii are looked up anew.
-  std::fill(omniStartSoftCost_, omniStartSoftCost_ + 3, NAN);
-  std::fill(omniClearRadius_, omniClearRadius_ + 3, NAN);
+  omniStartSoftCost_.clear();
+  omniClearRadius_.clear();
   const OmniPropagator* propagator = omniPropagatorOf(*siC_);
   if (model_ == "omni" && propagator == nullptr)
     throw ompl::Exception("KinodynamicAStar: model 'omni' needs the omni problem (an OmniPropagator over x, y, yaw, "
@@ -179,19 +179,11 @@ const OmniTurn& KinodynamicAStar::omniTurnOf(const double* x, const OmniFrame& f
 }
 
 double KinodynamicAStar::omniStartSoftCost(const double* x) {
-  if (!(x[0] == omniStartSoftCost_[0] && x[1] == omniStartSoftCost_[1])) {
-    omniStartSoftCost_[0] = x[0], omniStartSoftCost_[1] = x[1];
-    omniStartSoftCost_[2] = objective_->costmap()->softCost(x[0], x[1]);
-  }
-  return omniStartSoftCost_[2];
+  return omniStartSoftCost_.at(x, [&] { return objective_->costmap()->softCost(x[0], x[1]); });
 }
 
 double KinodynamicAStar::omniClearRadius(const double* x) {
-  if (!(x[0] == omniClearRadius_[0] && x[1] == omniClearRadius_[1])) {
-    omniClearRadius_[0] = x[0], omniClearRadius_[1] = x[1];
-    omniClearRadius_[2] = clearanceChecker_->clearRadius(x[0], x[1]);
-  }
-  return omniClearRadius_[2];
+  return omniClearRadius_.at(x, [&] { return clearanceChecker_->clearRadius(x[0], x[1]); });
 }
 
 bool KinodynamicAStar::omniCheckMotion(const double* from, const double* u, double duration, double* end,

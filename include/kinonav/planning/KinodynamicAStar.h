@@ -484,8 +484,18 @@ protected:
   /// caller knows it (NaN otherwise).
   bool omniCheckIntegrated(const double* from, const OmniFrame& f, const double* u, double duration, const double* end,
                            double effortTime, double& cost, double startSoftCost = NAN);
-  /// F (the objective's costmap softCost) at \p x and the clear radius there, cached: the
-  /// primitives of one expansion start at one place.
+  /// One value at a planar position, kept until another position is asked for: the primitives of
+  /// one expansion start at one place.
+  struct PositionMemo {
+    double x = NAN, y = NAN, value = NAN;
+    void clear() { x = y = NAN; }
+    template <typename Compute>
+    double at(const double* p, const Compute& compute) {
+      if (!(p[0] == x && p[1] == y)) x = p[0], y = p[1], value = compute();
+      return value;
+    }
+  };
+  /// F (the objective's costmap softCost) at \p x and the clear radius there, through their memos.
   double omniStartSoftCost(const double* x);
   double omniClearRadius(const double* x);
   void omniTryPrimitive(std::uint32_t parent, const double* u, double duration);
@@ -593,8 +603,7 @@ protected:
   OmniFrame omniFrame_;                   ///< omniFrameOf's cache
   double omniFrameState_[6] = {NAN, NAN, NAN, NAN, NAN, NAN};
   OmniTurn omniTurn_;                                                   ///< omniTurnOf's cache
-  double omniStartSoftCost_[3] = {NAN, NAN, NAN};  ///< omniStartSoftCost's cache: x, y, F
-  double omniClearRadius_[3] = {NAN, NAN, NAN};    ///< omniClearRadius's cache: x, y, radius
+  PositionMemo omniStartSoftCost_, omniClearRadius_;
   double omniTurnKey_[8] = {NAN, NAN, NAN, NAN, NAN, NAN, NAN, NAN};  ///< its state, alpha and duration
 
   // Search.
