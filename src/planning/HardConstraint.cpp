@@ -33,9 +33,8 @@ std::uint8_t centreCostThreshold(HardConstraint constraint, const Costmap& costm
     throw InputError("costmap", "inflation_radius",
                      "must exceed the circumscribed radius plus half a cell diagonal plus the margin (" + std::to_string(d) +
                          " m) for the 'circumscribed' hard constraint, got " + std::to_string(costmap.l2()));
-  // The costmap's own inflation formula (Nav2, eq. 12 with lambda_c): (253 - 1) exp(-lambda_c (l - l1)), truncated.
-  const auto c = static_cast<std::uint8_t>((costs::kInscribed - 1) *
-                                           std::exp(-costmap.params().cost_scaling_factor * (d - costmap.l1())));
+  // The costmap's own value at that distance (Nav2's inflation, eq. 12 with lambda_c).
+  const std::uint8_t c = costmap.freeCellValue(d);
   if (c < 1)
     throw InputError("costmap", "cost_scaling_factor",
                      "decays to 0 before the circumscribed radius; lower it or use the 'inscribed' hard constraint");

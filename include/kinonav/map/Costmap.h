@@ -75,14 +75,14 @@ public:
   double softCost(double x, double y) const;
   /// F(l) for a given distance l (eq. 15-16).
   double softCostAtDistance(double l) const;
+  /// Nav2 value of a cell that is not an obstacle, at exact distance \p d from the nearest one.
+  std::uint8_t freeCellValue(double d) const;
   /// True when (x, y) is inside the map and its cell is below lethal (the centre may be there).
   bool isTraversable(double x, double y) const { return cost(x, y) < costs::kLethal; }
 
 private:
   /// Nav2 value of one cell from its state and its distance to the nearest obstacle.
   std::uint8_t cellValue(CellState state, float storedDistance) const;
-  /// Nav2 value of a cell that is not an obstacle, at exact distance \p d from the nearest one.
-  std::uint8_t freeCellValue(double d) const;
   void computeCells(const CellBox& box);
   /// The update from previous (whose values this one holds) to grid_ with changed_.
   void updateFrom(const Costmap& previous);
