@@ -65,7 +65,7 @@ double GeodesicDistance::heuristicTo(int index) const {
   // (the cheapest way is then diagonals, then axis steps); otherwise the straight distance at the
   // least rate per metre of either step (consistent too: no step is cheaper per metre).
   const double a = rate_.per_metre, d = kSqrt2 * (rate_.per_metre + diagonalExtra_);
-  if (d >= a && d <= 2.0 * a) return cell_ * (a * (std::max(dx, dy) - std::min(dx, dy)) + d * std::min(dx, dy));
+  if (d >= a && d <= 2.0 * a) return cell_ * (a * (hi - lo) + d * lo);
   return cell_ * std::min(a, d / kSqrt2) * std::hypot(dx, dy);
 }
 
@@ -115,7 +115,7 @@ void GeodesicDistance::expandUntilClosed(int target) {
       double g = 0.0;
       if (k < 4) {
         // Half the step in each cell.
-        if (!axisOpen(x, y, nx, ny)) continue;
+        if (!cells_->axisOpen(x, y, nx, ny)) continue;
         g = e.g + cell_ * 0.5 * (cellRate(e.cell) + cellRate(n));
       } else {
         // (Diagonal steps at their own time rate: per_metre + diagonalExtra_.)

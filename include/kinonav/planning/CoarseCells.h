@@ -7,6 +7,7 @@
 
 #include "kinonav/map/Costmap.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -42,6 +43,10 @@ public:
     std::uint8_t& e = edges_[static_cast<std::size_t>(y) * width_ + x];
     if (!(e & 4)) e |= scanEdge(x, y, false) ? 12 : 4;
     return e & 8;
+  }
+  /// The axis step between neighbours (x, y) and (nx, ny) exists: its shared edge is open.
+  bool axisOpen(int x, int y, int nx, int ny) {
+    return x != nx ? eastOpen(std::min(x, nx), y) : northOpen(x, std::min(y, ny));
   }
   /// The diagonal step from (x, y) to the cell (x + sx, y + sy) (sx, sy = +-1) exists: through a
   /// side cell (both its edges open) or across the corner point.

@@ -109,9 +109,6 @@ private:
   static bool worse(const Entry& a, const Entry& b);
   /// cells_->free(index), and the cell's rate set when first seen free.
   bool freeCell(int index);
-  bool axisOpen(int x, int y, int nx, int ny) {
-    return x != nx ? cells_->eastOpen(std::min(x, nx), y) : cells_->northOpen(x, std::min(y, ny));
-  }
   void expandUntilClosed(int target);
   double heuristicTo(int index) const;
   double cellRate(int index) const { return rate_of_[static_cast<std::size_t>(index)]; }
