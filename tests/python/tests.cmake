@@ -6,17 +6,9 @@ if(TARGET kinonav_python)
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;KINONAV_CLI=$<TARGET_FILE:kinonav_cli>;KINONAV_SOURCE_DIR=${PROJECT_SOURCE_DIR};KINONAV_PLUGIN_DIR=${PROJECT_BINARY_DIR}/plugins;KINONAV_PLUGIN_PATH=")
   add_test(NAME python.pytest
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${PROJECT_BINARY_DIR}/pytest-tmp
-            -k "not two_threads" ${PROJECT_SOURCE_DIR}/python/tests
+            ${PROJECT_SOURCE_DIR}/python/tests
     WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   set_tests_properties(python.pytest PROPERTIES LABELS python TIMEOUT 300 ENVIRONMENT "${_kinonav_pytest_env}")
-  # Two threads against one after the other measures wall time: alone, so that ctest -j runs
-  # nothing beside it on the two cores.
-  add_test(NAME python.threads
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -s -p no:cacheprovider --basetemp=${PROJECT_BINARY_DIR}/pytest-tmp-threads
-            -k "two_threads" ${PROJECT_SOURCE_DIR}/python/tests
-    WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-  set_tests_properties(python.threads PROPERTIES LABELS python TIMEOUT 300 RUN_SERIAL TRUE
-    ENVIRONMENT "${_kinonav_pytest_env}")
 endif()
 
 # Install kinonav into a temporary prefix and use the installed Python package only (label "install").
