@@ -441,11 +441,11 @@ void BM_KinodynamicAStarAnytimeMaps(benchmark::State& state) {
                      f->name.c_str(), k, optimum, refSolved ? "exact" : "not exact", refExpansions, h0,
                      planner->lastStatistics().expansions, planner->lastStatistics().finalLambda);
         for (const auto& [ms, cost] : stamps) std::fprintf(stderr, " %.1f ms %.3f;", ms, cost);
-        std::fprintf(stderr, "\n  rounds (lambda: open at start, expansions, re-expansions, cost at end / optimum, %s):",
+        std::fprintf(stderr, "\n  rounds (lambda, c for a corridor round: open at start, expansions, re-expansions, cost at end / optimum, %s):",
                      "finished or stopped");
         for (const kinonav::AnytimeRound& r : planner->lastRounds())
-          std::fprintf(stderr, " %.2f: %zu, %zu, %zu, %.3f %s;", r.lambda, r.open, r.expansions, r.reexpansions,
-                       r.endCost / optimum, r.finished ? "f" : "s");
+          std::fprintf(stderr, " %.2f%s: %zu, %zu, %zu, %.3f %s;", r.lambda, r.corridor ? "c" : "", r.open, r.expansions,
+                       r.reexpansions, r.endCost / optimum, r.finished ? "f" : "s");
         std::fprintf(stderr, "\n");
       }
     }

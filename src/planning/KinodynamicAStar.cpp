@@ -128,6 +128,10 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
                        &KinodynamicAStar::getAnytimeHeuristicResolution, "-1.0:0.05:2.0");
   declareParam<double>("anytime_initial_lambda", this, &KinodynamicAStar::setAnytimeInitialLambda,
                        &KinodynamicAStar::getAnytimeInitialLambda, "0.0:0.25:20.0");
+  declareParam<double>("anytime_corridor_radius", this, &KinodynamicAStar::setAnytimeCorridorRadius,
+                       &KinodynamicAStar::getAnytimeCorridorRadius, "0.0:0.25:10.0");
+  declareParam<double>("anytime_corridor_lambda", this, &KinodynamicAStar::setAnytimeCorridorLambda,
+                       &KinodynamicAStar::getAnytimeCorridorLambda, "1.0:0.05:5.0");
 
   // OMPL's benchmark reads progress properties from its own thread while solve() runs: they read
   // the counters solve() publishes, never stats_ (a data race ThreadSanitizer reports).
@@ -246,6 +250,15 @@ void KinodynamicAStar::setAnytimeHeuristicResolution(double r) {
 void KinodynamicAStar::setAnytimeInitialLambda(double lambda) {
   requireNonNegative(lambda, kOwner, "anytime_initial_lambda");
   anytimeInitialLambda_ = lambda;
+}
+void KinodynamicAStar::setAnytimeCorridorRadius(double radius) {
+  requireNonNegative(radius, kOwner, "anytime_corridor_radius");
+  anytimeCorridorRadius_ = radius;
+}
+void KinodynamicAStar::setAnytimeCorridorLambda(double lambda) {
+  if (!(lambda >= 1.0))
+    throw std::invalid_argument("KinodynamicAStar: anytime_corridor_lambda must be >= 1, got " + std::to_string(lambda));
+  anytimeCorridorLambda_ = lambda;
 }
 void KinodynamicAStar::setVelocityGaugeHeuristic(int mode) {
   if (mode < -1 || mode > 1)
@@ -620,6 +633,10 @@ KinodynamicAStar::OpenEntry KinodynamicAStar::openEntry(std::uint32_t node) cons
 }
 
 void KinodynamicAStar::pushOpen(std::uint32_t node) {
+  if (corridorActive_ && !inCorridor(node)) {
+    parked_.push_back(node);  // open again in the next global round
+    return;
+  }
   open_.push_back(openEntry(node));
   std::push_heap(open_.begin(), open_.end(), openAfter);
 }
@@ -861,6 +878,14 @@ void KinodynamicAStar::addShot(std::uint32_t node, const ShotSegment& shot) {
     closestDistance_ = shot.goalDistance;
   }
   if (bestShotEnd_ == kNone || gAcc < nodes_[bestShotEnd_].g) bestShotEnd_ = parent;
+  // Anytime rounds: a shot that undercuts the incumbent is the new solution at once (ARA* lowers
+  // g(goal) when the goal is generated; waiting for its turn in the open list only delays it). A
+  // corridor round reports only the shots inside its corridor.
+  if (solution_ != kNone && gAcc < nodes_[solution_].g && (!corridorActive_ || inCorridor(parent))) {
+    reportSolution(parent);
+    OMPL_INFORM("%s: lambda %g%s: cost %g (a shot) after %zu expansions", getName().c_str(), weight_,
+                corridorActive_ ? " (corridor)" : "", stats_.solutionCost, stats_.expansions);
+  }
 }
 
 ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -885,6 +910,8 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   weight_ = anytime_ && anytimeInitialLambda_ > 0.0 ? anytimeInitialLambda_ : effLambda_;
   stats_.finalLambda = weight_;
   incons_.clear();
+  parked_.clear();
+  corridorActive_ = false;
   solutions_.clear();
   rounds_.clear();
   solveStart_ = std::chrono::steady_clock::now();

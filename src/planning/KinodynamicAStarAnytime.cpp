@@ -31,7 +31,7 @@ void KinodynamicAStar::reportSolution(std::uint32_t node) {
   stats_.solutionCost = nodes_[node].g;
   if (!solutions_.empty()) ++stats_.improvements;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart_).count();
-  solutions_.push_back({nodes_[node].g, weight_, stats_.expansions, seconds});
+  solutions_.push_back({nodes_[node].g, weight_, stats_.expansions, seconds, corridorActive_});
   // With a KinodynamicObjective each solution carries its cost and the problem definition keeps
   // the cheapest first; without one OMPL would order them by length, so the last (cheapest in g)
   // replaces the earlier ones.
@@ -66,17 +66,20 @@ void KinodynamicAStar::rebuildOpen(bool newHeuristic) {
     return nd.kind == NodeKind::ShotEnd || nd.kind == NodeKind::InCellTurn || cells_.find(nd.cell) == i;
   };
   std::vector<std::uint32_t> next;
-  next.reserve(open_.size() + incons_.size());
+  next.reserve(open_.size() + incons_.size() + parked_.size());
   for (const OpenEntry& e : open_)
     if (!nodes_[e.node].closed && current(e.node)) next.push_back(e.node);
-  for (std::uint32_t i : incons_)
-    if (current(i)) next.push_back(i);
+  // INCONS, and the nodes an earlier corridor round left outside its corridor.
+  for (const std::vector<std::uint32_t>* list : {&incons_, &parked_})
+    for (std::uint32_t i : *list)
+      if (current(i)) next.push_back(i);
   std::sort(next.begin(), next.end());
   next.erase(std::unique(next.begin(), next.end()), next.end());
   // A new iteration: no cell is closed in it yet (ARA*'s CLOSED = {}).
   for (Node& nd : nodes_) nd.closed = false;
   open_.clear();
   incons_.clear();
+  parked_.clear();
   // Keys g + lambda h with the new lambda, heapified at once (linear, not n log n pushes).
   for (std::uint32_t i : next) {
     Node& nd = nodes_[i];
@@ -86,59 +89,103 @@ void KinodynamicAStar::rebuildOpen(bool newHeuristic) {
       nd.h = heuristic(stateOf(i));
       if (nd.h == std::numeric_limits<double>::infinity()) continue;  // no way to the goal on the new grid
     }
-    open_.push_back(openEntry(i));
+    if (corridorActive_ && !inCorridor(i))
+      parked_.push_back(i);  // waits for the next global round
+    else
+      open_.push_back(openEntry(i));
   }
   std::make_heap(open_.begin(), open_.end(), openAfter);
 }
 
-void KinodynamicAStar::improveSolution(const ob::PlannerTerminationCondition& ptc) {
+void KinodynamicAStar::buildCorridor() {
+  std::vector<double> xy;
+  for (std::uint32_t i = solution_; i != kNoNode; i = nodes_[i].parent) {
+    xy.push_back(stateOf(i)[0]);
+    xy.push_back(stateOf(i)[1]);
+  }
+  // Cells of the search's position resolution over the position bounds.
+  corridor_.build(xy, anytimeCorridorRadius_, effResolution_, posLow_[0], posLow_[1], posHigh_[0], posHigh_[1]);
+}
+
+bool KinodynamicAStar::inCorridor(std::uint32_t node) const {
+  const double* x = stateOf(node);
+  if (!corridor_.contains(x[0], x[1])) return false;
+  // A shot's end or a jump's end: the pieces before it too (they are never open themselves).
+  for (std::uint32_t i = nodes_[node].parent; i != kNoNode && nodes_[i].kind == NodeKind::ShotPiece;
+       i = nodes_[i].parent)
+    if (!corridor_.contains(stateOf(i)[0], stateOf(i)[1])) return false;
+  return true;
+}
+
+bool KinodynamicAStar::runRound(const ob::PlannerTerminationCondition& ptc, bool newHeuristic) {
   const auto now = [this] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart_).count(); };
-  bool firstRound = true;
-  while (weight_ > 1.0) {
-    if (stopRequested(ptc) || stats_.expansions >= maxExpansions_) return;
-    // From the first iteration straight down to anytime_second_lambda, then in steps: the rounds
-    // in between cost expansions (many of them re-expansions) for solutions that the lower lambda's
-    // round beats soon after (kinodynamic_astar.md, "Cost over time").
-    const double second = getAnytimeSecondLambda() > 0.0 ? getAnytimeSecondLambda() : effLambda_;
-    weight_ = std::max(1.0, std::min(weight_ - getAnytimeLambdaStep(), firstRound ? second : weight_));
-    stats_.finalLambda = weight_;
-    AnytimeRound round;
-    round.lambda = weight_;
-    round.startCost = nodes_[solution_].g;
-    const double t0 = now();
-    const std::size_t e0 = stats_.expansions, r0 = stats_.reexpansions;
-    // The second iteration may switch to finer heuristic grids (anytime_heuristic_resolution).
-    rebuildOpen(firstRound && refineHeuristic());
-    round.open = open_.size();
-    firstRound = false;
-    const auto close = [&](bool finished) {
-      round.expansions = stats_.expansions - e0;
-      round.reexpansions = stats_.reexpansions - r0;
-      round.endCost = nodes_[solution_].g;
-      round.seconds = now() - t0;
-      round.finished = finished;
-      rounds_.push_back(round);
-    };
-    std::uint32_t node = kNoNode;
-    while (true) {
-      if (stopRequested(ptc) || stats_.expansions >= maxExpansions_) {
-        close(false);
-        return;
-      }
-      if (!popOpen(node)) break;  // nothing left below the solution's cost at this lambda
-      const Node& nd = nodes_[node];
-      // The iteration is over when no open node can lead to a cheaper solution at this lambda.
-      if (nd.g + weight_ * nd.h >= nodes_[solution_].g) {
-        pushOpen(node);
-        break;
-      }
-      if (visit(node) && nodes_[node].g < nodes_[solution_].g) {
-        reportSolution(node);
-        OMPL_INFORM("%s: lambda %g: cost %g after %zu expansions", getName().c_str(), weight_, stats_.solutionCost,
-                    stats_.expansions);
-      }
+  AnytimeRound round;
+  round.lambda = weight_;
+  round.corridor = corridorActive_;
+  round.startCost = nodes_[solution_].g;
+  const double t0 = now();
+  const std::size_t e0 = stats_.expansions, r0 = stats_.reexpansions;
+  rebuildOpen(newHeuristic);
+  round.open = open_.size();
+  const auto close = [&](bool finished) {
+    round.expansions = stats_.expansions - e0;
+    round.reexpansions = stats_.reexpansions - r0;
+    round.endCost = nodes_[solution_].g;
+    round.seconds = now() - t0;
+    round.finished = finished;
+    rounds_.push_back(round);
+    return finished;
+  };
+  std::uint32_t node = kNoNode;
+  while (true) {
+    if (stopRequested(ptc) || stats_.expansions >= maxExpansions_) return close(false);
+    if (!popOpen(node)) break;  // nothing left below the solution's cost at this lambda
+    const Node& nd = nodes_[node];
+    // The iteration is over when no open node can lead to a cheaper solution at this lambda.
+    if (nd.g + weight_ * nd.h >= nodes_[solution_].g) {
+      pushOpen(node);
+      break;
     }
-    close(true);
+    if (visit(node) && nodes_[node].g < nodes_[solution_].g) {
+      reportSolution(node);
+      OMPL_INFORM("%s: lambda %g%s: cost %g after %zu expansions", getName().c_str(), weight_,
+                  corridorActive_ ? " (corridor)" : "", stats_.solutionCost, stats_.expansions);
+    }
+  }
+  return close(true);
+}
+
+void KinodynamicAStar::improveSolution(const ob::PlannerTerminationCondition& ptc) {
+  // Corridor rounds (anytime_corridor_radius > 0, 2-D positions): after the first solution and
+  // after every round that lowered the cost, one round at anytime_corridor_lambda around the new
+  // incumbent; nodes outside the corridor wait (parked_) for the next global round.
+  const bool corridors = anytimeCorridorRadius_ > 0.0 && n_ >= 2;
+  double corridorCost = std::numeric_limits<double>::infinity();  // the incumbent of the last corridor round
+  double global = weight_;  // lambda of the global rounds
+  bool firstRound = true, firstGlobal = true;
+  while (true) {
+    if (stopRequested(ptc) || stats_.expansions >= maxExpansions_) return;
+    const double incumbent = nodes_[solution_].g;
+    corridorActive_ = corridors && incumbent < corridorCost && anytimeCorridorLambda_ < global;
+    if (corridorActive_) {
+      corridorCost = incumbent;
+      buildCorridor();
+      weight_ = anytimeCorridorLambda_;
+    } else {
+      if (global <= 1.0) return;
+      // From the first iteration straight down to anytime_second_lambda, then in steps: the rounds
+      // in between cost expansions (many of them re-expansions) for solutions that the lower lambda's
+      // round beats soon after (kinodynamic_astar.md, "Cost over time").
+      const double second = getAnytimeSecondLambda() > 0.0 ? getAnytimeSecondLambda() : effLambda_;
+      global = std::max(1.0, std::min(global - getAnytimeLambdaStep(), firstGlobal ? second : global));
+      weight_ = global;
+      firstGlobal = false;
+    }
+    stats_.finalLambda = weight_;
+    // The second iteration may switch to finer heuristic grids (anytime_heuristic_resolution).
+    const bool finished = runRound(ptc, firstRound && refineHeuristic());
+    firstRound = false;
+    if (!finished) return;
   }
 }
 

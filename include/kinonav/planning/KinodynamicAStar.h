@@ -10,6 +10,7 @@
 #include "kinonav/planning/GoalAdapter.h"
 #include "kinonav/planning/KinodynamicHeuristic.h"
 #include "kinonav/planning/OmniHeuristic.h"
+#include "kinonav/planning/SearchCorridor.h"
 #include "kinonav/planning/VelocityGauge.h"
 
 #include <ompl/base/Planner.h>
@@ -68,6 +69,7 @@ struct AnytimeSolution {
   double lambda = 0.0;         ///< heuristic weight of the iteration that found it
   std::size_t expansions = 0;  ///< expansions so far (all iterations)
   double seconds = 0.0;        ///< wall time since solve() began
+  bool corridor = false;       ///< found by a corridor round (anytime_corridor_radius)
 };
 
 /// One iteration (round) of an anytime solve() (the first is the one-shot search's).
@@ -80,6 +82,7 @@ struct AnytimeRound {
   double endCost = 0.0;          ///< ... when it ended
   double seconds = 0.0;          ///< wall time of the round
   bool finished = false;         ///< ended because no open node could improve the solution at lambda
+  bool corridor = false;         ///< a corridor round: open nodes near the incumbent only (anytime_corridor_radius)
 };
 
 /// Kinodynamic A* for an ompl::control::SpaceInformation whose state space is a
@@ -339,6 +342,14 @@ public:
   /// anytime_second_lambda, the next ones lower it by anytime_lambda_step down to 1.
   void setAnytimeInitialLambda(double lambda);
   double getAnytimeInitialLambda() const { return anytimeInitialLambda_; }
+  /// Anytime corridor rounds [m] (>= 0; 0 = none, see the class comment): after the first solution
+  /// and after each round that lowered the cost, a round at anytime_corridor_lambda whose open list
+  /// holds only the nodes within this distance of the incumbent's centre path.
+  void setAnytimeCorridorRadius(double radius);
+  double getAnytimeCorridorRadius() const { return anytimeCorridorRadius_; }
+  /// lambda of the corridor rounds (>= 1).
+  void setAnytimeCorridorLambda(double lambda);
+  double getAnytimeCorridorLambda() const { return anytimeCorridorLambda_; }
   /// The solutions the last anytime solve() reported, in order (costs strictly decreasing); the
   /// one-shot search's single solution otherwise.
   const std::vector<AnytimeSolution>& lastSolutions() const { return solutions_; }
@@ -472,6 +483,13 @@ protected:
   bool refineHeuristic();
   /// A node of a cell closed in this iteration was replaced by a cheaper arrival (anytime).
   void noteInconsistent(std::uint32_t node);
+  /// One anytime round at weight_ (a corridor round when corridorActive_): true when it finished,
+  /// false when \p ptc or the expansion budget stopped it.
+  bool runRound(const ompl::base::PlannerTerminationCondition& ptc, bool newHeuristic);
+  /// corridor_ around the incumbent solution_'s positions (anytime_corridor_radius).
+  void buildCorridor();
+  /// \p node and the shot or jump pieces that lead to it lie in corridor_.
+  bool inCorridor(std::uint32_t node) const;
   void writeState(const double* x, ompl::base::State* s) const;
 
   // The omni model's glue (KinodynamicAStarOmni.cpp).
@@ -555,6 +573,8 @@ protected:
   ModelDefaulted anytimeSecondLambda_{1.4, 2.0};
   double anytimeInitialLambda_ = 6.0;
   double anytimeHeuristicResolution_ = -1.0;
+  double anytimeCorridorRadius_ = 0.0;
+  double anytimeCorridorLambda_ = 1.0;
 
   // Problem, fixed by setup() / solve().
   unsigned int n_ = 0;
@@ -610,6 +630,9 @@ protected:
   /// lambda of the current iteration (lambda_ but in the anytime iterations after the first).
   double weight_ = 2.0;
   std::vector<std::uint32_t> incons_;  ///< anytime: nodes improved after their cell was closed
+  SearchCorridor corridor_;            ///< the corridor round's cells (anytime_corridor_radius)
+  bool corridorActive_ = false;        ///< this round is a corridor round: pushOpen parks nodes outside
+  std::vector<std::uint32_t> parked_;  ///< nodes outside the corridor, open again in the next global round
   std::vector<AnytimeSolution> solutions_;
   std::vector<AnytimeRound> rounds_;
   std::chrono::steady_clock::time_point solveStart_;  ///< for AnytimeSolution::seconds
