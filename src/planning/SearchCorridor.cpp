@@ -20,8 +20,9 @@ void SearchCorridor::build(const std::vector<double>& xy, double radius, double 
   cell_ = cell;
   x0_ = xLow;
   y0_ = yLow;
-  nx_ = static_cast<std::size_t>(std::max(1.0, std::ceil((xHigh - xLow) / cell)));
-  ny_ = static_cast<std::size_t>(std::max(1.0, std::ceil((yHigh - yLow) / cell)));
+  // floor + 1: the region's upper edges are inside it too.
+  nx_ = static_cast<std::size_t>(std::floor(std::max(0.0, xHigh - xLow) / cell)) + 1;
+  ny_ = static_cast<std::size_t>(std::floor(std::max(0.0, yHigh - yLow) / cell)) + 1;
   mask_.assign(nx_ * ny_, 0);
   const std::size_t points = xy.size() / 2;
   // Each segment (a point alone when the path has one) marks the cells of its bounding box grown

@@ -3,6 +3,7 @@
 // the search graph is exact (one lattice state per cell).
 
 #include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/SearchCorridor.h"
 
 #include "KinodynamicTestSupport.h"
 #include "TestSupport.h"
@@ -14,7 +15,9 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
 #include <array>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -92,11 +95,19 @@ void expectEverySolutionEndsInTheGoal(const ob::ProblemDefinitionPtr& pdef, std:
   }
 }
 
+/// Costs strictly decreasing, expansions non-decreasing, and lambda never rising from one global
+/// round's solution to the next (corridor rounds run at their own lambda in between).
 void expectStrictlyDecreasing(const std::vector<AnytimeSolution>& solutions) {
-  for (std::size_t k = 1; k < solutions.size(); ++k) {
-    EXPECT_LT(solutions[k].cost, solutions[k - 1].cost) << "solution " << k;
-    EXPECT_LE(solutions[k].lambda, solutions[k - 1].lambda);
-    EXPECT_GE(solutions[k].expansions, solutions[k - 1].expansions);
+  double lastGlobalLambda = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < solutions.size(); ++k) {
+    if (k > 0) {
+      EXPECT_LT(solutions[k].cost, solutions[k - 1].cost) << "solution " << k;
+      EXPECT_GE(solutions[k].expansions, solutions[k - 1].expansions);
+    }
+    if (!solutions[k].corridor) {
+      EXPECT_LE(solutions[k].lambda, lastGlobalLambda);
+      lastGlobalLambda = solutions[k].lambda;
+    }
   }
 }
 
@@ -217,6 +228,7 @@ TEST_F(KinodynamicAStarAnytimeTest, RoundsJumpToTheSecondLambdaThenStepDownEachW
       latticeCells(planner);
       planner.setLambdaHeuristic(3.0);
       planner.setAnytimeInitialLambda(6.0);
+      planner.setAnytimeCorridorRadius(0.0);  // the global rounds alone
       if (second >= 0.0) planner.setAnytimeSecondLambda(second);
       planner.setAnytime(true);
       planner.setMaxExpansions(2000000);
@@ -394,6 +406,192 @@ TEST_F(KinodynamicAStarAnytimeTest, TheOmniModelImprovesToo) {
   }
   EXPECT_EQ(costs[0], costs[1]);  // the first anytime solution is the one-shot's
   EXPECT_EQ(firstExpansions[0], firstExpansions[1]);
+}
+
+/// The planar positions of each solution an anytime solve reports (the intermediate solution callback).
+struct ReportedPaths {
+  std::vector<std::vector<double>> xy;
+  std::vector<double> costs;
+  void attach(const ob::ProblemDefinitionPtr& pdef) {
+    pdef->setIntermediateSolutionCallback(
+        [this](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
+          std::vector<double> points;
+          for (const ob::State* s : states) {
+            const auto* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+            points.push_back(v[0]);
+            points.push_back(v[1]);
+          }
+          xy.push_back(std::move(points));
+          costs.push_back(cost.value());
+        });
+  }
+};
+
+/// expectStrictlyDecreasing, and every corridor round's solutions lie in the corridor (radius, the
+/// planner's cell size, the position bounds) around the incumbent the round began with. Returns how
+/// many solutions came from corridor rounds.
+std::size_t expectCorridorSolutionsInTheirCorridors(const KinodynamicAStar& planner, const ReportedPaths& paths,
+                                                    const ob::RealVectorBounds& bounds) {
+  const auto& solutions = planner.lastSolutions();
+  EXPECT_EQ(paths.costs.size(), solutions.size());
+  if (paths.costs.size() != solutions.size()) return 0;
+  expectStrictlyDecreasing(solutions);
+  for (std::size_t k = 0; k < solutions.size(); ++k) EXPECT_EQ(paths.costs[k], solutions[k].cost);
+  std::size_t inCorridors = 0;
+  for (const AnytimeRound& r : planner.lastRounds()) {
+    if (!r.corridor) continue;
+    EXPECT_EQ(r.lambda, planner.getAnytimeCorridorLambda());
+    // The incumbent the round began with, and the solutions the round reported (cheaper, down to its end cost).
+    const auto incumbent = std::find(paths.costs.begin(), paths.costs.end(), r.startCost);
+    EXPECT_NE(incumbent, paths.costs.end());
+    if (incumbent == paths.costs.end()) continue;
+    SearchCorridor corridor;
+    corridor.build(paths.xy[incumbent - paths.costs.begin()], planner.getAnytimeCorridorRadius(), planner.getResolution(),
+                   bounds.low[0], bounds.low[1], bounds.high[0], bounds.high[1]);
+    for (std::size_t k = 0; k < solutions.size(); ++k) {
+      if (!(solutions[k].cost < r.startCost && solutions[k].cost >= r.endCost)) continue;
+      EXPECT_TRUE(solutions[k].corridor) << "solution " << k;
+      ++inCorridors;
+      for (std::size_t i = 0; i + 1 < paths.xy[k].size(); i += 2)
+        EXPECT_TRUE(corridor.contains(paths.xy[k][i], paths.xy[k][i + 1]))
+            << "solution " << k << " state " << i / 2 << " at " << paths.xy[k][i] << ", " << paths.xy[k][i + 1];
+    }
+  }
+  return inCorridors;
+}
+
+TEST_F(KinodynamicAStarAnytimeTest, CorridorRoundsImproveWithinTheirCorridorsAndEverySolutionIsValid) {
+  // Isotropic lattice problems: corridor rounds of 0.5 m at lambda 1 after the first solution and
+  // after each round that lowered the cost (at 1.5 the heuristic, tight here, leaves them nothing to do); every reported path is valid, the corridor rounds'
+  // ones lie in their corridors, and the global rounds still end at the lambda = 1 optimum.
+  std::mt19937 rng(11);
+  const auto map = makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.3);
+  int compared = 0;
+  std::size_t corridorSolutions = 0;
+  for (int query = 0; query < 12; ++query) {
+    Problem2D p = makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0);
+    if (!setLatticeQuery(p, rng)) continue;
+    const SolveRun optimum = solveWith(p, 1.0, false, latticeCells);
+    if (optimum.status != ob::PlannerStatus::EXACT_SOLUTION) continue;
+    p.pdef->clearSolutionPaths();
+    KinodynamicAStar planner(p.si);
+    planner.setProblemDefinition(p.pdef);
+    planner.setCollisionResolution(p.map->resolution());
+    latticeCells(planner);
+    planner.setAnytime(true);
+    planner.setAnytimeCorridorRadius(0.5);
+    planner.setAnytimeCorridorLambda(1.0);
+    planner.setMaxExpansions(2000000);
+    planner.setup();
+    ReportedPaths paths;
+    paths.attach(p.pdef);
+    ASSERT_EQ(planner.solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    corridorSolutions += expectCorridorSolutionsInTheirCorridors(
+        planner, paths, p.si->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds());
+    expectEverySolutionValid(p, planner.lastSolutions().size());
+    ASSERT_GE(planner.lastRounds().size(), 2u);
+    EXPECT_TRUE(planner.lastRounds()[1].corridor);
+    EXPECT_FALSE(planner.lastRounds().back().corridor);
+    EXPECT_EQ(planner.lastRounds().back().lambda, 1.0);
+    EXPECT_NEAR(planner.lastStatistics().solutionCost, optimum.cost, 1e-9 * optimum.cost) << "query " << query;
+    ++compared;
+  }
+  EXPECT_GE(compared, 5);
+  EXPECT_GT(corridorSolutions, 0u);  // the corridor rounds did improve
+
+  KinodynamicAStar planner(makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0).si);
+  EXPECT_THROW(planner.setAnytimeCorridorRadius(-0.5), std::invalid_argument);
+  EXPECT_THROW(planner.setAnytimeCorridorLambda(0.9), std::invalid_argument);
+  EXPECT_TRUE(planner.params().setParam("anytime_corridor_radius", "1.5"));
+  EXPECT_TRUE(planner.params().setParam("anytime_corridor_lambda", "1.25"));
+  EXPECT_EQ(planner.getAnytimeCorridorRadius(), 1.5);
+  EXPECT_EQ(planner.getAnytimeCorridorLambda(), 1.25);
+}
+
+TEST_F(KinodynamicAStarAnytimeTest, ACorridorRoundCoveringTheMapIsTheGlobalRoundAtItsLambda) {
+  // With a corridor larger than the map, the round after the first solution opens every node, so
+  // it is the global round at the same lambda: same open list, expansions, solutions and cost.
+  std::mt19937 rng(13);
+  const auto map = makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.3);
+  int compared = 0;
+  for (int query = 0; query < 16; ++query) {
+    Problem2D p = makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0);
+    if (!setLatticeQuery(p, rng)) continue;
+    std::vector<AnytimeRound> rounds[2];
+    std::vector<AnytimeSolution> solutions[2];
+    for (int corridor = 0; corridor < 2; ++corridor) {
+      p.pdef->clearSolutionPaths();
+      KinodynamicAStar planner(p.si);
+      planner.setProblemDefinition(p.pdef);
+      planner.setCollisionResolution(p.map->resolution());
+      latticeCells(planner);
+      planner.setAnytime(true);
+      planner.setMaxExpansions(2000000);
+      if (corridor != 0) {
+        planner.setAnytimeCorridorRadius(100.0);
+        planner.setAnytimeCorridorLambda(1.6);
+      } else {
+        planner.setAnytimeCorridorRadius(0.0);
+        planner.setAnytimeSecondLambda(1.6);
+      }
+      planner.setup();
+      ASSERT_EQ(planner.solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
+      rounds[corridor] = planner.lastRounds();
+      solutions[corridor] = planner.lastSolutions();
+    }
+    ASSERT_GE(rounds[0].size(), 2u);
+    ASSERT_GE(rounds[1].size(), 2u);
+    EXPECT_FALSE(rounds[0][1].corridor);
+    EXPECT_TRUE(rounds[1][1].corridor);
+    for (const auto& r : rounds) EXPECT_EQ(r[1].lambda, 1.6);
+    EXPECT_EQ(rounds[1][1].open, rounds[0][1].open) << "query " << query;
+    EXPECT_EQ(rounds[1][1].expansions, rounds[0][1].expansions) << "query " << query;
+    EXPECT_EQ(rounds[1][1].reexpansions, rounds[0][1].reexpansions) << "query " << query;
+    EXPECT_EQ(rounds[1][1].endCost, rounds[0][1].endCost) << "query " << query;
+    // The solutions of the first two rounds.
+    const std::size_t through = rounds[0][0].expansions + rounds[0][1].expansions;
+    std::vector<double> costs[2];
+    for (int c = 0; c < 2; ++c)
+      for (const AnytimeSolution& s : solutions[c])
+        if (s.expansions <= through) costs[c].push_back(s.cost);
+    EXPECT_EQ(costs[1], costs[0]) << "query " << query;
+    ++compared;
+  }
+  EXPECT_GE(compared, 5);
+}
+
+TEST_F(KinodynamicAStarAnytimeTest, OmniCorridorRoundsImproveWithinTheirCorridors) {
+  // The omni problem of TheOmniModelImprovesToo with corridor rounds of 1.5 m at lambda 1.75.
+  const RobotModel robot = RobotModel::fromYaml(sourcePath("robots/jueying_mini.yaml"));
+  const ControlSetup setup = twoWallProblem(robot, PlanningModel::Omni);
+  ControlQuery q;
+  q.start_x = 1.5, q.start_y = 1.5, q.start_yaw = 0.0;
+  q.goal_x = 10.5, q.goal_y = 6.5, q.goal_yaw = M_PI / 2;
+  setup.setQuery(q);
+  const auto pdef = setup.simple->getProblemDefinition();
+  const auto si = setup.simple->getSpaceInformation();
+  auto planner = std::make_shared<KinodynamicAStar>(si);
+  planner->setAnytime(true);
+  planner->setAnytimeCorridorRadius(1.5);
+  planner->setAnytimeCorridorLambda(1.75);
+  planner->setMaxExpansions(60000);
+  planner->setProblemDefinition(pdef);
+  pdef->clearSolutionPaths();
+  ReportedPaths paths;
+  paths.attach(pdef);
+  ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(20.0)), ob::PlannerStatus::EXACT_SOLUTION);
+  pdef->setIntermediateSolutionCallback(nullptr);
+  ASSERT_TRUE(planner->omniModel());
+  ASSERT_GE(planner->lastSolutions().size(), 2u);
+  EXPECT_GT(expectCorridorSolutionsInTheirCorridors(*planner, paths,
+                                                    si->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds()),
+            0u);
+  ob::ScopedState<> state(si);
+  expectEverySolutionEndsInTheGoal(pdef, planner->lastSolutions().size(), [&](const TrajectorySample& s) {
+    const double values[6] = {s.x, s.y, s.yaw, 0.0, 0.0, 0.0};
+    for (int i = 0; i < 6; ++i) state[i] = values[i];
+    ASSERT_TRUE(si->isValid(state.get())) << "t " << s.t << " at " << s.x << ", " << s.y;
+  });
 }
 
 }  // namespace

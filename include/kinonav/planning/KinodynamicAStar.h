@@ -573,8 +573,8 @@ protected:
   ModelDefaulted anytimeSecondLambda_{1.4, 2.0};
   double anytimeInitialLambda_ = 6.0;
   double anytimeHeuristicResolution_ = -1.0;
-  double anytimeCorridorRadius_ = 0.0;
-  double anytimeCorridorLambda_ = 1.0;
+  double anytimeCorridorRadius_ = 1.5;
+  double anytimeCorridorLambda_ = 1.75;
 
   // Problem, fixed by setup() / solve().
   unsigned int n_ = 0;

@@ -19,7 +19,7 @@ public:
              double yHigh);
   /// Drops the corridor (contains() is false everywhere).
   void clear();
-  /// The cell of (x, y) is marked (false outside the region).
+  /// The cell of (x, y) is marked (false outside the region; cells are [x0 + i cell, x0 + (i + 1) cell)).
   bool contains(double x, double y) const {
     if (!(x >= x0_ && y >= y0_)) return false;
     const auto i = static_cast<std::size_t>((x - x0_) / cell_), j = static_cast<std::size_t>((y - y0_) / cell_);
