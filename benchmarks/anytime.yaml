@@ -1,4 +1,5 @@
-# Cost over time: anytime Kinodynamic A* (a first solution at lambda 6, then lambda 1.4 lowered to 1 while the budget lasts) against
+# Cost over time: anytime Kinodynamic A* (a first solution at lambda 6, then lambda 1.4 lowered to 1 while the budget lasts, with
+# a corridor round at lambda 1.75 within 1.5 m of each new incumbent: anytime_corridor_radius, anytime_corridor_lambda) against
 # OMPL's SST and geometric RRT* (then timed) and grid A* (then timed), each with 0.1, 1 and 5 s, on
 # one seeded random query per real map. The same queries and problem as planners.yaml (which also
 # lists the anytime planner); this file is the small run that benchmarks/results/planners.md reports

@@ -30,7 +30,8 @@ queries:
   - {map: warehouse, random: {count: 2, seed: 1, min_distance: 10, max_distance: 30, min_clearance: 0.5}}
 planners:
   - {planner: kinodynamic_astar, runs: 5}
-  # Anytime: a first solution at lambda 6, then lambda 1.4 lowered to 1 while the budget lasts (benchmarks/anytime.yaml is the small run of it).
+  # Anytime: a first solution at lambda 6, then lambda 1.4 lowered to 1 while the budget lasts, with a corridor round at lambda 1.75
+  # within 1.5 m of each new incumbent (anytime_corridor_radius, anytime_corridor_lambda; benchmarks/anytime.yaml is the small run of it).
   - {planner: kinodynamic_astar, name: kinodynamic_astar_anytime_0.1s, params: {anytime: 1, max_expansions: 500000}, time_limit: 0.1}
   - {planner: kinodynamic_astar, name: kinodynamic_astar_anytime_1s, params: {anytime: 1, max_expansions: 500000}, time_limit: 1}
   - {planner: kinodynamic_astar, name: kinodynamic_astar_anytime_5s, params: {anytime: 1, max_expansions: 500000}}

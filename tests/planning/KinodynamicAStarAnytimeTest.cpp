@@ -39,6 +39,14 @@ ControlSetup twoWallProblem(const RobotModel& robot, PlanningModel model) {
   return makeControlSetup(map, robot, params);
 }
 
+/// The omni query across twoWallProblem's map: (1.5, 1.5, yaw 0) to (10.5, 6.5, yaw pi / 2).
+ControlQuery twoWallOmniQuery() {
+  ControlQuery q;
+  q.start_x = 1.5, q.start_y = 1.5, q.start_yaw = 0.0;
+  q.goal_x = 10.5, q.goal_y = 6.5, q.goal_yaw = M_PI / 2;
+  return q;
+}
+
 struct SolveRun {
   ob::PlannerStatus status;
   double cost = 0.0;
@@ -128,6 +136,9 @@ const auto latticeCells = [](KinodynamicAStar& planner) {
   planner.setVelocityResolution(kLatticeVelocityCell);
 };
 
+/// The 8 m x 6 m map of the lattice tests with its two blocks.
+auto twoBlockMap() { return makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.3); }
+
 /// A random start and goal at lattice cell centres of the 8 m x 6 m map, both clear and at least
 /// 2 m apart, set on \p p (at rest, goal within 0.1 m and 0.1 m/s); false when the draw is not.
 bool setLatticeQuery(Problem2D& p, std::mt19937& rng) {
@@ -142,7 +153,7 @@ bool setLatticeQuery(Problem2D& p, std::mt19937& rng) {
 
 TEST_F(KinodynamicAStarAnytimeTest, OnAnExactLatticeTheLastSolutionIsTheLambdaOneOptimum) {
   std::mt19937 rng(5);
-  const auto map = makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.3);
+  const auto map = twoBlockMap();
   int compared = 0, improved = 0;
   for (int query = 0; query < 12; ++query) {
     Problem2D p = makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0);
@@ -173,7 +184,7 @@ TEST_F(KinodynamicAStarAnytimeTest, AnInitialLambdaStartsWithThatOneShotSolution
   // queries fewer expansions than lambda 3's), then anytime_second_lambda = 1.4, 1.35, ... 1 on the
   // same nodes.
   std::mt19937 rng(9);
-  const auto map = makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.3);
+  const auto map = twoBlockMap();
   const auto startHigh = [](KinodynamicAStar& planner) {
     latticeCells(planner);
     planner.setAnytimeInitialLambda(6.0);
@@ -207,13 +218,35 @@ TEST_F(KinodynamicAStarAnytimeTest, AnInitialLambdaStartsWithThatOneShotSolution
   EXPECT_GE(fewer, 1);
 }
 
+/// \p run(p, query) for each of \p count random lattice queries (seed \p seed) on twoBlockMap()
+/// that setLatticeQuery accepts.
+template <typename Run>
+void forEachLatticeQuery(unsigned seed, int count, const Run& run) {
+  std::mt19937 rng(seed);
+  const auto map = twoBlockMap();
+  for (int query = 0; query < count; ++query) {
+    Problem2D p = makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0);
+    if (setLatticeQuery(p, rng)) run(p, query);
+  }
+}
+
+/// An anytime planner on \p p with the lattice cells and a budget every round fits in.
+void prepareLatticeAnytime(KinodynamicAStar& planner, Problem2D& p) {
+  p.pdef->clearSolutionPaths();
+  planner.setProblemDefinition(p.pdef);
+  planner.setCollisionResolution(p.map->resolution());
+  latticeCells(planner);
+  planner.setAnytime(true);
+  planner.setMaxExpansions(2000000);
+}
+
 TEST_F(KinodynamicAStarAnytimeTest, RoundsJumpToTheSecondLambdaThenStepDownEachWithinItsBound) {
   // The schedule: the first round at the initial lambda, the second at anytime_second_lambda (1.4
   // for the isotropic model, or lambda_heuristic when it is 0), then steps of anytime_lambda_step
   // (0.05) to 1. Each finished round is ARA*'s: its solution costs at most lambda times the optimum
   // (the heuristic is consistent on this exact lattice; 0.5 % for the goal tolerance's last stretch).
   std::mt19937 rng(5);
-  const auto map = makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.3);
+  const auto map = twoBlockMap();
   int compared = 0;
   for (int query = 0; query < 12; ++query) {
     Problem2D p = makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0);
@@ -221,17 +254,12 @@ TEST_F(KinodynamicAStarAnytimeTest, RoundsJumpToTheSecondLambdaThenStepDownEachW
     const SolveRun optimum = solveWith(p, 1.0, false, latticeCells);
     if (optimum.status != ob::PlannerStatus::EXACT_SOLUTION) continue;
     for (const double second : {-1.0, 0.0, 2.0}) {
-      p.pdef->clearSolutionPaths();
       KinodynamicAStar planner(p.si);
-      planner.setProblemDefinition(p.pdef);
-      planner.setCollisionResolution(p.map->resolution());
-      latticeCells(planner);
+      prepareLatticeAnytime(planner, p);
       planner.setLambdaHeuristic(3.0);
       planner.setAnytimeInitialLambda(6.0);
       planner.setAnytimeCorridorRadius(0.0);  // the global rounds alone
       if (second >= 0.0) planner.setAnytimeSecondLambda(second);
-      planner.setAnytime(true);
-      planner.setMaxExpansions(2000000);
       planner.setup();
       ASSERT_EQ(planner.solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
       EXPECT_EQ(planner.getAnytimeSecondLambda(), second < 0.0 ? 1.4 : second);
@@ -359,10 +387,7 @@ TEST_F(KinodynamicAStarAnytimeTest, TheOmniModelImprovesToo) {
   // The omni problem as kinonav plan builds it (body-frame limits of jueying_mini), lambda 3 -> 1.
   const RobotModel robot = RobotModel::fromYaml(sourcePath("robots/jueying_mini.yaml"));
   const ControlSetup setup = twoWallProblem(robot, PlanningModel::Omni);
-  ControlQuery q;
-  q.start_x = 1.5, q.start_y = 1.5, q.start_yaw = 0.0;
-  q.goal_x = 10.5, q.goal_y = 6.5, q.goal_yaw = M_PI / 2;
-  setup.setQuery(q);
+  setup.setQuery(twoWallOmniQuery());
   const auto pdef = setup.simple->getProblemDefinition();
   std::vector<double> costs;
   std::size_t firstExpansions[2] = {0, 0};
@@ -464,24 +489,15 @@ TEST_F(KinodynamicAStarAnytimeTest, CorridorRoundsImproveWithinTheirCorridorsAnd
   // Isotropic lattice problems: corridor rounds of 0.5 m at lambda 1 after the first solution and
   // after each round that lowered the cost (at 1.5 the heuristic, tight here, leaves them nothing to do); every reported path is valid, the corridor rounds'
   // ones lie in their corridors, and the global rounds still end at the lambda = 1 optimum.
-  std::mt19937 rng(11);
-  const auto map = makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.3);
   int compared = 0;
   std::size_t corridorSolutions = 0;
-  for (int query = 0; query < 12; ++query) {
-    Problem2D p = makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0);
-    if (!setLatticeQuery(p, rng)) continue;
+  forEachLatticeQuery(11, 12, [&](Problem2D& p, int query) {
     const SolveRun optimum = solveWith(p, 1.0, false, latticeCells);
-    if (optimum.status != ob::PlannerStatus::EXACT_SOLUTION) continue;
-    p.pdef->clearSolutionPaths();
+    if (optimum.status != ob::PlannerStatus::EXACT_SOLUTION) return;
     KinodynamicAStar planner(p.si);
-    planner.setProblemDefinition(p.pdef);
-    planner.setCollisionResolution(p.map->resolution());
-    latticeCells(planner);
-    planner.setAnytime(true);
+    prepareLatticeAnytime(planner, p);
     planner.setAnytimeCorridorRadius(0.5);
     planner.setAnytimeCorridorLambda(1.0);
-    planner.setMaxExpansions(2000000);
     planner.setup();
     ReportedPaths paths;
     paths.attach(p.pdef);
@@ -495,11 +511,11 @@ TEST_F(KinodynamicAStarAnytimeTest, CorridorRoundsImproveWithinTheirCorridorsAnd
     EXPECT_EQ(planner.lastRounds().back().lambda, 1.0);
     EXPECT_NEAR(planner.lastStatistics().solutionCost, optimum.cost, 1e-9 * optimum.cost) << "query " << query;
     ++compared;
-  }
+  });
   EXPECT_GE(compared, 5);
   EXPECT_GT(corridorSolutions, 0u);  // the corridor rounds did improve
 
-  KinodynamicAStar planner(makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0).si);
+  KinodynamicAStar planner(makeProblem2D(twoBlockMap(), Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0).si);
   EXPECT_THROW(planner.setAnytimeCorridorRadius(-0.5), std::invalid_argument);
   EXPECT_THROW(planner.setAnytimeCorridorLambda(0.9), std::invalid_argument);
   EXPECT_TRUE(planner.params().setParam("anytime_corridor_radius", "1.5"));
@@ -511,22 +527,13 @@ TEST_F(KinodynamicAStarAnytimeTest, CorridorRoundsImproveWithinTheirCorridorsAnd
 TEST_F(KinodynamicAStarAnytimeTest, ACorridorRoundCoveringTheMapIsTheGlobalRoundAtItsLambda) {
   // With a corridor larger than the map, the round after the first solution opens every node, so
   // it is the global round at the same lambda: same open list, expansions, solutions and cost.
-  std::mt19937 rng(13);
-  const auto map = makeCostmap(gridWithBlocks(8.0, 6.0, {{{3.0, 1.0, 3.6, 4.5}}, {{5.2, 2.5, 5.8, 6.0}}}), 0.3);
   int compared = 0;
-  for (int query = 0; query < 16; ++query) {
-    Problem2D p = makeProblem2D(map, Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0);
-    if (!setLatticeQuery(p, rng)) continue;
+  forEachLatticeQuery(13, 16, [&](Problem2D& p, int query) {
     std::vector<AnytimeRound> rounds[2];
     std::vector<AnytimeSolution> solutions[2];
     for (int corridor = 0; corridor < 2; ++corridor) {
-      p.pdef->clearSolutionPaths();
       KinodynamicAStar planner(p.si);
-      planner.setProblemDefinition(p.pdef);
-      planner.setCollisionResolution(p.map->resolution());
-      latticeCells(planner);
-      planner.setAnytime(true);
-      planner.setMaxExpansions(2000000);
+      prepareLatticeAnytime(planner, p);
       if (corridor != 0) {
         planner.setAnytimeCorridorRadius(100.0);
         planner.setAnytimeCorridorLambda(1.6);
@@ -556,7 +563,7 @@ TEST_F(KinodynamicAStarAnytimeTest, ACorridorRoundCoveringTheMapIsTheGlobalRound
         if (s.expansions <= through) costs[c].push_back(s.cost);
     EXPECT_EQ(costs[1], costs[0]) << "query " << query;
     ++compared;
-  }
+  });
   EXPECT_GE(compared, 5);
 }
 
@@ -564,10 +571,7 @@ TEST_F(KinodynamicAStarAnytimeTest, OmniCorridorRoundsImproveWithinTheirCorridor
   // The omni problem of TheOmniModelImprovesToo with corridor rounds of 1.5 m at lambda 1.75.
   const RobotModel robot = RobotModel::fromYaml(sourcePath("robots/jueying_mini.yaml"));
   const ControlSetup setup = twoWallProblem(robot, PlanningModel::Omni);
-  ControlQuery q;
-  q.start_x = 1.5, q.start_y = 1.5, q.start_yaw = 0.0;
-  q.goal_x = 10.5, q.goal_y = 6.5, q.goal_yaw = M_PI / 2;
-  setup.setQuery(q);
+  setup.setQuery(twoWallOmniQuery());
   const auto pdef = setup.simple->getProblemDefinition();
   const auto si = setup.simple->getSpaceInformation();
   auto planner = std::make_shared<KinodynamicAStar>(si);

@@ -219,7 +219,21 @@ struct AnytimeRound {
 /// obstacle_heuristic_resolution 0.25 m for the first solution: the soft-cost bound's min F over a
 /// coarse cell is much closer to F on finer cells; omni model: not by default, where it halved the
 /// expansions per second for no clear gain) and the open nodes' h recomputed; nodes created later
-/// get the new h. The
+/// get the new h. A shot generated in an iteration whose cost undercuts the incumbent is reported at
+/// once (ARA* lowers g(goal) when the goal is generated), not when it leaves the open list.
+///
+/// Corridor rounds (anytime_corridor_radius, 1.5 m by default, 0 = none; 2-D positions and more):
+/// after the first solution and after every iteration that lowered the cost, while
+/// anytime_corridor_lambda (1.75) is below the global iterations' lambda, one iteration at
+/// anytime_corridor_lambda whose open list holds only the nodes within the radius of the
+/// incumbent's centre path (SearchCorridor: the cells of size `resolution` whose centres are within
+/// the radius of the polyline through the incumbent's states; a shot's or jump's end counts with
+/// the pieces before it); the nodes outside wait and join the next global iteration's open list, so
+/// the global schedule above goes on from the nodes and g-values the corridor round left, as ARA*.
+/// A corridor round's solutions lie in its corridor, and a corridor that covers the map makes it
+/// the global iteration at its lambda. On the real-map queries it lowers the omni model's cost at
+/// 0.25 s CPU by 2-19 % and keeps the isotropic model's (benchmarks/results/kinodynamic_astar.md,
+/// "Corridor rounds"). The
 /// termination condition is evaluated at every 16th expansion (one call per expansion was a quarter
 /// of the search's time with a CPU-time condition), in both modes.
 class KinodynamicAStar : public ompl::base::Planner {
@@ -342,12 +356,13 @@ public:
   /// anytime_second_lambda, the next ones lower it by anytime_lambda_step down to 1.
   void setAnytimeInitialLambda(double lambda);
   double getAnytimeInitialLambda() const { return anytimeInitialLambda_; }
-  /// Anytime corridor rounds [m] (>= 0; 0 = none, see the class comment): after the first solution
-  /// and after each round that lowered the cost, a round at anytime_corridor_lambda whose open list
-  /// holds only the nodes within this distance of the incumbent's centre path.
+  /// Anytime corridor rounds [m] (>= 0; 1.5 by default, 0 = none; see the class comment): after the
+  /// first solution and after each round that lowered the cost, a round at anytime_corridor_lambda
+  /// whose open list holds only the nodes within this distance of the incumbent's centre path.
   void setAnytimeCorridorRadius(double radius);
   double getAnytimeCorridorRadius() const { return anytimeCorridorRadius_; }
-  /// lambda of the corridor rounds (>= 1).
+  /// lambda of the corridor rounds (>= 1; 1.75 by default); they run while it is below the global
+  /// rounds' lambda.
   void setAnytimeCorridorLambda(double lambda);
   double getAnytimeCorridorLambda() const { return anytimeCorridorLambda_; }
   /// The solutions the last anytime solve() reported, in order (costs strictly decreasing); the
