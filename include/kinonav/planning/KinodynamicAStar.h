@@ -231,9 +231,9 @@ struct AnytimeRound {
 /// the pieces before it); the nodes outside wait and join the next global iteration's open list, so
 /// the global schedule above goes on from the nodes and g-values the corridor round left, as ARA*.
 /// A corridor round's solutions lie in its corridor, and a corridor that covers the map makes it
-/// the global iteration at its lambda. On the real-map queries it lowers the omni model's cost at
-/// 0.25 s CPU by 2-19 % and keeps the isotropic model's (benchmarks/results/kinodynamic_astar.md,
-/// "Corridor rounds"). The
+/// the global iteration at its lambda. On the real-map queries it lowers the omni model's median
+/// cost at 0.25 s CPU by 2-16 % (still 5-11 % above the lambda = 1 optimum) and keeps or lowers the
+/// isotropic model's (benchmarks/results/kinodynamic_astar.md, "Corridor rounds"). The
 /// termination condition is evaluated at every 16th expansion (one call per expansion was a quarter
 /// of the search's time with a CPU-time condition), in both modes.
 class KinodynamicAStar : public ompl::base::Planner {
