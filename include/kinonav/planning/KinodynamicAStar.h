@@ -10,6 +10,7 @@
 #include "kinonav/planning/GoalAdapter.h"
 #include "kinonav/planning/KinodynamicHeuristic.h"
 #include "kinonav/planning/OmniHeuristic.h"
+#include "kinonav/planning/SearchCorridor.h"
 #include "kinonav/planning/VelocityGauge.h"
 
 #include <ompl/base/Planner.h>
@@ -68,6 +69,7 @@ struct AnytimeSolution {
   double lambda = 0.0;         ///< heuristic weight of the iteration that found it
   std::size_t expansions = 0;  ///< expansions so far (all iterations)
   double seconds = 0.0;        ///< wall time since solve() began
+  bool corridor = false;       ///< found by a corridor round (anytime_corridor_radius)
 };
 
 /// One iteration (round) of an anytime solve() (the first is the one-shot search's).
@@ -80,6 +82,7 @@ struct AnytimeRound {
   double endCost = 0.0;          ///< ... when it ended
   double seconds = 0.0;          ///< wall time of the round
   bool finished = false;         ///< ended because no open node could improve the solution at lambda
+  bool corridor = false;         ///< a corridor round: open nodes near the incumbent only (anytime_corridor_radius)
 };
 
 /// Kinodynamic A* for an ompl::control::SpaceInformation whose state space is a
@@ -216,7 +219,21 @@ struct AnytimeRound {
 /// obstacle_heuristic_resolution 0.25 m for the first solution: the soft-cost bound's min F over a
 /// coarse cell is much closer to F on finer cells; omni model: not by default, where it halved the
 /// expansions per second for no clear gain) and the open nodes' h recomputed; nodes created later
-/// get the new h. The
+/// get the new h. A shot generated in an iteration whose cost undercuts the incumbent is reported at
+/// once (ARA* lowers g(goal) when the goal is generated), not when it leaves the open list.
+///
+/// Corridor rounds (anytime_corridor_radius, 1.5 m by default, 0 = none; 2-D positions and more):
+/// after the first solution and after every iteration that lowered the cost, while
+/// anytime_corridor_lambda (1.75) is below the global iterations' lambda, one iteration at
+/// anytime_corridor_lambda whose open list holds only the nodes within the radius of the
+/// incumbent's centre path (SearchCorridor: the cells of size `resolution` whose centres are within
+/// the radius of the polyline through the incumbent's states; a shot's or jump's end counts with
+/// the pieces before it); the nodes outside wait and join the next global iteration's open list, so
+/// the global schedule above goes on from the nodes and g-values the corridor round left, as ARA*.
+/// A corridor round's solutions lie in its corridor, and a corridor that covers the map makes it
+/// the global iteration at its lambda. On the real-map queries it lowers the omni model's median
+/// cost at 0.25 s CPU by 2-16 % (still 5-11 % above the lambda = 1 optimum) and keeps or lowers the
+/// isotropic model's (benchmarks/results/kinodynamic_astar.md, "Corridor rounds"). The
 /// termination condition is evaluated at every 16th expansion (one call per expansion was a quarter
 /// of the search's time with a CPU-time condition), in both modes.
 class KinodynamicAStar : public ompl::base::Planner {
@@ -339,6 +356,15 @@ public:
   /// anytime_second_lambda, the next ones lower it by anytime_lambda_step down to 1.
   void setAnytimeInitialLambda(double lambda);
   double getAnytimeInitialLambda() const { return anytimeInitialLambda_; }
+  /// Anytime corridor rounds [m] (>= 0; 1.5 by default, 0 = none; see the class comment): after the
+  /// first solution and after each round that lowered the cost, a round at anytime_corridor_lambda
+  /// whose open list holds only the nodes within this distance of the incumbent's centre path.
+  void setAnytimeCorridorRadius(double radius);
+  double getAnytimeCorridorRadius() const { return anytimeCorridorRadius_; }
+  /// lambda of the corridor rounds (>= 1; 1.75 by default); they run while it is below the global
+  /// rounds' lambda.
+  void setAnytimeCorridorLambda(double lambda);
+  double getAnytimeCorridorLambda() const { return anytimeCorridorLambda_; }
   /// The solutions the last anytime solve() reported, in order (costs strictly decreasing); the
   /// one-shot search's single solution otherwise.
   const std::vector<AnytimeSolution>& lastSolutions() const { return solutions_; }
@@ -472,6 +498,13 @@ protected:
   bool refineHeuristic();
   /// A node of a cell closed in this iteration was replaced by a cheaper arrival (anytime).
   void noteInconsistent(std::uint32_t node);
+  /// One anytime round at weight_ (a corridor round when corridorActive_): true when it finished,
+  /// false when \p ptc or the expansion budget stopped it.
+  bool runRound(const ompl::base::PlannerTerminationCondition& ptc, bool newHeuristic);
+  /// corridor_ around the incumbent solution_'s positions (anytime_corridor_radius).
+  void buildCorridor();
+  /// \p node and the shot or jump pieces that lead to it lie in corridor_.
+  bool inCorridor(std::uint32_t node) const;
   void writeState(const double* x, ompl::base::State* s) const;
 
   // The omni model's glue (KinodynamicAStarOmni.cpp).
@@ -555,6 +588,8 @@ protected:
   ModelDefaulted anytimeSecondLambda_{1.4, 2.0};
   double anytimeInitialLambda_ = 6.0;
   double anytimeHeuristicResolution_ = -1.0;
+  double anytimeCorridorRadius_ = 1.5;
+  double anytimeCorridorLambda_ = 1.75;
 
   // Problem, fixed by setup() / solve().
   unsigned int n_ = 0;
@@ -610,6 +645,9 @@ protected:
   /// lambda of the current iteration (lambda_ but in the anytime iterations after the first).
   double weight_ = 2.0;
   std::vector<std::uint32_t> incons_;  ///< anytime: nodes improved after their cell was closed
+  SearchCorridor corridor_;            ///< the corridor round's cells (anytime_corridor_radius)
+  bool corridorActive_ = false;        ///< this round is a corridor round: pushOpen parks nodes outside
+  std::vector<std::uint32_t> parked_;  ///< nodes outside the corridor, open again in the next global round
   std::vector<AnytimeSolution> solutions_;
   std::vector<AnytimeRound> rounds_;
   std::chrono::steady_clock::time_point solveStart_;  ///< for AnytimeSolution::seconds
