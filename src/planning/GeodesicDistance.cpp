@@ -18,12 +18,13 @@ GeodesicDistance::GeodesicDistance(const Costmap& costmap, std::uint8_t costThre
 GeodesicDistance::GeodesicDistance(std::shared_ptr<CoarseCells> cells, GeodesicCostRate rate)
     : cells_(std::move(cells)), rate_(rate) {
   if (!cells_) throw std::invalid_argument("GeodesicDistance: no coarse cells");
-  if (!(rate.per_metre > 0.0) || !std::isfinite(rate.per_metre) || !(rate.soft_per_metre >= 0.0) ||
+  if (!(rate.per_metre >= 0.0) || !std::isfinite(rate.per_metre) || !(rate.soft_per_metre >= 0.0) ||
+      !(rate.per_metre > 0.0 || rate.soft_per_metre > 0.0) ||
       !std::isfinite(rate.soft_per_metre) || !(rate.diagonal_per_metre >= 0.0) ||
       !std::isfinite(rate.diagonal_per_metre) || !(rate.grid_ratio >= 1.0) || !std::isfinite(rate.grid_ratio))
     throw std::invalid_argument(
-        "GeodesicDistance: cost rate needs per_metre > 0, soft_per_metre >= 0, diagonal_per_metre >= 0 and "
-        "grid_ratio >= 1");
+        "GeodesicDistance: cost rate needs per_metre >= 0, soft_per_metre >= 0 (not both 0), diagonal_per_metre "
+        ">= 0 and grid_ratio >= 1");
   costmap_ = &cells_->costmap();
   diagonalExtra_ = rate.diagonal_per_metre > 0.0 ? rate.diagonal_per_metre - rate.per_metre : 0.0;
   factor_ = cells_->factor();

@@ -568,7 +568,11 @@ double KinodynamicAStar::heuristic(const double* x) {
   // Time plus soft cost along the cheapest grid path, with the same grid corrections as tGeo.
   const double timeAndSoft = heuristic_.timeAndSoftCost(x[0], x[1]);
   if (timeAndSoft == KinodynamicHeuristic::kUnreachable) return timeAndSoft;
-  if (omni_ != nullptr) return omniHeuristic(x, tGeo, timeAndSoft);
+  if (omni_ != nullptr) {
+    const double softAlone = heuristic_.softCost(x[0], x[1]);
+    if (softAlone == KinodynamicHeuristic::kUnreachable) return softAlone;
+    return omniHeuristic(x, tGeo, timeAndSoft, softAlone);
+  }
   return std::max(heuristic_.obvpBound(x, targets_, tGeo), timeAndSoft);
 }
 

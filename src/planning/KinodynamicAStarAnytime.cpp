@@ -54,9 +54,15 @@ void KinodynamicAStar::reportSolution(std::uint32_t node) {
 bool KinodynamicAStar::refineHeuristic() {
   // Default (-1): 0.1 m for the isotropic model, none for the omni model (kinodynamic_astar.md).
   const double cell = anytimeHeuristicResolution_ >= 0.0 ? anytimeHeuristicResolution_ : (omni_ != nullptr ? 0.0 : 0.1);
-  if (!(cell > 0.0) || cell == obstacleHeuristicResolution_ || !heuristic_.hasGeodesic()) return false;
-  buildHeuristic(cell);
-  return true;
+  bool rebuilt = false;
+  if (cell > 0.0 && cell != obstacleHeuristicResolution_ && heuristic_.hasGeodesic()) {
+    buildHeuristic(cell);
+    rebuilt = true;
+  }
+  // The omni model's soft-cost-alone bound (omniHeuristic): after the first solution, whose time
+  // its grid search (nearly a Dijkstra over the map: F is 0 in the open) would double.
+  if (omni_ != nullptr && heuristic_.buildSoftAlone()) rebuilt = true;
+  return rebuilt;
 }
 
 void KinodynamicAStar::rebuildOpen(bool newHeuristic) {

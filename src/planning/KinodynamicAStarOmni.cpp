@@ -154,10 +154,11 @@ bool KinodynamicAStar::omniCellKey(const double* x, std::uint64_t& key) const {
   return true;
 }
 
-double KinodynamicAStar::omniHeuristic(const double* x, double tGeo, double timeAndSoft) {
+double KinodynamicAStar::omniHeuristic(const double* x, double tGeo, double timeAndSoft, double softAlone) {
   double best = std::numeric_limits<double>::infinity();
   for (const OmniTarget& t : omniTargets_) best = std::min(best, omniHeuristic_->lowerBound(x, t, tGeo));
-  return std::max(best, timeAndSoft);
+  // effort + rho T >= best and rho_c integral F ds >= softAlone: separate terms of the cost (eq. 19).
+  return std::max(best + softAlone, timeAndSoft);
 }
 
 const OmniFrame& KinodynamicAStar::omniFrameOf(const double* x) {

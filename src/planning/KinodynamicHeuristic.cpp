@@ -11,12 +11,14 @@ void KinodynamicHeuristic::reset(HeuristicLimits limits) {
   limits_ = std::move(limits);
   geodesic_.reset();
   softGeodesic_.reset();
+  softAloneGeodesic_.reset();
   geodesicSpeed_ = 0.0;
 }
 
 bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
   geodesic_.reset();
   softGeodesic_.reset();
+  softAloneGeodesic_.reset();
   if (p.costmap == nullptr || !(p.speed > 0.0)) return false;
   geodesicSpeed_ = p.speed;
   slackTime_ = p.slackTime;
@@ -46,6 +48,7 @@ bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
     softGeodesic_ = std::make_unique<GeodesicDistance>(geodesic_->cells(), softRate);  // the same cells
     softGeodesic_->setGoal(p.goalX, p.goalY, p.startX, p.startY);
   }
+  problem_ = p;
   return true;
 }
 
@@ -60,6 +63,19 @@ double KinodynamicHeuristic::timeAndSoftCost(double x, double y) {
   if (!softGeodesic_) return 0.0;
   const double bound = softGeodesic_->lowerBound(x, y);
   return bound == GeodesicDistance::kUnreachable ? kUnreachable : std::max(0.0, bound - slackCost_);
+}
+
+bool KinodynamicHeuristic::buildSoftAlone() {
+  if (!softGeodesic_ || softAloneGeodesic_ || !(problem_.rhoC > 0.0)) return false;
+  // rho_c F per metre, at ratio 1.0824 like the soft part of the time-plus-soft grid.
+  softAloneGeodesic_ = std::make_unique<GeodesicDistance>(geodesic_->cells(), GeodesicCostRate{0.0, problem_.rhoC});
+  softAloneGeodesic_->setGoal(problem_.goalX, problem_.goalY, problem_.startX, problem_.startY);
+  return true;
+}
+
+double KinodynamicHeuristic::softCost(double x, double y) {
+  if (!softAloneGeodesic_) return 0.0;
+  return softAloneGeodesic_->lowerBound(x, y);  // no time in it: the time slack does not apply
 }
 
 double KinodynamicHeuristic::minimumDuration(const double* x, const double* g, double minimumTime) const {

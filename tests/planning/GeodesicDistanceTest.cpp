@@ -329,11 +329,12 @@ TEST(GeodesicDistance, WeightedCostBoundsTimeAndSoftCostOfFreeSegments) {
   // What Kinodynamic A*'s heuristic relies on: with rate a + b F, the corrected grid cost
   // c / 1.0824 - sqrt(2) s maxRate never exceeds integral (a + b F(p)) ds along a motion the
   // centre can make (brute force: 1 mm steps of straight segments whose every step is free).
+  // Odd trials: a = 0, the soft cost alone (the omni heuristic's third bound).
   std::mt19937 rng(11);
-  int checked = 0, longOnes = 0, tight = 0;
+  int checked = 0, longOnes = 0, tight = 0, softAloneUseful = 0;
   for (int trial = 0; trial < 10; ++trial) {
     const Costmap map = boxMap(rng);
-    const GeodesicCostRate rate{1.0 / 0.75, 5.0};
+    const GeodesicCostRate rate{trial % 2 == 0 ? 1.0 / 0.75 : 0.0, 5.0};
     GeodesicDistance geo(map, costs::kInscribed, 0.25, rate);
     std::uniform_real_distribution<double> X(0.0, 12.0), Y(0.0, 9.0);
     for (int q = 0; q < 200; ++q) {
@@ -358,16 +359,21 @@ TEST(GeodesicDistance, WeightedCostBoundsTimeAndSoftCostOfFreeSegments) {
       EXPECT_LE(bound, integral + 1e-9) << "trial " << trial << " (" << x0 << ", " << y0 << ") -> (" << x1 << ", "
                                         << y1 << ")";
       ++checked;
-      if (len > 4.0) {
+      if (rate.per_metre == 0.0) {
+        if (bound > 0.0) ++softAloneUseful;
+      } else if (len > 4.0) {
         ++longOnes;
         if (c > 0.5 * integral) ++tight;
       }
     }
   }
   EXPECT_GT(checked, 300);
+  // The soft cost alone is above 0 on some (straight free segments run mostly where F is small, and
+  // the end correction is a cell diagonal at rho_c C_max).
+  EXPECT_GT(softAloneUseful, 3);
   // A bound, and a useful one: the grid cost before its fixed end correction (about 2.2 here,
   // which matters less on the planner's 30 m paths) is more than half of the true integral.
-  EXPECT_GT(longOnes, 50);
+  EXPECT_GT(longOnes, 25);
   EXPECT_GT(tight, longOnes * 3 / 4);
 }
 
@@ -426,7 +432,9 @@ TEST(GeodesicDistance, ConstantRateScalesTheDistance) {
     else
       EXPECT_NEAR(scaled.distance(x, y), 1.5 * d, 1e-9);
   }
-  EXPECT_THROW(GeodesicDistance(map, costs::kInscribed, 0.25, GeodesicCostRate{0.0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(GeodesicDistance(map, costs::kInscribed, 0.25, GeodesicCostRate{0.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(GeodesicDistance(map, costs::kInscribed, 0.25, GeodesicCostRate{-1.0, 1.0}), std::invalid_argument);
+  EXPECT_NO_THROW(GeodesicDistance(map, costs::kInscribed, 0.25, GeodesicCostRate{0.0, 1.0}));
   EXPECT_THROW(GeodesicDistance(map, costs::kInscribed, 0.25, GeodesicCostRate{1.0, -1.0}), std::invalid_argument);
 }
 

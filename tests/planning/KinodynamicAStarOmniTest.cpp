@@ -6,12 +6,14 @@
 #include "kinonav/map/MapIO.h"
 #include "kinonav/planning/ControlSetup.h"
 #include "kinonav/planning/KinodynamicAStar.h"
+#include "kinonav/planning/KinodynamicHeuristic.h"
 #include "kinonav/planning/OmniHeuristic.h"
 #include "kinonav/planning/PlanReport.h"
 #include "kinonav/planning/TrajectoryConversion.h"
 #include "kinonav/robot/RobotModel.h"
 #include "kinonav/trajectory/HeadingMetrics.h"
 
+#include "SmallGrids.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
@@ -177,6 +179,60 @@ TEST(KinodynamicAStarOmni, HeuristicAtTheStartStaysBelowTheCostFound) {
     expectWithinLimits(p.trajectory, robot());
   }
   EXPECT_GE(solved, 8);
+}
+
+TEST(KinodynamicAStarOmni, EffortTimeBoundPlusSoftCostAloneStaysBelowTheLambdaOneCost) {
+  // The anytime rounds' omni bound: OmniHeuristic's effort + rho T bound plus the grid bound on
+  // rho_c integral F ds alone (KinodynamicHeuristic::softCost), against the cost of the lambda = 1
+  // plan (itself above the true optimum) on random queries between walls, with random yaws. It
+  // must also be useful: above the first round's max(OmniHeuristic, time-plus-soft grid) on some.
+  // Two rooms joined by a corridor 1 m wide and 2.5 m long (its soft cost is what the sum adds).
+  OccupancyGrid grid = test::freeGrid(10.0, 6.0);
+  test::occupyRect(grid, 3.75, 0.0, 6.25, 2.5);
+  test::occupyRect(grid, 3.75, 3.5, 6.25, 6.0);
+  const auto map = std::make_shared<const Costmap>(grid, robot(), CostmapParams{});
+  const OmniLimits limits = OmniLimits::fromRobot(robot());
+  const ControlSetupParams defaults;
+  const OmniHeuristic omni(defaults.rho, limits);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> X(0.6, 3.2), Y(0.6, 5.4), Yaw(-M_PI, M_PI);
+  int checked = 0, tighter = 0;
+  for (int k = 0; k < 40 && checked < 8; ++k) {
+    ControlQuery q;
+    q.start_x = X(rng), q.start_y = Y(rng), q.goal_x = 10.0 - X(rng), q.goal_y = Y(rng);
+    q.start_yaw = Yaw(rng), q.goal_yaw = Yaw(rng);
+    const double d = std::hypot(q.goal_x - q.start_x, q.goal_y - q.start_y);
+    if (map->cost(q.start_x, q.start_y) >= costs::kInscribed ||
+        map->cost(q.goal_x, q.goal_y) >= costs::kInscribed)
+      continue;
+    KinodynamicHeuristic h;
+    HeuristicLimits hl;
+    hl.n = 2;
+    hl.rho = defaults.rho;
+    h.reset(hl);
+    GeodesicProblem problem;
+    problem.costmap = map.get();
+    problem.costThreshold = defaults.cost_threshold;
+    problem.goalX = q.goal_x, problem.goalY = q.goal_y, problem.startX = q.start_x, problem.startY = q.start_y;
+    problem.speed = limits.maxPlanarSpeed();
+    problem.rhoC = defaults.rho_c;
+    ASSERT_TRUE(h.buildGeodesic(problem));
+    ASSERT_TRUE(h.buildSoftAlone());
+    const double tGeo = h.minimumTime(q.start_x, q.start_y);
+    if (tGeo == KinodynamicHeuristic::kUnreachable) continue;
+    const Planned p = plan(map, q, PlanningModel::Omni, 1.0);
+    if (p.status != ompl::base::PlannerStatus::EXACT_SOLUTION) continue;
+    ++checked;
+    const double x[6] = {q.start_x, q.start_y, q.start_yaw, 0, 0, 0};
+    OmniTarget g;
+    g.x = q.goal_x, g.y = q.goal_y, g.yaw = *q.goal_yaw;
+    const double effortAndTime = omni.lowerBound(x, g, tGeo);
+    const double sum = effortAndTime + h.softCost(q.start_x, q.start_y);
+    EXPECT_LE(sum, p.cost + 1e-9) << k;
+    if (sum > std::max(effortAndTime, h.timeAndSoftCost(q.start_x, q.start_y)) + 1e-6) ++tighter;
+  }
+  EXPECT_GE(checked, 6);
+  EXPECT_GE(tighter, 1);
 }
 
 TEST(KinodynamicAStarOmni, TurnWalkTurnShotPlansAnOpenQueryStraightAndCheaper) {

@@ -114,6 +114,9 @@ TEST(KinodynamicHeuristic, ObstacleBoundsAreBelowTheCostOfAnyWayAroundTheWall) {
   p.rhoC = rhoC;
   ASSERT_TRUE(h.buildGeodesic(p));
   ASSERT_TRUE(h.hasGeodesic());
+  EXPECT_EQ(h.softCost(1.0, 1.0), 0.0);  // not built yet
+  ASSERT_TRUE(h.buildSoftAlone());
+  EXPECT_FALSE(h.buildSoftAlone());  // once
   // One way around: straight lines over the wall at full speed. Its time and its soft cost,
   // integrated finely along the lines, bound the two obstacle-aware bounds from above.
   const double corners[4][2] = {{1.0, 1.0}, {2.4, 2.75}, {3.6, 2.75}, {5.0, 1.0}};
@@ -134,6 +137,13 @@ TEST(KinodynamicHeuristic, ObstacleBoundsAreBelowTheCostOfAnyWayAroundTheWall) {
   const double timeAndSoft = h.timeAndSoftCost(1.0, 1.0);
   EXPECT_GT(timeAndSoft, rho * tGeo * 0.5);
   EXPECT_LE(timeAndSoft, rho * length / speed + rhoC * soft);
+  // The soft cost alone: below that way's, above 0 (the way passes the wall's soft cost), and at
+  // most the time-plus-soft bound (the same grid path costs more with time in it).
+  const double softAlone = h.softCost(1.0, 1.0);
+  EXPECT_GT(softAlone, 0.0);
+  EXPECT_LE(softAlone, rhoC * soft);
+  EXPECT_LE(softAlone, timeAndSoft);
+  EXPECT_EQ(h.softCost(3.0, 1.0), KinodynamicHeuristic::kUnreachable);
   // Inside the wall: no way to the goal.
   EXPECT_EQ(h.minimumTime(3.0, 1.0), KinodynamicHeuristic::kUnreachable);
   EXPECT_EQ(h.timeAndSoftCost(3.0, 1.0), KinodynamicHeuristic::kUnreachable);
@@ -141,6 +151,8 @@ TEST(KinodynamicHeuristic, ObstacleBoundsAreBelowTheCostOfAnyWayAroundTheWall) {
   p.rhoC = -1.0;
   ASSERT_TRUE(h.buildGeodesic(p));
   EXPECT_EQ(h.timeAndSoftCost(1.0, 1.0), 0.0);
+  EXPECT_FALSE(h.buildSoftAlone());
+  EXPECT_EQ(h.softCost(1.0, 1.0), 0.0);
   h.reset(planarLimits(rho, speed, speed));
   EXPECT_FALSE(h.hasGeodesic());
   EXPECT_EQ(h.minimumTime(3.0, 1.0), 0.0);

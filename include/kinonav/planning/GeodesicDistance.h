@@ -8,7 +8,8 @@
 /// A path's cost is its length weighted by a per-metre rate a + b F, where F is a lower bound of
 /// the soft collision cost F(s) (eq. 15-16) over the coarse cell: with a = 1, b = 0 (the default)
 /// the result is the grid distance in metres; with a = rho / v_max, b = rho_c it bounds the
-/// time-plus-soft-cost part rho T + rho_c integral F ds of the front end's cost (eq. 13, 18).
+/// time-plus-soft-cost part rho T + rho_c integral F ds of the front end's cost (eq. 13, 18); with
+/// a = 0, b = rho_c the soft cost rho_c integral F ds alone.
 ///
 /// Which steps the grid has (the centre's free space is the union of the free costmap cells, the
 /// fine cells; a coarse cell is free when any fine cell in it is):
@@ -71,7 +72,8 @@ public:
   /// free when ANY costmap cell in it has a cost below \p costThreshold, and neighbours as in the
   /// file comment (optimistic: a passage the robot centre can use is never closed; freeness and
   /// steps are looked up when first needed). Throws std::invalid_argument unless cellSize > 0,
-  /// per_metre > 0, soft_per_metre >= 0 and grid_ratio >= 1.
+  /// per_metre >= 0, soft_per_metre >= 0 (not both 0; per_metre 0 = the soft cost alone) and
+  /// grid_ratio >= 1.
   GeodesicDistance(const Costmap& costmap, std::uint8_t costThreshold, double cellSize, GeodesicCostRate rate = {});
   /// The same on coarse cells shared with other grids (cells() of another one: the same costmap,
   /// threshold and cell size, their look-ups done once).

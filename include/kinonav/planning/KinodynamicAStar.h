@@ -174,7 +174,11 @@ struct AnytimeRound {
 /// cost effort + rho T + rho_c soft cost with the world-frame effort integral |a_w|^2 + alpha^2
 /// (OmniMotion::effort) and the soft cost sampled as eq. 17-19; the heuristic OmniHeuristic (the
 /// 3-axis OBVP lower bound with T_min from the largest planar speed, the turn and the geodesic
-/// bound, yaw wrap-around handled) with the same obstacle-aware and soft-cost bounds as above;
+/// bound, yaw wrap-around handled) with the same obstacle-aware and soft-cost bounds as above, and
+/// in anytime mode from the second iteration on (below) one more: OmniHeuristic's bound (effort +
+/// rho T) plus a third grid's bound on rho_c integral F ds alone (rate rho_c F_min per metre), the
+/// two parts of the cost being separate terms; h is then the largest of the three (that sum charges
+/// the start and goal turns that the time-plus-soft grid does not see);
 /// two shots: from every expanded node within line_shot_distance that sees the goal along a free
 /// straight line, the turn-walk-turn shot OmniLineShot (face the goal, walk forward to it at the
 /// limits, turn to the goal yaw at rest); within shot_distance the cubic OmniShot (the cubic
@@ -216,7 +220,9 @@ struct AnytimeRound {
 /// obstacle_heuristic_resolution 0.25 m for the first solution: the soft-cost bound's min F over a
 /// coarse cell is much closer to F on finer cells; omni model: not by default, where it halved the
 /// expansions per second for no clear gain) and the open nodes' h recomputed; nodes created later
-/// get the new h. The
+/// get the new h. The omni model's soft-cost-alone grid (above) is built there too, not for the
+/// first solution (its search is nearly a Dijkstra over the map and doubled the first solution's
+/// time), so one-shot searches and first solutions are those without it. The
 /// termination condition is evaluated at every 16th expansion (one call per expansion was a quarter
 /// of the search's time with a CPU-time condition), in both modes.
 class KinodynamicAStar : public ompl::base::Planner {
@@ -468,7 +474,8 @@ protected:
   void improveSolution(const ompl::base::PlannerTerminationCondition& ptc);
   /// The next iteration's open list: open nodes and INCONS with keys of the current weight_.
   void rebuildOpen(bool newHeuristic);
-  /// Anytime: the heuristic's grids at anytime_heuristic_resolution; true when they were rebuilt.
+  /// Anytime: the heuristic's grids at anytime_heuristic_resolution, and the omni model's
+  /// soft-cost-alone grid; true when any was (re)built.
   bool refineHeuristic();
   /// A node of a cell closed in this iteration was replaced by a cheaper arrival (anytime).
   void noteInconsistent(std::uint32_t node);
@@ -477,7 +484,7 @@ protected:
   // The omni model's glue (KinodynamicAStarOmni.cpp).
   void prepareOmni();
   bool omniCellKey(const double* x, std::uint64_t& key) const;
-  double omniHeuristic(const double* x, double tGeo, double timeAndSoft);
+  double omniHeuristic(const double* x, double tGeo, double timeAndSoft, double softAlone);
   bool omniCheckMotion(const double* from, const double* u, double duration, double* end, double& cost);
   /// omniCheckMotion's collision and soft-cost part for an end already integrated from \p from
   /// (frame \p f) and its effort and time (eq. 8); \p startSoftCost is F at \p from when the

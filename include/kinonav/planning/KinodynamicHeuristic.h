@@ -67,6 +67,14 @@ public:
   /// grid, kUnreachable where no grid path leads to the goal. Effort is >= 0, so this alone bounds
   /// the completion's cost too.
   double timeAndSoftCost(double x, double y);
+  /// Adds a third grid on the same cells (after buildGeodesic with rhoC > 0; false, and none,
+  /// otherwise or when it is there already): path cost rho_c F_min per metre, no time.
+  bool buildSoftAlone();
+  /// Lower bound on rho_c integral F ds alone from (x, y) (0 without buildSoftAlone's grid,
+  /// kUnreachable where no grid path leads to the goal): a bound on the soft part of the cost that
+  /// a bound on the effort and time part (OmniHeuristic) may be added to, the two being separate
+  /// terms of the cost (eq. 19).
+  double softCost(double x, double y);
 
   /// T_min to \p goal from state \p x ([p; v]): no feasible trajectory is faster than the velocity
   /// limits allow, nor than \p minimumTime.
@@ -85,6 +93,9 @@ private:
   double slackCost_ = 0.0;  ///< rho * slackTime_
   /// Same grid, path cost rho / v_max + rho_c F per metre.
   std::unique_ptr<GeodesicDistance> softGeodesic_;
+  GeodesicProblem problem_;  ///< of the grids built
+  /// Same grid, rho_c F per metre (no time).
+  std::unique_ptr<GeodesicDistance> softAloneGeodesic_;
 };
 
 }  // namespace kinonav
