@@ -155,6 +155,16 @@ TEST(KinodynamicAStarOmni, StartVelocityAndYawRateAreTheTrajectorysFirstSample) 
   expectWithinLimits(p.trajectory, robot());
 }
 
+/// A query's start at rest and its goal as OmniHeuristic sees them.
+struct QueryEnds {
+  explicit QueryEnds(const ControlQuery& q) : x{q.start_x, q.start_y, q.start_yaw, 0.0, 0.0, 0.0} {
+    goal.x = q.goal_x, goal.y = q.goal_y, goal.yaw = q.goal_yaw.value_or(0.0);
+    goal.yaw_free = !q.goal_yaw.has_value();
+  }
+  double x[6];
+  OmniTarget goal;
+};
+
 TEST(KinodynamicAStarOmni, HeuristicAtTheStartStaysBelowTheCostFound) {
   // lambda = 1, no obstacle bounds in play (empty map): h(start) <= the found solution's cost g.
   const auto map = emptyMap(12.0, 12.0);
@@ -172,10 +182,8 @@ TEST(KinodynamicAStarOmni, HeuristicAtTheStartStaysBelowTheCostFound) {
     const Planned p = plan(map, q, PlanningModel::Omni, 1.0);
     if (p.status != ompl::base::PlannerStatus::EXACT_SOLUTION) continue;
     ++solved;
-    const double x[6] = {q.start_x, q.start_y, q.start_yaw, 0, 0, 0};
-    OmniTarget g;
-    g.x = q.goal_x, g.y = q.goal_y, g.yaw = *q.goal_yaw;
-    EXPECT_LE(h.lowerBound(x, g), p.cost + 1e-9) << k;
+    const QueryEnds e(q);
+    EXPECT_LE(h.lowerBound(e.x, e.goal), p.cost + 1e-9) << k;
     expectWithinLimits(p.trajectory, robot());
   }
   EXPECT_GE(solved, 8);
@@ -223,10 +231,8 @@ TEST(KinodynamicAStarOmni, EffortTimeBoundPlusSoftCostAloneStaysBelowTheLambdaOn
     const Planned p = plan(map, q, PlanningModel::Omni, 1.0);
     if (p.status != ompl::base::PlannerStatus::EXACT_SOLUTION) continue;
     ++checked;
-    const double x[6] = {q.start_x, q.start_y, q.start_yaw, 0, 0, 0};
-    OmniTarget g;
-    g.x = q.goal_x, g.y = q.goal_y, g.yaw = *q.goal_yaw;
-    const double effortAndTime = omni.lowerBound(x, g, tGeo);
+    const QueryEnds e(q);
+    const double effortAndTime = omni.lowerBound(e.x, e.goal, tGeo);
     const double sum = effortAndTime + h.softCost(q.start_x, q.start_y);
     EXPECT_LE(sum, p.cost + 1e-9) << k;
     if (sum > std::max(effortAndTime, h.timeAndSoftCost(q.start_x, q.start_y)) + 1e-6) ++tighter;
