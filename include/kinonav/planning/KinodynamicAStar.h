@@ -309,7 +309,8 @@ public:
   void setObstacleHeuristic(bool on) { obstacleHeuristic_ = on; }
   bool getObstacleHeuristic() const { return obstacleHeuristic_; }
   /// With the obstacle-aware heuristic and a soft cost (rho_c > 0): also bound time plus soft cost
-  /// along the cheapest grid path (see the class comment).
+  /// along the cheapest grid path, and in the omni model's anytime rounds the soft cost alone (see
+  /// the class comment).
   void setSoftCostHeuristic(bool on) { softCostHeuristic_ = on; }
   bool getSoftCostHeuristic() const { return softCostHeuristic_; }
   /// Coarse cell size of the obstacle-aware heuristic's grid [m] (> 0).
