@@ -189,19 +189,79 @@ TEST(KinodynamicAStarOmni, HeuristicAtTheStartStaysBelowTheCostFound) {
   EXPECT_GE(solved, 8);
 }
 
+/// Two rooms joined by a corridor 1 m wide and 2.5 m long (its soft cost is what the rounds' sum adds).
+std::shared_ptr<const Costmap> twoRoomsMap() {
+  OccupancyGrid grid = test::freeGrid(10.0, 6.0);
+  test::occupyRect(grid, 3.75, 0.0, 6.25, 2.5);
+  test::occupyRect(grid, 3.75, 3.5, 6.25, 6.0);
+  return std::make_shared<const Costmap>(grid, robot(), CostmapParams{});
+}
+
+/// The obstacle-aware grids of the planner's omni heuristic for query \p q with makeControlSetup's
+/// defaults, the soft-cost-alone one included.
+bool buildPlannerGrids(KinodynamicHeuristic& h, const Costmap& map, const ControlQuery& q) {
+  const ControlSetupParams defaults;
+  HeuristicLimits hl;
+  hl.n = 2;
+  hl.rho = defaults.rho;
+  h.reset(hl);
+  GeodesicProblem problem;
+  problem.costmap = &map;
+  problem.costThreshold = defaults.cost_threshold;
+  problem.goalX = q.goal_x, problem.goalY = q.goal_y, problem.startX = q.start_x, problem.startY = q.start_y;
+  problem.speed = OmniLimits::fromRobot(robot()).maxPlanarSpeed();
+  problem.rhoC = defaults.rho_c;
+  return h.buildGeodesic(problem) && h.buildSoftAlone();
+}
+
+TEST(KinodynamicAStarOmni, AnytimeRoundsUseTheLargerOfTheSoftCostSumAndTheTimeAndSoftBound) {
+  // After the first solution (lambda 3), a round at lambda 1: every node it expands has f - g =
+  // max(OmniHeuristic + softCost, timeAndSoftCost), computed here from the same grids; and the
+  // sum is the larger at some of them (the rounds' heuristic differs from the first round's).
+  const auto map = twoRoomsMap();
+  ControlQuery q;
+  q.start_x = 1.5, q.start_y = 4.5, q.start_yaw = 2.0, q.goal_x = 8.5, q.goal_y = 1.5, q.goal_yaw = -2.5;
+  KinodynamicHeuristic h;
+  ASSERT_TRUE(buildPlannerGrids(h, *map, q));
+  const OmniHeuristic omni(ControlSetupParams{}.rho, OmniLimits::fromRobot(robot()));
+  const QueryEnds e(q);
+  std::vector<std::array<double, 8>> expanded;  // state, g, f
+  const Planned p = plan(map, q, PlanningModel::Omni, 3.0, [&](KinodynamicAStar& planner) {
+    planner.setAnytime(true);
+    planner.setAnytimeInitialLambda(3.0);
+    planner.setAnytimeSecondLambda(1.0);
+    planner.setMaxExpansions(20000);
+    planner.setExpansionCallback([&](const double* x, double g, double f) {
+      expanded.push_back({x[0], x[1], x[2], x[3], x[4], x[5], g, f});
+    });
+  });
+  ASSERT_EQ(p.status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_FALSE(p.planner->lastSolutions().empty());
+  const std::size_t first = p.planner->lastSolutions().front().expansions;
+  int checked = 0, matched = 0, sumLarger = 0;
+  for (std::size_t i = first + 1; i < expanded.size(); ++i) {
+    const double* x = expanded[i].data();
+    const double tGeo = h.minimumTime(x[0], x[1]), timeAndSoft = h.timeAndSoftCost(x[0], x[1]);
+    const double sum = omni.lowerBound(x, e.goal, tGeo) + h.softCost(x[0], x[1]);
+    const double expected = std::max(sum, timeAndSoft);
+    ++checked;
+    if (std::fabs(expanded[i][7] - expanded[i][6] - expected) <= 1e-9 * std::max(1.0, expected)) ++matched;
+    if (sum > timeAndSoft + 1e-6) ++sumLarger;
+  }
+  EXPECT_GT(checked, 100);
+  // Shot ends keep the h they were made with; every other node is on the rounds' heuristic (with
+  // the first round's max(OmniHeuristic, timeAndSoftCost), 401 of 19 925 matched).
+  EXPECT_GE(matched, checked * 99 / 100);
+  EXPECT_GT(sumLarger, checked / 2);
+}
+
 TEST(KinodynamicAStarOmni, EffortTimeBoundPlusSoftCostAloneStaysBelowTheLambdaOneCost) {
   // The anytime rounds' omni bound: OmniHeuristic's effort + rho T bound plus the grid bound on
   // rho_c integral F ds alone (KinodynamicHeuristic::softCost), against the cost of the lambda = 1
   // plan (itself above the true optimum) on random queries between walls, with random yaws. It
   // must also be useful: above the first round's max(OmniHeuristic, time-plus-soft grid) on some.
-  // Two rooms joined by a corridor 1 m wide and 2.5 m long (its soft cost is what the sum adds).
-  OccupancyGrid grid = test::freeGrid(10.0, 6.0);
-  test::occupyRect(grid, 3.75, 0.0, 6.25, 2.5);
-  test::occupyRect(grid, 3.75, 3.5, 6.25, 6.0);
-  const auto map = std::make_shared<const Costmap>(grid, robot(), CostmapParams{});
-  const OmniLimits limits = OmniLimits::fromRobot(robot());
-  const ControlSetupParams defaults;
-  const OmniHeuristic omni(defaults.rho, limits);
+  const auto map = twoRoomsMap();
+  const OmniHeuristic omni(ControlSetupParams{}.rho, OmniLimits::fromRobot(robot()));
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> X(0.6, 3.2), Y(0.6, 5.4), Yaw(-M_PI, M_PI);
   int checked = 0, tighter = 0;
@@ -209,23 +269,11 @@ TEST(KinodynamicAStarOmni, EffortTimeBoundPlusSoftCostAloneStaysBelowTheLambdaOn
     ControlQuery q;
     q.start_x = X(rng), q.start_y = Y(rng), q.goal_x = 10.0 - X(rng), q.goal_y = Y(rng);
     q.start_yaw = Yaw(rng), q.goal_yaw = Yaw(rng);
-    const double d = std::hypot(q.goal_x - q.start_x, q.goal_y - q.start_y);
     if (map->cost(q.start_x, q.start_y) >= costs::kInscribed ||
         map->cost(q.goal_x, q.goal_y) >= costs::kInscribed)
       continue;
     KinodynamicHeuristic h;
-    HeuristicLimits hl;
-    hl.n = 2;
-    hl.rho = defaults.rho;
-    h.reset(hl);
-    GeodesicProblem problem;
-    problem.costmap = map.get();
-    problem.costThreshold = defaults.cost_threshold;
-    problem.goalX = q.goal_x, problem.goalY = q.goal_y, problem.startX = q.start_x, problem.startY = q.start_y;
-    problem.speed = limits.maxPlanarSpeed();
-    problem.rhoC = defaults.rho_c;
-    ASSERT_TRUE(h.buildGeodesic(problem));
-    ASSERT_TRUE(h.buildSoftAlone());
+    ASSERT_TRUE(buildPlannerGrids(h, *map, q));
     const double tGeo = h.minimumTime(q.start_x, q.start_y);
     if (tGeo == KinodynamicHeuristic::kUnreachable) continue;
     const Planned p = plan(map, q, PlanningModel::Omni, 1.0);

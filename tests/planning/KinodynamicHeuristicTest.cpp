@@ -144,6 +144,12 @@ TEST(KinodynamicHeuristic, ObstacleBoundsAreBelowTheCostOfAnyWayAroundTheWall) {
   EXPECT_LE(softAlone, rhoC * soft);
   EXPECT_LE(softAlone, timeAndSoft);
   EXPECT_EQ(h.softCost(3.0, 1.0), KinodynamicHeuristic::kUnreachable);
+  // It is the grid bound at rate rho_c F_min per metre (whose brute-force check is
+  // GeodesicDistance.WeightedCostBoundsTimeAndSoftCostOfFreeSegments), from the same goal.
+  GeodesicDistance softOnly(map, p.costThreshold, p.cellSize, GeodesicCostRate{0.0, rhoC});
+  ASSERT_TRUE(softOnly.setGoal(p.goalX, p.goalY, p.startX, p.startY));
+  for (double x = 0.3; x < 6.0; x += 0.7)
+    for (double y = 0.3; y < 3.0; y += 0.6) EXPECT_EQ(h.softCost(x, y), softOnly.lowerBound(x, y)) << x << ", " << y;
   // Inside the wall: no way to the goal.
   EXPECT_EQ(h.minimumTime(3.0, 1.0), KinodynamicHeuristic::kUnreachable);
   EXPECT_EQ(h.timeAndSoftCost(3.0, 1.0), KinodynamicHeuristic::kUnreachable);
