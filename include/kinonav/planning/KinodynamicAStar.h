@@ -177,8 +177,8 @@ struct AnytimeRound {
 /// bound, yaw wrap-around handled) with the same obstacle-aware and soft-cost bounds as above, and
 /// in anytime mode from the second iteration on (below) one more: OmniHeuristic's bound (effort +
 /// rho T) plus a third grid's bound on rho_c integral F ds alone (rate rho_c F_min per metre), the
-/// two parts of the cost being separate terms; h is then the largest of the three (that sum charges
-/// the start and goal turns that the time-plus-soft grid does not see);
+/// two parts of the cost being separate terms (eq. 19); h is then max(that sum, the time-plus-soft
+/// bound) (the sum charges the start and goal turns that the time-plus-soft grid does not see);
 /// two shots: from every expanded node within line_shot_distance that sees the goal along a free
 /// straight line, the turn-walk-turn shot OmniLineShot (face the goal, walk forward to it at the
 /// limits, turn to the goal yaw at rest); within shot_distance the cubic OmniShot (the cubic
