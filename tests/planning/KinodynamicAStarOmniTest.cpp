@@ -231,6 +231,7 @@ TEST(KinodynamicAStarOmni, AnytimeRoundsUseTheLargerOfTheSoftCostSumAndTheTimeAn
     planner.setAnytimeInitialLambda(3.0);
     planner.setAnytimeSecondLambda(1.0);
     planner.setMaxExpansions(20000);
+    planner.setAnytimeCorridorRadius(0.0);  // every round after the first at lambda 1: f - g = h
     planner.setExpansionCallback([&](const double* x, double g, double f) {
       expanded.push_back({x[0], x[1], x[2], x[3], x[4], x[5], g, f});
     });
