@@ -1,5 +1,7 @@
 #include "kinonav/collision/DoubleIntegratorValidityChecker.h"
 
+#include "kinonav/map/GridRay.h"
+
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include <algorithm>
@@ -80,6 +82,41 @@ double DoubleIntegratorValidityChecker::clearRadius(double x, double y) const {
   // centre c_q) and d(c_q) >= d(c_p) - r - 2h for |q - p| <= r: r < d(c_p) - R - 4h.
   const double R = options_.footprint->circumscribedRadius();
   return std::max(0.0, std::min(centre, std::min(fromObstacles + l - std::sqrt(2.0) * res, fromEdges) - R));
+}
+
+bool DoubleIntegratorValidityChecker::centreSegmentValid(double x0, double y0, double x1, double y1,
+                                                         double margin) const {
+  const GridGeometry& grid = costmap_->grid().geometry();
+  if (!(margin >= 0.0 && margin < 0.5 * grid.resolution)) return false;
+  // A point q of the path lies in the box of half-width margin around a segment point c; a cell
+  // (wider than the box) that holds q holds a corner of that box, and the corners trace the four
+  // shifted segments. The escape's threshold holds on a shifted segment's piece in a cell when the
+  // piece is inside the disc shrunk by 2 sqrt(2) margin: q is within 2 sqrt(2) margin of it.
+  const Eigen::Vector2d delta(x1 - x0, y1 - y0);
+  const double length = delta.norm();
+  const Eigen::Vector2d direction = length > 0.0 ? Eigen::Vector2d(delta / length) : Eigen::Vector2d::Zero();
+  const StartEscape& escape = options_.escape;
+  const std::uint8_t base = options_.cost_threshold;
+  const std::uint8_t relaxed = escape.thresholdAt(escape.x, escape.y, base);
+  const double inner = escape.radius - 2.0 * std::sqrt(2.0) * margin;
+  const auto inEscape = [&](const Eigen::Vector2d& p) {
+    return inner > 0.0 && (p - Eigen::Vector2d(escape.x, escape.y)).squaredNorm() <= inner * inner;
+  };
+  const int shifts = margin > 0.0 ? 4 : 1;
+  for (int k = 0; k < shifts; ++k) {
+    const Eigen::Vector2d origin(x0 + (shifts == 1 ? 0.0 : (k & 1 ? margin : -margin)),
+                                 y0 + (shifts == 1 ? 0.0 : (k & 2 ? margin : -margin)));
+    GridRay ray(grid, origin, direction);
+    for (double in = 0.0;;) {
+      const double out = std::min(ray.nextBoundary(), length);
+      std::uint8_t threshold = base;
+      if (relaxed > base && inEscape(origin + in * direction) && inEscape(origin + out * direction)) threshold = relaxed;
+      if (costmap_->cellCost(ray.cx(), ray.cy()) >= threshold) return false;
+      if (ray.nextBoundary() > length) break;  // a segment ending on a boundary also tests the cell beyond
+      in = ray.step();
+    }
+  }
+  return true;
 }
 
 bool DoubleIntegratorValidityChecker::isValid(const ompl::base::State* state) const {

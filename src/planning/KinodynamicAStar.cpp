@@ -644,6 +644,27 @@ bool KinodynamicAStar::popOpen(std::uint32_t& node) {
   return false;
 }
 
+bool KinodynamicAStar::motionSamplesValid(const double* from, double duration, double vmax, const ChordBend& bend,
+                                          double fromRadius, const MotionStateAt& stateAt) {
+  const int I = collisionSamples(vmax, duration);
+  const double dt = duration / I;
+  double previous[2] = {from[0], from[1]};
+  double previousRadius = fromRadius;
+  double x[2 * kMaxDim];
+  for (int i = 1; i <= I; ++i) {
+    stateAt(i == I ? duration : duration * i / I, x);  // the last one at the end itself
+    if (!positionInBounds(x) || !isValidState(x)) return false;
+    if (clearanceChecker_ == nullptr) continue;
+    const double radius = clearanceChecker_->clearRadius(x[0], x[1]);
+    if (!centreIntervalValid(*clearanceChecker_, previous, previousRadius, x, radius, duration * (i - 1) / I, dt, vmax,
+                             bend, stateAt))
+      return false;
+    previous[0] = x[0], previous[1] = x[1];
+    previousRadius = radius;
+  }
+  return true;
+}
+
 bool KinodynamicAStar::checkMotion(const double* from, const double* u, double duration, double* end,
                                    double& cost) {
   if (omni_ != nullptr) return omniCheckMotion(from, u, duration, end, cost);
@@ -661,15 +682,17 @@ bool KinodynamicAStar::checkMotion(const double* from, const double* u, double d
     const double vmax = std::max(norm(from + n_, n_), norm(end + n_, n_));
     // |p(t) - p0| <= (largest speed) t, and the speed is largest at an end: the motion stays in the
     // disc of radius vmax duration. If that disc is clear (and in bounds) every sample is valid.
+    const double fromRadius = clearanceChecker_ != nullptr ? clearanceChecker_->clearRadius(from[0], from[1]) : 0.0;
     const bool clear = clearanceChecker_ != nullptr && discInPositionBounds(from, vmax * duration) &&
-                       clearanceChecker_->clearRadius(from[0], from[1]) > vmax * duration;
+                       fromRadius > vmax * duration;
     if (!clear) {
-      const int I = collisionSamples(vmax, duration);
-      double x[2 * kMaxDim];
-      for (int i = 1; i <= I; ++i) {
-        DoubleIntegratorPropagator::integrate(from, u, duration * i / I, n_, x);
-        if (!positionInBounds(x) || !isValidState(x)) return false;
-      }
+      // p'' = u: the path leaves a chord dt long by at most |u| dt^2 / 8.
+      ChordBend bend;
+      bend.accel = norm(u, n_);
+      if (!motionSamplesValid(from, duration, vmax, bend, fromRadius, [&](double s, double* x) {
+            DoubleIntegratorPropagator::integrate(from, u, s, n_, x);
+          }))
+        return false;
     }
     // The soft cost only for motions that survive (about half of them do not near walls).
     if (soft) cost = objective_->primitiveCost(from, from + n_, u, duration);

@@ -207,15 +207,19 @@ bool KinodynamicAStar::omniCheckIntegrated(const double* from, const OmniFrame& 
                         from[1] + r <= posHigh_[1];
   const bool clear = clearanceChecker_ != nullptr && inBounds && omniClearRadius(from) > r;
   if (!clear) {
-    const int I = collisionSamples(vmax, duration);
-    double x[6];
-    for (int i = 1; i <= I; ++i) {
-      if (i == I)
-        std::copy(end, end + 6, x);
-      else
-        OmniMotion::sampleBetween(from, end, duration, duration * i / I, x);
-      if (!positionInBounds(x) || !isValidState(x)) return false;
-    }
+    // The samples come from sampleBetween's interpolation of integrate()'s end: their error (the
+    // interpolation's and the quadrature's, below 1e-5 m) is the bend's offset.
+    ChordBend bend;
+    bend.accel = OmniMotion::maxWorldAcceleration(from, end, u);
+    bend.offset = OmniMotion::sampleBetweenError(from, end, u, duration) + 1e-5;
+    const double fromRadius = clearanceChecker_ != nullptr ? omniClearRadius(from) : 0.0;
+    if (!motionSamplesValid(from, duration, vmax, bend, fromRadius, [&](double s, double* x) {
+          if (s >= duration)
+            std::copy(end, end + 6, x);
+          else
+            OmniMotion::sampleBetween(from, end, duration, s, x);
+        }))
+      return false;
   }
   // The soft cost only for motions that survive (eq. 19: effort and time + rho_c soft cost, as
   // omniPrimitiveCost adds them, with the end and effort already known).
@@ -278,6 +282,11 @@ bool KinodynamicAStar::omniLineOfSight(const double* from, double gx, double gy)
     if (!(advance > effCollisionResolution_)) {
       if (!positionInBounds(x) || !isValidState(x)) return false;
       advance = effCollisionResolution_;
+      // The centre between this point and the next (a straight line: no widening).
+      const double next = std::min(length, s + advance) / std::max(length, kEps);
+      if (clearanceChecker_ != nullptr &&
+          !clearanceChecker_->centreSegmentValid(x[0], x[1], from[0] + dx * next, from[1] + dy * next, 0.0))
+        return false;
     }
     if (s >= length) return true;
     s = std::min(length, s + advance);

@@ -183,6 +183,29 @@ void OmniMotion::sampleBetween(const double* x0, const double* x1, double t, dou
   out[5] = x0[5] + alpha * s;
 }
 
+namespace {
+// Largest |wz| and planar speed |v| of the two ends of a primitive (both affine in s).
+void largestRates(const double* x0, const double* x1, double& wz, double& v) {
+  wz = std::max(std::fabs(x0[5]), std::fabs(x1[5]));
+  v = std::max(std::hypot(x0[3], x0[4]), std::hypot(x1[3], x1[4]));
+}
+}  // namespace
+
+double OmniMotion::maxWorldAcceleration(const double* x0, const double* x1, const double* u) {
+  double wz = 0.0, v = 0.0;
+  largestRates(x0, x1, wz, v);
+  return std::hypot(u[0], u[1]) + wz * v;
+}
+
+double OmniMotion::sampleBetweenError(const double* x0, const double* x1, const double* u, double t) {
+  double wz = 0.0, v = 0.0;
+  largestRates(x0, x1, wz, v);
+  const double a = std::hypot(u[0], u[1]), alpha = std::fabs(u[2]);
+  const double fourth = 3.0 * alpha * a + 3.0 * wz * alpha * v + 3.0 * wz * wz * a + wz * wz * wz * v;
+  const double t2 = t * t;
+  return t2 * t2 / 384.0 * fourth;
+}
+
 void OmniMotion::worldAcceleration(const double* x, const double* u, double& ax, double& ay) {
   double vbx = 0.0, vby = 0.0;
   bodyVelocity(x, vbx, vby);

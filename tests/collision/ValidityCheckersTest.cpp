@@ -209,6 +209,66 @@ TEST(DoubleIntegratorValidityCheckerTest, OmniStatesHoldTheFootprintAtTheirYawOu
                std::invalid_argument);
 }
 
+TEST(DoubleIntegratorValidityCheckerTest, CentreSegmentsAreValidExactlyWhenTheirWidenedCellsAre) {
+  // Brute force on random short segments near the blocks (and a few long ones), widened by 0 to 2 mm:
+  // accepted -> every point of the widened segment (1 mm along, a 5 x 5 grid across) is below the
+  // threshold at its position (the escape's inside its disc); rejected -> some cell within the
+  // widening (+ 0.1 mm) of the segment is at or above the threshold. Both outcomes often enough.
+  const OccupancyGrid g = makeGrid();
+  auto costmap = std::make_shared<const Costmap>(g, test::boxRobot());
+  auto si = doubleIntegratorSpace(g, 0.75, 0.3);
+  StartEscape escape;
+  escape.x = 0.45, escape.y = 0.4, escape.radius = 0.3, escape.cost_threshold = costs::kLethal;
+  const DoubleIntegratorValidityChecker plain(si, costmap);
+  const DoubleIntegratorValidityChecker escaping(si, costmap, validityOptions(costs::kInscribed, 0.0, escape));
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> ux(0.0, 4.0), uy(-0.5, 4.0), angle(0.0, 2.0 * M_PI), unit(0.0, 1.0);
+  int accepted = 0, rejected = 0, acceptedInscribed = 0;
+  for (int k = 0; k < 6000; ++k) {
+    const bool nearEscape = k % 4 == 0;
+    const double x0 = nearEscape ? 0.45 + 0.4 * (unit(rng) - 0.5) : ux(rng);
+    const double y0 = nearEscape ? 0.4 + 0.4 * (unit(rng) - 0.5) : uy(rng);
+    const double length = k % 10 == 0 ? 0.5 * unit(rng) : 0.06 * unit(rng), a = angle(rng);
+    const double x1 = x0 + length * std::cos(a), y1 = y0 + length * std::sin(a);
+    const double margin = k % 3 == 0 ? 0.0 : 0.002 * unit(rng);
+    for (const auto* checker : {&plain, &escaping}) {
+      const bool valid = checker->centreSegmentValid(x0, y0, x1, y1, margin);
+      const int along = std::max(1, static_cast<int>(std::ceil(length / 0.001)));
+      if (valid) {
+        ++accepted;
+        bool inscribed = false;
+        for (int i = 0; i <= along; ++i)
+          for (int jx = -2; jx <= 2; ++jx)
+            for (int jy = -2; jy <= 2; ++jy) {
+              const double px = x0 + (x1 - x0) * i / along + margin * jx / 2.0;
+              const double py = y0 + (y1 - y0) * i / along + margin * jy / 2.0;
+              const std::uint8_t threshold = checker->options().escape.thresholdAt(px, py, costs::kInscribed);
+              inscribed = inscribed || costmap->cost(px, py) >= costs::kInscribed;
+              ASSERT_LT(costmap->cost(px, py), threshold)
+                  << "(" << px << ", " << py << ") on (" << x0 << ", " << y0 << ")-(" << x1 << ", " << y1
+                  << ") widened by " << margin;
+            }
+        acceptedInscribed += inscribed;
+        continue;
+      }
+      ++rejected;
+      bool near = false;  // a cell at or above the threshold within margin (per axis) of the segment
+      for (int i = 0; i <= 10 * along && !near; ++i) {
+        const double px = x0 + (x1 - x0) * i / (10 * along), py = y0 + (y1 - y0) * i / (10 * along);
+        const double reach = margin + 1e-4;
+        for (double qx : {px - reach, px, px + reach})
+          for (double qy : {py - reach, py, py + reach}) near = near || costmap->cost(qx, qy) >= costs::kInscribed;
+      }
+      ASSERT_TRUE(near) << "(" << x0 << ", " << y0 << ")-(" << x1 << ", " << y1 << ") widened by " << margin;
+    }
+  }
+  EXPECT_GT(accepted, 3000);
+  EXPECT_GT(rejected, 1000);
+  EXPECT_GT(acceptedInscribed, 20);  // the escape's threshold is used
+  // A widening of half a cell or more: cannot tell.
+  EXPECT_FALSE(plain.centreSegmentValid(2.0, 3.5, 2.01, 3.5, 0.025));
+}
+
 TEST(DoubleIntegratorValidityCheckerTest, InscribedCentresCollideAtEveryHeading) {
   // Why 253 is the default: a centre on an inscribed cell collides whatever the yaw.
   const OccupancyGrid g = makeGrid();

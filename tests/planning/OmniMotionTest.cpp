@@ -166,6 +166,34 @@ TEST(OmniMotion, SamplesBetweenTheEndsAreWithinHalfAMillimetreOfTheIntegration) 
   }
 }
 
+TEST(OmniMotion, ChordBoundsHoldAlongThePrimitive) {
+  // Dense samples of random primitives (up to 1 s): the world acceleration (finite differences of
+  // the integrated velocity) within maxWorldAcceleration, and sampleBetween within
+  // sampleBetweenError of the integration (+ its 1e-5 m quadrature error) on each axis.
+  std::mt19937 rng(17);
+  double worst = 0.0;
+  for (int k = 0; k < 300; ++k) {
+    const Case c = randomCase(rng);
+    double end[6];
+    OmniMotion::integrate(c.x, c.u, c.t, end);
+    const double accel = OmniMotion::maxWorldAcceleration(c.x, end, c.u);
+    const double error = OmniMotion::sampleBetweenError(c.x, end, c.u, c.t);
+    for (int i = 1; i < 100; ++i) {
+      const double s = c.t * i / 100.0, h = 1e-5;
+      double p[6], q[6], a[6], b[6];
+      OmniMotion::integrate(c.x, c.u, s - h, p);
+      OmniMotion::integrate(c.x, c.u, s + h, q);
+      ASSERT_LE(std::hypot(q[3] - p[3], q[4] - p[4]) / (2 * h), accel + 1e-4) << k << " at " << s;
+      OmniMotion::integrate(c.x, c.u, s, a);
+      OmniMotion::sampleBetween(c.x, end, c.t, s, b);
+      ASSERT_LE(std::fabs(a[0] - b[0]), error + 1e-5) << k << " at " << s;
+      ASSERT_LE(std::fabs(a[1] - b[1]), error + 1e-5) << k << " at " << s;
+      worst = std::max({worst, std::fabs(a[0] - b[0]), std::fabs(a[1] - b[1])});
+    }
+  }
+  EXPECT_GT(worst, 1e-4);  // the interpolation's error is real, not below the tolerance
+}
+
 // The search builds one OmniTurn per start and yaw acceleration and integrates the primitives of
 // that alpha with it: their ends must be those of integrating each primitive on its own, bit for
 // bit (the search's results are compared exactly across builds). Long turns (more sub-intervals

@@ -66,6 +66,14 @@ public:
   /// footprint, also clear at every yaw: beyond its circumscribed radius). Lets a
   /// planner accept a whole short motion with one look-up instead of one per cell of travel.
   double clearRadius(double x, double y) const;
+  /// The continuous centre test of a short stretch of path that stays within \p margin (per axis)
+  /// of the segment (x0, y0)-(x1, y1): true when every cell that the segment widened by \p margin
+  /// meets is inside the map and below the threshold. A centre anywhere on such a path is then
+  /// valid (cost only; no speed, footprint or bounds). The escape's threshold holds for a cell where
+  /// the stretch through it is inside the escape disc. Walks the cells of the segment shifted by
+  /// (+-margin, +-margin) (GridRay): a cell meets the widened segment exactly when it meets one of
+  /// them, for margin < resolution / 2; a larger margin returns false (cannot tell).
+  bool centreSegmentValid(double x0, double y0, double x1, double y1, double margin) const;
 
 private:
   std::shared_ptr<const Costmap> costmap_;

@@ -6,6 +6,7 @@
 
 #include "kinonav/planning/AnalyticExpansion.h"
 #include "kinonav/planning/CellIndex.h"
+#include "kinonav/planning/CentrePath.h"
 #include "kinonav/planning/GeodesicDistance.h"
 #include "kinonav/planning/GoalAdapter.h"
 #include "kinonav/planning/KinodynamicHeuristic.h"
@@ -440,6 +441,13 @@ protected:
   double heuristic(const double* x);
   double goalDistance(const double* x, bool& satisfied) const;
 
+  /// The collision part of both models' motion check, for a motion from \p from over \p duration
+  /// at speeds up to \p vmax whose state at time s \p stateAt writes: the samples at spacing <=
+  /// collision_resolution each valid (isValidState) and, with kinonav's checker, the centre's
+  /// path between consecutive samples valid throughout (centreIntervalValid; \p fromRadius is the
+  /// clear radius at \p from).
+  bool motionSamplesValid(const double* from, double duration, double vmax, const ChordBend& bend, double fromRadius,
+                          const MotionStateAt& stateAt);
   /// Checks a constant control from \p from over \p duration: fills \p end and the motion's cost.
   bool checkMotion(const double* from, const double* u, double duration, double* end, double& cost);
   void expand(std::uint32_t node);

@@ -101,6 +101,15 @@ public:
   /// error at most t^4 / 384 max |d^4 p / dt^4|: below 0.5 mm for primitives of up to 0.5 s at the
   /// limits, far below the costmap cell that separates the samples).
   static void sampleBetween(const double* x0, const double* x1, double t, double s, double* out);
+  /// A bound on the world acceleration |a_w| = |u + wz S v_b| along the primitive from \p x0 to
+  /// its end \p x1 under \p u: |(ux, uy)| + max |wz| max |v| (|wz| and |v| = |v_b| are largest at
+  /// an end, both being affine in s). The path leaves the chord of two of its points dt apart by at
+  /// most this times dt^2 / 8.
+  static double maxWorldAcceleration(const double* x0, const double* x1, const double* u);
+  /// A bound, per axis, on how far sampleBetween(x0, x1, t, s) is from the primitive's position at
+  /// s: t^4 / 384 max |d^4 p / ds^4|, with d^4 p / ds^4 = R(yaw) (3 alpha S a - 3 wz alpha v_b -
+  /// 3 wz^2 a - wz^3 S v_b), a = (ux, uy), bounded with the largest |wz| and |v| of the ends.
+  static double sampleBetweenError(const double* x0, const double* x1, const double* u, double t);
   /// World acceleration (ax, ay) at state \p x under control \p u: R(yaw) (u + wz S v_b).
   static void worldAcceleration(const double* x, const double* u, double& ax, double& ay);
   /// Effort of the primitive in the world frame, integral of |a_w|^2 + alpha^2 over [0, t]: the
