@@ -106,11 +106,19 @@ void nearWall(const WallMap& s, std::mt19937& rng, double& x, double& y) {
 
 struct Tally {
   int checkAccepted = 0, samplesOnlyMissed = 0, validRejected = 0, valid = 0;
-  void add(const Outcome& o, bool dense) {
+  // Motion k's check and its dense samples: accepted must mean valid throughout.
+  ::testing::AssertionResult add(const Outcome& o, bool dense, int k) {
     checkAccepted += o.check;
     samplesOnlyMissed += o.samples && !dense;
     valid += dense;
     validRejected += dense && !o.check;
+    if (o.check && !dense) return ::testing::AssertionFailure() << "motion " << k << " accepted, invalid between samples";
+    return ::testing::AssertionSuccess();
+  }
+  void expectSharp() const {
+    EXPECT_GT(checkAccepted, 1000);
+    EXPECT_GT(samplesOnlyMissed, 10);       // the samples alone let these through
+    EXPECT_LT(validRejected, valid / 50);  // conservative by a millimetre, not more
   }
 };
 
@@ -133,14 +141,9 @@ TEST(CentrePath, DoubleIntegratorMotionsAcceptedOnlyWhenEveryMillimetreIsValid) 
     bend.accel = std::hypot(u[0], u[1]);
     const Outcome o = checkMotion(s, from, duration, vmax, bend, at);
     const bool dense = denseValid(*s.costmap, duration, vmax, at);
-    if (o.check) {
-      ASSERT_TRUE(dense) << "motion " << k << " from (" << from[0] << ", " << from[1] << ")";
-    }
-    tally.add(o, dense);
+    ASSERT_TRUE(tally.add(o, dense, k)) << " from (" << from[0] << ", " << from[1] << ")";
   }
-  EXPECT_GT(tally.checkAccepted, 1000);
-  EXPECT_GT(tally.samplesOnlyMissed, 10);              // the samples alone let these through
-  EXPECT_LT(tally.validRejected, tally.valid / 50);  // conservative by a millimetre, not more
+  tally.expectSharp();
 }
 
 TEST(CentrePath, OmniMotionsAcceptedOnlyWhenEveryMillimetreIsValid) {
@@ -173,14 +176,9 @@ TEST(CentrePath, OmniMotionsAcceptedOnlyWhenEveryMillimetreIsValid) {
     bend.offset = OmniMotion::sampleBetweenError(from, end, u, duration) + 1e-5;
     const Outcome o = checkMotion(s, from, duration, vmax, bend, sampled);
     const bool dense = denseValid(*s.costmap, duration, vmax, exact);
-    if (o.check) {
-      ASSERT_TRUE(dense) << "motion " << k << " from (" << from[0] << ", " << from[1] << ")";
-    }
-    tally.add(o, dense);
+    ASSERT_TRUE(tally.add(o, dense, k)) << " from (" << from[0] << ", " << from[1] << ")";
   }
-  EXPECT_GT(tally.checkAccepted, 1000);
-  EXPECT_GT(tally.samplesOnlyMissed, 10);
-  EXPECT_LT(tally.validRejected, tally.valid / 50);
+  tally.expectSharp();
 }
 
 }  // namespace
