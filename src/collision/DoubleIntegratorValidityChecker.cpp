@@ -92,11 +92,23 @@ bool DoubleIntegratorValidityChecker::centreSegmentValid(double x0, double y0, d
   // (wider than the box) that holds q holds a corner of that box, and the corners trace the four
   // shifted segments. The escape's threshold holds on a shifted segment's piece in a cell when the
   // piece is inside the disc shrunk by 2 sqrt(2) margin: q is within 2 sqrt(2) margin of it.
+  const std::uint8_t base = options_.cost_threshold;
+  // First the cells of the widened segment's bounding box (2 x 2 for a segment within a cell): when
+  // they are all below the threshold, so are those the walk below would test.
+  const int bx0 = static_cast<int>(std::floor(grid.gridX(std::min(x0, x1) - margin)));
+  const int bx1 = static_cast<int>(std::floor(grid.gridX(std::max(x0, x1) + margin)));
+  const int by0 = static_cast<int>(std::floor(grid.gridY(std::min(y0, y1) - margin)));
+  const int by1 = static_cast<int>(std::floor(grid.gridY(std::max(y0, y1) + margin)));
+  if ((bx1 - bx0 + 1) * (by1 - by0 + 1) <= 9) {
+    bool all = true;
+    for (int cy = by0; cy <= by1 && all; ++cy)
+      for (int cx = bx0; cx <= bx1 && all; ++cx) all = costmap_->cellCost(cx, cy) < base;
+    if (all) return true;
+  }
   const Eigen::Vector2d delta(x1 - x0, y1 - y0);
   const double length = delta.norm();
   const Eigen::Vector2d direction = length > 0.0 ? Eigen::Vector2d(delta / length) : Eigen::Vector2d::Zero();
   const StartEscape& escape = options_.escape;
-  const std::uint8_t base = options_.cost_threshold;
   const std::uint8_t relaxed = escape.thresholdAt(escape.x, escape.y, base);
   const double inner = escape.radius - 2.0 * std::sqrt(2.0) * margin;
   const auto inEscape = [&](const Eigen::Vector2d& p) {

@@ -271,6 +271,10 @@ void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, d
 bool KinodynamicAStar::omniLineOfSight(const double* from, double gx, double gy) {
   // March along the segment: by the clear radius where the distance field vouches for a disc
   // (sphere tracing), else by the collision resolution with a validity check at each point.
+  // Sampled, not continuous: a filter for the jumps' waypoints and the line shots, whose pieces
+  // then pass checkMotion (the continuous centre test). Walking the segment's cells here too made
+  // the jumps stop at nearer waypoints (omni warehouse pair 8 of bench_micro: 47 -> 2 239
+  // expansions to the first solution) without being needed for the pieces' validity.
   const double dx = gx - from[0], dy = gy - from[1];
   const double length = std::hypot(dx, dy);
   double x[6] = {from[0], from[1], from[2], 0.0, 0.0, 0.0};
@@ -282,11 +286,6 @@ bool KinodynamicAStar::omniLineOfSight(const double* from, double gx, double gy)
     if (!(advance > effCollisionResolution_)) {
       if (!positionInBounds(x) || !isValidState(x)) return false;
       advance = effCollisionResolution_;
-      // The centre between this point and the next (a straight line: no widening).
-      const double next = std::min(length, s + advance) / std::max(length, kEps);
-      if (clearanceChecker_ != nullptr &&
-          !clearanceChecker_->centreSegmentValid(x[0], x[1], from[0] + dx * next, from[1] + dy * next, 0.0))
-        return false;
     }
     if (s >= length) return true;
     s = std::min(length, s + advance);

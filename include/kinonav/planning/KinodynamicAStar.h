@@ -512,7 +512,9 @@ protected:
   /// OmniTurn of \p x (frame \p f) for yaw acceleration \p alpha over \p t, cached: the lattice's
   /// primitives come in blocks of one alpha (its slowest digit), so one expansion builds three.
   const OmniTurn& omniTurnOf(const double* x, const OmniFrame& f, double alpha, double t);
-  /// Every point of the straight segment from \p from's position to (\p gx, \p gy) is valid.
+  /// The straight segment from \p from's position to (\p gx, \p gy) is valid at points one
+  /// collision_resolution apart (or vouched for by clear radii): a filter for jumps and line shots,
+  /// whose pieces then pass checkMotion's continuous test.
   bool omniLineOfSight(const double* from, double gx, double gy);
   /// Guidance from the geodesic: a turn-walk-turn motion to rest (any yaw) at the farthest point in
   /// sight along the geodesic's descent from \p node, up to jump_distance, added as a node of its
