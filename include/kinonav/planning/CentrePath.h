@@ -31,7 +31,9 @@ double chordTolerance(double resolution);
 /// - vouched for by the discs when r0 + r1 > vmax dt + 2 sqrt(2) offset (a point at time s is within
 ///   vmax (s - s0) of the path at s0 and vmax (s0 + dt - s) of the path at s0 + dt);
 /// - else split into k pieces with accel (dt / k)^2 / 8 <= chordTolerance, each piece's chord
-///   widened by its bend and walked (DoubleIntegratorValidityChecker::centreSegmentValid).
+///   widened by its bend and walked (DoubleIntegratorValidityChecker::centreSegmentValid); a
+///   piece that fails is halved (its bend a quarter) up to four times before the path counts as
+///   invalid, so that a path ending beside an invalid cell is not rejected for the widening alone.
 /// Conservative: rejects only paths that come within the widening of an invalid cell.
 bool centreIntervalValid(const DoubleIntegratorValidityChecker& checker, const double* p0, double r0, const double* p1,
                          double r1, double s0, double dt, double vmax, const ChordBend& bend,
