@@ -208,13 +208,13 @@ bool KinodynamicAStar::omniCheckIntegrated(const double* from, const OmniFrame& 
   const bool clear = clearanceChecker_ != nullptr && inBounds && omniClearRadius(from) > r;
   if (!clear) {
     // The samples come from sampleBetween's interpolation of integrate()'s end, or, for a motion
-    // whose interpolation error bound exceeds 0.05 mm (it grows as t^4), from integrate() itself:
-    // a larger offset widens every chord and rejects motions that end beside an invalid cell. Their
-    // error (with the quadrature's, below 1e-5 m) is the bend's offset.
+    // whose interpolation error bound exceeds a quarter millimetre (long turning shot pieces: it
+    // grows as t^4), from integrate() itself; their error (with the quadrature's, below 1e-5 m) is
+    // the bend's offset.
     ChordBend bend;
     bend.accel = OmniMotion::maxWorldAcceleration(from, end, u);
     const double interpolation = OmniMotion::sampleBetweenError(from, end, u, duration);
-    const bool integrated = interpolation > 5e-5;
+    const bool integrated = interpolation > 2.5e-4;
     bend.offset = (integrated ? 0.0 : interpolation) + 1e-5;
     const double fromRadius = clearanceChecker_ != nullptr ? omniClearRadius(from) : 0.0;
     if (!motionSamplesValid(from, duration, vmax, bend, fromRadius, [&](double s, double* x) {
