@@ -122,14 +122,26 @@ struct Tally {
   }
 };
 
-TEST(CentrePath, DoubleIntegratorMotionsAcceptedOnlyWhenEveryMillimetreIsValid) {
+// 4 000 motions from starts near walls, each made by \p motion(rng, from, dense) (from[0..1] set;
+// it fills the rest of the start, checks the motion and says whether its dense path is valid).
+template <typename Motion>
+void checkNearWalls(unsigned seed, const Motion& motion) {
   const WallMap s = makeWallMap();
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> U(-1.0, 1.0), T(0.1, 0.8);
+  std::mt19937 rng(seed);
   Tally tally;
   for (int k = 0; k < 4000; ++k) {
-    double from[4];
+    double from[6];
     nearWall(s, rng, from[0], from[1]);
+    bool dense = false;
+    const Outcome o = motion(s, rng, from, dense);
+    ASSERT_TRUE(tally.add(o, dense, k)) << " from (" << from[0] << ", " << from[1] << ")";
+  }
+  tally.expectSharp();
+}
+
+TEST(CentrePath, DoubleIntegratorMotionsAcceptedOnlyWhenEveryMillimetreIsValid) {
+  checkNearWalls(7, [](const WallMap& s, std::mt19937& rng, double* from, bool& dense) {
+    std::uniform_real_distribution<double> U(-1.0, 1.0), T(0.1, 0.8);
     const double speed = 0.75 * std::fabs(U(rng)), heading = M_PI * U(rng);
     from[2] = speed * std::cos(heading), from[3] = speed * std::sin(heading);
     const double u[2] = {1.5 * U(rng), 1.5 * U(rng)}, duration = T(rng);
@@ -139,21 +151,14 @@ TEST(CentrePath, DoubleIntegratorMotionsAcceptedOnlyWhenEveryMillimetreIsValid) 
     const MotionStateAt at = [&](double t, double* x) { DoubleIntegratorPropagator::integrate(from, u, t, 2, x); };
     ChordBend bend;
     bend.accel = std::hypot(u[0], u[1]);
-    const Outcome o = checkMotion(s, from, duration, vmax, bend, at);
-    const bool dense = denseValid(*s.costmap, duration, vmax, at);
-    ASSERT_TRUE(tally.add(o, dense, k)) << " from (" << from[0] << ", " << from[1] << ")";
-  }
-  tally.expectSharp();
+    dense = denseValid(*s.costmap, duration, vmax, at);
+    return checkMotion(s, from, duration, vmax, bend, at);
+  });
 }
 
 TEST(CentrePath, OmniMotionsAcceptedOnlyWhenEveryMillimetreIsValid) {
-  const WallMap s = makeWallMap();
-  std::mt19937 rng(8);
-  std::uniform_real_distribution<double> U(-1.0, 1.0), T(0.1, 0.5);
-  Tally tally;
-  for (int k = 0; k < 4000; ++k) {
-    double from[6];
-    nearWall(s, rng, from[0], from[1]);
+  checkNearWalls(8, [](const WallMap& s, std::mt19937& rng, double* from, bool& dense) {
+    std::uniform_real_distribution<double> U(-1.0, 1.0), T(0.1, 0.5);
     const double yaw = M_PI * U(rng), vbx = 0.4 + 0.4 * U(rng), vby = 0.2 * U(rng);
     from[2] = yaw;
     from[3] = std::cos(yaw) * vbx - std::sin(yaw) * vby;
@@ -174,11 +179,9 @@ TEST(CentrePath, OmniMotionsAcceptedOnlyWhenEveryMillimetreIsValid) {
     ChordBend bend;
     bend.accel = OmniMotion::maxWorldAcceleration(from, end, u);
     bend.offset = OmniMotion::sampleBetweenError(from, end, u, duration) + 1e-5;
-    const Outcome o = checkMotion(s, from, duration, vmax, bend, sampled);
-    const bool dense = denseValid(*s.costmap, duration, vmax, exact);
-    ASSERT_TRUE(tally.add(o, dense, k)) << " from (" << from[0] << ", " << from[1] << ")";
-  }
-  tally.expectSharp();
+    dense = denseValid(*s.costmap, duration, vmax, exact);
+    return checkMotion(s, from, duration, vmax, bend, sampled);
+  });
 }
 
 }  // namespace
