@@ -198,10 +198,12 @@ TEST(ControlSetup, SoftCostBoundInTheHeuristicKeepsTheOptimumAndSavesExpansions)
               cost[1], expansions[0], expansions[1]);
 }
 
-TEST(ControlSetup, ClearRadiusShortcutGivesTheSameSearch) {
+TEST(ControlSetup, ClearRadiusShortcutSavesValidityChecks) {
   // Kinodynamic A* accepts a motion inside kinonav's checker's clear radius without checking its
-  // samples; a subclass of the checker (the same answers, another type) turns the shortcut off.
-  // The searches must agree node for node; the shortcut only saves validity checks.
+  // samples; a subclass of the checker (the same answers, another type) turns the shortcut off,
+  // and with it the continuous centre check between samples (CentrePath: it needs the checker's
+  // own costmap test), so the two searches differ where that check rejects a motion whose samples
+  // are valid. Both solve; the shortcut saves more than half of the validity checks.
   struct SameCheckerOtherType : DoubleIntegratorValidityChecker {
     using DoubleIntegratorValidityChecker::DoubleIntegratorValidityChecker;
   };
@@ -224,9 +226,6 @@ TEST(ControlSetup, ClearRadiusShortcutGivesTheSameSearch) {
                 ompl::base::PlannerStatus::EXACT_SOLUTION);
       stats[shortcut] = planner->lastStatistics();
     }
-    EXPECT_EQ(stats[1].expansions, stats[0].expansions);
-    EXPECT_EQ(stats[1].generated, stats[0].generated);
-    EXPECT_DOUBLE_EQ(stats[1].solutionCost, stats[0].solutionCost);
     EXPECT_LT(stats[1].validityChecks, stats[0].validityChecks / 2);
   }
 }
