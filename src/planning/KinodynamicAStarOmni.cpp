@@ -208,15 +208,25 @@ bool KinodynamicAStar::omniCheckIntegrated(const double* from, const OmniFrame& 
                         from[1] + r <= posHigh_[1];
   const bool clear = clearanceChecker_ != nullptr && inBounds && omniClearRadius(from) > r;
   if (!clear) {
-    const int I = collisionSamples(vmax, duration);
-    double x[6];
-    for (int i = 1; i <= I; ++i) {
-      if (i == I)
-        std::copy(end, end + 6, x);
-      else
-        OmniMotion::sampleBetween(from, end, duration, duration * i / I, x);
-      if (!positionInBounds(x) || !isValidState(x)) return false;
-    }
+    // The samples come from sampleBetween's interpolation of integrate()'s end, or, for a motion
+    // whose interpolation error bound exceeds a quarter millimetre (long turning shot pieces: it
+    // grows as t^4), from integrate() itself; their error (with the quadrature's, below 1e-5 m) is
+    // the bend's offset.
+    ChordBend bend;
+    bend.accel = OmniMotion::maxWorldAcceleration(from, end, u);
+    const double interpolation = OmniMotion::sampleBetweenError(from, end, u, duration);
+    const bool integrated = interpolation > 2.5e-4;
+    bend.offset = (integrated ? 0.0 : interpolation) + 1e-5;
+    const double fromRadius = clearanceChecker_ != nullptr ? omniClearRadius(from) : 0.0;
+    if (!motionSamplesValid(from, duration, vmax, bend, fromRadius, [&](double s, double* x) {
+          if (s >= duration)
+            std::copy(end, end + 6, x);
+          else if (integrated)
+            OmniMotion::integrate(from, f, u, s, x);
+          else
+            OmniMotion::sampleBetween(from, end, duration, s, x);
+        }))
+      return false;
   }
   // The soft cost only for motions that survive (eq. 19: effort and time + rho_c soft cost, as
   // omniPrimitiveCost adds them, with the end and effort already known).
@@ -268,6 +278,10 @@ void KinodynamicAStar::omniTryPrimitive(std::uint32_t parent, const double* u, d
 bool KinodynamicAStar::omniLineOfSight(const double* from, double gx, double gy) {
   // March along the segment: by the clear radius where the distance field vouches for a disc
   // (sphere tracing), else by the collision resolution with a validity check at each point.
+  // Sampled, not continuous: a filter for the jumps' waypoints and the line shots, whose pieces
+  // then pass checkMotion (the continuous centre test). Walking the segment's cells here too made
+  // the jumps stop at nearer waypoints (omni warehouse pair 8 of bench_micro: 47 -> 2 239
+  // expansions to the first solution) without being needed for the pieces' validity.
   const double dx = gx - from[0], dy = gy - from[1];
   const double length = std::hypot(dx, dy);
   double x[6] = {from[0], from[1], from[2], 0.0, 0.0, 0.0};

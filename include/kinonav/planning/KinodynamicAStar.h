@@ -6,6 +6,7 @@
 
 #include "kinonav/planning/AnalyticExpansion.h"
 #include "kinonav/planning/CellIndex.h"
+#include "kinonav/planning/CentrePath.h"
 #include "kinonav/planning/GeodesicDistance.h"
 #include "kinonav/planning/GoalAdapter.h"
 #include "kinonav/planning/KinodynamicHeuristic.h"
@@ -474,6 +475,13 @@ protected:
   double heuristic(const double* x);
   double goalDistance(const double* x, bool& satisfied) const;
 
+  /// The collision part of both models' motion check, for a motion from \p from over \p duration
+  /// at speeds up to \p vmax whose state at time s \p stateAt writes: the samples at spacing <=
+  /// collision_resolution each valid (isValidState) and, with kinonav's checker, the centre's
+  /// path between consecutive samples valid throughout (centreIntervalValid; \p fromRadius is the
+  /// clear radius at \p from).
+  bool motionSamplesValid(const double* from, double duration, double vmax, const ChordBend& bend, double fromRadius,
+                          const MotionStateAt& stateAt);
   /// Checks a constant control from \p from over \p duration: fills \p end and the motion's cost.
   bool checkMotion(const double* from, const double* u, double duration, double* end, double& cost);
   void expand(std::uint32_t node);
@@ -546,7 +554,9 @@ protected:
   /// OmniTurn of \p x (frame \p f) for yaw acceleration \p alpha over \p t, cached: the lattice's
   /// primitives come in blocks of one alpha (its slowest digit), so one expansion builds three.
   const OmniTurn& omniTurnOf(const double* x, const OmniFrame& f, double alpha, double t);
-  /// Every point of the straight segment from \p from's position to (\p gx, \p gy) is valid.
+  /// The straight segment from \p from's position to (\p gx, \p gy) is valid at points one
+  /// collision_resolution apart (or vouched for by clear radii): a filter for jumps and line shots,
+  /// whose pieces then pass checkMotion's continuous test.
   bool omniLineOfSight(const double* from, double gx, double gy);
   /// Guidance from the geodesic: a turn-walk-turn motion to rest (any yaw) at the farthest point in
   /// sight along the geodesic's descent from \p node, up to jump_distance, added as a node of its
