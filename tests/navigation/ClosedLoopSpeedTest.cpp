@@ -75,8 +75,9 @@ TEST(ClosedLoopSpeedLong, DemoScenarioAgainstThePhysicalBound) {
   // scenarios/default.yaml (40 m through the polygon world, a box the map does not know, a walker
   // crossing the route), bound 50.5 s (L = 37.3 m). Where the robot meets the walker decides many
   // seconds, and a change of 1e-9 in the TEB solver moves one run by up to 20 s, so the median over
-  // ten seeds is judged, not one run: issue 13's target, 1.3 x the bound (the median is 1.25 x,
-  // 63.35 s; benchmarks/results/closed_loop_breakdown.md).
+  // ten seeds is judged, not one run: issue 13's target, 1.3 x the bound (the median is 1.29 x,
+  // 65.35 s, since the planner checks every point of a motion: kinodynamic_astar.md, "Continuous
+  // centre check"; closed_loop_breakdown.md).
   const Scenario bundled = Scenario::fromYaml(test::sourcePath("scenarios/default.yaml"));
   std::vector<double> ratios;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
