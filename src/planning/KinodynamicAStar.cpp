@@ -909,9 +909,7 @@ void KinodynamicAStar::addShot(std::uint32_t node, const ShotSegment& shot) {
   // g(goal) when the goal is generated; waiting for its turn in the open list only delays it). A
   // corridor round reports only the shots inside its corridor.
   if (solution_ != kNone && gAcc < nodes_[solution_].g && (!corridorActive_ || inCorridor(parent))) {
-    reportSolution(parent);
-    OMPL_INFORM("%s: lambda %g%s: cost %g (a shot) after %zu expansions", getName().c_str(), weight_,
-                corridorActive_ ? " (corridor)" : "", stats_.solutionCost, stats_.expansions);
+    reportImprovement(parent, " (a shot)");
   }
 }
 

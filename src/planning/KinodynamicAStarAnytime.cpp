@@ -24,6 +24,12 @@ void KinodynamicAStar::noteInconsistent(std::uint32_t node) {
   incons_.push_back(node);
 }
 
+void KinodynamicAStar::reportImprovement(std::uint32_t node, const char* how) {
+  reportSolution(node);
+  OMPL_INFORM("%s: lambda %g%s: cost %g%s after %zu expansions", getName().c_str(), weight_,
+              corridorActive_ ? " (corridor)" : "", stats_.solutionCost, how, stats_.expansions);
+}
+
 void KinodynamicAStar::reportSolution(std::uint32_t node) {
   solution_ = node;
   bool satisfied = false;
@@ -153,9 +159,7 @@ bool KinodynamicAStar::runRound(const ob::PlannerTerminationCondition& ptc, bool
       break;
     }
     if (visit(node) && nodes_[node].g < nodes_[solution_].g) {
-      reportSolution(node);
-      OMPL_INFORM("%s: lambda %g%s: cost %g after %zu expansions", getName().c_str(), weight_,
-                  corridorActive_ ? " (corridor)" : "", stats_.solutionCost, stats_.expansions);
+      reportImprovement(node, "");
     }
   }
   return close(true);

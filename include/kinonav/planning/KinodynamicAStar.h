@@ -504,6 +504,9 @@ protected:
   void buildSolution(std::uint32_t node, bool approximate, double distance);
   /// Records and reports an exact solution (KinodynamicAStarAnytime.cpp).
   void reportSolution(std::uint32_t node);
+  /// An anytime round's cheaper solution: reported, and logged with the round's lambda (\p how
+  /// names where it came from, e.g. " (a shot)").
+  void reportImprovement(std::uint32_t node, const char* how);
 
   // The anytime iterations (KinodynamicAStarAnytime.cpp).
   /// Lowers lambda and improves solution_ while \p ptc and the expansion budget allow.

@@ -28,7 +28,6 @@ public:
   bool empty() const { return marked_ == 0; }
   /// Marked cells.
   std::size_t cells() const { return marked_; }
-  double cellSize() const { return cell_; }
 
 private:
   double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
