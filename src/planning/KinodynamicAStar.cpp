@@ -280,6 +280,20 @@ void KinodynamicAStar::setup() {
   if (scratch2_ == nullptr) scratch2_ = si_->allocState();
   if (scratchCheck_ == nullptr) scratchCheck_ = si_->allocState();
   if (scratchControl_ == nullptr) scratchControl_ = siC_->allocControl();
+  if (pdef_ && pdef_->getGoal() && pdef_->getStartStateCount() > 0) buildProblemGrids();
+}
+
+void KinodynamicAStar::buildProblemGrids() {
+  // The problem as solve() reads it, then the grids its heuristic builds: solve() finds them kept
+  // (KinodynamicHeuristic restarts a grid of the same map, cell size and rate).
+  try {
+    prepareProblem();
+  } catch (const ompl::Exception&) {
+    return;  // a problem this planner cannot plan on: solve() reports it
+  }
+  keepValidTargets();
+  buildHeuristic(obstacleHeuristicResolution_);
+  if (anytime_) refineHeuristic();
 }
 
 int KinodynamicAStar::collisionSamples(double maxSpeed, double duration) const {
@@ -421,6 +435,16 @@ void KinodynamicAStar::sampleGoalTargets() {
   targets_ = goal_.sampleTargets(
       scratch_, kMaxTargets, [this](const double* x) { return positionInBounds(x) && isValidState(x); }, velLow_,
       velHigh_);
+}
+
+bool KinodynamicAStar::keepValidTargets() {
+  // Goal states given explicitly must be valid places; sampled ones that are not are dropped.
+  const bool hadTargets = !targets_.empty();
+  std::vector<GoalTarget> valid;
+  for (const GoalTarget& t : targets_)
+    if (positionInBounds(t.state.data()) && isValidState(t.state.data())) valid.push_back(t);
+  targets_ = std::move(valid);
+  return !(hadTargets && targets_.empty() && goal_.explicitStates());
 }
 
 void KinodynamicAStar::buildHeuristic(double cellSize) {
@@ -942,15 +966,7 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
   solveStart_ = std::chrono::steady_clock::now();
   ptcSkip_ = 0;
 
-  // Goal states given explicitly must be valid places; sampled ones that are not are dropped.
-  const bool explicitGoal = goal_.explicitStates();
-  const bool hadTargets = !targets_.empty();
-  {
-    std::vector<GoalTarget> valid;
-    for (const GoalTarget& t : targets_)
-      if (positionInBounds(t.state.data()) && isValidState(t.state.data())) valid.push_back(t);
-    targets_ = std::move(valid);
-  }
+  const bool goalValid = keepValidTargets();
   prepareShots();
 
   buildHeuristic(obstacleHeuristicResolution_);
@@ -979,7 +995,7 @@ ob::PlannerStatus KinodynamicAStar::solve(const ob::PlannerTerminationCondition&
     OMPL_ERROR("%s: no valid start state", getName().c_str());
     return ob::PlannerStatus::INVALID_START;
   }
-  if (hadTargets && targets_.empty() && explicitGoal) {
+  if (!goalValid) {
     termination_ = SearchTermination::InvalidGoal;
     OMPL_ERROR("%s: the goal state is invalid (collision or outside the position bounds)", getName().c_str());
     return ob::PlannerStatus::INVALID_GOAL;

@@ -9,17 +9,51 @@ namespace kinonav {
 
 void KinodynamicHeuristic::reset(HeuristicLimits limits) {
   limits_ = std::move(limits);
-  geodesic_.reset();
-  softGeodesic_.reset();
-  softAloneGeodesic_.reset();
+  geodesic_ = softGeodesic_ = softAloneGeodesic_ = nullptr;
+  active_ = nullptr;
   geodesicSpeed_ = 0.0;
 }
 
+KinodynamicHeuristic::GridSet& KinodynamicHeuristic::gridSet(const GeodesicProblem& p) {
+  // A costmap is never changed in place (a new one has a new id()), so its coarse cells' look-ups
+  // and its grids' per-cell rates stay valid while the object and id are the same.
+  const std::uint64_t id = p.costmap->id();
+  for (const auto& set : kept_)
+    if (set->costmap == p.costmap && set->costmapId == id && set->threshold == p.costThreshold &&
+        set->cellSize == p.cellSize) {
+      set->lastUse = ++uses_;
+      return *set;
+    }
+  if (kept_.size() >= kKeptCellSizes)
+    kept_.erase(std::min_element(kept_.begin(), kept_.end(),
+                                 [](const auto& a, const auto& b) { return a->lastUse < b->lastUse; }));
+  auto set = std::make_unique<GridSet>();
+  set->costmap = p.costmap;
+  set->costmapId = id;
+  set->threshold = p.costThreshold;
+  set->cellSize = p.cellSize;
+  set->cells = std::make_shared<CoarseCells>(*p.costmap, p.costThreshold, p.cellSize);
+  set->lastUse = ++uses_;
+  kept_.push_back(std::move(set));
+  return *kept_.back();
+}
+
+GeodesicDistance* KinodynamicHeuristic::restart(GridSet& set, Role role, const GeodesicCostRate& rate) {
+  std::unique_ptr<GeodesicDistance>& grid = set.grids[role];
+  if (!grid || !(grid->rate() == rate)) {
+    grid = std::make_unique<GeodesicDistance>(set.cells, rate);  // the set's cells: look-ups shared
+    ++gridsAllocated_;
+  }
+  // setGoal forgets the last search (in time proportional to what it touched): the values are a new grid's.
+  const GeodesicProblem& p = problem_;
+  return grid->setGoal(p.goalX, p.goalY, p.startX, p.startY) ? grid.get() : nullptr;
+}
+
 bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
-  geodesic_.reset();
-  softGeodesic_.reset();
-  softAloneGeodesic_.reset();
+  geodesic_ = softGeodesic_ = softAloneGeodesic_ = nullptr;
+  active_ = nullptr;
   if (p.costmap == nullptr || !(p.speed > 0.0)) return false;
+  problem_ = p;
   geodesicSpeed_ = p.speed;
   slackTime_ = p.slackTime;
   slackCost_ = limits_.rho * p.slackTime;
@@ -30,11 +64,10 @@ bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
     timeRate.diagonal_per_metre = p.diagonalTime * p.speed;
     timeRate.grid_ratio = p.gridRatio;
   }
-  geodesic_ = std::make_unique<GeodesicDistance>(*p.costmap, p.costThreshold, p.cellSize, timeRate);
-  if (!geodesic_->setGoal(p.goalX, p.goalY, p.startX, p.startY)) {
-    geodesic_.reset();
-    return false;
-  }
+  GridSet& set = gridSet(p);
+  geodesic_ = restart(set, kTime, timeRate);
+  if (geodesic_ == nullptr) return false;
+  active_ = &set;
   if (p.rhoC >= 0.0) {
     GeodesicCostRate softRate{limits_.rho / geodesicSpeed_, p.rhoC};
     if (p.axisTime > 0.0) {
@@ -45,13 +78,10 @@ bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
       softRate.soft_per_metre = p.rhoC * p.gridRatio / kGridRatio8;
       softRate.grid_ratio = p.gridRatio;
     }
-    softGeodesic_ = std::make_unique<GeodesicDistance>(geodesic_->cells(), softRate);  // the same cells
-    softGeodesic_->setGoal(p.goalX, p.goalY, p.startX, p.startY);
+    softGeodesic_ = restart(set, kTimeAndSoft, softRate);  // the same cells; its goal cell is free
   }
-  problem_ = p;
   return true;
 }
-
 double KinodynamicHeuristic::minimumTime(double x, double y) {
   if (!geodesic_) return 0.0;
   const double d = geodesic_->lowerBound(x, y);
@@ -68,8 +98,7 @@ double KinodynamicHeuristic::timeAndSoftCost(double x, double y) {
 bool KinodynamicHeuristic::buildSoftAlone() {
   if (!softGeodesic_ || softAloneGeodesic_ || !(problem_.rhoC > 0.0)) return false;
   // rho_c F per metre, at ratio 1.0824 like the soft part of the time-plus-soft grid.
-  softAloneGeodesic_ = std::make_unique<GeodesicDistance>(geodesic_->cells(), GeodesicCostRate{0.0, problem_.rhoC});
-  softAloneGeodesic_->setGoal(problem_.goalX, problem_.goalY, problem_.startX, problem_.startY);
+  softAloneGeodesic_ = restart(*active_, kSoftAlone, GeodesicCostRate{0.0, problem_.rhoC});
   return true;
 }
 

@@ -164,6 +164,89 @@ TEST(KinodynamicHeuristic, ObstacleBoundsAreBelowTheCostOfAnyWayAroundTheWall) {
   EXPECT_EQ(h.minimumTime(3.0, 1.0), 0.0);
 }
 
+/// Random blocks on a 6 m x 4 m map of 0.05 m cells (seeded): clutter for the grids' searches.
+Costmap clutteredRoom(unsigned int seed) {
+  OccupancyGrid g(120, 80, 0.05);
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> X(0, 110), Y(0, 70), S(2, 10);
+  for (int k = 0; k < 25; ++k) {
+    const int x = X(rng), y = Y(rng);
+    test::occupyCells(g, x, y, x + S(rng), y + S(rng));
+  }
+  RobotModel robot;
+  robot.footprint_radius = 0.1;
+  CostmapParams params;
+  params.inflation_radius = 0.4;
+  return Costmap(g, robot, params);
+}
+
+TEST(KinodynamicHeuristic, KeptGridsRestartWithTheValuesOfNewOnes) {
+  // One heuristic builds for many goals, starts, cell sizes and rates on one costmap (the way the
+  // planner's setup() and its solves do); every bound it gives equals that of a heuristic that has
+  // never built a grid, and after the first build of each cell size and rate it allocates none.
+  const Costmap map = clutteredRoom(5);
+  const double speed = 0.75;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> X(0.1, 5.9), Y(0.1, 3.9);
+  KinodynamicHeuristic kept;
+  std::size_t compared = 0, built = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    GeodesicProblem p;
+    p.costmap = &map;
+    p.costThreshold = costs::kInscribed;
+    p.cellSize = trial % 2 == 0 ? 0.25 : 0.1;  // the first solution's and the anytime rounds'
+    p.goalX = X(rng), p.goalY = Y(rng), p.startX = X(rng), p.startY = Y(rng);
+    p.speed = speed;
+    p.rhoC = trial % 3 == 0 ? -1.0 : 2.0;
+    const double rho = 1.0;
+    KinodynamicHeuristic fresh;
+    kept.reset(planarLimits(rho, speed, speed));
+    fresh.reset(planarLimits(rho, speed, speed));
+    const bool built1 = kept.buildGeodesic(p), built2 = fresh.buildGeodesic(p);
+    ASSERT_EQ(built1, built2) << "trial " << trial;
+    if (!built1) continue;
+    ++built;
+    const bool softAlone = trial % 3 == 1;
+    if (softAlone) {
+      ASSERT_EQ(kept.buildSoftAlone(), fresh.buildSoftAlone()) << "trial " << trial;
+      EXPECT_FALSE(kept.buildSoftAlone());
+    }
+    for (int q = 0; q < 40; ++q) {
+      const double x = X(rng), y = Y(rng);
+      ASSERT_EQ(kept.minimumTime(x, y), fresh.minimumTime(x, y)) << "trial " << trial << " at " << x << ", " << y;
+      ASSERT_EQ(kept.timeAndSoftCost(x, y), fresh.timeAndSoftCost(x, y)) << "trial " << trial;
+      ASSERT_EQ(kept.softCost(x, y), fresh.softCost(x, y)) << "trial " << trial;
+      ++compared;
+    }
+  }
+  EXPECT_GT(built, 40u);
+  EXPECT_GT(compared, 1600u);
+  // Two cell sizes x (time, time and soft, soft alone): one allocation per grid, not per build.
+  EXPECT_EQ(kept.gridsAllocated(), 6u);
+  GeodesicProblem p;
+  p.costmap = &map;
+  p.costThreshold = costs::kInscribed;
+  p.cellSize = 0.25;
+  p.goalX = 1.0, p.goalY = 1.0, p.startX = 5.0, p.startY = 3.0;
+  p.speed = speed;
+  p.rhoC = 2.0;
+  // Another rate (rho 2: the time-and-soft grid's) gets a grid of its own, the others are kept.
+  KinodynamicHeuristic fresh;
+  kept.reset(planarLimits(2.0, speed, speed));
+  fresh.reset(planarLimits(2.0, speed, speed));
+  ASSERT_TRUE(kept.buildGeodesic(p));
+  ASSERT_TRUE(fresh.buildGeodesic(p));
+  EXPECT_EQ(kept.gridsAllocated(), 7u);
+  for (double x = 0.3; x < 6.0; x += 0.4)
+    for (double y = 0.3; y < 4.0; y += 0.4) ASSERT_EQ(kept.timeAndSoftCost(x, y), fresh.timeAndSoftCost(x, y));
+  // Another costmap (even a copy of this one: another object) gets grids of its own.
+  const Costmap copy = map;
+  p.costmap = &copy;
+  kept.reset(planarLimits(2.0, speed, speed));
+  ASSERT_TRUE(kept.buildGeodesic(p));
+  EXPECT_EQ(kept.gridsAllocated(), 9u);
+}
+
 TEST(KinodynamicHeuristic, GoalInAWallBuildsNoGrid) {
   const Costmap map = roomWithWall();
   KinodynamicHeuristic h;

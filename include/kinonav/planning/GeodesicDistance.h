@@ -60,6 +60,11 @@ struct GeodesicCostRate {
   double grid_ratio = 1.0824;
 };
 
+inline bool operator==(const GeodesicCostRate& a, const GeodesicCostRate& b) {
+  return a.per_metre == b.per_metre && a.soft_per_metre == b.soft_per_metre &&
+         a.diagonal_per_metre == b.diagonal_per_metre && a.grid_ratio == b.grid_ratio;
+}
+
 /// grid_ratio of the 8-connected grid for a direction-independent rate: the worst length of a grid
 /// path between two cell centres over their straight distance, 1 / cos 22.5 deg.
 inline constexpr double kGridRatio8 = 1.0824;
@@ -98,6 +103,7 @@ public:
 
   double cellSize() const { return cell_; }
   const std::shared_ptr<CoarseCells>& cells() const { return cells_; }
+  const GeodesicCostRate& rate() const { return rate_; }
   /// The largest rate any cell can have (per_metre + soft_per_metre * C_max): bounds the cost of
   /// the part of a path inside one cell, for callers that correct for the cell-centre start.
   double maxRate() const {

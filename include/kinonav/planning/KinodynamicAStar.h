@@ -250,7 +250,12 @@ public:
   ~KinodynamicAStar() override;
 
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  /// Frees the search; keeps the heuristic's grids (the problem's tables, as built by setup()).
   void clear() override;
+  /// Reads the space; with a problem definition that has a start and a goal, also builds the
+  /// obstacle-aware heuristic's grids of this problem (those of the first solution and, anytime,
+  /// of the later rounds), so that solve() restarts them instead of allocating them: solve() time is
+  /// the search's (on willow-full the 0.1 m grids were most of a first 0.1 s anytime solve).
   void setup() override;
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
@@ -404,6 +409,9 @@ public:
   const SearchStatistics& lastStatistics() const { return stats_; }
   /// Rho and rho_c the last solve used (the objective's when it is a KinodynamicObjective).
   double effectiveRho() const { return effRho_; }
+  /// Obstacle-aware heuristic grids allocated by this planner so far (setup() builds the problem's;
+  /// a solve of the same map, threshold and rates restarts them and adds none). Diagnostics and tests.
+  std::size_t heuristicGridsAllocated() const { return heuristic_.gridsAllocated(); }
   /// Called with (state values [p; v], g, f) each time a node is expanded (diagnostics and tests).
   void setExpansionCallback(std::function<void(const double*, double, double)> callback) {
     expansionCallback_ = std::move(callback);
@@ -450,6 +458,10 @@ protected:
   void buildCellKeys();
   /// Goal states for the heuristic and the shots.
   void sampleGoalTargets();
+  /// Drops the goal states that are not valid places; false when the goal's explicit states all were.
+  bool keepValidTargets();
+  /// setup()'s part: the heuristic's grids of the problem definition's start and goal.
+  void buildProblemGrids();
   /// The heuristic of this solve (after the goal states are validated), its grids built once.
   void buildHeuristic(double cellSize);
   /// The velocity-gauge bound applies: on, and every velocity the search can hold is on one lattice.

@@ -5,10 +5,13 @@
 /// from the velocity limits, and the two obstacle-aware bounds both models share: the minimum travel
 /// time along a coarse grid (GeodesicDistance) and the time-plus-soft-cost bound of eq. 13, 18.
 /// The search weighs the value (lambda) and decides what an infinite value means (no way there).
+/// The grids' storage is kept across solves (see buildGeodesic): a solve of the same map restarts
+/// them instead of allocating and filling them again.
 
 #include "kinonav/planning/GeodesicDistance.h"
 #include "kinonav/planning/GoalAdapter.h"
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -51,14 +54,21 @@ class KinodynamicHeuristic {
 public:
   static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
-  /// Starts a solve: the limits, no obstacle-aware bounds.
+  /// Starts a solve: the limits, no obstacle-aware bounds (the grids built before are kept for reuse).
   void reset(HeuristicLimits limits);
   /// Builds the obstacle-aware bounds (lazy grid searches from the goal towards the start); false
-  /// (and none) when the goal's coarse cell is not free.
+  /// (and none) when the goal's coarse cell is not free. A grid of the same costmap (the same
+  /// object and id()), threshold, cell size and cost rate as one built before is restarted from the
+  /// goal (GeodesicDistance::setGoal: the same values as a new grid) instead of allocated again;
+  /// the grids of the last kKeptCellSizes cell sizes are kept (the anytime search uses two).
   bool buildGeodesic(const GeodesicProblem& problem);
   bool hasGeodesic() const { return geodesic_ != nullptr; }
   /// The minimum-time grid (omni guidance walks down it); nullptr without one.
-  GeodesicDistance* geodesic() { return geodesic_.get(); }
+  GeodesicDistance* geodesic() { return geodesic_; }
+  /// Grids (GeodesicDistance) allocated by this heuristic so far: a build that restarts kept grids
+  /// adds none (diagnostics and tests).
+  std::size_t gridsAllocated() const { return gridsAllocated_; }
+  static constexpr std::size_t kKeptCellSizes = 2;
 
   /// Obstacle-aware lower bound on the travel time from (x, y) [s]: 0 without the grid,
   /// kUnreachable where no grid path leads to the goal.
@@ -86,16 +96,39 @@ public:
   double regionBound(const GoalAdapter& goal, const double* x) const;
 
 private:
+  /// The grids of one coarse-cell size on one costmap: their CoarseCells and one grid per role.
+  enum Role { kTime, kTimeAndSoft, kSoftAlone, kRoles };
+  struct GridSet {
+    const Costmap* costmap = nullptr;
+    std::uint64_t costmapId = 0;
+    std::uint8_t threshold = 0;
+    double cellSize = 0.0;
+    std::shared_ptr<CoarseCells> cells;
+    std::array<std::unique_ptr<GeodesicDistance>, kRoles> grids;
+    std::uint64_t lastUse = 0;
+  };
+  /// The kept set of \p p's costmap, threshold and cell size (made, replacing the least recently
+  /// used one, when there is none).
+  GridSet& gridSet(const GeodesicProblem& p);
+  /// \p set's grid of \p role at \p rate (allocated unless kept at that rate), restarted from the
+  /// goal of problem_; nullptr when the goal's coarse cell is not free.
+  GeodesicDistance* restart(GridSet& set, Role role, const GeodesicCostRate& rate);
+
   HeuristicLimits limits_;
-  std::unique_ptr<GeodesicDistance> geodesic_;
   double geodesicSpeed_ = 0.0;
   double slackTime_ = 0.0;
   double slackCost_ = 0.0;  ///< rho * slackTime_
-  /// Same grid, path cost rho / v_max + rho_c F per metre.
-  std::unique_ptr<GeodesicDistance> softGeodesic_;
   GeodesicProblem problem_;  ///< of the grids built
+  // The grids of this solve (in active_), nullptr when not built.
+  GeodesicDistance* geodesic_ = nullptr;
+  /// Same grid, path cost rho / v_max + rho_c F per metre.
+  GeodesicDistance* softGeodesic_ = nullptr;
   /// Same grid, rho_c F per metre (no time).
-  std::unique_ptr<GeodesicDistance> softAloneGeodesic_;
+  GeodesicDistance* softAloneGeodesic_ = nullptr;
+  GridSet* active_ = nullptr;
+  std::vector<std::unique_ptr<GridSet>> kept_;  ///< at most kKeptCellSizes
+  std::uint64_t uses_ = 0;
+  std::size_t gridsAllocated_ = 0;
 };
 
 }  // namespace kinonav
