@@ -88,11 +88,8 @@ TEST(KinodynamicHeuristic, MinimumDurationIsTheSlowestAxisAndTheSpeedBound) {
   EXPECT_LE(h.obvpBound(x, targets, 0.0), h.obvpBound(x, targets, 20.0));
 }
 
-/// A 6 m x 3 m room of 0.05 m cells with a 1 m thick wall over 2.5 m < x < 3.5 m, open for y > 2.4 m
-/// (thick enough that the coarse cells inside it hold no free cell).
-Costmap roomWithWall() {
-  OccupancyGrid g(120, 60, 0.05);
-  test::occupyCells(g, 50, 0, 70, 48);
+/// The costmap of \p g for a robot of radius 0.1 m with l2 = 0.4 m.
+Costmap smallRobotCostmap(const OccupancyGrid& g) {
   RobotModel robot;
   robot.footprint_radius = 0.1;
   CostmapParams params;
@@ -100,18 +97,33 @@ Costmap roomWithWall() {
   return Costmap(g, robot, params);
 }
 
+/// A 6 m x 3 m room of 0.05 m cells with a 1 m thick wall over 2.5 m < x < 3.5 m, open for y > 2.4 m
+/// (thick enough that the coarse cells inside it hold no free cell).
+Costmap roomWithWall() {
+  OccupancyGrid g(120, 60, 0.05);
+  test::occupyCells(g, 50, 0, 70, 48);
+  return smallRobotCostmap(g);
+}
+
+/// The grids' problem on \p map at the inscribed threshold: goal (gx, gy), start hint (sx, sy).
+GeodesicProblem problemOn(const Costmap& map, double cellSize, double gx, double gy, double sx, double sy, double speed,
+                          double rhoC) {
+  GeodesicProblem p;
+  p.costmap = &map;
+  p.costThreshold = costs::kInscribed;
+  p.cellSize = cellSize;
+  p.goalX = gx, p.goalY = gy, p.startX = sx, p.startY = sy;
+  p.speed = speed;
+  p.rhoC = rhoC;
+  return p;
+}
+
 TEST(KinodynamicHeuristic, ObstacleBoundsAreBelowTheCostOfAnyWayAroundTheWall) {
   const Costmap map = roomWithWall();
   const double rho = 1.0, rhoC = 5.0, speed = 0.75;
   KinodynamicHeuristic h;
   h.reset(planarLimits(rho, speed, speed));
-  GeodesicProblem p;
-  p.costmap = &map;
-  p.costThreshold = costs::kInscribed;
-  p.cellSize = 0.25;
-  p.goalX = 5.0, p.goalY = 1.0, p.startX = 1.0, p.startY = 1.0;
-  p.speed = speed;
-  p.rhoC = rhoC;
+  GeodesicProblem p = problemOn(map, 0.25, 5.0, 1.0, 1.0, 1.0, speed, rhoC);
   ASSERT_TRUE(h.buildGeodesic(p));
   ASSERT_TRUE(h.hasGeodesic());
   EXPECT_EQ(h.softCost(1.0, 1.0), 0.0);  // not built yet
@@ -173,11 +185,7 @@ Costmap clutteredRoom(unsigned int seed) {
     const int x = X(rng), y = Y(rng);
     test::occupyCells(g, x, y, x + S(rng), y + S(rng));
   }
-  RobotModel robot;
-  robot.footprint_radius = 0.1;
-  CostmapParams params;
-  params.inflation_radius = 0.4;
-  return Costmap(g, robot, params);
+  return smallRobotCostmap(g);
 }
 
 TEST(KinodynamicHeuristic, KeptGridsRestartWithTheValuesOfNewOnes) {
@@ -191,13 +199,10 @@ TEST(KinodynamicHeuristic, KeptGridsRestartWithTheValuesOfNewOnes) {
   KinodynamicHeuristic kept;
   std::size_t compared = 0, built = 0;
   for (int trial = 0; trial < 60; ++trial) {
-    GeodesicProblem p;
-    p.costmap = &map;
-    p.costThreshold = costs::kInscribed;
-    p.cellSize = trial % 2 == 0 ? 0.25 : 0.1;  // the first solution's and the anytime rounds'
-    p.goalX = X(rng), p.goalY = Y(rng), p.startX = X(rng), p.startY = Y(rng);
-    p.speed = speed;
-    p.rhoC = trial % 3 == 0 ? -1.0 : 2.0;
+    const double gx = X(rng), gy = Y(rng), sx = X(rng), sy = Y(rng);
+    // Cells of the first solution's and of the anytime rounds' size; with and without the soft cost.
+    const double cellSize = trial % 2 == 0 ? 0.25 : 0.1, rhoC = trial % 3 == 0 ? -1.0 : 2.0;
+    const GeodesicProblem p = problemOn(map, cellSize, gx, gy, sx, sy, speed, rhoC);
     const double rho = 1.0;
     KinodynamicHeuristic fresh;
     kept.reset(planarLimits(rho, speed, speed));
@@ -223,13 +228,7 @@ TEST(KinodynamicHeuristic, KeptGridsRestartWithTheValuesOfNewOnes) {
   EXPECT_GT(compared, 1600u);
   // Two cell sizes x (time, time and soft, soft alone): one allocation per grid, not per build.
   EXPECT_EQ(kept.gridsAllocated(), 6u);
-  GeodesicProblem p;
-  p.costmap = &map;
-  p.costThreshold = costs::kInscribed;
-  p.cellSize = 0.25;
-  p.goalX = 1.0, p.goalY = 1.0, p.startX = 5.0, p.startY = 3.0;
-  p.speed = speed;
-  p.rhoC = 2.0;
+  GeodesicProblem p = problemOn(map, 0.25, 1.0, 1.0, 5.0, 3.0, speed, 2.0);
   // Another rate (rho 2: the time-and-soft grid's) gets a grid of its own, the others are kept.
   KinodynamicHeuristic fresh;
   kept.reset(planarLimits(2.0, speed, speed));
