@@ -88,11 +88,8 @@ TEST(KinodynamicHeuristic, MinimumDurationIsTheSlowestAxisAndTheSpeedBound) {
   EXPECT_LE(h.obvpBound(x, targets, 0.0), h.obvpBound(x, targets, 20.0));
 }
 
-/// A 6 m x 3 m room of 0.05 m cells with a 1 m thick wall over 2.5 m < x < 3.5 m, open for y > 2.4 m
-/// (thick enough that the coarse cells inside it hold no free cell).
-Costmap roomWithWall() {
-  OccupancyGrid g(120, 60, 0.05);
-  test::occupyCells(g, 50, 0, 70, 48);
+/// The costmap of \p g for a robot of radius 0.1 m with l2 = 0.4 m.
+Costmap smallRobotCostmap(const OccupancyGrid& g) {
   RobotModel robot;
   robot.footprint_radius = 0.1;
   CostmapParams params;
@@ -100,18 +97,33 @@ Costmap roomWithWall() {
   return Costmap(g, robot, params);
 }
 
+/// A 6 m x 3 m room of 0.05 m cells with a 1 m thick wall over 2.5 m < x < 3.5 m, open for y > 2.4 m
+/// (thick enough that the coarse cells inside it hold no free cell).
+Costmap roomWithWall() {
+  OccupancyGrid g(120, 60, 0.05);
+  test::occupyCells(g, 50, 0, 70, 48);
+  return smallRobotCostmap(g);
+}
+
+/// The grids' problem on \p map at the inscribed threshold: goal (gx, gy), start hint (sx, sy).
+GeodesicProblem problemOn(const Costmap& map, double cellSize, double gx, double gy, double sx, double sy, double speed,
+                          double rhoC) {
+  GeodesicProblem p;
+  p.costmap = &map;
+  p.costThreshold = costs::kInscribed;
+  p.cellSize = cellSize;
+  p.goalX = gx, p.goalY = gy, p.startX = sx, p.startY = sy;
+  p.speed = speed;
+  p.rhoC = rhoC;
+  return p;
+}
+
 TEST(KinodynamicHeuristic, ObstacleBoundsAreBelowTheCostOfAnyWayAroundTheWall) {
   const Costmap map = roomWithWall();
   const double rho = 1.0, rhoC = 5.0, speed = 0.75;
   KinodynamicHeuristic h;
   h.reset(planarLimits(rho, speed, speed));
-  GeodesicProblem p;
-  p.costmap = &map;
-  p.costThreshold = costs::kInscribed;
-  p.cellSize = 0.25;
-  p.goalX = 5.0, p.goalY = 1.0, p.startX = 1.0, p.startY = 1.0;
-  p.speed = speed;
-  p.rhoC = rhoC;
+  GeodesicProblem p = problemOn(map, 0.25, 5.0, 1.0, 1.0, 1.0, speed, rhoC);
   ASSERT_TRUE(h.buildGeodesic(p));
   ASSERT_TRUE(h.hasGeodesic());
   EXPECT_EQ(h.softCost(1.0, 1.0), 0.0);  // not built yet
@@ -162,6 +174,76 @@ TEST(KinodynamicHeuristic, ObstacleBoundsAreBelowTheCostOfAnyWayAroundTheWall) {
   h.reset(planarLimits(rho, speed, speed));
   EXPECT_FALSE(h.hasGeodesic());
   EXPECT_EQ(h.minimumTime(3.0, 1.0), 0.0);
+}
+
+/// Random blocks on a 6 m x 4 m map of 0.05 m cells (seeded): clutter for the grids' searches.
+Costmap clutteredRoom(unsigned int seed) {
+  OccupancyGrid g(120, 80, 0.05);
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<int> X(0, 110), Y(0, 70), S(2, 10);
+  for (int k = 0; k < 25; ++k) {
+    const int x = X(rng), y = Y(rng);
+    test::occupyCells(g, x, y, x + S(rng), y + S(rng));
+  }
+  return smallRobotCostmap(g);
+}
+
+TEST(KinodynamicHeuristic, KeptGridsRestartWithTheValuesOfNewOnes) {
+  // One heuristic builds for many goals, starts, cell sizes and rates on one costmap (the way the
+  // planner's setup() and its solves do); every bound it gives equals that of a heuristic that has
+  // never built a grid, and after the first build of each cell size and rate it allocates none.
+  const Costmap map = clutteredRoom(5);
+  const double speed = 0.75;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> X(0.1, 5.9), Y(0.1, 3.9);
+  KinodynamicHeuristic kept;
+  std::size_t compared = 0, built = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const double gx = X(rng), gy = Y(rng), sx = X(rng), sy = Y(rng);
+    // Cells of the first solution's and of the anytime rounds' size; with and without the soft cost.
+    const double cellSize = trial % 2 == 0 ? 0.25 : 0.1, rhoC = trial % 3 == 0 ? -1.0 : 2.0;
+    const GeodesicProblem p = problemOn(map, cellSize, gx, gy, sx, sy, speed, rhoC);
+    const double rho = 1.0;
+    KinodynamicHeuristic fresh;
+    kept.reset(planarLimits(rho, speed, speed));
+    fresh.reset(planarLimits(rho, speed, speed));
+    const bool built1 = kept.buildGeodesic(p), built2 = fresh.buildGeodesic(p);
+    ASSERT_EQ(built1, built2) << "trial " << trial;
+    if (!built1) continue;
+    ++built;
+    const bool softAlone = trial % 3 == 1;
+    if (softAlone) {
+      ASSERT_EQ(kept.buildSoftAlone(), fresh.buildSoftAlone()) << "trial " << trial;
+      EXPECT_FALSE(kept.buildSoftAlone());
+    }
+    for (int q = 0; q < 40; ++q) {
+      const double x = X(rng), y = Y(rng);
+      ASSERT_EQ(kept.minimumTime(x, y), fresh.minimumTime(x, y)) << "trial " << trial << " at " << x << ", " << y;
+      ASSERT_EQ(kept.timeAndSoftCost(x, y), fresh.timeAndSoftCost(x, y)) << "trial " << trial;
+      ASSERT_EQ(kept.softCost(x, y), fresh.softCost(x, y)) << "trial " << trial;
+      ++compared;
+    }
+  }
+  EXPECT_GT(built, 40u);
+  EXPECT_GT(compared, 1600u);
+  // Two cell sizes x (time, time and soft, soft alone): one allocation per grid, not per build.
+  EXPECT_EQ(kept.gridsAllocated(), 6u);
+  GeodesicProblem p = problemOn(map, 0.25, 1.0, 1.0, 5.0, 3.0, speed, 2.0);
+  // Another rate (rho 2: the time-and-soft grid's) gets a grid of its own, the others are kept.
+  KinodynamicHeuristic fresh;
+  kept.reset(planarLimits(2.0, speed, speed));
+  fresh.reset(planarLimits(2.0, speed, speed));
+  ASSERT_TRUE(kept.buildGeodesic(p));
+  ASSERT_TRUE(fresh.buildGeodesic(p));
+  EXPECT_EQ(kept.gridsAllocated(), 7u);
+  for (double x = 0.3; x < 6.0; x += 0.4)
+    for (double y = 0.3; y < 4.0; y += 0.4) ASSERT_EQ(kept.timeAndSoftCost(x, y), fresh.timeAndSoftCost(x, y));
+  // Another costmap (even a copy of this one: another object) gets grids of its own.
+  const Costmap copy = map;
+  p.costmap = &copy;
+  kept.reset(planarLimits(2.0, speed, speed));
+  ASSERT_TRUE(kept.buildGeodesic(p));
+  EXPECT_EQ(kept.gridsAllocated(), 9u);
 }
 
 TEST(KinodynamicHeuristic, GoalInAWallBuildsNoGrid) {
