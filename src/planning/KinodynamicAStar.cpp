@@ -132,6 +132,11 @@ KinodynamicAStar::KinodynamicAStar(const oc::SpaceInformationPtr& si)
                        &KinodynamicAStar::getAnytimeCorridorRadius, "0.0:0.25:10.0");
   declareParam<double>("anytime_corridor_lambda", this, &KinodynamicAStar::setAnytimeCorridorLambda,
                        &KinodynamicAStar::getAnytimeCorridorLambda, "1.0:0.05:5.0");
+  declareParam<double>("anytime_corridor_expansion_factor", this, &KinodynamicAStar::setAnytimeCorridorExpansionFactor,
+                       &KinodynamicAStar::getAnytimeCorridorExpansionFactor, "0.0:1.0:1000.0");
+  declareParam<unsigned int>("anytime_corridor_min_expansions", this,
+                             &KinodynamicAStar::setAnytimeCorridorMinExpansions,
+                             &KinodynamicAStar::getAnytimeCorridorMinExpansions, "0:500:1000000");
 
   // OMPL's benchmark reads progress properties from its own thread while solve() runs: they read
   // the counters solve() publishes, never stats_ (a data race ThreadSanitizer reports).
@@ -259,6 +264,10 @@ void KinodynamicAStar::setAnytimeCorridorLambda(double lambda) {
   if (!(lambda >= 1.0))
     throw std::invalid_argument("KinodynamicAStar: anytime_corridor_lambda must be >= 1, got " + std::to_string(lambda));
   anytimeCorridorLambda_ = lambda;
+}
+void KinodynamicAStar::setAnytimeCorridorExpansionFactor(double factor) {
+  requireNonNegative(factor, kOwner, "anytime_corridor_expansion_factor");
+  anytimeCorridorExpansionFactor_ = factor;
 }
 void KinodynamicAStar::setVelocityGaugeHeuristic(int mode) {
   if (mode < -1 || mode > 1)

@@ -129,7 +129,9 @@ bool KinodynamicAStar::inCorridor(std::uint32_t node) const {
   return true;
 }
 
-bool KinodynamicAStar::runRound(const ob::PlannerTerminationCondition& ptc, bool newHeuristic) {
+bool KinodynamicAStar::runRound(const ob::PlannerTerminationCondition& ptc, bool newHeuristic, std::size_t cap,
+                                bool& capped) {
+  capped = false;
   const auto now = [this] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart_).count(); };
   AnytimeRound round;
   round.lambda = weight_;
@@ -151,6 +153,10 @@ bool KinodynamicAStar::runRound(const ob::PlannerTerminationCondition& ptc, bool
   std::uint32_t node = kNoNode;
   while (true) {
     if (stopRequested(ptc) || stats_.expansions >= maxExpansions_) return close(false);
+    if (stats_.expansions - e0 >= cap) {
+      capped = true;
+      return close(false);
+    }
     if (!popOpen(node)) break;  // nothing left below the solution's cost at this lambda
     const Node& nd = nodes_[node];
     // The iteration is over when no open node can lead to a cheaper solution at this lambda.
@@ -163,6 +169,13 @@ bool KinodynamicAStar::runRound(const ob::PlannerTerminationCondition& ptc, bool
     }
   }
   return close(true);
+}
+
+std::size_t KinodynamicAStar::corridorExpansionCap(std::size_t expansions) const {
+  if (!(anytimeCorridorExpansionFactor_ > 0.0)) return std::numeric_limits<std::size_t>::max();
+  const double cap = anytimeCorridorExpansionFactor_ * static_cast<double>(expansions);
+  if (cap >= static_cast<double>(std::numeric_limits<std::size_t>::max())) return std::numeric_limits<std::size_t>::max();
+  return std::max<std::size_t>(anytimeCorridorMinExpansions_, static_cast<std::size_t>(cap));
 }
 
 void KinodynamicAStar::improveSolution(const ob::PlannerTerminationCondition& ptc) {
@@ -193,9 +206,16 @@ void KinodynamicAStar::improveSolution(const ob::PlannerTerminationCondition& pt
     }
     stats_.finalLambda = weight_;
     // The second iteration may switch to finer heuristic grids (anytime_heuristic_resolution).
-    const bool finished = runRound(ptc, firstRound && refineHeuristic());
+    // A corridor round's expansion cap (anytime_corridor_expansion_factor): one that reaches it
+    // leaves its open nodes to the next global round, like the nodes outside its corridor.
+    const std::size_t cap =
+        corridorActive_ ? corridorExpansionCap(stats_.expansions) : std::numeric_limits<std::size_t>::max();
+    bool capped = false;
+    const bool finished = runRound(ptc, firstRound && refineHeuristic(), cap, capped);
     firstRound = false;
-    if (!finished) return;
+    if (!finished && !capped) return;
+    // No second corridor round around a capped round's incumbent: the global schedule goes on.
+    if (capped) corridorCost = nodes_[solution_].g;
   }
 }
 

@@ -524,6 +524,61 @@ TEST_F(KinodynamicAStarAnytimeTest, CorridorRoundsImproveWithinTheirCorridorsAnd
   EXPECT_EQ(planner.getAnytimeCorridorLambda(), 1.25);
 }
 
+TEST_F(KinodynamicAStarAnytimeTest, ACorridorRoundStopsAtItsExpansionCapAndTheGlobalRoundsGoOnToTheOptimum) {
+  // Corridor rounds of 0.5 m at lambda 1 with a small cap (max(30, 2 x the expansions before the
+  // round)): no corridor round expands more than its cap, a round that reaches it is followed by a
+  // global round, and the global rounds still end at the lambda = 1 optimum with every solution valid.
+  int compared = 0, capped = 0;
+  forEachLatticeQuery(11, 12, [&](Problem2D& p, int query) {
+    const SolveRun optimum = solveWith(p, 1.0, false, latticeCells);
+    if (optimum.status != ob::PlannerStatus::EXACT_SOLUTION) return;
+    KinodynamicAStar planner(p.si);
+    prepareLatticeAnytime(planner, p);
+    planner.setAnytimeCorridorRadius(0.5);
+    planner.setAnytimeCorridorLambda(1.0);
+    planner.setAnytimeCorridorExpansionFactor(2.0);
+    planner.setAnytimeCorridorMinExpansions(30);
+    planner.setup();
+    ASSERT_EQ(planner.solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    expectStrictlyDecreasing(planner.lastSolutions());
+    expectEverySolutionValid(p, planner.lastSolutions().size());
+    const auto& rounds = planner.lastRounds();
+    std::size_t before = 0;  // the solve's expansions before each round
+    for (std::size_t k = 0; k < rounds.size(); ++k) {
+      const AnytimeRound& r = rounds[k];
+      if (r.corridor) {
+        const std::size_t cap = std::max<std::size_t>(30, 2 * before);
+        EXPECT_EQ(planner.corridorExpansionCap(before), cap);
+        EXPECT_LE(r.expansions, cap) << "query " << query << " round " << k;
+        if (!r.finished && k + 1 < rounds.size()) {
+          EXPECT_EQ(r.expansions, cap) << "query " << query << " round " << k;
+          EXPECT_FALSE(rounds[k + 1].corridor) << "query " << query << " round " << k;
+          ++capped;
+        }
+      }
+      before += r.expansions;
+    }
+    EXPECT_EQ(before, planner.lastStatistics().expansions);
+    EXPECT_EQ(rounds.back().lambda, 1.0);
+    EXPECT_TRUE(rounds.back().finished);
+    EXPECT_NEAR(planner.lastStatistics().solutionCost, optimum.cost, 1e-9 * optimum.cost) << "query " << query;
+    ++compared;
+  });
+  EXPECT_GE(compared, 5);
+  EXPECT_GT(capped, 0);  // the cap did stop corridor rounds
+
+  KinodynamicAStar planner(makeProblem2D(twoBlockMap(), Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0).si);
+  EXPECT_EQ(planner.getAnytimeCorridorExpansionFactor(), 20.0);
+  EXPECT_EQ(planner.getAnytimeCorridorMinExpansions(), 2000u);
+  EXPECT_EQ(planner.corridorExpansionCap(50), 2000u);
+  EXPECT_EQ(planner.corridorExpansionCap(1000), 20000u);
+  EXPECT_THROW(planner.setAnytimeCorridorExpansionFactor(-1.0), std::invalid_argument);
+  EXPECT_TRUE(planner.params().setParam("anytime_corridor_expansion_factor", "0"));
+  EXPECT_TRUE(planner.params().setParam("anytime_corridor_min_expansions", "500"));
+  EXPECT_EQ(planner.getAnytimeCorridorMinExpansions(), 500u);
+  EXPECT_EQ(planner.corridorExpansionCap(1000), std::numeric_limits<std::size_t>::max());  // 0: no cap
+}
+
 TEST_F(KinodynamicAStarAnytimeTest, ACorridorRoundCoveringTheMapIsTheGlobalRoundAtItsLambda) {
   // With a corridor larger than the map, the round after the first solution opens every node, so
   // it is the global round at the same lambda: same open list, expansions, solutions and cost.
@@ -578,6 +633,8 @@ TEST_F(KinodynamicAStarAnytimeTest, OmniCorridorRoundsImproveWithinTheirCorridor
   planner->setAnytime(true);
   planner->setAnytimeCorridorRadius(1.5);
   planner->setAnytimeCorridorLambda(1.75);
+  // Uncapped: with the default cap (2000 expansions here) the corridor rounds end before they improve.
+  planner->setAnytimeCorridorExpansionFactor(0.0);
   planner->setMaxExpansions(60000);
   planner->setProblemDefinition(pdef);
   pdef->clearSolutionPaths();

@@ -239,7 +239,12 @@ struct AnytimeRound {
 /// the pieces before it); the nodes outside wait and join the next global iteration's open list, so
 /// the global schedule above goes on from the nodes and g-values the corridor round left, as ARA*.
 /// A corridor round's solutions lie in its corridor, and a corridor that covers the map makes it
-/// the global iteration at its lambda. On the real-map queries it lowers the omni model's median
+/// the global iteration at its lambda. A corridor round expands at most
+/// max(anytime_corridor_min_expansions (2000), anytime_corridor_expansion_factor (20) times the
+/// solve's expansions before it); one that reaches that cap ends there, its open nodes join the
+/// next global iteration's open list as the parked ones do, and the global schedule goes on (no
+/// corridor round around a capped round's incumbent; the next improving global round brings one).
+/// Without the cap a corridor round around a poor incumbent took the whole second. On the real-map queries it lowers the omni model's median
 /// cost at 0.25 s CPU by 2-16 % (still 5-11 % above the lambda = 1 optimum) and keeps or lowers the
 /// isotropic model's (benchmarks/results/kinodynamic_astar.md, "Corridor rounds"). The
 /// termination condition is evaluated at every 16th expansion (one call per expansion was a quarter
@@ -374,6 +379,17 @@ public:
   /// rounds' lambda.
   void setAnytimeCorridorLambda(double lambda);
   double getAnytimeCorridorLambda() const { return anytimeCorridorLambda_; }
+  /// Expansion cap of a corridor round (>= 0; 20 by default, 0 = none): a round expands at most
+  /// max(anytime_corridor_min_expansions, this factor times the expansions of the solve before it);
+  /// a round that reaches the cap ends there and the global rounds go on (see the class comment).
+  void setAnytimeCorridorExpansionFactor(double factor);
+  double getAnytimeCorridorExpansionFactor() const { return anytimeCorridorExpansionFactor_; }
+  /// The least expansion cap of a corridor round (2000 by default; see anytime_corridor_expansion_factor).
+  void setAnytimeCorridorMinExpansions(unsigned int n) { anytimeCorridorMinExpansions_ = n; }
+  unsigned int getAnytimeCorridorMinExpansions() const { return anytimeCorridorMinExpansions_; }
+  /// The expansion cap of a corridor round that begins after \p expansions of the solve (the
+  /// largest std::size_t when anytime_corridor_expansion_factor is 0).
+  std::size_t corridorExpansionCap(std::size_t expansions) const;
   /// The solutions the last anytime solve() reported, in order (costs strictly decreasing); the
   /// one-shot search's single solution otherwise.
   const std::vector<AnytimeSolution>& lastSolutions() const { return solutions_; }
@@ -519,8 +535,9 @@ protected:
   /// A node of a cell closed in this iteration was replaced by a cheaper arrival (anytime).
   void noteInconsistent(std::uint32_t node);
   /// One anytime round at weight_ (a corridor round when corridorActive_): true when it finished,
-  /// false when \p ptc or the expansion budget stopped it.
-  bool runRound(const ompl::base::PlannerTerminationCondition& ptc, bool newHeuristic);
+  /// false when \p ptc, the expansion budget or its own \p cap of expansions stopped it (\p capped:
+  /// the cap did).
+  bool runRound(const ompl::base::PlannerTerminationCondition& ptc, bool newHeuristic, std::size_t cap, bool& capped);
   /// corridor_ around the incumbent solution_'s positions (anytime_corridor_radius).
   void buildCorridor();
   /// \p node and the shot or jump pieces that lead to it lie in corridor_.
@@ -612,6 +629,8 @@ protected:
   double anytimeHeuristicResolution_ = -1.0;
   double anytimeCorridorRadius_ = 1.5;
   double anytimeCorridorLambda_ = 1.75;
+  double anytimeCorridorExpansionFactor_ = 20.0;
+  unsigned int anytimeCorridorMinExpansions_ = 2000;
 
   // Problem, fixed by setup() / solve().
   unsigned int n_ = 0;
