@@ -485,23 +485,37 @@ std::size_t expectCorridorSolutionsInTheirCorridors(const KinodynamicAStar& plan
   return inCorridors;
 }
 
-TEST_F(KinodynamicAStarAnytimeTest, CorridorRoundsImproveWithinTheirCorridorsAndEverySolutionIsValid) {
-  // Isotropic lattice problems: corridor rounds of 0.5 m at lambda 1 after the first solution and
-  // after each round that lowered the cost (at 1.5 the heuristic, tight here, leaves them nothing to do); every reported path is valid, the corridor rounds'
-  // ones lie in their corridors, and the global rounds still end at the lambda = 1 optimum.
-  int compared = 0;
-  std::size_t corridorSolutions = 0;
-  forEachLatticeQuery(11, 12, [&](Problem2D& p, int query) {
+/// forEachLatticeQuery's queries that the one-shot lambda = 1 search solves, each solved by an
+/// anytime planner with corridor rounds of 0.5 m at lambda 1 and what \p configure sets:
+/// run(p, query, planner, the lambda = 1 optimum).
+template <typename Configure, typename Run>
+void forEachCorridorQuery(unsigned seed, int count, const Configure& configure, const Run& run) {
+  forEachLatticeQuery(seed, count, [&](Problem2D& p, int query) {
     const SolveRun optimum = solveWith(p, 1.0, false, latticeCells);
     if (optimum.status != ob::PlannerStatus::EXACT_SOLUTION) return;
     KinodynamicAStar planner(p.si);
     prepareLatticeAnytime(planner, p);
     planner.setAnytimeCorridorRadius(0.5);
     planner.setAnytimeCorridorLambda(1.0);
+    configure(planner, p);
     planner.setup();
-    ReportedPaths paths;
-    paths.attach(p.pdef);
     ASSERT_EQ(planner.solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    run(p, query, planner, optimum.cost);
+  });
+}
+
+TEST_F(KinodynamicAStarAnytimeTest, CorridorRoundsImproveWithinTheirCorridorsAndEverySolutionIsValid) {
+  // Isotropic lattice problems: corridor rounds of 0.5 m at lambda 1 after the first solution and
+  // after each round that lowered the cost (at 1.5 the heuristic, tight here, leaves them nothing to do); every reported path is valid, the corridor rounds'
+  // ones lie in their corridors, and the global rounds still end at the lambda = 1 optimum.
+  int compared = 0;
+  std::size_t corridorSolutions = 0;
+  ReportedPaths paths;
+  const auto attach = [&](KinodynamicAStar&, Problem2D& p) {
+    paths = ReportedPaths{};
+    paths.attach(p.pdef);
+  };
+  forEachCorridorQuery(11, 12, attach, [&](Problem2D& p, int query, KinodynamicAStar& planner, double optimum) {
     corridorSolutions += expectCorridorSolutionsInTheirCorridors(
         planner, paths, p.si->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds());
     expectEverySolutionValid(p, planner.lastSolutions().size());
@@ -509,7 +523,7 @@ TEST_F(KinodynamicAStarAnytimeTest, CorridorRoundsImproveWithinTheirCorridorsAnd
     EXPECT_TRUE(planner.lastRounds()[1].corridor);
     EXPECT_FALSE(planner.lastRounds().back().corridor);
     EXPECT_EQ(planner.lastRounds().back().lambda, 1.0);
-    EXPECT_NEAR(planner.lastStatistics().solutionCost, optimum.cost, 1e-9 * optimum.cost) << "query " << query;
+    EXPECT_NEAR(planner.lastStatistics().solutionCost, optimum, 1e-9 * optimum) << "query " << query;
     ++compared;
   });
   EXPECT_GE(compared, 5);
@@ -529,17 +543,11 @@ TEST_F(KinodynamicAStarAnytimeTest, ACorridorRoundStopsAtItsExpansionCapAndTheGl
   // round)): no corridor round expands more than its cap, a round that reaches it is followed by a
   // global round, and the global rounds still end at the lambda = 1 optimum with every solution valid.
   int compared = 0, capped = 0;
-  forEachLatticeQuery(11, 12, [&](Problem2D& p, int query) {
-    const SolveRun optimum = solveWith(p, 1.0, false, latticeCells);
-    if (optimum.status != ob::PlannerStatus::EXACT_SOLUTION) return;
-    KinodynamicAStar planner(p.si);
-    prepareLatticeAnytime(planner, p);
-    planner.setAnytimeCorridorRadius(0.5);
-    planner.setAnytimeCorridorLambda(1.0);
+  const auto smallCap = [](KinodynamicAStar& planner, Problem2D&) {
     planner.setAnytimeCorridorExpansionFactor(2.0);
     planner.setAnytimeCorridorMinExpansions(30);
-    planner.setup();
-    ASSERT_EQ(planner.solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
+  };
+  forEachCorridorQuery(11, 12, smallCap, [&](Problem2D& p, int query, KinodynamicAStar& planner, double optimum) {
     expectStrictlyDecreasing(planner.lastSolutions());
     expectEverySolutionValid(p, planner.lastSolutions().size());
     const auto& rounds = planner.lastRounds();
@@ -561,7 +569,7 @@ TEST_F(KinodynamicAStarAnytimeTest, ACorridorRoundStopsAtItsExpansionCapAndTheGl
     EXPECT_EQ(before, planner.lastStatistics().expansions);
     EXPECT_EQ(rounds.back().lambda, 1.0);
     EXPECT_TRUE(rounds.back().finished);
-    EXPECT_NEAR(planner.lastStatistics().solutionCost, optimum.cost, 1e-9 * optimum.cost) << "query " << query;
+    EXPECT_NEAR(planner.lastStatistics().solutionCost, optimum, 1e-9 * optimum) << "query " << query;
     ++compared;
   });
   EXPECT_GE(compared, 5);
