@@ -239,7 +239,7 @@ struct AnytimeRound {
 /// the pieces before it); the nodes outside wait and join the next global iteration's open list, so
 /// the global schedule above goes on from the nodes and g-values the corridor round left, as ARA*.
 /// A corridor round's solutions lie in its corridor, and a corridor that covers the map makes it
-/// the global iteration at its lambda. A corridor round expands at most
+/// the global iteration at its lambda (up to its expansion cap). A corridor round expands at most
 /// max(anytime_corridor_min_expansions (2000), anytime_corridor_expansion_factor (20) times the
 /// solve's expansions before it); one that reaches that cap ends there, its open nodes join the
 /// next global iteration's open list as the parked ones do, and the global schedule goes on (no
