@@ -485,23 +485,37 @@ std::size_t expectCorridorSolutionsInTheirCorridors(const KinodynamicAStar& plan
   return inCorridors;
 }
 
-TEST_F(KinodynamicAStarAnytimeTest, CorridorRoundsImproveWithinTheirCorridorsAndEverySolutionIsValid) {
-  // Isotropic lattice problems: corridor rounds of 0.5 m at lambda 1 after the first solution and
-  // after each round that lowered the cost (at 1.5 the heuristic, tight here, leaves them nothing to do); every reported path is valid, the corridor rounds'
-  // ones lie in their corridors, and the global rounds still end at the lambda = 1 optimum.
-  int compared = 0;
-  std::size_t corridorSolutions = 0;
-  forEachLatticeQuery(11, 12, [&](Problem2D& p, int query) {
+/// forEachLatticeQuery's queries that the one-shot lambda = 1 search solves, each solved by an
+/// anytime planner with corridor rounds of 0.5 m at lambda 1 and what \p configure sets:
+/// run(p, query, planner, the lambda = 1 optimum).
+template <typename Configure, typename Run>
+void forEachCorridorQuery(unsigned seed, int count, const Configure& configure, const Run& run) {
+  forEachLatticeQuery(seed, count, [&](Problem2D& p, int query) {
     const SolveRun optimum = solveWith(p, 1.0, false, latticeCells);
     if (optimum.status != ob::PlannerStatus::EXACT_SOLUTION) return;
     KinodynamicAStar planner(p.si);
     prepareLatticeAnytime(planner, p);
     planner.setAnytimeCorridorRadius(0.5);
     planner.setAnytimeCorridorLambda(1.0);
+    configure(planner, p);
     planner.setup();
-    ReportedPaths paths;
-    paths.attach(p.pdef);
     ASSERT_EQ(planner.solve(ob::timedPlannerTerminationCondition(30.0)), ob::PlannerStatus::EXACT_SOLUTION);
+    run(p, query, planner, optimum.cost);
+  });
+}
+
+TEST_F(KinodynamicAStarAnytimeTest, CorridorRoundsImproveWithinTheirCorridorsAndEverySolutionIsValid) {
+  // Isotropic lattice problems: corridor rounds of 0.5 m at lambda 1 after the first solution and
+  // after each round that lowered the cost (at 1.5 the heuristic, tight here, leaves them nothing to do); every reported path is valid, the corridor rounds'
+  // ones lie in their corridors, and the global rounds still end at the lambda = 1 optimum.
+  int compared = 0;
+  std::size_t corridorSolutions = 0;
+  ReportedPaths paths;
+  const auto attach = [&](KinodynamicAStar&, Problem2D& p) {
+    paths = ReportedPaths{};
+    paths.attach(p.pdef);
+  };
+  forEachCorridorQuery(11, 12, attach, [&](Problem2D& p, int query, KinodynamicAStar& planner, double optimum) {
     corridorSolutions += expectCorridorSolutionsInTheirCorridors(
         planner, paths, p.si->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds());
     expectEverySolutionValid(p, planner.lastSolutions().size());
@@ -509,7 +523,7 @@ TEST_F(KinodynamicAStarAnytimeTest, CorridorRoundsImproveWithinTheirCorridorsAnd
     EXPECT_TRUE(planner.lastRounds()[1].corridor);
     EXPECT_FALSE(planner.lastRounds().back().corridor);
     EXPECT_EQ(planner.lastRounds().back().lambda, 1.0);
-    EXPECT_NEAR(planner.lastStatistics().solutionCost, optimum.cost, 1e-9 * optimum.cost) << "query " << query;
+    EXPECT_NEAR(planner.lastStatistics().solutionCost, optimum, 1e-9 * optimum) << "query " << query;
     ++compared;
   });
   EXPECT_GE(compared, 5);
@@ -522,6 +536,55 @@ TEST_F(KinodynamicAStarAnytimeTest, CorridorRoundsImproveWithinTheirCorridorsAnd
   EXPECT_TRUE(planner.params().setParam("anytime_corridor_lambda", "1.25"));
   EXPECT_EQ(planner.getAnytimeCorridorRadius(), 1.5);
   EXPECT_EQ(planner.getAnytimeCorridorLambda(), 1.25);
+}
+
+TEST_F(KinodynamicAStarAnytimeTest, ACorridorRoundStopsAtItsExpansionCapAndTheGlobalRoundsGoOnToTheOptimum) {
+  // Corridor rounds of 0.5 m at lambda 1 with a small cap (max(30, 2 x the expansions before the
+  // round)): no corridor round expands more than its cap, a round that reaches it is followed by a
+  // global round, and the global rounds still end at the lambda = 1 optimum with every solution valid.
+  int compared = 0, capped = 0;
+  const auto smallCap = [](KinodynamicAStar& planner, Problem2D&) {
+    planner.setAnytimeCorridorExpansionFactor(2.0);
+    planner.setAnytimeCorridorMinExpansions(30);
+  };
+  forEachCorridorQuery(11, 12, smallCap, [&](Problem2D& p, int query, KinodynamicAStar& planner, double optimum) {
+    expectStrictlyDecreasing(planner.lastSolutions());
+    expectEverySolutionValid(p, planner.lastSolutions().size());
+    const auto& rounds = planner.lastRounds();
+    std::size_t before = 0;  // the solve's expansions before each round
+    for (std::size_t k = 0; k < rounds.size(); ++k) {
+      const AnytimeRound& r = rounds[k];
+      if (r.corridor) {
+        const std::size_t cap = std::max<std::size_t>(30, 2 * before);
+        EXPECT_EQ(planner.corridorExpansionCap(before), cap);
+        EXPECT_LE(r.expansions, cap) << "query " << query << " round " << k;
+        if (!r.finished && k + 1 < rounds.size()) {
+          EXPECT_EQ(r.expansions, cap) << "query " << query << " round " << k;
+          EXPECT_FALSE(rounds[k + 1].corridor) << "query " << query << " round " << k;
+          ++capped;
+        }
+      }
+      before += r.expansions;
+    }
+    EXPECT_EQ(before, planner.lastStatistics().expansions);
+    EXPECT_EQ(rounds.back().lambda, 1.0);
+    EXPECT_TRUE(rounds.back().finished);
+    EXPECT_NEAR(planner.lastStatistics().solutionCost, optimum, 1e-9 * optimum) << "query " << query;
+    ++compared;
+  });
+  EXPECT_GE(compared, 5);
+  EXPECT_GT(capped, 0);  // the cap did stop corridor rounds
+
+  KinodynamicAStar planner(makeProblem2D(twoBlockMap(), Limits{1.0, 0.0, 1.0}, 0.2, 1.0, 0.0).si);
+  EXPECT_EQ(planner.getAnytimeCorridorExpansionFactor(), 20.0);
+  EXPECT_EQ(planner.getAnytimeCorridorMinExpansions(), 2000u);
+  EXPECT_EQ(planner.corridorExpansionCap(50), 2000u);
+  EXPECT_EQ(planner.corridorExpansionCap(1000), 20000u);
+  EXPECT_THROW(planner.setAnytimeCorridorExpansionFactor(-1.0), std::invalid_argument);
+  EXPECT_TRUE(planner.params().setParam("anytime_corridor_expansion_factor", "0"));
+  EXPECT_TRUE(planner.params().setParam("anytime_corridor_min_expansions", "500"));
+  EXPECT_EQ(planner.getAnytimeCorridorMinExpansions(), 500u);
+  EXPECT_EQ(planner.corridorExpansionCap(1000), std::numeric_limits<std::size_t>::max());  // 0: no cap
 }
 
 TEST_F(KinodynamicAStarAnytimeTest, ACorridorRoundCoveringTheMapIsTheGlobalRoundAtItsLambda) {
@@ -578,6 +641,8 @@ TEST_F(KinodynamicAStarAnytimeTest, OmniCorridorRoundsImproveWithinTheirCorridor
   planner->setAnytime(true);
   planner->setAnytimeCorridorRadius(1.5);
   planner->setAnytimeCorridorLambda(1.75);
+  // Uncapped: with the default cap (2000 expansions here) the corridor rounds end before they improve.
+  planner->setAnytimeCorridorExpansionFactor(0.0);
   planner->setMaxExpansions(60000);
   planner->setProblemDefinition(pdef);
   pdef->clearSolutionPaths();
