@@ -28,6 +28,10 @@ constexpr double kMaxRefineStep = 0.05;
 constexpr double kRoundingMiss = 0.03;
 /// Largest heading change of one Newton step [rad].
 constexpr double kMaxPsiStep = 0.4;
+/// Newton's method gives up after this many clamped heading steps in a row, each against the one
+/// before (free goal yaw, goal yaw given).
+constexpr int kBouncesFreeYaw = 1;
+constexpr int kBouncesGoalYaw = 3;
 }  // namespace
 
 OmniArcShot::OmniArcShot(const OmniMotion& motion, double step) : motion_(&motion), step_(step) {
@@ -44,9 +48,14 @@ bool OmniArcShot::approach(const double* x, const OmniTarget& goal, double psi, 
   const OmniLimits& l = motion_->limits();
   double vbx = 0.0, vby = 0.0;
   OmniMotion::bodyVelocity(x, vbx, vby);
-  OmniAxisProfile ax, ay, yaw;
+  OmniAxisProfile& ax = scratch_.ax;
+  OmniAxisProfile& ay = scratch_.ay;
+  OmniAxisProfile& yaw = scratch_.yaw;
+  ax.phases.clear();
+  ay.phases.clear();
+  yaw.phases.clear();
   ax.phases.reserve(5);   // the speed change and the walk's ramp up, hold and ramp down
-  yaw.phases.reserve(7);  // two turns of up to three phases and the hold between: one allocation each
+  yaw.phases.reserve(7);  // two turns of up to three phases and the hold between: once per object
   if (!appendBrake(vby, l.acc_lim_y, step_, ay)) return false;
   if (vbx != speed) {
     // The speed change lasts at least as long as the lateral brake: the body velocity then moves
@@ -73,12 +82,12 @@ bool OmniArcShot::approach(const double* x, const OmniTarget& goal, double psi, 
   }
   yaw.add(hold, 0.0);
   if (!goal.yaw_free) {
-    std::vector<RampPhase> second;
+    std::vector<RampPhase>& second = scratch_.second;
     if (!turn(angleDifference(goal.yaw, psi), 0.0, shapes != nullptr ? &shapes->second : nullptr, second)) return false;
     yaw.phases.insert(yaw.phases.end(), second.begin(), second.end());
   }
   pieces.clear();
-  appendMerged(ax, ay, yaw, step_, pieces);
+  appendMerged(ax, ay, yaw, step_, pieces, &scratch_.cuts);
   endOfPieces(x, pieces, end);
   return true;
 }
@@ -108,7 +117,7 @@ bool OmniArcShot::plan(const double* x, const OmniTarget& goal, double speed, st
   OmniMotion::bodyVelocity(x, vbx, vby);
   const double v = speed;
   if (vbx < 0.0 || !(v > 0.0) || v > walkingSpeed() * (1.0 + 1e-9)) return false;
-  std::vector<OmniPiece> pre;
+  std::vector<OmniPiece>& pre = scratch_.pieces;
   double end[6], probe[6];
   double cross = 0.0, along = 0.0, cross2 = 0.0, along2 = 0.0;
   double psi = 0.0, hold = 0.0;
@@ -124,6 +133,8 @@ bool OmniArcShot::plan(const double* x, const OmniTarget& goal, double speed, st
   // and the loop would end on the member of the cycle its last step lands on.
   double psi1 = std::numeric_limits<double>::quiet_NaN(), hold1 = psi1, psi2 = psi1, hold2 = psi1;
   const auto same = [](double a, double b) { return a == b && std::signbit(a) == std::signbit(b); };
+  int lastClamp = 0;          // the sign of the last step when it was clamped to kMaxPsiStep, else 0
+  int reversals = 0;          // clamped steps in a row, each against the one before
   for (int k = 0; k < kMaxNewtonIterations; ++k) {
     if (same(psi, psi1) && same(hold, hold1)) break;
     if (same(psi, psi2) && same(hold, hold2)) {
@@ -151,12 +162,20 @@ bool OmniArcShot::plan(const double* x, const OmniTarget& goal, double speed, st
       dPsi = (rc * aH - cH * ra) / det;
       dH = (cPsi * ra - aPsi * rc) / det;
     }
+    // A clamped step against a clamped one: the iterates bounce (see the file comment).
+    const int clamp = dPsi > kMaxPsiStep ? 1 : (dPsi < -kMaxPsiStep ? -1 : 0);
+    reversals = clamp != 0 && clamp == -lastClamp ? reversals + 1 : 0;
+    if (reversals >= (goal.yaw_free ? kBouncesFreeYaw : kBouncesGoalYaw)) {
+      ++bounced_;
+      return false;
+    }
+    lastClamp = clamp;
     psi += std::clamp(dPsi, -kMaxPsiStep, kMaxPsiStep);
     hold = std::max(0.0, hold + dH);
   }
   hold = step_ * std::round(hold / step_);
   // Fix the turns' durations (of turns kFreezeMargin longer).
-  TurnShapes shapes;
+  TurnShapes& shapes = scratch_.shapes;
   const auto shape = [&](double distance, double w0, std::vector<RampPhase>& out) {
     const double dir = distance > 0.0 || (distance == 0.0 && w0 >= 0.0) ? 1.0 : -1.0;
     return quantizedRamp(distance + dir * kFreezeMargin, w0, l.max_vel_theta, l.acc_lim_theta, step_, out);
@@ -171,13 +190,18 @@ bool OmniArcShot::plan(const double* x, const OmniTarget& goal, double speed, st
   // first turn and on the second nearly cancel), the miss the rounding of H left (at most
   // v step / 2) stays, up to kRoundingMiss.
   double bestPsi = psi, bestCross = std::numeric_limits<double>::infinity();
+  // The heading whose pieces (with the turn shapes as they are) pre and end hold, else NaN.
+  double built = std::numeric_limits<double>::quiet_NaN();
   for (int k = 0, refrozen = 0; k < kMaxHeadingIterations; ++k) {
+    built = std::numeric_limits<double>::quiet_NaN();
     if (!approach(x, goal, psi, hold, v, &shapes, pre, end)) {
       if (++refrozen > kMaxRefreeze || !freeze() || !approach(x, goal, psi, hold, v, &shapes, pre, end)) break;
     }
+    built = psi;
     miss(end, goal, cross, along);
     if (std::fabs(cross) < std::fabs(bestCross)) bestCross = cross, bestPsi = psi;
     if (std::fabs(cross) <= kHeadingMiss) break;
+    built = std::numeric_limits<double>::quiet_NaN();  // the probe's pieces replace them
     if (!approach(x, goal, psi - kDpsi, hold, v, &shapes, pre, probe)) break;
     miss(probe, goal, cross2, along2);
     const double cPsi = (cross - cross2) / kDpsi;
@@ -185,17 +209,18 @@ bool OmniArcShot::plan(const double* x, const OmniTarget& goal, double speed, st
     psi -= cross / cPsi;
   }
   if (!(std::fabs(bestCross) <= kRoundingMiss)) return false;
-  psi = bestPsi;  // its pieces again (the last ones built may be a probe's)
-  if (!approach(x, goal, psi, hold, v, &shapes, pre, end) && !(freeze() && approach(x, goal, psi, hold, v, &shapes, pre, end)))
+  psi = bestPsi;  // its pieces again, unless they are the last ones built (not a probe's)
+  if (!same(built, psi) && !approach(x, goal, psi, hold, v, &shapes, pre, end) &&
+      !(freeze() && approach(x, goal, psi, hold, v, &shapes, pre, end)))
     return false;
   miss(end, goal, cross, along);
   const bool converged = std::fabs(cross) <= kRoundingMiss;
   if (!converged || !(along > 0.0)) return false;
   // The final straight along the end's yaw: from the forward speed reached to rest over L_f.
   OmniMotion::bodyVelocity(end, vbx, vby);
-  std::vector<RampPhase> ramp;
+  std::vector<RampPhase>& ramp = scratch_.ramp;
   if (!quantizedRamp(along, vbx, walkingSpeed(), l.acc_lim_x, step_, ramp)) return false;
-  pieces = std::move(pre);
+  pieces.swap(pre);  // pieces was empty: pre keeps a buffer for the next call
   for (const RampPhase& p : ramp) {
     const double u[3] = {p.acceleration, 0.0, 0.0};
     appendSplit(u, p.duration, step_, pieces);

@@ -57,8 +57,10 @@ void appendSplit(const double* u, double duration, double step, std::vector<Omni
 }
 
 void appendMerged(const OmniAxisProfile& ux, const OmniAxisProfile& uy, const OmniAxisProfile& alpha, double step,
-                  std::vector<OmniPiece>& pieces) {
-  std::vector<double> cuts;
+                  std::vector<OmniPiece>& pieces, std::vector<double>* cutBuffer) {
+  std::vector<double> local;
+  std::vector<double>& cuts = cutBuffer != nullptr ? *cutBuffer : local;
+  cuts.clear();
   cuts.reserve(1 + ux.phases.size() + uy.phases.size() + alpha.phases.size());  // one allocation
   cuts.push_back(0.0);
   for (const OmniAxisProfile* a : {&ux, &uy, &alpha}) {

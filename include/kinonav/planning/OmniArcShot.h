@@ -27,13 +27,25 @@
 /// straight along psi is the final one). The turning radius is v / max_vel_theta at the peak yaw
 /// rate: a lower v turns tighter.
 ///
+/// Newton's method gives up early where its heading steps bounce: a step clamped to the largest
+/// heading step (0.4 rad) against the direction of the step before, itself clamped, ends the shot
+/// with a free goal yaw; with a goal yaw, the third such reversal in a row does. There the miss
+/// jumps by metres between the two sides of the iterate (a turn the speed v cannot walk, the
+/// quantized turns) and the iterations ran on to the limit of 16 without converging: on the
+/// bench_micro omni anytime queries (4 pairs a map) the shots that failed so took half of all the
+/// shot's evaluations, and of the 20 000 that bounced so, 2 (goal yaw given) would have ended in a
+/// plan after the full 16 iterations (none with a free goal yaw). The pieces of every plan are
+/// those of the shot without the early end, bit for bit.
+///
 /// Lateral miss at the goal below 1 mm (the caller's goal test decides); the caller checks each
-/// piece (limits, collision).
+/// piece (limits, collision). An object reuses its buffers across calls of plan(): one object per
+/// thread.
 
 #include "kinonav/planning/OmniHeuristic.h"
 #include "kinonav/planning/OmniMotion.h"
 #include "kinonav/planning/OmniPieces.h"
 
+#include <cstddef>
 #include <vector>
 
 namespace kinonav {
@@ -52,6 +64,9 @@ public:
   /// The walking speed min(max_vel_x, max_vel_trans).
   double walkingSpeed() const;
 
+  /// How many calls of plan() gave up because the heading steps bounced (see the file comment).
+  std::size_t bounced() const { return bounced_; }
+
   /// The turning speeds the analytic expansion tries, in order, as fractions of the walking speed
   /// (at 0.75 m/s and 0.7 rad/s: turning radii 1.07, 0.75 and 0.48 m).
   static constexpr double kSpeedFractions[] = {1.0, 0.7, 0.45};
@@ -60,6 +75,14 @@ private:
   /// The two turns' phase durations, held fixed while the heading is refined.
   struct TurnShapes {
     std::vector<RampPhase> first, second;
+  };
+  /// The buffers of plan()'s evaluations, kept between them (no allocation per evaluation).
+  struct Scratch {
+    OmniAxisProfile ax, ay, yaw;
+    std::vector<RampPhase> second, ramp;
+    std::vector<double> cuts;
+    std::vector<OmniPiece> pieces;
+    TurnShapes shapes;
   };
   /// The pieces up to the final straight for heading \p psi (unwrapped) and hold \p hold, and
   /// their end \p end; the turns as QuantizedRamps, or with the durations of \p shapes when given
@@ -75,6 +98,8 @@ private:
 
   const OmniMotion* motion_;
   double step_;
+  mutable Scratch scratch_;
+  mutable std::size_t bounced_ = 0;
 };
 
 }  // namespace kinonav

@@ -37,9 +37,10 @@ bool appendBrake(double v, double aMax, double step, OmniAxisProfile& axis);
 void appendSplit(const double* u, double duration, double step, std::vector<OmniPiece>& pieces);
 
 /// Appends the pieces of the three axes (ux, uy, alpha) run together from time 0 to the end of
-/// the longest.
+/// the longest. \p cuts, when given, is the buffer of the switching times (reused by a caller
+/// that merges many times: no allocation per merge).
 void appendMerged(const OmniAxisProfile& ux, const OmniAxisProfile& uy, const OmniAxisProfile& alpha, double step,
-                  std::vector<OmniPiece>& pieces);
+                  std::vector<OmniPiece>& pieces, std::vector<double>* cuts = nullptr);
 
 /// The end state of \p pieces from \p x (OmniMotion::integrate piece by piece); \p end may alias \p x.
 void endOfPieces(const double* x, const std::vector<OmniPiece>& pieces, double* end);
