@@ -35,8 +35,15 @@ void requireLimit(const RobotModel& robot, double value, const char* field, bool
 }
 
 /// cos and sin of a turn |d| <= 0.8 rad by their Taylor series (last term d^14 / 14!, remainder
-/// below 0.8^15 / 15! < 3e-14); larger turns through libm.
+/// below 0.8^15 / 15! < 3e-14); larger turns through libm. Below 2^-27 rad (the rounding residue of
+/// a yaw rate braked to 0, on the holds of the shots) the series rounds to exactly (1, d): d^2 / 2
+/// is below half an ulp of 1, so it is returned without evaluating it, bit for bit the same.
 inline void turnSinCos(double d, double& c, double& s) {
+  if (std::fabs(d) < 0x1p-27) {
+    c = 1.0;
+    s = d;
+    return;
+  }
   if (std::fabs(d) > 0.8) {
     c = std::cos(d);
     s = std::sin(d);

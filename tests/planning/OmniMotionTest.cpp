@@ -56,6 +56,31 @@ Case randomCase(std::mt19937& rng) {
   return c;
 }
 
+TEST(OmniMotion, TheTurnSeriesOfATinyTurnRoundsToOneAndTheTurnItself) {
+  // integrate() returns (cos, sin) = (1, d) for turns below 2^-27 rad without evaluating its
+  // Taylor series: the series as OmniMotion.cpp evaluates it gives exactly that there (and no
+  // longer at 2^-26, where the shortcut would change the result).
+  const auto series = [](double d, double& c, double& s) {
+    const double d2 = d * d;
+    c = 1.0 + d2 * (-1.0 / 2 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800 +
+        d2 * (1.0 / 479001600 + d2 * (-1.0 / 87178291200.0)))))));
+    s = d * (1.0 + d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880 + d2 * (-1.0 / 39916800 +
+        d2 * (1.0 / 6227020800.0)))))));
+  };
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> U(-1.0, 1.0), E(-80.0, 0.0);
+  for (int k = 0; k < 200000; ++k) {
+    const double d = std::copysign(std::ldexp(1.0, -27) * std::exp2(E(rng) / 10.0) * std::fabs(U(rng)), U(rng));
+    double c = 0.0, s = 0.0;
+    series(d, c, s);
+    ASSERT_EQ(c, 1.0) << d;
+    ASSERT_EQ(s, d) << d;
+  }
+  double c = 0.0, s = 0.0;
+  series(std::ldexp(1.0, -26), c, s);
+  EXPECT_NE(c, 1.0);
+}
+
 TEST(OmniMotion, IntegrationMatchesFineRungeKutta) {
   std::mt19937 rng(11);
   for (int k = 0; k < 500; ++k) {
