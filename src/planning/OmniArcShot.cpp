@@ -165,7 +165,7 @@ bool OmniArcShot::plan(const double* x, const OmniTarget& goal, double speed, st
     // A clamped step against a clamped one: the iterates bounce (see the file comment).
     const int clamp = dPsi > kMaxPsiStep ? 1 : (dPsi < -kMaxPsiStep ? -1 : 0);
     reversals = clamp != 0 && clamp == -lastClamp ? reversals + 1 : 0;
-    if (reversals >= (goal.yaw_free ? kBouncesFreeYaw : kBouncesGoalYaw)) {
+    if (giveUpOnBounce_ && reversals >= (goal.yaw_free ? kBouncesFreeYaw : kBouncesGoalYaw)) {
       ++bounced_;
       return false;
     }

@@ -1,7 +1,8 @@
 // The turn-while-walking shot against fine RK4 integration of the body-frame dynamics: every
 // piece within the robot-frame limits (1 %) and the control box, whole steps, the end on the goal
-// at rest at the goal yaw; for goals that need a turn on the way, faster than turn-walk-turn; and
-// piece for piece the same as the shot before its evaluations were cut (OmniArcShotReference.h).
+// at rest at the goal yaw; for goals that need a turn on the way, faster than turn-walk-turn; the
+// same pieces with buffers reused as from a new object, and the early end on bouncing steps against
+// the full iterations.
 
 #include "kinonav/planning/OmniArcShot.h"
 
@@ -9,7 +10,6 @@
 #include "kinonav/planning/OmniLineShot.h"
 
 #include "JueyingMiniLimits.h"
-#include "OmniArcShotReference.h"
 #include "OmniShotTestSupport.h"
 
 #include <gtest/gtest.h>
@@ -121,20 +121,29 @@ TEST(OmniArcShot, AGoalThatNeedsATurnIsReachedFasterThanByTurnWalkTurn) {
   EXPECT_LT(arcTotal, 0.8 * lineTotal) << arcTotal / compared << " s against " << lineTotal / compared << " s";
 }
 
-TEST(OmniArcShot, TheSameShotsAsTheReferenceAndGivesUpOnlyWhereItFails) {
+bool samePieces(const std::vector<OmniPiece>& a, const std::vector<OmniPiece>& b) {
+  bool same = a.size() == b.size();
+  for (std::size_t i = 0; same && i < a.size(); ++i)
+    same = std::equal(a[i].u, a[i].u + 3, b[i].u) && a[i].duration == b[i].duration;
+  return same;
+}
+
+TEST(OmniArcShot, ReusedBuffersChangeNothingAndItGivesUpOnlyWhereTheFullIterationsFail) {
   // Starts at rest and moving, goals 0.5-20 m away (near ones with a large yaw change are where
-  // the heading steps bounce), with and without a goal yaw, at the three turning speeds, one
-  // object for all calls (its buffers reused): every plan the same pieces, bit for bit, as the
-  // reference's; every shot given up for bouncing one the reference fails on too, but for a rare
-  // one it ends after the full 16 iterations (on the bench queries 2 of 20 000).
+  // the heading steps bounce), with and without a goal yaw, at the three turning speeds. One
+  // object serves all calls (its buffers reused): every result bit for bit that of a new object
+  // (a buffer left uncleared shows here). Against the same shot run to the iteration limit: every
+  // plan the same pieces; every shot given up for bouncing one the full iterations fail on too,
+  // but for a rare one they end in a plan (on the bench queries 2 of 20 000).
   const OmniLimits l = test::jueyingMiniLimits();
   const OmniMotion motion(l);
   std::mt19937 rng(23);
   std::uniform_real_distribution<double> U(0.0, 1.0), Y(-M_PI, M_PI);
   for (const double step : {0.0667, 0.05}) {
     const OmniArcShot shot(motion, step);
-    const test::ReferenceArcShot reference(motion, step);
-    int planned = 0, failed = 0, lost = 0, differ = 0;
+    OmniArcShot full(motion, step);
+    full.setGiveUpOnBounce(false);
+    int planned = 0, failed = 0, lost = 0, differ = 0, differFresh = 0;
     std::size_t bouncedBefore = 0;
     for (int k = 0; k < 1500; ++k) {
       double x[6] = {0.0, 0.0, Y(rng), 0.0, 0.0, 0.0};
@@ -144,34 +153,37 @@ TEST(OmniArcShot, TheSameShotsAsTheReferenceAndGivesUpOnlyWhereItFails) {
       const double d = k % 2 == 0 ? 0.5 + 5.5 * U(rng) : 2.0 + 18.0 * U(rng), a = Y(rng);
       g.x = d * std::cos(a), g.y = d * std::sin(a), g.yaw = Y(rng), g.yaw_free = k % 4 == 0;
       for (double f : OmniArcShot::kSpeedFractions) {
-        std::vector<OmniPiece> pieces, expected;
+        std::vector<OmniPiece> pieces, fromNew, expected;
         const bool ok = shot.plan(x, g, f * shot.walkingSpeed(), pieces);
-        const bool okRef = reference.plan(x, g, f * reference.walkingSpeed(), expected);
         const bool bounced = shot.bounced() != bouncedBefore;
         bouncedBefore = shot.bounced();
+        const OmniArcShot fresh(motion, step);
+        const bool okNew = fresh.plan(x, g, f * fresh.walkingSpeed(), fromNew);
+        ASSERT_EQ(ok, okNew) << "case " << k << " fraction " << f;
+        differFresh += ok && !samePieces(pieces, fromNew);
+        const bool okFull = full.plan(x, g, f * full.walkingSpeed(), expected);
         if (ok) {
           ++planned;
-          ASSERT_TRUE(okRef) << "case " << k << " fraction " << f;
-          bool same = pieces.size() == expected.size();
-          for (std::size_t i = 0; same && i < pieces.size(); ++i)
-            same = std::equal(pieces[i].u, pieces[i].u + 3, expected[i].u) && pieces[i].duration == expected[i].duration;
-          differ += !same;
+          ASSERT_TRUE(okFull) << "case " << k << " fraction " << f;
+          differ += !samePieces(pieces, expected);
         } else {
           ++failed;
           if (!bounced) {
-            EXPECT_FALSE(okRef) << "case " << k << " fraction " << f;
+            EXPECT_FALSE(okFull) << "case " << k << " fraction " << f;
           }
-          lost += bounced && okRef;
+          lost += bounced && okFull;
         }
       }
     }
+    EXPECT_EQ(differFresh, 0) << "step " << step;
     EXPECT_EQ(differ, 0) << "step " << step;
+    EXPECT_EQ(full.bounced(), 0u);
     EXPECT_GT(planned, 1000) << "step " << step;
     // The early end is exercised, and (almost) never where the full iterations would have planned.
     EXPECT_GT(shot.bounced(), 200u) << "step " << step;
     EXPECT_LE(lost * 200, static_cast<int>(shot.bounced())) << "step " << step << ": " << lost << " of " << shot.bounced();
-    std::printf("step %.4f: %d planned, %d failed, %zu bounced, %d of them planned by the reference\n", step, planned,
-                failed, shot.bounced(), lost);
+    std::printf("step %.4f: %d planned, %d failed, %zu bounced, %d of them planned by the full iterations\n", step,
+                planned, failed, shot.bounced(), lost);
   }
 }
 

@@ -66,6 +66,9 @@ public:
 
   /// How many calls of plan() gave up because the heading steps bounced (see the file comment).
   std::size_t bounced() const { return bounced_; }
+  /// Whether Newton's method gives up where its heading steps bounce (default true); false runs
+  /// every shot to the iteration limit (the rule's reference in its tests).
+  void setGiveUpOnBounce(bool giveUp) { giveUpOnBounce_ = giveUp; }
 
   /// The turning speeds the analytic expansion tries, in order, as fractions of the walking speed
   /// (at 0.75 m/s and 0.7 rad/s: turning radii 1.07, 0.75 and 0.48 m).
@@ -100,6 +103,7 @@ private:
   double step_;
   mutable Scratch scratch_;
   mutable std::size_t bounced_ = 0;
+  bool giveUpOnBounce_ = true;
 };
 
 }  // namespace kinonav
