@@ -1,6 +1,12 @@
 #include "kinonav/planning/CellIndex.h"
 
+#include <cstdlib>
 #include <new>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <sys/mman.h>
+#define KINONAV_CELL_INDEX_MMAP 1
+#endif
 
 namespace kinonav {
 
@@ -16,14 +22,29 @@ inline std::uint64_t mix(std::uint64_t x) {
 }
 }  // namespace
 
+void CellIndex::TableDeleter::operator()(std::uint32_t* p) const {
+#ifdef KINONAV_CELL_INDEX_MMAP
+  munmap(p, bytes);
+#else
+  std::free(p);
+#endif
+}
+
 void CellIndex::reset(std::uint64_t keySpace) {
   clear();
   if (keySpace <= kMaxDirectCells) {
     if (!direct_ || directSize_ < keySpace) {
       direct_.reset();
+      const std::size_t bytes = static_cast<std::size_t>(keySpace) * sizeof(std::uint32_t);
+#ifdef KINONAV_CELL_INDEX_MMAP
+      void* m = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+      if (m == MAP_FAILED) throw std::bad_alloc();
+      auto* p = static_cast<std::uint32_t*>(m);  // zero pages, each mapped at its first write
+#else
       auto* p = static_cast<std::uint32_t*>(std::calloc(keySpace, sizeof(std::uint32_t)));
       if (p == nullptr) throw std::bad_alloc();
-      direct_.reset(p);
+#endif
+      direct_ = std::unique_ptr<std::uint32_t, TableDeleter>(p, TableDeleter(bytes));
       directSize_ = keySpace;
     }
   } else {

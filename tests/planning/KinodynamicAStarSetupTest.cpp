@@ -74,7 +74,9 @@ void expectSolvesRestartTheSetupGrids(PlanningModel model, bool anytime, unsigne
   EXPECT_EQ(planner.heuristicGridsAllocated(), built);  // restarted, not allocated
   ASSERT_GT(first.size(), 100u);
   EXPECT_EQ(first, second);
-  if (anytime) EXPECT_GE(planner.lastRounds().size(), 2u);
+  if (anytime) {
+    EXPECT_GE(planner.lastRounds().size(), 2u);
+  }
   // A planner whose solve() runs setup() itself builds the same grids and makes the same search.
   KinodynamicAStar fresh(si);
   configure(fresh);

@@ -7,7 +7,7 @@
 /// proportion to the cells used, not the key space.
 
 #include <cstdint>
-#include <cstdlib>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -38,15 +38,22 @@ private:
     std::uint64_t key = 0;
     std::uint32_t node = kNone;  ///< kNone: empty
   };
-  struct FreeDeleter {
-    void operator()(std::uint32_t* p) const { std::free(p); }
+  /// Releases the direct table (anonymous mapping of \p bytes).
+  struct TableDeleter {
+    TableDeleter() noexcept : bytes(0) {}
+    explicit TableDeleter(std::size_t size) noexcept : bytes(size) {}
+    void operator()(std::uint32_t* p) const;
+    std::size_t bytes;
   };
   std::uint32_t findHashed(std::uint64_t key) const;
   std::size_t slotOf(std::uint64_t key) const;
   void grow();
 
-  // Direct mode: node + 1 per key, 0 = empty; calloc'd so untouched pages cost nothing.
-  std::unique_ptr<std::uint32_t, FreeDeleter> direct_;
+  // Direct mode: node + 1 per key, 0 = empty. An anonymous mapping of its own, so that untouched
+  // pages cost nothing: calloc serves tables below glibc's mmap threshold (up to 32 MB) from the
+  // heap and then zeroes them whole, page faults and all where malloc_trim had returned the pages
+  // (100 ms of a 0.1 s benchmark run on willow-full).
+  std::unique_ptr<std::uint32_t, TableDeleter> direct_;
   std::uint64_t directSize_ = 0;
   std::vector<std::uint64_t> usedKeys_;
   // Hashed mode.
