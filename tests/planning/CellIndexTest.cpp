@@ -58,7 +58,8 @@ TEST(CellIndex, AResetTouchesOnlyThePagesItsKeysUse) {
   constexpr std::uint64_t kKeys = 6u << 20;  // 24 MB of table, below glibc's largest mmap threshold
   constexpr std::size_t kBytes = kKeys * sizeof(std::uint32_t);
   // The mmap threshold where glibc's dynamic threshold ends up after a large block's free (32 MB).
-  ASSERT_EQ(mallopt(M_MMAP_THRESHOLD, 32 << 20), 1);
+  // A sanitizer's allocator replaces glibc's and ignores mallopt: no such heap to set up there.
+  if (mallopt(M_MMAP_THRESHOLD, 32 << 20) != 1) GTEST_SKIP() << "malloc is not glibc's (mallopt unsupported)";
   void* heap = std::malloc(kBytes);             // now from the heap
   void* guard = std::malloc(std::size_t{1} << 20);  // after it: its free does not merge into the top
   std::memset(guard, 1, std::size_t{1} << 20);
