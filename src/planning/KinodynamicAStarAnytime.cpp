@@ -129,9 +129,8 @@ bool KinodynamicAStar::inCorridor(std::uint32_t node) const {
   return true;
 }
 
-bool KinodynamicAStar::runRound(const ob::PlannerTerminationCondition& ptc, bool newHeuristic, std::size_t cap,
-                                bool& capped) {
-  capped = false;
+KinodynamicAStar::RoundEnd KinodynamicAStar::runRound(const ob::PlannerTerminationCondition& ptc, bool newHeuristic,
+                                                      std::size_t cap) {
   const auto now = [this] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - solveStart_).count(); };
   AnytimeRound round;
   round.lambda = weight_;
@@ -141,22 +140,19 @@ bool KinodynamicAStar::runRound(const ob::PlannerTerminationCondition& ptc, bool
   const std::size_t e0 = stats_.expansions, r0 = stats_.reexpansions;
   rebuildOpen(newHeuristic);
   round.open = open_.size();
-  const auto close = [&](bool finished) {
+  const auto close = [&](RoundEnd end) {
     round.expansions = stats_.expansions - e0;
     round.reexpansions = stats_.reexpansions - r0;
     round.endCost = nodes_[solution_].g;
     round.seconds = now() - t0;
-    round.finished = finished;
+    round.finished = end == RoundEnd::Finished;
     rounds_.push_back(round);
-    return finished;
+    return end;
   };
   std::uint32_t node = kNoNode;
   while (true) {
-    if (stopRequested(ptc) || stats_.expansions >= maxExpansions_) return close(false);
-    if (stats_.expansions - e0 >= cap) {
-      capped = true;
-      return close(false);
-    }
+    if (stopRequested(ptc) || stats_.expansions >= maxExpansions_) return close(RoundEnd::Stopped);
+    if (stats_.expansions - e0 >= cap) return close(RoundEnd::Capped);
     if (!popOpen(node)) break;  // nothing left below the solution's cost at this lambda
     const Node& nd = nodes_[node];
     // The iteration is over when no open node can lead to a cheaper solution at this lambda.
@@ -168,7 +164,7 @@ bool KinodynamicAStar::runRound(const ob::PlannerTerminationCondition& ptc, bool
       reportImprovement(node, "");
     }
   }
-  return close(true);
+  return close(RoundEnd::Finished);
 }
 
 std::size_t KinodynamicAStar::corridorExpansionCap(std::size_t expansions) const {
@@ -210,12 +206,11 @@ void KinodynamicAStar::improveSolution(const ob::PlannerTerminationCondition& pt
     // leaves its open nodes to the next global round, like the nodes outside its corridor.
     const std::size_t cap =
         corridorActive_ ? corridorExpansionCap(stats_.expansions) : std::numeric_limits<std::size_t>::max();
-    bool capped = false;
-    const bool finished = runRound(ptc, firstRound && refineHeuristic(), cap, capped);
+    const RoundEnd end = runRound(ptc, firstRound && refineHeuristic(), cap);
     firstRound = false;
-    if (!finished && !capped) return;
+    if (end == RoundEnd::Stopped) return;
     // No second corridor round around a capped round's incumbent: the global schedule goes on.
-    if (capped) corridorCost = nodes_[solution_].g;
+    if (end == RoundEnd::Capped) corridorCost = nodes_[solution_].g;
   }
 }
 

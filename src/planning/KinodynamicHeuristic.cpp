@@ -82,6 +82,7 @@ bool KinodynamicHeuristic::buildGeodesic(const GeodesicProblem& p) {
   }
   return true;
 }
+
 double KinodynamicHeuristic::minimumTime(double x, double y) {
   if (!geodesic_) return 0.0;
   const double d = geodesic_->lowerBound(x, y);

@@ -38,7 +38,7 @@ ControlSetup wallAndBlockProblem(const RobotModel& robot, PlanningModel model) {
   return setup;
 }
 
-/// Each expansion's state (position and velocity axes) and g, in order.
+/// Each expansion's position (x, y) and g, in order.
 using Expansions = std::vector<std::array<double, 3>>;
 
 Expansions solveOnce(KinodynamicAStar& planner, const ob::ProblemDefinitionPtr& pdef) {

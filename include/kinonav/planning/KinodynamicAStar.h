@@ -546,10 +546,14 @@ protected:
   bool refineHeuristic();
   /// A node of a cell closed in this iteration was replaced by a cheaper arrival (anytime).
   void noteInconsistent(std::uint32_t node);
-  /// One anytime round at weight_ (a corridor round when corridorActive_): true when it finished,
-  /// false when \p ptc, the expansion budget or its own \p cap of expansions stopped it (\p capped:
-  /// the cap did).
-  bool runRound(const ompl::base::PlannerTerminationCondition& ptc, bool newHeuristic, std::size_t cap, bool& capped);
+  /// How an anytime round ended.
+  enum class RoundEnd {
+    Finished,  ///< nothing left below the solution's cost at its lambda
+    Stopped,   ///< the termination condition or the expansion budget
+    Capped,    ///< its own expansion cap (corridor rounds)
+  };
+  /// One anytime round at weight_ (a corridor round when corridorActive_) of at most \p cap expansions.
+  RoundEnd runRound(const ompl::base::PlannerTerminationCondition& ptc, bool newHeuristic, std::size_t cap);
   /// corridor_ around the incumbent solution_'s positions (anytime_corridor_radius).
   void buildCorridor();
   /// \p node and the shot or jump pieces that lead to it lie in corridor_.
